@@ -1,0 +1,38 @@
+PY ?= python3
+
+.PHONY: check install dev test test-slow test-all lint bench golden avatar clean
+
+check:              ## fresh machine: system packages, editable install, every test (CI runs this)
+	bash scripts/system-deps.sh
+	$(PY) -m pip install -q -e '.[test]'
+	$(PY) -m pytest -q -m 'slow or not slow'
+
+install:            ## install signtrans (non-editable) with its runtime dependencies
+	$(PY) -m pip install .
+
+dev:                ## editable install with the test tools
+	$(PY) -m pip install -e '.[test]'
+
+test:               ## the fast suite (a few minutes on 2 cores)
+	$(PY) -m pytest -q
+
+test-slow:          ## only the heavy checks (marked slow)
+	$(PY) -m pytest -q -m slow
+
+test-all:           ## everything, as CI runs it
+	$(PY) -m pytest -q -m 'slow or not slow'
+
+lint:
+	$(PY) -m ruff check signtrans tests benchmarks
+
+bench:              ## speed and memory figures (never asserted in tests)
+	$(PY) benchmarks/run.py
+
+golden:             ## regenerate the golden images in tests/golden/
+	SIGNTRANS_REGEN_GOLDEN=1 $(PY) -m pytest -q tests -k golden
+
+avatar:             ## regenerate the bundled avatar in models/ from its generator
+	$(PY) -m signtrans.character.avatar
+
+clean:
+	rm -rf build dist *.egg-info .pytest_cache .hypothesis

@@ -1,0 +1,1 @@
+"""Stage 3: plan → timeline → poses (sequencer, interpolation, IK, mirroring, subtitles)."""

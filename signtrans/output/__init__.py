@@ -1,0 +1,1 @@
+"""Stage 6: frame sinks (image sequences, GIF, video, raw streams) and subtitles."""

@@ -1,0 +1,1 @@
+"""Stage 1: text → tokens (sentence split, tokenise, normalise, numbers, lemmas)."""
