@@ -1,0 +1,41 @@
+"""The output of the text stage: tokens."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["Token", "TOKEN_KINDS"]
+
+#: ``word``: letters (possibly with digits or inner hyphens/apostrophes); ``number``: a numeric
+#: value (digits, number words, decimals, dates, times); ``punct``: punctuation that may become a
+#: pause; ``symbol``: anything else (emoji, other scripts' symbols, …) that cannot be signed.
+TOKEN_KINDS = ("word", "number", "punct", "symbol")
+
+
+@dataclass(frozen=True, slots=True)
+class Token:
+    """One token of the input text.
+
+    Attributes:
+        surface: the text exactly as written.
+        norm: the normalised form used for lookup (lower case unless a proper noun; unified
+            quotes and hyphens; an abbreviation expanded, e.g. ``"tj."`` → ``"to jest"``).
+        lemma: the base form (simplemma plus the project's overrides); for punctuation the
+            punctuation itself; for numbers the canonical digits (``"1250"``, ``"3,5"``).
+        kind: one of :data:`TOKEN_KINDS`.
+        start, end: character offsets of ``surface`` in the input text (``text[start:end]``).
+        sentence: index of the sentence the token belongs to (0-based, over the whole input).
+        is_proper: looks like a proper noun (capitalised, not sentence-initial, or known name).
+        value: for numbers, a short canonical string of the value (``"21"``, ``"3.5"``,
+            ``"2024-05-01"``, ``"14:30"``); ``None`` otherwise.
+    """
+
+    surface: str
+    norm: str
+    lemma: str
+    kind: str
+    start: int
+    end: int
+    sentence: int = 0
+    is_proper: bool = False
+    value: str | None = None
