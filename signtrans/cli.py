@@ -1,23 +1,408 @@
-"""The command line: the only module that parses arguments, prints and picks exit codes."""
+"""The command line: the only module that parses arguments, prints and picks exit codes.
+
+Exit codes: 0 success; 1 bad input or a failed item; 2 usage error (unknown option, bad
+option value, missing argument). Errors are one ``Error: …`` line on stderr, never a traceback
+(``-v`` shows one for internal errors, which are bugs).
+"""
 
 from __future__ import annotations
 
+import argparse
+import json
+import os
 import sys
+import time
 
 from . import __version__
-from .errors import SigntransError
+from .errors import OptionError, SigntransError, TextError
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+COMMANDS = ("batch", "lexicon", "pose", "preview")
+
+#: Largest text read from stdin or a batch file line set; bigger input is refused up front.
+MAX_TEXT_BYTES = 64 * 1024 * 1024
+
+
+class UsageError(Exception):
+    """A usage error found while parsing arguments (exit code 2)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a usage error as one ``Error:`` line and exit code 2."""
+
+    def error(self, message: str):  # noqa: D401 - argparse API
+        raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+EPILOG_MAIN = """\
+examples:
+  signtrans "Jedu do Jihlavy" -o out.mp4          one sentence to a video
+  signtrans "Dobrý den" -o - | mpv -              stream into a video player
+  signtrans --gloss "Jmenuji se Jan Novák."       print the plan, render nothing
+  echo "Ahoj" | signtrans -o ahoj.gif             text from stdin, an animated GIF
+  signtrans "Ahoj" -o frames/%04d.png --transparent
+  signtrans batch texts.txt -o videos/ -j 2       one video per line
+
+other commands:
+  signtrans batch FILE... -o DIR      many texts, one video each (resumable, parallel)
+  signtrans lexicon check [DIR]       validate a lexicon
+  signtrans lexicon coverage FILE     what share of a text is signed / fingerspelled
+  signtrans lexicon sheet -o S.png    contact sheet of every handshape, letter and sign
+  signtrans pose ...                  pose the avatar, print keyframe XML, render a still
+  signtrans preview FILE.xml -o C.gif play one sign file on its own
+
+output formats by extension: .mp4 .webm .mkv .mov (video), .gif, .png/.jpg/.tif/.exr
+sequences (with %04d or a directory ending in /), '-' for a y4m/matroska stream on stdout.
+exit codes: 0 success, 1 bad input or a failed item, 2 usage error.
+"""
+
+
+def _add_translate_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("translation")
+    g.add_argument("--mode", choices=("simplified", "signed"), default="simplified",
+                   help="simplified (default) drops function words ČZJ does not sign; "
+                        "signed = signed Czech, every word in order")
+    g.add_argument("--spell", choices=("lemma", "surface"), default="lemma",
+                   help="fingerspell a word's base form (default) or the word as written")
+    g.add_argument("--speed", type=float, default=1.0, help="signing speed factor (default 1.0)")
+    g.add_argument("--left-handed", action="store_true", help="sign with the left hand dominant")
+    g.add_argument("--lexicon", metavar="DIR", help="use this lexicon folder instead of the bundled one")
+    g.add_argument("--model", metavar="CFG", help="use this Cal3D avatar (.cfg) instead of the bundled one")
+    r = p.add_argument_group("rendering")
+    r.add_argument("--size", default="1280x720", help="WIDTHxHEIGHT (default 1280x720)")
+    r.add_argument("--fps", type=float, default=25.0, help="frames per second (default 25)")
+    r.add_argument("--camera", default="front",
+                   help="front (default), three-quarter-left, three-quarter-right, side")
+    r.add_argument("--azimuth", type=float, help="camera azimuth in degrees (0 = front, + = to the avatar's left)")
+    r.add_argument("--elevation", type=float, help="camera elevation in degrees")
+    r.add_argument("--distance", type=float, help="camera distance in metres")
+    r.add_argument("--framing", help="signing (default), face, hands, full")
+    r.add_argument("--background", default="#d9dde3", help="background colour, #rrggbb")
+    r.add_argument("--transparent", action="store_true",
+                   help="transparent background (PNG/TIFF/EXR sequences, WebM, MOV)")
+    r.add_argument("--samples", type=int, default=4, help="anti-aliasing samples: 0, 2, 4 (default) or 8")
+    r.add_argument("--no-shadows", action="store_true", help="switch the soft hand shadows off")
+    r.add_argument("--stream-format", choices=("y4m", "matroska"), default="y4m",
+                   help="format of '-o -' (default y4m)")
+
+
+def _add_common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    p.add_argument("-v", "--verbose", action="store_true", help="more detail on stderr")
+
+
+def _main_parser() -> argparse.ArgumentParser:
+    p = _Parser(
+        prog="signtrans",
+        description="Translate Czech text into sign language and render a 3-D avatar signing it.",
+        epilog=EPILOG_MAIN,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("text", nargs="*", help="the Czech text (read from stdin when none is given)")
+    p.add_argument("-o", "--output", metavar="PATH", help="where to write the video or images; '-' = stdout")
+    p.add_argument("--gloss", action="store_true", help="print the plan as glosses and render nothing")
+    p.add_argument("--json", action="store_true", help="print the plan (and gloss track) as JSON and render nothing")
+    p.add_argument("--subtitles", metavar="FILE", help="also write the word timings as .srt or .vtt")
+    p.add_argument("--still", type=float, metavar="SECONDS",
+                   help="write one image of the signing at this time instead of a video")
+    p.add_argument("--export-xaf", metavar="FILE", help="also write the motion as a Cal3D animation (.xaf)")
+    p.add_argument("--version", action="version", version=f"signtrans {__version__}")
+    _add_translate_options(p)
+    _add_common(p)
+    return p
+
+
+def _batch_parser() -> argparse.ArgumentParser:
+    p = _Parser(
+        prog="signtrans batch",
+        description="Translate many texts: one video per line (or per file with --per-file).",
+        epilog="""\
+examples:
+  signtrans batch texts.txt -o videos/
+  signtrans batch a.txt b.txt -o out/ --per-file -j 2 --format webm
+
+A finished output is skipped when the batch is run again, so a killed batch resumes where it
+stopped. The manifest (DIR/manifest.jsonl) gets one JSON line per item: input, output,
+duration, status (done, skipped, failed) and error. Exit status 1 if any item failed.""",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("files", nargs="+", metavar="FILE", help="text files (UTF-8)")
+    p.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--per-file", action="store_true", help="one video per file instead of per line")
+    p.add_argument("-j", "--jobs", type=int, default=1, help="parallel workers, each with its own GL context")
+    p.add_argument("--format", default="mp4", help="output extension: mp4 (default), webm, mkv, mov, gif")
+    p.add_argument("--manifest", metavar="PATH", help="manifest file (default DIR/manifest.jsonl)")
+    p.add_argument("--subtitles", choices=("srt", "vtt"), help="also write a subtitle file per item")
+    _add_translate_options(p)
+    _add_common(p)
+    return p
+
+
+def _lexicon_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="signtrans lexicon", description="Work on a sign lexicon.")
+    sub = p.add_subparsers(dest="action", metavar="ACTION", parser_class=_Parser)
+    sub.required = True
+    c = sub.add_parser("check", help="validate a lexicon; exit 1 if it has problems")
+    c.add_argument("directory", nargs="?", metavar="DIR", help="lexicon folder (default: the bundled one)")
+    c.add_argument("-q", "--quiet", action="store_true")
+    cov = sub.add_parser("coverage", help="shares of words signed, fingerspelled and dropped")
+    cov.add_argument("file", metavar="FILE", help="plain UTF-8 text or CoNLL-U (.conllu)")
+    cov.add_argument("--lexicon", metavar="DIR")
+    cov.add_argument("--mode", choices=("simplified", "signed"), default="simplified")
+    cov.add_argument("--top", type=int, default=30, help="how many frequent fingerspelled lemmas to list")
+    cov.add_argument("--json", action="store_true", help="print the report as JSON")
+    sh = sub.add_parser("sheet", help="contact sheet of every handshape, letter and sign")
+    sh.add_argument("-o", "--output", required=True, metavar="PNG")
+    sh.add_argument("--lexicon", metavar="DIR")
+    sh.add_argument("--model", metavar="CFG")
+    sh.add_argument("--only", choices=("handshapes", "letters", "numbers", "signs"),
+                    help="only one group of entries")
+    return p
+
+
+# -- helpers ----------------------------------------------------------------------------------
+class ProgressBar:
+    """A one-line progress bar on stderr, drawn only when stderr is a terminal."""
+
+    def __init__(self, label: str, enabled: bool) -> None:
+        self.label = label
+        self.enabled = enabled and sys.stderr.isatty()
+        self._last = 0.0
+
+    def __call__(self, done: int, total: int) -> None:
+        if not self.enabled:
+            return
+        now = time.monotonic()
+        if done < total and now - self._last < 0.1:
+            return
+        self._last = now
+        width = 30
+        filled = int(width * done / max(total, 1))
+        sys.stderr.write(f"\r{self.label} [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
+        if done >= total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
+def _read_text(args) -> str:
+    if args.text:
+        return " ".join(args.text)
+    if sys.stdin is None or sys.stdin.isatty():
+        raise UsageError("no text given: pass it as arguments or on stdin (see 'signtrans --help')")
+    data = sys.stdin.buffer.read(MAX_TEXT_BYTES + 1)
+    if len(data) > MAX_TEXT_BYTES:
+        raise TextError(f"stdin: text is larger than {MAX_TEXT_BYTES // (1024 * 1024)} MB")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise TextError(f"stdin: not UTF-8 text (byte {e.start})") from None
+
+
+def _settings(args):
+    from .pipeline import RenderSettings, parse_size
+
+    width, height = parse_size(args.size)
+    s = RenderSettings(
+        width=width, height=height, fps=args.fps, camera=args.camera, azimuth=args.azimuth,
+        elevation=args.elevation, distance=args.distance, framing=args.framing,
+        background=args.background, transparent=args.transparent, samples=args.samples,
+        shadows=not args.no_shadows, stream_format=args.stream_format,
+    )
+    s.validate()
+    return s
+
+
+def _options(args):
+    from .pipeline import TranslateOptions
+
+    o = TranslateOptions(mode=args.mode, spell=args.spell, speed=args.speed,
+                         left_handed=args.left_handed)
+    o.validate()
+    return o
+
+
+def _pipeline(args):
+    from .pipeline import Pipeline
+
+    return Pipeline(args.lexicon, args.model, _options(args))
+
+
+def _log(args, message: str) -> None:
+    if getattr(args, "verbose", False):
+        print(message, file=sys.stderr)
+
+
+# -- commands ---------------------------------------------------------------------------------
+def _cmd_translate(argv: list[str]) -> int:
+    args = _main_parser().parse_args(argv)
+    if not (args.gloss or args.json) and not args.output:
+        raise UsageError("-o/--output is required (or use --gloss / --json to print the plan)")
+    settings = _settings(args) if not (args.gloss or args.json) else None
+    text = _read_text(args)
+    pipe = _pipeline(args)
+    if args.gloss or args.json:
+        items = pipe.plan(text)
+        if args.json:
+            doc = {"text": text, "mode": args.mode, "plan": [i.to_json() for i in items]}
+            if any(i.kind not in ("dropped", "skipped", "pause") for i in items):
+                try:
+                    tl = pipe.timeline(items)
+                except SigntransError:
+                    tl = None  # the plan is still useful without a timeline
+                if tl is not None:
+                    doc["duration"] = tl.duration
+                    doc["glosses"] = [c.to_json() for c in tl.glosses]
+                    doc["words"] = [c.to_json() for c in tl.words]
+            print(json.dumps(doc, ensure_ascii=False, indent=2))
+        else:
+            from .lexicon import format_gloss
+
+            print(format_gloss(items))
+        return EXIT_OK
+    t0 = time.monotonic()
+    with pipe:
+        items = pipe.plan(text)
+        _require_signable(items)
+        timeline = pipe.timeline(items)
+        if args.subtitles:
+            from .pipeline import write_subtitles
+
+            write_subtitles(timeline, args.subtitles)
+        if args.export_xaf:
+            from .motion import export_xaf
+
+            export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps)
+        if args.still is not None:
+            from .authoring import render_still
+
+            render_still(pipe, timeline, args.still, args.output, settings)
+            _log(args, f"wrote {args.output}")
+            return EXIT_OK
+        stdout = sys.stdout.buffer if args.output == "-" else None
+        bar = ProgressBar("frames", enabled=not args.quiet and args.output != "-")
+        result = pipe.render_timeline(timeline, args.output, settings, progress=bar, stdout=stdout)
+    _log(args, f"wrote {result.output}: {result.frames} frames, {result.duration:.2f} s of signing "
+               f"in {time.monotonic() - t0:.2f} s")
+    return EXIT_OK
+
+
+def _require_signable(items) -> None:
+    if not any(i.kind not in ("dropped", "skipped", "pause") for i in items):
+        skipped = [i.note or i.surface for i in items if i.kind == "skipped"]
+        why = f" (skipped: {'; '.join(skipped)})" if skipped else ""
+        raise TextError(f"nothing to sign in the text{why}")
+
+
+def _cmd_batch(argv: list[str]) -> int:
+    args = _batch_parser().parse_args(argv)
+    if args.jobs < 1 or args.jobs > 64:
+        raise OptionError(f"-j {args.jobs}: must be between 1 and 64")
+    from . import batch
+
+    settings = _settings(args)
+    options = _options(args)
+    jobs = batch.collect_jobs(args.files, args.output, per_file=args.per_file, ext=args.format,
+                              subtitles=args.subtitles)
+    bar = ProgressBar("items", enabled=not args.quiet)
+    manifest = args.manifest or os.path.join(args.output, "manifest.jsonl")
+    summary = batch.run_batch(
+        jobs, manifest=manifest, settings=settings, options=options, lexicon_dir=args.lexicon,
+        model_cfg=args.model, workers=args.jobs, progress=bar,
+    )
+    for rec in summary.failed:
+        print(f"Error: {rec['input']}: {rec['error']}", file=sys.stderr)
+    if not args.quiet:
+        print(f"{summary.done} done, {summary.skipped} already done, {len(summary.failed)} failed "
+              f"(manifest: {manifest})", file=sys.stderr)
+    return EXIT_FAILED if summary.failed else EXIT_OK
+
+
+def _cmd_lexicon(argv: list[str]) -> int:
+    args = _lexicon_parser().parse_args(argv)
+    from . import paths
+    from .lexicon import Lexicon
+
+    if args.action == "check":
+        directory = args.directory or paths.default_lexicon_dir()
+        problems = Lexicon.load(directory, strict=False).check()
+        for p in problems:
+            print(str(p))
+        if problems:
+            print(f"{len(problems)} problem(s) in {directory}", file=sys.stderr)
+            return EXIT_FAILED
+        if not args.quiet:
+            print(f"{directory}: no problems", file=sys.stderr)
+        return EXIT_OK
+    if args.action == "coverage":
+        from .lexicon import coverage
+
+        lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
+        report = coverage(args.file, lexicon=lex, mode=args.mode)
+        if args.json:
+            print(json.dumps(report.to_json(top=args.top), ensure_ascii=False, indent=2))
+        else:
+            print(report.format(top=args.top))
+        return EXIT_OK
+    if args.action == "sheet":
+        from .authoring import contact_sheet
+
+        lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
+        contact_sheet(lex, args.output, model_cfg=args.model, only=args.only)
+        return EXIT_OK
+    raise UsageError(f"unknown lexicon action {args.action!r}")
+
+
+def _cmd_pose(argv: list[str]) -> int:
+    from .authoring import pose_command
+
+    return pose_command(argv, _Parser, UsageError)
+
+
+def _cmd_preview(argv: list[str]) -> int:
+    from .authoring import preview_command
+
+    return preview_command(argv, _Parser, UsageError, _add_translate_options)
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``signtrans`` console script."""
-    argv = sys.argv[1:] if argv is None else argv
-    if argv in (["--version"],):
-        print(f"signtrans {__version__}")
-        return EXIT_OK
+    """Entry point of the ``signtrans`` console script; returns the exit code."""
+    argv = sys.argv[1:] if argv is None else list(argv)
+    verbose = "-v" in argv or "--verbose" in argv
     try:
-        raise SigntransError("the command line is not built yet")
+        if argv and argv[0] in COMMANDS:
+            handler = {"batch": _cmd_batch, "lexicon": _cmd_lexicon, "pose": _cmd_pose,
+                       "preview": _cmd_preview}[argv[0]]
+            return handler(argv[1:])
+        if argv and argv[0] == "--":
+            argv = argv[1:]
+        return _cmd_translate(argv)
+    except UsageError as e:
+        print(f"Error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+    except OptionError as e:
+        print(f"Error: {e}", file=sys.stderr)
+        return EXIT_USAGE
     except SigntransError as e:
         print(f"Error: {e}", file=sys.stderr)
+        return EXIT_FAILED
+    except BrokenPipeError:
+        # The reader of our stdout (a player, head, …) went away: nothing more to say.
+        try:
+            sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - silence the interpreter's flush
+        except OSError:
+            pass
+        print("Error: output pipe closed by the reader", file=sys.stderr)
+        return EXIT_FAILED
+    except KeyboardInterrupt:
+        print("Error: interrupted", file=sys.stderr)
+        return 130
+    except SystemExit as e:  # argparse --help / --version
+        return int(e.code or 0) if not isinstance(e.code, str) else EXIT_USAGE
+    except Exception as e:  # a bug: say so plainly, show the traceback only with -v
+        if verbose:
+            import traceback
+
+            traceback.print_exc()
+        print(f"Error: internal error ({type(e).__name__}: {e}); please report it, "
+              "run with -v for details", file=sys.stderr)
         return EXIT_FAILED

@@ -1,0 +1,198 @@
+"""Batch translation: many texts, one output each, in parallel worker processes.
+
+Each worker owns one :class:`~signtrans.pipeline.Pipeline` (so one lexicon, one avatar and one GL
+context) for all its items. The batch is resumable: outputs are written atomically (temp file +
+rename), so an output that exists is complete and is skipped on a rerun, and an item that was
+interrupted left nothing under its name and is redone. The parent process is the only writer of
+the manifest, one JSON line per item as it finishes.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .errors import OptionError, OutputError, SigntransError, TextError
+from .pipeline import Pipeline, RenderSettings, TranslateOptions
+
+__all__ = ["Job", "BatchSummary", "collect_jobs", "run_batch"]
+
+#: Largest batch input file, read whole: bigger ones are refused with a clear error.
+MAX_BATCH_FILE_BYTES = 64 * 1024 * 1024
+
+
+@dataclass(frozen=True)
+class Job:
+    """One item of a batch: where its text came from, the text, and where it goes."""
+
+    input: str  # "texts.txt:12" or "texts.txt"
+    text: str
+    output: str
+    subtitles: str | None = None
+
+
+@dataclass
+class BatchSummary:
+    """Counts and the failed records of a finished batch."""
+
+    done: int = 0
+    skipped: int = 0
+    failed: list[dict] = field(default_factory=list)
+
+
+def collect_jobs(
+    files: Iterable[str], out_dir: str, *, per_file: bool = False, ext: str = "mp4",
+    subtitles: str | None = None,
+) -> list[Job]:
+    """One job per non-blank line of each file (or per file with ``per_file``)."""
+    ext = ext.lower().lstrip(".")
+    if ext not in ("mp4", "webm", "mkv", "mov", "gif"):
+        raise OptionError(f"--format {ext!r}: choose mp4, webm, mkv, mov or gif")
+    out = Path(out_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"{out_dir}: cannot create the output folder ({e.strerror or e})") from None
+    if not os.access(out, os.W_OK):
+        raise OutputError(f"{out_dir}: output folder is not writable")
+    jobs: list[Job] = []
+    for name in files:
+        path = Path(name)
+        try:
+            if path.stat().st_size > MAX_BATCH_FILE_BYTES:
+                raise TextError(f"{name}: larger than {MAX_BATCH_FILE_BYTES // 2**20} MB")
+            data = path.read_bytes()
+        except FileNotFoundError:
+            raise TextError(f"{name}: no such file") from None
+        except IsADirectoryError:
+            raise TextError(f"{name}: is a directory, not a text file") from None
+        except OSError as e:
+            raise TextError(f"{name}: cannot read ({e.strerror or e})") from None
+        try:
+            text = data.decode("utf-8-sig")
+        except UnicodeDecodeError as e:
+            raise TextError(f"{name}: not UTF-8 text (byte {e.start})") from None
+        stem = path.stem or "text"
+        sub_ext = f".{subtitles}" if subtitles else None
+        if per_file:
+            target = out / f"{stem}.{ext}"
+            jobs.append(Job(name, text, str(target),
+                            str(target.with_suffix(sub_ext)) if sub_ext else None))
+            continue
+        for lineno, line in enumerate(text.splitlines(), start=1):
+            if not line.strip():
+                continue
+            target = out / f"{stem}-{lineno:04d}.{ext}"
+            jobs.append(Job(f"{name}:{lineno}", line, str(target),
+                            str(target.with_suffix(sub_ext)) if sub_ext else None))
+    return jobs
+
+
+# -- the worker side ------------------------------------------------------------------------
+_worker_pipeline: Pipeline | None = None
+_worker_settings: RenderSettings | None = None
+
+
+def _init_worker(lexicon_dir, model_cfg, options: TranslateOptions, settings: RenderSettings):
+    global _worker_pipeline, _worker_settings
+    _worker_pipeline = Pipeline(lexicon_dir, model_cfg, options)
+    _worker_settings = settings
+
+
+def _run_job(job: Job) -> dict:
+    """Translate one job in this worker; never raises (a failure is a record)."""
+    t0 = time.monotonic()
+    record = {"input": job.input, "output": job.output, "duration": None, "status": "failed",
+              "error": None}
+    try:
+        assert _worker_pipeline is not None and _worker_settings is not None
+        items = _worker_pipeline.plan(job.text)
+        if not any(i.kind not in ("dropped", "skipped", "pause") for i in items):
+            raise TextError("nothing to sign in the text")
+        timeline = _worker_pipeline.timeline(items)
+        if job.subtitles:
+            from .pipeline import write_subtitles
+
+            write_subtitles(timeline, job.subtitles)
+        result = _worker_pipeline.render_timeline(timeline, job.output, _worker_settings)
+        record.update(status="done", duration=round(result.duration, 3), frames=result.frames)
+    except SigntransError as e:
+        record["error"] = str(e)
+    except Exception as e:  # a bug: keep the batch going, say what happened
+        record["error"] = f"internal error ({type(e).__name__}: {e})"
+    record["seconds"] = round(time.monotonic() - t0, 3)
+    return record
+
+
+def run_batch(
+    jobs: list[Job],
+    *,
+    manifest: str,
+    settings: RenderSettings,
+    options: TranslateOptions,
+    lexicon_dir=None,
+    model_cfg=None,
+    workers: int = 1,
+    progress: Callable[[int, int], None] | None = None,
+) -> BatchSummary:
+    """Run the jobs, skipping finished outputs; append one manifest line per item."""
+    summary = BatchSummary()
+    todo = []
+    try:
+        mf = open(manifest, "a", encoding="utf-8")  # noqa: SIM115 - closed below
+    except OSError as e:
+        raise OutputError(f"{manifest}: cannot write the manifest ({e.strerror or e})") from None
+
+    def record(rec: dict) -> None:
+        mf.write(json.dumps(rec, ensure_ascii=False) + "\n")
+        mf.flush()
+        if rec["status"] == "done":
+            summary.done += 1
+        elif rec["status"] == "skipped":
+            summary.skipped += 1
+        else:
+            summary.failed.append(rec)
+        if progress:
+            progress(summary.done + summary.skipped + len(summary.failed), len(jobs))
+
+    with mf:
+        for job in jobs:
+            if os.path.exists(job.output):
+                record({"input": job.input, "output": job.output, "duration": None,
+                        "status": "skipped", "error": None})
+            else:
+                todo.append(job)
+        if not todo:
+            return summary
+        if workers <= 1 or len(todo) == 1:
+            _init_worker(lexicon_dir, model_cfg, options, settings)
+            try:
+                for job in todo:
+                    record(_run_job(job))
+            finally:
+                if _worker_pipeline is not None:
+                    _worker_pipeline.close()
+            return summary
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
+        # spawn, not fork: a GL context or encoder threads must not be inherited half-made.
+        ctx = mp.get_context("spawn")
+        with ProcessPoolExecutor(
+            max_workers=min(workers, len(todo)), mp_context=ctx, initializer=_init_worker,
+            initargs=(lexicon_dir, model_cfg, options, settings),
+        ) as pool:
+            futures = {pool.submit(_run_job, job): job for job in todo}
+            for fut in as_completed(futures):
+                try:
+                    rec = fut.result()
+                except Exception as e:  # the worker process died (killed, out of memory)
+                    job = futures[fut]
+                    rec = {"input": job.input, "output": job.output, "duration": None,
+                           "status": "failed", "error": f"worker died ({type(e).__name__})"}
+                record(rec)
+    return summary

@@ -1,0 +1,299 @@
+"""Wires the stages: text → plan → timeline → poses → frames → sink.
+
+``Pipeline`` holds what is expensive to set up (the lexicon, the avatar, a GL renderer) and
+creates each lazily, so ``--gloss`` never loads the avatar and a batch worker reuses one GL
+context for all its items. The library never prints: progress goes to a callback.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from .errors import OptionError
+
+if TYPE_CHECKING:
+    from .character.model import CoreModel
+    from .lexicon.plan import PlanItem
+
+__all__ = ["RenderSettings", "TranslateOptions", "RenderResult", "Pipeline", "parse_size",
+           "MODES", "SPELLINGS"]
+
+MODES = ("simplified", "signed")
+SPELLINGS = ("lemma", "surface")
+
+#: Called with (frames done, frames in all) while a video is written.
+Progress = Callable[[int, int], None]
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """``"1280x720"`` → ``(1280, 720)``; both sides even and between 16 and 7680."""
+    parts = text.lower().replace("×", "x").split("x")
+    try:
+        w, h = (int(p) for p in parts)
+    except ValueError:
+        raise OptionError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 1280x720") from None
+    if not (16 <= w <= 7680 and 16 <= h <= 7680):
+        raise OptionError(f"--size {text!r}: each side must be between 16 and 7680 pixels")
+    if w % 2 or h % 2:
+        raise OptionError(f"--size {text!r}: video needs even sides (try {w + w % 2}x{h + h % 2})")
+    return w, h
+
+
+@dataclass
+class RenderSettings:
+    """How frames look and are written (design §4 defaults)."""
+
+    width: int = 1280
+    height: int = 720
+    fps: float = 25.0
+    camera: str = "front"
+    azimuth: float | None = None
+    elevation: float | None = None
+    distance: float | None = None
+    framing: str | None = None
+    background: str = "#d9dde3"
+    transparent: bool = False
+    samples: int = 4
+    shadows: bool = True
+    stream_format: str = "y4m"
+
+    def validate(self) -> None:
+        if not (1 <= self.fps <= 240):
+            raise OptionError(f"--fps {self.fps:g}: must be between 1 and 240")
+        if self.samples not in (0, 1, 2, 4, 8):
+            raise OptionError(f"--samples {self.samples}: must be 0, 1, 2, 4 or 8")
+
+
+@dataclass
+class TranslateOptions:
+    """How text becomes signing."""
+
+    mode: str = "simplified"
+    spell: str = "lemma"
+    speed: float = 1.0
+    left_handed: bool = False
+
+    def validate(self) -> None:
+        if self.mode not in MODES:
+            raise OptionError(f"--mode {self.mode!r}: choose one of {', '.join(MODES)}")
+        if self.spell not in SPELLINGS:
+            raise OptionError(f"--spell {self.spell!r}: choose one of {', '.join(SPELLINGS)}")
+        if not (0.1 <= self.speed <= 10):
+            raise OptionError(f"--speed {self.speed:g}: must be between 0.1 and 10")
+
+
+@dataclass
+class RenderResult:
+    """What one translation produced."""
+
+    output: str
+    frames: int
+    duration: float
+    fps: float
+    plan: list[Any] = field(default_factory=list)
+
+
+class Pipeline:
+    """Text to signing video with one lexicon, one avatar and (lazily) one GL renderer.
+
+    Args:
+        lexicon_dir: a lexicon folder (default: the bundled one).
+        model_cfg: an avatar's ``.cfg`` (default: the bundled avatar).
+        options: translation options.
+    """
+
+    def __init__(
+        self,
+        lexicon_dir: str | os.PathLike[str] | None = None,
+        model_cfg: str | os.PathLike[str] | None = None,
+        options: TranslateOptions | None = None,
+    ) -> None:
+        from . import paths
+
+        self.options = options or TranslateOptions()
+        self.options.validate()
+        self.lexicon_dir = Path(lexicon_dir) if lexicon_dir else paths.default_lexicon_dir()
+        self.model_cfg = Path(model_cfg) if model_cfg else paths.default_model_cfg()
+        self._lexicon = None
+        self._planner = None
+        self._model: CoreModel | None = None
+        self._sites = None
+        self._renderer = None
+        self._renderer_key: tuple | None = None
+
+    # -- stages, created on first use ------------------------------------------------------
+    @property
+    def lexicon(self):
+        if self._lexicon is None:
+            from .lexicon import Lexicon
+
+            self._lexicon = Lexicon.load(self.lexicon_dir)
+        return self._lexicon
+
+    @property
+    def planner(self):
+        if self._planner is None:
+            from .lexicon import Planner
+
+            self._planner = Planner(self.lexicon, mode=self.options.mode, spell=self.options.spell)
+        return self._planner
+
+    @property
+    def model(self) -> CoreModel:
+        if self._model is None:
+            from .character.cal3d import load_model
+
+            self._model = load_model(self.model_cfg)
+        return self._model
+
+    @property
+    def sites(self):
+        if self._sites is None:
+            from .character.sites import load_sites
+
+            self._sites = load_sites(self.model_cfg)
+        return self._sites
+
+    # -- text → plan → timeline ------------------------------------------------------------
+    def plan(self, text: str) -> list[PlanItem]:
+        """The plan of ``text`` (no avatar, no GL)."""
+        return list(self.planner.plan(text))
+
+    def timeline(self, items: Iterable[PlanItem]):
+        """The timeline of a plan on this pipeline's avatar."""
+        from .motion import Timeline
+
+        items = list(items)
+        resolved = [(item, self.lexicon.clips_for(item)) for item in items]
+        return Timeline.build(
+            resolved,
+            self.model.skeleton,
+            sites=self.sites,
+            speed=self.options.speed,
+            left_handed=self.options.left_handed,
+        )
+
+    # -- timeline → frames → sink ------------------------------------------------------------
+    def renderer(self, settings: RenderSettings):
+        """A renderer for these settings, reused while they stay the same."""
+        key = (settings.width, settings.height, settings.camera, settings.azimuth,
+               settings.elevation, settings.distance, settings.framing, settings.background,
+               settings.transparent, settings.samples, settings.shadows)
+        if self._renderer is not None and self._renderer_key == key:
+            return self._renderer
+        self.close()
+        from .render import Renderer
+        from .render.camera import Camera
+
+        camera = Camera.preset(
+            settings.camera,
+            self.model.skeleton,
+            aspect=settings.width / settings.height,
+            azimuth=settings.azimuth,
+            elevation=settings.elevation,
+            distance=settings.distance,
+            framing=settings.framing,
+        )
+        self._renderer = Renderer(
+            self.model,
+            settings.width,
+            settings.height,
+            camera=camera,
+            samples=settings.samples,
+            background=settings.background,
+            transparent=settings.transparent,
+            shadows=settings.shadows,
+        )
+        self._renderer_key = key
+        return self._renderer
+
+    def render_timeline(
+        self,
+        timeline,
+        target: str | os.PathLike[str],
+        settings: RenderSettings,
+        *,
+        progress: Progress | None = None,
+        stdout=None,
+    ) -> RenderResult:
+        """Render ``timeline`` into ``target`` (a path whose extension picks the format, or
+        ``"-"`` for a raw stream on ``stdout``)."""
+        from .character.kinematics import pose_transforms
+        from .output import open_sink
+
+        settings.validate()
+        renderer = self.renderer(settings)
+        poses = timeline.sample(settings.fps)
+        n = len(poses)
+        skeleton = self.model.skeleton
+        sink = open_sink(
+            os.fspath(target) if target != "-" else "-",
+            fps=settings.fps,
+            width=settings.width,
+            height=settings.height,
+            alpha=settings.transparent,
+            stream_format=settings.stream_format,
+            stdout=stdout,
+        )
+        with sink:
+            # Poses → bone transforms in chunks: vectorised, but bounded in memory for long texts.
+            chunk = 64
+            done = 0
+            for start in range(0, n, chunk):
+                transforms = pose_transforms(skeleton, poses[start:start + chunk])
+                for frame in renderer.render_many(transforms):
+                    sink.write(frame)
+                    done += 1
+                    if progress:
+                        progress(done, n)
+        return RenderResult(os.fspath(target), n, timeline.duration, settings.fps)
+
+    def translate(
+        self,
+        text: str,
+        target: str | os.PathLike[str],
+        settings: RenderSettings | None = None,
+        *,
+        subtitles: str | os.PathLike[str] | None = None,
+        progress: Progress | None = None,
+        stdout=None,
+    ) -> RenderResult:
+        """Text → a video (or image sequence, GIF, stream) at ``target``."""
+        settings = settings or RenderSettings()
+        items = self.plan(text)
+        timeline = self.timeline(items)
+        if subtitles:
+            write_subtitles(timeline, subtitles)
+        result = self.render_timeline(timeline, target, settings, progress=progress, stdout=stdout)
+        result.plan = items
+        return result
+
+    def close(self) -> None:
+        """Release the GL renderer (idempotent)."""
+        if self._renderer is not None:
+            self._renderer.release()
+            self._renderer = None
+            self._renderer_key = None
+
+    def __enter__(self) -> Pipeline:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def write_subtitles(timeline, path: str | os.PathLike[str]) -> None:
+    """The timeline's word cues as SRT or WebVTT, chosen by the extension."""
+    from .output import subtitles
+
+    ext = Path(path).suffix.lower()
+    if ext == ".srt":
+        subtitles.write_srt(timeline.words, path)
+    elif ext == ".vtt":
+        subtitles.write_vtt(timeline.words, path)
+    else:
+        raise OptionError(f"--subtitles {os.fspath(path)!r}: use a .srt or .vtt file name")
