@@ -1,0 +1,77 @@
+"""End-to-end figures of the command line (issue 8).
+
+* cold wall time of ``signtrans "Jedu do Jihlavy" -o out.mp4`` at 1280×720 (target < 1.5 s);
+* throughput of a 100-sentence batch with ``-j 2``, in seconds of video per second of wall time
+  (target ≥ 1.5);
+* cold ``signtrans --gloss "Jedu do Jihlavy"`` (target < 0.5 s).
+
+Sentences come from the PUD corpus (``../shared/corpus``) when it is there.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+CORPUS = ROOT.parent / "shared" / "corpus" / "cs_pud-ud-test.conllu"
+
+
+def _signtrans() -> list[str]:
+    exe = shutil.which("signtrans")
+    return [exe] if exe else [sys.executable, "-m", "signtrans"]
+
+
+def _time(cmd: list[str], runs: int = 3, **kw) -> float:
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, **kw)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def _sentences(n: int) -> list[str]:
+    out = []
+    if CORPUS.exists():
+        for line in CORPUS.read_text(encoding="utf-8").splitlines():
+            if line.startswith("# text = "):
+                out.append(line[9:])
+                if len(out) == n:
+                    break
+    while len(out) < n:
+        out.append("Jedu do Jihlavy.")
+    return out
+
+
+def main() -> None:
+    st = _signtrans()
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        _time(st + ["--gloss", "Jedu do Jihlavy"], runs=1)  # builds caches once
+        gloss = _time(st + ["--gloss", "Jedu do Jihlavy"], runs=5)
+        print(f"cold --gloss 'Jedu do Jihlavy': {gloss:.3f} s wall (target < 0.5 s)")
+        out = tmp / "out.mp4"
+        video = _time(st + ["Jedu do Jihlavy", "-o", str(out), "-q"], runs=3)
+        print(f"cold 'Jedu do Jihlavy' -o out.mp4 (1280x720): {video:.2f} s wall (target < 1.5 s)")
+        texts = tmp / "texts.txt"
+        texts.write_text("\n".join(_sentences(100)) + "\n", encoding="utf-8")
+        t0 = time.perf_counter()
+        subprocess.run(st + ["batch", str(texts), "-o", str(tmp / "videos"), "-j", "2", "-q"],
+                       check=False)
+        wall = time.perf_counter() - t0
+        recs = [json.loads(x) for x in (tmp / "videos" / "manifest.jsonl").read_text().splitlines()]
+        seconds = sum(r["duration"] or 0 for r in recs if r["status"] == "done")
+        failed = sum(r["status"] == "failed" for r in recs)
+        print(f"batch of 100 PUD sentences, -j 2: {seconds:.1f} s of video in {wall:.1f} s wall "
+              f"= {seconds / wall:.2f} s video per s (target >= 1.5); {failed} failed")
+
+
+if __name__ == "__main__":
+    main()
