@@ -273,9 +273,7 @@ def _cmd_translate(argv: list[str]) -> int:
 
             export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps)
         if args.still is not None:
-            from .authoring import render_still
-
-            render_still(pipe, timeline, args.still, args.output, settings)
+            pipe.render_still(timeline, args.still, args.output, settings)
             _log(args, f"wrote {args.output}")
             return EXIT_OK
         stdout = sys.stdout.buffer if args.output == "-" else None

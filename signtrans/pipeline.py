@@ -252,6 +252,22 @@ class Pipeline:
                         progress(done, n)
         return RenderResult(os.fspath(target), n, timeline.duration, settings.fps)
 
+    def render_still(
+        self, timeline, t: float, target: str | os.PathLike[str], settings: RenderSettings
+    ) -> None:
+        """One image of the signing at time ``t`` (seconds), for quick looks."""
+        import numpy as np
+
+        from .character.kinematics import pose_transforms
+        from .output import write_still
+
+        settings.validate()
+        if not (0.0 <= t <= timeline.duration):
+            raise OptionError(f"--still {t:g}: must be between 0 and {timeline.duration:.2f} s")
+        pose = np.asarray(timeline.pose_at(t))
+        frame = self.renderer(settings).render(pose_transforms(self.model.skeleton, pose))
+        write_still(frame, target)
+
     def translate(
         self,
         text: str,
