@@ -1,0 +1,159 @@
+"""What the XML and binary Cal3D codecs share: version rules, limits, checks, file reading.
+
+The checks here are where signtrans deliberately refuses files that the Cal3D 0.11 library
+accepts, crashes on, or silently corrupts (reference/cal3d.md §1, §2, §9); each refusal says
+why in its message, and ``docs/library-api.md`` lists them.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from ...errors import ModelError
+
+#: Lowest file version Cal3D accepts (XML and binary); XML has no upper bound.
+MIN_VERSION = 699
+#: Highest binary file version the 0.11 layout covers (and that the library accepts).
+MAX_BINARY_VERSION = 1100
+#: Version written into the files signtrans writes (the 0.11 library's own).
+WRITE_VERSION = 1100
+
+#: Largest model file (XML or binary) any reader accepts: refused before it is read.
+MAX_FILE_BYTES = 64 * 1024 * 1024
+
+#: The four file kinds, keyed by the magic of their XML / binary form.
+XML_MAGIC = {"skeleton": "XSF", "mesh": "XMF", "animation": "XAF", "material": "XRF"}
+BINARY_MAGIC = {"skeleton": b"CSF\0", "mesh": b"CMF\0", "animation": b"CAF\0", "material": b"CRF\0"}
+
+
+def is_xml_name(path: str | os.PathLike[str], kind: str) -> bool:
+    """Cal3D's dispatch: XML iff the last three characters of the name are the XML magic.
+
+    Case-insensitive, exactly as ``CalLoader`` does: ``chain.XSF`` is XML, an XML skeleton
+    called ``x.xml`` goes to the binary reader (and fails there on its magic).
+    """
+    return os.fspath(path)[-3:].upper() == XML_MAGIC[kind]
+
+
+def atoi(text: str) -> int:
+    """C ``atoi``: optional whitespace and sign, then leading digits; no digits gives 0."""
+    s = text.lstrip()
+    sign = 1
+    if s[:1] in ("+", "-"):
+        sign = -1 if s[0] == "-" else 1
+        s = s[1:]
+    n = 0
+    for ch in s:
+        if not ("0" <= ch <= "9"):
+            break
+        n = n * 10 + ord(ch) - 48
+    return sign * n
+
+
+def check_xml_version(text: str, path, line, item) -> int:
+    """The XML version rule: ``atoi(VERSION) >= 699``, no upper bound (§1.2)."""
+    v = atoi(text)
+    if v < MIN_VERSION:
+        raise ModelError(
+            f"incompatible file version {text!r} (Cal3D needs at least {MIN_VERSION})",
+            path, line, item,
+        )
+    return v
+
+
+def check_binary_version(v: int, path) -> int:
+    """The binary version rule: 699 <= version <= 1100 (§2)."""
+    if not MIN_VERSION <= v <= MAX_BINARY_VERSION:
+        raise ModelError(
+            f"incompatible file version {v} (binary Cal3D files must be "
+            f"{MIN_VERSION}..{MAX_BINARY_VERSION})",
+            path, None, "header",
+        )
+    return v
+
+
+def read_file_bytes(path: str | os.PathLike[str], max_bytes: int = MAX_FILE_BYTES) -> bytes:
+    """A whole model file, refusing one over ``max_bytes`` before reading any of it."""
+    try:
+        size = os.stat(path).st_size
+        if size > max_bytes:
+            raise ModelError(f"file is {size} bytes, more than the limit of {max_bytes}", path)
+        with open(path, "rb") as f:
+            data = f.read(max_bytes + 1)
+    except FileNotFoundError:
+        raise ModelError("no such file", path) from None
+    except IsADirectoryError:
+        raise ModelError("is a directory, not a file", path) from None
+    except PermissionError:
+        raise ModelError("permission denied", path) from None
+    except OSError as e:
+        raise ModelError(f"cannot read: {e.strerror or e}", path) from None
+    if len(data) > max_bytes:
+        raise ModelError(f"file is larger than the limit of {max_bytes} bytes", path)
+    return data
+
+
+def stem(path: str | os.PathLike[str]) -> str:
+    """A model part's name: its file name without the extension."""
+    return Path(path).stem
+
+
+def check_finite(values: np.ndarray, path, line, item) -> None:
+    """Refuse NaN and infinities: Cal3D would propagate them into every vertex."""
+    if not np.all(np.isfinite(values)):
+        raise ModelError("non-finite number (NaN or infinity)", path, line, item)
+
+
+def check_skeleton_links(
+    parents: np.ndarray, children: tuple[tuple[int, ...], ...], path, lines=None, names=None
+) -> None:
+    """Refuse PARENTID/CHILDID links that Cal3D would crash on or evaluate from stale state.
+
+    Cal3D trusts both lists: an out-of-range id indexes past its bone vector, and a CHILDID
+    whose bone names a different PARENTID is computed from that other bone's *previous*
+    state (``CalBone::calculateState`` reads the parent by PARENTID). Requiring every
+    CHILDID to point back by PARENTID, once per parent, keeps the propagation a tree, so
+    the result does not depend on history. Bones reachable from no root stay legal: Cal3D
+    leaves them unposed with zero skinning matrices (§5, surprise 8), and so do we.
+    """
+    n = len(parents)
+
+    def where(i):
+        line = lines[i] if lines is not None else None
+        name = names[i] if names is not None else str(i)
+        return line, f"bone {i} ({name!r})"
+
+    for i in range(n):
+        p = int(parents[i])
+        if p < -1 or p >= n:
+            line, item = where(i)
+            raise ModelError(f"PARENTID {p} is out of range (-1..{n - 1})", path, line, item)
+        if p == i:
+            line, item = where(i)
+            raise ModelError("bone is its own parent", path, line, item)
+        seen = set()
+        for c in children[i]:
+            line, item = where(i)
+            if c < 0 or c >= n:
+                raise ModelError(f"CHILDID {c} is out of range (0..{n - 1})", path, line, item)
+            if c in seen:
+                raise ModelError(f"CHILDID {c} is listed twice", path, line, item)
+            if int(parents[c]) != i:
+                raise ModelError(
+                    f"CHILDID {c} names bone {c} whose PARENTID is {int(parents[c])}, not {i} "
+                    "(Cal3D would pose it from stale state; refused)",
+                    path, line, item,
+                )
+            seen.add(c)
+
+
+def finite_float(x: float) -> str:
+    """The shortest text that reads back as exactly ``x`` (``repr``), refusing non-finite."""
+    x = float(x)
+    if not math.isfinite(x):
+        raise ValueError(f"cannot write the non-finite number {x!r} to a Cal3D file")
+    return repr(x)
