@@ -27,6 +27,8 @@ class PlanItem:
             letter entries such as ``"Á"``); empty for pause, dropped and skipped items.
         pause: seconds of stillness for a ``pause`` item (the sequencer's policy may scale it).
         note: a human-readable remark (why dropped or skipped, which characters, …).
+        sentence: index of the sentence of the item's first token (for one-line-per-sentence
+            output and subtitles).
     """
 
     gloss: str
@@ -37,6 +39,7 @@ class PlanItem:
     clips: tuple[str, ...] = field(default_factory=tuple)
     pause: float = 0.0
     note: str = ""
+    sentence: int = 0
 
     def to_json(self) -> dict:
         """A JSON-ready dict (the ``--json`` plan output)."""
@@ -49,4 +52,5 @@ class PlanItem:
             "clips": list(self.clips),
             "pause": self.pause,
             "note": self.note,
+            "sentence": self.sentence,
         }

@@ -1,0 +1,580 @@
+"""The lexicon: ``index.txt``, the entries it names, letters, numbers and handshapes.
+
+Loading is lazy where it helps start-up: :meth:`Lexicon.load` parses ``index.txt`` (small) and
+lists the ``letters/`` and ``handshapes/`` folders; a keyframe file is read the first time its
+clip is needed and cached (and read again when the file changes on disk, so an authoring
+loop sees its edits). :meth:`Lexicon.check` reads everything and reports **every** problem.
+
+The format is ``docs/lexicon-format.md``.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import unicodedata
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..errors import InputFileError, KeyframeError, LexiconError
+from .keyframes import Clip, Keyframe, finger_bones, validate_keyframes
+
+if TYPE_CHECKING:
+    from .plan import PlanItem
+
+__all__ = ["Entry", "Problem", "Lexicon", "ENTRY_KINDS", "REPEAT", "check_lexicon"]
+
+#: ``letter`` and ``number`` entries come from their folders; ``sign`` and ``compound`` from
+#: ``index.txt`` (a ``number`` line also names a file in ``numbers/``).
+ENTRY_KINDS = ("sign", "compound", "number", "letter")
+
+#: Suffix of a repeated letter's gloss in a plan (``"L+"``: the second L of "ALLA"); the clip is
+#: ``letters/L+.xml`` if the lexicon has it, else the generic ``letters/+.xml`` movement (it
+#: omits the finger bones, so the hand keeps the letter), else the letter again.
+REPEAT = "+"
+
+#: A transition into a compound's part whose first keyframe says 0 ms (reach from wherever the
+#: previous sign ended): inside a joined clip someone has to choose, and this is the choice.
+PART_TRANSITION = 0.15
+
+_GLOSS_RE = re.compile(r"^[^\s/\\:=,#.][^\s/\\:=,#]*$")
+_NUMBER_RE = re.compile(r"^[0-9]+$")
+_STATEMENT_RE = re.compile(r"^(sign|compound|number|drop)\b\s*(.*)$")
+
+
+def nfc(text: str) -> str:
+    return unicodedata.normalize("NFC", text)
+
+
+def lemma_key(words: str) -> tuple[str, ...]:
+    """A lemma or lemma sequence as an index key: NFC, split on white space."""
+    return tuple(nfc(words).split())
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong with a lexicon, as ``path:line: item: message``."""
+
+    message: str
+    path: str | None = None
+    line: int | None = None
+    item: str | None = None
+
+    def __str__(self) -> str:
+        return str(self.error())
+
+    def error(self) -> LexiconError:
+        """The problem as an exception (for a caller that wants to raise it)."""
+        return LexiconError(self.message, path=self.path, line=self.line, item=self.item)
+
+    @classmethod
+    def from_error(cls, e: InputFileError) -> Problem:
+        return cls(e.message, e.path, e.line, e.item)
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One lexicon entry.
+
+    Attributes:
+        gloss: the gloss in capitals (``"HLAVA"``, ``"JIHLAVA"``, ``"Š"``, ``"5"``).
+        kind: one of :data:`ENTRY_KINDS`.
+        lemmas: the lemmas (or lemma sequences) that map to it, as index keys.
+        parts: a compound's part glosses, in order; empty otherwise.
+        path: the entry's keyframe file (``None`` for a compound).
+        line: the ``index.txt`` line that defines it (``None`` for letters).
+    """
+
+    gloss: str
+    kind: str
+    lemmas: tuple[tuple[str, ...], ...] = ()
+    parts: tuple[str, ...] = ()
+    path: Path | None = None
+    line: int | None = None
+
+
+@dataclass
+class _Index:
+    entries: dict[str, Entry] = field(default_factory=dict)
+    lemmas: dict[tuple[str, ...], str] = field(default_factory=dict)
+    lemma_lines: dict[tuple[str, ...], int] = field(default_factory=dict)
+    drop: set[str] = field(default_factory=set)
+    problems: list[Problem] = field(default_factory=list)
+
+
+def _list_folder(folder: Path) -> dict[str, Path]:
+    """Gloss → file for every ``*.xml`` in ``folder`` (names NFC: macOS stores them NFD)."""
+    out: dict[str, Path] = {}
+    try:
+        names = os.listdir(folder)
+    except FileNotFoundError:
+        return out
+    except OSError as e:
+        raise LexiconError(f"cannot list: {e.strerror or e}", path=folder) from None
+    for name in sorted(names):
+        if name.endswith(".xml") and not name.startswith("."):
+            out[nfc(name[:-4])] = folder / name
+    return out
+
+
+def _parse_index(text: str, path: Path, directory: Path, letters: dict[str, Path]) -> _Index:
+    idx = _Index()
+    src = os.fspath(path)
+
+    def problem(message: str, line: int, item: str | None = None) -> None:
+        idx.problems.append(Problem(message, src, line, item))
+
+    for gloss, file in letters.items():
+        idx.entries[gloss] = Entry(gloss, "letter", path=file)
+
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        line = nfc(raw.split("#", 1)[0]).strip()
+        if not line:
+            continue
+        m = _STATEMENT_RE.match(line)
+        if not m:
+            word = line.split()[0]
+            problem(
+                f"unknown statement {word!r} (expected sign, compound, number or drop)", lineno
+            )
+            continue
+        kind, rest = m.group(1), m.group(2)
+        if kind == "drop":
+            if not rest.startswith(":"):
+                problem("expected 'drop: lemma, …'", lineno)
+                continue
+            words = [w.strip() for w in rest[1:].split(",")]
+            if not any(words) or not all(words):
+                problem("empty lemma in the drop list", lineno)
+            for w in words:
+                if w:
+                    idx.drop.add(w)
+            continue
+        head, colon, lemma_text = rest.partition(":")
+        parts: tuple[str, ...] = ()
+        if kind == "compound":
+            gloss_text, eq, parts_text = head.partition("=")
+            if not eq:
+                problem("expected 'compound GLOSS = PART PART …: lemma, …'", lineno)
+                continue
+            gloss = gloss_text.strip()
+            parts = tuple(parts_text.split())
+            if not parts:
+                problem("a compound needs at least one part", lineno, gloss or None)
+                continue
+        else:
+            gloss = head.strip()
+        if not gloss or not _GLOSS_RE.match(gloss):
+            problem(f"{gloss!r} is not a valid gloss (no spaces, '/', ':', '=', ',')", lineno)
+            continue
+        if kind == "number" and not _NUMBER_RE.match(gloss):
+            problem("a number gloss is its value in digits", lineno, gloss)
+            continue
+        lemmas: list[tuple[str, ...]] = []
+        if colon:
+            items = [w.strip() for w in lemma_text.split(",")]
+            if not all(items):
+                problem("empty lemma in the list", lineno, gloss)
+            lemmas = [lemma_key(w) for w in items if w]
+        if gloss in idx.entries:
+            first = idx.entries[gloss]
+            where = f"line {first.line}" if first.line else f"{first.path}"
+            problem(f"duplicate gloss (first defined by {where})", lineno, gloss)
+            continue
+        file = None
+        if kind == "sign":
+            file = directory / "signs" / f"{gloss}.xml"
+        elif kind == "number":
+            file = directory / "numbers" / f"{gloss}.xml"
+        entry = Entry(gloss, kind, tuple(lemmas), parts, file, lineno)
+        idx.entries[gloss] = entry
+        for key in lemmas:
+            if key in idx.lemmas:
+                other = idx.lemmas[key]
+                if other != gloss:
+                    problem(
+                        f"lemma {' '.join(key)!r} already belongs to {other} "
+                        f"(line {idx.lemma_lines[key]})",
+                        lineno,
+                        gloss,
+                    )
+                else:
+                    problem(f"lemma {' '.join(key)!r} listed twice", lineno, gloss)
+                continue
+            idx.lemmas[key] = gloss
+            idx.lemma_lines[key] = lineno
+    return idx
+
+
+class Lexicon:
+    """A lexicon folder, loaded. Use :meth:`load`.
+
+    Attributes:
+        directory: the folder.
+        entries: gloss → :class:`Entry` (signs, compounds, numbers, letters).
+        letters: gloss → entry of every file in ``letters/``.
+        handshapes: handshape name → its file.
+        drop: lemmas the simplified mode leaves out.
+        index_problems: problems found in ``index.txt`` while loading.
+        max_words: the longest multi-word lemma sequence (for the planner's look-ahead).
+    """
+
+    def __init__(
+        self,
+        directory: Path,
+        index: _Index,
+        handshapes: dict[str, Path],
+        index_path: Path,
+    ) -> None:
+        self.directory = directory
+        self.index_path = index_path
+        self.entries = index.entries
+        self.letters = {g: e for g, e in index.entries.items() if e.kind == "letter"}
+        self.numbers = {g: e for g, e in index.entries.items() if e.kind == "number"}
+        self.handshapes = handshapes
+        self.drop = frozenset(index.drop)
+        self._drop_lower = frozenset(w.lower() for w in index.drop)
+        self.index_problems = list(index.problems)
+        self._lemmas = index.lemmas
+        self._lemmas_lower: dict[tuple[str, ...], str] = {}
+        for key, gloss in index.lemmas.items():
+            self._lemmas_lower.setdefault(tuple(w.lower() for w in key), gloss)
+        self.max_words = max((len(k) for k in index.lemmas), default=1)
+        self._clips: dict[Path, tuple[tuple[int, int], Clip]] = {}
+        self._shapes: dict[str, tuple[tuple[int, int], dict[str, np.ndarray]]] = {}
+
+    # ----------------------------------------------------------------------------- loading
+
+    @classmethod
+    def load(cls, directory: str | os.PathLike[str], *, strict: bool = True) -> Lexicon:
+        """Load the lexicon in ``directory`` (its ``index.txt``; the clips later, on use).
+
+        With ``strict`` (the default) a problem in ``index.txt`` raises; ``strict=False``
+        keeps them in :attr:`index_problems` for :meth:`check` to report with the rest.
+
+        Raises:
+            LexiconError: the folder or its ``index.txt`` is missing or unreadable, or (strict)
+                the index has problems.
+        """
+        directory = Path(directory)
+        if not directory.is_dir():
+            what = "no such lexicon folder" if not directory.exists() else "not a folder"
+            raise LexiconError(what, path=directory)
+        index_path = directory / "index.txt"
+        try:
+            raw = index_path.read_bytes()
+        except FileNotFoundError:
+            raise LexiconError("the lexicon has no index.txt", path=index_path) from None
+        except OSError as e:
+            raise LexiconError(f"cannot read: {e.strerror or e}", path=index_path) from None
+        try:
+            text = raw.decode("utf-8-sig")
+        except UnicodeDecodeError as e:
+            line = raw.count(b"\n", 0, e.start) + 1
+            raise LexiconError("not UTF-8 text", path=index_path, line=line) from None
+        letters = _list_folder(directory / "letters")
+        index = _parse_index(text, index_path, directory, letters)
+        handshapes = _list_folder(directory / "handshapes")
+        lex = cls(directory, index, handshapes, index_path)
+        if strict and lex.index_problems:
+            first = lex.index_problems[0]
+            more = len(lex.index_problems) - 1
+            suffix = f" (and {more} more; run 'signtrans lexicon check')" if more else ""
+            raise LexiconError(first.message + suffix, first.path, first.line, first.item)
+        return lex
+
+    def __repr__(self) -> str:
+        return f"Lexicon({os.fspath(self.directory)!r}, {len(self.entries)} entries)"
+
+    # ------------------------------------------------------------------------------ lookup
+
+    def lookup(self, lemmas: tuple[str, ...] | str) -> Entry | None:
+        """The entry a lemma (or lemma sequence) maps to: exact first, then ignoring case."""
+        key = lemma_key(lemmas) if isinstance(lemmas, str) else tuple(nfc(w) for w in lemmas)
+        gloss = self._lemmas.get(key)
+        if gloss is None:
+            gloss = self._lemmas_lower.get(tuple(w.lower() for w in key))
+        return self.entries.get(gloss) if gloss is not None else None
+
+    def is_dropped(self, lemma: str) -> bool:
+        """Whether the simplified mode leaves ``lemma`` out."""
+        lemma = nfc(lemma)
+        return lemma in self.drop or lemma.lower() in self._drop_lower
+
+    def leaves(self, gloss: str) -> tuple[str, ...]:
+        """The glosses a gloss plays, in order: a compound's resolved parts, else itself.
+
+        Raises:
+            LexiconError: an unknown gloss, or a compound that contains itself.
+        """
+        out: list[str] = []
+        self._leaves(gloss, out, ())
+        return tuple(out)
+
+    def _leaves(self, gloss: str, out: list[str], stack: tuple[str, ...]) -> None:
+        entry = self._entry(gloss)
+        if entry is None:
+            out.append(gloss)  # a repeated letter, resolved by clip()
+            return
+        if entry.kind != "compound":
+            out.append(gloss)
+            return
+        if gloss in stack:
+            cycle = " → ".join(stack[stack.index(gloss):] + (gloss,))
+            raise LexiconError(f"compound cycle {cycle}", self.index_path, entry.line, gloss)
+        for part in entry.parts:
+            self._leaves(part, out, stack + (gloss,))
+
+    def _entry(self, gloss: str) -> Entry | None:
+        """The entry of ``gloss``; ``None`` for a repeated letter; raises when unknown."""
+        entry = self.entries.get(gloss)
+        if entry is not None:
+            return entry
+        if gloss.endswith(REPEAT) and gloss[: -len(REPEAT)] in self.letters:
+            return None
+        raise LexiconError("unknown gloss", path=self.directory, item=gloss)
+
+    # ------------------------------------------------------------------------------- clips
+
+    def _read(self, path: Path, name: str) -> Clip:
+        """A file's clip as written (handshapes not expanded), cached until the file changes."""
+        try:
+            st = os.stat(path)
+        except FileNotFoundError:
+            raise LexiconError("file missing", path=path, item=name) from None
+        except OSError as e:
+            raise LexiconError(f"cannot read: {e.strerror or e}", path=path, item=name) from None
+        stamp = (st.st_mtime_ns, st.st_size)
+        cached = self._clips.get(path)
+        if cached is not None and cached[0] == stamp:
+            return cached[1]
+        from ..xmlsafe import read_bytes
+
+        clip, errors = validate_keyframes(read_bytes(path), path, name=name)
+        if errors:
+            first = errors[0]
+            more = f" (and {len(errors) - 1} more problems)" if len(errors) > 1 else ""
+            raise KeyframeError(first.message + more, first.path, first.line, first.item)
+        clip = replace(clip, name=name)
+        self._clips[path] = (stamp, clip)
+        return clip
+
+    def handshape(self, name: str, hand: str = "P") -> dict[str, np.ndarray]:
+        """The finger rotations of a named handshape for ``hand``: ``(4,) float64 w x y z``
+        for each of the hand's 15 finger bones (those the file omits are straight: identity).
+
+        The file is the right hand's; the left hand gets the mirror image (``mirror_name`` +
+        ``mirror_rotation``).
+
+        Raises:
+            LexiconError: no such handshape, or the file sets bones other than the right
+                hand's fingers.
+            KeyframeError: the file is invalid.
+        """
+        from ..character.anatomy import mirror_rotation
+        from ..character.bones import mirror_name
+
+        path = self.handshapes.get(name)
+        if path is None:
+            raise LexiconError("unknown handshape", path=self.directory / "handshapes", item=name)
+        clip = self._read(path, name)
+        problems = _handshape_problems(clip, path)
+        if problems:
+            raise problems[0].error()
+        shape = {b: np.array([1.0, 0.0, 0.0, 0.0]) for b in finger_bones("P")}
+        for k in clip.keyframes:
+            shape.update(k.rotations)
+        if hand == "P":
+            return {b: q.copy() for b, q in shape.items()}
+        return {mirror_name(b): mirror_rotation(q) for b, q in shape.items()}
+
+    def _resolve(self, clip: Clip) -> Clip:
+        keyframes = []
+        for k in clip.keyframes:
+            if not k.handshapes:
+                keyframes.append(k)
+                continue
+            rotations: dict[str, np.ndarray] = {}
+            for hand, name in k.handshapes.items():
+                try:
+                    rotations.update(self.handshape(name, hand))
+                except LexiconError as e:
+                    raise LexiconError(e.message, clip.source, k.line, clip.name) from None
+            rotations.update(k.rotations)
+            keyframes.append(replace(k, rotations=rotations))
+        return replace(clip, keyframes=tuple(keyframes), resolved=True)
+
+    def clip(self, gloss: str) -> Clip:
+        """The fully resolved clip of a gloss: handshapes expanded into finger rotations; a
+        compound's parts joined in order (a part's 0 ms first transition becomes
+        :data:`PART_TRANSITION`); a repeated letter (``"L+"``) as :data:`REPEAT` says.
+
+        Raises:
+            LexiconError: an unknown gloss, a missing file, a cycle, an unknown handshape.
+            KeyframeError: an invalid keyframe file.
+        """
+        entry = self._entry(gloss)
+        if entry is None:  # repeated letter
+            base = gloss[: -len(REPEAT)]
+            for candidate in (gloss, REPEAT):
+                if candidate in self.letters:
+                    clip = self._resolve(self._read(self.letters[candidate].path, candidate))
+                    return replace(clip, name=gloss)
+            return replace(self.clip(base), name=gloss)
+        if entry.kind == "compound":
+            keyframes: list[Keyframe] = []
+            for i, part in enumerate(self.leaves(gloss)):
+                part_clip = self.clip(part)
+                for j, k in enumerate(part_clip.keyframes):
+                    if i > 0 and j == 0 and k.time == 0:
+                        k = replace(k, time=PART_TRANSITION)
+                    keyframes.append(k)
+            return Clip(gloss, tuple(keyframes), os.fspath(self.index_path), {}, True)
+        return self._resolve(self._read(entry.path, gloss))
+
+    def clips_for(self, item: PlanItem) -> list[Clip]:
+        """The resolved clips a plan item plays, in order (empty for pauses, dropped, skipped)."""
+        return [self.clip(g) for g in item.clips]
+
+    # ------------------------------------------------------------------------------- check
+
+    def check(self) -> list[Problem]:
+        """Read everything and return every problem (an empty list for a sound lexicon).
+
+        Checks: ``index.txt`` syntax, duplicate glosses and lemmas; missing sign and number
+        files; compounds' unknown parts and cycles; every keyframe file (letters, numbers,
+        signs, handshapes) and its handshape references; handshape files that set anything but
+        the right hand's fingers; files in ``signs/`` and ``numbers/`` that no index line names.
+        """
+        problems = list(self.index_problems)
+        index = os.fspath(self.index_path)
+        for name, path in self.handshapes.items():
+            clip = self._check_file(path, name, problems)
+            if clip is not None:
+                problems += _handshape_problems(clip, path)
+        for gloss, entry in self.entries.items():
+            if entry.kind == "compound":
+                for part in entry.parts:
+                    if part not in self.entries and not (
+                        part.endswith(REPEAT) and part[: -len(REPEAT)] in self.letters
+                    ):
+                        problems.append(Problem(f"unknown part {part!r}", index, entry.line, gloss))
+                continue
+            if entry.path is None:
+                continue
+            if not entry.path.is_file():
+                problems.append(
+                    Problem(f"file missing: {_rel(entry.path, self.directory)}", index, entry.line, gloss)
+                )
+                continue
+            clip = self._check_file(entry.path, gloss, problems)
+            if clip is None:
+                continue
+            for k in clip.keyframes:
+                for name in k.handshapes.values():
+                    if name not in self.handshapes:
+                        problems.append(
+                            Problem(f"unknown handshape {name!r}", clip.source, k.line, gloss)
+                        )
+        problems += self._cycles()
+        for folder, kind in (("signs", "sign"), ("numbers", "number")):
+            for gloss, path in _list_folder(self.directory / folder).items():
+                entry = self.entries.get(gloss)
+                if entry is None or entry.kind != kind:
+                    problems.append(
+                        Problem(f"no '{kind} {gloss}' line in index.txt names this file",
+                                os.fspath(path), None, gloss)
+                    )
+        return problems
+
+    def _check_file(self, path: Path, name: str, problems: list[Problem]) -> Clip | None:
+        from ..xmlsafe import read_bytes
+
+        try:
+            data = read_bytes(path)
+        except InputFileError as e:
+            problems.append(Problem(e.message, e.path, e.line, name))
+            return None
+        try:
+            clip, errors = validate_keyframes(data, path, name=name)
+        except InputFileError as e:  # XMLSecurityError from the parser
+            problems.append(Problem(e.message, e.path, e.line, name))
+            return None
+        problems += [Problem.from_error(e) for e in errors]
+        return clip
+
+    def _cycles(self) -> list[Problem]:
+        problems = []
+        state: dict[str, int] = {}  # 1 = on the path, 2 = done
+        reported: set[frozenset[str]] = set()
+
+        def visit(gloss: str, path: list[str]) -> None:
+            state[gloss] = 1
+            path.append(gloss)
+            for part in self.entries[gloss].parts:
+                entry = self.entries.get(part)
+                if entry is None or entry.kind != "compound":
+                    continue
+                if state.get(part) == 1:
+                    cycle = path[path.index(part):] + [part]
+                    key = frozenset(cycle)
+                    if key not in reported:
+                        reported.add(key)
+                        problems.append(
+                            Problem(f"compound cycle {' → '.join(cycle)}",
+                                    os.fspath(self.index_path), entry.line, part)
+                        )
+                elif part not in state:
+                    visit(part, path)
+            path.pop()
+            state[gloss] = 2
+
+        for gloss, entry in self.entries.items():
+            if entry.kind == "compound" and gloss not in state:
+                visit(gloss, [])
+        return problems
+
+
+def _rel(path: Path, directory: Path) -> str:
+    try:
+        return os.fspath(path.relative_to(directory))
+    except ValueError:
+        return os.fspath(path)
+
+
+def _handshape_problems(clip: Clip, path: Path) -> list[Problem]:
+    """A handshape file sets the right hand's finger bones, in one keyframe, and nothing else."""
+    allowed = set(finger_bones("P"))
+    src = os.fspath(path)
+    problems = []
+    if len(clip.keyframes) != 1:
+        problems.append(
+            Problem(f"a handshape has one keyframe, not {len(clip.keyframes)}", src,
+                    clip.keyframes[1].line if len(clip.keyframes) > 1 else None, clip.name)
+        )
+    for k in clip.keyframes:
+        for bone in k.rotations:
+            if bone not in allowed:
+                problems.append(
+                    Problem(f"a handshape sets only the right hand's fingers, not {bone!r}",
+                            src, k.lines.get(bone, k.line), clip.name)
+                )
+        if k.handshapes or k.placements:
+            problems.append(
+                Problem("a handshape cannot use <handshape> or <place>", src, k.line, clip.name)
+            )
+    return problems
+
+
+def check_lexicon(directory: str | os.PathLike[str]) -> list[Problem]:
+    """Every problem of the lexicon in ``directory`` (``signtrans lexicon check``).
+
+    A folder that cannot be loaded at all gives one problem.
+    """
+    try:
+        return Lexicon.load(directory, strict=False).check()
+    except LexiconError as e:
+        return [Problem.from_error(e)]

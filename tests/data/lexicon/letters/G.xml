@@ -1,0 +1,6 @@
+<keyframes gloss="G" confidence="L" note="provisional">
+  <keyframe time="0" hold="120">
+    <handshape hand="P" name="B"/>
+    <place hand="P" location="fingerspelling"/>
+  </keyframe>
+</keyframes>
