@@ -329,7 +329,7 @@ def _read_submesh(f: _File, sub, k: int) -> Submesh:
     width = max((len(b) for b in inf_b), default=0)
     bones_a = np.full((nv, width), -1, np.int32)
     weights_a = np.zeros((nv, width))
-    for i, (b, w) in enumerate(zip(inf_b, inf_w)):
+    for i, (b, w) in enumerate(zip(inf_b, inf_w, strict=True)):
         bones_a[i, :len(b)] = b
         weights_a[i, :len(w)] = w
     return Submesh(
@@ -516,13 +516,13 @@ def write_mesh_xml(mesh: Mesh, path: str | os.PathLike[str]) -> None:
                     out.append(f"      <COLLAPSECOUNT>{int(s.collapse_counts[i])}</COLLAPSECOUNT>")
                 for j in range(nt):
                     out.append(f"      <TEXCOORD>{_nums(s.texcoords[i, j])}</TEXCOORD>")
-                for b, w in zip(s.influence_bones[i], s.influence_weights[i]):
+                for b, w in zip(s.influence_bones[i], s.influence_weights[i], strict=True):
                     if b >= 0:
                         out.append(f'      <INFLUENCE ID="{int(b)}">{finite_float(w)}</INFLUENCE>')
                 if ns:
                     out.append(f"      <PHYSIQUE>{finite_float(s.physique[i])}</PHYSIQUE>")
                 out.append("    </VERTEX>")
-            for (a, b), c, ln in zip(s.springs, s.spring_coefficients, s.spring_lengths):
+            for (a, b), c, ln in zip(s.springs, s.spring_coefficients, s.spring_lengths, strict=True):
                 out.append(f'    <SPRING VERTEXID="{int(a)} {int(b)}" COEF="{finite_float(c)}" '
                            f'LENGTH="{finite_float(ln)}"/>')
             for a, b, c in s.faces:
@@ -573,7 +573,7 @@ def write_animation_xml(animation: Animation, path: str | os.PathLike[str]) -> N
                 raise ValueError(f"track of bone {tr.bone} has no keyframes")
             out.append(f'  <TRACK BONEID="{int(tr.bone)}" NUMKEYFRAMES="{len(tr.times)}">')
             q = rotation.to_cal3d(tr.rotations)
-            for t, tt, qq in zip(tr.times, tr.translations, q):
+            for t, tt, qq in zip(tr.times, tr.translations, q, strict=True):
                 out.append(f'    <KEYFRAME TIME="{finite_float(t)}">')
                 out.append(f"      <TRANSLATION>{_nums(tt)}</TRANSLATION>")
                 out.append(f"      <ROTATION>{_nums(qq)}</ROTATION>")
