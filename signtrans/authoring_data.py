@@ -319,7 +319,7 @@ DROP: tuple[str, ...] = (
     "u", "při", "před", "mezi", "podle", "nad", "pod", "přes", "bez", "kvůli", "během",
     "proti", "kolem", "okolo", "vedle", "mimo", "skrz", "oproti", "vůči", "ohledně",
     "včetně", "směr", "namísto", "uvnitř", "a", "i", "že", "jenž", "což", "li",
-    "prý", "ať", "kéž",
+    "prý", "ať", "kéž", "kromě", "než", "zda", "de",
 )
 
 #: Compounds: gloss → (parts, lemmas). Proper names without a sign of their own are spelled.
