@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import InputFileError, KeyframeError
+from ..errors import InputFileError, KeyframeError, XMLSecurityError
 
 if TYPE_CHECKING:
     from lxml import etree
@@ -196,7 +196,7 @@ class _Collector:
     def __init__(self, source: str, item: str | None) -> None:
         self.source = source
         self.item = item
-        self.errors: list[KeyframeError] = []
+        self.errors: list[InputFileError] = []
 
     def add(self, message: str, line: int | None) -> None:
         self.errors.append(KeyframeError(message, path=self.source, line=line, item=self.item))
@@ -448,7 +448,7 @@ def _keyframe(el: etree._Element, out: _Collector) -> Keyframe | None:
 
 def validate_keyframes(
     data: bytes, source: str | os.PathLike[str], *, name: str | None = None
-) -> tuple[Clip | None, list[KeyframeError]]:
+) -> tuple[Clip | None, list[InputFileError]]:
     """Parse ``data`` and collect **every** problem instead of stopping at the first.
 
     Returns ``(clip, [])`` for a valid file and ``(None, errors)`` otherwise; each error names
@@ -462,8 +462,9 @@ def validate_keyframes(
     try:
         root = parse_xml(data, source)
     except InputFileError as e:
-        err = KeyframeError(e.message, path=e.path, line=e.line, item=out.item)
-        return None, [err]
+        # A refused construct stays an XMLSecurityError; malformed XML is a keyframe problem.
+        cls = type(e) if isinstance(e, XMLSecurityError) else KeyframeError
+        return None, [cls(e.message, path=e.path, line=e.line, item=out.item)]
     if root.tag != "keyframes":
         out.add(f"the root element is <{root.tag}>, not <keyframes>", root.sourceline)
         return None, out.errors
@@ -503,7 +504,7 @@ def parse_keyframes(
     if errors:
         first = errors[0]
         if len(errors) > 1:
-            raise KeyframeError(
+            raise type(first)(
                 f"{first.message} (and {len(errors) - 1} more problems)",
                 path=first.path,
                 line=first.line,

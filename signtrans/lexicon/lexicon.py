@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import InputFileError, KeyframeError, LexiconError
+from ..errors import InputFileError, LexiconError
 from .keyframes import Clip, Keyframe, finger_bones, validate_keyframes
 
 if TYPE_CHECKING:
@@ -357,7 +357,7 @@ class Lexicon:
         if errors:
             first = errors[0]
             more = f" (and {len(errors) - 1} more problems)" if len(errors) > 1 else ""
-            raise KeyframeError(first.message + more, first.path, first.line, first.item)
+            raise type(first)(first.message + more, first.path, first.line, first.item)
         clip = replace(clip, name=name)
         self._clips[path] = (stamp, clip)
         return clip
