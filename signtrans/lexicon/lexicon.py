@@ -488,6 +488,9 @@ class Lexicon:
                         Problem(f"no '{kind} {gloss}' line in index.txt names this file",
                                 os.fspath(path), None, gloss)
                     )
+                    self._check_file(path, gloss, problems)
+        # Grouped by file, in line order: the order an editor walks through them.
+        problems.sort(key=lambda p: (p.path or "", p.line or 0))
         return problems
 
     def _check_file(self, path: Path, name: str, problems: list[Problem]) -> Clip | None:
