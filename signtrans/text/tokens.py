@@ -28,6 +28,12 @@ class Token:
         is_proper: looks like a proper noun (capitalised, not sentence-initial, or known name).
         value: for numbers, a short canonical string of the value (``"21"``, ``"3.5"``,
             ``"2024-05-01"``, ``"14:30"``); ``None`` otherwise.
+        subkind: a finer class within ``kind`` (``""`` when there is none):
+            word: ``abbreviation`` (expanded or kept), ``initial`` (``"J."``), ``symbol`` (a sign
+            with a word for it, ``"%"`` → ``"procento"``), ``foreign`` (letters of another script);
+            number: ``cardinal``, ``decimal``, ``ordinal``, ``date``, ``time``, ``ratio``;
+            punct: ``end`` (. ! ? …), ``pause`` (, ; : –), ``quote``, ``bracket``, ``other``;
+            symbol: ``url``, ``email``, ``emoji``, ``other``.
     """
 
     surface: str
@@ -39,3 +45,4 @@ class Token:
     sentence: int = 0
     is_proper: bool = False
     value: str | None = None
+    subkind: str = ""
