@@ -135,6 +135,7 @@ def check_skeleton_links(
         if p == i:
             line, item = where(i)
             raise ModelError("bone is its own parent", path, line, item)
+    for i in range(n):
         seen = set()
         for c in children[i]:
             line, item = where(i)

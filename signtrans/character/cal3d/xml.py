@@ -419,7 +419,7 @@ def read_animation_xml(path: str | os.PathLike[str]) -> Animation:
         times, trans, rots = times[order], trans[order], rots[order]
         dup = np.nonzero(np.diff(times) == 0)[0]
         if dup.size:
-            f.fail(f"two keyframes at TIME={times[dup[0]]!r} (interpolating between them "
+            f.fail(f"two keyframes at TIME={float(times[dup[0]])!r} (interpolating between them "
                    "divides by zero)", key_els[int(order[dup[0] + 1])], item)
         tracks.append(Track(bone=bone, times=times, translations=trans,
                             rotations=rotation.from_cal3d(rots)))
