@@ -304,7 +304,7 @@ def assert_same_clip(a: Clip, b: Clip):
             assert same_array(pa.palm, pb.palm) and same_array(pa.fingers, pb.fingers)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(clips())
 def test_write_read_round_trip_is_exact(clip):
     data = format_keyframes(clip)

@@ -99,7 +99,10 @@ class Planner:
     @property
     def analyzer(self) -> Callable[[str], Iterable[Token]]:
         if self._analyzer is None:
-            from ..text import tokenize
+            try:
+                from ..text import tokenize
+            except ImportError:  # the package may not re-export it
+                from ..text.analyzer import tokenize
 
             self._analyzer = tokenize
         return self._analyzer
@@ -141,6 +144,9 @@ class Planner:
         if tok.kind == "number":
             return 1, [self._number(tok, span)]
         if tok.kind != "word":
+            if getattr(tok, "subkind", "") in ("url", "email"):
+                # Addresses are spelled as written: their letters are the content.
+                return 1, self._fingerspelled(tok, span, tok.surface)
             return 1, [self._skipped(tok, span, tok.surface, "cannot be signed")]
 
         # 1. the longest multi-word entry
@@ -181,8 +187,9 @@ class Planner:
         kind = entry.kind if entry.kind in ("sign", "compound", "number") else "sign"
         return PlanItem(entry.gloss, kind, span, surface, lemma, clips, sentence=sentence)
 
-    def _fingerspelled(self, tok: Token, span) -> list[PlanItem]:
-        form = tok.lemma if self.spell == "lemma" and tok.lemma else tok.surface
+    def _fingerspelled(self, tok: Token, span, form: str | None = None) -> list[PlanItem]:
+        if form is None:
+            form = tok.lemma if self.spell == "lemma" and tok.lemma else tok.surface
         s = spell(form, self.lexicon)
         items = []
         if s.clips:
@@ -210,8 +217,11 @@ class Planner:
         clips: list[str] = []
         separators: list[str] = []
         unsigned: list[str] = []
+        is_date = getattr(tok, "subkind", "") == "date"
         for group in _DIGITS_RE.findall(value):
             if group[0].isdigit():
+                if is_date:  # "2024-05-01": the 5th month, the 1st day
+                    group = group.lstrip("0") or "0"
                 if group in numbers:
                     clips.append(group)
                     continue
