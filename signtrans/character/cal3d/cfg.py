@@ -58,7 +58,7 @@ def _resolve(name: str, prefix: str, base: Path) -> Path:
     first = base / p
     if first.exists() or not p.exists():
         return first
-    return p
+    return p.resolve()
 
 
 def read_cfg(path: str | os.PathLike[str]) -> ModelCfg:
