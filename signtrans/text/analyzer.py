@@ -435,6 +435,7 @@ def _abbreviation(candidate: str) -> str | None:
 
 
 _CLOSERS = frozenset('"\')')
+_OPENERS = frozenset('"\'(–')
 _OPENERS_AFTER = frozenset('"\'(–:')
 
 
@@ -529,7 +530,14 @@ class Analyzer:
             if token.kind == "punct" and token.subkind == "end":
                 after_end = True
             previous_norm = token.norm if token.kind == "punct" else ""
-            yield token
+            if " " in token.norm and token.subkind in ("abbreviation", "symbol"):
+                # A multi-word expansion ("atd." → a tak dále) becomes one token per word, all
+                # over the abbreviation's span, so that the lexicon sees ordinary words.
+                for norm, lemma in zip(token.norm.split(" "), token.lemma.split(" ")):
+                    yield Token(token.surface, norm, lemma, "word", token.start, token.end,
+                                sentence, False, None, token.subkind)
+            else:
+                yield token
 
     @staticmethod
     def _starts_sentence(item: _Item) -> bool:
@@ -539,7 +547,8 @@ class Analyzer:
             first = item.surface[:1]
             return not first.islower()
         if item.kind == "punct":
-            return item.norm not in _CLOSERS or item.gap != _ADJACENT
+            # An opening quote, bracket or dash may start the next sentence; a comma may not.
+            return item.norm in _OPENERS and item.gap != _ADJACENT
         return True
 
     def _finish(self, item: _Item, sentence: int, initial: bool) -> Token:
@@ -554,8 +563,15 @@ class Analyzer:
             lowered = base.lower()
             return Token(item.surface, lowered, lowered, "word", item.start, item.end, sentence,
                          False, None, "foreign")
-        found = self._lemma(base) if len(base) <= MAX_LEMMATIZED_LENGTH else None
         capital = base[:1].isupper()
+        found = None
+        if len(base) <= MAX_LEMMATIZED_LENGTH:
+            if capital and initial and not base.isupper():
+                # At a sentence start the capital says nothing: the common word wins over a
+                # name spelled the same ("Nový odstavec"; +11 words on the PUD treebank).
+                found = self._lemma(base.lower())
+            if found is None:
+                found = self._lemma(base)
         if capital and len(base) > 1 and base.isupper():
             # An acronym (ČR, NATO, COVID-19) is a name, spelled as written.
             norm, lemma, proper = base, found or base, True

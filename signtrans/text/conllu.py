@@ -118,17 +118,29 @@ class LemmaAccuracy:
 
 
 def lemma_accuracy(
-    path: str | os.PathLike[str], lemma: Callable[[str], str | None]
+    path: str | os.PathLike[str],
+    lemma: Callable[[str], str | None],
+    *,
+    initial_lower: bool = False,
 ) -> LemmaAccuracy:
     """Compare ``lemma(form)`` (the form itself where it returns ``None``) with the gold LEMMA
-    of every non-punctuation word of the CoNLL-U file at ``path``."""
+    of every non-punctuation word of the CoNLL-U file at ``path``.
+
+    With ``initial_lower``, a capitalised first word of a sentence is looked up in lower case
+    first, as :class:`~signtrans.text.Analyzer` does.
+    """
     correct = total = 0
     for _text, words in read_conllu(path):
+        first = True
         for form, gold, upos in words:
             if upos == "PUNCT":
                 continue
             total += 1
-            predicted = lemma(form) or form
+            predicted = None
+            if initial_lower and first and form[:1].isupper():
+                predicted = lemma(form.lower())
+            first = False
+            predicted = predicted or lemma(form) or form
             if predicted.lower() == gold_lemma(gold).lower():
                 correct += 1
     return LemmaAccuracy(correct, total)

@@ -306,7 +306,8 @@ class SimplemmaLemmatizer:
             try:
                 try:
                     index = LemmaIndex.open(path)
-                except FileNotFoundError:
+                except (FileNotFoundError, ValueError):
+                    # Missing, or damaged (a disk error, a foreign machine's byte order): rebuild.
                     build_index(path)
                     index = LemmaIndex.open(path)
                 self.source = "index"

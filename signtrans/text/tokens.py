@@ -19,7 +19,9 @@ class Token:
     Attributes:
         surface: the text exactly as written.
         norm: the normalised form used for lookup (lower case unless a proper noun; unified
-            quotes and hyphens; an abbreviation expanded, e.g. ``"tj."`` → ``"to jest"``).
+            quotes and hyphens; an abbreviation expanded, e.g. ``"č."`` → ``"číslo"``; an
+            expansion of several words, ``"tj."`` → ``"to jest"``, is one token per word, each
+            with the abbreviation's surface and span and ``subkind="abbreviation"``).
         lemma: the base form (simplemma plus the project's overrides); for punctuation the
             punctuation itself; for numbers the canonical digits (``"1250"``, ``"3,5"``).
         kind: one of :data:`TOKEN_KINDS`.
