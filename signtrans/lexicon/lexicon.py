@@ -242,6 +242,11 @@ class Lexicon:
         self._lemmas_lower: dict[tuple[str, ...], str] = {}
         for key, gloss in index.lemmas.items():
             self._lemmas_lower.setdefault(tuple(w.lower() for w in key), gloss)
+        # The planner asks about every word: single words get str-keyed dicts, and only a
+        # word that starts some multi-word entry is worth a multi-word try.
+        self._words = {k[0]: g for k, g in self._lemmas.items() if len(k) == 1}
+        self._words_lower = {k[0]: g for k, g in self._lemmas_lower.items() if len(k) == 1}
+        self.multiword_starts = frozenset(k[0] for k in self._lemmas_lower if len(k) > 1)
         self.max_words = max((len(k) for k in index.lemmas), default=1)
         self._clips: dict[Path, tuple[tuple[int, int], Clip]] = {}
         self._shapes: dict[str, tuple[tuple[int, int], dict[str, np.ndarray]]] = {}
@@ -299,9 +304,21 @@ class Lexicon:
             gloss = self._lemmas_lower.get(tuple(w.lower() for w in key))
         return self.entries.get(gloss) if gloss is not None else None
 
+    def lookup_word(self, word: str) -> Entry | None:
+        """:meth:`lookup` of one word, faster (the planner's hot path)."""
+        if not word.isascii():
+            word = nfc(word)
+        gloss = self._words.get(word)
+        if gloss is None:
+            gloss = self._words_lower.get(word.lower())
+            if gloss is None:
+                return None
+        return self.entries[gloss]
+
     def is_dropped(self, lemma: str) -> bool:
         """Whether the simplified mode leaves ``lemma`` out."""
-        lemma = nfc(lemma)
+        if not lemma.isascii():
+            lemma = nfc(lemma)
         return lemma in self.drop or lemma.lower() in self._drop_lower
 
     def leaves(self, gloss: str) -> tuple[str, ...]:

@@ -26,7 +26,7 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import TYPE_CHECKING
 
 from ..errors import OptionError
-from .fingerspell import describe_chars, spell
+from .fingerspell import Spelling, describe_chars, spell
 from .plan import PlanItem
 
 if TYPE_CHECKING:
@@ -64,6 +64,8 @@ def pause_kind(punct: str) -> str:
     return "other"
 
 
+#: Fingerspelled forms remembered per planner (names recur in a text); cleared when full.
+_SPELL_CACHE = 1 << 14
 _DIGITS_RE = re.compile(r"[0-9]+|[^0-9]+")
 
 
@@ -95,6 +97,7 @@ class Planner:
         self.mode = mode
         self.spell = spell
         self._analyzer = analyzer
+        self._spellings: dict[str, Spelling] = {}
 
     @property
     def analyzer(self) -> Callable[[str], Iterable[Token]]:
@@ -150,7 +153,10 @@ class Planner:
             return 1, [self._skipped(tok, span, tok.surface, "cannot be signed")]
 
         # 1. the longest multi-word entry
-        for n in range(min(len(buf), self.lexicon.max_words), 1, -1):
+        starts = self.lexicon.multiword_starts
+        longest = self.lexicon.max_words if (
+            tok.lemma.lower() in starts or tok.norm.lower() in starts) else 1
+        for n in range(min(len(buf), longest), 1, -1):
             toks = [buf[i] for i in range(n)]
             if any(t.kind != "word" or t.sentence != tok.sentence for t in toks):
                 continue
@@ -172,7 +178,7 @@ class Planner:
         # 3. lemma, then surface form
         for form in (tok.lemma, tok.surface, tok.norm):
             if form:
-                entry = self.lexicon.lookup((form,))
+                entry = self.lexicon.lookup_word(form)
                 if entry is not None:
                     return 1, [self._entry_item(entry, span, tok.surface, tok.lemma, tok.sentence)]
 
@@ -190,7 +196,11 @@ class Planner:
     def _fingerspelled(self, tok: Token, span, form: str | None = None) -> list[PlanItem]:
         if form is None:
             form = tok.lemma if self.spell == "lemma" and tok.lemma else tok.surface
-        s = spell(form, self.lexicon)
+        s = self._spellings.get(form)
+        if s is None:
+            if len(self._spellings) >= _SPELL_CACHE:
+                self._spellings.clear()
+            s = self._spellings[form] = spell(form, self.lexicon)
         items = []
         if s.clips:
             note = "; ".join(s.notes)
