@@ -1,0 +1,404 @@
+"""Smooth rotation curves through keyed poses, vectorised over bones.
+
+The curve through the keys of every bone is a piecewise **cumulative cubic Bézier on the unit
+quaternions** (Kim, Kim & Shin 1995): on the segment from key ``q0`` (time ``t0``) to key ``q3``
+(time ``t1``, ``Δ = t1 - t0``, ``u = (t - t0) / Δ``)::
+
+    q(u) = q0 ⊗ exp(β1(u) a) ⊗ exp(β2(u) b) ⊗ exp(β3(u) c)
+    β1 = 1 - (1 - u)³,  β2 = 3u² - 2u³,  β3 = u³
+    a = ω0 Δ / 6,  c = ω1 Δ / 6,  b = log(exp(-a) ⊗ q0⁻¹ ⊗ q3 ⊗ exp(-c))
+
+where ``exp``/``log`` map half-angle rotation vectors to unit quaternions and back, and ``ω0``,
+``ω1`` are the bone's angular velocities at the two keys (rad/s, in the bone's own frame). So
+the curve
+
+* is a product of unit quaternions: it never leaves the unit sphere;
+* passes exactly through every key (``β = 0`` at ``u = 0``; the product telescopes to ``q3`` at
+  ``u = 1``);
+* has angular velocity ``ω_k`` on both sides of key ``k`` (``β1'(0) = β3'(1) = 3``, the other
+  derivatives vanish): continuous angular velocity at every key;
+* reduces to the ordinary cubic Hermite spline of the angle when a joint turns about one axis.
+
+The key velocities come from a C² cubic-spline condition (solved as one banded linear system
+shared by all bones; exact in the one-axis case, a close approximation otherwise), which makes a
+few keys on a circle come out round. Keys marked as *stops* (the rest pose, both ends of a hold)
+get zero velocity. Then a monotonicity limiter in the style of Fritsch & Carlson removes
+overshoot: at a key where the motion reverses or halts, the velocity component that would carry
+the joint past the key is removed, and velocities are scaled down where the segment would
+otherwise bulge beyond its keys along its own direction (``α² + β² ≤ 9``). A joint therefore
+never swings past the range of its keyframes along the direction it is moving in.
+
+Each segment takes the shortest arc between its two keys.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import rotation
+
+__all__ = [
+    "quat_exp",
+    "quat_log",
+    "chord_velocities",
+    "key_velocities",
+    "QuaternionSpline",
+    "angular_speed",
+]
+
+_EPS = 1e-12
+
+
+def quat_log(q: np.ndarray) -> np.ndarray:
+    """``(..., 3)`` half-angle rotation vectors of ``(..., 4)`` unit quaternions (``w x y z``).
+
+    The shortest-arc representative is used (``q`` and ``-q`` give the same vector), so the
+    vector's length is at most ``π / 2``.
+    """
+    q = rotation.canonical(q)
+    v = q[..., 1:]
+    s = np.linalg.norm(v, axis=-1, keepdims=True)
+    half = np.arctan2(s, q[..., :1])
+    # atan2(s, w) / s → 1 / w → 1 as s → 0 (w → 1 for canonical quaternions)
+    factor = np.where(s > _EPS, half / np.maximum(s, _EPS), 1.0)
+    return v * factor
+
+
+def quat_exp(v: np.ndarray) -> np.ndarray:
+    """``(..., 4)`` unit quaternions of ``(..., 3)`` half-angle rotation vectors."""
+    v = np.asarray(v, dtype=np.float64)
+    a = np.linalg.norm(v, axis=-1, keepdims=True)
+    sinc = np.where(a > 1e-8, np.sin(a) / np.maximum(a, 1e-8), 1.0 - a * a / 6.0)
+    return np.concatenate([np.cos(a), sinc * v], axis=-1)
+
+
+def angular_speed(poses: np.ndarray, dt: float) -> np.ndarray:
+    """``(n - 1, ...)`` rad/s between consecutive ``(n, ..., 4)`` poses sampled ``dt`` apart."""
+    return rotation.angle_between(poses[:-1], poses[1:]) / dt
+
+
+def _solve_tangents(dt: np.ndarray, v: np.ndarray, fixed: np.ndarray, fixed_values: np.ndarray):
+    """Key velocities ``(K, B, 3)`` from the C² cubic-spline condition.
+
+    ``dt``: ``(K - 1,)`` segment durations; ``v``: ``(K - 1, B, 3)`` chord velocities;
+    ``fixed``: ``(K,)`` bool keys whose velocity is given by ``fixed_values`` ``(K, B, 3)``.
+    A free end key gets the natural condition (zero second derivative).
+    """
+    from scipy.linalg import solve_banded
+
+    k = len(dt) + 1
+    shape = v.shape[1:]
+    rhs = np.zeros((k,) + shape)
+    # banded storage: row 0 super-diagonal, row 1 diagonal, row 2 sub-diagonal
+    ab = np.zeros((3, k))
+    ab[1] = 1.0
+    free = ~fixed
+    interior = np.arange(1, k - 1)
+    fi = interior[free[interior]]
+    d0, d1 = dt[fi - 1], dt[fi]
+    ab[1, fi] = 2.0 * (d0 + d1)
+    ab[0, fi + 1] = d0  # coefficient of m[k+1] in row k
+    ab[2, fi - 1] = d1  # coefficient of m[k-1] in row k
+    rhs[fi] = 3.0 * (d1[:, None, None] * v[fi - 1] + d0[:, None, None] * v[fi])
+    if free[0]:
+        ab[1, 0] = 2.0
+        ab[0, 1] = 1.0
+        rhs[0] = 3.0 * v[0]
+    if free[-1]:
+        ab[1, -1] = 2.0
+        ab[2, -2] = 1.0
+        rhs[-1] = 3.0 * v[-1]
+    rhs[fixed] = fixed_values[fixed]
+    sol = solve_banded((1, 1), ab, rhs.reshape(k, -1), check_finite=False)
+    return sol.reshape((k,) + shape)
+
+
+def _backward_free(m: np.ndarray, unit: np.ndarray) -> np.ndarray:
+    """``m`` without its component against the chord direction ``unit`` (where negative)."""
+    p = np.sum(m * unit, axis=-1, keepdims=True)
+    return m - np.minimum(p, 0.0) * unit
+
+
+def _limit_tangents(g: np.ndarray, v: np.ndarray, moving: np.ndarray):
+    """Overshoot-free segment-end tangents from key tangents.
+
+    Args:
+        g: ``(K, B, 3)`` key tangents (rad/s); v: ``(K - 1, B, 3)`` chord velocities;
+        moving: ``(K,)`` bool, keys passed through at speed (the others are stops).
+
+    Returns:
+        ``(start, end)``, each ``(K - 1, B, 3)``: the tangent at the start and at the end of
+        each segment. At a moving key both sides get the same tangent, limited against both
+        chords (so the angular velocity stays continuous); at a stop each side is limited
+        against its own chord only.
+    """
+    speed = np.linalg.norm(v, axis=-1, keepdims=True)  # (K-1, B, 1)
+    # a chord this slow is a hold: no movement worth keeping through it
+    flat = speed < 1e-9
+    unit = np.where(flat, 0.0, v / np.maximum(speed, 1e-300))
+    pad_b = np.zeros((1,) + flat.shape[1:], dtype=bool)
+    pad_u = np.zeros((1,) + unit.shape[1:])
+    flat_prev = np.concatenate([pad_b, flat])  # the segment ending at key k
+    flat_next = np.concatenate([flat, pad_b])  # the segment starting at key k
+    u_prev = np.concatenate([pad_u, unit])
+    u_next = np.concatenate([unit, pad_u])
+
+    # Moving keys: both chords. Removing one backward component can re-create the other when
+    # the chords are not orthogonal; such a key is a turning point, where stopping is right.
+    both = np.where(flat_prev | flat_next, 0.0, g)
+    both = _backward_free(_backward_free(both, u_prev), u_next)
+    bad = (np.sum(both * u_prev, axis=-1, keepdims=True) < -1e-12) | (
+        np.sum(both * u_next, axis=-1, keepdims=True) < -1e-12
+    )
+    both = np.where(bad, 0.0, both)
+    # Stops: each side by itself.
+    own_start = _backward_free(np.where(flat, 0.0, g[:-1]), unit)
+    own_end = _backward_free(np.where(flat, 0.0, g[1:]), unit)
+    mv = moving[:, None, None]
+    start = np.where(mv[:-1], both[:-1], own_start)
+    end = np.where(mv[1:], both[1:], own_end)
+
+    # Fritsch–Carlson: along each chord, α² + β² ≤ 9 keeps the segment within its keys.
+    safe = np.maximum(speed, 1e-300)
+    alpha = np.sum(start * unit, axis=-1, keepdims=True) / safe
+    beta = np.sum(end * unit, axis=-1, keepdims=True) / safe
+    r2 = alpha * alpha + beta * beta
+    tau = np.where(r2 > 9.0, 3.0 / np.sqrt(np.maximum(r2, 9.0)), 1.0)  # (K-1, B, 1)
+    # a moving key takes the smaller scale of its two segments, so both sides stay equal
+    key_scale = np.ones(g.shape[:2] + (1,))
+    key_scale[:-1] = np.minimum(key_scale[:-1], tau)
+    key_scale[1:] = np.minimum(key_scale[1:], tau)
+    start = start * np.where(mv[:-1], key_scale[:-1], tau)
+    end = end * np.where(mv[1:], key_scale[1:], tau)
+    return start, end
+
+
+def chord_velocities(times: np.ndarray, keys: np.ndarray) -> np.ndarray:
+    """``(K - 1, B, 3)`` constant angular velocity (rad/s, bone frame) of each segment's
+    shortest arc, for ``(K,)`` times and ``(K, B, 4)`` keys."""
+    keys = np.asarray(keys, dtype=np.float64)
+    rel = rotation.multiply(rotation.conjugate(keys[:-1]), keys[1:])
+    return 2.0 * quat_log(rel) / np.diff(times)[:, None, None]
+
+
+def key_velocities(
+    times: np.ndarray,
+    keys: np.ndarray,
+    *,
+    periodic: bool = False,
+    clamped: tuple[bool, bool] = (False, False),
+) -> np.ndarray:
+    """``(K, B, 3)`` angular velocities at keys from the C² cubic-spline condition.
+
+    ``times``: ``(K,)`` strictly increasing; ``keys``: ``(K, B, 4)`` unit quaternions. The ends
+    get the natural condition (no angular acceleration), or zero velocity where ``clamped``
+    (first, last), or, with ``periodic`` (the last key repeats the first: a closed loop such as
+    a circle), the condition of the loop continued both ways.
+    """
+    times = np.asarray(times, dtype=np.float64)
+    keys = np.asarray(keys, dtype=np.float64)
+    n = len(times)
+    if n < 2:
+        return np.zeros(keys.shape[:-1] + (3,))
+    if periodic and n >= 3:
+        # The cyclic system is solved as the loop repeated on both sides: the middle lap's
+        # velocities are the periodic solution up to the spline's decay, about 0.27 per key,
+        # so ten keys of padding each way leave an error of ~1e-6 of the velocities.
+        period = times[-1] - times[0]
+        laps = -(-10 // (n - 1))
+        offsets = np.arange(-laps, laps + 1) * period
+        laps_t = np.concatenate([times[:-1] + o for o in offsets] + [times[-1:] + offsets[-1]])
+        laps_q = np.concatenate([keys[:-1]] * len(offsets) + [keys[-1:]])
+        m = key_velocities(laps_t, laps_q)
+        start = laps * (n - 1)
+        return m[start : start + n]
+    v = chord_velocities(times, keys)
+    fixed = np.zeros(n, bool)
+    fixed[0], fixed[-1] = clamped
+    return _solve_tangents(np.diff(times), v, fixed, np.zeros((n,) + v.shape[1:]))
+
+
+def _warp(tau: np.ndarray, s0: np.ndarray, s1: np.ndarray) -> np.ndarray:
+    """Monotone time warp of a segment: ``u(0) = 0``, ``u(1) = 1``, ``u'(0) = s0``,
+    ``u'(1) = s1`` (each 0 or 1), a cubic Hermite."""
+    t2 = tau * tau
+    t3 = t2 * tau
+    return (3.0 * t2 - 2.0 * t3) + s0 * (t3 - 2.0 * t2 + tau) + s1 * (t3 - t2)
+
+
+@dataclass(frozen=True, eq=False)
+class QuaternionSpline:
+    """A C¹ rotation curve per bone through keyed poses (see the module docstring).
+
+    Stops (keys the curve comes to rest at) keep the shape of the path that would pass
+    through them and slow down along it: a segment's time is warped by a monotone cubic
+    ``u(τ)`` with ``u' = 0`` at a stop and ``u' = 1`` at a moving key. So a circle that ends
+    in a hold is still round, and the angular velocity is zero at every stop.
+
+    Attributes:
+        times: ``(K,) float64`` strictly increasing key times (s).
+        keys: ``(K, B, 4) float64`` unit key rotations ``w x y z``, sign-aligned along time.
+        moving: ``(K,) bool`` keys passed through at speed (the others are stops).
+        velocities: ``(K, B, 3) float64`` angular velocity at each key (rad/s, bone frame).
+        a, b, c: ``(K - 1, B, 3) float64`` the segments' half-angle Bézier increments.
+    """
+
+    times: np.ndarray
+    keys: np.ndarray
+    moving: np.ndarray
+    velocities: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+    c: np.ndarray
+
+    @classmethod
+    def fit(
+        cls,
+        times: np.ndarray,
+        keys: np.ndarray,
+        *,
+        stops: np.ndarray | None = None,
+        linear: np.ndarray | None = None,
+        velocities: np.ndarray | None = None,
+        limit: bool = True,
+    ) -> QuaternionSpline:
+        """Fit the curve.
+
+        Args:
+            times: ``(K,)`` strictly increasing key times in seconds.
+            keys: ``(K, B, 4)`` unit quaternions ``w x y z`` (or ``(K, 4)`` for one bone).
+            stops: ``(K,)`` bool, keys the motion comes to rest at (zero velocity; the path
+                keeps its shape). Default: the first and last key, or none when ``velocities``
+                are given.
+            linear: ``(K - 1,)`` bool, segments travelled at constant angular speed along the
+                shortest arc (their end tangents are the chord's; a key between two linear
+                segments gets the mean).
+            velocities: ``(K, B, 3)`` key tangents (rad/s, bone frame) to use instead of the C²
+                solution over all keys (e.g. from :func:`key_velocities` per clip).
+            limit: apply the overshoot limiter (on by default).
+
+        Raises:
+            ValueError: for times that are not strictly increasing or keys of the wrong shape.
+        """
+        times = np.asarray(times, dtype=np.float64)
+        keys = np.asarray(keys, dtype=np.float64)
+        if keys.ndim == 2:
+            keys = keys[:, None, :]
+        if times.ndim != 1 or times.shape[0] < 1:
+            raise ValueError("need at least one key time")
+        if keys.ndim != 3 or keys.shape[-1] != 4 or keys.shape[0] != times.shape[0]:
+            raise ValueError(f"keys must be (K, B, 4) with K = {times.shape[0]}, got {keys.shape}")
+        dt = np.diff(times)
+        if np.any(~(dt > 0.0)):
+            raise ValueError("key times must be strictly increasing")
+        keys = rotation.normalize(keys).copy()
+        # Align signs along time so that the curve is continuous as quaternions, not only as
+        # rotations (q and -q are the same rotation).
+        for i in range(1, keys.shape[0]):
+            flip = np.sum(keys[i - 1] * keys[i], axis=-1) < 0.0
+            keys[i, flip] = -keys[i, flip]
+        n_keys, n_bones = keys.shape[:2]
+        if stops is None:
+            stops = np.zeros(n_keys, bool)
+            if velocities is None:
+                stops[[0, -1]] = True
+        else:
+            stops = np.asarray(stops, bool).copy()
+        if stops.shape != (n_keys,):
+            raise ValueError(f"stops must have shape ({n_keys},)")
+        moving = ~stops
+        if n_keys == 1:
+            empty = np.zeros((0, n_bones, 3))
+            return cls(times, keys, moving, np.zeros((1, n_bones, 3)), empty, empty, empty)
+
+        rel = rotation.multiply(rotation.conjugate(keys[:-1]), keys[1:])
+        v = 2.0 * quat_log(rel) / dt[:, None, None]
+        if velocities is None:
+            g = _solve_tangents(dt, v, np.zeros(n_keys, bool), np.zeros((n_keys, n_bones, 3)))
+        else:
+            g = np.asarray(velocities, dtype=np.float64).reshape(n_keys, n_bones, 3).copy()
+        lin = np.zeros(n_keys - 1, bool) if linear is None else np.asarray(linear, bool)
+        if lin.shape != (n_keys - 1,):
+            raise ValueError(f"linear must have shape ({n_keys - 1},)")
+        if limit:
+            start, end = _limit_tangents(g, v, moving)
+        else:
+            start, end = g[:-1].copy(), g[1:].copy()
+        if lin.any():
+            # Constant speed: chord tangents at both ends (exactly the slerp); a moving key
+            # shared with a smooth neighbour gets the chord too, so its velocity stays
+            # continuous, and one between two linear segments gets their mean.
+            count = np.zeros(n_keys)
+            acc = np.zeros((n_keys, n_bones, 3))
+            seg = np.nonzero(lin)[0]
+            np.add.at(acc, seg, v[seg])
+            np.add.at(acc, seg + 1, v[seg])
+            np.add.at(count, seg, 1)
+            np.add.at(count, seg + 1, 1)
+            shared = np.where(count[:, None, None] > 0, acc / np.maximum(count, 1)[:, None, None],
+                              0.0)
+            touched = count > 0
+            start = np.where((touched[:-1] & moving[:-1])[:, None, None], shared[:-1], start)
+            end = np.where((touched[1:] & moving[1:])[:, None, None], shared[1:], end)
+            start[seg] = np.where(moving[seg, None, None], start[seg], v[seg])
+            end[seg] = np.where(moving[seg + 1, None, None], end[seg], v[seg])
+
+        a = start * (dt[:, None, None] / 6.0)
+        c = end * (dt[:, None, None] / 6.0)
+        # b = log(exp(-a) ⊗ q0⁻¹ ⊗ q3 ⊗ exp(-c))
+        mid = rotation.multiply(rotation.multiply(quat_exp(-a), rel), quat_exp(-c))
+        b = quat_log(mid)
+        vel = np.zeros((n_keys, n_bones, 3))
+        vel[:-1] = start
+        vel[-1] = end[-1]
+        vel[~moving] = 0.0
+        return cls(times, keys, moving, vel, a, b, c)
+
+    @property
+    def duration(self) -> float:
+        """Seconds from the first key to the last."""
+        return float(self.times[-1] - self.times[0])
+
+    def segment_at(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(segment index, τ in [0, 1])`` for times ``t`` (clamped to the key range)."""
+        t = np.asarray(t, dtype=np.float64)
+        n_seg = len(self.times) - 1
+        seg = np.clip(np.searchsorted(self.times, t, side="right") - 1, 0, max(n_seg - 1, 0))
+        if n_seg == 0:
+            return seg, np.zeros_like(t)
+        t0 = self.times[seg]
+        tau = np.clip((t - t0) / (self.times[seg + 1] - t0), 0.0, 1.0)
+        return seg, tau
+
+    def evaluate(self, t: np.ndarray) -> np.ndarray:
+        """``(..., B, 4)`` unit rotations at times ``t`` (``(...)``, clamped to the keys).
+
+        Exactly the key at a key's time; before the first key the first, after the last the
+        last.
+        """
+        t = np.asarray(t, dtype=np.float64)
+        if len(self.times) == 1:
+            return np.broadcast_to(self.keys[0], t.shape + self.keys.shape[1:]).copy()
+        seg, tau = self.segment_at(t)
+        return self.evaluate_segments(seg, tau)
+
+    def evaluate_segments(self, seg: np.ndarray, tau: np.ndarray) -> np.ndarray:
+        """``(..., B, 4)`` rotations at time fraction ``tau`` ``(...)`` of segments ``seg``."""
+        seg = np.asarray(seg)
+        tau = np.asarray(tau, dtype=np.float64)
+        u = _warp(tau, self.moving[seg], self.moving[seg + 1])[..., None, None]
+        om = 1.0 - u
+        b1 = 1.0 - om * om * om
+        b2 = u * u * (3.0 - 2.0 * u)
+        b3 = u * u * u
+        q = rotation.multiply(self.keys[seg], quat_exp(b1 * self.a[seg]))
+        q = rotation.multiply(q, quat_exp(b2 * self.b[seg]))
+        q = rotation.multiply(q, quat_exp(b3 * self.c[seg]))
+        q /= np.linalg.norm(q, axis=-1, keepdims=True)
+        # at τ = 0 give the key itself, bit for bit (the product may be an ulp off)
+        at_key = tau == 0.0
+        if np.any(at_key):
+            q[at_key] = self.keys[seg[at_key]]
+        return q

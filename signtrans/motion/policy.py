@@ -1,0 +1,94 @@
+"""How long the sequencer's transitions, holds and pauses take (design §1, stage 3)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+
+from ..errors import OptionError
+
+__all__ = ["TransitionPolicy", "DEFAULT_POLICY"]
+
+
+def _default_pauses() -> dict[str, float]:
+    return {".": 0.5, "!": 0.5, "?": 0.6, "…": 0.6, ",": 0.25, ";": 0.35, ":": 0.35}
+
+
+@dataclass(frozen=True)
+class TransitionPolicy:
+    """Durations (seconds, at speed 1) that the sequencer chooses; the lexicon's keyframes
+    keep their own times.
+
+    Attributes:
+        lead_in: the rest pose shown before anything moves.
+        from_rest: from the rest pose to the first keyframe of the first sign (and of the first
+            sign after a pause that returned to rest).
+        between_signs: from the end of one sign (or compound part, or number) to the first
+            keyframe of the next.
+        between_letters: from one letter to the next within a fingerspelled word (or between
+            consecutive letter parts of a compound).
+        after_pause: from the pose held during a pause to the next sign.
+        to_rest: from the last sign back to the rest pose.
+        lead_out: the rest pose shown at the end.
+        sign_hold: minimum hold of a sign's last keyframe (a sign's final pose is readable).
+        letter_hold: minimum hold of a letter's last keyframe.
+        pauses: seconds of stillness for a pause item, by its punctuation (the item's gloss).
+        default_pause: for a pause item whose punctuation is not in ``pauses`` and whose plan
+            item gives no length of its own.
+        max_speed: the fastest any joint may turn relative to its parent (rad/s, at speed 1).
+            Segments whose motion would be faster are lengthened until it is not (no
+            teleports). 12 rad/s ≈ 690°/s: brisk fingerspelling, not a jump.
+        min_segment: the shortest time between two different poses (a keyframe ``time="0"``
+            that changes the pose is given at least this long before the speed limit applies).
+    """
+
+    lead_in: float = 0.2
+    from_rest: float = 0.45
+    between_signs: float = 0.25
+    between_letters: float = 0.15
+    after_pause: float = 0.3
+    to_rest: float = 0.5
+    lead_out: float = 0.3
+    sign_hold: float = 0.1
+    letter_hold: float = 0.12
+    pauses: dict[str, float] = field(default_factory=_default_pauses)
+    default_pause: float = 0.3
+    max_speed: float = 12.0
+    min_segment: float = 0.02
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name == "pauses":
+                for key, seconds in value.items():
+                    _check_seconds(f"pauses[{key!r}]", seconds)
+            else:
+                _check_seconds(f.name, value)
+        if self.max_speed <= 0.0:
+            raise OptionError(
+                f"transition policy: max_speed must be positive, got {self.max_speed}"
+            )
+        if self.min_segment <= 0.0:
+            raise OptionError(
+                f"transition policy: min_segment must be positive, got {self.min_segment}"
+            )
+
+    def pause_length(self, punctuation: str, planned: float = 0.0) -> float:
+        """Seconds of a pause item: the policy's length for its punctuation, else the plan's,
+        else :attr:`default_pause`."""
+        if punctuation in self.pauses:
+            return self.pauses[punctuation]
+        if planned > 0.0:
+            return planned
+        return self.default_pause
+
+
+def _check_seconds(name: str, value: float) -> None:
+    try:
+        ok = float(value) >= 0.0 and float(value) < float("inf")
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        raise OptionError(f"transition policy: {name} must be a finite number >= 0, got {value!r}")
+
+
+DEFAULT_POLICY = TransitionPolicy()

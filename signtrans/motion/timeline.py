@@ -1,0 +1,490 @@
+"""The sequencer: a plan's clips placed in time, and the poses it gives at any time.
+
+:meth:`Timeline.build` walks the plan and lays down **keys** (a full pose per key, one rotation
+per skeleton bone):
+
+1. the rest pose at ``t = 0``, held for ``policy.lead_in``;
+2. for each item: a ``pause`` holds the current pose for the policy's length of its
+   punctuation; ``dropped`` and ``skipped`` items take no time; any other item plays its clips
+   in order. A clip's first keyframe is reached from wherever the previous one ended, over a
+   transition whose length the policy chooses (``from_rest``, ``between_signs``,
+   ``between_letters`` inside a fingerspelled word, ``after_pause``); every later keyframe
+   takes its own ``time``. Bones a keyframe omits keep their previous value. A keyframe's
+   ``hold`` (and the policy's ``sign_hold``/``letter_hold`` at a clip's last keyframe) adds a
+   second key with the same pose;
+3. back to the rest pose over ``policy.to_rest``, held for ``policy.lead_out``.
+
+Everything is divided by ``speed``. Hand placements are solved by arm IK when their keyframe
+is laid down (:mod:`signtrans.motion.ik`), so later keyframes hold the solved arm like any
+other bone. A left-handed timeline mirrors every key pose (:mod:`signtrans.motion.mirror`).
+
+The keys are joined by the rotation spline of :mod:`signtrans.motion.interpolate`. Inside a
+clip its key velocities follow the C² condition of the clip's own keys (a clip whose last key
+repeats its first is a closed loop, such as a circle, and gets the periodic condition); at a
+clip's ends, the transitions take over the clip's velocities, so the motion flows through a
+sign without a stop at each key. Keys that are held (rest, holds, pauses) have zero velocity.
+Easing (a keyframe's ``ease``): ``smooth`` (default) as above; ``linear``: the way into the key
+at constant speed; ``in``: start from rest at the previous key; ``out``: come to rest at this
+key.
+
+Finally no joint may turn faster than ``policy.max_speed × speed`` (rad/s, relative to its
+parent): segments that would are lengthened (and the spline refitted) until none does.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .. import rotation
+from ..errors import KeyframeError, OptionError
+from .interpolate import QuaternionSpline, chord_velocities, key_velocities
+from .policy import DEFAULT_POLICY, TransitionPolicy
+
+if TYPE_CHECKING:
+    from ..character.model import Skeleton
+    from ..lexicon.keyframes import Clip
+    from ..lexicon.plan import PlanItem
+
+__all__ = ["Cue", "KeyRef", "Timeline", "frame_count"]
+
+_TIMED_KINDS_EXCLUDED = ("pause", "dropped", "skipped")
+_EASINGS = (None, "smooth", "linear", "in", "out")
+
+
+@dataclass(frozen=True)
+class Cue:
+    """A stretch of the timeline with a text: a subtitle, a gloss.
+
+    Attributes:
+        start, end: seconds, ``start <= end``.
+        text: the words (for :attr:`Timeline.words`) or the gloss.
+        kind: the plan item's kind (``sign``, ``fingerspelled``, ``pause``, …) or ``""``.
+    """
+
+    start: float
+    end: float
+    text: str
+    kind: str = ""
+
+    def to_json(self) -> dict:
+        """A JSON-ready dict (the plan's gloss track)."""
+        return {"start": round(self.start, 4), "end": round(self.end, 4), "text": self.text,
+                "kind": self.kind}
+
+
+@dataclass(frozen=True)
+class KeyRef:
+    """Where a key of the timeline came from.
+
+    Attributes:
+        key: index of the key in :attr:`Timeline.times`.
+        role: ``rest``, ``keyframe``, ``hold`` (the end of a hold) or ``pause``.
+        item: index of the plan item (``-1`` for the rest keys).
+        clip: index of the clip among the item's clips (``-1`` when not a keyframe/hold).
+        keyframe: index of the keyframe in its clip (``-1`` when not a keyframe/hold).
+    """
+
+    key: int
+    role: str
+    item: int = -1
+    clip: int = -1
+    keyframe: int = -1
+
+
+def frame_count(duration: float, fps: float) -> int:
+    """Frames of a timeline of ``duration`` seconds at ``fps``: ``floor(duration·fps) + 1``.
+
+    Frame i shows time ``i / fps``, from 0 through the last frame time not after the end (a
+    nanosecond of slack absorbs float rounding, so 2 s at 25 fps is 51 frames).
+    """
+    return int(math.floor(duration * fps + 1e-9)) + 1
+
+
+class _Builder:
+    """Key table under construction."""
+
+    def __init__(self, n_bones: int) -> None:
+        self.durations: list[float] = [0.0]
+        self.poses: list[np.ndarray] = [rotation.identity(n_bones)]
+        self.stops: list[bool] = [True]
+        self.linear: list[bool] = []  # per segment (into key i + 1)
+        self.refs: list[KeyRef] = [KeyRef(0, "rest")]
+
+    @property
+    def last(self) -> int:
+        return len(self.poses) - 1
+
+    def add(self, duration: float, pose: np.ndarray, *, stop: bool = False,
+            linear: bool = False) -> int:
+        self.durations.append(duration)
+        self.poses.append(pose)
+        self.stops.append(stop)
+        self.linear.append(linear)
+        return self.last
+
+    def hold(self, duration: float, role: str, **where) -> None:
+        """Keep the current pose for ``duration`` seconds (both ends at rest)."""
+        if duration <= 0.0:
+            return
+        self.stops[-1] = True
+        k = self.add(duration, self.poses[-1], stop=True)
+        self.refs.append(KeyRef(k, role, **where))
+
+
+def _is_letter(item: PlanItem, clip_index: int, clip: Clip) -> bool:
+    """Whether a clip is a fingerspelled letter (its transitions are the short ones)."""
+    if item.kind == "fingerspelled":
+        return True
+    if item.kind != "compound":
+        return False
+    name = item.clips[clip_index] if clip_index < len(item.clips) else clip.name
+    # letter glosses are one letter ("J", "Á") or the digraph CH
+    return (len(name) == 1 and name.isalpha()) or name == "CH"
+
+
+class Timeline:
+    """Poses over time (see the module docstring for how they are laid down).
+
+    Attributes:
+        bones: the skeleton's bone names, the order of a pose's rows.
+        spline: the rotation curve (:class:`~signtrans.motion.interpolate.QuaternionSpline`).
+        keys: where each key came from (:class:`KeyRef`, several may share one key).
+        words: subtitle cues: the source words of each signed item (see :meth:`build`).
+        glosses: one cue per signed item and pause, with its gloss and kind.
+        clip_cues: one cue per played clip (a sign, a letter), with the clip's name.
+        left_handed: whether the poses were mirrored.
+    """
+
+    def __init__(self, bones: tuple[str, ...], spline: QuaternionSpline, keys: tuple[KeyRef, ...],
+                 words: list[Cue], glosses: list[Cue], clip_cues: list[Cue],
+                 left_handed: bool = False) -> None:
+        self.bones = bones
+        self.spline = spline
+        self.keys = keys
+        self.words = words
+        self.glosses = glosses
+        self.clip_cues = clip_cues
+        self.left_handed = left_handed
+
+    # ------------------------------------------------------------------ queries
+    @property
+    def duration(self) -> float:
+        """Seconds from the first frame to the last (rest to rest)."""
+        return float(self.spline.times[-1])
+
+    @property
+    def times(self) -> np.ndarray:
+        """``(K,) float64`` the key times (s)."""
+        return self.spline.times
+
+    @property
+    def key_poses(self) -> np.ndarray:
+        """``(K, n_bones, 4) float64`` the key poses, ``w x y z`` (signs aligned along time)."""
+        return self.spline.keys
+
+    def pose_at(self, t: float) -> np.ndarray:
+        """``(n_bones, 4) float64`` keyframe-relative rotations (``w x y z``, skeleton bone
+        order, identity = rest) at time ``t`` seconds; clamped to ``[0, duration]``."""
+        return self.spline.evaluate(np.float64(t))
+
+    def poses_at(self, times: np.ndarray) -> np.ndarray:
+        """``(..., n_bones, 4)`` poses at an array of times ``(...)``."""
+        return self.spline.evaluate(np.asarray(times, dtype=np.float64))
+
+    def frame_count(self, fps: float) -> int:
+        """``floor(duration · fps) + 1`` (:func:`frame_count`)."""
+        return frame_count(self.duration, fps)
+
+    def frame_times(self, fps: float) -> np.ndarray:
+        """``(n_frames,) float64``: frame i at ``i / fps``."""
+        _check_fps(fps)
+        return np.arange(self.frame_count(fps)) / float(fps)
+
+    def sample(self, fps: float) -> np.ndarray:
+        """``(n_frames, n_bones, 4) float64`` poses of every frame (frame i at time i / fps,
+        ``n_frames = floor(duration · fps) + 1``), computed in one vectorised pass."""
+        return self.spline.evaluate(self.frame_times(fps))
+
+    def __repr__(self) -> str:
+        return (f"Timeline({self.duration:.3f} s, {len(self.times)} keys, "
+                f"{len(self.bones)} bones, {len(self.words)} words)")
+
+    # ------------------------------------------------------------------ building
+    @classmethod
+    def build(
+        cls,
+        items: Sequence[tuple[PlanItem, Sequence[Clip]]],
+        skeleton: Skeleton,
+        *,
+        sites=None,
+        policy: TransitionPolicy | None = None,
+        speed: float = 1.0,
+        left_handed: bool = False,
+    ) -> Timeline:
+        """The timeline of a resolved plan.
+
+        Args:
+            items: each plan item with the clips the lexicon resolved for it (handshapes
+                expanded); pause, dropped and skipped items have none.
+            skeleton: the avatar's skeleton (the pose rows follow its bone order).
+            sites: the avatar's body sites for hand placements with a named ``location``
+                (see :func:`signtrans.motion.ik.resolve_site`); ``None`` allows only absolute
+                points.
+            policy: transition, hold and pause lengths (:data:`DEFAULT_POLICY`).
+            speed: tempo factor: 2 signs twice as fast (every duration halves).
+            left_handed: mirror every pose (the left hand leads).
+
+        The :attr:`words` cues: one per signed item, from the start of the transition into it
+        to the end of its last keyframe (with its hold). Words of dropped and skipped items are
+        joined to the next signed item's cue (the last one at the end), and a pause's
+        punctuation to the cue before it, so the subtitles show the whole sentence.
+
+        Raises:
+            KeyframeError: a keyframe names a bone the skeleton lacks, an unknown easing, or a
+                body site the avatar does not have.
+            OptionError: a speed that is not a positive number.
+        """
+        policy = policy or DEFAULT_POLICY
+        try:
+            speed = float(speed)
+        except (TypeError, ValueError):
+            raise OptionError(f"speed must be a number, not {speed!r}") from None
+        if not (speed > 0.0 and math.isfinite(speed)):
+            raise OptionError(f"speed must be a positive number, not {speed!r}")
+        n = len(skeleton)
+        index = {name: i for i, name in enumerate(skeleton.names)}
+        b = _Builder(n)
+        b.hold(policy.lead_in / speed, "rest")
+
+        state = "rest"  # what the next transition starts from: rest | pause | sign
+        clip_runs: list[tuple[int, int]] = []  # first and last key of each clip
+        item_spans: list[tuple[int, int, int]] = []  # (item, key before, last key)
+        clip_spans: list[tuple[str, int, int]] = []
+        pauses: list[tuple[int, int, int]] = []
+        for item_index, (item, clips) in enumerate(items):
+            if item.kind == "pause":
+                before = b.last
+                b.hold(policy.pause_length(item.gloss, item.pause) / speed, "pause",
+                       item=item_index)
+                pauses.append((item_index, before, b.last))
+                if state == "sign":
+                    state = "pause"
+                continue
+            played = [(ci, c) for ci, c in enumerate(clips or ()) if c.keyframes]
+            if item.kind in ("dropped", "skipped") or not played:
+                item_spans.append((item_index, -1, -1))
+                continue
+            item_before = b.last
+            prev_letter = None
+            for ci, clip in played:
+                letter = _is_letter(item, ci, clip)
+                clip_before = b.last
+                first_key = None
+                for ki, kf in enumerate(clip.keyframes):
+                    if ki == 0:
+                        if state == "rest":
+                            dur = policy.from_rest
+                        elif state == "pause":
+                            dur = policy.after_pause
+                        elif letter and prev_letter:
+                            dur = policy.between_letters
+                        else:
+                            dur = policy.between_signs
+                    else:
+                        dur = kf.time
+                    dur /= speed
+                    pose = b.poses[-1].copy()
+                    for bone, q in kf.rotations.items():
+                        if bone not in index:
+                            raise KeyframeError(
+                                "the avatar's skeleton has no such bone", clip.source,
+                                kf.lines.get(bone, kf.line), bone)
+                        pose[index[bone]] = q
+                    for placement in kf.placements:
+                        _place(skeleton, pose, placement, sites, clip, kf)
+                    ease = kf.ease
+                    if ease not in _EASINGS:
+                        raise KeyframeError(f"unknown easing {ease!r} (known: linear, smooth, "
+                                            "in, out)", clip.source, kf.line, clip.name)
+                    ref = dict(item=item_index, clip=ci, keyframe=ki)
+                    if dur <= 0.0 and np.allclose(pose, b.poses[-1], rtol=0.0, atol=1e-12):
+                        # the same pose at the same time: one key serves both keyframes
+                        b.refs.append(KeyRef(b.last, "keyframe", **ref))
+                    else:
+                        dur = max(dur, policy.min_segment / speed)
+                        if ease == "in":
+                            b.stops[-1] = True
+                        k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
+                        b.refs.append(KeyRef(k, "keyframe", **ref))
+                    if first_key is None:
+                        first_key = b.last
+                    last_key = b.last
+                    hold = kf.hold
+                    if ki == len(clip.keyframes) - 1:
+                        hold = max(hold, policy.letter_hold if letter else policy.sign_hold)
+                    b.hold(hold / speed, "hold", **ref)
+                clip_runs.append((first_key, last_key))
+                clip_spans.append((clip.name, clip_before, b.last))
+                state = "sign"
+                prev_letter = letter
+            item_spans.append((item_index, item_before, b.last))
+        if state != "rest":
+            k = b.add(policy.to_rest / speed if policy.to_rest > 0 else policy.min_segment / speed,
+                      rotation.identity(n), stop=True)
+            b.refs.append(KeyRef(k, "rest"))
+        b.hold(policy.lead_out / speed, "rest")
+        if b.last == 0:
+            # nothing at all, not even a lead-in: a single frame of rest
+            b.hold(policy.min_segment / speed, "rest")
+
+        poses = np.stack(b.poses)
+        if left_handed:
+            from .mirror import mirror_poses
+
+            poses = mirror_poses(poses, skeleton)
+        durations = np.array(b.durations[1:])
+        spline = _fit_limited(durations, poses, np.array(b.stops), np.array(b.linear),
+                              clip_runs, policy.max_speed * speed)
+        times = spline.times
+
+        words, glosses = _item_cues([it for it, _ in items], item_spans, pauses, times)
+        clip_cues = [Cue(float(times[a]), float(times[z]), name, "clip")
+                     for name, a, z in clip_spans]
+        return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
+                   left_handed)
+
+
+def _check_fps(fps: float) -> None:
+    if not (isinstance(fps, (int, float, np.floating, np.integer)) and fps > 0
+            and math.isfinite(fps)):
+        raise OptionError(f"fps must be a positive number, not {fps!r}")
+
+
+def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, kf) -> None:
+    """Solve one hand placement into ``pose`` (in place)."""
+    from ..character.kinematics import absolute_transforms, local_rotations
+    from ..errors import ModelError
+    from .ik import resolve_site, solve_arm
+
+    line = placement.line if placement.line is not None else kf.line
+    offset = np.asarray(placement.offset, dtype=np.float64).reshape(3)
+    try:
+        if placement.location is None:
+            target = offset
+        else:
+            if sites is None:
+                raise KeyframeError(f"body site {placement.location!r} needs the avatar's "
+                                    "sites, and none were given", clip.source, line, clip.name)
+            abs_t, abs_q, _ = absolute_transforms(
+                skeleton, skeleton.translation, local_rotations(skeleton, pose))
+            try:
+                site = resolve_site(sites, placement.location, placement.hand, abs_t, abs_q)
+            except KeyError:
+                raise KeyframeError(f"the avatar has no body site {placement.location!r}",
+                                    clip.source, line, clip.name) from None
+            target = site + offset
+        solution = solve_arm(skeleton, pose, placement.hand, target, palm=placement.palm,
+                             fingers=placement.fingers)
+    except ModelError as exc:
+        raise KeyframeError(f"cannot place the hand: {exc}", clip.source, line,
+                            clip.name) from None
+    for bone, q in solution.rotations.items():
+        pose[skeleton.index(bone)] = q
+
+
+def _velocities(times: np.ndarray, poses: np.ndarray, stops: np.ndarray,
+                clip_runs: list[tuple[int, int]]) -> np.ndarray:
+    """Key velocities ``(K, B, 3)``: C² within each clip, mean of the chords elsewhere."""
+    k, n = poses.shape[:2]
+    chords = chord_velocities(times, poses)  # (K-1, B, 3)
+    dt = np.diff(times)
+    m = np.zeros((k, n, 3))
+    # Keys outside a clip's interior (single-key clips, transitions' ends): the time-weighted
+    # mean of the neighbouring chords, the derivative of the parabola through three keys.
+    inner = np.arange(1, k - 1)
+    if len(inner):
+        d0, d1 = dt[inner - 1], dt[inner]
+        m[inner] = (d1[:, None, None] * chords[inner - 1] + d0[:, None, None] * chords[inner]) / (
+            d0 + d1)[:, None, None]
+    for first, last in clip_runs:
+        if last - first < 1:
+            continue
+        run_q = poses[first:last + 1]
+        inner_stops = stops[first + 1:last]
+        closed = (last - first >= 3 and not inner_stops.any()
+                  and np.allclose(np.abs(np.sum(run_q[0] * run_q[-1], axis=-1)), 1.0,
+                                  rtol=0, atol=1e-12))
+        if closed:
+            m[first:last + 1] = key_velocities(times[first:last + 1], run_q, periodic=True)
+            continue
+        # held keys split the clip into pieces, each its own C² run
+        cuts = [first] + [first + 1 + i for i in np.nonzero(inner_stops)[0]] + [last]
+        for a, z in zip(cuts[:-1], cuts[1:], strict=True):
+            if z - a < 1 or np.allclose(poses[a], poses[z], rtol=0, atol=1e-12):
+                continue
+            m[a:z + 1] = key_velocities(times[a:z + 1], poses[a:z + 1])
+    return m
+
+
+def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
+                 linear: np.ndarray, clip_runs, max_speed: float) -> QuaternionSpline:
+    """Fit the spline, lengthening segments until no joint turns faster than ``max_speed``."""
+    durations = durations.copy()
+    probe = np.linspace(0.0, 1.0, 17)
+    for _ in range(12):
+        times = np.concatenate([[0.0], np.cumsum(durations)])
+        spline = QuaternionSpline.fit(times, poses, stops=stops,
+                                      linear=linear if linear.any() else None,
+                                      velocities=_velocities(times, poses, stops, clip_runs))
+        n_seg = len(durations)
+        if n_seg == 0:
+            return spline
+        seg = np.repeat(np.arange(n_seg), len(probe))
+        u = np.tile(probe, n_seg)
+        q = spline.evaluate_segments(seg, u).reshape(n_seg, len(probe), -1, 4)
+        step = rotation.angle_between(q[:, :-1], q[:, 1:])  # (S, P-1, B)
+        peak = step.max(axis=(1, 2)) / (durations * (probe[1] - probe[0]))
+        # a little margin: sampled speeds slightly underestimate the true peak
+        over = peak > max_speed * 0.98
+        if not over.any():
+            return spline
+        durations[over] *= peak[over] / (max_speed * 0.97)
+    return spline
+
+
+def _item_cues(items: list[PlanItem], spans, pauses, times: np.ndarray):
+    """Word cues and gloss cues from the key spans of the items."""
+    words: list[Cue] = []
+    glosses: list[Cue] = []
+    pending: list[str] = []
+    events = sorted([(i, "item", a, z) for i, a, z in spans] +
+                    [(i, "pause", a, z) for i, a, z in pauses])
+    for i, what, a, z in events:
+        item = items[i]
+        if what == "pause":
+            glosses.append(Cue(float(times[a]), float(times[z]), item.gloss, "pause"))
+            punct = item.surface or item.gloss
+            if words and punct and not pending:
+                last = words[-1]
+                words[-1] = Cue(last.start, last.end, last.text + punct, last.kind)
+            elif punct:
+                pending.append(punct)
+            continue
+        if a < 0:
+            if item.surface:
+                pending.append(item.surface)
+            continue
+        start, end = float(times[a]), float(times[z])
+        text = " ".join(pending + ([item.surface] if item.surface else []))
+        pending = []
+        words.append(Cue(start, end, text, item.kind))
+        glosses.append(Cue(start, end, item.gloss, item.kind))
+    if pending and words:
+        last = words[-1]
+        words[-1] = Cue(last.start, last.end, " ".join([last.text] + pending), last.kind)
+    return words, glosses
