@@ -1,0 +1,403 @@
+"""The virtual camera: presets, orbit angles and framing computed from the avatar's skeleton.
+
+Pure numpy, no GL. World space is the project's (right-handed, Z up, metres; the avatar stands
+at the origin facing −Y, its left side toward +X). A camera looks at a *target* from an *eye*;
+matrices are OpenGL's (column vectors, clip space −1..1 in x, y and z).
+
+Azimuth is measured around the vertical axis from the front: 0° looks at the avatar's face,
+positive angles move the camera toward the avatar's **left** side (+X). Elevation is the angle
+above the horizontal plane through the target. Framing decides what the picture shows and is
+derived from the rest-pose joint positions (and the mesh, when a whole model is given), so an
+avatar of another size or proportion is framed the same way.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import OptionError
+
+__all__ = [
+    "Camera",
+    "PRESETS",
+    "FRAMINGS",
+    "DEFAULT_FOV",
+    "FramingBox",
+    "framing_box",
+    "look_at",
+    "perspective",
+]
+
+#: Camera presets: name → (azimuth, elevation) in degrees.
+PRESETS: dict[str, tuple[float, float]] = {
+    "front": (0.0, 0.0),
+    "three-quarter-left": (40.0, 0.0),
+    "three-quarter-right": (-40.0, 0.0),
+    # The default side view shows the right (usually dominant) hand's profile.
+    "side": (-90.0, 0.0),
+    "right": (-90.0, 0.0),
+    "left": (90.0, 0.0),
+}
+
+#: Framings: what part of the avatar fills the picture.
+FRAMINGS = ("signing", "face", "hands", "full")
+
+#: Vertical field of view in degrees: a mild telephoto keeps the hands' size true to depth.
+DEFAULT_FOV = 30.0
+
+#: Fraction of the picture's half-extent left free around the framed box.
+_MARGIN = 0.06
+
+# A human head is about a quarter of the hip-to-skull-base height above its pivot joint; used
+# only when no mesh tells where the top of the head is.
+_HEAD_TOP_FRACTION = 0.23
+
+
+@dataclass(frozen=True)
+class FramingBox:
+    """An axis-aligned box in world space that a framing must show.
+
+    Attributes:
+        lo: ``(3,) float64`` minimum corner (x, y, z) in metres.
+        hi: ``(3,) float64`` maximum corner.
+    """
+
+    lo: np.ndarray
+    hi: np.ndarray
+
+    @property
+    def center(self) -> np.ndarray:
+        """``(3,) float64`` middle of the box."""
+        return (self.lo + self.hi) / 2.0
+
+    @property
+    def half_extent(self) -> np.ndarray:
+        """``(3,) float64`` half of the box's size along x, y, z."""
+        return (self.hi - self.lo) / 2.0
+
+
+def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> np.ndarray:
+    """``(4, 4) float64`` view matrix (world → camera; the camera looks down its −Z)."""
+    eye = np.asarray(eye, dtype=np.float64)
+    forward = np.asarray(target, dtype=np.float64) - eye
+    forward /= np.linalg.norm(forward)
+    side = np.cross(forward, np.asarray(up, dtype=np.float64))
+    n = np.linalg.norm(side)
+    if n < 1e-9:
+        # Looking straight along "up": any perpendicular will do; keep +X as screen right.
+        side = np.cross(forward, np.array([0.0, 1.0, 0.0]))
+        n = np.linalg.norm(side)
+    side /= n
+    true_up = np.cross(side, forward)
+    m = np.eye(4)
+    m[0, :3] = side
+    m[1, :3] = true_up
+    m[2, :3] = -forward
+    m[:3, 3] = -m[:3, :3] @ eye
+    return m
+
+
+def perspective(fov_deg: float, aspect: float, near: float, far: float) -> np.ndarray:
+    """``(4, 4) float64`` OpenGL perspective projection (vertical field of view in degrees)."""
+    f = 1.0 / math.tan(math.radians(fov_deg) / 2.0)
+    m = np.zeros((4, 4))
+    m[0, 0] = f / aspect
+    m[1, 1] = f
+    m[2, 2] = (far + near) / (near - far)
+    m[2, 3] = 2.0 * far * near / (near - far)
+    m[3, 2] = -1.0
+    return m
+
+
+@dataclass(frozen=True)
+class Camera:
+    """A perspective camera.
+
+    Attributes:
+        eye: ``(3,) float64`` camera position, metres.
+        target: ``(3,) float64`` the point it looks at.
+        up: ``(3,) float64`` the world direction that appears upward (+Z).
+        fov: vertical field of view, degrees.
+        near, far: clipping distances, metres.
+    """
+
+    eye: np.ndarray
+    target: np.ndarray
+    up: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
+    fov: float = DEFAULT_FOV
+    near: float = 0.05
+    far: float = 50.0
+
+    def __post_init__(self) -> None:
+        for name in ("eye", "target", "up"):
+            v = np.asarray(getattr(self, name), dtype=np.float64)
+            if v.shape != (3,) or not np.all(np.isfinite(v)):
+                raise OptionError(f"camera {name} must be 3 finite numbers, got {v!r}")
+            object.__setattr__(self, name, v)
+        if np.linalg.norm(self.target - self.eye) < 1e-9:
+            raise OptionError("camera eye and target coincide")
+        if not (0.5 <= self.fov <= 170.0):
+            raise OptionError(f"camera field of view {self.fov:g}°: must be between 0.5 and 170")
+        if not (0.0 < self.near < self.far):
+            raise OptionError(f"camera clipping range {self.near:g}..{self.far:g} is empty")
+
+    # -- matrices ---------------------------------------------------------------------------
+    def view_matrix(self) -> np.ndarray:
+        """``(4, 4) float64`` world → camera."""
+        return look_at(self.eye, self.target, self.up)
+
+    def projection_matrix(self, aspect: float) -> np.ndarray:
+        """``(4, 4) float64`` camera → clip space for a picture of ``aspect`` = width / height."""
+        return perspective(self.fov, aspect, self.near, self.far)
+
+    def view_projection(self, aspect: float) -> np.ndarray:
+        """``(4, 4) float64`` world → clip space."""
+        return self.projection_matrix(aspect) @ self.view_matrix()
+
+    @property
+    def distance(self) -> float:
+        """Eye-to-target distance in metres."""
+        return float(np.linalg.norm(self.target - self.eye))
+
+    def project(self, points: np.ndarray, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
+        """Where world points appear in a ``width × height`` picture.
+
+        Args:
+            points: ``(..., 3)`` world positions.
+
+        Returns:
+            ``(pixels, depth)``: ``(..., 2) float64`` pixel coordinates (x to the right, y
+            downward, ``(0, 0)`` the top-left corner of the top-left pixel, so pixel ``(i, j)``
+            covers ``[i, i+1) × [j, j+1)``), and ``(...,) float64`` distance in front of the
+            camera along its viewing axis (negative behind it).
+        """
+        p = np.asarray(points, dtype=np.float64)
+        homo = np.concatenate([p, np.ones(p.shape[:-1] + (1,))], axis=-1)
+        cam = homo @ self.view_matrix().T
+        clip = cam @ self.projection_matrix(width / height).T
+        ndc = clip[..., :2] / clip[..., 3:4]
+        px = np.stack(
+            [(ndc[..., 0] + 1.0) * 0.5 * width, (1.0 - ndc[..., 1]) * 0.5 * height], axis=-1
+        )
+        return px, -cam[..., 2]
+
+    # -- construction -----------------------------------------------------------------------
+    @classmethod
+    def orbit(
+        cls,
+        target: np.ndarray,
+        distance: float,
+        azimuth: float = 0.0,
+        elevation: float = 0.0,
+        *,
+        fov: float = DEFAULT_FOV,
+        depth_range: float = 3.0,
+    ) -> Camera:
+        """A camera ``distance`` metres from ``target`` at ``azimuth``/``elevation`` degrees.
+
+        ``depth_range`` is how far (metres) in front of and behind the target the scene reaches;
+        it sets the clipping planes.
+        """
+        if not (math.isfinite(distance) and distance > 0.0):
+            raise OptionError(f"camera distance {distance:g}: must be a positive number of metres")
+        if not (math.isfinite(azimuth) and math.isfinite(elevation)):
+            raise OptionError("camera azimuth and elevation must be finite")
+        if not (-89.0 <= elevation <= 89.0):
+            raise OptionError(f"camera elevation {elevation:g}°: must be between -89 and 89")
+        az, el = math.radians(azimuth), math.radians(elevation)
+        # Azimuth 0 puts the eye on −Y (in front of the avatar); + turns toward +X (its left).
+        direction = np.array(
+            [math.sin(az) * math.cos(el), -math.cos(az) * math.cos(el), math.sin(el)]
+        )
+        target = np.asarray(target, dtype=np.float64)
+        near = max(0.01, distance - depth_range)
+        far = distance + depth_range
+        return cls(eye=target + distance * direction, target=target, fov=fov, near=near, far=far)
+
+    @classmethod
+    def preset(
+        cls,
+        name: str = "front",
+        model=None,
+        *,
+        aspect: float = 16 / 9,
+        azimuth: float | None = None,
+        elevation: float | None = None,
+        distance: float | None = None,
+        framing: str | None = None,
+        fov: float | None = None,
+    ) -> Camera:
+        """The camera of a preset, framed for ``model``.
+
+        Args:
+            name: one of :data:`PRESETS` (``front``, ``three-quarter-left``,
+                ``three-quarter-right``, ``side``, ``left``, ``right``).
+            model: a :class:`~signtrans.character.model.CoreModel` (its mesh refines the
+                framing and its ``scale`` applies) or a bare
+                :class:`~signtrans.character.model.Skeleton`.
+            aspect: picture width / height the framing must fit.
+            azimuth, elevation: degrees; override the preset's angles.
+            distance: metres from the target; overrides the framing's distance.
+            framing: one of :data:`FRAMINGS`; ``signing`` (default) shows the top of the head to
+                the hips and the reach of the elbows.
+            fov: vertical field of view in degrees.
+
+        Raises:
+            OptionError: an unknown preset or framing, or an unusable angle or distance.
+        """
+        key = (name or "front").strip().lower().replace("_", "-").replace(" ", "-")
+        if key not in PRESETS:
+            raise OptionError(
+                f"unknown camera preset {name!r}; choose one of {', '.join(PRESETS)}"
+            )
+        framing = framing or "signing"
+        if framing not in FRAMINGS:
+            raise OptionError(f"unknown framing {framing!r}; choose one of {', '.join(FRAMINGS)}")
+        if not (math.isfinite(aspect) and aspect > 0):
+            raise OptionError(f"picture aspect {aspect!r} must be positive")
+        fov = DEFAULT_FOV if fov is None else float(fov)
+        if not (0.5 <= fov <= 170.0):
+            raise OptionError(f"camera field of view {fov:g}°: must be between 0.5 and 170")
+        az0, el0 = PRESETS[key]
+        az = az0 if azimuth is None else float(azimuth)
+        el = el0 if elevation is None else float(elevation)
+        if model is None:
+            raise OptionError("a camera preset needs the avatar (model or skeleton) to frame")
+        box = framing_box(model, framing)
+        half = box.half_extent
+        # The box is fitted as seen from the front; other azimuths orbit at the same distance
+        # so that switching presets keeps the avatar's size on screen.
+        tan_half = math.tan(math.radians(fov) / 2.0) * (1.0 - _MARGIN)
+        fit = max(half[2] / tan_half, half[0] / (aspect * tan_half))
+        # The front face of the box is nearer to the camera than its centre.
+        fit += half[1]
+        d = fit if distance is None else float(distance)
+        reach = float(np.linalg.norm(half)) + 2.0
+        return cls.orbit(box.center, d, az, el, fov=fov, depth_range=max(reach, 0.5 * d))
+
+
+# -- framing from the skeleton ---------------------------------------------------------------
+
+
+def _bind_joint_positions(skeleton) -> np.ndarray:
+    """``(n, 3) float64`` each bone's joint (origin) in model space in the rest pose."""
+    from ..character.kinematics import joint_positions
+
+    return np.asarray(joint_positions(skeleton, {}), dtype=np.float64)
+
+
+def _landmarks(skeleton, joints: np.ndarray) -> dict[str, np.ndarray]:
+    index = {name: i for i, name in enumerate(skeleton.names)}
+    out: dict[str, np.ndarray] = {}
+    for name in ("Hlava", "Krk", "Zada", "Panev"):
+        if name in index:
+            out[name] = joints[index[name]]
+    for side in ("L", "P"):
+        for bone in ("Rameno", "Paze", "Predlokti", "Zapesti"):
+            if side + bone in index:
+                out[side + bone] = joints[index[side + bone]]
+    return out
+
+
+def _subtree(skeleton, root: int) -> np.ndarray:
+    parents = np.asarray(skeleton.parents)
+    inside = np.zeros(len(parents), dtype=bool)
+    inside[root] = True
+    # Parents precede children in Cal3D files but not necessarily; iterate to a fixed point.
+    for _ in range(len(parents)):
+        grown = inside | ((parents >= 0) & inside[np.maximum(parents, 0)])
+        if np.array_equal(grown, inside):
+            break
+        inside = grown
+    return inside
+
+
+def _mesh_points(model, bones: np.ndarray | None = None) -> np.ndarray:
+    """Bind-pose vertices (``(v, 3)``), optionally only those dominated by ``bones`` (mask)."""
+    chunks = []
+    for mesh in getattr(model, "meshes", ()):
+        for sub in mesh.submeshes:
+            pos = np.asarray(sub.positions, dtype=np.float64)
+            if bones is not None:
+                ids = np.asarray(sub.influence_bones)
+                w = np.where(ids >= 0, np.asarray(sub.influence_weights, dtype=np.float64), -1.0)
+                if ids.shape[1] == 0:
+                    continue
+                top = ids[np.arange(len(ids)), np.argmax(w, axis=1)]
+                keep = (top >= 0) & bones[np.maximum(top, 0)]
+                pos = pos[keep]
+            chunks.append(pos)
+    return np.concatenate(chunks) if chunks else np.zeros((0, 3))
+
+
+def framing_box(model, framing: str = "signing") -> FramingBox:
+    """The world-space box a framing shows, from the rest joints (and mesh) of ``model``.
+
+    ``model`` is a CoreModel (its mesh locates the top of the head and the full body; its
+    ``scale`` applies) or a Skeleton. Framings: ``signing`` (top of the head to the hips, the
+    elbows' reach sideways), ``face`` (head and shoulders), ``hands`` (chest and belly, where
+    the hands sign), ``full`` (the whole avatar).
+    """
+    if framing not in FRAMINGS:
+        raise OptionError(f"unknown framing {framing!r}; choose one of {', '.join(FRAMINGS)}")
+    skeleton = getattr(model, "skeleton", model)
+    scale = float(getattr(model, "scale", 1.0) or 1.0)
+    joints = _bind_joint_positions(skeleton)
+    mesh_all = _mesh_points(model)
+    marks = _landmarks(skeleton, joints)
+    everything = np.concatenate([joints, mesh_all]) if len(mesh_all) else joints
+    needed = ("Hlava", "LPaze", "PPaze", "LPredlokti", "PPredlokti")
+    if framing == "full" or any(k not in marks for k in needed):
+        # Without the canonical landmarks only the whole avatar can be framed sensibly.
+        lo, hi = everything.min(axis=0), everything.max(axis=0)
+        return _scaled(lo, hi, scale)
+
+    head = marks["Hlava"]
+    hips = marks.get("Panev", marks.get("Zada"))
+    if hips is None or hips[2] >= head[2]:
+        hips = np.array([head[0], head[1], everything[:, 2].min()])
+    head_bones = _subtree(skeleton, skeleton.index("Hlava"))
+    head_mesh = _mesh_points(model, head_bones)
+    if len(head_mesh):
+        head_top = float(head_mesh[:, 2].max())
+        head_lo, head_hi = head_mesh.min(axis=0), head_mesh.max(axis=0)
+    else:
+        head_top = float(head[2] + _HEAD_TOP_FRACTION * (head[2] - hips[2]))
+        r = 0.45 * (head_top - head[2])
+        head_lo = np.array([head[0] - r, head[1] - r, head[2] - r])
+        head_hi = np.array([head[0] + r, head[1] + r, head_top])
+
+    shoulders = [marks[s + "Paze"] for s in "LP"]
+    elbows = [marks[s + "Predlokti"] for s in "LP"]
+    mid_x = float((shoulders[0][0] + shoulders[1][0]) / 2.0)
+    # Elbows' reach: an upper arm raised sideways from the shoulder joint.
+    reach = max(
+        abs(float(s[0]) - mid_x) + float(np.linalg.norm(e - s)) for s, e in zip(shoulders, elbows, strict=True)
+    )
+    shoulder_half = max(abs(float(s[0]) - mid_x) for s in shoulders)
+    shoulder_z = float(np.mean([s[2] for s in shoulders]))
+    depth = np.array([joints[:, 1].min(), joints[:, 1].max()])
+    if len(mesh_all):
+        depth = np.array([mesh_all[:, 1].min(), mesh_all[:, 1].max()])
+
+    if framing == "signing":
+        lo = np.array([mid_x - reach, depth[0], hips[2]])
+        hi = np.array([mid_x + reach, depth[1], head_top])
+    elif framing == "face":
+        neck_z = shoulder_z - 0.1 * (head_top - shoulder_z)
+        half_w = max(shoulder_half, 0.5 * (head_hi[0] - head_lo[0]))
+        lo = np.array([mid_x - half_w, head_lo[1], neck_z])
+        hi = np.array([mid_x + half_w, head_hi[1], head_top])
+    else:  # hands
+        chin_z = float(head_lo[2])
+        lo = np.array([mid_x - reach * 0.8, depth[0], hips[2]])
+        hi = np.array([mid_x + reach * 0.8, depth[1], chin_z])
+    return _scaled(lo, hi, scale)
+
+
+def _scaled(lo: np.ndarray, hi: np.ndarray, scale: float) -> FramingBox:
+    lo, hi = np.asarray(lo, float) * scale, np.asarray(hi, float) * scale
+    return FramingBox(np.minimum(lo, hi), np.maximum(lo, hi))

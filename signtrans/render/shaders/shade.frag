@@ -1,0 +1,77 @@
+#version 330
+// Key + fill + hemispheric ambient light in linear space, soft shadow of the key light by
+// percentage-closer filtering, sRGB encoding on output (the framebuffer is plain RGBA8).
+// SHADOWS is a compile-time switch: software rasterisers run both sides of a uniform branch.
+
+layout(std140) uniform Materials {
+    vec4 mat_diffuse[MAX_MATERIALS];   // linear rgb, a unused
+    vec4 mat_ambient[MAX_MATERIALS];   // linear rgb
+    vec4 mat_specular[MAX_MATERIALS];  // linear rgb, a = shininess
+};
+
+uniform vec3 u_eye;
+uniform vec3 u_key_dir;      // unit, toward the light
+uniform vec3 u_key_color;
+uniform vec3 u_fill_dir;
+uniform vec3 u_fill_color;
+uniform vec3 u_sky_color;    // ambient from above
+uniform vec3 u_ground_color; // ambient from below
+uniform sampler2DShadow u_shadow_map;
+uniform mat4 u_light_view_proj;
+uniform float u_shadow_texel;  // one shadow-map texel in world units (metres)
+
+in vec3 v_world;
+in vec3 v_normal;
+flat in int v_material;
+
+out vec4 f_color;
+
+vec3 to_srgb(vec3 c) {
+    c = clamp(c, 0.0, 1.0);
+    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}
+
+float key_visibility(vec3 n, float n_dot_l) {
+#if !SHADOWS
+    return 1.0;
+#else
+    // Normal offset against acne on surfaces at grazing angles to the light.
+    float offset = u_shadow_texel * (1.5 + 2.0 * (1.0 - n_dot_l));
+    vec4 lp = u_light_view_proj * vec4(v_world + n * offset, 1.0);
+    vec3 s = lp.xyz / lp.w * 0.5 + 0.5;
+    if (any(lessThan(s, vec3(0.0))) || any(greaterThan(s, vec3(1.0)))) return 1.0;
+    vec2 texel = vec2(1.0) / vec2(textureSize(u_shadow_map, 0));
+    float ref = s.z - 0.0015;
+    // Four bilinear comparisons (each a 2x2 PCF in hardware) on a rotated grid: a 4x4 footprint.
+    float v = texture(u_shadow_map, vec3(s.xy + texel * vec2(-1.5, -0.5), ref));
+    v += texture(u_shadow_map, vec3(s.xy + texel * vec2(0.5, -1.5), ref));
+    v += texture(u_shadow_map, vec3(s.xy + texel * vec2(1.5, 0.5), ref));
+    v += texture(u_shadow_map, vec3(s.xy + texel * vec2(-0.5, 1.5), ref));
+    return v * 0.25;
+#endif
+}
+
+void main() {
+    // Normals as the model stores them (Cal3D viewers light one-sided): winding, which the
+    // binary loader may flip, plays no part.
+    vec3 n = normalize(v_normal);
+    vec3 base = mat_diffuse[v_material].rgb;
+    vec3 v = normalize(u_eye - v_world);
+
+    float hemi = 0.5 + 0.5 * n.z;
+    vec3 color = mix(u_ground_color, u_sky_color, hemi) * (base + mat_ambient[v_material].rgb) * 0.5;
+
+    float nk = dot(n, u_key_dir);
+    if (nk > 0.0) {
+        float vis = key_visibility(n, nk);
+        vec3 h = normalize(u_key_dir + v);
+        vec4 spec = mat_specular[v_material];
+        float s = pow(max(dot(n, h), 0.0), max(spec.a, 1.0)) * (spec.a + 8.0) / 25.13;
+        color += vis * nk * u_key_color * (base + spec.rgb * s);
+    }
+    // Wrapped fill light: soft, shadowless, so nothing goes fully black.
+    float nf = max((dot(n, u_fill_dir) + 0.3) / 1.3, 0.0);
+    color += nf * u_fill_color * base;
+
+    f_color = vec4(to_srgb(color), 1.0);
+}

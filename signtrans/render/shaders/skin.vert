@@ -1,0 +1,61 @@
+#version 330
+// Linear blend skinning exactly as Cal3D's CalPhysique (reference/cal3d.md §8): weights as
+// stored (never normalised), rotation-only normals, vertices without influences unchanged.
+// Bone transforms arrive as the three rows of each (3, 4) matrix, so the numpy array uploads
+// without a transpose.
+
+layout(std140) uniform Bones {
+    vec4 bone_rows[3 * MAX_BONES];
+};
+
+uniform mat4 u_view_proj;  // world -> clip (the camera's, or the key light's for shadows)
+uniform float u_scale;     // the cfg's scale, applied after skinning as the Cal3D viewers do
+uniform bool u_skinned;    // false: positions are already posed (CPU-skinned reference)
+
+in vec3 in_position;
+in vec3 in_normal;
+in ivec4 in_bones;
+in vec4 in_weights;
+#if INFLUENCES > 4
+in ivec4 in_bones2;
+in vec4 in_weights2;
+#endif
+in int in_material;
+
+out vec3 v_world;
+out vec3 v_normal;
+flat out int v_material;
+
+void accumulate(int b, float w, vec4 p, vec3 n, inout vec3 pos, inout vec3 nrm) {
+    if (b < 0) return;
+    vec4 r0 = bone_rows[3 * b];
+    vec4 r1 = bone_rows[3 * b + 1];
+    vec4 r2 = bone_rows[3 * b + 2];
+    pos += w * vec3(dot(r0, p), dot(r1, p), dot(r2, p));
+    nrm += w * vec3(dot(r0.xyz, n), dot(r1.xyz, n), dot(r2.xyz, n));
+}
+
+void main() {
+    vec3 pos = in_position;
+    vec3 nrm = in_normal;
+    // Influences are packed valid-first, so slot 0 < 0 means "no influences".
+    if (u_skinned && in_bones.x >= 0) {
+        vec4 p = vec4(in_position, 1.0);
+        pos = vec3(0.0);
+        nrm = vec3(0.0);
+        accumulate(in_bones.x, in_weights.x, p, in_normal, pos, nrm);
+        accumulate(in_bones.y, in_weights.y, p, in_normal, pos, nrm);
+        accumulate(in_bones.z, in_weights.z, p, in_normal, pos, nrm);
+        accumulate(in_bones.w, in_weights.w, p, in_normal, pos, nrm);
+#if INFLUENCES > 4
+        accumulate(in_bones2.x, in_weights2.x, p, in_normal, pos, nrm);
+        accumulate(in_bones2.y, in_weights2.y, p, in_normal, pos, nrm);
+        accumulate(in_bones2.z, in_weights2.z, p, in_normal, pos, nrm);
+        accumulate(in_bones2.w, in_weights2.w, p, in_normal, pos, nrm);
+#endif
+    }
+    v_world = pos * u_scale;
+    v_normal = nrm;
+    v_material = in_material;
+    gl_Position = u_view_proj * vec4(v_world, 1.0);
+}
