@@ -262,7 +262,7 @@ def test_iterable_input_streams_with_whole_text_offsets():
 @given(st.text(alphabet="ab 1.,\n\u00a0„“-:tjč", max_size=60), st.randoms(use_true_random=False))
 def test_chunking_never_changes_tokens(text, rnd):
     cuts = sorted(rnd.sample(range(len(text) + 1), min(len(text) + 1, 4)))
-    pieces = [text[i:j] for i, j in zip([0, *cuts], [*cuts, len(text)])]
+    pieces = [text[i:j] for i, j in zip([0, *cuts], [*cuts, len(text)], strict=True)]
     assert list(tokenize(pieces)) == list(tokenize(text))
 
 
@@ -300,10 +300,11 @@ def test_random_unicode_ten_thousand(text):
 def test_every_pud_sentence_tokenizes(corpus_path):
     analyzer = Analyzer()
     count = 0
-    for text, words in read_conllu(corpus_path):
+    for text, _words in read_conllu(corpus_path):
         tokens = list(analyzer.tokens(text))
-        assert tokens, text
-        assert "".join(t.surface for t in tokens if t.kind != "word" or t.subkind != "abbreviation")
+        covered = {i for t in tokens for i in range(t.start, t.end)}
+        assert all(text[i].isspace() for i in range(len(text)) if i not in covered), text
+        assert all(text[t.start : t.end] == t.surface and t.lemma for t in tokens), text
         count += 1
     assert count == 1000
 

@@ -533,7 +533,7 @@ class Analyzer:
             if " " in token.norm and token.subkind in ("abbreviation", "symbol"):
                 # A multi-word expansion ("atd." → a tak dále) becomes one token per word, all
                 # over the abbreviation's span, so that the lexicon sees ordinary words.
-                for norm, lemma in zip(token.norm.split(" "), token.lemma.split(" ")):
+                for norm, lemma in zip(token.norm.split(" "), token.lemma.split(" "), strict=True):
                     yield Token(token.surface, norm, lemma, "word", token.start, token.end,
                                 sentence, False, None, token.subkind)
             else:

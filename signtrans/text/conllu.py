@@ -86,7 +86,7 @@ def _space_after(misc: str) -> str:
     return "" if "SpaceAfter=No" in misc.split("|") else " "
 
 
-_TECHNICAL_SUFFIX = re.compile(r"(?:_.*|`.*|(?<=[^\W\d_])-\d+|[;:][A-Za-z].*)$")
+_TECHNICAL_SUFFIX = re.compile(r"(?:_.*|`.*|(?<=[^\W\d_]{2})-\d+|[;:][A-Za-z].*)$")
 
 
 def gold_lemma(lemma: str) -> str:
