@@ -33,7 +33,11 @@ def read_bytes(path: str | os.PathLike[str], max_bytes: int = MAX_XML_BYTES) -> 
                 f"file is {size} bytes, more than the limit of {max_bytes}", path=path
             )
         with open(path, "rb") as f:
-            data = f.read(max_bytes + 1)
+            # read(n) allocates n bytes up front: ask for what stat promised, and only a
+            # file that grew (or a device) gets a second, bounded read.
+            data = f.read(size + 1)
+            if len(data) > size:
+                data += f.read(max_bytes + 1 - len(data))
     except FileNotFoundError:
         raise InputFileError("no such file", path=path) from None
     except IsADirectoryError:
