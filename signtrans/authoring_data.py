@@ -71,21 +71,21 @@ FINGER_STATES: dict[str, tuple[float, float, float]] = {
     "b": (45.0, 0.0, 0.0),  # half bent at the knuckle (bent-B, CH)
 }
 
-#: Thumb presets → ((CMC flex, spread, twist), MCP flex, IP flex) in degrees. The thumb's
-#: rest (the avatar's canonical rest) lies beside the index, pointing along it; CMC flexion
-#: brings it across the palm, spread moves it away from the index, twist turns its pad toward
-#: the fingers (opposition).
+#: Thumb presets → ((CMC flex, spread, twist), MCP flex, IP flex) in degrees. The numbers
+#: were solved by forward kinematics on the bundled avatar (thumb tip to a target: the ring
+#: finger's base for "across", the curled middle finger for "front", …, with the thumb kept
+#: clear of the other fingers) and rounded; the contact shapes O, F, D, T tune theirs below.
 THUMB_PRESETS: dict[str, tuple[tuple[float, float, float], float, float]] = {
-    "side": ((0.0, 0.0, 0.0), 0.0, 0.0),  # straight, beside the index (A, B-type rest)
-    "up": ((-5.0, 10.0, 0.0), 0.0, 0.0),  # raised along the radial side (Czech A, thumbs up)
-    "out": ((0.0, 50.0, 0.0), 0.0, 0.0),  # extended and spread (L, Y, 5)
-    "across": ((45.0, -5.0, 30.0), 45.0, 25.0),  # flexed across the palm (B, 4)
-    "front": ((45.0, 5.0, 35.0), 45.0, 35.0),  # across the front of the curled fingers (S, E)
-    "hold": ((50.0, 10.0, 40.0), 50.0, 35.0),  # holding the curled ring and little finger
-    "oppose": ((30.0, 25.0, 60.0), 20.0, 15.0),  # opposed, pad toward the fingertips (O, D)
-    "c": ((10.0, 35.0, 50.0), 10.0, 10.0),  # curved opposite the fingers (C)
-    "tuck": ((55.0, 0.0, 30.0), 50.0, 20.0),  # tucked behind the index (M, N)
-    "wedge": ((30.0, 15.0, 35.0), 10.0, 5.0),  # tip between index and middle (K, P)
+    "side": ((0.0, 0.0, 0.0), 0.0, 0.0),  # straight, beside the index (the rest)
+    "up": ((-12.5, -17.7, 17.3), 8.0, 8.0),  # raised along the radial side (Czech A)
+    "out": ((-30.0, 30.8, 0.0), 0.0, 0.0),  # extended and spread (L, Y, 5)
+    "across": ((-3.5, -20.8, 24.7), 70.0, 62.0),  # tip on the palm at the ring's base (B, 4)
+    "front": ((27.7, 16.1, 70.5), 24.3, 19.3),  # over the curled middle finger (S, 1, I)
+    "hold": ((27.0, 22.7, 36.9), 54.5, 53.7),  # on the curled ring and little finger (U, V)
+    "oppose": ((23.0, -1.0, 0.0), 7.0, 2.0),  # pad toward the fingertips (O, flat-O)
+    "c": ((-5.1, 5.7, -3.6), 41.9, 32.6),  # curved opposite the fingers (C)
+    "tuck": ((-24.2, -10.5, 14.3), 70.0, 80.0),  # tucked under the index (M, N)
+    "wedge": ((6.4, -19.0, 78.4), 4.1, 14.7),  # tip between index and middle (K, P)
 }
 
 
@@ -153,6 +153,9 @@ HANDSHAPES: dict[str, HandshapeSpec] = {
             joins=(("Palec", "Prostrednicek"),)),
     "C": _H("cccc", "c", "fingers and thumb curved into a C"),
     "O": _H("oooo", "oppose", "fingertips meet the thumb tip in a round O",
+            tweaks={"UKazovacekA": (46.0, 0.0, 0.0), "UKazovacekB": (46.0, 0.0, 0.0),
+                    "UKazovacekC": (30.0, 0.0, 0.0), "ProstrednicekA": (42.0, 0.0, 0.0),
+                    "ProstrednicekB": (60.0, 0.0, 0.0), "ProstrednicekC": (40.0, 0.0, 0.0)},
             joins=(("Palec", "UKazovacek"), ("Palec", "Prostrednicek"),
                    ("UKazovacek", "Prostrednicek"), ("Prostrednicek", "Prstenicek"),
                    ("Prstenicek", "Malicek"))),
@@ -165,8 +168,16 @@ HANDSHAPES: dict[str, HandshapeSpec] = {
             joins=(("Palec", "UKazovacek"), ("Palec", "Prostrednicek"),
                    ("Palec", "Prstenicek"))),
     "F": _H("oEEE", "oppose", "thumb and index tips in a ring, the other fingers spread up",
+            tweaks={"PalecA": (17.0, -1.0, 0.0), "PalecB": (6.0, 0.0, 0.0),
+                    "PalecC": (2.0, 0.0, 0.0), "UKazovacekA": (39.0, 0.0, 0.0),
+                    "UKazovacekB": (48.0, 0.0, 0.0), "UKazovacekC": (32.0, 0.0, 0.0)},
             spread=(0, 3, 8, 14), confidence="L", joins=(("Palec", "UKazovacek"),)),
     "D": _H("Eooo", "oppose", "index up, middle, ring and little meet the thumb in a ring",
+            tweaks={"PalecA": (31.0, -6.0, 1.0), "PalecB": (9.0, 0.0, 0.0),
+                    "PalecC": (3.0, 0.0, 0.0), "ProstrednicekA": (46.0, 0.0, 0.0),
+                    "ProstrednicekB": (56.0, 0.0, 0.0), "ProstrednicekC": (37.0, 0.0, 0.0),
+                    "PrstenicekA": (45.0, 0.0, 0.0), "PrstenicekB": (53.0, 0.0, 0.0),
+                    "PrstenicekC": (35.0, 0.0, 0.0)},
             joins=(("Palec", "Prostrednicek"), ("Palec", "Prstenicek"),
                    ("Prostrednicek", "Prstenicek"), ("Prstenicek", "Malicek"))),
     "G": _H("bbCC", "c", "index and middle bent forward, thumb below them (a beak)",
@@ -179,7 +190,9 @@ HANDSHAPES: dict[str, HandshapeSpec] = {
     "N": _H("EECC", "tuck", "index and middle together (pointed down), thumb on the others",
             joins=(("Palec", "Prstenicek"), ("Palec", "Malicek"))),
     "T": _H("BEEE", "oppose", "index bent at the knuckle onto the thumb tip, the rest up",
-            tweaks={"UKazovacekA": (80.0, 0.0, 0.0), "UKazovacekB": (30.0, 0.0, 0.0)},
+            tweaks={"UKazovacekA": (80.0, 0.0, 0.0), "UKazovacekB": (20.0, 0.0, 0.0),
+                    "PalecA": (17.0, 10.0, -1.0), "PalecB": (11.0, 0.0, 0.0),
+                    "PalecC": (5.0, 0.0, 0.0)},
             confidence="M", joins=(("Palec", "UKazovacek"),)),
     "X": _H("Elll", "front", "index up, the other fingers loosely curled (Czech X)",
             confidence="M", joins=(("Palec", "Prostrednicek"),)),
@@ -373,6 +386,8 @@ SITE_BASE: dict[str, tuple[float, float, float]] = {
     "stomach": (0.04, 0.02, 0.0),
 }
 DEFAULT_BASE = (0.0, 0.015, 0.0)
+#: A two-handed sign in front of the body keeps each hand at least this far from the midline.
+MIN_HALF_GAP = 0.035
 
 _DIRS = ("in", "out", "fwd", "back", "up", "down")
 
@@ -579,12 +594,18 @@ def _sign_file(row: SignRow) -> str:
     steps = MOVEMENTS[row.movement]
     hands = ("P",) if row.hands == 1 else ("P", "L")
     base = SITE_BASE.get(row.site, DEFAULT_BASE)
+    shift = 0.0
+    if row.hands == 2 and row.site in ("neutral", "chest", "stomach"):
+        # Both hands mirror about the midline: keep the palms apart through the movement.
+        closest = min(base[0] + row.offset[0] + p[0] for p, _ in steps)
+        shift = max(0.0, MIN_HALF_GAP - closest)
     keys = []
     for i, (point, ms) in enumerate(steps):
         first, last = i == 0, i == len(steps) - 1
         body = []
         for hand in hands:
             rel = tuple(b + o + p for b, o, p in zip(base, row.offset, point, strict=True))
+            rel = (rel[0] + shift, rel[1], rel[2])
             palm = row.palm[1] if last and not first else row.palm[0]
             fingers = row.fingers[1] if last and not first else row.fingers[0]
             if first or (last and row.shape[1] != row.shape[0]):

@@ -3,20 +3,20 @@
 <keyframes gloss="AMERICKÝ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="neutral" offset="-0.07 -0.05 0" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.05 0" palm="forward" fingers="up"/>
     <handshape hand="L" name="5"/>
-    <place hand="L" location="neutral" offset="0.07 -0.05 0" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.075 -0.05 0" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.11 -0.09 0" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.11 -0.09 0" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.115 -0.09 0" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.115 -0.09 0" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.07 -0.13 0" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.07 -0.13 0" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.13 0" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.075 -0.13 0" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="neutral" offset="-0.03 -0.09 0" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.03 -0.09 0" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.09 0" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.035 -0.09 0" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

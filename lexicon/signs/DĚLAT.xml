@@ -3,20 +3,20 @@
 <keyframes gloss="DĚLAT" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="S"/>
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="left" fingers="forward"/>
     <handshape hand="L" name="S"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="neutral" offset="-0.07 -0.05 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.07 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.075 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="neutral" offset="-0.07 -0.05 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.07 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.075 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
 </keyframes>

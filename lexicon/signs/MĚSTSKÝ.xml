@@ -3,20 +3,20 @@
 <keyframes gloss="MĚSTSKÝ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="neutral" offset="-0.05 -0.05 0.04" palm="left" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.05 0.04" palm="left" fingers="up"/>
     <handshape hand="L" name="B"/>
-    <place hand="L" location="neutral" offset="0.05 -0.05 0.04" palm="right" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.075 -0.05 0.04" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.09 -0.09 0.04" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.09 -0.09 0.04" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.115 -0.09 0.04" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.115 -0.09 0.04" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.05 -0.13 0.04" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.05 -0.13 0.04" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.13 0.04" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.075 -0.13 0.04" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="neutral" offset="-0.01 -0.09 0.04" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.01 -0.09 0.04" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.09 0.04" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.035 -0.09 0.04" palm="right" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="NOVÝ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="bent-B"/>
-    <place hand="P" location="neutral" offset="-0.11 -0.05 0" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.115 -0.05 0" palm="up" fingers="forward"/>
     <handshape hand="L" name="bent-B"/>
-    <place hand="L" location="neutral" offset="0.11 -0.05 0" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.115 -0.05 0" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="up" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="up" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,20 +3,16 @@
 <keyframes gloss="PŘÍBĚH" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="neutral" offset="-0.07 -0.05 0.035" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.07 -0.05 0" palm="left" fingers="forward"/>
     <handshape hand="L" name="C"/>
-    <place hand="L" location="neutral" offset="0.07 -0.05 0.035" palm="right" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.07 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
-  <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.105 -0.05 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.105 -0.05 0" palm="right" fingers="forward"/>
+  <keyframe time="180">
+    <place hand="P" location="neutral" offset="-0.07 -0.12 0.05" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.07 -0.12 0.05" palm="right" fingers="forward"/>
   </keyframe>
-  <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.07 -0.05 -0.035" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.07 -0.05 -0.035" palm="right" fingers="forward"/>
-  </keyframe>
-  <keyframe time="150" hold="200">
-    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="right" fingers="forward"/>
+  <keyframe time="180" hold="200">
+    <place hand="P" location="neutral" offset="-0.07 -0.18 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.07 -0.18 0" palm="right" fingers="forward"/>
   </keyframe>
 </keyframes>

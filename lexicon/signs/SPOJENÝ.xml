@@ -3,12 +3,12 @@
 <keyframes gloss="SPOJENÝ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="F"/>
-    <place hand="P" location="neutral" offset="-0.15 -0.05 0" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.155 -0.05 0" palm="forward" fingers="up"/>
     <handshape hand="L" name="F"/>
-    <place hand="L" location="neutral" offset="0.15 -0.05 0" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.155 -0.05 0" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

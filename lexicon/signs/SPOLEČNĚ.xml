@@ -3,12 +3,12 @@
 <keyframes gloss="SPOLEČNĚ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="A"/>
-    <place hand="P" location="neutral" offset="-0.15 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.155 -0.05 0" palm="left" fingers="forward"/>
     <handshape hand="L" name="A"/>
-    <place hand="L" location="neutral" offset="0.15 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.155 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
 </keyframes>

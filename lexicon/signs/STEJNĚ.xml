@@ -3,12 +3,12 @@
 <keyframes gloss="STEJNĚ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="neutral" offset="-0.15 -0.05 0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.155 -0.05 0" palm="down" fingers="forward"/>
     <handshape hand="L" name="1"/>
-    <place hand="L" location="neutral" offset="0.15 -0.05 0" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.155 -0.05 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,20 +3,20 @@
 <keyframes gloss="STOLETÍ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="S"/>
-    <place hand="P" location="neutral" offset="-0.04 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.05 0" palm="left" fingers="forward"/>
     <handshape hand="L" name="S"/>
-    <place hand="L" location="neutral" offset="0.04 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.075 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.08 -0.09 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.08 -0.09 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.115 -0.09 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.115 -0.09 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.04 -0.13 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.04 -0.13 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.13 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.075 -0.13 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="neutral" offset="0 -0.09 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0 -0.09 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.09 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.09 0" palm="right" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="TÉMĚŘ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="neutral" offset="-0.11 -0.05 0" palm="back" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.115 -0.05 0" palm="back" fingers="up"/>
     <handshape hand="L" name="B"/>
-    <place hand="L" location="neutral" offset="0.11 -0.05 0" palm="back" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.115 -0.05 0" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="back" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="back" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="back" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,20 +3,20 @@
 <keyframes gloss="ZATÍMCO" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="neutral" offset="-0.07 -0.05 0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.05 0" palm="down" fingers="forward"/>
     <handshape hand="L" name="1"/>
-    <place hand="L" location="neutral" offset="0.07 -0.05 0" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.075 -0.05 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.11 -0.09 0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.11 -0.09 0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.115 -0.09 0" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.115 -0.09 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="neutral" offset="-0.07 -0.13 0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.07 -0.13 0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.075 -0.13 0" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.075 -0.13 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="neutral" offset="-0.03 -0.09 0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.03 -0.09 0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.09 0" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.09 0" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

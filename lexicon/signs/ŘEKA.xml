@@ -3,16 +3,16 @@
 <keyframes gloss="ŘEKA" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="left" fingers="forward"/>
     <handshape hand="L" name="B"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="180">
-    <place hand="P" location="neutral" offset="-0.11 -0.05 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.11 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.115 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.115 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="180" hold="200">
-    <place hand="P" location="neutral" offset="-0.03 -0.05 0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.03 -0.05 0" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.035 -0.05 0" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.035 -0.05 0" palm="right" fingers="forward"/>
   </keyframe>
 </keyframes>
