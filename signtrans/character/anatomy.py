@@ -38,7 +38,42 @@ __all__ = ["AXIS_SIGNS", "axis_signs", "anatomical_rotation", "mirror_rotation",
 #: (spread sign, twist sign) for right-side and midline bones, by bone name without its side
 #: prefix. The avatar's rest frames fix Z = X × Y, so whether +Z is abduction depends on the
 #: limb; these signs are checked against forward kinematics in tests/test_anatomy.py.
-AXIS_SIGNS: dict[str, tuple[float, float]] = {}
+#:
+#: Derivation (right side, rest frames of ``models/anna/README.md``): the trunk and head have
+#: X to the avatar's left, Y up, Z forward, so +Z tilts them to the avatar's right and +Y turns
+#: the face to its left; the arm has X to the right, Y down, Z forward, so +Z swings it toward
+#: the midline (adduction) and +Y turns its front outward (external rotation, supination); the
+#: hand and fingers have X radial, Y distal, Z out of the palm, so +Z moves them ulnarly; the
+#: thumb's +Z moves it toward the back of the hand. Each sign below turns that into the
+#: anatomical sense.
+AXIS_SIGNS: dict[str, tuple[float, float]] = {
+    # Midline: positive spread bends to the avatar's left, positive twist turns to its left.
+    "Panev": (-1.0, 1.0),
+    "Zada": (-1.0, 1.0),
+    "Krk": (-1.0, 1.0),
+    "Hlava": (-1.0, 1.0),
+    # Face: flexion opens the jaw, closes a lid, raises a brow; spread moves the chin toward
+    # the avatar's right (the jaw) and is unused for lids and brows.
+    "Celist": (1.0, 1.0),
+    "Vicko": (1.0, 1.0),
+    "Oboci": (1.0, 1.0),
+    # Shoulder girdle: flexion = protraction, spread = elevation (a shrug), twist rolls the
+    # front of the shoulder down.
+    "Rameno": (-1.0, -1.0),
+    # Arm: spread = abduction (sideways away from the body), twist = internal rotation of the
+    # upper arm and pronation of the forearm.
+    "Paze": (-1.0, -1.0),
+    "Predlokti": (-1.0, -1.0),
+    # Wrist: spread = radial deviation (anatomical abduction), twist = pronation.
+    "Zapesti": (-1.0, -1.0),
+    # Fingers: spread away from the middle finger (the middle finger itself toward the
+    # thumb); twist in the sense of pronation. Thumb: spread = palmar abduction.
+    "Palec": (-1.0, -1.0),
+    "UKazovacek": (-1.0, -1.0),
+    "Prostrednicek": (-1.0, -1.0),
+    "Prstenicek": (1.0, -1.0),
+    "Malicek": (1.0, -1.0),
+}
 
 
 def axis_signs(bone: str) -> tuple[float, float]:

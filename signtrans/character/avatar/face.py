@@ -1,0 +1,279 @@
+"""Anna's head: skull and face surface, eyes, lids, brows, nose, lips, mouth, ears, hair.
+
+The head surface is a deformed ellipsoid (a jaw taper, a flatter face, eye sockets, a mouth
+opening); the features are separate small meshes placed on it. The jaw, the upper lids and
+the brows are weighted to their bones (``Celist``, ``L/PVicko``, ``L/POboci``) so that
+mouthing, blinks and brow raises move them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .geometry import Part, rigid, smoothstep, tube
+from .skeleton import BoneSpec
+
+__all__ = ["build_face", "HEAD_CENTRE", "MOUTH_Z"]
+
+HEAD_CENTRE = np.array([0.0, 0.006, 1.592])
+HEAD_AXES = np.array([0.0745, 0.0975, 0.113])
+MOUTH_Z = 1.5085
+EYE_RADIUS = 0.0118
+
+
+def _sphere_grid(n_rings: int, n_around: int, axis: np.ndarray, a_hint: np.ndarray):
+    """Unit-sphere points ``(n_rings + 2, n_around, 3)`` from the −axis pole to the +axis pole
+    (pole rings collapsed), with their frame (A, B, T = axis) right-handed."""
+    t = axis / np.linalg.norm(axis)
+    a = a_hint - np.dot(a_hint, t) * t
+    a /= np.linalg.norm(a)
+    b = np.cross(t, a)
+    theta = np.linspace(np.pi, 0.0, n_rings + 2)  # angle from +axis
+    phi = 2.0 * np.pi * np.arange(n_around) / n_around
+    st, ct = np.sin(theta)[:, None, None], np.cos(theta)[:, None, None]
+    ring = np.cos(phi)[:, None] * a + np.sin(phi)[:, None] * b
+    return st * ring[None] + ct * t, theta
+
+
+def _grid_part(material: str, pts: np.ndarray) -> Part:
+    m, n = pts.shape[:2]
+    idx = np.arange(m * n).reshape(m, n)
+    i0, i1 = idx[:-1], np.roll(idx, -1, axis=1)[:-1]
+    j0, j1 = idx[1:], np.roll(idx, -1, axis=1)[1:]
+    faces = np.concatenate([np.stack([i0, i1, j1], -1).reshape(-1, 3),
+                            np.stack([i0, j1, j0], -1).reshape(-1, 3)])
+    p = pts.reshape(-1, 3)
+    area = np.linalg.norm(np.cross(p[faces[:, 1]] - p[faces[:, 0]],
+                                   p[faces[:, 2]] - p[faces[:, 0]]), axis=1)
+    return Part(material, p, faces[area > 1e-14])
+
+
+def _gauss(x, z, cx, cz, sx, sz):
+    return np.exp(-(((x - cx) / sx) ** 2) - ((z - cz) / sz) ** 2)
+
+
+def head_surface(unit: np.ndarray) -> np.ndarray:
+    """Map unit-sphere directions ``(..., 3)`` to points of the head surface."""
+    u = np.asarray(unit, float)
+    X, Y, Z = u[..., 0], u[..., 1], u[..., 2]
+    low = np.clip(-Z, 0.0, 1.0)
+    x = HEAD_AXES[0] * X * (1.0 - 0.34 * low ** 1.5) * (1.0 + 0.04 * np.exp(-((Z + 0.2) / 0.3) ** 2))
+    front = Y < 0
+    back_taper = 1.0 - 0.42 * low ** 1.3
+    y_scale = np.where(front, 0.93 * (1.0 - 0.05 * np.clip(Z - 0.2, 0, 1)), back_taper)
+    y = HEAD_AXES[1] * Y * y_scale
+    # the chin comes forward a little and the face below the nose is a gentle muzzle
+    z = HEAD_AXES[2] * Z * np.where(Z < 0, 1.03, 1.0)
+    p = np.stack([x, y, z], -1) + HEAD_CENTRE
+    px, pz = p[..., 0], p[..., 2]
+    fr = smoothstep(-Y / 0.5)
+    muzzle = 0.0055 * _gauss(px, pz, 0.0, MOUTH_Z + 0.002, 0.026, 0.022)
+    chin = 0.004 * _gauss(px, pz, 0.0, 1.482, 0.018, 0.012)
+    socket = sum(0.0095 * _gauss(px, pz, ex, 1.583, 0.0155, 0.0105) for ex in (-0.0315, 0.0315))
+    cheek = sum(0.003 * _gauss(px, pz, ex, 1.548, 0.02, 0.02) for ex in (-0.045, 0.045))
+    p[..., 1] += fr * (-muzzle - chin + socket - cheek)
+    return p
+
+
+def _surface_y(head: np.ndarray, x: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """The front-most y of the head surface at points ``(x, z)`` (inverse-distance average)."""
+    front = head[head[:, 1] < -0.03]
+    out = np.zeros(len(x))
+    for i, (xi, zi) in enumerate(zip(x, z, strict=True)):
+        d2 = (front[:, 0] - xi) ** 2 + (front[:, 2] - zi) ** 2
+        k = np.argsort(d2)[:4]
+        w = 1.0 / (np.sqrt(d2[k]) + 1e-5)
+        out[i] = np.sum(w * front[k, 1]) / np.sum(w)
+    return out
+
+
+def _curve_tube(material: str, pts: np.ndarray, up: np.ndarray, r_up: np.ndarray,
+                r_out: np.ndarray, n_around: int) -> Part:
+    """A tube along a polyline whose rings are ellipses (``r_up`` along ``up``)."""
+    tangents = np.gradient(pts, axis=0)
+    tangents /= np.linalg.norm(tangents, axis=1, keepdims=True)
+    frames = np.zeros((len(pts), 3, 3))
+    for i, t in enumerate(tangents):
+        a = up - np.dot(up, t) * t
+        a /= np.linalg.norm(a)
+        frames[i] = np.stack([a, np.cross(t, a), t], axis=1)
+    return tube(material, pts, frames, np.stack([r_up, r_out], -1), n_around)
+
+
+def _jaw_share(p: np.ndarray) -> np.ndarray:
+    """How much of a face vertex the jaw carries: the lower face in front of the hinge."""
+    below = smoothstep((MOUTH_Z - 0.002 - p[:, 2]) / 0.010)
+    ahead = smoothstep((0.010 - p[:, 1]) / 0.045)
+    return below * ahead
+
+
+def _weight_head(part: Part, share: np.ndarray) -> Part:
+    part.bones[:, :] = ""
+    part.weights[:, :] = 0.0
+    part.bones[:, 0] = "Hlava"
+    part.weights[:, 0] = 1.0 - share
+    jaw = share > 1e-4
+    part.bones[jaw, 1] = "Celist"
+    part.weights[jaw, 1] = share[jaw]
+    # wholly jaw: one influence
+    whole = share > 1.0 - 1e-4
+    part.bones[whole, 0] = "Celist"
+    part.weights[whole, 0] = 1.0
+    part.bones[whole, 1] = ""
+    part.weights[whole, 1] = 0.0
+    return part
+
+
+def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
+    """The head's parts as ``(part, mirror)``: ``mirror`` parts are the right-side feature
+    whose left twin the caller makes."""
+    out: list[tuple[Part, bool]] = []
+    up = np.array([0.0, 0.0, 1.0])
+    fwd = np.array([0.0, -1.0, 0.0])
+    xaxis = np.array([1.0, 0.0, 0.0])
+
+    # --- skull and face skin, with a mouth opening
+    unit, _ = _sphere_grid(54, 72, up, xaxis)
+    head_pts = head_surface(unit)
+    head = _grid_part("skin", head_pts)
+    p = head.positions
+    c = p[head.faces].mean(axis=1)
+    mouth = ((c[:, 0] / 0.0215) ** 2 + ((c[:, 2] - MOUTH_Z) / 0.0032) ** 2 < 1.0) & \
+        (c[:, 1] < -0.06)
+    head.faces = head.faces[~mouth]
+    out.append((_weight_head(head, _jaw_share(p)), False))
+    surface = head.positions
+
+    # --- mouth: a dark cavity behind the opening, lips around it
+    cav_unit, _ = _sphere_grid(10, 24, up, xaxis)
+    cav = cav_unit * np.array([0.021, 0.010, 0.009]) + np.array([0.0, -0.068, MOUTH_Z - 0.002])
+    cavity = _grid_part("mouth", cav)
+    out.append((_weight_head(cavity, smoothstep((MOUTH_Z - cavity.positions[:, 2]) / 0.008)),
+                False))
+    xs = np.linspace(-0.0255, 0.0255, 23)
+    for lower in (False, True):
+        bulge = np.sqrt(np.clip(1.0 - (xs / 0.0265) ** 2, 0.0, 1.0))
+        if lower:
+            zc = MOUTH_Z - 0.0042 - 0.0018 * bulge
+            r_up = 0.0001 + 0.0042 * bulge
+            r_out = 0.0001 + 0.0044 * bulge
+        else:
+            cupid = 0.0009 * np.exp(-((np.abs(xs) - 0.006) / 0.004) ** 2)
+            zc = MOUTH_Z + 0.0035 + 0.0012 * bulge + cupid
+            r_up = 0.0001 + 0.0036 * bulge
+            r_out = 0.0001 + 0.0036 * bulge
+        yc = _surface_y(surface, xs, zc) + 0.0018 * bulge
+        lip = _curve_tube("lips", np.stack([xs, yc, zc], -1), up, r_up, r_out, 14)
+        share = (1.0 - 0.5 * smoothstep((np.abs(lip.positions[:, 0]) - 0.012) / 0.013)) \
+            if lower else np.zeros(len(lip.positions))
+        out.append((_weight_head(lip, share), False))
+
+    # --- nose: a ridge from the bridge to the tip, wings at its base
+    s = np.linspace(0.0, 1.0, 16)
+    zc = 1.588 - 0.050 * s
+    yc = _surface_y(surface, np.zeros_like(s), zc) - (0.001 + 0.0135 * s ** 1.6)
+    r_w = 0.0050 + 0.0080 * s ** 2
+    r_d = 0.006 + 0.005 * s
+    cap = np.array([0.6, 0.3, 0.0])
+    centres = np.stack([np.zeros(19), np.concatenate([yc, yc[-1] + 0.004 * np.array([1, 2, 3])]),
+                        np.concatenate([zc, zc[-1] - np.array([0.003, 0.005, 0.006])])], -1)
+    frames = np.zeros((19, 3, 3))
+    for i in range(19):
+        t = np.array([0.0, -0.35, -1.0])
+        t /= np.linalg.norm(t)
+        a = xaxis
+        frames[i] = np.stack([a, np.cross(t, a), t], axis=1)
+    radii = np.stack([np.concatenate([r_w, r_w[-1] * cap]), np.concatenate([r_d, r_d[-1] * cap])], -1)
+    out.append((rigid(tube("skin", centres, frames, radii, 20), "Hlava"), False))
+    for sx in (-1.0, 1.0):  # nostril wings
+        wing_unit, _ = _sphere_grid(8, 16, up, xaxis)
+        wing = wing_unit * np.array([0.0065, 0.0075, 0.0058]) + \
+            np.array([sx * 0.0105, yc[-1] + 0.0085, zc[-1] + 0.0015])
+        out.append((rigid(_grid_part("skin", wing), "Hlava"), False))
+
+    # --- eyes (right side; mirrored by the caller): white, iris, pupil on one sphere
+    eye = spec["PVicko"].joint
+    eye_unit, theta = _sphere_grid(22, 32, fwd, xaxis)
+    eye_pts = eye + EYE_RADIUS * eye_unit
+    ball = _grid_part("eye", eye_pts)
+    ring = np.repeat(np.arange(len(theta)), 32)
+    ang = np.degrees(theta)[ring]
+    fang = ang[ball.faces].max(axis=1)
+    for material, lo, hi in (("eye", 34.0, 181.0), ("iris", 13.0, 34.0), ("pupil", -1.0, 13.0)):
+        keep = (fang > lo) & (fang <= hi)
+        piece = Part(material, ball.positions.copy(), ball.faces[keep])
+        out.append((rigid(piece, "Hlava"), True))
+
+    # --- lids: upper lid (moves with PVicko), lower lid (fixed), lash line
+    for lid_bone, r, lo, hi in (("PVicko", EYE_RADIUS + 0.0011, 0.0, 71.0),
+                                (None, EYE_RADIUS + 0.0009, 114.0, 180.0)):
+        th_new = np.radians(np.linspace(lo, hi, 14))
+        phi = 2.0 * np.pi * np.arange(32) / 32
+        ring_dir = np.cos(phi)[:, None] * xaxis + np.sin(phi)[:, None] * np.cross(up, xaxis)
+        pts = np.sin(th_new)[:, None, None] * ring_dir[None] + np.cos(th_new)[:, None, None] * up
+        # rings ordered upward, so that the faces point out of the eye
+        lid = _grid_part("skin", eye + r * pts[::-1])
+        out.append((rigid(lid, lid_bone or "Hlava"), True))
+        # the lid margin: a thin dark line of lashes along the visible edge
+        edge_th = np.radians(hi if lo == 0.0 else lo)
+        psi = np.radians(np.linspace(-80.0, 80.0, 17))
+        edge_dir = np.sin(psi)[:, None] * xaxis + np.cos(psi)[:, None] * fwd
+        edge = eye + (r + 0.0002) * (np.sin(edge_th) * edge_dir + np.cos(edge_th) * up)
+        rr = np.full(len(psi), 0.00075 if lo == 0.0 else 0.0004)
+        rr[[0, -1]] = 0.0
+        lash = _curve_tube("brows", edge, fwd, rr, rr, 6)
+        out.append((rigid(lash, lid_bone or "Hlava"), True))
+
+    # --- brow (right side)
+    bx = np.linspace(-0.0135, -0.052, 14)
+    t = (bx - bx[0]) / (bx[-1] - bx[0])
+    bz = 1.6015 + 0.0055 * np.sin(np.pi * np.clip(t * 0.9 + 0.05, 0, 1)) - 0.003 * t
+    by = _surface_y(surface, bx, bz) - 0.0012
+    r_up = 0.0018 * (1.0 - 0.55 * t) + 0.0006
+    r_up[[0, -1]] *= 0.5
+    brow = _curve_tube("brows", np.stack([bx, by, bz], -1), up, r_up, 0.0012 + 0 * r_up, 8)
+    out.append((rigid(brow, "POboci"), True))
+
+    # --- ear (right side): a flattened, slightly cupped shell tilted back
+    ear_unit, _ = _sphere_grid(12, 24, np.array([-1.0, 0.0, 0.0]), up)
+    ear = ear_unit * np.array([0.0075, 0.0165, 0.0285])
+    tilt = np.radians(12.0)
+    rot = np.array([[1, 0, 0], [0, np.cos(tilt), -np.sin(tilt)], [0, np.sin(tilt), np.cos(tilt)]])
+    ear = ear @ rot.T + np.array([-0.0745, 0.010, 1.577])
+    out.append((rigid(_grid_part("skin", ear), "Hlava"), True))
+
+    # --- hair: a shell over the skull from the hairline up, and a bun at the back
+    _X, Y, Z = unit[..., 0], unit[..., 1], unit[..., 2]
+    az_front = smoothstep(-Y / 0.9)
+    az_back = smoothstep(Y / 0.9)
+    line = 0.44 * az_front + 0.08 * (1 - az_front - az_back) - 0.45 * az_back
+    depth = smoothstep((Z - line) / 0.22)
+    normals = _grid_normals(head_pts)
+    # below the hairline the shell dips under the skin, so the line itself is the smooth
+    # intersection of two surfaces rather than a row of cut faces
+    lift = -0.003 + 0.0045 * smoothstep((Z - line + 0.03) / 0.05) + 0.010 * depth \
+        + 0.006 * depth * az_back
+    hair_pts = head_pts + normals * lift[..., None]
+    hair = _grid_part("hair", hair_pts)
+    keep = (Z.ravel() - line.ravel() > -0.06)[hair.faces].all(axis=1)
+    hair.faces = hair.faces[keep]
+    out.append((rigid(hair, "Hlava"), False))
+    bun_unit, _ = _sphere_grid(14, 28, np.array([0.0, 1.0, 0.3]), xaxis)
+    bun = bun_unit * np.array([0.036, 0.030, 0.034]) + np.array([0.0, 0.104, 1.612])
+    out.append((rigid(_grid_part("hair", bun), "Hlava"), False))
+    return out
+
+
+def _grid_normals(pts: np.ndarray) -> np.ndarray:
+    """Outward unit normals of a ring grid ``(m, n, 3)`` by central differences."""
+    du = np.roll(pts, -1, axis=1) - np.roll(pts, 1, axis=1)
+    dv = np.gradient(pts, axis=0)
+    n = np.cross(du, dv)
+    length = np.linalg.norm(n, axis=-1, keepdims=True)
+    n = np.where(length > 1e-12, n / np.maximum(length, 1e-300), 0.0)
+    # poles: straight out from the centre
+    radial = pts - HEAD_CENTRE
+    radial /= np.linalg.norm(radial, axis=-1, keepdims=True)
+    n = np.where(length > 1e-12, n, radial)
+    flip = np.sum(n * radial, axis=-1, keepdims=True) < 0
+    return np.where(flip, -n, n)
