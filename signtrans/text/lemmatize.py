@@ -164,28 +164,34 @@ class LemmaIndex(Mapping[str, str]):
     """A read-only form → lemma mapping over a memory-mapped index file (or its bytes).
 
     Layout: magic, byte-order tag, ``n`` (uint32), ``n + 1`` record end offsets (uint32), then
-    the records ``key \\0 value`` sorted by the UTF-8 bytes of the key.
+    the records ``key \\0 value`` sorted by the UTF-8 bytes of the key. A look-up is a binary
+    search; the keys met on the first levels of the search are the same for every word, so
+    they are remembered.
     """
 
-    __slots__ = ("_buffer", "_offsets", "_data", "_count", "_mmap", "source")
+    __slots__ = ("_buffer", "_view", "_offsets", "_base", "_count", "_mmap", "_seen", "source")
 
-    def __init__(self, buffer: bytes | memoryview, source: str = "<memory>") -> None:
+    #: How many levels of the binary search keep their keys in memory (at most 2**levels keys).
+    REMEMBERED_LEVELS = 11
+
+    def __init__(self, buffer, source: str = "<memory>") -> None:
         self.source = source
         self._mmap = None
         tag = b"LE\0\0" if sys.byteorder == "little" else b"BE\0\0"
-        view = memoryview(buffer)
-        if bytes(view[: len(_MAGIC)]) != _MAGIC or bytes(view[8:12]) != tag:
+        if len(buffer) < _HEADER or buffer[: len(_MAGIC)] != _MAGIC or buffer[8:12] != tag:
             raise ValueError(f"{source}: not a lemma index for this machine")
-        count = view[12:16].cast("I")[0]
+        count = int.from_bytes(buffer[12:16], sys.byteorder)
         table_end = _HEADER + 4 * (count + 1)
-        if len(view) < table_end:
+        if len(buffer) < table_end:
             raise ValueError(f"{source}: truncated lemma index")
-        self._offsets = view[_HEADER:table_end].cast("I")
-        self._data = view[table_end:]
-        if len(self._data) != self._offsets[count]:
+        self._view = memoryview(buffer)
+        self._offsets = self._view[_HEADER:table_end].cast("I")
+        if len(buffer) - table_end != self._offsets[count]:
             raise ValueError(f"{source}: truncated lemma index")
+        self._base = table_end
         self._count = count
         self._buffer = buffer
+        self._seen: dict[int, bytes] = {}
 
     @classmethod
     def open(cls, path: Path) -> LemmaIndex:
@@ -197,35 +203,44 @@ class LemmaIndex(Mapping[str, str]):
         import mmap
 
         with open(path, "rb") as handle:
-            mapped = mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ)
-        index = cls(mapped, source=os.fspath(path))
+            try:
+                mapped = mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ)
+            except ValueError:  # an empty file cannot be mapped
+                raise ValueError(f"{path}: empty lemma index") from None
+        try:
+            index = cls(mapped, source=os.fspath(path))
+        except ValueError:
+            mapped.close()
+            raise
         index._mmap = mapped
         return index
 
-    def _key(self, i: int) -> bytes:
-        start = self._offsets[i]
-        end = self._offsets[i + 1]
-        record = self._data[start:end]
-        return bytes(record[: bytes(record).index(0)])
+    def _record(self, i: int) -> bytes:
+        return self._buffer[self._base + self._offsets[i] : self._base + self._offsets[i + 1]]
 
     def get_bytes(self, key: bytes) -> bytes | None:
         """The lemma stored for ``key`` (UTF-8), or ``None``."""
-        offsets, data = self._offsets, self._data
+        if b"\0" in key:
+            return None
+        buffer, offsets, base, seen = self._buffer, self._offsets, self._base, self._seen
         low, high = 0, self._count
-        probe = key + b"\0"
-        width = len(probe)
+        depth = 0
         while low < high:
             middle = (low + high) >> 1
-            start = offsets[middle]
-            # Comparing key+NUL against the record prefix orders exactly as comparing keys, since
-            # no key contains NUL and NUL sorts below every other byte.
-            head = bytes(data[start : min(start + width, offsets[middle + 1])])
-            if head == probe:
-                return bytes(data[start + width : offsets[middle + 1]])
-            if head < probe:
+            probe = seen.get(middle)
+            if probe is None:
+                record = buffer[base + offsets[middle] : base + offsets[middle + 1]]
+                probe = record[: record.index(0)]
+                if depth < self.REMEMBERED_LEVELS:
+                    seen[middle] = probe
+            if probe == key:
+                start = base + offsets[middle] + len(probe) + 1
+                return buffer[start : base + offsets[middle + 1]]
+            if probe < key:
                 low = middle + 1
             else:
                 high = middle
+            depth += 1
         return None
 
     def get(self, key: str, default=None):  # type: ignore[override]
@@ -243,7 +258,8 @@ class LemmaIndex(Mapping[str, str]):
 
     def __iter__(self) -> Iterator[str]:
         for i in range(self._count):
-            yield self._key(i).decode("utf-8", "surrogatepass")
+            record = self._record(i)
+            yield record[: record.index(0)].decode("utf-8", "surrogatepass")
 
     def __len__(self) -> int:
         return self._count
@@ -251,7 +267,7 @@ class LemmaIndex(Mapping[str, str]):
     def close(self) -> None:
         """Release the memory map (the index is unusable afterwards)."""
         self._offsets.release()
-        self._data.release()
+        self._view.release()
         if self._mmap is not None:
             self._mmap.close()
             self._mmap = None

@@ -1,0 +1,152 @@
+"""Text-stage figures: index build, cold look-up, PUD throughput, lemma accuracy, 10 MB stream.
+
+Run directly (``python3 benchmarks/bench_text.py``) or through ``benchmarks/run.py``. Cold
+figures are separate processes, each the median of several runs; the index is built into a
+temporary cache directory so that the user's cache is neither used nor disturbed.
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+CORPUS = ROOT.parent / "shared" / "corpus" / "cs_pud-ud-test.conllu"
+
+_COLD = """
+import time
+t = time.perf_counter()
+from signtrans.text import tokenize
+tokens = list(tokenize("Jedu do Jihlavy"))
+assert [x.lemma for x in tokens] == ["jet", "do", "Jihlava"], tokens
+print(time.perf_counter() - t)
+"""
+
+_COLD_MEMORY = """
+import time
+t = time.perf_counter()
+from signtrans.text import Analyzer, OverridingLemmatizer, SimplemmaLemmatizer
+analyzer = Analyzer(OverridingLemmatizer(SimplemmaLemmatizer(False)))
+tokens = list(analyzer.tokens("Jedu do Jihlavy"))
+assert [x.lemma for x in tokens] == ["jet", "do", "Jihlava"], tokens
+print(time.perf_counter() - t)
+"""
+
+_STREAM = """
+import random, resource, sys, time
+from signtrans.text import read_conllu, tokenize
+texts = [t for t, _ in read_conllu(sys.argv[1])]
+rnd = random.Random(1)
+def lines():
+    size = 0
+    while size < 10_000_000:
+        line = rnd.choice(texts) + "\\n"
+        size += len(line.encode())
+        yield line
+def peak_mib():
+    # VmHWM starts afresh at exec; ru_maxrss would include the parent's peak before the fork.
+    try:
+        with open("/proc/self/status") as status:
+            for line in status:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+before = peak_mib()
+t = time.perf_counter()
+count = sum(1 for _ in tokenize(lines()))
+print(count, time.perf_counter() - t, before, peak_mib())
+"""
+
+
+def _run(code: str, env: dict[str, str], *args: str) -> str:
+    out = subprocess.run([sys.executable, "-c", code, *args], env=env, cwd=ROOT, check=True,
+                         capture_output=True, text=True)
+    return out.stdout.strip()
+
+
+def _wall(code: str, env: dict[str, str], runs: int = 7) -> tuple[float, float]:
+    """Median whole-process wall time and median in-process time of ``code``."""
+    walls, inner = [], []
+    for _ in range(runs):
+        t = time.perf_counter()
+        inner.append(float(_run(code, env)))
+        walls.append(time.perf_counter() - t)
+    return statistics.median(walls), statistics.median(inner)
+
+
+def main() -> None:
+    sys.path.insert(0, str(ROOT))
+    from signtrans.text import (
+        Analyzer,
+        OverridingLemmatizer,
+        SimplemmaLemmatizer,
+        lemma_accuracy,
+        read_conllu,
+    )
+    from signtrans.text.lemmatize import build_index, index_path
+
+    with tempfile.TemporaryDirectory() as cache:
+        env = {**os.environ, "XDG_CACHE_HOME": cache, "PYTHONPATH": str(ROOT)}
+        target = index_path(Path(cache) / "signtrans")
+        t = time.perf_counter()
+        build_index(target)
+        build = time.perf_counter() - t
+        print(f"index build (decode simplemma cs, sort, write):  {build:.2f} s, "
+              f"{target.stat().st_size / 2**20:.1f} MiB")
+
+        empty = statistics.median(
+            _timed([sys.executable, "-c", "pass"], env) for _ in range(7))
+        wall, inner = _wall(_COLD, env)
+        print(f"cold process, tokenize+lemmatise 'Jedu do Jihlavy' (index): "
+              f"{wall * 1000:.0f} ms wall ({inner * 1000:.0f} ms after interpreter start; "
+              f"bare interpreter {empty * 1000:.0f} ms)")
+        wall_mem, inner_mem = _wall(_COLD_MEMORY, env, runs=3)
+        print(f"cold process, same with simplemma's in-memory dictionary: "
+              f"{wall_mem * 1000:.0f} ms wall ({inner_mem * 1000:.0f} ms in process)")
+
+        if not CORPUS.exists():
+            print(f"corpus not found at {CORPUS}: skipping the PUD figures")
+            return
+        texts = [text for text, _ in read_conllu(CORPUS)]
+        lemmatizer = SimplemmaLemmatizer(Path(cache) / "signtrans")
+        analyzer = Analyzer(OverridingLemmatizer(lemmatizer))
+        list(analyzer.tokens("Jedu do Jihlavy"))  # start-up: open the index
+        t = time.perf_counter()
+        count = sum(len(list(analyzer.tokens(text))) for text in texts)
+        first = time.perf_counter() - t
+        t = time.perf_counter()
+        sum(len(list(analyzer.tokens(text))) for text in texts)
+        second = time.perf_counter() - t
+        print(f"PUD, 1000 sentences, {count} tokens, tokenise+lemmatise after start-up: "
+              f"{first * 1000:.0f} ms first pass, {second * 1000:.0f} ms with the word cache warm")
+
+        plain = lemma_accuracy(CORPUS, lemmatizer.lemma)
+        fixed = lemma_accuracy(CORPUS, OverridingLemmatizer(lemmatizer).lemma)
+        initial = lemma_accuracy(CORPUS, OverridingLemmatizer(lemmatizer).lemma,
+                                 initial_lower=True)
+        print(f"lemma accuracy on PUD ({plain.total} words, punctuation excluded): "
+              f"simplemma {plain.ratio:.2%}, with overrides {fixed.ratio:.2%} "
+              f"(+{fixed.correct - plain.correct} words), with overrides and sentence-initial "
+              f"lower-casing as the Analyzer does {initial.ratio:.2%}  [bar: >= 93.9 %]")
+
+        tokens, seconds, before, peak = _run(_STREAM, env, str(CORPUS)).split()
+        print(f"10 MB text streamed line by line: {int(tokens)} tokens in {float(seconds):.1f} s, "
+              f"peak RSS {float(peak):.0f} MiB (before: {float(before):.0f} MiB)  "
+              f"[bar: < 300 MB]")
+
+
+def _timed(command: list[str], env: dict[str, str]) -> float:
+    t = time.perf_counter()
+    subprocess.run(command, env=env, check=True)
+    return time.perf_counter() - t
+
+
+if __name__ == "__main__":
+    main()
