@@ -1,0 +1,295 @@
+"""The sequencer: timing policy, holds, pauses, speed, cues, and the timeline's invariants."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from motion_support import clip, flex, keyframe, pause, place, sign, synthetic_skeleton
+
+from signtrans import rotation
+from signtrans.errors import KeyframeError, OptionError
+from signtrans.lexicon.plan import PlanItem
+from signtrans.motion import DEFAULT_POLICY, Timeline, TransitionPolicy, frame_count
+from signtrans.motion.interpolate import angular_speed, quat_log
+
+SK = synthetic_skeleton()
+N = len(SK)
+I = {name: i for i, name in enumerate(SK.names)}
+P = DEFAULT_POLICY
+
+
+def _small(name="A", bone="PUKazovacekA", deg=20.0, time_ms=300, hold_ms=0):
+    return clip(name, keyframe(0, **{bone: flex(bone, deg)}),
+                keyframe(time_ms, hold_ms, **{bone: flex(bone, deg + 10)}))
+
+
+def _same(a, b, atol=1e-12):
+    return np.allclose(np.abs(np.sum(a * b, axis=-1)), 1.0, rtol=0, atol=atol)
+
+
+def test_rest_at_both_ends_and_the_policy_durations():
+    tl = Timeline.build([(sign("A", "a"), [_small()])], SK)
+    expected = P.lead_in + P.from_rest + 0.3 + P.sign_hold + P.to_rest + P.lead_out
+    assert tl.duration == pytest.approx(expected)
+    assert _same(tl.pose_at(0.0), rotation.identity(N))
+    assert _same(tl.pose_at(tl.duration), rotation.identity(N))
+    assert _same(tl.pose_at(P.lead_in), rotation.identity(N))
+    first = P.lead_in + P.from_rest
+    assert _same(tl.pose_at(first)[I["PUKazovacekA"]], flex("PUKazovacekA", 20))
+    assert _same(tl.pose_at(first + 0.3)[I["PUKazovacekA"]], flex("PUKazovacekA", 30))
+
+
+def test_transitions_between_signs_letters_and_after_pauses():
+    word = PlanItem("J-A", "fingerspelled", (0, 1), "ja", "ja", ("J", "A"))
+    items = [(sign("A", "a"), [_small()]), (word, [_small("J"), _small("A")]),
+             (pause(","), []), (sign("B", "b", 2), [_small("B")])]
+    tl = Timeline.build(items, SK)
+    one = 0.3 + P.sign_hold
+    letter = 0.3 + P.letter_hold
+    expected = (P.lead_in + P.from_rest + one + P.between_signs + letter + P.between_letters
+                + letter + P.pauses[","] + P.after_pause + one + P.to_rest + P.lead_out)
+    assert tl.duration == pytest.approx(expected)
+    assert [c.text for c in tl.glosses] == ["A", "J-A", ",", "B"]
+    assert [c.text for c in tl.clip_cues] == ["A", "J", "A", "B"]
+
+
+def test_speed_scales_everything():
+    items = [(sign("A", "a"), [_small()]), (pause("."), []), (sign("B", "b"), [_small("B")])]
+    slow = Timeline.build(items, SK)
+    fast = Timeline.build(items, SK, speed=2.0)
+    assert fast.duration == pytest.approx(slow.duration / 2)
+    assert np.allclose(fast.times, slow.times / 2)
+
+
+def test_dropped_and_skipped_take_no_time_and_their_words_join_the_next_cue():
+    items = [(sign("JET", "Jedu"), [_small()]),
+             (PlanItem("do", "dropped", (1, 2), "do", "do"), []),
+             (sign("JIHLAVA", "Jihlavy", 2), [_small("J")]),
+             (pause(".", 3), [])]
+    with_drop = Timeline.build(items, SK)
+    without = Timeline.build([items[0], items[2], items[3]], SK)
+    assert with_drop.duration == pytest.approx(without.duration)
+    assert [c.text for c in with_drop.words] == ["Jedu", "do Jihlavy."]
+    w = with_drop.words
+    assert 0 < w[0].start < w[0].end <= w[1].start < w[1].end < with_drop.duration
+    assert w[1].kind == "sign"
+    assert with_drop.glosses[-1].kind == "pause"
+
+
+def test_omitted_bones_hold_their_value():
+    c = clip("X", keyframe(0, PUKazovacekA=flex("PUKazovacekA", 40)),
+             keyframe(300, PMalicekA=flex("PMalicekA", 50)),
+             keyframe(300, PUKazovacekA=flex("PUKazovacekA", 10)))
+    tl = Timeline.build([(sign("X", "x"), [c])], SK)
+    keys = [k for k in tl.keys if k.role == "keyframe"]
+    at = tl.pose_at(tl.times[keys[1].key])
+    assert _same(at[I["PUKazovacekA"]], flex("PUKazovacekA", 40))
+    at = tl.pose_at(tl.times[keys[2].key])
+    assert _same(at[I["PMalicekA"]], flex("PMalicekA", 50))
+    assert _same(at[I["PUKazovacekA"]], flex("PUKazovacekA", 10))
+
+
+def test_holds_and_zero_time_keyframes():
+    c = clip("H", keyframe(0, PUKazovacekA=flex("PUKazovacekA", 40)),
+             keyframe(0, 250, PUKazovacekA=flex("PUKazovacekA", 40)),
+             keyframe(0, PUKazovacekA=flex("PUKazovacekA", 45)))
+    tl = Timeline.build([(sign("H", "h"), [c])], SK)
+    refs = [k for k in tl.keys if k.item == 0]
+    # keyframes 0 and 1 are the same pose at the same time: one key; then its 250 ms hold;
+    # keyframe 2 changes the pose at "time 0": it gets the policy's minimum segment, or more
+    assert refs[0].key == refs[1].key
+    hold = [k for k in refs if k.role == "hold" and k.keyframe == 1][0]
+    assert tl.times[hold.key] - tl.times[refs[0].key] == pytest.approx(0.25)
+    step = tl.times[refs[-2].key] - tl.times[hold.key]
+    assert step >= P.min_segment - 1e-12
+    speed = angular_speed(tl.sample(500), 1 / 500).max()
+    assert speed <= P.max_speed * 1.001
+
+
+def test_frame_count_and_sample_grid():
+    tl = Timeline.build([(sign("A", "a"), [_small()])], SK)
+    for fps in (25, 30, 24.5):
+        poses = tl.sample(fps)
+        assert poses.shape == (math.floor(tl.duration * fps + 1e-9) + 1, N, 4)
+        assert tl.frame_count(fps) == len(poses)
+        for i in (0, 7, len(poses) - 1):
+            assert np.array_equal(poses[i], tl.pose_at(i / fps))
+    assert frame_count(2.0, 25) == 51
+    with pytest.raises(OptionError):
+        tl.sample(0)
+
+
+def test_empty_plan_is_rest():
+    tl = Timeline.build([], SK)
+    assert tl.duration == pytest.approx(P.lead_in + P.lead_out)
+    assert _same(tl.sample(25), rotation.identity(N)[None])
+    assert tl.words == [] and tl.glosses == []
+    only_pause = Timeline.build([(pause("."), [])], SK)
+    assert only_pause.duration == pytest.approx(P.lead_in + P.pauses["."] + P.lead_out)
+
+
+def test_errors_name_the_file_line_and_item():
+    bad = clip("Z", keyframe(0, NeniKost=rotation.IDENTITY))
+    with pytest.raises(KeyframeError, match=r"signs/Z.xml.*NeniKost"):
+        Timeline.build([(sign("Z", "z"), [bad])], SK)
+    odd = clip("E", keyframe(0, ease="bouncy", PUKazovacekA=rotation.IDENTITY))
+    with pytest.raises(KeyframeError, match="easing"):
+        Timeline.build([(sign("E", "e"), [odd])], SK)
+    for speed in (0, -1, float("nan"), "fast"):
+        with pytest.raises(OptionError):
+            Timeline.build([], SK, speed=speed)
+    with pytest.raises(OptionError):
+        TransitionPolicy(between_signs=-0.1)
+    site = clip("S", keyframe(0, placements=[
+        __import__("signtrans.lexicon.keyframes", fromlist=["HandPlacement"]).HandPlacement(
+            "P", "chin", np.zeros(3))]))
+    with pytest.raises(KeyframeError, match="chin"):
+        Timeline.build([(sign("S", "s"), [site])], SK)
+    with pytest.raises(KeyframeError, match="no body site 'chin'"):
+        Timeline.build([(sign("S", "s"), [site])], SK, sites={"nose": np.zeros(3)})
+
+
+def test_easing_shapes_the_way_into_a_key():
+    bone = "PPredlokti"
+
+    def build(ease):
+        c = clip("E", keyframe(0, **{bone: flex(bone, 10)}),
+                 keyframe(400, ease=ease, **{bone: flex(bone, 90)}),
+                 keyframe(400, **{bone: flex(bone, 100)}))
+        return Timeline.build([(sign("E", "e"), [c])], SK)
+
+    def speed_at(tl, key, side):
+        t = tl.times[key] + side * 1e-4
+        return angular_speed(tl.poses_at(np.array([t, t + 1e-5]))[:, I[bone]], 1e-5)[0]
+
+    smooth, linear, ease_out = build(None), build("linear"), build("out")
+    k = [r.key for r in smooth.keys if r.role == "keyframe"][1]
+    assert speed_at(smooth, k, -1) > 0.5
+    assert speed_at(ease_out, k, -1) < 0.05  # comes to rest at the key
+    seg = linear.times[k - 1], linear.times[k]
+    mids = np.linspace(seg[0] + 0.05, seg[1] - 0.05, 5)
+    sp = angular_speed(linear.poses_at(np.stack([mids, mids + 1e-5]))[..., I[bone], :], 1e-5)[0]
+    assert np.allclose(sp, sp[0], rtol=1e-3)  # constant angular speed
+
+
+# ----------------------------------------------------------------------------- properties
+ARM_AND_FINGERS = ["Zada", "Hlava", "PPaze", "PPredlokti", "PZapesti", "PUKazovacekA",
+                   "PUKazovacekB", "LPaze", "PPalecA"]
+unit_q = st.lists(st.floats(-1, 1, allow_nan=False), min_size=4, max_size=4).filter(
+    lambda v: np.linalg.norm(v) > 0.3).map(lambda v: np.array(v) / np.linalg.norm(v))
+
+
+@st.composite
+def plans(draw):
+    items = []
+    for i in range(draw(st.integers(1, 3))):
+        if draw(st.integers(0, 4)) == 0:
+            items.append((pause(draw(st.sampled_from([".", ",", "?"])), i), []))
+            continue
+        clips = []
+        for j in range(draw(st.integers(1, 2))):
+            kfs = []
+            for _ in range(draw(st.integers(1, 4))):
+                bones = draw(st.lists(st.sampled_from(ARM_AND_FINGERS), min_size=1, max_size=3,
+                                      unique=True))
+                kfs.append(keyframe(draw(st.sampled_from([0, 50, 150, 400])),
+                                    draw(st.sampled_from([0, 0, 100])),
+                                    **{b: draw(unit_q) for b in bones}))
+            clips.append(clip(f"C{i}{j}", *kfs))
+        kind = draw(st.sampled_from(["sign", "fingerspelled"]))
+        items.append((sign(f"G{i}", f"w{i}", i, kind, [c.name for c in clips]), clips))
+    return items
+
+
+def _expected_keyframe_poses(items):
+    """Every keyframe's full pose, walked independently: omitted bones hold."""
+    pose = rotation.identity(N)
+    out = {}
+    for ii, (_, clips) in enumerate(items):
+        for ci, c in enumerate(clips):
+            for ki, kf in enumerate(c.keyframes):
+                for b, q in kf.rotations.items():
+                    pose[I[b]] = q
+                out[(ii, ci, ki)] = pose.copy()
+    return out
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(plans(), st.sampled_from([1.0, 1.5]))
+def test_timeline_properties(items, speed):
+    tl = Timeline.build(items, SK, speed=speed)
+    # 1. unit quaternions everywhere
+    fine = np.linspace(0, tl.duration, 1500)
+    poses = tl.poses_at(fine)
+    assert np.allclose(np.linalg.norm(poses, axis=-1), 1.0, atol=1e-12)
+    # 2. exactly through every keyframe pose at its time
+    expected = _expected_keyframe_poses(items)
+    for ref in tl.keys:
+        if ref.role == "keyframe":
+            got = tl.pose_at(tl.times[ref.key])
+            assert _same(got, expected[(ref.item, ref.clip, ref.keyframe)], atol=1e-12)
+    # 3. no joint faster than the policy's maximum (times the speed factor)
+    fps = 400.0
+    sampled = tl.sample(fps)
+    assert angular_speed(sampled, 1 / fps).max() <= P.max_speed * speed * 1.001
+    # 4. angular velocity continuous at every key
+    h = 1e-5
+    for t in tl.times[1:-1]:
+        q = tl.poses_at(np.array([t - 3 * h, t - 2 * h, t + 2 * h, t + 3 * h]))
+        left = 2 * quat_log(rotation.multiply(rotation.conjugate(q[0]), q[1])) / h
+        right = 2 * quat_log(rotation.multiply(rotation.conjugate(q[2]), q[3])) / h
+        assert np.allclose(left, right, atol=0.05 + 0.02 * np.abs(left).max())
+    # 5. rest at both ends
+    assert _same(poses[0], rotation.identity(N)) and _same(poses[-1], rotation.identity(N))
+
+
+def test_left_handed_mirrors_every_pose():
+    from signtrans.motion.mirror import mirror_poses
+
+    c = clip("M", keyframe(0, PPaze=flex("PPaze", 60, 20, 10), Zada=flex("Zada", 10, 5, 5)),
+             keyframe(300, PPredlokti=flex("PPredlokti", 80)))
+    right = Timeline.build([(sign("M", "m"), [c])], SK)
+    left = Timeline.build([(sign("M", "m"), [c])], SK, left_handed=True)
+    assert np.allclose(left.times, right.times)
+    t = np.linspace(0, right.duration, 50)
+    assert _same(left.poses_at(t), mirror_poses(right.poses_at(t), SK))
+    assert left.left_handed and not right.left_handed
+
+
+def test_hand_placement_reaches_the_target():
+    from signtrans.character.kinematics import joint_positions
+
+    target = np.array([-0.1, -0.3, 1.2])
+    c = clip("P", keyframe(0, placements=[place("P", target, palm=(0, -1, 0))]))
+    tl = Timeline.build([(sign("P", "p"), [c])], SK)
+    k = [r.key for r in tl.keys if r.role == "keyframe"][0]
+    wrist = joint_positions(SK, tl.pose_at(tl.times[k]))[I["PZapesti"]]
+    assert np.linalg.norm(wrist - target) < 1e-9
+    # with sites given by name
+    tl2 = Timeline.build([(sign("P", "p"), [c])], SK, sites={"chest": target})
+    assert tl2.duration == pytest.approx(tl.duration)
+
+
+def _circle_timeline():
+    centre = np.array([-0.12, -0.35, 1.15])
+    radius = 0.08
+    pts = [centre + radius * np.array([np.cos(a), 0.0, np.sin(a)]) for a in np.arange(5) * np.pi / 2]
+    c = clip("KRUH", *[keyframe(250, placements=[place("P", p)]) for p in pts])
+    return Timeline.build([(sign("KRUH", "kruh"), [c])], SK), centre, radius
+
+
+def test_four_keyframe_circle_of_the_hand_is_round():
+    from signtrans.character.kinematics import joint_positions
+
+    tl, centre, radius = _circle_timeline()
+    keys = [r.key for r in tl.keys if r.role == "keyframe"]
+    t = np.linspace(tl.times[keys[0]], tl.times[keys[-1]], 400)
+    wrist = joint_positions(SK, tl.poses_at(t))[:, I["PZapesti"]]
+    d = wrist - centre
+    r = np.linalg.norm(d[:, [0, 2]], axis=1)
+    assert r.min() > 0.9 * radius and r.max() < 1.1 * radius
+    assert np.abs(d[:, 1]).max() < 0.1 * radius  # and in its plane
