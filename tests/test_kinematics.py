@@ -236,3 +236,40 @@ def test_chain_animation_frames_vectorised():
     for i in (0, 13, 30):
         np.testing.assert_allclose(batch[i], kinematics.animation_transforms(anim, SK, ts[i]),
                                    atol=1e-15)
+
+
+def test_mixer_weights_are_relative(tmp_path):  # surprise 12
+    sk = skeleton(tmp_path)
+    anim = two_key_animation()
+    _, full = kinematics.sample_animation(anim, sk, 1.0)
+    for w in (0.1, 1.0, 5.0):
+        _, q = kinematics.mix_animations(sk, cycles=[(anim, w, 1.0)])
+        np.testing.assert_allclose(q, full, atol=1e-12)  # the full pose, not w of it
+    _, q = kinematics.mix_animations(sk, cycles=[(anim, 0.3, 0.0), (anim, 0.3, 1.0)])
+    np.testing.assert_allclose(angle_z(q[1]), 45, atol=1e-9)  # equal weights: halfway
+    np.testing.assert_array_equal(q[0], sk.rotation[0])  # untouched bones keep the skeleton
+
+
+def test_mixer_actions_have_priority_over_cycles(tmp_path):
+    sk = skeleton(tmp_path)
+    anim = two_key_animation()
+    # action w=0.5 (90°) plus cycle w=1 (0°) gives a 50/50 slerp
+    _, q = kinematics.mix_animations(sk, cycles=[(anim, 1.0, 0.0)], actions=[(anim, 0.5, 1.0)])
+    np.testing.assert_allclose(angle_z(q[1]), 45, atol=1e-9)
+    # a full-weight action leaves nothing for the cycles
+    _, q = kinematics.mix_animations(sk, cycles=[(anim, 1.0, 0.0)], actions=[(anim, 1.0, 1.0)])
+    np.testing.assert_allclose(angle_z(q[1]), 90, atol=1e-9)
+
+
+def test_mixer_with_three_animations_is_order_dependent_like_cal3d(tmp_path):
+    sk = skeleton(tmp_path)
+    def one_key(axis):
+        q = rotation.from_axis_angle(np.array([axis]), np.array([np.pi / 2]))
+        return Animation("k", 1.0, (Track(1, np.zeros(1), np.zeros((1, 3)), q),))
+
+    parts = [(one_key([1, 0, 0]), 1.0, 0.0), (one_key([0, 1, 0]), 1.0, 0.0),
+             (one_key([0, 0, 1]), 1.0, 0.0)]
+    _, a = kinematics.mix_animations(sk, cycles=parts)
+    _, b = kinematics.mix_animations(sk, cycles=parts[::-1])
+    assert np.isfinite(a).all() and np.isfinite(b).all()
+    assert rotation.angle_between(a[1], b[1]) > 1e-6

@@ -38,6 +38,7 @@ __all__ = [
     "sample_cycle",
     "loop_closed",
     "animation_transforms",
+    "mix_animations",
     "reachable",
 ]
 
@@ -315,3 +316,62 @@ def animation_transforms(animation: Animation, skeleton: Skeleton, t) -> np.ndar
     """Skinning transforms ``(..., n, 3, 4)`` of the animation at ``t`` (no wrapping)."""
     rel_t, rel_q = sample_animation(animation, skeleton, t)
     return skinning_transforms(skeleton, *absolute_transforms(skeleton, rel_t, rel_q))
+
+
+def mix_animations(
+    skeleton: Skeleton,
+    cycles=(),
+    actions=(),
+) -> tuple[np.ndarray, np.ndarray]:
+    """Blend several animations per bone as ``CalMixer::updateSkeleton`` does (reference §7).
+
+    Args:
+        cycles, actions: ``(animation, weight, t)`` triples: the effective weight (after any
+            fade in/out) and the time at which each animation's tracks are evaluated (for a
+            cycle, the caller's wrapped clock; see :func:`sample_cycle`).
+
+    Weights are relative to each other, not to the bind pose: per bone the first contribution
+    is taken as is and each later one blended in with factor ``w / (accumulated + w)`` (lerp
+    for translations, Cal3D's slerp for rotations), so one animation at any weight > 0 gives
+    its full pose and three or more are order-dependent, as in Cal3D. Actions are blended and
+    locked first; cycles then fill only the remaining ``1 − w_actions``. Bones no track
+    touches keep the skeleton's relative transform.
+
+    Returns:
+        ``rel_translation (n, 3)`` and ``rel_rotation (n, 4)``, for :func:`absolute_transforms`.
+    """
+    n = len(skeleton)
+    locked = np.zeros(n)
+    out_t = np.array(skeleton.translation, dtype=np.float64)
+    out_q = np.array(skeleton.rotation, dtype=np.float64)
+    for group in (actions, cycles):
+        acc = np.zeros(n)
+        grp_t = np.zeros((n, 3))
+        grp_q = rotation.identity(n)
+        for animation, weight, t in group:
+            t = np.asarray(float(t))
+            for k, track in enumerate(animation.tracks):
+                b = track.bone
+                if not 0 <= b < n:
+                    raise ModelError(f"BONEID {b} is out of range (the skeleton has {n} "
+                                     "bones)", animation.name, None, f"TRACK {k}")
+                tr, q = _track_state(np.asarray(track.times), np.asarray(track.translations),
+                                     np.asarray(track.rotations), t)
+                if acc[b] == 0.0:  # CalBone::blendState: the first state is copied
+                    grp_t[b], grp_q[b], acc[b] = tr, q, weight
+                else:
+                    f = weight / (acc[b] + weight)
+                    grp_t[b] = grp_t[b] + f * (tr - grp_t[b])
+                    grp_q[b] = _blend(grp_q[b], q, np.asarray(f))
+                    acc[b] += weight
+        # CalBone::lockState: clamp to what earlier groups left, then blend into the result
+        acc = np.minimum(acc, 1.0 - locked)
+        for b in np.nonzero(acc > 0.0)[0]:
+            if locked[b] == 0.0:
+                out_t[b], out_q[b], locked[b] = grp_t[b], grp_q[b], acc[b]
+            else:
+                f = acc[b] / (locked[b] + acc[b])
+                out_t[b] = out_t[b] + f * (grp_t[b] - out_t[b])
+                out_q[b] = _blend(out_q[b], grp_q[b], np.asarray(f))
+                locked[b] += acc[b]
+    return out_t, out_q
