@@ -338,30 +338,38 @@ def test_10k_random_unicode_strings(lex, text):
     _unicode_plan(lex, text)
 
 
+_STREAM_10MB = """
+import resource, sys
+from signtrans.lexicon import Lexicon, Planner
+from signtrans.text.conllu import read_conllu
+try:
+    from signtrans.text import tokenize
+except ImportError:
+    from signtrans.text.analyzer import tokenize
+sample = "\\n".join(text for text, _ in read_conllu(sys.argv[1])) + "\\n"
+repeats = 10 * 1024 * 1024 // len(sample.encode()) + 1
+def chunks():  # the text as a stream of pieces, never one 10 MB string
+    for _ in range(repeats):
+        yield sample
+planner = Planner(Lexicon.load(sys.argv[2]), analyzer=tokenize)
+list(planner.plan(sample[:2000]))
+before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+n = sum(1 for _ in planner.plan_tokens(tokenize(chunks())))
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(repeats * len(sample.encode()), n, before * 1024, peak * 1024)
+"""
+
+
 @pytest.mark.slow
-def test_10mb_text_streams_in_bounded_memory(lex, corpus_path):
-    import tracemalloc
+def test_10mb_text_streams_in_bounded_memory(corpus_path):
+    """A 10 MB text, fed as a stream of pieces, plans with a peak RSS under 300 MB."""
+    import subprocess
+    import sys
 
-    from signtrans.text.conllu import read_conllu
-
-    tokenize = real_tokenize()
-    sample = "\n".join(text for text, _ in read_conllu(corpus_path)) + "\n"
-    repeats = 10 * 1024 * 1024 // len(sample.encode()) + 1
-
-    def chunks():  # the text as a stream of pieces, never one 10 MB string
-        for _ in range(repeats):
-            yield sample
-
-    planner = Planner(lex, analyzer=tokenize)
-    list(planner.plan(sample[:2000]))  # warm the lemmatiser's data outside the measurement
-    tracemalloc.start()
-    try:
-        n = 0
-        for _item in planner.plan_tokens(tokenize(chunks())):
-            n += 1
-        peak = tracemalloc.get_traced_memory()[1]
-    finally:
-        tracemalloc.stop()
-    assert repeats * len(sample.encode()) >= 10 * 1024 * 1024
-    assert n > 1_000_000
-    assert peak < 300 * 1024 * 1024, f"peak {peak / 2**20:.0f} MiB"
+    real_tokenize()
+    proc = subprocess.run([sys.executable, "-c", _STREAM_10MB, str(corpus_path), str(LEXICON)],
+                          capture_output=True, text=True, timeout=900, check=False)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    size, items, before, peak = map(int, proc.stdout.split())
+    assert size >= 10 * 1024 * 1024 and items > 1_000_000
+    assert peak < 300 * 1024 * 1024, f"peak RSS {peak / 2**20:.0f} MiB"

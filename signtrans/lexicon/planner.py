@@ -206,9 +206,11 @@ class Planner:
             note = "; ".join(s.notes)
             items.append(PlanItem("-".join(s.letters), "fingerspelled", span, tok.surface,
                                   tok.lemma, s.clips, note=note, sentence=tok.sentence))
-        if s.skipped:
-            what = "cannot be fingerspelled" if s.clips else "cannot be signed or fingerspelled"
-            items.append(self._skipped(tok, span, "".join(s.skipped), what))
+        if s.skipped and s.clips:
+            items.append(self._skipped(tok, span, "".join(s.skipped), "cannot be fingerspelled"))
+        elif s.skipped:  # nothing spellable: report the word as written
+            items.append(self._skipped(tok, span, tok.surface or form,
+                                       "cannot be signed or fingerspelled"))
         if not items:  # only separators (a lone hyphen or apostrophe): still accounted for
             items.append(PlanItem(tok.surface, "skipped", span, tok.surface, tok.lemma,
                                   note="no letters to spell", sentence=tok.sentence))
