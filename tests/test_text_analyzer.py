@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import random
-
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -315,23 +313,35 @@ def test_pud_sentences_stay_mostly_single(corpus_path):
     assert split <= 5
 
 
+_STREAM_10MB = """
+import random, sys
+from signtrans.text import read_conllu, tokenize
+texts = [t for t, _ in read_conllu(sys.argv[1])]
+rnd = random.Random(5)
+def lines():
+    size = 0
+    while size < 10_000_000:
+        line = rnd.choice(texts) + "\\n"
+        size += len(line.encode())
+        yield line
+count = sum(1 for _ in tokenize(lines()))
+peak = next(int(l.split()[1]) for l in open("/proc/self/status") if l.startswith("VmHWM:"))
+print(count, peak * 1024)
+"""
+
+
 @pytest.mark.slow
 def test_ten_megabytes_stream_in_bounded_memory(corpus_path):
-    import tracemalloc
+    import subprocess
+    import sys
+    from pathlib import Path
 
-    texts = [text for text, _ in read_conllu(corpus_path)]
-    rnd = random.Random(5)
-
-    def lines():
-        size = 0
-        while size < 10_000_000:
-            line = rnd.choice(texts) + "\n"
-            size += len(line.encode())
-            yield line
-
-    tracemalloc.start()
-    count = sum(1 for _ in tokenize(lines()))
-    _current, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
+    if not Path("/proc/self/status").exists():
+        pytest.skip("peak memory is read from /proc (Linux)")
+    # A fresh process: its high-water mark is the tokenizer's, not the test runner's.
+    root = Path(__file__).resolve().parent.parent
+    out = subprocess.run([sys.executable, "-c", _STREAM_10MB, str(corpus_path)], cwd=root,
+                         capture_output=True, text=True, check=True, timeout=600)
+    count, peak = map(int, out.stdout.split())
     assert count > 1_000_000
     assert peak < 300 * 2**20
