@@ -40,6 +40,9 @@ __all__ = [
     "contact_sheet",
     "pose_command",
     "preview_command",
+    "resolve_handshapes",
+    "sheet_entries",
+    "SHEET_GROUPS",
 ]
 
 #: The digits in the order of the hand tables: thumb, index, middle, ring, little.
@@ -155,3 +158,511 @@ def finger_states(geometry: HandGeometry) -> str:
         else:
             out.append("c")
     return "".join(out)
+
+
+# --------------------------------------------------------------------------- the pose tool
+
+
+def _angles_rotation(bone: str, flex: float, spread: float, twist: float) -> np.ndarray:
+    from .character.anatomy import anatomical_rotation
+    from .lexicon.keyframes import KNOWN_BONES
+
+    if bone not in KNOWN_BONES:
+        raise OptionError(f"unknown bone {bone!r} (bones are named like PUKazovacekA, LPaze)")
+    return anatomical_rotation(bone, flex, spread, twist)
+
+
+def pose_keyframe(
+    *,
+    handshapes: dict[str, str] | None = None,
+    angles: list[tuple[str, float, float, float]] | tuple = (),
+    places: list[dict] | tuple = (),
+    base: Clip | None = None,
+    time_ms: float = 300.0,
+    hold_ms: float = 0.0,
+    gloss: str = "POSE",
+) -> Clip:
+    """A one-keyframe clip from pose-tool settings (what ``signtrans pose`` builds).
+
+    Args:
+        handshapes: hand (``"P"``/``"L"``) → handshape name.
+        angles: ``(bone, flex, spread, twist)`` in degrees, applied after the handshapes.
+        places: dicts with ``hand`` and any of ``location``, ``offset`` (3 numbers, metres),
+            ``palm``, ``fingers`` (a direction name or 3 numbers), as in ``<place>``.
+        base: a clip to start from: its keyframes are merged (later keys override earlier
+            ones) into the starting pose.
+        time_ms, hold_ms: the keyframe's ``time`` and ``hold``.
+
+    Raises:
+        OptionError: an unknown bone, hand, site or direction.
+    """
+    from .lexicon.keyframes import DIRECTIONS, HANDS, SITES, Clip, HandPlacement, Keyframe
+
+    rotations: dict[str, np.ndarray] = {}
+    shapes: dict[str, str] = {}
+    placements: dict[str, HandPlacement] = {}
+    if base is not None:
+        for k in base.keyframes:
+            shapes.update(k.handshapes)
+            rotations.update({b: np.asarray(q, float) for b, q in k.rotations.items()})
+            placements.update({p.hand: p for p in k.placements})
+    for hand, name in (handshapes or {}).items():
+        if hand not in HANDS:
+            raise OptionError(f"unknown hand {hand!r}: P (right) or L (left)")
+        shapes[hand] = name
+        for b in [b for b in rotations if b.startswith(hand) and b[1:].startswith(DIGITS)]:
+            del rotations[b]  # the named shape replaces the fingers, as in a keyframe file
+    for bone, flex, spread, twist in angles:
+        rotations[bone] = _angles_rotation(bone, float(flex), float(spread), float(twist))
+
+    def direction(value, what: str):
+        if value is None:
+            return None
+        if isinstance(value, str) and value in DIRECTIONS:
+            return np.array(DIRECTIONS[value], float)
+        try:
+            v = np.array([float(c) for c in (value.split() if isinstance(value, str) else value)])
+        except ValueError:
+            v = np.zeros(0)
+        if v.shape != (3,) or not np.all(np.isfinite(v)) or not np.linalg.norm(v) > 0:
+            raise OptionError(f"{what} {value!r}: a direction ({', '.join(DIRECTIONS)}) or "
+                              "three numbers")
+        return v / np.linalg.norm(v)
+
+    for spec in places:
+        hand = spec.get("hand", "P")
+        if hand not in HANDS:
+            raise OptionError(f"unknown hand {hand!r}: P (right) or L (left)")
+        location = spec.get("location")
+        if location is not None and location not in SITES:
+            raise OptionError(f"unknown body site {location!r}; one of {', '.join(SITES)}")
+        offset = spec.get("offset")
+        try:
+            off = (np.zeros(3) if offset is None else
+                   np.array([float(c) for c in (offset.split() if isinstance(offset, str)
+                                                 else offset)]))
+        except ValueError:
+            off = np.zeros(0)
+        if off.shape != (3,) or not np.all(np.isfinite(off)):
+            raise OptionError(f"offset {offset!r}: three numbers in metres")
+        if location is None and offset is None:
+            raise OptionError("a hand placement needs a location, an offset, or both")
+        placements[hand] = HandPlacement(hand, location, off,
+                                         direction(spec.get("palm"), "palm"),
+                                         direction(spec.get("fingers"), "fingers"))
+    key = Keyframe(time=time_ms / 1000.0, rotations=rotations, hold=hold_ms / 1000.0,
+                   handshapes=shapes, placements=tuple(placements.values()))
+    return Clip(gloss, (key,), None, {"gloss": gloss})
+
+
+def _number_text(x: float) -> str:
+    x = round(float(x), 3)
+    return f"{x:.3f}".rstrip("0").rstrip(".") if x else "0"
+
+
+def keyframe_xml(clip: Clip, *, indent: str = "  ") -> str:
+    """The keyframes of ``clip`` as XML to paste into a sign file: handshapes by name, joint
+    rotations as ``<angles>`` in degrees (rounded to 0.001°), placements as ``<place>``."""
+    from xml.sax.saxutils import quoteattr
+
+    from .character.anatomy import to_angles
+    from .lexicon.keyframes import DIRECTIONS
+
+    def dirname(v) -> str:
+        t = tuple(float(c) for c in v)
+        for name, d in DIRECTIONS.items():
+            if np.allclose(t, d):
+                return name
+        return " ".join(_number_text(c) for c in t)
+
+    lines = []
+    for k in clip.keyframes:
+        attrs = f' time="{_number_text(k.time * 1000)}"'
+        if k.hold:
+            attrs += f' hold="{_number_text(k.hold * 1000)}"'
+        if k.ease:
+            attrs += f" ease={quoteattr(k.ease)}"
+        lines.append(f"{indent}<keyframe{attrs}>")
+        for hand, name in k.handshapes.items():
+            lines.append(f"{indent * 2}<handshape hand={quoteattr(hand)} name={quoteattr(name)}/>")
+        for bone, q in k.rotations.items():
+            flex, spread, twist = to_angles(bone, np.asarray(q, float))
+            extra = "".join(f' {n}="{_number_text(v)}"' for n, v in
+                            (("spread", spread), ("twist", twist)) if round(v, 3))
+            lines.append(f'{indent * 2}<angles boneName="{bone}" flex="{_number_text(flex)}"'
+                         f"{extra}/>")
+        for p in k.placements:
+            attrs = f' hand="{p.hand}"'
+            if p.location is not None:
+                attrs += f' location="{p.location}"'
+            if p.location is None or np.any(np.asarray(p.offset) != 0):
+                attrs += f' offset="{" ".join(_number_text(c) for c in p.offset)}"'
+            if p.palm is not None:
+                attrs += f' palm="{dirname(p.palm)}"'
+            if p.fingers is not None:
+                attrs += f' fingers="{dirname(p.fingers)}"'
+            lines.append(f"{indent * 2}<place{attrs}/>")
+        lines.append(f"{indent}</keyframe>")
+    return "\n".join(lines) + "\n"
+
+
+def resolve_handshapes(clip: Clip, lexicon: Lexicon) -> Clip:
+    """``clip`` with its named handshapes expanded into finger rotations from ``lexicon``
+    (what the lexicon does for its own entries; for a file being authored outside it)."""
+    from dataclasses import replace
+
+    keys = []
+    for k in clip.keyframes:
+        rotations: dict[str, np.ndarray] = {}
+        for hand, name in k.handshapes.items():
+            rotations.update(lexicon.handshape(name, hand))
+        rotations.update(k.rotations)
+        keys.append(replace(k, rotations=rotations))
+    return replace(clip, keyframes=tuple(keys))
+
+
+def _timeline_of(clip: Clip, skeleton, sites, speed: float = 1.0):
+    from .lexicon.plan import PlanItem
+    from .motion import Timeline
+
+    item = PlanItem(clip.name, "sign", (0, 1), surface=clip.name, clips=(clip.name,))
+    return Timeline.build([(item, [clip])], skeleton, sites=sites, speed=speed)
+
+
+def clip_pose(clip: Clip, skeleton, sites, key: int = 0) -> np.ndarray:
+    """``(n_bones, 4)`` the pose of the resolved ``clip`` at its keyframe ``key`` (after the
+    motion stage's IK), played from the rest pose: the sign's *key pose* for a thumbnail."""
+    timeline = _timeline_of(clip, skeleton, sites)
+    for ref in timeline.keys:
+        if ref.role == "keyframe" and ref.keyframe == min(key, len(clip.keyframes) - 1):
+            return np.asarray(timeline.key_poses[ref.key])
+    return np.asarray(timeline.pose_at(timeline.duration / 2))
+
+
+def _write_image(frame: np.ndarray, path: str | os.PathLike[str]) -> None:
+    """Write an ``(h, w, 3|4) uint8`` image atomically (OpenImageIO picks the format)."""
+    import tempfile
+
+    import OpenImageIO as oiio
+
+    from .errors import OutputError
+
+    path = os.fspath(path)
+    directory = os.path.dirname(os.path.abspath(path))
+    ext = os.path.splitext(path)[1] or ".png"
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=ext, dir=directory)
+        os.close(fd)
+    except OSError as e:
+        raise OutputError(f"{path}: cannot write: {e.strerror or e}") from None
+    h, w, c = frame.shape
+    out = oiio.ImageOutput.create(tmp)
+    if out is None:
+        os.unlink(tmp)
+        raise OutputError(f"{path}: no image writer for {ext!r}")
+    try:
+        ok = out.open(tmp, oiio.ImageSpec(w, h, c, oiio.UINT8)) and out.write_image(
+            np.ascontiguousarray(frame))
+        out.close()
+        if not ok:
+            raise OutputError(f"{path}: {out.geterror() or 'cannot write the image'}")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+class _Scene:
+    """The avatar, its sites and a renderer, created once for many stills."""
+
+    def __init__(self, model_cfg=None, size=(640, 480), camera="front", framing=None,
+                 azimuth=None, elevation=None, distance=None, background="#d9dde3",
+                 samples: int = 4) -> None:
+        from . import paths
+        from .character.cal3d import load_model
+        from .character.sites import load_sites
+        from .render import Renderer
+        from .render.camera import Camera
+
+        cfg = model_cfg or paths.default_model_cfg()
+        self.model = load_model(cfg)
+        self.sites = load_sites(self.model) if model_cfg is None else load_sites(cfg)
+        w, h = size
+        cam = Camera.preset(camera, self.model.skeleton, aspect=w / h, azimuth=azimuth,
+                            elevation=elevation, distance=distance, framing=framing)
+        self.renderer = Renderer(self.model, w, h, camera=cam, samples=samples,
+                                 background=background)
+
+    def render(self, pose: np.ndarray) -> np.ndarray:
+        from .character.kinematics import pose_transforms
+
+        return self.renderer.render(pose_transforms(self.model.skeleton, pose))
+
+    def close(self) -> None:
+        self.renderer.release()
+
+
+def render_pose_still(
+    clip: Clip,
+    out_path: str | os.PathLike[str],
+    *,
+    lexicon: Lexicon | None = None,
+    model_cfg=None,
+    size: tuple[int, int] = (640, 480),
+    camera: str = "front",
+    framing: str | None = "face",
+    azimuth: float | None = None,
+    elevation: float | None = None,
+    distance: float | None = None,
+    key: int = 0,
+) -> None:
+    """Render ``clip``'s keyframe ``key`` (handshapes from ``lexicon``, the bundled one by
+    default; placements through the IK) to an image file, from any camera."""
+    from . import paths
+    from .lexicon import Lexicon
+
+    lexicon = lexicon or Lexicon.load(paths.default_lexicon_dir())
+    scene = _Scene(model_cfg, size, camera, framing, azimuth, elevation, distance)
+    try:
+        pose = clip_pose(resolve_handshapes(clip, lexicon), scene.model.skeleton, scene.sites,
+                         key)
+        _write_image(scene.render(pose), out_path)
+    finally:
+        scene.close()
+
+
+def preview_clip(
+    path: str | os.PathLike[str],
+    out_path: str | os.PathLike[str],
+    *,
+    lexicon_dir=None,
+    model_cfg=None,
+    settings=None,
+    speed: float = 1.0,
+    progress=None,
+):
+    """Play one keyframe file on its own, from the rest pose and back, into ``out_path``
+    (GIF, video or image sequence, by extension). Returns the pipeline's ``RenderResult``."""
+    from .lexicon.keyframes import read_keyframes
+    from .pipeline import Pipeline, RenderSettings, TranslateOptions
+
+    pipe = Pipeline(lexicon_dir, model_cfg, TranslateOptions(speed=speed))
+    try:
+        clip = resolve_handshapes(read_keyframes(path), pipe.lexicon)
+        timeline = _timeline_of(clip, pipe.model.skeleton, pipe.sites, speed)
+        return pipe.render_timeline(timeline, out_path, settings or RenderSettings(),
+                                    progress=progress)
+    finally:
+        pipe.close()
+
+
+# ------------------------------------------------------------------------- contact sheet
+
+#: The groups of a contact sheet, in order, and the framing their thumbnails use.
+SHEET_GROUPS = {"handshapes": "signing", "letters": "signing", "numbers": "signing",
+                "signs": "signing"}
+
+
+_FONTS = ("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+          "/usr/share/fonts/TTF/DejaVuSans.ttf", "/Library/Fonts/Arial Unicode.ttf")
+
+
+def _label(tile: np.ndarray, text: str, height: int) -> np.ndarray:
+    """The tile with ``text`` drawn in a band under it (no label if no font renders)."""
+    import OpenImageIO as oiio
+
+    h, w, _ = tile.shape
+    buf = oiio.ImageBuf(oiio.ImageSpec(w, height, 3, oiio.FLOAT))
+    oiio.ImageBufAlgo.fill(buf, (0.12, 0.13, 0.15))
+    size = max(9, int(height * 0.62))
+    # DejaVu has the Czech letters; without it OpenImageIO's own font is tried, and with no
+    # font at all the band stays empty (the sheet's order still identifies the entries).
+    for font in (*_FONTS, ""):
+        if font and not os.path.exists(font):
+            continue
+        if oiio.ImageBufAlgo.render_text(buf, 4, int(height * 0.78), text, size, font,
+                                         (1.0, 1.0, 1.0)):
+            break
+        buf.geterror()  # clear it, or OpenImageIO complains on stderr when buf is freed
+    band = (np.clip(buf.get_pixels(oiio.FLOAT), 0, 1) * 255 + 0.5).astype(np.uint8)
+    return np.concatenate([tile, band.reshape(height, w, 3)], axis=0)
+
+
+def sheet_entries(lexicon: Lexicon, only: str | None = None) -> list[tuple[str, str]]:
+    """``(group, gloss)`` of every handshape, letter, number and sign, in sheet order."""
+    if only is not None and only not in SHEET_GROUPS:
+        raise OptionError(f"unknown sheet group {only!r}; one of {', '.join(SHEET_GROUPS)}")
+    out: list[tuple[str, str]] = []
+    groups = [only] if only else list(SHEET_GROUPS)
+    for group in groups:
+        if group == "handshapes":
+            names = sorted(lexicon.handshapes)
+        elif group == "letters":
+            names = sorted(lexicon.letters)
+        elif group == "numbers":
+            names = sorted(lexicon.numbers, key=lambda g: (len(g), g))
+        else:
+            names = sorted(g for g, e in lexicon.entries.items() if e.kind == "sign")
+        out += [(group, n) for n in names]
+    return out
+
+
+def contact_sheet(
+    lexicon: Lexicon,
+    out_path: str | os.PathLike[str],
+    *,
+    model_cfg=None,
+    only: str | None = None,
+    tile: tuple[int, int] = (160, 160),
+    columns: int = 12,
+    progress=None,
+) -> int:
+    """Render a thumbnail per handshape, letter, number and sign at its key pose, labelled
+    with its gloss, into one image; returns the number of thumbnails.
+
+    A handshape is shown on the right hand at the fingerspelling place, palm to the viewer;
+    the others play their first keyframe through the motion stage (handshapes, IK). With
+    ``only`` one group (``handshapes``, ``letters``, ``numbers``, ``signs``).
+    """
+    entries = sheet_entries(lexicon, only)
+    if not entries:
+        raise OptionError("the lexicon has nothing to show")
+    w, h = tile
+    label_h = max(12, h // 8)
+    scenes: dict[str, _Scene] = {}
+    tiles = []
+    try:
+        for i, (group, gloss) in enumerate(entries):
+            framing = SHEET_GROUPS[group]
+            if framing not in scenes:
+                scenes[framing] = _Scene(model_cfg, (w, h), "front", framing, samples=0)
+            scene = scenes[framing]
+            if group == "handshapes":
+                clip = pose_keyframe(handshapes={"P": gloss}, gloss=gloss, places=[
+                    {"hand": "P", "location": "fingerspelling", "palm": "forward",
+                     "fingers": "up"}])
+                clip = resolve_handshapes(clip, lexicon)
+            else:
+                clip = lexicon.clip(gloss)
+            pose = clip_pose(clip, scene.model.skeleton, scene.sites)
+            tiles.append(_label(scene.render(pose)[..., :3], gloss, label_h))
+            if progress:
+                progress(i + 1, len(entries))
+    finally:
+        for scene in scenes.values():
+            scene.close()
+    columns = max(1, min(columns, len(tiles)))
+    rows = -(-len(tiles) // columns)
+    th, tw, _ = tiles[0].shape
+    sheet = np.full((rows * th, columns * tw, 3), 40, np.uint8)
+    for i, t in enumerate(tiles):
+        r, c = divmod(i, columns)
+        sheet[r * th:(r + 1) * th, c * tw:(c + 1) * tw] = t
+    _write_image(sheet, out_path)
+    return len(tiles)
+
+
+# ------------------------------------------------------------------ command-line adaptors
+
+
+def _pose_parser(parser_cls):
+    p = parser_cls(
+        prog="signtrans pose",
+        description="Pose the avatar from the command line, print the keyframe XML to paste "
+                    "into a sign file, and optionally render a still.",
+        epilog="examples:\n"
+               "  signtrans pose --handshape V --place fingerspelling --palm forward -o v.png\n"
+               "  signtrans pose --angles PUKazovacekA:40 --angles PZapesti:20:0:-30\n"
+               "  signtrans pose --from lexicon/signs/HLAVA.xml --camera side -o hlava.png",
+    )
+    p.add_argument("--from", dest="base", metavar="FILE.xml",
+                   help="start from this keyframe file's pose (its keys merged)")
+    p.add_argument("--handshape", action="append", default=[], metavar="[HAND:]NAME",
+                   help="a named handshape, for the right hand unless prefixed L:")
+    p.add_argument("--angles", action="append", default=[], metavar="BONE:FLEX[:SPREAD[:TWIST]]",
+                   help="joint angles in degrees (repeatable)")
+    p.add_argument("--place", metavar="SITE", help="body site for the hand (e.g. chin)")
+    p.add_argument("--hand", default="P", choices=("P", "L"), help="hand for --place")
+    p.add_argument("--offset", metavar="X,Y,Z", help="metres from the site (avatar space)")
+    p.add_argument("--palm", help="palm direction: forward back left right up down or X,Y,Z")
+    p.add_argument("--fingers", help="finger direction, as --palm")
+    p.add_argument("--time", type=float, default=300.0, help="the keyframe's time in ms")
+    p.add_argument("-o", "--output", metavar="IMAGE", help="also render a still here")
+    p.add_argument("--size", default="640x480")
+    p.add_argument("--camera", default="front")
+    p.add_argument("--framing", default="face")
+    p.add_argument("--azimuth", type=float)
+    p.add_argument("--elevation", type=float)
+    p.add_argument("--distance", type=float)
+    p.add_argument("--lexicon", metavar="DIR")
+    p.add_argument("--model", metavar="CFG")
+    return p
+
+
+def pose_command(argv: list[str], parser_cls, usage_error, stdout=None) -> int:
+    """``signtrans pose``: parse ``argv``, write the keyframe XML to ``stdout`` (the CLI's
+    stream), render a still with ``-o``. Returns the exit code."""
+    import sys
+
+    from . import paths
+    from .lexicon import Lexicon
+    from .lexicon.keyframes import read_keyframes
+    from .pipeline import parse_size
+
+    args = _pose_parser(parser_cls).parse_args(argv)
+    shapes = {}
+    for spec in args.handshape:
+        hand, _, name = spec.rpartition(":")
+        shapes[hand or "P"] = name
+    angles = []
+    for spec in args.angles:
+        parts = spec.split(":")
+        try:
+            values = [float(v) for v in parts[1:]]
+        except ValueError:
+            raise usage_error(f"--angles {spec!r}: BONE:FLEX[:SPREAD[:TWIST]] in degrees") from None
+        if not 1 <= len(values) <= 3:
+            raise usage_error(f"--angles {spec!r}: BONE:FLEX[:SPREAD[:TWIST]] in degrees")
+        angles.append((parts[0], *(values + [0.0] * (3 - len(values)))))
+    places = []
+    if args.place or args.offset:
+        places.append({"hand": args.hand, "location": args.place,
+                       "offset": args.offset.replace(",", " ") if args.offset else None,
+                       "palm": args.palm.replace(",", " ") if args.palm else None,
+                       "fingers": args.fingers.replace(",", " ") if args.fingers else None})
+    lexicon = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
+    for name in shapes.values():
+        if name not in lexicon.handshapes:
+            raise OptionError(f"unknown handshape {name!r}; one of "
+                              f"{', '.join(sorted(lexicon.handshapes))}")
+    base = read_keyframes(args.base) if args.base else None
+    clip = pose_keyframe(handshapes=shapes, angles=angles, places=places, base=base,
+                         time_ms=args.time)
+    (stdout or sys.stdout).write(keyframe_xml(clip))
+    if args.output:
+        render_pose_still(clip, args.output, lexicon=lexicon, model_cfg=args.model,
+                          size=parse_size(args.size), camera=args.camera,
+                          framing=args.framing, azimuth=args.azimuth,
+                          elevation=args.elevation, distance=args.distance)
+    return 0
+
+
+def preview_command(argv: list[str], parser_cls, usage_error, add_translate_options) -> int:
+    """``signtrans preview FILE.xml -o clip.gif``: play one sign file on its own."""
+    from .pipeline import RenderSettings, parse_size
+
+    p = parser_cls(prog="signtrans preview",
+                   description="Play one keyframe file on its own (from rest and back).")
+    p.add_argument("file", metavar="FILE.xml")
+    p.add_argument("-o", "--output", required=True, metavar="PATH")
+    add_translate_options(p)
+    args = p.parse_args(argv)
+    w, h = parse_size(args.size)
+    settings = RenderSettings(width=w, height=h, fps=args.fps, camera=args.camera,
+                              azimuth=args.azimuth, elevation=args.elevation,
+                              distance=args.distance, framing=args.framing,
+                              background=args.background, transparent=args.transparent,
+                              samples=args.samples, shadows=not args.no_shadows)
+    preview_clip(args.file, args.output, lexicon_dir=args.lexicon, model_cfg=args.model,
+                 settings=settings, speed=args.speed)
+    return 0
