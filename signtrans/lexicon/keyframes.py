@@ -31,11 +31,10 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from ..errors import InputFileError, KeyframeError, XMLSecurityError
 
 if TYPE_CHECKING:
+    import numpy as np
     from lxml import etree
 
 __all__ = [
@@ -248,6 +247,7 @@ def _check_text(el: etree._Element, out: _Collector) -> None:
 
 
 def _vector(text: str, what: str, line: int | None, out: _Collector) -> np.ndarray | None:
+    import numpy as np
     parts = text.split()
     if len(parts) != 3:
         out.add(f"{what}={text!r} needs three numbers", line)
@@ -259,6 +259,7 @@ def _vector(text: str, what: str, line: int | None, out: _Collector) -> np.ndarr
 
 
 def _direction(text: str, what: str, line: int | None, out: _Collector) -> np.ndarray | None:
+    import numpy as np
     name = text.strip()
     if name in DIRECTIONS:
         return np.array(DIRECTIONS[name], dtype=np.float64)
@@ -290,6 +291,7 @@ def _bone(el: etree._Element, out: _Collector) -> str | None:
 
 
 def _quat(el: etree._Element, out: _Collector) -> np.ndarray | None:
+    import numpy as np
     line = el.sourceline
     values = [_number(el.get(c), c, line, out) for c in "wxyz"]
     if any(v is None for v in values):
@@ -306,6 +308,8 @@ def _quat(el: etree._Element, out: _Collector) -> np.ndarray | None:
 
 
 def _angles(el: etree._Element, bone: str, out: _Collector) -> np.ndarray | None:
+    import numpy as np
+
     from ..character.anatomy import anatomical_rotation
 
     line = el.sourceline
@@ -332,6 +336,7 @@ def _handshape(el: etree._Element, out: _Collector) -> tuple[str, str] | None:
 
 
 def _place(el: etree._Element, out: _Collector) -> HandPlacement | None:
+    import numpy as np
     line = el.sourceline
     before = len(out.errors)
     hand = el.get("hand")
@@ -579,6 +584,8 @@ def format_keyframes(clip: Clip) -> bytes:
     handshapes before them so that a rotation still tweaks its shape.
     """
     from xml.sax.saxutils import quoteattr
+
+    import numpy as np
 
     def attrs(pairs) -> str:
         return "".join(f" {k}={quoteattr(v)}" for k, v in pairs)

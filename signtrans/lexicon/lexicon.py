@@ -17,12 +17,12 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from ..errors import InputFileError, LexiconError
 from .keyframes import Clip, Keyframe, finger_bones, validate_keyframes
 
 if TYPE_CHECKING:
+    import numpy as np
+
     from .plan import PlanItem
 
 __all__ = ["Entry", "Problem", "Lexicon", "ENTRY_KINDS", "REPEAT", "check_lexicon"]
@@ -391,6 +391,8 @@ class Lexicon:
                 hand's fingers.
             KeyframeError: the file is invalid.
         """
+        import numpy as np
+
         from ..character.anatomy import mirror_rotation
         from ..character.bones import mirror_name
 
