@@ -18,7 +18,7 @@ from signtrans.motion.interpolate import angular_speed, quat_log
 
 SK = synthetic_skeleton()
 N = len(SK)
-I = {name: i for i, name in enumerate(SK.names)}
+IDX = {name: i for i, name in enumerate(SK.names)}
 P = DEFAULT_POLICY
 
 
@@ -39,8 +39,8 @@ def test_rest_at_both_ends_and_the_policy_durations():
     assert _same(tl.pose_at(tl.duration), rotation.identity(N))
     assert _same(tl.pose_at(P.lead_in), rotation.identity(N))
     first = P.lead_in + P.from_rest
-    assert _same(tl.pose_at(first)[I["PUKazovacekA"]], flex("PUKazovacekA", 20))
-    assert _same(tl.pose_at(first + 0.3)[I["PUKazovacekA"]], flex("PUKazovacekA", 30))
+    assert _same(tl.pose_at(first)[IDX["PUKazovacekA"]], flex("PUKazovacekA", 20))
+    assert _same(tl.pose_at(first + 0.3)[IDX["PUKazovacekA"]], flex("PUKazovacekA", 30))
 
 
 def test_transitions_between_signs_letters_and_after_pauses():
@@ -87,10 +87,10 @@ def test_omitted_bones_hold_their_value():
     tl = Timeline.build([(sign("X", "x"), [c])], SK)
     keys = [k for k in tl.keys if k.role == "keyframe"]
     at = tl.pose_at(tl.times[keys[1].key])
-    assert _same(at[I["PUKazovacekA"]], flex("PUKazovacekA", 40))
+    assert _same(at[IDX["PUKazovacekA"]], flex("PUKazovacekA", 40))
     at = tl.pose_at(tl.times[keys[2].key])
-    assert _same(at[I["PMalicekA"]], flex("PMalicekA", 50))
-    assert _same(at[I["PUKazovacekA"]], flex("PUKazovacekA", 10))
+    assert _same(at[IDX["PMalicekA"]], flex("PMalicekA", 50))
+    assert _same(at[IDX["PUKazovacekA"]], flex("PUKazovacekA", 10))
 
 
 def test_holds_and_zero_time_keyframes():
@@ -164,7 +164,7 @@ def test_easing_shapes_the_way_into_a_key():
 
     def speed_at(tl, key, side):
         t = tl.times[key] + side * 1e-4
-        return angular_speed(tl.poses_at(np.array([t, t + 1e-5]))[:, I[bone]], 1e-5)[0]
+        return angular_speed(tl.poses_at(np.array([t, t + 1e-5]))[:, IDX[bone]], 1e-5)[0]
 
     smooth, linear, ease_out = build(None), build("linear"), build("out")
     k = [r.key for r in smooth.keys if r.role == "keyframe"][1]
@@ -172,7 +172,7 @@ def test_easing_shapes_the_way_into_a_key():
     assert speed_at(ease_out, k, -1) < 0.05  # comes to rest at the key
     seg = linear.times[k - 1], linear.times[k]
     mids = np.linspace(seg[0] + 0.05, seg[1] - 0.05, 5)
-    sp = angular_speed(linear.poses_at(np.stack([mids, mids + 1e-5]))[..., I[bone], :], 1e-5)[0]
+    sp = angular_speed(linear.poses_at(np.stack([mids, mids + 1e-5]))[..., IDX[bone], :], 1e-5)[0]
     assert np.allclose(sp, sp[0], rtol=1e-3)  # constant angular speed
 
 
@@ -213,7 +213,7 @@ def _expected_keyframe_poses(items):
         for ci, c in enumerate(clips):
             for ki, kf in enumerate(c.keyframes):
                 for b, q in kf.rotations.items():
-                    pose[I[b]] = q
+                    pose[IDX[b]] = q
                 out[(ii, ci, ki)] = pose.copy()
     return out
 
@@ -267,7 +267,7 @@ def test_hand_placement_reaches_the_target():
     c = clip("P", keyframe(0, placements=[place("P", target, palm=(0, -1, 0))]))
     tl = Timeline.build([(sign("P", "p"), [c])], SK)
     k = [r.key for r in tl.keys if r.role == "keyframe"][0]
-    wrist = joint_positions(SK, tl.pose_at(tl.times[k]))[I["PZapesti"]]
+    wrist = joint_positions(SK, tl.pose_at(tl.times[k]))[IDX["PZapesti"]]
     assert np.linalg.norm(wrist - target) < 1e-9
     # with sites given by name
     tl2 = Timeline.build([(sign("P", "p"), [c])], SK, sites={"chest": target})
@@ -288,7 +288,7 @@ def test_four_keyframe_circle_of_the_hand_is_round():
     tl, centre, radius = _circle_timeline()
     keys = [r.key for r in tl.keys if r.role == "keyframe"]
     t = np.linspace(tl.times[keys[0]], tl.times[keys[-1]], 400)
-    wrist = joint_positions(SK, tl.poses_at(t))[:, I["PZapesti"]]
+    wrist = joint_positions(SK, tl.poses_at(t))[:, IDX["PZapesti"]]
     d = wrist - centre
     r = np.linalg.norm(d[:, [0, 2]], axis=1)
     assert r.min() > 0.9 * radius and r.max() < 1.1 * radius

@@ -298,19 +298,41 @@ def resolve_site(
     sites,
     location: str,
     hand: str,
+    skeleton: Skeleton,
     positions: np.ndarray,
     rotations: np.ndarray,
-) -> np.ndarray:
-    """The model-space point of a named body site, from whatever ``sites`` is.
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """``((3,) point, (3,) palm or None)``: a named body site for ``hand`` in the current pose.
 
-    ``sites`` may be a :data:`SiteResolver` callable, an object with such a ``position``
-    method, or a mapping ``name -> (3,)`` fixed points (``"shoulder"`` may then be given per
-    side as ``"shoulder:P"``). Raises ``KeyError`` for an unknown site.
+    ``positions`` ``(n, 3)`` and ``rotations`` ``(n, 4)`` are the pose's absolute joint
+    positions and rotations. ``sites`` may be
+
+    * the avatar's sites, a mapping ``name -> BodySite`` (:func:`signtrans.character.sites.
+      load_sites`): the site rides on its bone, so it follows the trunk and head; its palm
+      direction (if any) is the default palm there;
+    * a mapping ``name -> (3,)`` fixed model-space points (a side-specific entry may be given
+      as ``"name:P"``);
+    * a :data:`SiteResolver` callable, or an object with such a ``position`` method.
+
+    Raises ``KeyError`` for a site the avatar does not have.
     """
     if isinstance(sites, Mapping):
         for key in (f"{location}:{hand}", location):
-            if key in sites:
-                return np.asarray(sites[key], dtype=np.float64).reshape(3)
+            if key not in sites:
+                continue
+            site = sites[key]
+            if hasattr(site, "bone_for") and hasattr(site, "offset_for"):
+                from ..character.sites import site_palm
+
+                try:
+                    b = skeleton.index(site.bone_for(hand))
+                except KeyError:
+                    raise ModelError("the site's bone is not in the skeleton",
+                                     item=site.bone_for(hand)) from None
+                point = positions[b] + rotation.rotate(rotations[b], site.offset_for(hand))
+                return point, site_palm(site, hand)
+            return np.asarray(site, dtype=np.float64).reshape(3), None
         raise KeyError(location)
     fn = getattr(sites, "position", sites)
-    return np.asarray(fn(location, hand, positions, rotations), dtype=np.float64).reshape(3)
+    point = fn(location, hand, positions, rotations)
+    return np.asarray(point, dtype=np.float64).reshape(3), None

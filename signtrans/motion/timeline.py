@@ -373,6 +373,7 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
 
     line = placement.line if placement.line is not None else kf.line
     offset = np.asarray(placement.offset, dtype=np.float64).reshape(3)
+    palm, fingers = placement.palm, placement.fingers
     try:
         if placement.location is None:
             target = offset
@@ -383,13 +384,16 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
             abs_t, abs_q, _ = absolute_transforms(
                 skeleton, skeleton.translation, local_rotations(skeleton, pose))
             try:
-                site = resolve_site(sites, placement.location, placement.hand, abs_t, abs_q)
+                site, site_palm = resolve_site(sites, placement.location, placement.hand,
+                                               skeleton, abs_t, abs_q)
             except KeyError:
                 raise KeyframeError(f"the avatar has no body site {placement.location!r}",
                                     clip.source, line, clip.name) from None
             target = site + offset
-        solution = solve_arm(skeleton, pose, placement.hand, target, palm=placement.palm,
-                             fingers=placement.fingers)
+            if palm is None and fingers is None:
+                palm = site_palm
+        solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
+                             fingers=fingers)
     except ModelError as exc:
         raise KeyframeError(f"cannot place the hand: {exc}", clip.source, line,
                             clip.name) from None

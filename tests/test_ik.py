@@ -1,0 +1,133 @@
+"""Arm IK: reach to 1 mm, nearest reach for unreachable targets, a natural elbow, hand facing."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from motion_support import synthetic_skeleton
+
+from signtrans import rotation
+from signtrans.character.kinematics import absolute_transforms, joint_positions, local_rotations
+from signtrans.errors import ModelError
+from signtrans.motion.ik import ELBOW_MAX_FLEX, solve_arm
+
+SK = synthetic_skeleton()
+N = len(SK)
+IDX = {name: i for i, name in enumerate(SK.names)}
+
+
+def _apply(solution, pose=None):
+    pose = rotation.identity(N) if pose is None else pose.copy()
+    for bone, q in solution.rotations.items():
+        pose[IDX[bone]] = q
+    return pose
+
+
+def _arm(pose, hand):
+    j = joint_positions(SK, pose)
+    return (j[IDX[f"{hand}Paze"]], j[IDX[f"{hand}Predlokti"]], j[IDX[f"{hand}Zapesti"]])
+
+
+def _elbow_below_line(shoulder, elbow, wrist):
+    axis = wrist - shoulder
+    foot = shoulder + np.dot(elbow - shoulder, axis) / np.dot(axis, axis) * axis
+    return elbow[2] - foot[2]
+
+
+points = st.tuples(st.floats(-0.35, 0.35), st.floats(-0.55, -0.1), st.floats(0.95, 1.6))
+
+
+@settings(max_examples=80, deadline=None)
+@given(points, st.sampled_from("PL"), st.floats(-0.3, 0.3))
+def test_reachable_targets_are_reached_to_a_millimetre(point, hand, lean):
+    pose = rotation.identity(N)
+    pose[IDX["Zada"]] = rotation.from_axis_angle(np.array([1.0, 0, 0]), np.float64(lean))
+    target = np.array(point)
+    sol = solve_arm(SK, pose, hand, target)
+    shoulder, elbow, wrist = _arm(_apply(sol, pose), hand)
+    if sol.reachable:
+        assert np.linalg.norm(wrist - target) < 1e-3
+        assert np.linalg.norm(wrist - target) < 1e-9  # in fact exact
+    # the elbow is a hinge within its range
+    axis, angle = rotation.to_axis_angle(sol.rotations[f"{hand}Predlokti"])
+    assert angle <= ELBOW_MAX_FLEX + 1e-9
+    assert np.allclose(wrist, sol.wrist, atol=1e-12)
+
+
+@settings(max_examples=60, deadline=None)
+@given(points, st.sampled_from("PL"))
+def test_elbow_below_the_shoulder_wrist_line_in_front_of_the_chest(point, hand):
+    target = np.array(point)
+    sol = solve_arm(SK, rotation.identity(N), hand, target)
+    shoulder, elbow, wrist = _arm(_apply(sol), hand)
+    straight = np.linalg.norm(wrist - shoulder) > 0.999 * (0.30 + 0.26)
+    if not straight:
+        assert _elbow_below_line(shoulder, elbow, wrist) < 0.0
+        # and turned outward (the swivel) from the vertical plane through that line
+        axis = (wrist - shoulder) / np.linalg.norm(wrist - shoulder)
+        side = np.cross(axis, [0, 0, -1.0])
+        outward = np.array([-1.0 if hand == "P" else 1.0, 0, 0])
+        if np.linalg.norm(side) > 0.1:
+            side *= np.sign(side @ outward)
+            assert np.dot(elbow - shoulder, side) > 0.0
+
+
+@pytest.mark.parametrize("hand", "PL")
+def test_unreachable_targets_get_as_close_as_the_arm_allows(hand):
+    sign = -1.0 if hand == "P" else 1.0
+    shoulder = joint_positions(SK, rotation.identity(N))[IDX[f"{hand}Paze"]]
+    reach = 0.30 + 0.26
+    for direction in ([0, -1, 0], [sign, -1, 0.5], [0, -0.2, 1]):
+        d = np.array(direction, float) / np.linalg.norm(direction)
+        target = shoulder + 1.5 * reach * d
+        sol = solve_arm(SK, rotation.identity(N), hand, target)
+        assert not sol.reachable
+        _, _, wrist = _arm(_apply(sol), hand)
+        assert np.linalg.norm(wrist - shoulder) == pytest.approx(reach, abs=1e-9)
+        assert sol.error == pytest.approx(0.5 * reach, abs=1e-9)  # on the line to the target
+    # too close to the shoulder: the elbow bends as far as it can
+    target = shoulder + np.array([0.0, -0.01, -0.01])
+    sol = solve_arm(SK, rotation.identity(N), hand, target)
+    _, angle = rotation.to_axis_angle(sol.rotations[f"{hand}Predlokti"])
+    assert angle == pytest.approx(ELBOW_MAX_FLEX)
+    closest = np.sqrt(0.30**2 + 0.26**2 + 2 * 0.30 * 0.26 * np.cos(ELBOW_MAX_FLEX))
+    assert sol.error == pytest.approx(closest - np.sqrt(2) * 0.01, abs=1e-9)
+
+
+def _hand_axes(pose, hand):
+    _, q, _ = absolute_transforms(SK, SK.translation, local_rotations(SK, pose))
+    h = q[IDX[f"{hand}Zapesti"]]
+    return rotation.rotate(h, np.array([0, 1.0, 0])), rotation.rotate(h, np.array([0, 0, 1.0]))
+
+
+@pytest.mark.parametrize("hand", "PL")
+@pytest.mark.parametrize("palm,fingers", [((0, -1, 0), (0, 0, 1)), ((1, 0, 0), (0, -1, 0)),
+                                          ((0, 0, -1), (0, -1, 0)), ((0, 1, 0), None),
+                                          (None, (0, 0, 1))])
+def test_palm_and_fingers_face_where_asked(hand, palm, fingers):
+    target = np.array([0.0, -0.3, 1.25])
+    sol = solve_arm(SK, rotation.identity(N), hand, target,
+                    palm=None if palm is None else np.array(palm, float),
+                    fingers=None if fingers is None else np.array(fingers, float))
+    pose = _apply(sol)
+    f, p = _hand_axes(pose, hand)
+    if fingers is not None:
+        assert np.allclose(f, fingers, atol=1e-9)
+    if palm is not None:
+        assert np.allclose(p, palm, atol=1e-9)
+    _, _, wrist = _arm(pose, hand)
+    assert np.linalg.norm(wrist - target) < 1e-9  # the forearm twist leaves the wrist in place
+
+
+def test_swivel_turns_the_elbow_outward():
+    target = np.array([-0.05, -0.3, 1.2])
+    low = _arm(_apply(solve_arm(SK, rotation.identity(N), "P", target, swivel=0.0)), "P")[1]
+    out = _arm(_apply(solve_arm(SK, rotation.identity(N), "P", target, swivel=0.6)), "P")[1]
+    assert out[0] < low[0]  # the right elbow moves to the avatar's right (−x)
+
+
+def test_bad_chain():
+    with pytest.raises(ModelError):
+        solve_arm(SK, rotation.identity(N), "X", np.zeros(3))
