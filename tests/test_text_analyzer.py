@@ -199,6 +199,13 @@ def test_ordinals():
     assert [t.value for t in listing if t.kind == "number"] == ["1.", "2."]
 
 
+def test_times_written_with_a_dot():
+    assert [(t.norm, t.value) for t in toks("ve 14.30") if t.kind == "number"] == [("14:30", "14:30")]
+    assert [t.value for t in toks("8.15 hod.") if t.kind == "number"] == ["08:15"]
+    assert [t.subkind for t in toks("cena 14.30 eur") if t.kind == "number"] == ["decimal"]
+    assert [t.subkind for t in toks("ve 25.30") if t.kind == "number"] == ["decimal"]
+
+
 def test_not_numbers():
     assert [t.kind for t in toks("1990-2000")] == ["number", "punct", "number"]
     assert [t.value for t in toks("Bylo 32. 13. 2024")][1:2] == ["32"]  # no such date

@@ -169,6 +169,7 @@ def _merge(raws: Iterator[_Raw], expand: bool, number_words: bool) -> Iterator[_
     def take(n: int) -> list[_Raw]:
         return [window.popleft() for _ in range(n)]
 
+    previous_word = ""  # the word just before, lower-cased ("" after anything else)
     while True:
         while len(window) < 10:
             nxt = next(raws, None)
@@ -180,7 +181,7 @@ def _merge(raws: Iterator[_Raw], expand: bool, number_words: bool) -> Iterator[_
         t = window[0]
         item: _Item | None = None
         if t.kind == "num":
-            item = _merge_number(window, take)
+            item = _merge_number(window, take, previous_word)
         elif t.kind == "word":
             item = _merge_word(window, take, expand, number_words)
         elif (
@@ -192,7 +193,7 @@ def _merge(raws: Iterator[_Raw], expand: bool, number_words: bool) -> Iterator[_
             and window[1].gap == _ADJACENT
         ):
             minus = window.popleft()
-            item = _merge_number(window, take)
+            item = _merge_number(window, take, "")
             if item.subkind in ("cardinal", "decimal"):
                 item.start, item.surface, item.gap = minus.start, minus.text + item.surface, minus.gap
                 item.value = "-" + item.value
@@ -201,6 +202,7 @@ def _merge(raws: Iterator[_Raw], expand: bool, number_words: bool) -> Iterator[_
                 yield _simple_item(minus, window)
         if item is None:
             item = _simple_item(take(1)[0], window)
+        previous_word = item.surface.lower() if item.kind == "word" else ""
         yield item
 
 
@@ -247,7 +249,16 @@ def _at(window: deque[_Raw], i: int) -> _Raw | None:
     return window[i] if i < len(window) else None
 
 
-def _merge_number(window: deque[_Raw], take: Callable[[int], list[_Raw]]) -> _Item:
+# Czech writes times with a dot too ("ve 14.30", "14.30 hod."): read H.MM as a time after
+# these words or before these units.
+_TIME_BEFORE = frozenset({"v", "ve", "od", "do", "kolem", "před", "po", "okolo", "mezi"})
+_TIME_AFTER = frozenset({"hod", "h", "hodin", "hodiny"})
+_DOT_TIME = re.compile(r"\d{1,2}\.\d{2}")
+
+
+def _merge_number(
+    window: deque[_Raw], take: Callable[[int], list[_Raw]], previous_word: str
+) -> _Item:
     t = window[0]
     text = t.text
     n1, n2, n3, n4, n5 = (_at(window, i) for i in range(1, 6))
@@ -285,6 +296,12 @@ def _merge_number(window: deque[_Raw], take: Callable[[int], list[_Raw]]) -> _It
         value = nb.date_value(text, n2.text, year)
         if value:
             return done(5 if year else 4, "date", _date_norm(text, n2.text, year), value)
+    if _DOT_TIME.fullmatch(text) and not _is_dot(n1):
+        after = n1.text.lower() if n1 is not None and n1.kind == "word" else ""
+        if previous_word in _TIME_BEFORE or after in _TIME_AFTER:
+            value = nb.time_value(text.replace(".", ":"))
+            if value:
+                return done(1, "time", text.replace(".", ":"), value)
     if ":" in text:
         value = nb.time_value(text)
         if value:
