@@ -353,6 +353,13 @@ def test_write_is_atomic_and_keeps_the_mode(tmp_path):
     assert path.read_bytes() == format_keyframes(clip)  # the good file is untouched
     with pytest.raises(KeyframeError, match="time"):
         write_keyframes(Clip("X", (Keyframe(-1.0, {}),)), path)
+    with pytest.raises(KeyframeError, match="not written: <quat>: zero quaternion"):
+        write_keyframes(Clip("X", (Keyframe(0.0, {"PPaze": np.zeros(4)}),)), path)
+    with pytest.raises(KeyframeError, match="not written: confidence='sure'"):
+        write_keyframes(Clip("X", (Keyframe(0.0, {}),), metadata={"confidence": "sure"}), path)
+    with pytest.raises(KeyframeError, match="shape"):
+        write_keyframes(Clip("X", (Keyframe(0.0, {"PPaze": np.zeros(3)}),)), path)
+    assert path.read_bytes() == format_keyframes(clip)
     with pytest.raises(SigntransError, match="cannot write"):
         write_keyframes(clip, tmp_path / "no" / "such" / "dir.xml")
 

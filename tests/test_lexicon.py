@@ -286,3 +286,23 @@ def test_nfd_file_names_are_found(lexdir):
     src.rename(lexdir / "letters" / (unicodedata.normalize("NFD", "Č") + ".xml"))
     lex = Lexicon.load(lexdir)
     assert "Č" in lex.letters and lex.clip("Č").name == "Č"
+
+
+def test_planning_needs_no_numpy():
+    """A --gloss run loads the index and plans without importing numpy (cold start-up)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from signtrans.lexicon import Lexicon, Planner\n"
+        "from lexicon_tokens import LEXICON, words\n"
+        "items = list(Planner(Lexicon.load(LEXICON)).plan_tokens(words(('Jedu', 'jet'), 'Anna')))\n"
+        "assert [i.gloss for i in items] == ['JET', 'A-N-N-A'], items\n"
+        "print('numpy' in sys.modules)\n"
+    )
+    here = os.path.dirname(__file__)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([here, os.path.dirname(here)])}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                         check=True).stdout
+    assert out.strip() == "False"

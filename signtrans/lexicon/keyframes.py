@@ -609,7 +609,10 @@ def format_keyframes(clip: Clip) -> bytes:
         for bone, q in k.rotations.items():
             if bone not in KNOWN_BONES:
                 raise KeyframeError(f"unknown bone {bone!r}", item=clip.name)
-            q = np.asarray(q, dtype=np.float64).reshape(4)
+            q = np.asarray(q, dtype=np.float64)
+            if q.shape != (4,):
+                raise KeyframeError(f"rotation of {bone!r} has shape {q.shape}, not (4,)",
+                                    item=clip.name)
             pairs = [("boneName", bone)] + [(c, _num(v)) for c, v in zip("wxyz", q, strict=True)]
             lines.append(f"    <quat{attrs(pairs)}/>")
         for p in k.placements:
@@ -639,6 +642,11 @@ def write_keyframes(clip: Clip, path: str | os.PathLike[str]) -> None:
 
     data = format_keyframes(clip)
     path = os.fspath(path)
+    # Never write a file the reader would refuse (a zero quaternion, a bad metadata value).
+    _, errors = validate_keyframes(data, path, name=clip.name)
+    if errors:
+        e = errors[0]
+        raise KeyframeError(f"not written: {e.message}", path=path, item=clip.name)
     directory = os.path.dirname(os.path.abspath(path))
     try:
         fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".xml", dir=directory)
