@@ -54,12 +54,14 @@ _DASH_NORM["-"] = "-"
 
 # Abbreviations (as written, with their dots) → (expansion, lemma). The expansion is the text a
 # signer would sign (``norm``); the lemma is what the lexicon looks up (space-separated for a
-# multi-word expansion). A title or ambiguous abbreviation maps to ``None``: it is kept as
+# multi-word expansion), as the lemmatiser would give it for each word where that is right
+# ("to jest" → "ten být", like any other "to" and "jest"), and the reading in context where it
+# is not ("rovná se" → "rovnat se", not the adjective "rovný"). A title or ambiguous abbreviation maps to ``None``: it is kept as
 # written but still never ends a sentence.
 ABBREVIATIONS: dict[str, tuple[str, str] | None] = {
-    "tj.": ("to jest", "to jest"),
-    "t.j.": ("to jest", "to jest"),
-    "tzn.": ("to znamená", "to znamenat"),
+    "tj.": ("to jest", "ten být"),
+    "t.j.": ("to jest", "ten být"),
+    "tzn.": ("to znamená", "ten znamenat"),
     "tzv.": ("takzvaný", "takzvaný"),
     "atd.": ("a tak dále", "a tak dále"),
     "apod.": ("a podobně", "a podobně"),
@@ -141,7 +143,7 @@ ABBREVIATIONS: dict[str, tuple[str, str] | None] = {
     "vs.": ("versus", "versus"),
     "etc.": ("a tak dále", "a tak dále"),
     "e.g.": ("například", "například"),
-    "i.e.": ("to jest", "to jest"),
+    "i.e.": ("to jest", "ten být"),
 }
 
 #: Abbreviations that often end a sentence; before a capitalised word their dot counts as the
