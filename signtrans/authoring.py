@@ -366,6 +366,7 @@ def _write_image(frame: np.ndarray, path: str | os.PathLike[str]) -> None:
         out.close()
         if not ok:
             raise OutputError(f"{path}: {out.geterror() or 'cannot write the image'}")
+        os.chmod(tmp, 0o644)  # mkstemp makes it private; an image is for sharing
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
