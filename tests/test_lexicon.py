@@ -7,6 +7,8 @@ import shutil
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from lexicon_tokens import LEXICON
 
 from signtrans.character.anatomy import mirror_rotation
@@ -306,3 +308,30 @@ def test_planning_needs_no_numpy():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
                          check=True).stdout
     assert out.strip() == "False"
+
+
+_INDEX_ALPHABET = list("signcompoudrbe:=,# \nJIHLAVAhlava5ŠšXx+.-/")
+
+
+@pytest.fixture(scope="module")
+def fuzz_dir(tmp_path_factory):
+    d = tmp_path_factory.mktemp("fuzz") / "lex"
+    shutil.copytree(LEXICON, d)
+    return d
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.one_of(st.text(max_size=200), st.text(alphabet=_INDEX_ALPHABET, max_size=200)))
+def test_random_index_never_crashes(fuzz_dir, text):
+    (fuzz_dir / "index.txt").write_text(text, encoding="utf-8")
+    try:
+        lex = Lexicon.load(fuzz_dir, strict=False)
+    except LexiconError:
+        return
+    for problem in lex.check():
+        assert "\n" not in str(problem)
+    for gloss in list(lex.entries)[:5]:
+        try:
+            lex.clip(gloss)
+        except (LexiconError, KeyframeError):
+            pass
