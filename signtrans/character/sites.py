@@ -97,7 +97,8 @@ def read_sites(path: str | os.PathLike[str]) -> dict[str, BodySite]:
             palm = _numbers(words.pop()[5:].split(","), 3, path, n, "palm")
             length = float(np.linalg.norm(palm))
             if length == 0.0:
-                raise ModelError("palm direction must not be zero", path, n, words[0])
+                raise ModelError("palm direction must not be zero", path, n,
+                                 words[0] if words else None)
             palm = palm / length
         if len(words) != 6:
             raise ModelError("expected: name side bone x y z [palm=x,y,z]", path, n,

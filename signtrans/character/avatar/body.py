@@ -253,9 +253,20 @@ class _Builder:
             np.array([0.0, 1.0, 0.0])
         frames = _straight_frames(down, np.array([1.0, 0.0, 0.0]), len(s_all))
         part = tube("top", centres, frames, np.stack([ra, rb], -1), 28)
-        joints = [Joint(sh.joint, down, 0.045, "PRameno", "PPaze"),
+        joints = [Joint(sh.joint, down, 0.03, "PRameno", "PPaze"),
                   Joint(el.joint, down, 0.04, "PPaze", "PPredlokti")]
         chain_weights(part, "PRameno", joints)
+        # Above the joint the sleeve rides on the shoulder girdle; where it lies close to the
+        # girdle's own axis (inside the trunk) a share of the arm would swing it far from it.
+        rm = self.spec["PRameno"]
+        rel = part.positions - rm.joint
+        axis = rm.frame[:, 1]
+        d = np.linalg.norm(rel - np.outer(rel @ axis, axis), axis=1)
+        on_girdle = part.bones[:, 0] == "PRameno"
+        keep = smoothstep((d - 0.012) / 0.02)
+        moved = on_girdle & (part.weights[:, 1] > 0)
+        part.weights[moved, 1] *= keep[moved]
+        part.weights[moved, 0] = 1.0 - part.weights[moved, 1]
         del wr
         self.add(part)
 

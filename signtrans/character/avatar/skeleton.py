@@ -78,10 +78,10 @@ class _Hand:
     }
     #: proximal, middle, distal segment lengths (the distal one to the fingertip)
     segments = {
-        "UKazovacek": (0.0400, 0.0230, 0.0195),
-        "Prostrednicek": (0.0440, 0.0265, 0.0205),
-        "Prstenicek": (0.0410, 0.0255, 0.0200),
-        "Malicek": (0.0330, 0.0190, 0.0185),
+        "UKazovacek": (0.0400, 0.0225, 0.0190),
+        "Prostrednicek": (0.0440, 0.0260, 0.0195),
+        "Prstenicek": (0.0410, 0.0255, 0.0190),
+        "Malicek": (0.0330, 0.0185, 0.0180),
     }
     #: finger radius at the knuckle (sideways, the wider way)
     radius = {"UKazovacek": 0.0095, "Prostrednicek": 0.0100, "Prstenicek": 0.0093,
