@@ -82,7 +82,8 @@ def main() -> None:
         xxe.write_bytes(b'<!DOCTYPE S [<!ENTITY e SYSTEM "file:///etc/passwd">]><SKELETON>&e;'
                         b"</SKELETON>")
         laughs = d / "laughs.xsf"
-        ents = "".join(f'<!ENTITY l{i} "{"&l%d;" % (i - 1) * 10}">' for i in range(1, 10))
+        ref = "&l{};"
+        ents = "".join(f'<!ENTITY l{i} "{ref.format(i - 1) * 10}">' for i in range(1, 10))
         laughs.write_text(f'<!DOCTYPE l [<!ENTITY l0 "lol">{ents}]><SKELETON>&l9;</SKELETON>')
         big = d / "big.xmf"
         with open(big, "wb") as f:

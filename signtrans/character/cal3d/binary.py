@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import os
 import struct
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -204,32 +205,7 @@ def read_mesh_binary(path: str | os.PathLike[str]) -> Mesh:
         if nv * per_vertex + ns * 16 + nf * 12 > len(r.data) - r.pos:
             r.fail(f"counts ({nv} vertices, {ns} springs, {nf} faces) need more bytes than the "
                    "file has left", item)
-        pos = np.empty((nv, 3))
-        nrm = np.empty((nv, 3))
-        cid = np.empty(nv, np.int32)
-        ccount = np.empty(nv, np.int32)
-        uv = np.empty((nv, nt, 2))
-        phys = np.empty(nv) if ns else None
-        inf_b, inf_w = [], []
-        for i in range(nv):
-            vi = f"{item} vertex {i}"
-            v = r.floats(6, vi)
-            pos[i], nrm[i] = v[:3], v[3:]
-            cid[i], ccount[i] = r.ints(2, vi + " collapse")
-            uv[i] = r.floats(2 * nt, vi + " texture coordinates").reshape(nt, 2)
-            ni = r.count(vi + " influence count", 8)
-            raw = r.data[r.pos:r.pos + 8 * ni]
-            r.pos += 8 * ni
-            pairs = np.frombuffer(raw, np.dtype([("bone", "<i4"), ("weight", "<f4")]))
-            if np.any(pairs["bone"] < 0):
-                r.fail(f"negative influence bone id {int(pairs['bone'].min())}", vi)
-            w = pairs["weight"].astype(np.float64)
-            if not np.all(np.isfinite(w)):
-                r.fail("non-finite influence weight", vi)
-            inf_b.append(pairs["bone"].astype(np.int32))
-            inf_w.append(w)
-            if phys is not None:
-                (phys[i],) = r.floats(1, vi + " physique")
+        pos, nrm, uv, cid, ccount, bones_a, weights_a, phys = _read_vertices(r, item, nv, nt, ns)
         springs = np.empty((ns, 2), np.int32)
         coef = np.empty(ns)
         length = np.empty(ns)
@@ -245,12 +221,6 @@ def read_mesh_binary(path: str | os.PathLike[str]) -> Mesh:
                        f"{item} {what} {j}")
         if _flip_winding(pos, nrm, faces):
             faces = faces[:, [0, 2, 1]]
-        width = max((len(b) for b in inf_b), default=0)
-        bones_a = np.full((nv, width), -1, np.int32)
-        weights_a = np.zeros((nv, width))
-        for i, (b, w) in enumerate(zip(inf_b, inf_w, strict=True)):
-            bones_a[i, :len(b)] = b
-            weights_a[i, :len(w)] = w
         subs.append(Submesh(
             material=material, positions=pos, normals=nrm, texcoords=uv,
             influence_bones=bones_a, influence_weights=weights_a,
@@ -260,6 +230,73 @@ def read_mesh_binary(path: str | os.PathLike[str]) -> Mesh:
         ))
     r.done()
     return Mesh(name=stem(path), submeshes=tuple(subs))
+
+
+def _read_vertices(r: _Reader, item: str, nv: int, nt: int, ns: int):
+    """A submesh's vertex records, vectorised: one cheap pass finds where each record starts
+    (they differ only in their influence count), then numpy gathers every field at once."""
+    data = r.data
+    n_words = len(data) // 4
+    words_i = np.frombuffer(data, "<i4", n_words)
+    words_f = np.frombuffer(data, "<f4", n_words)
+    # Every CMF field is 4 bytes, so records start on word boundaries.
+    ints = memoryview(data)[:n_words * 4].cast("i") if sys.byteorder == "little" else words_i
+    fixed = 8 + 2 * nt  # pos 3, normal 3, collapse id and count, texture coordinates
+    extra = 1 if ns else 0  # the physique weight
+    starts = np.empty(nv, np.int64)
+    counts = np.empty(nv, np.int64)
+    w = r.pos // 4
+    for i in range(nv):
+        at = w + fixed
+        if at >= n_words:
+            r.pos = 4 * w
+            r.need(4 * (fixed + 1), f"{item} vertex {i}")
+        c = int(ints[at])
+        if c < 0 or c > n_words:
+            r.pos = 4 * at
+            r.fail(f"influence count {c} is negative or larger than the file", f"{item} vertex {i}")
+        starts[i] = w
+        counts[i] = c
+        w = at + 1 + 2 * c + extra
+    if w > n_words:
+        r.pos = 4 * int(starts[-1])
+        r.need(4 * (w - int(starts[-1])), f"{item} vertex {nv - 1}")
+
+    def floats(offsets, what):
+        v = words_f[offsets].astype(np.float64)
+        bad = ~np.isfinite(v)
+        if bad.any():
+            i = int(np.argwhere(bad)[0, 0])
+            r.pos = 4 * int(starts[i])
+            r.fail(f"non-finite number (NaN or infinity) in the {what}", f"{item} vertex {i}")
+        return v
+
+    s = starts[:, None]
+    pos = floats(s + np.arange(3), "position")
+    nrm = floats(s + 3 + np.arange(3), "normal")
+    cid = words_i[starts + 6].astype(np.int32)
+    ccount = words_i[starts + 7].astype(np.int32)
+    uv = floats(s + 8 + np.arange(2 * nt), "texture coordinates").reshape(nv, nt, 2)
+    base = starts + fixed + 1
+    width = int(counts.max()) if nv else 0
+    bones = np.full((nv, width), -1, np.int32)
+    weights = np.zeros((nv, width))
+    for j in range(width):
+        used = counts > j
+        b = words_i[base[used] + 2 * j]
+        if np.any(b < 0):
+            i = int(np.nonzero(used)[0][np.argmax(b < 0)])
+            r.pos = 4 * int(starts[i])
+            r.fail(f"negative influence bone id {int(b.min())}", f"{item} vertex {i}")
+        bones[used, j] = b
+        weights[used, j] = words_f[base[used] + 2 * j + 1]
+    if not np.all(np.isfinite(weights)):
+        i = int(np.argwhere(~np.isfinite(weights))[0, 0])
+        r.pos = 4 * int(starts[i])
+        r.fail("non-finite influence weight", f"{item} vertex {i}")
+    phys = floats(base + 2 * counts, "physique weight") if ns else None
+    r.pos = 4 * w
+    return pos, nrm, uv, cid, ccount, bones, weights, phys
 
 
 def read_material_binary(path: str | os.PathLike[str]) -> Material:
@@ -363,27 +400,50 @@ def write_mesh_binary(mesh: Mesh, path: str | os.PathLike[str]) -> None:
             if ns and s.physique is None:
                 raise ValueError("a submesh with springs needs physique weights")
             yield _i32([s.material, nv, len(s.faces), s.lod_count, ns, nt])
-            counts = s.influence_counts
-            for i in range(nv):
-                used = s.influence_bones[i] >= 0
-                inf = np.zeros(int(counts[i]), np.dtype([("bone", "<i4"), ("weight", "<f4")]))
-                inf["bone"] = s.influence_bones[i][used]
-                w = s.influence_weights[i][used]
-                if not np.all(np.isfinite(w)):
-                    raise ValueError("cannot write non-finite numbers")
-                inf["weight"] = w
-                parts = [_f32([s.positions[i], s.normals[i]]),
-                         _i32([s.collapse_ids[i], s.collapse_counts[i]]),
-                         _f32(s.texcoords[i]), _I.pack(int(counts[i])), inf.tobytes()]
-                if ns:
-                    parts.append(_f32([s.physique[i]]))
-                yield b"".join(parts)
+            yield _vertex_records(s, nt, ns)
             for (a, b), c, ln in zip(s.springs, s.spring_coefficients, s.spring_lengths,
                                      strict=True):
                 yield _i32([a, b]) + _f32([c, ln])
             yield _i32(s.faces)
 
     _write(path, "mesh", build)
+
+
+def _vertex_records(s: Submesh, nt: int, ns: int) -> bytes:
+    """All vertex records of a submesh in one numpy buffer (the inverse of _read_vertices)."""
+    nv = len(s.positions)
+    bones = np.asarray(s.influence_bones)
+    used = bones >= 0
+    counts = used.sum(axis=1).astype(np.int64)
+    fixed = 8 + 2 * nt
+    extra = 1 if ns else 0
+    sizes = fixed + 1 + 2 * counts + extra
+    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
+    buf = np.zeros(int(sizes.sum()), "<i4")
+    fbuf = buf.view("<f4")
+    st = starts[:, None]
+
+    def put_floats(offsets, values):
+        values = np.asarray(values, dtype=np.float64)
+        if not np.all(np.isfinite(values)):
+            raise ValueError("cannot write non-finite numbers")
+        fbuf[offsets] = values.astype(np.float32)
+
+    put_floats(st + np.arange(3), s.positions)
+    put_floats(st + 3 + np.arange(3), s.normals)
+    buf[starts + 6] = s.collapse_ids
+    buf[starts + 7] = s.collapse_counts
+    put_floats(st + 8 + np.arange(2 * nt), np.asarray(s.texcoords).reshape(nv, 2 * nt))
+    buf[starts + fixed] = counts
+    # Influences keep their file order: the j-th used slot of a vertex is its j-th influence.
+    slot = np.cumsum(used, axis=1) - 1
+    rows, cols = np.nonzero(used)
+    at = starts[rows] + fixed + 1 + 2 * slot[rows, cols]
+    buf[at] = bones[rows, cols]
+    put_floats(at + 1, np.asarray(s.influence_weights)[rows, cols])
+    if ns:
+        put_floats(starts + fixed + 1 + 2 * counts, s.physique)
+    return buf.tobytes()
 
 
 def write_material_binary(material: Material, path: str | os.PathLike[str]) -> None:
