@@ -197,6 +197,9 @@ def test_ordinals():
     assert {t.sentence for t in tokens} == {0}
     listing = toks("1. Úvod\n2. Metody")
     assert [t.value for t in listing if t.kind == "number"] == ["1.", "2."]
+    assert [(t.norm, t.is_proper) for t in listing if t.kind == "word"] == [
+        ("úvod", False), ("metody", False)]
+    assert [t.sentence for t in listing] == [0, 0, 1, 1]
 
 
 def test_times_written_with_a_dot():

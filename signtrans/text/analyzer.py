@@ -525,7 +525,10 @@ class Analyzer:
         previous_norm = ""
         for item in items:
             if started:
-                if item.gap == _BLANK:
+                if item.gap == _BLANK or (
+                    item.subkind == "ordinal" and item.gap >= _NEWLINE and item.kind == "number"
+                ):
+                    # A blank line, or a numbered list item at a line start.
                     new_sentence = True
                 elif after_end:
                     closer = item.kind == "punct" and (
@@ -542,7 +545,10 @@ class Analyzer:
             initial = at_start or previous_norm in _OPENERS_AFTER
             token = self._finish(item, sentence, initial)
             started = True
-            if token.kind in ("word", "number"):
+            if token.kind == "word" or token.kind == "number" and not (
+                token.subkind == "ordinal" and item.gap >= _NEWLINE
+            ):
+                # A list number at a line start ("1. Úvod") leaves the next word initial.
                 at_start = False
             if token.kind == "punct" and token.subkind == "end":
                 after_end = True
