@@ -212,8 +212,6 @@ def _simple_item(raw: _Raw, window: deque[_Raw]) -> _Item:
         return _Item("symbol", raw.kind, raw.start, raw.end, text, raw.gap, text, text)
     if raw.kind == "word":
         return _Item("word", "", raw.start, raw.end, text, raw.gap)
-    if raw.kind == "num":  # reached only for pathological digit runs
-        return _Item("number", "cardinal", raw.start, raw.end, text, raw.gap, text, text, text)
     if raw.kind == "run":
         norm = nz.normalize_punct(text)
         return _Item("punct", nz.punct_subkind(norm), raw.start, raw.end, text, raw.gap, norm, norm)
