@@ -4,8 +4,9 @@ Cal3D interpolates a track by pairwise shortest-arc slerp between neighbouring k
 (reference/cal3d.md §7), which cannot follow the timeline's cubic spline between keys. The
 export therefore writes a key at **every frame time** ``i / fps`` (``i = 0 … floor(duration ·
 fps)``, the frames a video of the timeline shows) plus one at the very end, so that a Cal3D
-player sampling at those frame times reproduces the timeline exactly, and between frames
-differs only by the slerp's chord (well under a millimetre at 25 fps for signing speeds).
+player sampling at those frame times reproduces the timeline exactly; between frames it plays
+the slerp of neighbouring frames, a chord of the spline (on the bundled avatar at 25 fps up to
+about 6 mm at the skin during the fastest movements).
 
 Each keyframe holds the bone's full relative transform, as Cal3D expects: rotation
 ``rest_local ⊗ q`` and the skeleton's rest translation. Bones that never leave their rest
