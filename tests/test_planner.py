@@ -122,9 +122,15 @@ def test_lemma_then_surface_then_fingerspelling(simplified):
     # The lemma has no entry but the surface form does.
     (item,) = simplified.plan_tokens([token("čau", "čaua")])
     assert item.gloss == "AHOJ" and item.kind == "sign"
-    # Case is ignored after the exact try.
-    (item,) = simplified.plan_tokens([token("Hlava", "Hlava", proper=True)])
+    # Case is ignored after the exact try (a capitalised common word) ...
+    (item,) = simplified.plan_tokens([token("Hlava", "Hlava")])
     assert item.gloss == "HLAVA"
+    # ... but not for a proper noun: the surname Hlava is spelled, Jihlava (indexed with its
+    # capital) is found.
+    (item,) = simplified.plan_tokens([token("Hlava", "Hlava", proper=True)])
+    assert (item.kind, item.gloss) == ("fingerspelled", "H-L-A-V-A")
+    (item,) = simplified.plan_tokens([token("Jihlavy", "Jihlava", proper=True)])
+    assert item.gloss == "JIHLAVA"
     (item,) = simplified.plan_tokens([token("Evy", "Eva")])
     assert (item.kind, item.gloss, item.clips) == ("fingerspelled", "E-V-A", ("E", "V", "A"))
 

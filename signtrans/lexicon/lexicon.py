@@ -42,7 +42,7 @@ PART_TRANSITION = 0.15
 
 _GLOSS_RE = re.compile(r"^[^\s/\\:=,#.][^\s/\\:=,#]*$")
 _NUMBER_RE = re.compile(r"^[0-9]+$")
-_STATEMENT_RE = re.compile(r"^(sign|compound|number|drop)\b\s*(.*)$")
+_STATEMENT_RE = re.compile(r"^(sign|compound|number|drop)(?=[\s:]|$)\s*(.*)$")
 
 
 def nfc(text: str) -> str:
@@ -304,12 +304,15 @@ class Lexicon:
             gloss = self._lemmas_lower.get(tuple(w.lower() for w in key))
         return self.entries.get(gloss) if gloss is not None else None
 
-    def lookup_word(self, word: str) -> Entry | None:
-        """:meth:`lookup` of one word, faster (the planner's hot path)."""
+    def lookup_word(self, word: str, *, exact: bool = False) -> Entry | None:
+        """:meth:`lookup` of one word, faster (the planner's hot path); ``exact`` skips the
+        case-insensitive second try."""
         if not word.isascii():
             word = nfc(word)
         gloss = self._words.get(word)
         if gloss is None:
+            if exact:
+                return None
             gloss = self._words_lower.get(word.lower())
             if gloss is None:
                 return None

@@ -4,7 +4,8 @@ For each word, in order (design §1, stage 2):
 
 1. the longest multi-word entry on the lemma sequence starting here ("dobrý den");
 2. in the simplified mode, a listed function word is *dropped* (kept in the plan as such);
-3. the entry of the lemma, then of the surface form (exact, then ignoring case);
+3. the entry of the lemma, then of the surface form (exact, then ignoring case; a proper
+   noun only exactly, so that the surname Hlava is not the sign HLAVA);
 4. fingerspelling of the base form (the lemma; ``spell="surface"`` spells the word as written).
 
 Numbers become ``number`` items: the lexicon's number entry for the value if it has one
@@ -176,9 +177,11 @@ class Planner:
                                 note="function word (simplified mode)", sentence=tok.sentence)]
 
         # 3. lemma, then surface form
+        # A proper noun matches only as written: the surname Hlava is not the sign HLAVA.
+        exact = tok.is_proper
         for form in (tok.lemma, tok.surface, tok.norm):
             if form:
-                entry = self.lexicon.lookup_word(form)
+                entry = self.lexicon.lookup_word(form, exact=exact)
                 if entry is not None:
                     return 1, [self._entry_item(entry, span, tok.surface, tok.lemma, tok.sentence)]
 
