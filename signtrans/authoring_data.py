@@ -390,6 +390,9 @@ DEFAULT_BASE = (0.0, 0.015, 0.0)
 MIN_HALF_GAP = 0.035
 
 _DIRS = ("in", "out", "fwd", "back", "up", "down")
+#: The movement column's value for a sign whose file is written by hand: the generator keeps
+#: its index line and leaves ``signs/GLOSS.xml`` alone (it must exist).
+HAND_WRITTEN = "file"
 
 
 @dataclass(frozen=True)
@@ -464,7 +467,7 @@ def read_sign_table(path: str | os.PathLike[str]) -> list[SignRow]:
         for d in pa + fi:
             if d not in _DIRS:
                 raise bad(f"unknown direction {d!r} (one of {', '.join(_DIRS)})")
-        if move not in MOVEMENTS:
+        if move not in MOVEMENTS and move != HAND_WRITTEN:
             raise bad(f"unknown movement {move!r}")
         conf = conf or "L"
         if conf not in ("H", "M", "L"):
@@ -648,7 +651,7 @@ def _check_rows(rows: list[SignRow], path) -> None:
     dropped = set(DROP)
     for row in rows:
         form = (row.hands, row.shape, row.site, row.offset, row.palm, row.fingers, row.movement)
-        if form in forms:
+        if row.movement != HAND_WRITTEN and form in forms:
             raise LexiconError(f"looks exactly like {forms[form]}", path=path, line=row.line,
                                item=row.gloss)
         forms[form] = row.gloss
@@ -693,8 +696,16 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
             note, extra=MARKS[mark])
     for number, (right, left, _) in NUMBERS.items():
         files[f"numbers/{number}.xml"] = _number_file(number, right, left)
+    keep: set[str] = set()
     for row in rows:
-        files[f"signs/{row.gloss}.xml"] = _sign_file(row)
+        rel = f"signs/{row.gloss}.xml"
+        if row.movement == HAND_WRITTEN:
+            if not (root / rel).exists():
+                raise LexiconError(f"movement {HAND_WRITTEN!r} needs the hand-written {rel}",
+                                   path=table, line=row.line, item=row.gloss)
+            keep.add(rel)
+            continue
+        files[rel] = _sign_file(row)
     files["index.txt"] = _index(rows)
 
     counts: dict[str, int] = {}
@@ -706,7 +717,7 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
         counts[rel.split("/")[0]] = counts.get(rel.split("/")[0], 0) + 1
     for folder in ("handshapes", "letters", "numbers", "signs"):
         for path in (root / folder).glob("*.xml"):
-            if f"{folder}/{path.name}" not in files:
+            if f"{folder}/{path.name}" not in files and f"{folder}/{path.name}" not in keep:
                 if GENERATED_NOTE in path.read_text(encoding="utf-8"):
                     path.unlink()
     return counts
