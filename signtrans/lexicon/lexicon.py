@@ -40,6 +40,9 @@ REPEAT = "+"
 #: previous sign ended): inside a joined clip someone has to choose, and this is the choice.
 PART_TRANSITION = 0.15
 
+#: A sanity bound on ``index.txt`` (a 100,000-entry index is about 5 MB).
+MAX_INDEX_BYTES = 64 * 1024 * 1024
+
 _GLOSS_RE = re.compile(r"^[^\s/\\:=,#.][^\s/\\:=,#]*$")
 _NUMBER_RE = re.compile(r"^[0-9]+$")
 _STATEMENT_RE = re.compile(r"^(sign|compound|number|drop)(?=[\s:]|$)\s*(.*)$")
@@ -215,11 +218,14 @@ class Lexicon:
     Attributes:
         directory: the folder.
         entries: gloss → :class:`Entry` (signs, compounds, numbers, letters).
-        letters: gloss → entry of every file in ``letters/``.
+        letters: gloss → entry of every file in ``letters/`` (repeat movements ``+``, ``N+``
+            included).
+        numbers: gloss (the value in digits) → number entry.
         handshapes: handshape name → its file.
         drop: lemmas the simplified mode leaves out.
         index_problems: problems found in ``index.txt`` while loading.
         max_words: the longest multi-word lemma sequence (for the planner's look-ahead).
+        multiword_starts: first words (lower case) of the multi-word entries.
     """
 
     def __init__(
@@ -249,7 +255,6 @@ class Lexicon:
         self.multiword_starts = frozenset(k[0] for k in self._lemmas_lower if len(k) > 1)
         self.max_words = max((len(k) for k in index.lemmas), default=1)
         self._clips: dict[Path, tuple[tuple[int, int], Clip]] = {}
-        self._shapes: dict[str, tuple[tuple[int, int], dict[str, np.ndarray]]] = {}
 
     # ----------------------------------------------------------------------------- loading
 
@@ -270,6 +275,12 @@ class Lexicon:
             raise LexiconError(what, path=directory)
         index_path = directory / "index.txt"
         try:
+            size = index_path.stat().st_size
+            if size > MAX_INDEX_BYTES:
+                raise LexiconError(
+                    f"index is {size} bytes, more than the limit of {MAX_INDEX_BYTES}",
+                    path=index_path,
+                )
             raw = index_path.read_bytes()
         except FileNotFoundError:
             raise LexiconError("the lexicon has no index.txt", path=index_path) from None
@@ -398,7 +409,10 @@ class Lexicon:
 
         from ..character.anatomy import mirror_rotation
         from ..character.bones import mirror_name
+        from ..errors import OptionError
 
+        if hand not in ("P", "L"):
+            raise OptionError(f"hand must be 'P' or 'L', not {hand!r}")
         path = self.handshapes.get(name)
         if path is None:
             raise LexiconError("unknown handshape", path=self.directory / "handshapes", item=name)

@@ -50,6 +50,7 @@ PAUSES = {
     "other": 0.0,
 }
 
+
 def pause_kind(punct: str) -> str:
     """The :data:`PAUSES` key of a punctuation token (``"?!"`` counts as a question)."""
     if "?" in punct or "¿" in punct:
@@ -111,8 +112,9 @@ class Planner:
             self._analyzer = tokenize
         return self._analyzer
 
-    def plan(self, text: str) -> Iterator[PlanItem]:
-        """The plan of ``text``, item by item."""
+    def plan(self, text: str | Iterable[str]) -> Iterator[PlanItem]:
+        """The plan of ``text``, item by item. The default analyzer also takes an iterable of
+        text pieces (lines of a big file), which streams."""
         return self.plan_tokens(self.analyzer(text))
 
     def plan_tokens(self, tokens: Iterable[Token]) -> Iterator[PlanItem]:
