@@ -121,9 +121,11 @@ def main() -> None:
         t = time.perf_counter()
         count = sum(len(list(analyzer.tokens(text))) for text in texts)
         first = time.perf_counter() - t
-        t = time.perf_counter()
-        sum(len(list(analyzer.tokens(text))) for text in texts)
-        second = time.perf_counter() - t
+        second = float("inf")
+        for _ in range(3):  # best of three: the machine is shared
+            t = time.perf_counter()
+            sum(len(list(analyzer.tokens(text))) for text in texts)
+            second = min(second, time.perf_counter() - t)
         print(f"PUD, 1000 sentences, {count} tokens, tokenise+lemmatise after start-up: "
               f"{first * 1000:.0f} ms first pass, {second * 1000:.0f} ms with the word cache warm")
 

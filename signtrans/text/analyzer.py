@@ -454,9 +454,12 @@ _OPENERS = frozenset('"\'(–')
 _OPENERS_AFTER = frozenset('"\'(–:')
 
 
+# A letter beyond Latin Extended-B (Cyrillic, Greek, CJK, …): such words cannot be fingerspelled.
+_FOREIGN_LETTER = re.compile(r"[^\W\d_\x00-\u024f]")
+
+
 def _is_foreign(word: str) -> bool:
-    # Letters beyond Latin Extended-B (Cyrillic, Greek, CJK, …) cannot be fingerspelled.
-    return not word.isascii() and any(ord(c) > 0x24F and c.isalpha() for c in word)
+    return not word.isascii() and _FOREIGN_LETTER.search(word) is not None
 
 
 class Analyzer:
