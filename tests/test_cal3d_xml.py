@@ -453,3 +453,26 @@ def test_quaternions_are_converted_at_the_boundary_only(tmp_path):  # surprise 1
     sk = cal3d.read_skeleton(write(tmp_path, "s.xsf", text))
     np.testing.assert_allclose(rotation.rotate(sk.rotation[0], [1, 0, 0]), [0, -1, 0],
                                atol=1e-15)
+
+
+def test_fast_and_careful_mesh_paths_agree(tmp_path, monkeypatch):
+    from signtrans.character.cal3d import xml as cal3d_xml
+
+    sub = cal3d.read_mesh(DATA / "chain.xmf").submeshes[0]
+    spring_mesh = Mesh("s", (Submesh(
+        material=0, positions=sub.positions, normals=sub.normals, texcoords=sub.texcoords,
+        influence_bones=sub.influence_bones, influence_weights=sub.influence_weights,
+        faces=sub.faces, collapse_ids=sub.collapse_ids, collapse_counts=sub.collapse_counts,
+        physique=np.linspace(0, 1, len(sub.positions)), springs=np.array([[0, 1]], np.int32),
+        spring_coefficients=np.array([0.5]), spring_lengths=np.array([2.0])),))
+    cal3d.write_mesh(spring_mesh, tmp_path / "s.xmf")
+    lower = (DATA / "chain.xmf").read_text().replace("<POS>", "<pos>").replace("</POS>", "</pos>")
+    (tmp_path / "lower.xmf").write_text(lower)
+    files = [DATA / "chain.xmf", tmp_path / "s.xmf", tmp_path / "lower.xmf"]
+    fast = [cal3d.read_mesh(p) for p in files]
+    monkeypatch.setattr(cal3d_xml, "_fast_vertices", lambda *a: None)
+    monkeypatch.setattr(cal3d_xml, "_fast_faces", lambda *a: None)
+    careful = [cal3d.read_mesh(p) for p in files]
+    for a, b in zip(fast, careful, strict=True):
+        assert_same(a, b)
+    assert_same(fast[0].submeshes, fast[2].submeshes)

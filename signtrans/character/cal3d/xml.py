@@ -24,6 +24,7 @@ gives identical arrays.
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -280,6 +281,45 @@ def _read_submesh(f: _File, sub, k: int) -> Submesh:
     ns = f.int_attr(sub, "NUMSPRINGS", item, minimum=0)
     nt = f.int_attr(sub, "NUMTEXCOORDS", item, minimum=0)
     verts, rest = _exact_count(f, sub, "VERTEX", nv, "NUMVERTICES", item)
+    fast = _fast_vertices(verts, nt, ns)
+    pos, nrm, uv, cid, ccount, phys, inf_b, inf_w = fast if fast is not None else \
+        _careful_vertices(f, verts, item, nt, ns)
+    springs = np.zeros((ns, 2), np.int32)
+    coef = np.zeros(ns)
+    length = np.zeros(ns)
+    spring_els, rest = _exact_count(f, sub, "SPRING", ns, "NUMSPRINGS", item, start=nv)
+    for j, el in enumerate(spring_els):
+        si = f"{item} SPRING {j}"
+        springs[j] = _check_ids(f, f.int_list_attr(el, "VERTEXID", 2, si), nv, el, si)
+        coef[j] = f.float_attr(el, "COEF", si)
+        length[j] = f.float_attr(el, "LENGTH", si)
+    face_els, rest = _exact_count(f, sub, "FACE", nf, "NUMFACES", item, start=nv + ns)
+    faces = _fast_faces(face_els, nv)
+    if faces is None:
+        faces = np.zeros((nf, 3), np.int32)
+        for j, el in enumerate(face_els):
+            fi = f"{item} FACE {j}"
+            faces[j] = _check_ids(f, f.int_list_attr(el, "VERTEXID", 3, fi), nv, el, fi)
+    if rest:
+        f.fail(f"unexpected <{rest[0].tag}> after the NUMFACES={nf} faces", rest[0], item)
+    width = max((len(b) for b in inf_b), default=0)
+    bones_a = np.full((nv, width), -1, np.int32)
+    weights_a = np.zeros((nv, width))
+    for i, (b, w) in enumerate(zip(inf_b, inf_w, strict=True)):
+        bones_a[i, :len(b)] = b
+        weights_a[i, :len(w)] = w
+    return Submesh(
+        material=material, positions=pos, normals=nrm, texcoords=uv,
+        influence_bones=bones_a, influence_weights=weights_a, faces=faces,
+        collapse_ids=cid, collapse_counts=ccount, lod_count=nl, physique=phys,
+        springs=springs, spring_coefficients=coef, spring_lengths=length,
+    )
+
+
+def _careful_vertices(f: _File, verts, item: str, nt: int, ns: int):
+    """Every vertex read by the rules, element by element, with a precise error for each
+    problem: the authoritative path (the fast one only takes files it can prove regular)."""
+    nv = len(verts)
     pos = np.empty((nv, 3))
     nrm = np.empty((nv, 3))
     uv = np.empty((nv, nt, 2))
@@ -310,35 +350,99 @@ def _read_submesh(f: _File, sub, k: int) -> Submesh:
         if phys is not None:
             phys[i] = f.floats(ch.take("PHYSIQUE", f" (NUMSPRINGS={ns})"), 1, vi + " PHYSIQUE")[0]
         ch.end("after the influences" + (" and PHYSIQUE" if ns else ""))
-    springs = np.zeros((ns, 2), np.int32)
-    coef = np.zeros(ns)
-    length = np.zeros(ns)
-    spring_els, rest = _exact_count(f, sub, "SPRING", ns, "NUMSPRINGS", item, start=nv)
-    for j, el in enumerate(spring_els):
-        si = f"{item} SPRING {j}"
-        springs[j] = _check_ids(f, f.int_list_attr(el, "VERTEXID", 2, si), nv, el, si)
-        coef[j] = f.float_attr(el, "COEF", si)
-        length[j] = f.float_attr(el, "LENGTH", si)
-    face_els, rest = _exact_count(f, sub, "FACE", nf, "NUMFACES", item, start=nv + ns)
-    faces = np.zeros((nf, 3), np.int32)
-    for j, el in enumerate(face_els):
-        fi = f"{item} FACE {j}"
-        faces[j] = _check_ids(f, f.int_list_attr(el, "VERTEXID", 3, fi), nv, el, fi)
-    if rest:
-        f.fail(f"unexpected <{rest[0].tag}> after the NUMFACES={nf} faces", rest[0], item)
-    width = max((len(b) for b in inf_b), default=0)
-    bones_a = np.full((nv, width), -1, np.int32)
-    weights_a = np.zeros((nv, width))
-    for i, (b, w) in enumerate(zip(inf_b, inf_w, strict=True)):
-        bones_a[i, :len(b)] = b
-        weights_a[i, :len(w)] = w
-    return Submesh(
-        material=material, positions=pos, normals=nrm, texcoords=uv,
-        influence_bones=bones_a, influence_weights=weights_a, faces=faces,
-        collapse_ids=cid, collapse_counts=ccount, lod_count=nl, physique=phys,
-        springs=springs, spring_coefficients=coef, spring_lengths=length,
+    return pos, nrm, uv, cid, ccount, phys, inf_b, inf_w
+
+
+_UINT_LINES = re.compile(r"(?:[0-9]+\n)*")
+_FACE_LINES = re.compile(r"(?:[ \t]*[0-9]+[ \t]+[0-9]+[ \t]+[0-9]+[ \t]*\n)*")
+
+
+def _fast_vertices(verts, nt: int, ns: int):
+    """The common, regular layout read with as little Python per vertex as possible.
+
+    Takes the vertices only when each one's children are exactly POS, NORM, NUMTEXCOORDS
+    TEXCOORDs, NUMINFLUENCES INFLUENCEs (plain ids) and PHYSIQUE iff springs, with the right
+    count of tokens in each; returns ``None`` on anything else (including any number that does
+    not parse or is not finite), and the careful reader then finds and reports the problem.
+    Values are parsed with ``float()``, exactly as the careful path does.
+    """
+    nv = len(verts)
+    patterns: dict[str, list[str]] = {}
+    tail = ["PHYSIQUE"] if ns else []
+    vec: list[str] = []  # pos, normal and texture coordinates, 6 + 2 nt tokens per vertex
+    counts: list[str] = []
+    ids: list[str] = []
+    weights: list[str] = []
+    phys: list[str] = []
+    n_fixed = 2 + nt
+    for v in verts:
+        n_text = v.get("NUMINFLUENCES")
+        pattern = patterns.get(n_text)
+        if pattern is None:
+            if n_text is None or not _UINT_LINES.fullmatch(n_text + "\n"):
+                return None
+            pattern = patterns[n_text] = ["POS", "NORM"] + ["TEXCOORD"] * nt + \
+                ["INFLUENCE"] * int(n_text) + tail
+        kids = list(v)
+        if [k.tag for k in kids] != pattern:
+            return None
+        counts.append(n_text)
+        for k in kids[:n_fixed]:
+            vec.append(k.text or "")
+        for k in kids[n_fixed:len(pattern) - len(tail)]:
+            ids.append(k.get("ID") or "x")
+            weights.append(k.text or "")
+        if ns:
+            phys.append(kids[-1].text or "")
+    vec_tokens = " ".join(vec).split()
+    if len(vec_tokens) != nv * (6 + 2 * nt):
+        return None
+    # one token per field: a field with two numbers and one with none would sum up right
+    if any(len(t.split()) != n for t, n in zip(vec, ([3, 3] + [2] * nt) * nv, strict=True)):
+        return None
+    w_tokens = [w.strip() for w in weights]
+    p_tokens = [w.strip() for w in phys]
+    if any(not w or " " in w for w in w_tokens + p_tokens):
+        return None
+    if not _UINT_LINES.fullmatch("\n".join(ids) + "\n" if ids else ""):
+        return None
+    tokens = vec_tokens + w_tokens + p_tokens
+    if any("_" in t for t in tokens):
+        return None
+    try:
+        values = np.array([float(t) for t in tokens], dtype=np.float64)
+    except ValueError:
+        return None
+    if not np.all(np.isfinite(values)):
+        return None
+    n_vec = len(vec_tokens)
+    block = values[:n_vec].reshape(nv, 6 + 2 * nt)
+    flat_w = values[n_vec:n_vec + len(w_tokens)].tolist()
+    flat_b = [int(i) for i in ids]
+    inf_b, inf_w = [], []
+    at = 0
+    for c in map(int, counts):
+        inf_b.append(flat_b[at:at + c])
+        inf_w.append(flat_w[at:at + c])
+        at += c
+    return (
+        block[:, 0:3].copy(), block[:, 3:6].copy(), block[:, 6:].reshape(nv, nt, 2).copy(),
+        np.full(nv, -1, np.int32), np.zeros(nv, np.int32),
+        values[n_vec + len(w_tokens):].copy() if ns else None, inf_b, inf_w,
     )
 
+
+def _fast_faces(face_els, nv: int):
+    """``(f, 3) int32`` faces when every VERTEXID is three plain in-range ids, else ``None``."""
+    if not face_els:
+        return np.zeros((0, 3), np.int32)
+    text = "\n".join(el.get("VERTEXID") or "x" for el in face_els) + "\n"
+    if not _FACE_LINES.fullmatch(text):
+        return None
+    faces = np.array(text.split(), dtype=np.int64).reshape(len(face_els), 3)
+    if faces.max() >= nv:
+        return None
+    return faces.astype(np.int32)
 
 def _check_ids(f: _File, ids: list[int], n: int, element, item: str) -> list[int]:
     for i in ids:
