@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -476,3 +478,51 @@ def test_fast_and_careful_mesh_paths_agree(tmp_path, monkeypatch):
     for a, b in zip(fast, careful, strict=True):
         assert_same(a, b)
     assert_same(fast[0].submeshes, fast[2].submeshes)
+
+
+@st.composite
+def submeshes(draw):
+    nv = draw(st.integers(0, 6))
+    nt = draw(st.integers(0, 2))
+    ns = draw(st.integers(0, 2)) if nv >= 2 else 0
+    fl = st.floats(allow_nan=False, allow_infinity=False)
+
+    def arr(*shape):
+        n = int(np.prod(shape))
+        return np.array(draw(st.lists(fl, min_size=n, max_size=n)), dtype=np.float64).reshape(shape)
+
+    counts = draw(st.lists(st.integers(0, 3), min_size=nv, max_size=nv))
+    k = max(counts, default=0)
+    bones = np.full((nv, k), -1, np.int32)
+    weights = np.zeros((nv, k))
+    for i, c in enumerate(counts):
+        bones[i, :c] = draw(st.lists(st.integers(0, 40), min_size=c, max_size=c))
+        weights[i, :c] = arr(c) if c else []
+    nf = draw(st.integers(0, 4)) if nv else 0
+    faces = np.array(draw(st.lists(st.integers(0, max(nv - 1, 0)), min_size=3 * nf,
+                                   max_size=3 * nf)), np.int32).reshape(nf, 3)
+    collapse = draw(st.booleans())
+    return Submesh(
+        material=draw(st.integers(-1, 5)), positions=arr(nv, 3), normals=arr(nv, 3),
+        texcoords=arr(nv, nt, 2), influence_bones=bones, influence_weights=weights, faces=faces,
+        collapse_ids=(np.arange(nv, dtype=np.int32) if collapse else np.full(nv, -1, np.int32)),
+        collapse_counts=np.full(nv, 2 if collapse else 0, np.int32),
+        lod_count=draw(st.integers(0, 3)), physique=arr(nv) if ns else None,
+        springs=np.array([[0, 1]] * ns, np.int32).reshape(ns, 2), spring_coefficients=arr(ns),
+        spring_lengths=arr(ns))
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(submeshes(), min_size=0, max_size=3))
+def test_random_meshes_round_trip_exactly(tmp_path_factory, subs):
+    mesh = Mesh(name="r", submeshes=tuple(subs))
+    p = tmp_path_factory.mktemp("mesh") / "r.xmf"
+    cal3d.write_mesh(mesh, p)
+    back = cal3d.read_mesh(p)
+    # the reader sizes the influence slots to the largest count it meets
+    for a, b in zip(mesh.submeshes, back.submeshes, strict=True):
+        k = b.influence_bones.shape[1]
+        assert np.all(a.influence_bones[:, k:] == -1)
+        a_trim = dataclasses.replace(a, influence_bones=a.influence_bones[:, :k],
+                                     influence_weights=a.influence_weights[:, :k])
+        assert_same(a_trim, b)
