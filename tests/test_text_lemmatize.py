@@ -96,6 +96,17 @@ def test_unwritable_cache_falls_back_to_memory(tmp_path):
     assert lemmatizer.source == "memory"
 
 
+def test_no_home_directory_falls_back_to_memory(monkeypatch):
+    def no_home():
+        raise RuntimeError("Could not determine home directory.")
+
+    monkeypatch.delenv("XDG_CACHE_HOME", raising=False)
+    monkeypatch.setattr(Path, "home", staticmethod(no_home))
+    lemmatizer = SimplemmaLemmatizer()
+    assert lemmatizer.lemma("psa") == "pes"
+    assert lemmatizer.source == "memory"
+
+
 def test_cache_dir_follows_xdg(tmp_path, monkeypatch):
     from signtrans.text.lemmatize import cache_dir
 

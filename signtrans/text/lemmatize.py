@@ -316,28 +316,37 @@ class SimplemmaLemmatizer:
             return self._dictionary
 
     def _open(self) -> Mapping[str, str]:
-        if self._directory is not False:
-            directory = None if self._directory in (None, True) else Path(self._directory)
-            path = index_path(directory)
-            try:
-                try:
-                    index = LemmaIndex.open(path)
-                except (FileNotFoundError, ValueError):
-                    # Missing, or damaged (a disk error, a foreign machine's byte order): rebuild.
-                    build_index(path)
-                    index = LemmaIndex.open(path)
-                self.source = "index"
-                return index
-            except (OSError, ValueError):
-                # An unwritable cache (read-only home, full disk) or a damaged file must not stop
-                # the translation: fall back to simplemma's own in-memory dictionary.
-                pass
-        from simplemma.strategies.dictionaries.dictionary_factory import (
-            DEFAULT_DICTIONARY_FACTORY,
-        )
+        index = self._open_index() if self._directory is not False else None
+        if index is not None:
+            self.source = "index"
+            return index
+        try:
+            from simplemma.strategies.dictionaries.dictionary_factory import (
+                DEFAULT_DICTIONARY_FACTORY,
+            )
+        except ImportError:
+            from ..errors import SigntransError
 
+            raise SigntransError(
+                "simplemma is not installed; install it with `pip install simplemma`"
+            ) from None
         self.source = "memory"
         return DEFAULT_DICTIONARY_FACTORY.get_dictionary(LANG)
+
+    def _open_index(self) -> LemmaIndex | None:
+        """The index file, built if missing or damaged; ``None`` where no cache can be used
+        (no home directory, a read-only or full disk): the translation must still work."""
+        directory = None if self._directory in (None, True) else Path(self._directory)
+        try:
+            path = index_path(directory)
+            try:
+                return LemmaIndex.open(path)
+            except (FileNotFoundError, ValueError):
+                # Missing, or damaged (a disk error, another machine's byte order): rebuild.
+                build_index(path)
+                return LemmaIndex.open(path)
+        except (OSError, ValueError, RuntimeError):  # RuntimeError: Path.home() failed
+            return None
 
     def _full_pipeline(self, word: str) -> str | None:
         if self._strategy is None:
