@@ -320,6 +320,13 @@ def test_times_round_trip_through_milliseconds(t):
     assert parse_keyframes(format_keyframes(clip), "t.xml").keyframes[0].time == t
 
 
+def test_huge_exponents_are_cheap():
+    clip = parse_keyframes(doc('<keyframe time="1e-999999" hold="0.5e-999999999"/>'), "t.xml")
+    assert clip.keyframes[0].time == 0.0 and clip.keyframes[0].hold == 0.0
+    with pytest.raises(KeyframeError, match="not finite"):
+        parse_keyframes(doc('<keyframe time="1e999999"/>'), "t.xml")
+
+
 def test_milliseconds_are_written_short():
     assert _ms_text(0.4) == "400" and _ms_text(0.1) == "100" and _ms_text(0.0) == "0"
     assert _ms_text(0.1005) == "100.5"

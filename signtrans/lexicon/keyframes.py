@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import TYPE_CHECKING
@@ -84,6 +85,7 @@ _HANDS_VALUES = ("one", "both")
 #: further off is a typo. Below the exactness threshold it is kept bit for bit (round trips).
 _QUAT_TOLERANCE = 0.01
 _EXACT_UNIT = 1e-12
+_EXPONENT_RE = re.compile(r"[eE]([+-]?[0-9]+)")
 
 
 def _known_bones() -> frozenset[str]:
@@ -226,8 +228,12 @@ def _milliseconds(text: str, what: str, line: int | None, out: _Collector) -> fl
         return None
     # float(text) / 1000 would round twice; the exact decimal rounded once is what the writer
     # inverts, which makes write -> read exact.
+    text = text.strip()
+    exponent = _EXPONENT_RE.search(text)
+    if len(text) > 1100 or (exponent and abs(int(exponent.group(1))) > 400):
+        return ms / 1000.0  # not worth an exact bignum ("1e-99999" would be a huge one)
     try:
-        return float(Fraction(text.strip()) / 1000)
+        return float(Fraction(text) / 1000)
     except (ValueError, ZeroDivisionError):  # forms float() takes but Fraction() does not
         return ms / 1000.0
 
@@ -558,7 +564,7 @@ def _ms_text(seconds: float) -> str:
 
         with localcontext() as ctx:
             ctx.prec = 1100
-            best = format(Decimal(seconds) * 1000, "f")
+            best = format(Decimal(seconds) * 1000, "e")  # at most 767 digits: exact
     return best
 
 
