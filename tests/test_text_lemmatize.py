@@ -26,8 +26,13 @@ simplemma = pytest.importorskip("simplemma")
 
 
 @pytest.fixture(scope="module")
-def indexed(tmp_path_factory) -> SimplemmaLemmatizer:
-    lemmatizer = SimplemmaLemmatizer(tmp_path_factory.mktemp("cache"))
+def index_dir(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("cache")
+
+
+@pytest.fixture(scope="module")
+def indexed(index_dir) -> SimplemmaLemmatizer:
+    lemmatizer = SimplemmaLemmatizer(index_dir)
     assert lemmatizer.lemma("Jihlavy") == "Jihlava"
     assert lemmatizer.source == "index"
     return lemmatizer
@@ -68,15 +73,14 @@ def test_index_format_round_trips_any_mapping(entries):
     assert index.get("\0") is None
 
 
-def test_index_is_built_once_and_reused(tmp_path):
-    first = SimplemmaLemmatizer(tmp_path)
-    assert first.lemma("psa") == "pes"
-    path = index_path(tmp_path)
+def test_index_is_built_once_and_reused(indexed, index_dir):
+    path = index_path(index_dir)
     stamp = path.stat().st_mtime_ns
-    second = SimplemmaLemmatizer(tmp_path)
-    assert second.lemma("psa") == "pes"
+    again = SimplemmaLemmatizer(index_dir)
+    assert again.lemma("psa") == "pes"
+    assert again.source == "index"
     assert path.stat().st_mtime_ns == stamp
-    assert [p.name for p in tmp_path.iterdir()] == [path.name]  # no temporary files left
+    assert [p.name for p in index_dir.iterdir()] == [path.name]  # no temporary files left
 
 
 def test_damaged_index_is_rebuilt(tmp_path):
