@@ -131,3 +131,25 @@ def test_swivel_turns_the_elbow_outward():
 def test_bad_chain():
     with pytest.raises(ModelError):
         solve_arm(SK, rotation.identity(N), "X", np.zeros(3))
+
+
+@pytest.mark.parametrize("palm,fingers", [((0, -1, 0), (0, 0, 1)), ((1, 0, 0), None), (None, None)])
+def test_a_point_of_the_hand_is_placed(palm, fingers):
+    from signtrans.motion.ik import palm_centre
+
+    centre = palm_centre(SK, "P")
+    assert centre is not None and 0.03 < np.linalg.norm(centre) < 0.07
+    target = np.array([-0.05, -0.3, 1.3])
+    sol = solve_arm(SK, rotation.identity(N), "P", target,
+                    palm=None if palm is None else np.array(palm, float),
+                    fingers=None if fingers is None else np.array(fingers, float),
+                    hand_point=centre)
+    pose = _apply(sol)
+    _, q, _ = absolute_transforms(SK, SK.translation, local_rotations(SK, pose))
+    t = joint_positions(SK, pose)
+    placed = t[IDX["PZapesti"]] + rotation.rotate(q[IDX["PZapesti"]], centre)
+    assert sol.reachable
+    assert np.linalg.norm(placed - target) < 1e-9
+    assert np.allclose(sol.point, placed, atol=1e-12)
+    far = solve_arm(SK, rotation.identity(N), "P", np.array([-0.2, -2.0, 1.4]), hand_point=centre)
+    assert not far.reachable and far.error > 1.0

@@ -260,15 +260,23 @@ def test_left_handed_mirrors_every_pose():
     assert left.left_handed and not right.left_handed
 
 
-def test_hand_placement_reaches_the_target():
-    from signtrans.character.kinematics import joint_positions
+def _palm_centres(poses, hand="P"):
+    """The placed point of a hand (the palm centre) in each pose."""
+    from signtrans.character.kinematics import absolute_transforms, local_rotations
+    from signtrans.motion.ik import palm_centre
 
+    abs_t, abs_q, _ = absolute_transforms(SK, SK.translation, local_rotations(SK, poses))
+    w = IDX[f"{hand}Zapesti"]
+    return abs_t[..., w, :] + rotation.rotate(abs_q[..., w, :], palm_centre(SK, hand))
+
+
+def test_hand_placement_puts_the_palm_centre_on_the_target():
     target = np.array([-0.1, -0.3, 1.2])
-    c = clip("P", keyframe(0, placements=[place("P", target, palm=(0, -1, 0))]))
-    tl = Timeline.build([(sign("P", "p"), [c])], SK)
-    k = [r.key for r in tl.keys if r.role == "keyframe"][0]
-    wrist = joint_positions(SK, tl.pose_at(tl.times[k]))[IDX["PZapesti"]]
-    assert np.linalg.norm(wrist - target) < 1e-9
+    for palm in ((0, -1, 0), None):
+        c = clip("P", keyframe(0, placements=[place("P", target, palm=palm)]))
+        tl = Timeline.build([(sign("P", "p"), [c])], SK)
+        k = [r.key for r in tl.keys if r.role == "keyframe"][0]
+        assert np.linalg.norm(_palm_centres(tl.pose_at(tl.times[k])) - target) < 1e-9
     # with sites given by name
     tl2 = Timeline.build([(sign("P", "p"), [c])], SK, sites={"chest": target})
     assert tl2.duration == pytest.approx(tl.duration)
@@ -288,8 +296,16 @@ def test_four_keyframe_circle_of_the_hand_is_round():
     tl, centre, radius = _circle_timeline()
     keys = [r.key for r in tl.keys if r.role == "keyframe"]
     t = np.linspace(tl.times[keys[0]], tl.times[keys[-1]], 400)
-    wrist = joint_positions(SK, tl.poses_at(t))[:, IDX["PZapesti"]]
-    d = wrist - centre
+    poses = tl.poses_at(t)
+    hand = _palm_centres(poses)
+    d = hand - centre
     r = np.linalg.norm(d[:, [0, 2]], axis=1)
     assert r.min() > 0.9 * radius and r.max() < 1.1 * radius
     assert np.abs(d[:, 1]).max() < 0.1 * radius  # and in its plane
+    # the wrist, a hand's breadth behind, draws a circle too (its own centre and radius)
+    wrist = joint_positions(SK, poses)[:, IDX["PZapesti"]]
+    dw = wrist - wrist.mean(axis=0)
+    normal = np.linalg.svd(dw)[2][2]
+    dw -= np.outer(dw @ normal, normal)
+    rw = np.linalg.norm(dw, axis=1)
+    assert rw.min() > 0.9 * rw.mean() and rw.max() < 1.1 * rw.mean()

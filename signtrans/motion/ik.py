@@ -39,6 +39,7 @@ from ..errors import ModelError
 __all__ = [
     "ArmSolution",
     "solve_arm",
+    "palm_centre",
     "DEFAULT_SWIVEL",
     "ELBOW_MAX_FLEX",
     "FOREARM_MAX_TWIST",
@@ -79,11 +80,17 @@ class ArmSolution:
     wrist: np.ndarray
     target: np.ndarray
     reachable: bool
+    placed: np.ndarray | None = None
+
+    @property
+    def point(self) -> np.ndarray:
+        """Where the placed point ended up: ``placed``, or the wrist when that was the point."""
+        return self.wrist if self.placed is None else self.placed
 
     @property
     def error(self) -> float:
-        """Distance in model units between the wrist and the target."""
-        return float(np.linalg.norm(self.wrist - self.target))
+        """Distance in model units between the placed point and the target."""
+        return float(np.linalg.norm(self.point - self.target))
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -154,8 +161,9 @@ def solve_arm(
     palm: np.ndarray | None = None,
     fingers: np.ndarray | None = None,
     swivel: float = DEFAULT_SWIVEL,
+    hand_point: np.ndarray | None = None,
 ) -> ArmSolution:
-    """Place the wrist joint of ``hand`` at ``target`` (see the module docstring).
+    """Place the wrist joint of ``hand`` (or a point of the hand) at ``target``.
 
     Args:
         skeleton: the avatar's skeleton.
@@ -164,14 +172,53 @@ def solve_arm(
             replaced, except that the wrist keeps its rotation when neither ``palm`` nor
             ``fingers`` is given).
         hand: ``"P"`` or ``"L"``.
-        target: ``(3,)`` model-space point for the wrist joint.
+        target: ``(3,)`` model-space point.
         palm: ``(3,)`` direction the palm should face, or ``None``.
         fingers: ``(3,)`` direction the fingers should point, or ``None``.
         swivel: outward turn of the elbow (radians) from straight below the shoulder–wrist line.
+        hand_point: ``(3,)`` a point in the hand's bone frame (``Zapesti``, e.g.
+            :func:`palm_centre`) to place at ``target`` instead of the wrist joint. The wrist's
+            target is then ``target`` minus that point turned by the hand's orientation, which
+            depends on the arm unless both ``palm`` and ``fingers`` fix it: a few fixed-point
+            steps settle it (to 1e-9 m within reach).
 
     Raises:
         ModelError: the skeleton lacks the arm chain.
     """
+    target = np.asarray(target, dtype=np.float64).reshape(3)
+    if hand_point is None:
+        return _solve_wrist(skeleton, pose, hand, target, palm, fingers, swivel)
+    offset = np.asarray(hand_point, dtype=np.float64).reshape(3)
+    w = _chain(skeleton, hand)[2]
+    wrist_target = target
+    for _ in range(12):
+        sol = _solve_wrist(skeleton, pose, hand, wrist_target, palm, fingers, swivel)
+        trial = np.array(pose, dtype=np.float64)
+        for bone, q in sol.rotations.items():
+            trial[skeleton.index(bone)] = q
+        hand_q = _forward(skeleton, trial)[1][w]
+        placed = sol.wrist + rotation.rotate(hand_q, offset)
+        if np.linalg.norm(placed - target) < 1e-10:
+            break
+        wrist_target = target - rotation.rotate(hand_q, offset)
+    reachable = bool(sol.reachable and np.linalg.norm(placed - target) < 1e-6)
+    return ArmSolution(sol.rotations, sol.wrist, target, reachable, placed)
+
+
+def palm_centre(skeleton: Skeleton, hand: str) -> np.ndarray | None:
+    """``(3,)`` the centre of the palm in the hand's bone frame: halfway from the wrist joint
+    to the middle finger's knuckle (``None`` if the skeleton has no such finger bone)."""
+    try:
+        knuckle = skeleton.index(f"{hand}ProstrednicekA")
+    except KeyError:
+        return None
+    if skeleton.names[skeleton.parents[knuckle]] != f"{hand}Zapesti":
+        return None
+    return 0.5 * np.asarray(skeleton.translation[knuckle], dtype=np.float64)
+
+
+def _solve_wrist(skeleton, pose, hand, target, palm, fingers, swivel) -> ArmSolution:
+    """:func:`solve_arm` for the wrist joint itself."""
     s, e, w = _chain(skeleton, hand)
     pose = np.array(pose, dtype=np.float64)
     target = np.asarray(target, dtype=np.float64).reshape(3)

@@ -369,7 +369,7 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
     """Solve one hand placement into ``pose`` (in place)."""
     from ..character.kinematics import absolute_transforms, local_rotations
     from ..errors import ModelError
-    from .ik import resolve_site, solve_arm
+    from .ik import palm_centre, resolve_site, solve_arm
 
     line = placement.line if placement.line is not None else kf.line
     offset = np.asarray(placement.offset, dtype=np.float64).reshape(3)
@@ -393,7 +393,7 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
             if palm is None and fingers is None:
                 palm = site_palm
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
-                             fingers=fingers)
+                             fingers=fingers, hand_point=palm_centre(skeleton, placement.hand))
     except ModelError as exc:
         raise KeyframeError(f"cannot place the hand: {exc}", clip.source, line,
                             clip.name) from None
