@@ -144,6 +144,47 @@ class _Geometry:
         self.materials = np.concatenate(materials)
         self.faces = np.ascontiguousarray(np.concatenate(faces))
         self.vertex_counts = [len(p) for p in positions]
+        self.winding = self._winding()
+        self._bone_boxes(len(model.skeleton))
+
+    def _winding(self) -> int:
+        """+1 when the triangles wind counter-clockwise seen from where their vertex normals
+        point (so back faces can be culled), -1 when consistently the other way (the binary
+        Cal3D loader may flip it), 0 when mixed: then nothing is culled."""
+        p = self.positions.astype(np.float64)
+        f = self.faces.astype(np.int64)
+        if not len(f):
+            return 0
+        geometric = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
+        stored = self.normals[f].astype(np.float64).sum(axis=1)
+        agree = np.einsum("ij,ij->i", geometric, stored)
+        decided = agree != 0.0
+        share = float(np.mean(agree[decided] > 0.0)) if decided.any() else 0.5
+        if share >= 0.995:
+            return 1
+        if share <= 0.005:
+            return -1
+        return 0
+
+    def _bone_boxes(self, n_bones: int) -> None:
+        """Per-bone bind-space boxes of the vertices each bone moves, so that a frame's screen
+        footprint can be bounded from its bone transforms alone (no CPU skinning)."""
+        pos = self.positions.astype(np.float64)
+        lo = np.full((n_bones, 3), np.inf)
+        hi = np.full((n_bones, 3), -np.inf)
+        for j in range(self.bones.shape[1]):
+            ids = self.bones[:, j]
+            use = (ids >= 0) & (self.weights[:, j] > 0)
+            np.minimum.at(lo, ids[use], pos[use])
+            np.maximum.at(hi, ids[use], pos[use])
+        self.box_bones = np.flatnonzero(np.all(np.isfinite(lo), axis=1))
+        self.box_lo, self.box_hi = lo[self.box_bones], hi[self.box_bones]
+        bare = self.bones[:, 0] < 0
+        self.bare_box = (pos[bare].min(axis=0), pos[bare].max(axis=0)) if bare.any() else None
+        # A skinned vertex lies in the hull of its bones' moved boxes only if its weights sum
+        # to one; Cal3D never normalises, so other models get no footprint bound.
+        sums = self.weights.sum(axis=1)
+        self.boxes_bound = bool(np.all(np.abs(sums[~bare] - 1.0) < 1e-3))
 
 
 def _pack_influences(ids: np.ndarray, w: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
@@ -202,7 +243,7 @@ class Renderer:
         background=DEFAULT_BACKGROUND,
         transparent: bool = False,
         shadows: bool = True,
-        shadow_size: int = 1024,
+        shadow_size: int = 512,
     ) -> None:
         if not (isinstance(width, int | np.integer) and isinstance(height, int | np.integer)):
             raise OptionError(f"picture size {width!r}x{height!r}: must be whole pixels")
@@ -226,6 +267,7 @@ class Renderer:
         self._ctx = None
         self._objects: list = []
         self._static: dict = {}
+        self._transforms: np.ndarray | None = None
         from .context import create_context
 
         self._ctx = create_context()
@@ -365,7 +407,9 @@ class Renderer:
         data = np.concatenate([diffuse, ambient, specular]).tobytes()
         self._materials_ubo = self._keep(self._ctx.buffer(data))
         self._materials_ubo.bind_to_uniform_block(1)
-        self._shade["Materials"].binding = 1
+        for prog in (self._shade, self._flat):
+            if "Materials" in prog:
+                prog["Materials"].binding = 1
 
     def _scene_bounds(self) -> None:
         pos = self._geometry.positions.astype(np.float64) * float(self.model.scale or 1.0)
@@ -423,7 +467,22 @@ class Renderer:
                 f"bone transforms have shape {t.shape}; the model {self.model.name!r} needs "
                 f"({self._n_bones}, 3, 4)"
             )
+        self._transforms = np.asarray(t, dtype=np.float64)
         self._bones_ubo.write(np.ascontiguousarray(t, dtype=np.float32))
+
+    def _cull(self, flipped: bool) -> None:
+        """Cull back faces when the mesh's winding is consistent: hidden back faces would
+        otherwise be shaded, and shading is what a software rasteriser spends its time on."""
+        ctx = self._ctx
+        winding = self._geometry.winding
+        if winding == 0:
+            ctx.disable(ctx.CULL_FACE)
+            return
+        # The flipped projection mirrors the winding on screen.
+        ccw = (winding > 0) != flipped
+        ctx.front_face = "ccw" if ccw else "cw"
+        ctx.cull_face = "back"
+        ctx.enable(ctx.CULL_FACE)
 
     def _draw_shadow(self, vao) -> None:
         ctx = self._ctx
@@ -431,8 +490,9 @@ class Renderer:
         self._fbo_shadow.clear(depth=1.0)
         self._flat["u_view_proj"].write(self._light_view_proj.T.tobytes())
         ctx.enable(ctx.DEPTH_TEST)
-        ctx.front_face = "ccw"
+        self._cull(flipped=False)
         vao.render(vertices=self._index_count)
+        ctx.disable(ctx.CULL_FACE)
 
     def _draw_frame(self, shade_vao, flat_vao, skinned: bool) -> None:
         ctx = self._ctx
@@ -447,19 +507,58 @@ class Renderer:
         else:
             self._fbo_draw.clear(bg[0], bg[1], bg[2], 1.0, depth=1.0)
         ctx.enable(ctx.DEPTH_TEST)
-        # The flipped projection mirrors the winding: front faces are clockwise on screen.
-        ctx.front_face = "cw"
+        self._cull(flipped=True)
         self._shadow_map.use(location=0)
         self._shade["u_view_proj"].write(self._view_proj.T.tobytes())
         shade_vao.render(vertices=self._index_count)
-        ctx.front_face = "ccw"
+        ctx.disable(ctx.CULL_FACE)
         if self.antialias == "msaa":
             ctx.copy_framebuffer(self._fbo_read, self._fbo_draw)
         elif self.antialias == "fxaa":
             self._fbo_read.use()
             ctx.disable(ctx.DEPTH_TEST)
+            # Outside the avatar's footprint the picture is plain background: clear it and
+            # filter only the footprint (a software rasteriser pays per filtered pixel).
+            rect = self._footprint(skinned)
+            if rect is not None:
+                bg = (0.0, 0.0, 0.0, 0.0) if self.transparent else (*self.background, 1.0)
+                self._fbo_read.clear(*bg)
+                ctx.scissor = rect
             self._scene_tex.use(location=1)
             self._fxaa_vao.render(vertices=3)
+            ctx.scissor = None
+
+    def _footprint(self, skinned: bool) -> tuple[int, int, int, int] | None:
+        """``(x, y, w, h)`` pixel rectangle (rows from the top) holding every pixel the avatar
+        can cover in the current pose, or None when it cannot be bounded."""
+        geo = self._geometry
+        if not skinned or not geo.boxes_bound or self._transforms is None:
+            return None
+        lo, hi = geo.box_lo, geo.box_hi
+        corners = np.stack(
+            [np.where(np.array([i & 1, i & 2, i & 4], bool), hi, lo) for i in range(8)], axis=1
+        )  # (b, 8, 3)
+        m = self._transforms[geo.box_bones]  # (b, 3, 4)
+        moved = np.einsum("bij,bkj->bki", m[:, :, :3], corners) + m[:, None, :, 3]
+        pts = moved.reshape(-1, 3)
+        if geo.bare_box is not None:
+            pts = np.concatenate([pts, np.array(geo.bare_box)])
+        pts = pts * float(self.model.scale or 1.0)
+        clip = np.concatenate([pts, np.ones((len(pts), 1))], axis=1) @ self._view_proj.T
+        if np.any(clip[:, 3] <= 1e-6):
+            return None  # part of the avatar is behind the camera plane
+        ndc = clip[:, :2] / clip[:, 3:4]
+        # Window coordinates of the flipped projection: y counts rows from the top.
+        x = (ndc[:, 0] + 1.0) * 0.5 * self.width
+        y = (ndc[:, 1] + 1.0) * 0.5 * self.height
+        pad = 12  # FXAA reads up to 8 pixels away along an edge
+        x0 = int(max(0, np.floor(x.min()) - pad))
+        y0 = int(max(0, np.floor(y.min()) - pad))
+        x1 = int(min(self.width, np.ceil(x.max()) + pad))
+        y1 = int(min(self.height, np.ceil(y.max()) + pad))
+        if x1 <= x0 or y1 <= y0:
+            return (0, 0, 1, 1)
+        return (x0, y0, x1 - x0, y1 - y0)
 
     def _read(self) -> np.ndarray:
         frame = np.empty((self.height, self.width, self.components), dtype=np.uint8)
@@ -554,7 +653,9 @@ class Renderer:
         self._fbo_aux.use()
         self._fbo_aux.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
         ctx.enable(ctx.DEPTH_TEST)
+        self._cull(flipped=True)
         vao.render(vertices=self._index_count)
+        ctx.disable(ctx.CULL_FACE)
 
     def render_mask(self, transforms=None, *, positions: Sequence[np.ndarray] | None = None):
         """``(height, width) bool``: which pixels the avatar covers (no anti-aliasing).

@@ -3,12 +3,6 @@
 // percentage-closer filtering, sRGB encoding on output (the framebuffer is plain RGBA8).
 // SHADOWS is a compile-time switch: software rasterisers run both sides of a uniform branch.
 
-layout(std140) uniform Materials {
-    vec4 mat_diffuse[MAX_MATERIALS];   // linear rgb, a unused
-    vec4 mat_ambient[MAX_MATERIALS];   // linear rgb
-    vec4 mat_specular[MAX_MATERIALS];  // linear rgb, a = shininess
-};
-
 uniform vec3 u_eye;
 uniform vec3 u_key_dir;      // unit, toward the light
 uniform vec3 u_key_color;
@@ -22,13 +16,21 @@ uniform float u_shadow_texel;  // one shadow-map texel in world units (metres)
 
 in vec3 v_world;
 in vec3 v_normal;
-flat in int v_material;
+flat in vec3 v_diffuse;   // the material's, linear (looked up per vertex: a per-pixel
+flat in vec3 v_ambient;   // gather from a uniform array is slow on a software rasteriser)
+flat in vec4 v_specular;  // rgb, a = shininess
 
 out vec4 f_color;
 
 vec3 to_srgb(vec3 c) {
+    // The sRGB curve from three square roots (max error 0.02 of an 8-bit step); a
+    // software rasteriser evaluates pow() as log2 + exp2 polynomials, several times slower.
     c = clamp(c, 0.0, 1.0);
-    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+    vec3 s1 = sqrt(c);
+    vec3 s2 = sqrt(s1);
+    vec3 s3 = sqrt(s2);
+    vec3 curve = 0.64240382 * s1 + 0.7120685 * s2 - 0.33685291 * s3 - 0.01757671 * c;
+    return mix(12.92 * c, curve, step(0.0031308, c));
 }
 
 float key_visibility(vec3 n, float n_dot_l) {
@@ -55,19 +57,21 @@ void main() {
     // Normals as the model stores them (Cal3D viewers light one-sided): winding, which the
     // binary loader may flip, plays no part.
     vec3 n = normalize(v_normal);
-    vec3 base = mat_diffuse[v_material].rgb;
+    vec3 base = v_diffuse;
     vec3 v = normalize(u_eye - v_world);
 
     float hemi = 0.5 + 0.5 * n.z;
-    vec3 color = mix(u_ground_color, u_sky_color, hemi) * (base + mat_ambient[v_material].rgb) * 0.5;
+    vec3 color = mix(u_ground_color, u_sky_color, hemi) * v_ambient;
 
     float nk = dot(n, u_key_dir);
     if (nk > 0.0) {
         float vis = key_visibility(n, nk);
         vec3 h = normalize(u_key_dir + v);
-        vec4 spec = mat_specular[v_material];
-        float s = pow(max(dot(n, h), 0.0), max(spec.a, 1.0)) * (spec.a + 8.0) / 25.13;
-        color += vis * nk * u_key_color * (base + spec.rgb * s);
+        // Schlick's rational stand-in for pow(n·h, shininess), energy-normalised.
+        float nh = max(dot(n, h), 0.0);
+        float e = v_specular.a;
+        float s = nh / (e - e * nh + nh) * (e + 8.0) / 25.13;
+        color += vis * nk * u_key_color * (base + v_specular.rgb * s);
     }
     // Wrapped fill light: soft, shadowless, so nothing goes fully black.
     float nf = max((dot(n, u_fill_dir) + 0.3) / 1.3, 0.0);

@@ -8,6 +8,12 @@ layout(std140) uniform Bones {
     vec4 bone_rows[3 * MAX_BONES];
 };
 
+layout(std140) uniform Materials {
+    vec4 mat_diffuse[MAX_MATERIALS];   // linear rgb, a unused
+    vec4 mat_ambient[MAX_MATERIALS];   // linear rgb
+    vec4 mat_specular[MAX_MATERIALS];  // linear rgb, a = shininess
+};
+
 uniform mat4 u_view_proj;  // world -> clip (the camera's, or the key light's for shadows)
 uniform float u_scale;     // the cfg's scale, applied after skinning as the Cal3D viewers do
 uniform bool u_skinned;    // false: positions are already posed (CPU-skinned reference)
@@ -24,7 +30,9 @@ in int in_material;
 
 out vec3 v_world;
 out vec3 v_normal;
-flat out int v_material;
+flat out vec3 v_diffuse;
+flat out vec3 v_ambient;   // what the sky/ground light multiplies
+flat out vec4 v_specular;
 
 void accumulate(int b, float w, vec4 p, vec3 n, inout vec3 pos, inout vec3 nrm) {
     if (b < 0) return;
@@ -56,6 +64,8 @@ void main() {
     }
     v_world = pos * u_scale;
     v_normal = nrm;
-    v_material = in_material;
+    v_diffuse = mat_diffuse[in_material].rgb;
+    v_ambient = 0.5 * (mat_diffuse[in_material].rgb + mat_ambient[in_material].rgb);
+    v_specular = vec4(mat_specular[in_material].rgb, max(mat_specular[in_material].a, 1.0));
     gl_Position = u_view_proj * vec4(v_world, 1.0);
 }
