@@ -542,30 +542,40 @@ def read_keyframes(path: str | os.PathLike[str], *, name: str | None = None) -> 
 
 
 def _ms_text(seconds: float) -> str:
-    """The shortest millisecond string that :func:`_milliseconds` reads back as ``seconds``."""
+    """The shortest millisecond string that :func:`_milliseconds` reads back as ``seconds``.
+
+    Any decimal in the interval that rounds to ``seconds`` after the division will do, so the
+    search is over decimals of growing precision around the exact ``seconds * 1000``, not over
+    doubles (some values are no double divided by 1000).
+    """
+    from decimal import Decimal, localcontext
+
     seconds = float(seconds)
     if not math.isfinite(seconds) or seconds < 0:
         raise KeyframeError(f"cannot write a time of {seconds!r} s")
-    ms = seconds * 1000.0
-    candidates = [ms]
-    lo = hi = ms
-    for _ in range(4):  # the product rounds to one of the few doubles around the exact value
-        lo, hi = math.nextafter(lo, -math.inf), math.nextafter(hi, math.inf)
-        candidates += [lo, hi]
-    best = None
-    for m in candidates:
-        if m < 0:
-            continue
-        text = str(int(m)) if m.is_integer() and abs(m) < 1e15 else repr(m)
-        if float(Fraction(text) / 1000) == seconds and (best is None or len(text) < len(best)):
-            best = text
-    if best is None:  # the exact decimal of seconds * 1000 always reads back exactly
-        from decimal import Decimal, localcontext
+    with localcontext() as ctx:
+        ctx.prec = 1100  # enough for the exact product of any double and 1000
+        exact = Decimal(seconds) * 1000
+        if exact == exact.to_integral_value() and exact < 10**15:
+            return str(int(exact))
+        for digits in range(1, 30):
+            candidate = Decimal(format(exact, f".{digits - 1}e"))
+            text = _plain(candidate)
+            if float(Fraction(text) / 1000) == seconds:
+                return text
+        return format(exact, "e")  # unreachable in practice; exact, so it reads back
 
-        with localcontext() as ctx:
-            ctx.prec = 1100
-            best = format(Decimal(seconds) * 1000, "e")  # at most 767 digits: exact
-    return best
+
+def _plain(d) -> str:
+    """A decimal without exponent where that stays short (``"100.5"``, ``"0.0025"``)."""
+    if d == 0:
+        return "0"
+    if 1e-6 <= abs(d) < 1e15:
+        text = format(d, "f")
+        if "." in text:
+            text = text.rstrip("0").rstrip(".")
+        return text
+    return format(d, "e").replace("e+", "e")
 
 
 def _num(x: float) -> str:
