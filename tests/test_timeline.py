@@ -76,6 +76,7 @@ def test_dropped_and_skipped_take_no_time_and_their_words_join_the_next_cue():
     assert [c.text for c in with_drop.words] == ["Jedu", "do Jihlavy."]
     w = with_drop.words
     assert 0 < w[0].start < w[0].end <= w[1].start < w[1].end < with_drop.duration
+    assert w[1].end == pytest.approx(with_drop.glosses[-1].end)  # up through the full stop
     assert w[1].kind == "sign"
     assert with_drop.glosses[-1].kind == "pause"
 

@@ -242,7 +242,8 @@ class Timeline:
         The :attr:`words` cues: one per signed item, from the start of the transition into it
         to the end of its last keyframe (with its hold). Words of dropped and skipped items are
         joined to the next signed item's cue (the last one at the end), and a pause's
-        punctuation to the cue before it, so the subtitles show the whole sentence.
+        punctuation to the cue before it, whose time then runs to the end of the pause, so the
+        subtitles show the whole sentence and do not blink off at a comma.
 
         Raises:
             KeyframeError: a keyframe names a bone the skeleton lacks, an unknown easing, or a
@@ -474,8 +475,10 @@ def _item_cues(items: list[PlanItem], spans, pauses, times: np.ndarray):
             glosses.append(Cue(float(times[a]), float(times[z]), item.gloss, "pause"))
             punct = item.surface or item.gloss
             if words and punct and not pending:
+                # the words stay up through their pause: subtitles that blink off for a comma
+                # are harder to read
                 last = words[-1]
-                words[-1] = Cue(last.start, last.end, last.text + punct, last.kind)
+                words[-1] = Cue(last.start, float(times[z]), last.text + punct, last.kind)
             elif punct:
                 pending.append(punct)
             continue
