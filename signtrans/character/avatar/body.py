@@ -71,7 +71,7 @@ class _Builder:
         t = np.concatenate([np.linspace(0.0, 1.0, 22), [1.04, 1.075, 1.10]])
         # palm half-width (toward the thumb / little finger), dorsal and palmar depth
         st = np.array([0.0, 0.20, 0.32, 0.45, 0.70, 1.0])
-        half_w = np.array([0.0245, 0.0265, 0.0330, 0.0395, 0.0420, 0.0420])
+        half_w = np.array([0.0240, 0.0262, 0.0320, 0.0395, 0.0420, 0.0420])
         dorsal = np.array([0.0160, 0.0135, 0.0115, 0.0110, 0.0110, 0.0108])
         palmar = np.array([0.0160, 0.0150, 0.0160, 0.0155, 0.0135, 0.0105])
         close = np.array([1.0, 0.8, 0.45, 0.0])
@@ -232,15 +232,17 @@ class _Builder:
         cuff = total - 0.004
         prof_s = [0.0, 0.05, 0.12, 0.22, upper - 0.02, upper, upper + 0.04, upper + 0.10,
                   upper + 0.18, cuff]
-        prof_a = [0.050, 0.048, 0.043, 0.041, 0.039, 0.039, 0.040, 0.038, 0.032, 0.030]
-        prof_b = [0.050, 0.047, 0.045, 0.043, 0.042, 0.041, 0.039, 0.035, 0.028, 0.026]
+        # a (across the body) and b (front to back) half-extents; toward the wrist the
+        # forearm flattens into the wrist, which is wider in the plane of the hanging palm
+        prof_a = [0.046, 0.044, 0.040, 0.038, 0.037, 0.037, 0.038, 0.036, 0.031, 0.0285]
+        prof_b = [0.047, 0.046, 0.043, 0.041, 0.040, 0.040, 0.039, 0.038, 0.035, 0.0345]
         stations = list(np.linspace(0.0, upper - 0.06, 9)) + list(
             np.linspace(upper + 0.06, cuff, 9))
         for j in (0.0, upper):
             stations += [j + d for d in (-0.04, -0.02, -0.005, 0.005, 0.02, 0.04)]
         stations = np.array(sorted(set(np.round(stations, 6))))
         stations = stations[stations >= 0.0]
-        cap_off, cap_scale = _cap_stations(0.040, 8)
+        cap_off, cap_scale = _cap_stations(0.024, 8)
         top_s = -cap_off[::-1]
         top_scale = cap_scale[::-1]
         s_all = np.concatenate([top_s, stations, [cuff + 0.0005, cuff + 0.001]])
@@ -271,15 +273,17 @@ class _Builder:
         self.add(part)
 
     def torso(self) -> None:
-        z = [0.90, 0.96, 1.04, 1.10, 1.17, 1.24, 1.31, 1.36, 1.395, 1.425, 1.45, 1.465, 1.475]
-        a = [0.158, 0.160, 0.146, 0.136, 0.140, 0.148, 0.152, 0.150, 0.144, 0.128, 0.090,
-             0.062, 0.052]
-        b = [0.100, 0.098, 0.090, 0.088, 0.096, 0.106, 0.106, 0.098, 0.086, 0.070, 0.056,
-             0.050, 0.046]
-        cy = [0.0, 0.0, 0.004, 0.006, 0.0, -0.008, -0.008, -0.002, 0.004, 0.010, 0.012, 0.012,
-              0.012]
-        ex = [2.6, 2.6, 2.5, 2.4, 2.4, 2.6, 2.8, 3.0, 3.2, 3.2, 2.6, 2.2, 2.0]
-        zs = np.concatenate([np.linspace(0.90, 1.36, 24), np.linspace(1.375, 1.475, 8)])
+        # the top rings rise from the shoulder caps to the neck: the trapezius slope
+        z = [0.90, 0.96, 1.04, 1.10, 1.17, 1.24, 1.31, 1.36, 1.395, 1.418, 1.436, 1.452, 1.465,
+             1.475]
+        a = [0.158, 0.160, 0.146, 0.136, 0.140, 0.148, 0.154, 0.158, 0.158, 0.150, 0.124,
+             0.092, 0.064, 0.052]
+        b = [0.100, 0.098, 0.090, 0.088, 0.096, 0.106, 0.106, 0.098, 0.086, 0.074, 0.064,
+             0.056, 0.050, 0.046]
+        cy = [0.0, 0.0, 0.004, 0.006, 0.0, -0.008, -0.008, -0.002, 0.004, 0.008, 0.010, 0.012,
+              0.012, 0.012]
+        ex = [2.6, 2.6, 2.5, 2.4, 2.4, 2.6, 2.8, 3.0, 3.2, 3.2, 3.0, 2.6, 2.2, 2.0]
+        zs = np.concatenate([np.linspace(0.90, 1.36, 24), np.linspace(1.372, 1.475, 10)])
         m = len(zs)
         centres = np.stack([np.zeros(m), np.interp(zs, z, cy), zs], -1)
         frames = _straight_frames(np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0]), m)

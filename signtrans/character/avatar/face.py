@@ -64,6 +64,10 @@ def head_surface(unit: np.ndarray) -> np.ndarray:
     y = HEAD_AXES[1] * Y * y_scale
     # the chin comes forward a little and the face below the nose is a gentle muzzle
     z = HEAD_AXES[2] * Z * np.where(Z < 0, 1.03, 1.0)
+    # The face hangs below the cranium in front: shear the lower head forward so that the
+    # mouth and chin come out to the plane of the forehead (an ellipsoid alone gives a
+    # receding, egg-like lower face).
+    y = y - 0.080 * low ** 3
     p = np.stack([x, y, z], -1) + HEAD_CENTRE
     px, pz = p[..., 0], p[..., 2]
     fr = smoothstep(-Y / 0.5)
@@ -162,7 +166,7 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
             zc = MOUTH_Z + 0.0035 + 0.0012 * bulge + cupid
             r_up = 0.0001 + 0.0036 * bulge
             r_out = 0.0001 + 0.0036 * bulge
-        yc = _surface_y(surface, xs, zc) + 0.0018 * bulge
+        yc = _surface_y(surface, xs, zc) + 0.0032 * bulge
         lip = _curve_tube("lips", np.stack([xs, yc, zc], -1), up, r_up, r_out, 14)
         share = (1.0 - 0.5 * smoothstep((np.abs(lip.positions[:, 0]) - 0.012) / 0.013)) \
             if lower else np.zeros(len(lip.positions))
@@ -171,7 +175,7 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
     # --- nose: a ridge from the bridge to the tip, wings at its base
     s = np.linspace(0.0, 1.0, 16)
     zc = 1.588 - 0.050 * s
-    yc = _surface_y(surface, np.zeros_like(s), zc) - (0.001 + 0.0135 * s ** 1.6)
+    yc = _surface_y(surface, np.zeros_like(s), zc) - (0.001 + 0.0115 * s ** 1.6)
     r_w = 0.0050 + 0.0080 * s ** 2
     r_d = 0.006 + 0.005 * s
     cap = np.array([0.6, 0.3, 0.0])

@@ -1,0 +1,136 @@
+"""Review pictures of the bundled avatar: ``python -m signtrans.character.avatar.review``.
+
+Renders ``docs/images/avatar-*.png`` with the project's renderer: the whole signing frame
+from the front, three-quarter and side; the face; close-ups of the right hand open, in a
+fist, pointing with the index, in a C and with the fingers spread; and the four contrasting
+handshapes at the default 1280×720 waist-up framing, where they must read.
+
+This is a development tool (it needs a GL context); the library never imports it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ..anatomy import anatomical_rotation as ar
+
+__all__ = ["HANDSHAPES", "ARM_UP", "handshape_pose", "render_review"]
+
+FOUR = ("UKazovacek", "Prostrednicek", "Prstenicek", "Malicek")
+
+#: Right-hand shapes as (bone suffix → (flex, spread, twist) degrees).
+HANDSHAPES: dict[str, dict[str, tuple[float, float, float]]] = {
+    "open": {**{f"{f}A": (4, s, 0) for f, s in zip(FOUR, (3, 0, 2, 4), strict=True)},
+             "PalecA": (0, 5, 0)},
+    "fist": {**{f"{f}{j}": (a, 0, 0) for f in FOUR for j, a in zip("ABC", (90, 100, 65),
+                                                                   strict=True)},
+             "PalecA": (28, 22, 25), "PalecB": (30, 0, 0), "PalecC": (25, 0, 0)},
+    "pointing": {**{f"{f}{j}": (a, 0, 0) for f in FOUR[1:] for j, a in zip("ABC", (90, 100, 65),
+                                                                           strict=True)},
+                 "UKazovacekA": (0, 0, 0),
+                 "PalecA": (32, 22, 25), "PalecB": (35, 0, 0), "PalecC": (25, 0, 0)},
+    "C": {**{f"{f}{j}": (a, 0, 0) for f in FOUR for j, a in zip("ABC", (40, 45, 25),
+                                                                strict=True)},
+          "PalecA": (-5, 40, 15), "PalecB": (10, 0, 0), "PalecC": (15, 0, 0)},
+    "spread": {**{f"{f}A": (0, s, 0) for f, s in zip(FOUR, (16, 5, 12, 22), strict=True)},
+               "PalecA": (-25, 35, 0), "PalecB": (-5, 0, 0)},
+}
+
+#: The right arm raised so that the hand stands in front of the chest, palm to the viewer.
+ARM_UP = {"PPaze": (35, 18, 0), "PPredlokti": (110, 0, -80), "PZapesti": (5, 0, 0)}
+
+
+def handshape_pose(shape: str, side: str = "P", arm: dict | None = None) -> dict:
+    """Keyframe rotations (bone → ``w x y z``) of ``shape`` on ``side``, with the arm raised."""
+    pose = {}
+    for bone, angles in {**(ARM_UP if arm is None else arm), **HANDSHAPES[shape]}.items():
+        name = side + bone[1:] if bone.startswith("P") and bone[1].isupper() else side + bone
+        pose[name] = ar(name, *angles)
+    return pose
+
+
+def _write_png(path: Path, image: np.ndarray) -> None:
+    import OpenImageIO as oiio
+
+    out = oiio.ImageOutput.create(str(path))
+    spec = oiio.ImageSpec(image.shape[1], image.shape[0], image.shape[2], "uint8")
+    if out is None or not out.open(str(path), spec):
+        raise OSError(f"cannot write {path}")
+    out.write_image(np.ascontiguousarray(image))
+    out.close()
+
+
+def render_review(out_dir: str | Path = "docs/images") -> list[Path]:
+    """Render every review picture into ``out_dir``; returns the paths written."""
+    from ...paths import default_model_cfg
+    from ...render.camera import Camera
+    from ...render.renderer import Renderer
+    from ..cal3d import load_model
+    from ..kinematics import joint_positions, pose_transforms
+
+    model = load_model(default_model_cfg())
+    sk = model.skeleton
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written: list[Path] = []
+
+    def save(name: str, image: np.ndarray) -> None:
+        path = out / f"avatar-{name}.png"
+        _write_png(path, image)
+        written.append(path)
+
+    rest = pose_transforms(sk, {})
+    w, h = 1280, 720
+    for name, preset in (("front", "front"), ("three-quarter", "three-quarter-right"),
+                         ("side", "side")):
+        with Renderer(model, w, h, camera=Camera.preset(preset, model, aspect=w / h)) as r:
+            save(name, r.render(rest))
+    with Renderer(model, 800, 600,
+                  camera=Camera.preset("front", model, framing="face", aspect=4 / 3)) as r:
+        save("face", r.render(rest))
+
+    index = {n: i for i, n in enumerate(sk.names)}
+    for shape in HANDSHAPES:
+        pose = handshape_pose(shape)
+        j = joint_positions(sk, pose)
+        centre = 0.5 * (j[index["PZapesti"]] + j[index["PProstrednicekA"]])
+        az = -35.0 if shape == "C" else -12.0
+        cam = Camera.orbit(centre + np.array([0.0, 0.0, 0.02]), 0.42, az, 5.0, fov=30.0)
+        with Renderer(model, 640, 480, camera=cam) as r:
+            save(f"hand-{shape}", r.render(pose_transforms(sk, pose)))
+
+    # the bar: the four contrasting shapes at the default framing, both hands
+    sheet = []
+    cam = Camera.preset("front", model, aspect=w / h)
+    with Renderer(model, w, h, camera=cam) as r:
+        for shape in ("fist", "pointing", "spread", "C"):
+            pose = {**handshape_pose(shape, "P"), **handshape_pose(shape, "L")}
+            sheet.append(r.render(pose_transforms(sk, pose)))
+    top = np.concatenate(sheet[:2], axis=1)
+    bottom = np.concatenate(sheet[2:], axis=1)
+    # four full 1280×720 frames side by side: each keeps the resolution the bar names
+    save("handshapes-1280x720", np.ascontiguousarray(np.concatenate([top, bottom], axis=0)))
+    return written
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m signtrans.character.avatar.review",
+                                     description="Render the avatar's review pictures.")
+    parser.add_argument("--out", default="docs/images", help="folder (default: docs/images)")
+    args = parser.parse_args(argv)
+    from ...errors import SigntransError
+
+    try:
+        render_review(args.out)
+    except (SigntransError, OSError) as e:
+        sys.stderr.write(f"Error: {e}\n")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
