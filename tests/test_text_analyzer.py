@@ -202,6 +202,14 @@ def test_ordinals():
     assert [t.sentence for t in listing] == [0, 0, 1, 1]
 
 
+def test_regnal_numbers():
+    tokens = toks("Karel IV. založil univerzitu, Edwarda IV. a Richarda III., V. Novák.")
+    assert [(t.surface, t.value) for t in tokens if t.kind == "number"] == [
+        ("IV.", "4."), ("IV.", "4."), ("III.", "3.")]
+    assert {t.sentence for t in tokens} == {0}
+    assert [t.kind for t in toks("Viz CD. Pak")][:2] == ["word", "word"]  # not after a name
+
+
 def test_times_written_with_a_dot():
     assert [(t.norm, t.value) for t in toks("ve 14.30") if t.kind == "number"] == [("14:30", "14:30")]
     assert [t.value for t in toks("8.15 hod.") if t.kind == "number"] == ["08:15"]

@@ -10,6 +10,7 @@ from signtrans.text.numbers import (
     decimal_value,
     group_digits,
     parse_number_words,
+    roman_value,
     time_value,
 )
 
@@ -89,3 +90,24 @@ def test_formats():
     assert time_value("24:00") == "24:00"
     assert time_value("24:01") is None
     assert time_value("7:5") is None
+
+
+def to_roman(n: int) -> str:
+    out = ""
+    for value, letters in ((1000, "M"), (900, "CM"), (500, "D"), (400, "CD"), (100, "C"),
+                           (90, "XC"), (50, "L"), (40, "XL"), (10, "X"), (9, "IX"), (5, "V"),
+                           (4, "IV"), (1, "I")):
+        while n >= value:
+            out += letters
+            n -= value
+    return out
+
+
+@given(st.integers(min_value=1, max_value=3999))
+def test_roman_numerals_read_back(n):
+    assert roman_value(to_roman(n)) == n
+
+
+def test_malformed_roman_numerals():
+    for text in ("", "IIII", "VV", "IC", "MMMM", "ABC", "iv"):
+        assert roman_value(text) is None

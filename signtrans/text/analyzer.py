@@ -170,6 +170,7 @@ def _merge(raws: Iterator[_Raw], expand: bool, number_words: bool) -> Iterator[_
         return [window.popleft() for _ in range(n)]
 
     previous_word = ""  # the word just before, lower-cased ("" after anything else)
+    previous_name = False  # the word just before is capitalised (a name, for "Karel IV.")
     while True:
         while len(window) < 10:
             nxt = next(raws, None)
@@ -183,7 +184,7 @@ def _merge(raws: Iterator[_Raw], expand: bool, number_words: bool) -> Iterator[_
         if t.kind == "num":
             item = _merge_number(window, take, previous_word)
         elif t.kind == "word":
-            item = _merge_word(window, take, expand, number_words)
+            item = _merge_word(window, take, expand, number_words, previous_name)
         elif (
             t.kind == "other"
             and t.text in _MINUS
@@ -203,6 +204,7 @@ def _merge(raws: Iterator[_Raw], expand: bool, number_words: bool) -> Iterator[_
         if item is None:
             item = _simple_item(take(1)[0], window)
         previous_word = item.surface.lower() if item.kind == "word" else ""
+        previous_name = item.kind == "word" and item.surface[:1].isupper()
         yield item
 
 
@@ -368,9 +370,27 @@ def _join(parts: list[_Raw]) -> str:
 
 
 def _merge_word(
-    window: deque[_Raw], take: Callable[[int], list[_Raw]], expand: bool, number_words: bool
+    window: deque[_Raw],
+    take: Callable[[int], list[_Raw]],
+    expand: bool,
+    number_words: bool,
+    after_name: bool = False,
 ) -> _Item | None:
     t = window[0]
+    # A regnal number: "Karel IV.", "Richarda III.". Two letters at least ("V." is an initial),
+    # and only I, V, X: the acronyms that are also numerals use the others (CD, MD, DC).
+    if (
+        after_name
+        and len(t.text) >= 2
+        and t.gap == _SPACE
+        and _is_dot(_at(window, 1))
+        and not t.text.strip("IVX")
+    ):
+        value = nb.roman_value(t.text)
+        if value is not None:
+            parts = take(2)
+            return _Item("number", "ordinal", t.start, parts[1].end, _join(parts), t.gap,
+                         f"{value}.", f"{value}.", f"{value}.")
     # Abbreviations with dots, possibly several parts (s.r.o. / s. r. o. / př. n. l.)
     if _is_dot(_at(window, 1)):
         best = 0

@@ -8,6 +8,7 @@ Policy (see ``docs/text.md``):
 * large numbers are not rounded or re-worded: the value is the exact digit string, and how to
   sign it (digit by digit, or with TISÍC/MILION) is the planner's decision;
 * ordinals: ``21.`` before a lower-case word (or at the start of a line) → value ``"21."``;
+  a Roman numeral of I, V and X with a dot after a capitalised word (``Karel IV.``) → ``"4."``;
 * dates: ``1. 5. 2024`` / ``1.5.2024`` → ``"2024-05-01"``; ``1. 5.`` → ``"--05-01"`` (ISO 8601
   without year); month names stay words;
 * times: ``14:30`` (``H:MM`` or ``H:MM:SS``, hours 0–24) → ``"14:30"``;
@@ -29,6 +30,7 @@ __all__ = [
     "date_value",
     "time_value",
     "parse_date",
+    "roman_value",
 ]
 
 _UNITS = {
@@ -156,8 +158,6 @@ def parse_number_words(words: list[str]) -> tuple[int, int]:
         else:  # scale
             if last_scale is not None and value >= last_scale:
                 break
-            if state == "start" and used and total:
-                break
             total += (group or 1) * value
             group = 0
             last_scale = value
@@ -223,3 +223,19 @@ def time_value(text: str) -> str | None:
         return None
     value = f"{hours:02d}:{minutes:02d}"
     return value + f":{seconds:02d}" if match[3] else value
+
+
+_ROMAN = re.compile(r"M{0,3}(CM|CD|D?C{0,3})(XC|XL|L?X{0,3})(IX|IV|V?I{0,3})")
+_ROMAN_DIGITS = {"I": 1, "V": 5, "X": 10, "L": 50, "C": 100, "D": 500, "M": 1000}
+
+
+def roman_value(text: str) -> int | None:
+    """The value of a well-formed Roman numeral in capitals (``"IV"`` → 4), else ``None``."""
+    if not text or _ROMAN.fullmatch(text) is None:
+        return None
+    total = 0
+    for i, letter in enumerate(text):
+        value = _ROMAN_DIGITS[letter]
+        following = _ROMAN_DIGITS[text[i + 1]] if i + 1 < len(text) else 0
+        total += -value if value < following else value
+    return total
