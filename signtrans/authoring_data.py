@@ -390,6 +390,48 @@ DEFAULT_BASE = (0.0, 0.015, 0.0)
 MIN_HALF_GAP = 0.035
 
 _DIRS = ("in", "out", "fwd", "back", "up", "down")
+#: Hand-relative unit vectors ``(out, fwd, up)`` of the direction names.
+_DIR_VECTORS = {"in": (-1.0, 0.0, 0.0), "out": (1.0, 0.0, 0.0), "fwd": (0.0, 1.0, 0.0),
+                "back": (0.0, -1.0, 0.0), "up": (0.0, 0.0, 1.0), "down": (0.0, 0.0, -1.0)}
+
+#: Sites on the body: the motion stage puts the *palm centre* (halfway from the wrist to the
+#: middle knuckle, :func:`signtrans.motion.ik.palm_centre`) at a placement, so a sign that
+#: touches the body there is shifted by the hand's contact point (below) to bring that point
+#: to it.
+CONTACT_SITES = ("forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear", "neck", "chest",
+                 "stomach", "shoulder", "shoulder-other")
+#: The part of the hand that touches, in the hand's frame (metres: x toward the thumb, y from
+#: the wrist toward the fingers, z out of the palm), by handshape; the others touch with the
+#: palm on the body and with the fingertips on the face.
+CONTACT_POINTS: dict[str, tuple[float, float, float]] = {
+    **dict.fromkeys(("1", "L", "X", "X-hook", "D", "Q", "G"), (0.027, 0.165, 0.0)),
+    **dict.fromkeys(("V", "U", "H", "K", "R", "N", "CH", "3", "P"), (0.018, 0.17, 0.0)),
+    **dict.fromkeys(("A", "S", "thumb", "E", "O", "flat-O", "C", "claw"), (0.0, 0.085, 0.035)),
+}
+PALM_CONTACT = (0.0, 0.06, 0.012)
+#: Where the placed point lies in the hand's frame (the avatar's palm centre).
+PLACED_POINT = (0.0, 0.05, 0.0)
+#: A flat or open hand touches the face with its fingertips (the palm would cover it).
+FINGERTIP_CONTACT = (0.01, 0.18, 0.0)
+FACE_SITES = ("forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear")
+
+
+def _contact_shift(shape: str, palm: str, fingers: str, site: str) -> tuple[float, float, float]:
+    """Hand-relative ``(out, fwd, up)`` from the wrist to the touching point of the hand."""
+    import numpy as np
+
+    point = CONTACT_POINTS.get(shape, FINGERTIP_CONTACT if site in FACE_SITES else PALM_CONTACT)
+    y = np.array(_DIR_VECTORS[fingers])
+    z = np.array(_DIR_VECTORS[palm])
+    z = z - np.dot(z, y) * y
+    if np.linalg.norm(z) < 1e-9:  # palm along the fingers: no defined roll, use the palm only
+        return tuple(float(v) for v in y * (point[1] - PLACED_POINT[1]))
+    z /= np.linalg.norm(z)
+    # (out, fwd, up) is a proper frame for the right hand (a half-turn of avatar space), and
+    # the hand's frame is right-handed with x = y × z; the left hand mirrors both.
+    x = np.cross(y, z)
+    hx, hy, hz = (a - b for a, b in zip(point, PLACED_POINT, strict=True))
+    return tuple(float(v) for v in hx * x + hy * y + hz * z)
 #: The movement column's value for a sign whose file is written by hand: the generator keeps
 #: its index line and leaves ``signs/GLOSS.xml`` alone (it must exist).
 HAND_WRITTEN = "file"
@@ -597,24 +639,31 @@ def _sign_file(row: SignRow) -> str:
     steps = MOVEMENTS[row.movement]
     hands = ("P",) if row.hands == 1 else ("P", "L")
     base = SITE_BASE.get(row.site, DEFAULT_BASE)
-    shift = 0.0
-    if row.hands == 2 and row.site in ("neutral", "chest", "stomach"):
-        # Both hands mirror about the midline: keep the palms apart through the movement.
-        closest = min(base[0] + row.offset[0] + p[0] for p, _ in steps)
-        shift = max(0.0, MIN_HALF_GAP - closest)
-    keys = []
+    # Per keyframe: the shape shown, the directions, and where the wrist goes (hand-relative).
+    frames = []
     for i, (point, ms) in enumerate(steps):
         first, last = i == 0, i == len(steps) - 1
+        end = last and not first
+        shape = row.shape[1] if end else row.shape[0]
+        palm = row.palm[1] if end else row.palm[0]
+        fingers = row.fingers[1] if end else row.fingers[0]
+        rel = [b + o + p for b, o, p in zip(base, row.offset, point, strict=True)]
+        if row.site in CONTACT_SITES:
+            c = _contact_shift(shape, palm, fingers, row.site)
+            rel = [r - d for r, d in zip(rel, c, strict=True)]
+        frames.append((ms, shape, palm, fingers, rel, first, last))
+    if row.hands == 2 and row.site in ("neutral", "chest", "stomach"):
+        # Both hands mirror about the midline: keep the wrists apart through the movement.
+        shift = max(0.0, MIN_HALF_GAP - min(f[4][0] for f in frames))
+        for f in frames:
+            f[4][0] += shift
+    keys = []
+    for ms, shape, palm, fingers, rel, first, last in frames:
         body = []
         for hand in hands:
-            rel = tuple(b + o + p for b, o, p in zip(base, row.offset, point, strict=True))
-            rel = (rel[0] + shift, rel[1], rel[2])
-            palm = row.palm[1] if last and not first else row.palm[0]
-            fingers = row.fingers[1] if last and not first else row.fingers[0]
             if first or (last and row.shape[1] != row.shape[0]):
-                shape = row.shape[1] if (last and not first) else row.shape[0]
                 body.append(f'<handshape hand="{hand}" name="{shape}"/>')
-            body.append(_place(hand, row.site, rel, palm, fingers))
+            body.append(_place(hand, row.site, tuple(rel), palm, fingers))
         keys.append(_keyframe(ms, body, 200 if last else 0))
     meta = [("gloss", row.gloss), ("hands", "one" if row.hands == 1 else "both"),
             ("source", row.source), ("confidence", row.confidence),

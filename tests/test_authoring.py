@@ -191,8 +191,9 @@ def test_generator_refuses_lookalikes_and_shared_lemmas(tmp_path):
     shutil.copytree(LEXICON, copy)
     table = copy / "tools" / "signs.txt"
     original = table.read_text(encoding="utf-8")
-    table.write_text(original + "HLAVA2 | hlava2 | 1 | 1 | forehead | 0.06 0 0 | in | up | tap\n",
-                     encoding="utf-8")
+    hlava = next(line for line in original.splitlines() if line.startswith("HLAVA "))
+    twin = "HLAVA2 | hlava2 |" + hlava.split("|", 2)[2]
+    table.write_text(original + twin + "\n", encoding="utf-8")
     with pytest.raises(LexiconError, match="looks exactly like HLAVA"):
         generate(copy)
     table.write_text(original + "HLAVA2 | hlava | 1 | 5 | nose | - | in | up | tap\n",
@@ -212,9 +213,11 @@ def test_generator_keeps_hand_written_files(tmp_path):
            "</keyframe></keyframes>\n"
     (copy / "signs" / "HLAVA.xml").write_text(mine, encoding="utf-8")
     table = copy / "tools" / "signs.txt"
-    text = table.read_text(encoding="utf-8").replace(
-        "| forehead | 0.06 0 0       | in      | up      | tap", "| forehead | 0.06 0 0 | in | up | file")
-    table.write_text(text, encoding="utf-8")
+    lines = table.read_text(encoding="utf-8").splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("HLAVA "):
+            lines[i] = line.rsplit("|", 1)[0] + "| file"
+    table.write_text("\n".join(lines) + "\n", encoding="utf-8")
     generate(copy)
     assert (copy / "signs" / "HLAVA.xml").read_text(encoding="utf-8") == mine
     assert "sign HLAVA: hlava" in (copy / "index.txt").read_text(encoding="utf-8")

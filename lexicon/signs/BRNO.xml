@@ -3,15 +3,15 @@
 <keyframes gloss="BRNO" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="shoulder-other" offset="0 -0.075 0" palm="back" fingers="left"/>
+    <place hand="P" location="shoulder-other" offset="-0.01 -0.087 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder-other" offset="0 -0.045 0" palm="back" fingers="left"/>
+    <place hand="P" location="shoulder-other" offset="-0.01 -0.057 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder-other" offset="0 -0.075 0" palm="back" fingers="left"/>
+    <place hand="P" location="shoulder-other" offset="-0.01 -0.087 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="shoulder-other" offset="0 -0.045 0" palm="back" fingers="left"/>
+    <place hand="P" location="shoulder-other" offset="-0.01 -0.057 0" palm="back" fingers="left"/>
   </keyframe>
 </keyframes>

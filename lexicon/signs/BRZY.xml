@@ -3,12 +3,12 @@
 <keyframes gloss="BRZY" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="chin" offset="0 -0.085 0" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.112 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chin" offset="0 -0.045 0" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.072 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="chin" offset="0 -0.08 0" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.107 -0.115" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="BYDLET" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="A"/>
-    <place hand="P" location="stomach" offset="-0.04 -0.02 -0.045" palm="back" fingers="up"/>
+    <place hand="P" location="stomach" offset="-0.04 -0.055 -0.08" palm="back" fingers="up"/>
     <handshape hand="L" name="A"/>
-    <place hand="L" location="stomach" offset="0.04 -0.02 -0.045" palm="back" fingers="up"/>
+    <place hand="L" location="stomach" offset="0.04 -0.055 -0.08" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="stomach" offset="-0.04 -0.02 0.05" palm="back" fingers="up"/>
-    <place hand="L" location="stomach" offset="0.04 -0.02 0.05" palm="back" fingers="up"/>
+    <place hand="P" location="stomach" offset="-0.04 -0.055 0.015" palm="back" fingers="up"/>
+    <place hand="L" location="stomach" offset="0.04 -0.055 0.015" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

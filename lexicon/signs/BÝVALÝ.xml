@@ -3,12 +3,12 @@
 <keyframes gloss="BÝVALÝ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="shoulder" offset="0 -0.055 0" palm="back" fingers="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.065 0" palm="back" fingers="back"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="shoulder" offset="0 -0.015 0" palm="back" fingers="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.025 0" palm="back" fingers="back"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="shoulder" offset="0 -0.05 0" palm="back" fingers="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.06 0" palm="back" fingers="back"/>
   </keyframe>
 </keyframes>

@@ -3,10 +3,10 @@
 <keyframes gloss="DOBROU-NOC" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="cheek" offset="0 -0.015 0" palm="left" fingers="up"/>
+    <place hand="P" location="cheek" offset="0 -0.025 -0.13" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="cheek" offset="0 -0.045 0" palm="left" fingers="up"/>
+    <place hand="P" location="cheek" offset="-0.035 -0.045 -0.035" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,15 +3,15 @@
 <keyframes gloss="DŮVOD" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="forehead" offset="-0.03 -0.065 0" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 -0.092 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.03 -0.035 0" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 -0.062 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.03 -0.065 0" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 -0.092 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="forehead" offset="-0.03 -0.035 0" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 -0.062 -0.115" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,15 +3,15 @@
 <keyframes gloss="HISTORIE" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="H"/>
-    <place hand="P" location="shoulder" offset="0 -0.045 0" palm="left" fingers="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.165 0.018" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder" offset="0 -0.015 0" palm="left" fingers="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.135 0.018" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder" offset="0 -0.045 0" palm="left" fingers="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.165 0.018" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="shoulder" offset="0 -0.015 0" palm="left" fingers="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.135 0.018" palm="left" fingers="back"/>
   </keyframe>
 </keyframes>

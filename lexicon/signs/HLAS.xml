@@ -3,9 +3,9 @@
 <keyframes gloss="HLAS" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="neck" offset="0 -0.015 0" palm="back" fingers="up"/>
+    <place hand="P" location="neck" offset="0 -0.05 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="neck" offset="0 -0.135 0" palm="back" fingers="up"/>
+    <place hand="P" location="neck" offset="0 -0.17 -0.035" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

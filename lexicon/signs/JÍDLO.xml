@@ -3,12 +3,12 @@
 <keyframes gloss="JÍDLO" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="mouth" offset="0 -0.075 0" palm="back" fingers="left"/>
+    <place hand="P" location="mouth" offset="-0.035 -0.11 0" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="mouth" offset="0 -0.035 0" palm="back" fingers="left"/>
+    <place hand="P" location="mouth" offset="-0.035 -0.07 0" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="mouth" offset="0 -0.07 0" palm="back" fingers="left"/>
+    <place hand="P" location="mouth" offset="-0.035 -0.105 0" palm="left" fingers="back"/>
   </keyframe>
 </keyframes>

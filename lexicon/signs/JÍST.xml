@@ -3,15 +3,15 @@
 <keyframes gloss="JÍST" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="mouth" offset="0 -0.045 0" palm="back" fingers="left"/>
+    <place hand="P" location="mouth" offset="-0.035 -0.08 0" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="mouth" offset="0 -0.015 0" palm="back" fingers="left"/>
+    <place hand="P" location="mouth" offset="-0.035 -0.05 0" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="mouth" offset="0 -0.045 0" palm="back" fingers="left"/>
+    <place hand="P" location="mouth" offset="-0.035 -0.08 0" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="mouth" offset="0 -0.015 0" palm="back" fingers="left"/>
+    <place hand="P" location="mouth" offset="-0.035 -0.05 0" palm="left" fingers="back"/>
   </keyframe>
 </keyframes>

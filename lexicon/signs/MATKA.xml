@@ -3,15 +3,15 @@
 <keyframes gloss="MATKA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="chin" offset="0 -0.045 0" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.055 -0.13" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chin" offset="0 -0.015 0" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.025 -0.13" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chin" offset="0 -0.045 0" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.055 -0.13" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chin" offset="0 -0.015 0" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.025 -0.13" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,8 +3,8 @@
 <keyframes gloss="MILOVAT" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300" hold="200">
     <handshape hand="P" name="S"/>
-    <place hand="P" location="chest" offset="-0.035 -0.02 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.035 -0.055 -0.035" palm="back" fingers="up"/>
     <handshape hand="L" name="S"/>
-    <place hand="L" location="chest" offset="0.035 -0.02 0" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.035 -0.055 -0.035" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

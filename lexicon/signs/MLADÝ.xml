@@ -3,12 +3,12 @@
 <keyframes gloss="MLADÝ" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="bent-B"/>
-    <place hand="P" location="chest" offset="-0.04 -0.02 -0.045" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.032 -0.055" palm="back" fingers="up"/>
     <handshape hand="L" name="bent-B"/>
-    <place hand="L" location="chest" offset="0.04 -0.02 -0.045" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.04 -0.032 -0.055" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chest" offset="-0.04 -0.02 0.05" palm="back" fingers="up"/>
-    <place hand="L" location="chest" offset="0.04 -0.02 0.05" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.032 0.04" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.04 -0.032 0.04" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

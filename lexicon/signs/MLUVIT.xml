@@ -3,15 +3,15 @@
 <keyframes gloss="MLUVIT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="4"/>
-    <place hand="P" location="chin" offset="0 -0.015 0.025" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.025 -0.105" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chin" offset="0 -0.015 -0.015" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.025 -0.145" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chin" offset="0 -0.015 0.025" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.025 -0.105" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chin" offset="0 -0.015 -0.015" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.025 -0.145" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>

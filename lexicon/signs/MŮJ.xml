@@ -3,12 +3,12 @@
 <keyframes gloss="MŮJ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="chest" offset="-0.04 -0.06 0" palm="back" fingers="left"/>
+    <place hand="P" location="chest" offset="-0.05 -0.072 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chest" offset="-0.04 -0.02 0" palm="back" fingers="left"/>
+    <place hand="P" location="chest" offset="-0.05 -0.032 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="chest" offset="-0.04 -0.055 0" palm="back" fingers="left"/>
+    <place hand="P" location="chest" offset="-0.05 -0.067 0" palm="back" fingers="left"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="OBYVATEL" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="Y"/>
-    <place hand="P" location="chest" offset="-0.08 -0.04 0.045" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.08 -0.052 0.035" palm="back" fingers="up"/>
     <handshape hand="L" name="Y"/>
-    <place hand="L" location="chest" offset="0.08 -0.04 0.045" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.08 -0.052 0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chest" offset="-0.08 -0.04 -0.045" palm="back" fingers="up"/>
-    <place hand="L" location="chest" offset="0.08 -0.04 -0.045" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.08 -0.052 -0.055" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.08 -0.052 -0.055" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,15 +3,15 @@
 <keyframes gloss="POLICIE" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="shoulder-other" offset="0 -0.045 0" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder-other" offset="0 -0.08 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder-other" offset="0 -0.015 0" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder-other" offset="0 -0.05 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder-other" offset="0 -0.045 0" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder-other" offset="0 -0.08 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="shoulder-other" offset="0 -0.015 0" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder-other" offset="0 -0.05 -0.035" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,20 +3,20 @@
 <keyframes gloss="PROSIT" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="chest" offset="-0.035 -0.12 0.025" palm="left" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.042 -0.12 0.015" palm="left" fingers="up"/>
     <handshape hand="L" name="B"/>
-    <place hand="L" location="chest" offset="0.035 -0.12 0.025" palm="right" fingers="up"/>
+    <place hand="L" location="chest" offset="0.042 -0.12 0.015" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.035 -0.12 -0.015" palm="left" fingers="up"/>
-    <place hand="L" location="chest" offset="0.035 -0.12 -0.015" palm="right" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.042 -0.12 -0.025" palm="left" fingers="up"/>
+    <place hand="L" location="chest" offset="0.042 -0.12 -0.025" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.035 -0.12 0.025" palm="left" fingers="up"/>
-    <place hand="L" location="chest" offset="0.035 -0.12 0.025" palm="right" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.042 -0.12 0.015" palm="left" fingers="up"/>
+    <place hand="L" location="chest" offset="0.042 -0.12 0.015" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chest" offset="-0.035 -0.12 -0.015" palm="left" fingers="up"/>
-    <place hand="L" location="chest" offset="0.035 -0.12 -0.015" palm="right" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.042 -0.12 -0.025" palm="left" fingers="up"/>
+    <place hand="L" location="chest" offset="0.042 -0.12 -0.025" palm="right" fingers="up"/>
   </keyframe>
 </keyframes>

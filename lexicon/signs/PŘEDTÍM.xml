@@ -3,9 +3,9 @@
 <keyframes gloss="PŘEDTÍM" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="shoulder" offset="0 -0.165 0" palm="forward" fingers="up"/>
+    <place hand="P" location="shoulder" offset="0 -0.153 -0.01" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="shoulder" offset="0 -0.045 0" palm="forward" fingers="up"/>
+    <place hand="P" location="shoulder" offset="0 -0.033 -0.01" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,10 +3,10 @@
 <keyframes gloss="ROZUMĚT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="S"/>
-    <place hand="P" location="forehead" offset="-0.04 -0.035 0" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.075 -0.035 -0.035" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="forehead" offset="-0.04 -0.065 0" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.04 -0.092 -0.115" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>

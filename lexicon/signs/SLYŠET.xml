@@ -3,12 +3,12 @@
 <keyframes gloss="SLYŠET" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="ear" offset="0 -0.055 0" palm="left" fingers="up"/>
+    <place hand="P" location="ear" offset="0 -0.082 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="ear" offset="0 -0.015 0" palm="left" fingers="up"/>
+    <place hand="P" location="ear" offset="0 -0.042 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="ear" offset="0 -0.05 0" palm="left" fingers="up"/>
+    <place hand="P" location="ear" offset="0 -0.077 -0.115" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,15 +3,15 @@
 <keyframes gloss="SVŮJ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="A"/>
-    <place hand="P" location="chest" offset="-0.04 -0.05 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.085 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.04 -0.02 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.055 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.04 -0.05 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.085 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chest" offset="-0.04 -0.02 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.055 -0.035" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="UČITEL" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="forehead" offset="-0.05 -0.055 0" palm="forward" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.05 -0.02 -0.035" palm="forward" fingers="up"/>
     <handshape hand="L" name="flat-O"/>
-    <place hand="L" location="forehead" offset="0.05 -0.055 0" palm="forward" fingers="up"/>
+    <place hand="L" location="forehead" offset="0.05 -0.02 -0.035" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="forehead" offset="-0.05 -0.175 0" palm="forward" fingers="up"/>
-    <place hand="L" location="forehead" offset="0.05 -0.175 0" palm="forward" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.05 -0.14 -0.035" palm="forward" fingers="up"/>
+    <place hand="L" location="forehead" offset="0.05 -0.14 -0.035" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="VLASTNÍ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="A"/>
-    <place hand="P" location="chest" offset="-0.04 -0.06 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.095 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chest" offset="-0.04 -0.02 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.055 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="chest" offset="-0.04 -0.055 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.04 -0.09 -0.035" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

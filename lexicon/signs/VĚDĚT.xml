@@ -3,12 +3,12 @@
 <keyframes gloss="VĚDĚT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="forehead" offset="-0.03 -0.055 0" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.02 -0.055 -0.13" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.03 -0.015 0" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.02 -0.015 -0.13" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="forehead" offset="-0.03 -0.05 0" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.02 -0.05 -0.13" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,20 +3,20 @@
 <keyframes gloss="ZIMA" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="S"/>
-    <place hand="P" location="chest" offset="-0.035 -0.02 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.035 -0.055 -0.035" palm="back" fingers="up"/>
     <handshape hand="L" name="S"/>
-    <place hand="L" location="chest" offset="0.035 -0.02 0" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.035 -0.055 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.075 -0.02 0" palm="back" fingers="up"/>
-    <place hand="L" location="chest" offset="0.075 -0.02 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.075 -0.055 -0.035" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.075 -0.055 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.035 -0.02 0" palm="back" fingers="up"/>
-    <place hand="L" location="chest" offset="0.035 -0.02 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.035 -0.055 -0.035" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.035 -0.055 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chest" offset="-0.075 -0.02 0" palm="back" fingers="up"/>
-    <place hand="L" location="chest" offset="0.075 -0.02 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.075 -0.055 -0.035" palm="back" fingers="up"/>
+    <place hand="L" location="chest" offset="0.075 -0.055 -0.035" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="ČLOVĚK" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="chest" offset="-0.08 -0.07 0.095" palm="left" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.08 -0.097 -0.02" palm="left" fingers="up"/>
     <handshape hand="L" name="1"/>
-    <place hand="L" location="chest" offset="0.08 -0.07 0.095" palm="right" fingers="up"/>
+    <place hand="L" location="chest" offset="0.08 -0.097 -0.02" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chest" offset="-0.08 -0.07 0.005" palm="left" fingers="up"/>
-    <place hand="L" location="chest" offset="0.08 -0.07 0.005" palm="right" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.08 -0.097 -0.11" palm="left" fingers="up"/>
+    <place hand="L" location="chest" offset="0.08 -0.097 -0.11" palm="right" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="ŽÍT" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="L"/>
-    <place hand="P" location="stomach" offset="-0.04 -0.02 -0.045" palm="back" fingers="up"/>
+    <place hand="P" location="stomach" offset="-0.035 -0.02 -0.16" palm="back" fingers="up"/>
     <handshape hand="L" name="L"/>
-    <place hand="L" location="stomach" offset="0.04 -0.02 -0.045" palm="back" fingers="up"/>
+    <place hand="L" location="stomach" offset="0.035 -0.02 -0.16" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="stomach" offset="-0.04 -0.02 0.05" palm="back" fingers="up"/>
-    <place hand="L" location="stomach" offset="0.04 -0.02 0.05" palm="back" fingers="up"/>
+    <place hand="P" location="stomach" offset="-0.035 -0.02 -0.065" palm="back" fingers="up"/>
+    <place hand="L" location="stomach" offset="0.035 -0.02 -0.065" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>
