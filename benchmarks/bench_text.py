@@ -138,6 +138,12 @@ def main() -> None:
               f"(+{fixed.correct - plain.correct} words), with overrides and sentence-initial "
               f"lower-casing as the Analyzer does {initial.ratio:.2%}  [bar: >= 93.9 %]")
 
+        from signtrans.text import sentence_split_accuracy
+
+        split = sentence_split_accuracy(CORPUS, analyzer.tokens)
+        print(f"sentence boundaries in the 1000 PUD sentences joined by spaces: precision "
+              f"{split.precision:.2%}, recall {split.recall:.2%} ({split.found} of {split.gold})")
+
         tokens, seconds, before, peak = _run(_STREAM, env, str(CORPUS)).split()
         print(f"10 MB text streamed line by line: {int(tokens)} tokens in {float(seconds):.1f} s, "
               f"peak RSS {float(peak):.0f} MiB (before: {float(before):.0f} MiB)  "

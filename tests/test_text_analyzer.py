@@ -325,6 +325,15 @@ def test_every_pud_sentence_tokenizes(corpus_path):
     assert count == 1000
 
 
+def test_sentence_boundaries_of_joined_pud_sentences(corpus_path):
+    from signtrans.text import sentence_split_accuracy
+
+    split = sentence_split_accuracy(corpus_path, tokenize)
+    assert split.gold == 999
+    assert split.precision >= 0.995
+    assert split.recall >= 0.99
+
+
 def test_pud_sentences_stay_mostly_single(corpus_path):
     # Each PUD entry is one sentence; the splitter may only rarely cut one (ellipsis cases).
     split = sum(len(list(sentences(text))) > 1 for text, _ in read_conllu(corpus_path))

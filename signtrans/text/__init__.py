@@ -12,7 +12,7 @@ Importing this package is cheap: simplemma and the lemma index load on the first
 from __future__ import annotations
 
 from .analyzer import Analyzer, sentences, tokenize
-from .conllu import gold_lemma, lemma_accuracy, read_conllu
+from .conllu import gold_lemma, lemma_accuracy, read_conllu, sentence_split_accuracy
 from .lemmatize import Lemmatizer, OverridingLemmatizer, SimplemmaLemmatizer, default_lemmatizer
 from .tokens import TOKEN_KINDS, Token
 
@@ -27,6 +27,7 @@ __all__ = [
     "gold_lemma",
     "lemma_accuracy",
     "read_conllu",
+    "sentence_split_accuracy",
     "sentences",
     "tokenize",
 ]

@@ -15,7 +15,14 @@ from pathlib import Path
 
 from ..errors import InputFileError
 
-__all__ = ["read_conllu", "gold_lemma", "LemmaAccuracy", "lemma_accuracy"]
+__all__ = [
+    "read_conllu",
+    "gold_lemma",
+    "LemmaAccuracy",
+    "lemma_accuracy",
+    "SentenceSplit",
+    "sentence_split_accuracy",
+]
 
 Word = tuple[str, str, str]
 
@@ -144,3 +151,47 @@ def lemma_accuracy(
             if predicted.lower() == gold_lemma(gold).lower():
                 correct += 1
     return LemmaAccuracy(correct, total)
+
+
+@dataclass(frozen=True)
+class SentenceSplit:
+    """How well sentence boundaries are found in a treebank's sentences joined by spaces.
+
+    Attributes:
+        found: boundaries found where the treebank has one.
+        predicted: boundaries found in all.
+        gold: boundaries the treebank has (sentences − 1).
+    """
+
+    found: int
+    predicted: int
+    gold: int
+
+    @property
+    def precision(self) -> float:
+        return self.found / self.predicted if self.predicted else 1.0
+
+    @property
+    def recall(self) -> float:
+        return self.found / self.gold if self.gold else 1.0
+
+
+def sentence_split_accuracy(path: str | os.PathLike[str], tokens: Callable) -> SentenceSplit:
+    """Join the sentences of a CoNLL-U file with spaces, tokenise the result with ``tokens``
+    (text → tokens with ``sentence`` and ``end``) and compare the sentence boundaries found
+    with the treebank's."""
+    texts = [text for text, _ in read_conllu(path)]
+    joined = " ".join(texts)
+    gold: set[int] = set()
+    position = 0
+    for text in texts[:-1]:
+        position += len(text)
+        gold.add(position)
+        position += 1
+    predicted: set[int] = set()
+    sentence = last_end = None
+    for token in tokens(joined):
+        if sentence is not None and token.sentence != sentence:
+            predicted.add(last_end)
+        sentence, last_end = token.sentence, token.end
+    return SentenceSplit(len(gold & predicted), len(predicted), len(gold))

@@ -149,7 +149,7 @@ ABBREVIATIONS: dict[str, tuple[str, str] | None] = {
 #: Abbreviations that often end a sentence; before a capitalised word their dot counts as the
 #: full stop as well (the dot then becomes its own ``punct`` token).
 SENTENCE_FINAL_ABBREVIATIONS = frozenset(
-    {"atd.", "apod.", "atp.", "aj.", "etc.", "s.r.o.", "a.s.", "Sb.",
+    {"atd.", "apod.", "atp.", "aj.", "etc.", "př.n.l.", "s.r.o.", "a.s.", "Sb.",
      "Ph.D.", "PhD.", "CSc.", "DrSc.", "sr.", "ml.", "stol.", "r."}
 )
 
