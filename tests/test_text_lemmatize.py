@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from signtrans.errors import OutputError
 from signtrans.text import (
     Lemmatizer,
     OverridingLemmatizer,
@@ -19,7 +20,13 @@ from signtrans.text import (
     lemma_accuracy,
     read_conllu,
 )
-from signtrans.text.lemmatize import LemmaIndex, _index_bytes, build_index, index_path
+from signtrans.text.lemmatize import (
+    LemmaIndex,
+    _index_bytes,
+    build_index,
+    index_path,
+    prepare_index,
+)
 from signtrans.text.overrides import LEMMA_OVERRIDES
 
 simplemma = pytest.importorskip("simplemma")
@@ -90,6 +97,17 @@ def test_damaged_index_is_rebuilt(tmp_path):
     assert lemmatizer.lemma("psa") == "pes"
     assert lemmatizer.source == "index"
     assert len(LemmaIndex.open(path)) > 100_000
+
+
+def test_prepare_index(indexed, index_dir, tmp_path):
+    path = index_path(index_dir)
+    stamp = path.stat().st_mtime_ns
+    assert prepare_index(index_dir) == path
+    assert path.stat().st_mtime_ns == stamp  # present and valid: left alone
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    with pytest.raises(OutputError, match="cannot write the lemma index"):
+        prepare_index(blocker / "cache")
 
 
 def test_unwritable_cache_falls_back_to_memory(tmp_path):

@@ -38,6 +38,7 @@ __all__ = [
     "cache_dir",
     "index_path",
     "build_index",
+    "prepare_index",
 ]
 
 LANG = "cs"
@@ -158,6 +159,27 @@ def build_index(path: Path, entries: Mapping[str, str] | None = None) -> Path:
         if temporary.exists():
             temporary.unlink()
     return path
+
+
+def prepare_index(directory: Path | None = None) -> Path:
+    """Make sure the index exists (build it now if missing or damaged) and return its path:
+    for an install step or a container image, so that no user's first run pays for it.
+
+    Raises:
+        OutputError: the index cannot be written.
+    """
+    path = index_path(directory)
+    try:
+        LemmaIndex.open(path).close()
+        return path
+    except (OSError, ValueError):
+        pass  # missing, unreadable or damaged: (re)build it
+    try:
+        return build_index(path)
+    except OSError as err:
+        from ..errors import OutputError
+
+        raise OutputError(f"{path}: cannot write the lemma index: {err.strerror or err}") from None
 
 
 class LemmaIndex(Mapping[str, str]):
