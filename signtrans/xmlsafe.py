@@ -98,11 +98,15 @@ def parse_xml(
         )
     if wrap:
         decl = _XML_DECL_RE.match(data)
+        head = b""
         if decl:
-            # Keep the declaration's newlines so that line numbers do not move.
-            newlines = decl.group(0).count(b"\n")
-            data = b"\n" * newlines + data[decl.end():]
-        data = b"<signtrans-wrapper>" + data + b"</signtrans-wrapper>"
+            # The declaration stays first (its encoding= decides how names decode), and the
+            # newlines before it move after it, so that line numbers do not move.
+            text = decl.group(0)
+            start = text.index(b"<?xml")
+            head = text[start:] + b"\n" * text[:start].count(b"\n")
+            data = data[decl.end():]
+        data = head + b"<signtrans-wrapper>" + data + b"</signtrans-wrapper>"
     try:
         root = etree.fromstring(data, parser=_parser())
     except etree.XMLSyntaxError as e:

@@ -148,3 +148,13 @@ def test_random_bytes_give_an_element_or_an_input_file_error(data):
         parse_xml(data, "r.xml", wrap=True)
     except InputFileError as e:
         assert str(e).startswith("r.xml")
+
+
+def test_wrapped_document_keeps_its_declared_encoding(tmp_path):
+    text = SKELETON_XSF.replace('NAME="mid"', 'NAME="Předloktí"')
+    data = b'\n<?xml version="1.0" encoding="ISO-8859-2"?>\n' + text.encode("iso-8859-2")
+    p = tmp_path / "latin2.xsf"
+    p.write_bytes(data)
+    assert cal3d.read_skeleton(p).names[1] == "Předloktí"
+    root = parse_xml(data, "x.xsf", wrap=True)
+    assert root[1][1].get("NAME") == "Předloktí" and root[1][1].sourceline == 13
