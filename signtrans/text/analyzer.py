@@ -62,13 +62,18 @@ def _scanner() -> re.Pattern[str]:
     )
 
 
+def _newlines(gap: str) -> int:
+    # "\r\n" and "\n" count once per line; a lone "\r" (old Mac files) too; U+2029 separates
+    # paragraphs.
+    return (gap.count("\n") or gap.count("\r")) + gap.count("\u2028") + 2 * gap.count("\u2029")
+
+
 def _gap_class(gap: str) -> int:
     if not gap:
         return _ADJACENT
     if len(gap) == 1 and gap in _SINGLE_SPACES:
         return _SPACE
-    newlines = gap.count("\n") or gap.count("\r")
-    newlines += gap.count("\u2028") + 2 * gap.count("\u2029")
+    newlines = _newlines(gap)
     if newlines >= 2:
         return _BLANK
     return _NEWLINE if newlines else _WIDE
@@ -137,8 +142,8 @@ def _scan(source: str | Iterable[str]) -> Iterator[_Raw]:
 
 
 def _shorten_gap(gap: str) -> str:
-    newlines = gap.count("\n") + gap.count("\u2028") + 2 * gap.count("\u2029")
-    return "  " + "\n" * min(newlines, 2)
+    """A short stand-in for a long run of whitespace, of the same gap class."""
+    return "  " + "\n" * min(_newlines(gap), 2)
 
 
 class _Item:
