@@ -1,4 +1,5 @@
-"""Shared helpers of the Cal3D tests: the chain test character and deep equality of models."""
+"""Shared helpers of the Cal3D tests (the chain test character, deep equality of models) and
+tests of what the XML and binary codecs share (dispatch by extension, atoi)."""
 
 from __future__ import annotations
 
@@ -6,6 +7,11 @@ import dataclasses
 from pathlib import Path
 
 import numpy as np
+import pytest
+
+from signtrans.character import cal3d
+from signtrans.character.cal3d.common import atoi, is_xml_name
+from signtrans.errors import ModelError
 
 DATA = Path(__file__).parent / "data" / "cal3d"
 
@@ -60,12 +66,6 @@ def assert_same(a, b, path: str = "") -> None:
 
 
 # ---- tests of the parts the XML and binary codecs share -------------------------------------
-
-import pytest  # noqa: E402
-
-from signtrans.character import cal3d  # noqa: E402
-from signtrans.character.cal3d.common import atoi, is_xml_name  # noqa: E402
-from signtrans.errors import ModelError  # noqa: E402
 
 
 @pytest.mark.parametrize("name,kind,xml", [

@@ -50,6 +50,7 @@ class _Topology:
     roots: np.ndarray  # (r,) int
     levels: tuple[tuple[np.ndarray, np.ndarray], ...]  # (bones, their parents) per depth >= 1
     reached: np.ndarray  # (n,) bool
+    index: dict[str, int]  # bone name -> id, the last duplicate winning (as Cal3D)
 
 
 _TOPOLOGY: weakref.WeakKeyDictionary[Skeleton, _Topology] = weakref.WeakKeyDictionary()
@@ -82,7 +83,8 @@ def _topology(skeleton: Skeleton) -> _Topology:
         if bones:
             levels.append((np.array(bones, np.intp), np.array(pars, np.intp)))
         frontier = bones
-    topo = _Topology(roots=roots, levels=tuple(levels), reached=reached)
+    topo = _Topology(roots=roots, levels=tuple(levels), reached=reached,
+                     index={name: i for i, name in enumerate(skeleton.names)})
     _TOPOLOGY[skeleton] = topo
     return topo
 
@@ -120,7 +122,7 @@ def local_rotations(skeleton: Skeleton, pose) -> np.ndarray:
     """
     n = len(skeleton)
     if isinstance(pose, Mapping):
-        index = {name: i for i, name in enumerate(skeleton.names)}  # last duplicate wins
+        index = _topology(skeleton).index
         values = {}
         for name, q in pose.items():
             if name not in index:
