@@ -34,7 +34,7 @@ BONES: tuple[tuple[str, int, tuple[float, float, float], np.ndarray], ...] = (
     ("PPaze", 1, (-0.2, 0.0, 0.38), _DOWN),
     ("PPredlokti", 7, (0.0, 0.0, 0.28), rotation.IDENTITY),
     ("PZapesti", 8, (0.0, 0.0, 0.25), rotation.IDENTITY),
-    ("Nohy", 0, (0.0, 0.0, -0.05), rotation.IDENTITY),
+    ("Nohy", 0, (0.0, 0.0, -0.1), rotation.IDENTITY),
 )
 
 
@@ -65,7 +65,7 @@ def _box(lo, hi) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     pos, nrm, faces = [], [], []
     for axis in range(3):
         for sign in (-1.0, 1.0):
-            u, v = [a for a in range(3) if a != axis]
+            u, v = (axis + 1) % 3, (axis + 2) % 3
             if sign < 0:
                 u, v = v, u
             corners = []
@@ -171,7 +171,7 @@ def make_character(scale: float = 1.0) -> CoreModel:
 
     # Torso: lower half on the pelvis, upper half on the back.
     for lo, hi, bone in (((-0.17, -0.1, 0.95), (0.17, 0.1, 1.2), "Panev"),
-                         ((-0.2, -0.11, 1.2), (0.2, 0.11, 1.5), "Zada")):
+                         ((-0.23, -0.11, 1.2), (0.23, 0.11, 1.52), "Zada")):
         p, n, f = _box(lo, hi)
         top.add(p, n, f, *_one(idx[bone], len(p)))
     # Legs stump without influences: Cal3D leaves such vertices where they are.
@@ -193,7 +193,7 @@ def make_character(scale: float = 1.0) -> CoreModel:
         weights = np.stack([1.0 - w_fore, w_fore], axis=1)
         top.add(p, n, f, bones, weights)
         hand_lo = wr + np.array([-0.035, -0.015, -0.16])
-        hand_hi = wr + np.array([0.035, 0.015, 0.0])
+        hand_hi = wr + np.array([0.035, 0.015, 0.03])
         p, n, f = _box(hand_lo, hand_hi)
         skin.add(p, n, f, *_one(idx[side + "Zapesti"], len(p)))
 
@@ -215,3 +215,24 @@ def make_character(scale: float = 1.0) -> CoreModel:
                     s.influence_weights, s.faces, s.collapse_ids, s.collapse_counts)
             for s in mesh.submeshes))
     return CoreModel("synthetic", sk, (mesh,), mats, (), scale=scale)
+
+
+def sample_poses() -> list[dict[str, np.ndarray]]:
+    """A few poses (bone name → keyframe quaternion ``w x y z``) that bend every chain: arms
+    raised and crossed in front of the body, elbows flexed, the head turned."""
+    def rx(deg):
+        return rotation.from_axis_angle(np.array([1.0, 0.0, 0.0]), np.array(np.radians(deg)))
+
+    def ry(deg):
+        return rotation.from_axis_angle(np.array([0.0, 1.0, 0.0]), np.array(np.radians(deg)))
+
+    def rz(deg):
+        return rotation.from_axis_angle(np.array([0.0, 0.0, 1.0]), np.array(np.radians(deg)))
+
+    return [
+        {},
+        {"PPaze": rx(-70), "PPredlokti": rx(-60), "Hlava": rz(25)},
+        {"LPaze": rotation.multiply(rx(60), ry(20)), "LPredlokti": rx(50),
+         "PPaze": rx(-40), "PPredlokti": rz(40), "PZapesti": rx(30), "Zada": rx(8)},
+        {"LPaze": ry(-70), "PPaze": ry(-60), "Krk": rx(-15), "Panev": rz(-20)},
+    ]

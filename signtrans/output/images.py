@@ -8,7 +8,8 @@ file first and all of them are renamed into place when the sequence is closed; n
 left by a longer previous run of the same pattern are removed then, so the folder holds exactly
 the new sequence.
 
-8-bit frames are sRGB; OpenEXR files are scene-linear half floats, as that format expects.
+8-bit frames are sRGB with straight alpha (PNG, TIFF); OpenEXR files are scene-linear half floats
+with premultiplied alpha, as that format expects.
 """
 
 from __future__ import annotations
@@ -89,6 +90,10 @@ def _spec(oiio, width: int, height: int, channels: int, ext: str):
     if channels == 4:
         spec.channelnames = ("R", "G", "B", "A")
         spec.alpha_channel = 3
+        if ext != ".exr":
+            # Our frames carry straight alpha, as PNG and TIFF store it; without this OIIO
+            # assumes premultiplied data and divides the colours by alpha once more.
+            spec.attribute("oiio:UnassociatedAlpha", 1)
     spec.attribute("Software", "signtrans")
     return spec
 
@@ -110,7 +115,11 @@ def write_image(frame: np.ndarray, path: str | os.PathLike[str], *, target: str 
     try:
         if not out.open(path, _spec(oiio, w, h, c, ext)):
             raise OutputError(f"{where}: {out.geterror() or 'cannot open for writing'}")
-        data = srgb_to_linear(frame) if ext == ".exr" else frame
+        data = frame
+        if ext == ".exr":
+            data = srgb_to_linear(frame)
+            if c == 4:
+                data[..., :3] *= data[..., 3:4]  # OpenEXR stores premultiplied colour
         if not out.write_image(data):
             raise OutputError(f"{where}: {out.geterror() or 'write failed'}")
         if not out.close():

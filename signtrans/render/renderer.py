@@ -563,8 +563,8 @@ class Renderer:
     def _read(self) -> np.ndarray:
         frame = np.empty((self.height, self.width, self.components), dtype=np.uint8)
         self._fbo_read.read_into(frame, components=self.components, alignment=1)
-        if self.transparent:
-            _unpremultiply(frame)
+        if self.transparent and self.antialias == "msaa":
+            _unpremultiply(frame)  # FXAA's pass writes straight alpha itself
         return frame
 
     def _check_open(self) -> None:
@@ -676,7 +676,7 @@ class Renderer:
         vao, skinned = self._aux_source(transforms, positions)
         self._draw_aux(vao, skinned)
         raw = np.frombuffer(
-            self._fbo_aux.read(attachment=-1, dtype="f4", alignment=1), dtype=np.float32
+            self._fbo_aux.read(attachment=-1, components=1, dtype="f4", alignment=1), dtype=np.float32
         ).reshape(self.height, self.width)
         n, f = self._camera.near, self._camera.far
         ndc = raw.astype(np.float64) * 2.0 - 1.0

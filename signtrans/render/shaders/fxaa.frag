@@ -26,10 +26,14 @@ void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     ivec2 hi = textureSize(u_image, 0) - 1;
     vec4 m = texelFetch(u_image, p, 0);
-    float l_nw = luma(texelFetch(u_image, clamp(p + ivec2(-1, -1), ivec2(0), hi), 0));
-    float l_ne = luma(texelFetch(u_image, clamp(p + ivec2(1, -1), ivec2(0), hi), 0));
-    float l_sw = luma(texelFetch(u_image, clamp(p + ivec2(-1, 1), ivec2(0), hi), 0));
-    float l_se = luma(texelFetch(u_image, clamp(p + ivec2(1, 1), ivec2(0), hi), 0));
+    vec4 nw = texelFetch(u_image, clamp(p + ivec2(-1, -1), ivec2(0), hi), 0);
+    vec4 ne = texelFetch(u_image, clamp(p + ivec2(1, -1), ivec2(0), hi), 0);
+    vec4 sw = texelFetch(u_image, clamp(p + ivec2(-1, 1), ivec2(0), hi), 0);
+    vec4 se = texelFetch(u_image, clamp(p + ivec2(1, 1), ivec2(0), hi), 0);
+    float l_nw = luma(nw);
+    float l_ne = luma(ne);
+    float l_sw = luma(sw);
+    float l_se = luma(se);
     float l_m = luma(m);
     float l_min = min(l_m, min(min(l_nw, l_ne), min(l_sw, l_se)));
     float l_max = max(l_m, max(max(l_nw, l_ne), max(l_sw, l_se)));
@@ -46,5 +50,11 @@ void main() {
     vec4 b = a * 0.5 + 0.25 * (texture(u_image, v_uv - dir * 0.5)
                                + texture(u_image, v_uv + dir * 0.5));
     float l_b = luma(b);
-    f_color = (l_b < l_min || l_b > l_max) ? a : b;
+    vec4 res = (l_b < l_min || l_b > l_max) ? a : b;
+    // With a transparent background the image is premultiplied (clear pixels are 0, 0, 0, 0).
+    // A pixel whose neighbourhood is all opaque stays opaque even if a long edge tap reached
+    // the background; the output is straight alpha.
+    float inner = min(min(min(nw.a, ne.a), min(sw.a, se.a)), m.a);
+    float alpha = inner >= 1.0 ? 1.0 : res.a;
+    f_color = vec4(res.rgb / max(res.a, 1.0 / 255.0), alpha);
 }
