@@ -147,6 +147,8 @@ def test_case_rules():
         ("jihlavy", "jihlavy", False),
         ("Jihlavy", "Jihlava", True),
     ]
+    unknown = toks("Schulman napsal.", lemmatizer=lemmatizer)[0]
+    assert (unknown.norm, unknown.lemma, unknown.is_proper) == ("Schulman", "Schulman", True)
 
 
 def test_lemmatizer_is_injected_and_cached():
