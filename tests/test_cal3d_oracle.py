@@ -74,9 +74,9 @@ def numbers(el):
     return [float(x) for x in el.text.split()]
 
 
-def load_raw():
+def load_raw(folder=DATA):
     def root(name):
-        return etree.fromstring(b"<r>" + (DATA / name).read_bytes() + b"</r>")
+        return etree.fromstring(b"<r>" + (folder / name).read_bytes() + b"</r>")
 
     bones = []
     for b in root("chain.xsf").find("SKELETON"):
@@ -101,9 +101,11 @@ def load_raw():
     return bones, tracks, subs
 
 
-def oracle(t):
-    bones, tracks, subs = load_raw()
-    state = {}
+def oracle(t, folder=DATA):
+    bones, tracks, subs = load_raw(folder)
+    # a bone that propagation never reaches keeps CalBone's cleared state: zero matrices
+    state = {i: (np.zeros(3), (0.0, 0.0, 0.0, 1.0), np.zeros((3, 3)), np.zeros(3))
+             for i in range(len(bones))}
 
     def calculate_state(i):  # CalBone::calculateState
         b = bones[i]
@@ -182,3 +184,49 @@ def test_bind_pose_is_identity_up_to_float32_rounding():
     for sub, (p, _) in zip(model.meshes[0].submeshes, skinning.skin_model(model, m)[0],
                            strict=True):
         np.testing.assert_allclose(p, sub.positions, atol=1e-5)
+
+
+def surprising_chain(tmp_path):
+    """The chain with the §9 surprises the project keeps: an unreachable bone (root's
+    CHILDID 3 removed, so "side" is never posed), a non-unit rest rotation and a non-unit
+    keyframe rotation (not normalised), weights that sum to 1.2 (not normalised) and a vertex
+    without influences (copied unchanged)."""
+    for name in ("chain.xsf", "chain.xmf", "skin.xrf", "wave.xaf", "chain.cfg"):
+        (tmp_path / name).write_bytes((DATA / name).read_bytes())
+    sk = (tmp_path / "chain.xsf").read_text()
+    sk = sk.replace("    <CHILDID>3</CHILDID>\n", "", 1)
+    sk = sk.replace("<ROTATION>-0.1736481785774231 -0.0 -0.0 0.9848077297210693</ROTATION>",
+                    "<ROTATION>-0.19 -0.0 -0.0 1.08</ROTATION>", 1)
+    (tmp_path / "chain.xsf").write_text(sk)
+    mesh = (tmp_path / "chain.xmf").read_text()
+    mesh = mesh.replace('<VERTEX ID="0" NUMINFLUENCES="1">', '<VERTEX ID="0" NUMINFLUENCES="0">', 1)
+    mesh = mesh.replace('      <INFLUENCE ID="2">1.0</INFLUENCE>\n', "", 1)
+    mesh = mesh.replace('<INFLUENCE ID="0">0.6857937574386597</INFLUENCE>',
+                        '<INFLUENCE ID="0">0.5</INFLUENCE>', 1)
+    mesh = mesh.replace('<INFLUENCE ID="1">0.3142062723636627</INFLUENCE>',
+                        '<INFLUENCE ID="1">0.7</INFLUENCE>', 1)
+    (tmp_path / "chain.xmf").write_text(mesh)
+    anim = (tmp_path / "wave.xaf").read_text()
+    anim = anim.replace("<ROTATION>0.0 0.0 -0.6427875757217407 0.7660444378852844</ROTATION>",
+                        "<ROTATION>0.0 0.0 -0.6 0.9</ROTATION>", 1)
+    (tmp_path / "wave.xaf").write_text(anim)
+    return tmp_path
+
+
+def test_surprises_the_project_keeps_match_cal3d_formulas(tmp_path):
+    folder = surprising_chain(tmp_path)
+    model = cal3d.load_model(folder / "chain.cfg")
+    assert kinematics.reachable(model.skeleton).tolist() == [True, True, True, False]
+    anim = model.animation("wave")
+    side_vertices = 0
+    for t in (-0.2, 0.45, 1.3, 2.4):
+        got = skinning.skin_model(model, kinematics.animation_transforms(anim, model.skeleton, t))
+        want, _ = oracle(t, folder)
+        for (gp, gn), (wp, wn) in zip(got[0], want, strict=True):
+            np.testing.assert_allclose(gp, wp, atol=1e-5)
+            np.testing.assert_allclose(gn, wn, atol=1e-5)
+        # the vertex without influences did not move
+        np.testing.assert_array_equal(got[0][0][0][0], model.meshes[0].submeshes[0].positions[0])
+        sub1 = model.meshes[0].submeshes[1]
+        side_vertices = int(np.any(sub1.influence_bones == 3, axis=1).sum())
+    assert side_vertices > 0  # the unreachable bone does weigh on some vertices
