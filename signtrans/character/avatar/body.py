@@ -67,7 +67,7 @@ class _Builder:
     def palm(self) -> None:
         hand = self.spec["PZapesti"].frame
         hx, hy, hz = hand[:, 0], hand[:, 1], hand[:, 2]
-        n_around = 40
+        n_around = 32
         t = np.concatenate([np.linspace(0.0, 1.0, 22), [1.04, 1.075, 1.10]])
         # palm half-width (toward the thumb / little finger), dorsal and palmar depth
         st = np.array([0.0, 0.20, 0.32, 0.45, 0.70, 1.0])
@@ -129,7 +129,7 @@ class _Builder:
         s_all = np.concatenate([stations, length - 0.0075 + cap_off])
         scale = np.concatenate([np.ones(len(stations)), cap_scale])
         r = np.interp(np.minimum(s_all, length - 0.0075), prof_s, prof_r) * scale
-        n_around = 20
+        n_around = 16
         phi = 2.0 * np.pi * np.arange(n_around) / n_around
         _c, s = np.cos(phi), np.sin(phi)
         radii = np.zeros((len(s_all), n_around, 2))
@@ -199,7 +199,7 @@ class _Builder:
         s_all = np.concatenate([stations, length - 0.0085 + cap_off])
         scale = np.concatenate([np.ones(len(stations)), cap_scale])
         r = np.interp(np.minimum(s_all, length - 0.0085), prof_s, prof_r) * scale
-        n_around = 20
+        n_around = 16
         phi = 2.0 * np.pi * np.arange(n_around) / n_around
         s = np.sin(phi)
         radii = np.zeros((len(s_all), n_around, 2))

@@ -21,14 +21,18 @@ MOUTH_Z = 1.5085
 EYE_RADIUS = 0.0118
 
 
-def _sphere_grid(n_rings: int, n_around: int, axis: np.ndarray, a_hint: np.ndarray):
+def _sphere_grid(n_rings: int, n_around: int, axis: np.ndarray, a_hint: np.ndarray,
+                 extra_heights=()):
     """Unit-sphere points ``(n_rings + 2, n_around, 3)`` from the −axis pole to the +axis pole
-    (pole rings collapsed), with their frame (A, B, T = axis) right-handed."""
+    (pole rings collapsed), with their frame (A, B, T = axis) right-handed. ``extra_heights``
+    adds rings at those heights along the axis (−1..1)."""
     t = axis / np.linalg.norm(axis)
     a = a_hint - np.dot(a_hint, t) * t
     a /= np.linalg.norm(a)
     b = np.cross(t, a)
     theta = np.linspace(np.pi, 0.0, n_rings + 2)  # angle from +axis
+    if len(extra_heights):
+        theta = np.sort(np.concatenate([theta, np.arccos(extra_heights)]))[::-1]
     phi = 2.0 * np.pi * np.arange(n_around) / n_around
     st, ct = np.sin(theta)[:, None, None], np.cos(theta)[:, None, None]
     ring = np.cos(phi)[:, None] * a + np.sin(phi)[:, None] * b
@@ -106,8 +110,9 @@ def _curve_tube(material: str, pts: np.ndarray, up: np.ndarray, r_up: np.ndarray
 
 def _jaw_share(p: np.ndarray) -> np.ndarray:
     """How much of a face vertex the jaw carries: the lower face in front of the hinge."""
-    below = smoothstep((MOUTH_Z - 0.002 - p[:, 2]) / 0.010)
-    ahead = smoothstep((0.010 - p[:, 1]) / 0.045)
+    # broad bands: the cheeks stretch over the whole jaw instead of creasing at one line
+    below = smoothstep((MOUTH_Z - 0.001 - p[:, 2]) / 0.022)
+    ahead = smoothstep((0.004 - p[:, 1]) / 0.055)
     return below * ahead
 
 
@@ -137,13 +142,18 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
     xaxis = np.array([1.0, 0.0, 0.0])
 
     # --- skull and face skin, with a mouth opening
-    unit, _ = _sphere_grid(54, 72, up, xaxis)
+    # two rings straddle the mouth line, so that the opening between them is a clean slot
+    # (cutting faces out of the coarse grid would leave a saw-toothed hole)
+    z_mouth = (MOUTH_Z - HEAD_CENTRE[2]) / (HEAD_AXES[2] * 1.03)
+    slot = 0.0026 / (HEAD_AXES[2] * 1.03)
+    unit, _ = _sphere_grid(44, 60, up, xaxis, (z_mouth - slot, z_mouth + slot))
     head_pts = head_surface(unit)
     head = _grid_part("skin", head_pts)
     p = head.positions
+    uz = unit.reshape(-1, 3)[:, 2]
+    in_slot = (np.abs(uz - z_mouth) < slot + 1e-9)[head.faces].all(axis=1)
     c = p[head.faces].mean(axis=1)
-    mouth = ((c[:, 0] / 0.0215) ** 2 + ((c[:, 2] - MOUTH_Z) / 0.0032) ** 2 < 1.0) & \
-        (c[:, 1] < -0.06)
+    mouth = in_slot & (np.abs(c[:, 0]) < 0.019) & (c[:, 1] < -0.06)
     head.faces = head.faces[~mouth]
     out.append((_weight_head(head, _jaw_share(p)), False))
     surface = head.positions
@@ -158,13 +168,14 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
     for lower in (False, True):
         bulge = np.sqrt(np.clip(1.0 - (xs / 0.0265) ** 2, 0.0, 1.0))
         if lower:
-            zc = MOUTH_Z - 0.0042 - 0.0018 * bulge
-            r_up = 0.0001 + 0.0042 * bulge
+            # the lips meet along the mouth line, so the opening shows only when the jaw drops
+            zc = MOUTH_Z - 0.0038 - 0.0010 * bulge
+            r_up = 0.0001 + 0.0044 * bulge
             r_out = 0.0001 + 0.0044 * bulge
         else:
             cupid = 0.0009 * np.exp(-((np.abs(xs) - 0.006) / 0.004) ** 2)
-            zc = MOUTH_Z + 0.0035 + 0.0012 * bulge + cupid
-            r_up = 0.0001 + 0.0036 * bulge
+            zc = MOUTH_Z + 0.0033 + 0.0010 * bulge + cupid
+            r_up = 0.0001 + 0.0038 * bulge
             r_out = 0.0001 + 0.0036 * bulge
         yc = _surface_y(surface, xs, zc) + 0.0032 * bulge
         lip = _curve_tube("lips", np.stack([xs, yc, zc], -1), up, r_up, r_out, 14)
@@ -197,10 +208,10 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
 
     # --- eyes (right side; mirrored by the caller): white, iris, pupil on one sphere
     eye = spec["PVicko"].joint
-    eye_unit, theta = _sphere_grid(22, 32, fwd, xaxis)
+    eye_unit, theta = _sphere_grid(16, 24, fwd, xaxis)
     eye_pts = eye + EYE_RADIUS * eye_unit
     ball = _grid_part("eye", eye_pts)
-    ring = np.repeat(np.arange(len(theta)), 32)
+    ring = np.repeat(np.arange(len(theta)), 24)
     ang = np.degrees(theta)[ring]
     fang = ang[ball.faces].max(axis=1)
     for material, lo, hi in (("eye", 34.0, 181.0), ("iris", 13.0, 34.0), ("pupil", -1.0, 13.0)):
@@ -211,8 +222,8 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
     # --- lids: upper lid (moves with PVicko), lower lid (fixed), lash line
     for lid_bone, r, lo, hi in (("PVicko", EYE_RADIUS + 0.0011, 0.0, 71.0),
                                 (None, EYE_RADIUS + 0.0009, 114.0, 180.0)):
-        th_new = np.radians(np.linspace(lo, hi, 14))
-        phi = 2.0 * np.pi * np.arange(32) / 32
+        th_new = np.radians(np.linspace(lo, hi, 9))
+        phi = 2.0 * np.pi * np.arange(24) / 24
         ring_dir = np.cos(phi)[:, None] * xaxis + np.sin(phi)[:, None] * np.cross(up, xaxis)
         pts = np.sin(th_new)[:, None, None] * ring_dir[None] + np.cos(th_new)[:, None, None] * up
         # rings ordered upward, so that the faces point out of the eye
@@ -246,26 +257,42 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
     ear = ear @ rot.T + np.array([-0.0745, 0.010, 1.577])
     out.append((rigid(_grid_part("skin", ear), "Hlava"), True))
 
-    # --- hair: a shell over the skull from the hairline up, and a bun at the back
-    _X, Y, Z = unit[..., 0], unit[..., 1], unit[..., 2]
-    az_front = smoothstep(-Y / 0.9)
-    az_back = smoothstep(Y / 0.9)
-    line = 0.44 * az_front + 0.08 * (1 - az_front - az_back) - 0.45 * az_back
-    depth = smoothstep((Z - line) / 0.22)
-    normals = _grid_normals(head_pts)
-    # below the hairline the shell dips under the skin, so the line itself is the smooth
-    # intersection of two surfaces rather than a row of cut faces
-    lift = -0.003 + 0.0045 * smoothstep((Z - line + 0.03) / 0.05) + 0.010 * depth \
-        + 0.006 * depth * az_back
-    hair_pts = head_pts + normals * lift[..., None]
-    hair = _grid_part("hair", hair_pts)
-    keep = (Z.ravel() - line.ravel() > -0.06)[hair.faces].all(axis=1)
-    hair.faces = hair.faces[keep]
-    out.append((rigid(hair, "Hlava"), False))
+    # --- hair: a shell over the skull from the hairline up, and a bun at the back. Its own
+    # grid runs from the hairline (a smooth curve, every vertex on it) to the crown, so the
+    # hairline is not a staircase of the skin's facets.
+    out.append((rigid(_hair(), "Hlava"), False))
     bun_unit, _ = _sphere_grid(14, 28, np.array([0.0, 1.0, 0.3]), xaxis)
     bun = bun_unit * np.array([0.036, 0.030, 0.034]) + np.array([0.0, 0.104, 1.612])
     out.append((rigid(_grid_part("hair", bun), "Hlava"), False))
     return out
+
+
+def _hairline(y: np.ndarray) -> np.ndarray:
+    """Height (unit-sphere z) of the hairline at a direction whose y is ``y``: high on the
+    forehead, above the ears at the sides, low at the nape."""
+    front = smoothstep(-y / 0.9)
+    back = smoothstep(y / 0.9)
+    return 0.44 * front + 0.08 * (1.0 - front - back) - 0.45 * back
+
+
+def _hair() -> Part:
+    n_around, n_rows = 60, 22
+    phi = 2.0 * np.pi * np.arange(n_around) / n_around
+    ring = np.stack([np.cos(phi), np.sin(phi), np.zeros_like(phi)], -1)
+    theta_line = np.arccos(_hairline(np.sin(phi)))
+    k = np.linspace(0.0, 1.0, n_rows + 1)[:, None]
+    theta = theta_line[None, :] * (1.0 - k)  # rows from the hairline (k=0) to the crown
+    unit = np.sin(theta)[..., None] * ring[None] + np.cos(theta)[..., None] * np.array([0, 0, 1])
+    surface = head_surface(unit)
+    normals = _grid_normals(surface)
+    # thickness: a fine edge at the hairline, full volume a little above it, more at the back
+    rise = smoothstep(k / 0.18) * np.ones_like(theta)
+    back = smoothstep(np.sin(phi) / 0.9)[None, :]
+    lift = 0.0009 + rise * (0.0085 + 0.006 * back)
+    pts = surface + normals * lift[..., None]
+    # rows run up from the hairline and each ring turns counter-clockwise about +z, so the
+    # faces point outward as built
+    return _grid_part("hair", pts)
 
 
 def _grid_normals(pts: np.ndarray) -> np.ndarray:
