@@ -98,17 +98,19 @@ class StreamSink(BaseSink):
         self._stream = s
         self._pix_fmt = pix_fmt
 
-    def _yuv(self, frame: np.ndarray, pix_fmt: str):
+    def _yuv(self, frame: np.ndarray, pix_fmt: str, matrix: str = "ITU709"):
         vf = self._av.VideoFrame.from_ndarray(frame, format="rgba" if frame.shape[2] == 4 else "rgb24")
-        vf = vf.reformat(format=pix_fmt, dst_colorspace="ITU709")
-        vf.colorspace = 1
+        vf = vf.reformat(format=pix_fmt, dst_colorspace=matrix)
+        vf.colorspace = 1 if matrix == "ITU709" else 6
         vf.color_range = 1
         return vf
 
     def _encode(self, item) -> None:
         frame, index = item
         if self._container is None:
-            vf = self._yuv(frame, "yuv420p")
+            # y4m cannot name its matrix; players guess BT.709 for HD and BT.601 below it.
+            matrix = "ITU709" if self.height >= 720 else "ITU601"
+            vf = self._yuv(frame, "yuv420p", matrix)
             w, h = self.width, self.height
             # Planes without the row padding that FFmpeg may add.
             planes = [

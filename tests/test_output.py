@@ -1,0 +1,401 @@
+"""Output sinks: every format read back by an independent decoder (ffprobe/ffmpeg when
+installed, PyAV's demuxer otherwise), atomic writes, and the errors a user can cause."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from signtrans.errors import OutputError
+from signtrans.output import open_sink, output_kind, write_still
+from signtrans.output.sink import TEMP_MARK, FrameSink
+
+W, H = 64, 48
+FFPROBE = shutil.which("ffprobe")
+FFMPEG = shutil.which("ffmpeg")
+
+
+def frames(n: int, alpha: bool = False) -> list[np.ndarray]:
+    """Distinct, smooth frames (a moving gradient), so lossy codecs keep them recognisable."""
+    y, x = np.mgrid[0:H, 0:W]
+    out = []
+    for i in range(n):
+        f = np.empty((H, W, 4 if alpha else 3), np.uint8)
+        f[..., 0] = (x * 4 + i * 8) % 256
+        f[..., 1] = y * 5
+        f[..., 2] = 128
+        if alpha:
+            f[..., 3] = np.where(x < W // 2, 255, 0)
+        out.append(f)
+    return out
+
+
+def probe(path: Path) -> dict:
+    """Frame count, rate, size and duration of the first video stream, decoded independently."""
+    if FFPROBE:
+        r = subprocess.run(
+            [FFPROBE, "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+             "stream=codec_name,pix_fmt,width,height,r_frame_rate,nb_read_frames:"
+             "stream_tags=alpha_mode:format=duration", "-of", "json", str(path)],
+            capture_output=True, text=True, check=True,
+        )
+        info = json.loads(r.stdout)
+        s = info["streams"][0]
+        return {
+            "codec": s["codec_name"],
+            "pix_fmt": s.get("pix_fmt"),
+            "frames": int(s["nb_read_frames"]),
+            "fps": Fraction(s["r_frame_rate"]),
+            "size": (int(s["width"]), int(s["height"])),
+            "duration": float(info["format"].get("duration", "nan")),
+            "alpha_mode": s.get("tags", {}).get("alpha_mode"),
+        }
+    import av
+
+    with av.open(str(path)) as c:
+        s = c.streams.video[0]
+        n = sum(1 for _ in c.decode(s))
+        return {
+            "codec": s.codec_context.name,
+            "pix_fmt": s.codec_context.pix_fmt,
+            "frames": n,
+            "fps": Fraction(s.average_rate),
+            "size": (s.codec_context.width, s.codec_context.height),
+            "duration": float(c.duration / 1e6) if c.duration else float("nan"),
+            "alpha_mode": s.metadata.get("alpha_mode"),
+        }
+
+
+def decode_rgb(path: Path, fmt: str = "rgb24") -> list[np.ndarray]:
+    import av
+
+    with av.open(str(path)) as c:
+        return [f.to_ndarray(format=fmt) for f in c.decode(video=0)]
+
+
+def write_all(target, items, **kw):
+    alpha = items[0].shape[2] == 4
+    with open_sink(target, fps=kw.pop("fps", 25), width=W, height=H, alpha=alpha, **kw) as s:
+        assert isinstance(s, FrameSink)
+        for f in items:
+            s.write(f)
+    return s
+
+
+# -- video ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "ext, codec, pix_fmt",
+    [(".mp4", "h264", "yuv420p"), (".mkv", "h264", "yuv420p"), (".mov", "h264", "yuv420p"),
+     (".webm", "vp9", "yuv420p")],
+)
+def test_video_formats_read_back(tmp_path, ext, codec, pix_fmt):
+    target = tmp_path / f"out{ext}"
+    src = frames(30)
+    write_all(target, src)
+    info = probe(target)
+    assert info["codec"] == codec and info["pix_fmt"] == pix_fmt
+    assert info["frames"] == 30
+    assert info["fps"] == 25
+    assert info["size"] == (W, H)
+    assert info["duration"] == pytest.approx(30 / 25, abs=0.04)
+    assert sorted(os.listdir(tmp_path)) == [f"out{ext}"]  # no temporary file left
+    # Colours survive the BT.709 conversion (within codec loss).
+    first = decode_rgb(target)[0].astype(int)
+    assert np.mean(np.abs(first - src[0].astype(int))) < 6
+
+
+def test_mp4_has_faststart(tmp_path):
+    target = tmp_path / "web.mp4"
+    write_all(target, frames(10))
+    data = target.read_bytes()
+    assert 0 < data.find(b"moov") < data.find(b"mdat")
+
+
+def test_ntsc_frame_rate_is_exact(tmp_path):
+    target = tmp_path / "ntsc.mp4"
+    write_all(target, frames(30), fps=29.97)
+    info = probe(target)
+    assert info["fps"] == Fraction(30000, 1001)
+    assert info["frames"] == 30
+
+
+@pytest.mark.skipif(not FFMPEG, reason="ffmpeg (apt-get install ffmpeg) decodes VP9 alpha")
+def test_webm_keeps_alpha(tmp_path):
+    target = tmp_path / "clear.webm"
+    write_all(target, frames(10, alpha=True))
+    info = probe(target)
+    assert info["alpha_mode"] == "1"
+    raw = subprocess.run(
+        [FFMPEG, "-v", "error", "-c:v", "libvpx-vp9", "-i", str(target), "-frames:v", "1",
+         "-f", "rawvideo", "-pix_fmt", "rgba", "-"],
+        capture_output=True, check=True,
+    ).stdout
+    a = np.frombuffer(raw, np.uint8).reshape(H, W, 4)[..., 3].astype(int)
+    assert a[:, : W // 2 - 4].min() > 240 and a[:, W // 2 + 4 :].max() < 15
+
+
+@pytest.mark.parametrize("ext, pix_fmt", [(".mov", "yuva444p"), (".mkv", "yuva420p")])
+def test_mov_and_mkv_keep_alpha(tmp_path, ext, pix_fmt):
+    target = tmp_path / f"clear{ext}"
+    write_all(target, frames(5, alpha=True))
+    info = probe(target)
+    assert info["pix_fmt"].startswith(pix_fmt)
+    assert info["frames"] == 5
+    rgba = decode_rgb(target, "rgba")[0].astype(int)
+    assert rgba[:, : W // 2 - 2, 3].min() > 240 and rgba[:, W // 2 + 2 :, 3].max() < 15
+
+
+def test_mp4_refuses_alpha_and_odd_sizes(tmp_path):
+    with pytest.raises(OutputError, match="transparent"):
+        open_sink(tmp_path / "a.mp4", fps=25, width=W, height=H, alpha=True)
+    with pytest.raises(OutputError, match="even"):
+        open_sink(tmp_path / "b.mp4", fps=25, width=65, height=48)
+    assert os.listdir(tmp_path) == []
+
+
+def test_encoder_options_pass_through(tmp_path):
+    target = tmp_path / "small.mp4"
+    write_all(target, frames(10), crf=40, preset="ultrafast")
+    assert probe(target)["frames"] == 10
+    with pytest.raises(OutputError, match="nosuchcodec"):
+        open_sink(tmp_path / "x.mkv", fps=25, width=W, height=H, codec="nosuchcodec")
+    assert os.listdir(tmp_path) == ["small.mp4"]
+
+
+# -- atomicity -----------------------------------------------------------------------------
+
+
+def test_exception_keeps_the_previous_file(tmp_path):
+    target = tmp_path / "keep.mp4"
+    target.write_bytes(b"previous")
+    with pytest.raises(RuntimeError):
+        with open_sink(target, fps=25, width=W, height=H) as s:
+            for f in frames(5):
+                s.write(f)
+            raise RuntimeError("interrupted")
+    assert target.read_bytes() == b"previous"
+    assert os.listdir(tmp_path) == ["keep.mp4"]
+
+
+def test_abort_and_close_are_idempotent(tmp_path):
+    s = open_sink(tmp_path / "a.webm", fps=25, width=W, height=H)
+    s.write(frames(1)[0])
+    s.abort()
+    s.abort()
+    s.close()
+    assert os.listdir(tmp_path) == []
+    with pytest.raises(OutputError, match="aborted"):
+        s.write(frames(1)[0])
+
+
+_KILLED_WRITER = textwrap.dedent(
+    """
+    import sys, numpy as np
+    from signtrans.output import open_sink
+    with open_sink(sys.argv[1], fps=25, width=64, height=48) as s:
+        f = np.zeros((48, 64, 3), np.uint8)
+        for i in range(100000):
+            f[..., 0] = i % 256
+            s.write(f)
+            if i == 20:
+                print("writing", flush=True)
+    """
+)
+
+
+@pytest.mark.parametrize("name", ["killed.mp4", "killed.gif", "seq/%04d.png"])
+def test_killed_process_leaves_previous_file_untouched(tmp_path, name):
+    target = tmp_path / name
+    target.parent.mkdir(exist_ok=True)
+    previous = target.parent / (target.name % 0 if "%" in target.name else target.name)
+    previous.write_bytes(b"previous run")
+    proc = subprocess.Popen(
+        [sys.executable, "-c", _KILLED_WRITER, str(target)], stdout=subprocess.PIPE,
+        cwd=Path(__file__).resolve().parents[1],
+    )
+    assert proc.stdout.readline() == b"writing\n"
+    time.sleep(0.2)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert previous.read_bytes() == b"previous run"
+    others = [p for p in os.listdir(target.parent) if p != previous.name]
+    # Only hidden temporary files may remain, never anything under a target's name.
+    assert all(p.startswith(".") and TEMP_MARK in p for p in others), others
+
+
+# -- image sequences, GIF, stills ------------------------------------------------------------
+
+
+def _read(path: Path) -> np.ndarray:
+    import OpenImageIO as oiio
+
+    config = oiio.ImageSpec()
+    config.attribute("oiio:UnassociatedAlpha", 1)
+    inp = oiio.ImageInput.open(str(path), config)
+    assert inp is not None, oiio.geterror()
+    spec = inp.spec()
+    data = inp.read_image("float" if spec.format == oiio.TypeDesc("half") else "uint8")
+    inp.close()
+    return data
+
+
+@pytest.mark.parametrize("ext", [".png", ".tif"])
+def test_lossless_sequence_round_trips_exactly(tmp_path, ext):
+    src = frames(4, alpha=True)
+    write_all(str(tmp_path / f"f_%03d{ext}"), src)
+    assert sorted(os.listdir(tmp_path)) == [f"f_{i:03d}{ext}" for i in range(4)]
+    for i, f in enumerate(src):
+        assert np.array_equal(_read(tmp_path / f"f_{i:03d}{ext}"), f)
+
+
+def test_directory_sequence_and_stale_frames(tmp_path):
+    target = str(tmp_path / "shots") + "/"
+    write_all(target, frames(6))
+    names = sorted(os.listdir(tmp_path / "shots"))
+    assert names == [f"frame_{i:04d}.png" for i in range(6)]
+    write_all(target, frames(3))  # a shorter run replaces the whole sequence
+    assert sorted(os.listdir(tmp_path / "shots")) == names[:3]
+
+
+def test_jpeg_sequence_is_close_and_refuses_alpha(tmp_path):
+    src = frames(2)
+    write_all(str(tmp_path / "%02d.jpg"), src)
+    assert np.mean(np.abs(_read(tmp_path / "00.jpg").astype(int) - src[0])) < 4
+    with pytest.raises(OutputError, match="JPEG has no alpha"):
+        open_sink(str(tmp_path / "%02d.jpeg"), width=W, height=H, alpha=True)
+
+
+def test_exr_is_linear_half_float_premultiplied(tmp_path):
+    src = frames(1, alpha=True)
+    write_all(str(tmp_path / "%d.exr"), src)
+    got = _read(tmp_path / "0.exr")
+    srgb = src[0][..., :3] / 255.0
+    linear = np.where(srgb <= 0.04045, srgb / 12.92, ((srgb + 0.055) / 1.055) ** 2.4)
+    alpha = src[0][..., 3:] / 255.0
+    assert np.allclose(got[..., :3], linear * alpha, atol=2e-3)
+    assert np.allclose(got[..., 3:], alpha)
+
+
+def test_gif_frames_rate_and_loop(tmp_path):
+    target = tmp_path / "anim.gif"
+    write_all(target, frames(25))
+    info = probe(target)
+    assert info["codec"] == "gif"
+    assert info["frames"] == 25
+    assert info["fps"] == 25
+    assert info["size"] == (W, H)
+    assert info["duration"] == pytest.approx(1.0, abs=0.02)
+
+
+def test_write_still_png_and_jpeg(tmp_path):
+    f = frames(1, alpha=True)[0]
+    out = write_still(f, tmp_path / "still.png")
+    assert np.array_equal(_read(out), f)
+    write_still(f, tmp_path / "still.jpg")  # JPEG keeps the picture, drops transparency
+    assert _read(tmp_path / "still.jpg").shape == (H, W, 3)
+    assert sorted(os.listdir(tmp_path)) == ["still.jpg", "still.png"]
+    with pytest.raises(OutputError, match="still.bmp"):
+        write_still(f, tmp_path / "still.bmp")
+
+
+# -- streams -------------------------------------------------------------------------------
+
+
+def test_y4m_stream_layout(tmp_path):
+    buf = io.BytesIO()
+    src = frames(7)
+    write_all("-", src, stdout=buf)
+    data = buf.getvalue()
+    header, rest = data.split(b"\n", 1)
+    assert header.startswith(b"YUV4MPEG2 W64 H48 F25:1 ")
+    frame_bytes = len(b"FRAME\n") + W * H * 3 // 2
+    assert len(rest) == 7 * frame_bytes
+    assert rest[:6] == b"FRAME\n"
+    (tmp_path / "s.y4m").write_bytes(data)
+    info = probe(tmp_path / "s.y4m")
+    assert (info["frames"], info["fps"], info["size"]) == (7, 25, (W, H))
+    assert np.mean(np.abs(decode_rgb(tmp_path / "s.y4m")[0].astype(int) - src[0])) < 6
+
+
+@pytest.mark.skipif(not FFMPEG, reason="needs ffmpeg (apt-get install ffmpeg)")
+def test_y4m_plays_through_ffmpeg_from_a_pipe():
+    code = textwrap.dedent(
+        """
+        import numpy as np
+        from signtrans.output import open_sink
+        with open_sink("-", fps=25, width=64, height=48) as s:
+            for i in range(40):
+                s.write(np.full((48, 64, 3), i, np.uint8))
+        """
+    )
+    producer = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                                cwd=Path(__file__).resolve().parents[1])
+    consumer = subprocess.run(
+        [FFMPEG, "-hide_banner", "-nostats", "-i", "-", "-f", "null", "-"],
+        stdin=producer.stdout, capture_output=True, text=True,
+    )
+    producer.stdout.close()
+    assert producer.wait() == 0
+    assert consumer.returncode == 0, consumer.stderr
+    assert "frame=   40" in consumer.stderr or "frame=40" in consumer.stderr.replace(" ", "")
+
+
+def test_matroska_stream(tmp_path):
+    buf = io.BytesIO()
+    write_all("-", frames(12), stdout=buf, stream_format="matroska")
+    (tmp_path / "s.mkv").write_bytes(buf.getvalue())
+    info = probe(tmp_path / "s.mkv")
+    assert (info["codec"], info["frames"], info["size"]) == ("h264", 12, (W, H))
+
+
+def test_y4m_refuses_alpha():
+    with pytest.raises(OutputError, match="matroska"):
+        open_sink("-", fps=25, width=W, height=H, alpha=True, stdout=io.BytesIO())
+
+
+# -- errors --------------------------------------------------------------------------------
+
+
+def test_unknown_extension_and_bad_places(tmp_path):
+    with pytest.raises(OutputError, match=r"out\.avi"):
+        open_sink(tmp_path / "out.avi", fps=25, width=W, height=H)
+    with pytest.raises(OutputError, match="does not exist"):
+        open_sink(tmp_path / "missing" / "out.mp4", fps=25, width=W, height=H)
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(OutputError, match="not a directory"):
+        open_sink(tmp_path / "file" / "out.gif", fps=25, width=W, height=H)
+    with pytest.raises(OutputError, match="%04d"):
+        output_kind(tmp_path / "single.png")
+    with pytest.raises(OutputError, match="frame rate"):
+        open_sink(tmp_path / "out.mp4", fps=0, width=W, height=H)
+
+
+def test_wrong_frames_are_refused_and_the_sink_stays_usable(tmp_path):
+    with open_sink(tmp_path / "a.mkv", fps=25, width=W, height=H) as s:
+        with pytest.raises(OutputError, match="32x48"):
+            s.write(np.zeros((48, 32, 3), np.uint8))
+        with pytest.raises(OutputError, match="uint8"):
+            s.write(np.zeros((H, W, 3), np.float32))
+        s.write(frames(1)[0])
+    assert probe(tmp_path / "a.mkv")["frames"] == 1
+
+
+def test_empty_video_is_an_error_not_a_broken_file(tmp_path):
+    with pytest.raises(OutputError, match="no frames"):
+        with open_sink(tmp_path / "empty.mp4", fps=25, width=W, height=H):
+            pass
+    assert os.listdir(tmp_path) == []
