@@ -248,14 +248,21 @@ def read_skeleton_xml(path: str | os.PathLike[str]) -> Skeleton:
     )
 
 
-def _exact_count(f: _File, parent, name: str, count: int, attr: str, item: str, start=0):
-    """The ``count`` children named ``name`` from ``start`` on; refuse any surplus of them."""
-    kids = [c for c in parent if isinstance(c.tag, str)]
+def _exact_count(f: _File, parent, name: str, count: int, attr: str, item: str, start=0,
+                 kids=None):
+    """The ``count`` children named ``name`` from ``start`` on, and the children after them.
+
+    ``kids`` is the parent's element children when the caller already has them (a submesh
+    asks three times: vertices, springs, faces).
+    """
+    if kids is None:
+        kids = [c for c in parent if isinstance(c.tag, str)]
     got = kids[start:start + count]
-    for j, el in enumerate(got):
-        if _tag(el) != name:
-            f.fail(f"expected <{name}> number {j + 1} of {attr}={count}, found <{el.tag}>",
-                   el, item)
+    if not all(el.tag == name for el in got):  # the exact spelling is the common case
+        for j, el in enumerate(got):
+            if _tag(el) != name:
+                f.fail(f"expected <{name}> number {j + 1} of {attr}={count}, found "
+                       f"<{el.tag}>", el, item)
     if len(got) < count:
         f.fail(f"{attr}={count} but only {len(got)} <{name}> elements", parent, item)
     return got, kids[start + count:]
@@ -280,20 +287,23 @@ def _read_submesh(f: _File, sub, k: int) -> Submesh:
     nl = f.int_attr(sub, "NUMLODSTEPS", item, minimum=0)
     ns = f.int_attr(sub, "NUMSPRINGS", item, minimum=0)
     nt = f.int_attr(sub, "NUMTEXCOORDS", item, minimum=0)
-    verts, rest = _exact_count(f, sub, "VERTEX", nv, "NUMVERTICES", item)
+    kids = [c for c in sub if isinstance(c.tag, str)]
+    verts, rest = _exact_count(f, sub, "VERTEX", nv, "NUMVERTICES", item, kids=kids)
     fast = _fast_vertices(verts, nt, ns)
     pos, nrm, uv, cid, ccount, phys, inf_b, inf_w = fast if fast is not None else \
         _careful_vertices(f, verts, item, nt, ns)
     springs = np.zeros((ns, 2), np.int32)
     coef = np.zeros(ns)
     length = np.zeros(ns)
-    spring_els, rest = _exact_count(f, sub, "SPRING", ns, "NUMSPRINGS", item, start=nv)
+    spring_els, rest = _exact_count(f, sub, "SPRING", ns, "NUMSPRINGS", item, start=nv,
+                                    kids=kids)
     for j, el in enumerate(spring_els):
         si = f"{item} SPRING {j}"
         springs[j] = _check_ids(f, f.int_list_attr(el, "VERTEXID", 2, si), nv, el, si)
         coef[j] = f.float_attr(el, "COEF", si)
         length[j] = f.float_attr(el, "LENGTH", si)
-    face_els, rest = _exact_count(f, sub, "FACE", nf, "NUMFACES", item, start=nv + ns)
+    face_els, rest = _exact_count(f, sub, "FACE", nf, "NUMFACES", item, start=nv + ns,
+                                  kids=kids)
     faces = _fast_faces(face_els, nv)
     if faces is None:
         faces = np.zeros((nf, 3), np.int32)
