@@ -219,6 +219,8 @@ def test_cycle_wraps_and_closes_the_loop(tmp_path):  # surprise 11
     np.testing.assert_allclose(angle_z(a[1]), 135, atol=1e-9)
     closed = kinematics.loop_closed(anim)
     assert closed.tracks[0].times.tolist() == [0, 1, 2] and anim.tracks[0].times.tolist() == [0, 1]
+    _, neg = kinematics.sample_cycle(anim, sk, -1.5)
+    np.testing.assert_allclose(neg, c[0], atol=1e-12)
     full = two_key_animation(duration=1.0)
     assert kinematics.loop_closed(full) is full
 

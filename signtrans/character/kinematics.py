@@ -311,7 +311,8 @@ def sample_cycle(animation: Animation, skeleton: Skeleton, t) -> tuple[np.ndarra
     as :func:`sample_animation`.
     """
     t = np.asarray(t, dtype=np.float64)
-    return sample_animation(loop_closed(animation), skeleton, np.fmod(t, animation.duration))
+    # np.mod, not fmod: a negative clock wraps into [0, duration) too (Cal3D's never is).
+    return sample_animation(loop_closed(animation), skeleton, np.mod(t, animation.duration))
 
 
 def animation_transforms(animation: Animation, skeleton: Skeleton, t) -> np.ndarray:
