@@ -43,6 +43,7 @@ __all__ = [
     "resolve_handshapes",
     "sheet_entries",
     "SHEET_GROUPS",
+    "sentence_sheet",
 ]
 
 #: The digits in the order of the hand tables: thumb, index, middle, ring, little.
@@ -667,3 +668,50 @@ def preview_command(argv: list[str], parser_cls, usage_error, add_translate_opti
     preview_clip(args.file, args.output, lexicon_dir=args.lexicon, model_cfg=args.model,
                  settings=settings, speed=args.speed)
     return 0
+
+
+def sentence_sheet(
+    text: str,
+    out_path: str | os.PathLike[str],
+    *,
+    lexicon_dir=None,
+    model_cfg=None,
+    tile: tuple[int, int] = (200, 200),
+    columns: int = 8,
+    framing: str = "signing",
+) -> int:
+    """A contact sheet of a translation: one frame at every keyframe of every sign and
+    letter, labelled with its clip's gloss, in signing order (to check that each sign and
+    letter reads distinctly). Returns the number of frames."""
+    from .pipeline import Pipeline
+
+    pipe = Pipeline(lexicon_dir, model_cfg)
+    try:
+        items = pipe.plan(text)
+        timeline = pipe.timeline(items)
+        names = [[c.name for c in pipe.lexicon.clips_for(item)] for item in items]
+        scene = _Scene(model_cfg, tile, "front", framing, samples=0)
+        try:
+            tiles = []
+            times = timeline.times
+            for ref in timeline.keys:
+                if ref.role != "keyframe":
+                    continue
+                label = f"{names[ref.item][ref.clip]} {ref.keyframe + 1}"
+                pose = np.asarray(timeline.pose_at(float(times[ref.key])))
+                tiles.append(_label(scene.render(pose)[..., :3], label, max(12, tile[1] // 10)))
+        finally:
+            scene.close()
+    finally:
+        pipe.close()
+    if not tiles:
+        raise OptionError(f"{text!r}: nothing is signed")
+    columns = max(1, min(columns, len(tiles)))
+    rows = -(-len(tiles) // columns)
+    th, tw, _ = tiles[0].shape
+    sheet = np.full((rows * th, columns * tw, 3), 40, np.uint8)
+    for i, t in enumerate(tiles):
+        r, c = divmod(i, columns)
+        sheet[r * th:(r + 1) * th, c * tw:(c + 1) * tw] = t
+    _write_image(sheet, out_path)
+    return len(tiles)
