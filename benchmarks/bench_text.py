@@ -138,6 +138,11 @@ def main() -> None:
               f"(+{fixed.correct - plain.correct} words), with overrides and sentence-initial "
               f"lower-casing as the Analyzer does {initial.ratio:.2%}  [bar: >= 93.9 %]")
 
+        right, compared, words = _analyzer_accuracy(analyzer, CORPUS)
+        print(f"lemma accuracy of the whole text stage on the PUD sentences as written: "
+              f"{right / compared:.2%} of the {compared} gold words that are word tokens "
+              f"({words - compared} of {words} are numbers, symbols, abbreviations or contractions)")
+
         from signtrans.text import sentence_split_accuracy
 
         split = sentence_split_accuracy(CORPUS, analyzer.tokens)
@@ -148,6 +153,35 @@ def main() -> None:
         print(f"10 MB text streamed line by line: {int(tokens)} tokens in {float(seconds):.1f} s, "
               f"peak RSS {float(peak):.0f} MiB (before: {float(before):.0f} MiB)  "
               f"[bar: < 300 MB]")
+
+
+def _analyzer_accuracy(analyzer, path: Path) -> tuple[int, int, int]:
+    """Lemma accuracy of the whole text stage on running text: each PUD sentence is tokenised
+    as written, and every gold word whose form is one of our plain word tokens is compared.
+
+    Returns ``(correct, compared, gold words)`` (punctuation excluded).
+    """
+    from signtrans.text import gold_lemma, read_conllu
+
+    correct = compared = total = 0
+    for text, words in read_conllu(path):
+        # Ordinary words only: "%" → procento is meant to differ from the gold "%".
+        by_start = {t.start: t for t in analyzer.tokens(text) if t.kind == "word" and not t.subkind}
+        position = 0
+        for form, lemma, upos in words:
+            if upos == "PUNCT":
+                continue
+            total += 1
+            found = text.find(form, position)
+            if found < 0:
+                continue  # a syntactic word of a contraction ("abychom" = aby + bychom)
+            position = found + len(form)
+            token = by_start.get(found)
+            if token is None or token.surface != form:
+                continue  # merged into a number, an abbreviation, or split differently
+            compared += 1
+            correct += token.lemma.lower() == gold_lemma(lemma).lower()
+    return correct, compared, total
 
 
 def _timed(command: list[str], env: dict[str, str]) -> float:
