@@ -42,12 +42,16 @@ HANDSHAPES: dict[str, dict[str, tuple[float, float, float]]] = {
 
 #: The right arm raised so that the hand stands in front of the chest, palm to the viewer.
 ARM_UP = {"PPaze": (35, 18, 0), "PPredlokti": (110, 0, -80), "PZapesti": (5, 0, 0)}
+#: The C is read from the side (its opening toward the viewer's side): palm toward the midline.
+ARM_SIDE = {"PPaze": (35, 18, 0), "PPredlokti": (110, 0, -5), "PZapesti": (5, 0, 0)}
 
 
 def handshape_pose(shape: str, side: str = "P", arm: dict | None = None) -> dict:
     """Keyframe rotations (bone → ``w x y z``) of ``shape`` on ``side``, with the arm raised."""
+    if arm is None:
+        arm = ARM_SIDE if shape == "C" else ARM_UP
     pose = {}
-    for bone, angles in {**(ARM_UP if arm is None else arm), **HANDSHAPES[shape]}.items():
+    for bone, angles in {**arm, **HANDSHAPES[shape]}.items():
         name = side + bone[1:] if bone.startswith("P") and bone[1].isupper() else side + bone
         pose[name] = ar(name, *angles)
     return pose
@@ -70,7 +74,8 @@ def render_review(out_dir: str | Path = "docs/images") -> list[Path]:
     from ...render.camera import Camera
     from ...render.renderer import Renderer
     from ..cal3d import load_model
-    from ..kinematics import joint_positions, pose_transforms
+    from ... import rotation
+    from ..kinematics import absolute_transforms, joint_positions, local_rotations, pose_transforms
 
     model = load_model(default_model_cfg())
     sk = model.skeleton
@@ -98,8 +103,14 @@ def render_review(out_dir: str | Path = "docs/images") -> list[Path]:
         pose = handshape_pose(shape)
         j = joint_positions(sk, pose)
         centre = 0.5 * (j[index["PZapesti"]] + j[index["PProstrednicekA"]])
-        az = -35.0 if shape == "C" else -12.0
-        cam = Camera.orbit(centre + np.array([0.0, 0.0, 0.02]), 0.42, az, 5.0, fov=30.0)
+        az, el = -12.0, 5.0
+        if shape == "C":
+            # a C is read along the flexion axis, from the thumb's side
+            _, q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, pose))
+            x = rotation.rotate(q[index["PZapesti"]], np.array([1.0, 0.0, 0.0]))
+            az = float(np.degrees(np.arctan2(x[0], -x[1])))
+            el = float(np.clip(np.degrees(np.arcsin(x[2])), -60.0, 60.0))
+        cam = Camera.orbit(centre + np.array([0.0, 0.0, 0.02]), 0.42, az, el, fov=30.0)
         with Renderer(model, 640, 480, camera=cam) as r:
             save(f"hand-{shape}", r.render(pose_transforms(sk, pose)))
 
