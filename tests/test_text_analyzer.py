@@ -181,6 +181,10 @@ def test_lemmatizer_is_injected_and_cached():
         ("tři sta dvacet pět", "325", "325", "cardinal"),
         ("dva tisíce dvacet čtyři", "2024", "2024", "cardinal"),
         ("Dvě stě", "200", "200", "cardinal"),
+        ("5 tisíc", "5000", "5000", "cardinal"),
+        ("2,5 milionu", "2500000", "2500000", "cardinal"),
+        ("1,25 tisíce", "1250", "1250", "cardinal"),
+        ("1 250 miliard", "1250000000000", "1250000000000", "cardinal"),
     ],
 )
 def test_numbers(text, norm, value, subkind):

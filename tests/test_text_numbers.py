@@ -11,6 +11,7 @@ from signtrans.text.numbers import (
     group_digits,
     parse_number_words,
     roman_value,
+    scale_value,
     time_value,
 )
 
@@ -111,3 +112,24 @@ def test_roman_numerals_read_back(n):
 def test_malformed_roman_numerals():
     for text in ("", "IIII", "VV", "IC", "MMMM", "ABC", "iv"):
         assert roman_value(text) is None
+
+
+def test_scale_value():
+    assert scale_value("5", 1000) == "5000"
+    assert scale_value("2.5", 10**6) == "2500000"
+    assert scale_value("1.2345", 1000) == "1234.5"
+    assert scale_value("0.001", 1000) == "1"
+    assert scale_value("-1.5", 10**9) == "-1500000000"
+
+
+@given(st.integers(min_value=0, max_value=10**12), st.integers(min_value=0, max_value=6),
+       st.sampled_from([1000, 10**6, 10**9]))
+def test_scale_value_is_exact(mantissa, decimals, factor):
+    from fractions import Fraction
+
+    text = str(mantissa)
+    if decimals:
+        text = text.rjust(decimals + 1, "0")
+        text = f"{text[:-decimals]}.{text[-decimals:]}"
+    expected = Fraction(mantissa, 10**decimals) * factor
+    assert Fraction(scale_value(text, factor)) == expected

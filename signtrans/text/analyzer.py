@@ -270,6 +270,16 @@ def _merge_number(
 
     def done(count: int, subkind: str, norm: str, value: str) -> _Item:
         parts = take(count)
+        if subkind in ("cardinal", "decimal") and window:
+            # "5 tisíc", "2,5 milionu": the scale word belongs to the number.
+            scale = window[0]
+            entry = nb.NUMBER_WORDS.get(scale.text.lower()) if scale.kind == "word" else None
+            if entry is not None and entry[0] == "scale" and scale.gap in (_SPACE, _WIDE) \
+                    and scale.space is not None and len(value) < 30:
+                parts.append(window.popleft())
+                value = nb.scale_value(value, entry[1])
+                subkind = "decimal" if "." in value else "cardinal"
+                norm = value.replace(".", ",")
         item = _Item("number", subkind, parts[0].start, parts[-1].end, "", parts[0].gap, norm,
                      norm, value)
         item.surface = _join(parts)
@@ -278,7 +288,9 @@ def _merge_number(
     # Dates: 1.5.2024 | 1.5. 2024 | 1. 5. 2024 | 1. 5.
     if _DAY_MONTH.fullmatch(text) and _is_dot(n1):
         day, month = text.split(".")
-        year = n2.text if n2 and n2.kind == "num" and n2.gap == _SPACE and _YEAR.fullmatch(n2.text) else None
+        year = None
+        if n2 is not None and n2.kind == "num" and n2.gap == _SPACE and _YEAR.fullmatch(n2.text):
+            year = n2.text
         value = nb.date_value(day, month, year)
         if value:
             return done(3 if year else 2, "date", _date_norm(day, month, year), value)
@@ -297,7 +309,15 @@ def _merge_number(
         and _SHORT.fullmatch(n2.text)
         and _is_dot(n3)
     ):
-        year = n4.text if n4 and n4.kind == "num" and n4.gap in (_ADJACENT, _SPACE) and _YEAR.fullmatch(n4.text) and not _is_dot(n5) else None
+        year = None
+        if (
+            n4 is not None
+            and n4.kind == "num"
+            and n4.gap in (_ADJACENT, _SPACE)
+            and _YEAR.fullmatch(n4.text)
+            and not _is_dot(n5)
+        ):
+            year = n4.text
         value = nb.date_value(text, n2.text, year)
         if value:
             return done(5 if year else 4, "date", _date_norm(text, n2.text, year), value)
@@ -345,12 +365,8 @@ def _merge_number(
     if _is_dot(n1) and len(text) <= 9:
         after = n2
         ordinal = False
-        if after is None:
-            ordinal = False
-        elif after.kind == "word" and after.gap != _BLANK:
+        if after is not None and after.kind == "word" and after.gap != _BLANK:
             ordinal = after.text[:1].islower() or after.text.lower() in _MONTHS
-        elif after.kind == "num" and after.gap in (_SPACE, _WIDE):
-            ordinal = False
         if not ordinal and t.gap >= _NEWLINE and after is not None and after.gap in (_SPACE, _WIDE):
             ordinal = True
         if ordinal:

@@ -6,7 +6,8 @@ Policy (see ``docs/text.md``):
   no-break or thin space; ``1.250`` with dots) → value ``"1250"``;
 * decimals: ``3,5`` (Czech) or ``3.5`` → value ``"3.5"``; the lemma keeps the Czech comma;
 * large numbers are not rounded or re-worded: the value is the exact digit string, and how to
-  sign it (digit by digit, or with TISÍC/MILION) is the planner's decision;
+  sign it (digit by digit, or with TISÍC/MILION) is the planner's decision; digits before a
+  scale word are one number (``5 tisíc`` → ``"5000"``, ``2,5 milionu`` → ``"2500000"``);
 * ordinals: ``21.`` before a lower-case word (or at the start of a line) → value ``"21."``;
   a Roman numeral of I, V and X with a dot after a capitalised word (``Karel IV.``) → ``"4."``;
 * dates: ``1. 5. 2024`` / ``1.5.2024`` → ``"2024-05-01"``; ``1. 5.`` → ``"--05-01"`` (ISO 8601
@@ -31,6 +32,7 @@ __all__ = [
     "time_value",
     "parse_date",
     "roman_value",
+    "scale_value",
 ]
 
 _UNITS = {
@@ -239,3 +241,17 @@ def roman_value(text: str) -> int | None:
         following = _ROMAN_DIGITS[text[i + 1]] if i + 1 < len(text) else 0
         total += -value if value < following else value
     return total
+
+
+def scale_value(value: str, factor: int) -> str:
+    """``value`` (canonical digits, ``"2.5"``) times a power of ten ``factor`` (1000, 10**6, …)
+    as canonical digits, exactly: ``"2.5"``, 10**6 → ``"2500000"``; ``"1.2345"``, 1000 →
+    ``"1234.5"``."""
+    negative = value.startswith("-")
+    whole, _, fraction = value.lstrip("-").partition(".")
+    shift = len(str(factor)) - 1
+    digits = whole + fraction.ljust(shift, "0")
+    point = len(whole) + shift
+    whole, fraction = digits[:point].lstrip("0") or "0", digits[point:].rstrip("0")
+    result = f"{whole}.{fraction}" if fraction else whole
+    return "-" + result if negative and result != "0" else result
