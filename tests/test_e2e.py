@@ -49,8 +49,10 @@ def test_video_has_the_frames_the_timeline_implies(signtrans_exe, tmp_path):
 
 
 def test_small_video_and_gloss_on_real_text(signtrans_exe, tmp_path, corpus_path):
-    text = next(line[9:] for line in corpus_path.read_text(encoding="utf-8").splitlines()
-                if line.startswith("# text = "))
+    # The shortest real sentence of the corpus keeps this fast (a long one is the slow test's).
+    texts = [line[9:] for line in corpus_path.read_text(encoding="utf-8").splitlines()
+             if line.startswith("# text = ")]
+    text = min((t for t in texts if len(t.split()) >= 3), key=len)
     out = tmp_path / "s.mp4"
     args = ["--size", "160x96", "--fps", "10", "--samples", "0"]
     r = subprocess.run(signtrans_exe + [text, "-o", str(out), *args], capture_output=True, text=True)
