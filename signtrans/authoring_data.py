@@ -421,6 +421,10 @@ def _contact_shift(shape: str, palm: str, fingers: str, site: str) -> tuple[floa
     import numpy as np
 
     point = CONTACT_POINTS.get(shape, FINGERTIP_CONTACT if site in FACE_SITES else PALM_CONTACT)
+    if fingers == "fwd":
+        # Fingers pointing away from the body cannot touch it with their tips: the hand
+        # starts at the site with its wrist, reaching out toward the viewer.
+        point = (0.0, 0.0, 0.0)
     y = np.array(_DIR_VECTORS[fingers])
     z = np.array(_DIR_VECTORS[palm])
     z = z - np.dot(z, y) * y

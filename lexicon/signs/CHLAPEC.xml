@@ -3,15 +3,15 @@
 <keyframes gloss="CHLAPEC" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="bent-B"/>
-    <place hand="P" location="forehead" offset="-0.03 0.055 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.125 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.03 0.085 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.095 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.03 0.055 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.125 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="forehead" offset="-0.03 0.085 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.095 0" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

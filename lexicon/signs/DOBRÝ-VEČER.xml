@@ -6,6 +6,6 @@
     <place hand="P" location="chin" offset="0.01 -0.015 -0.08" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chin" offset="-0.01 0.065 -0.04" palm="down" fingers="forward"/>
+    <place hand="P" location="chin" offset="0 -0.115 -0.04" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

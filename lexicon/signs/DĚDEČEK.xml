@@ -3,12 +3,12 @@
 <keyframes gloss="DĚDEČEK" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="forehead" offset="0 -0.045 -0.13" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.13 -0.035 -0.01" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="180">
-    <place hand="P" location="forehead" offset="0 -0.115 -0.08" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.13 -0.105 0.04" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="180" hold="200">
-    <place hand="P" location="forehead" offset="0 -0.175 -0.13" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.13 -0.165 -0.01" palm="back" fingers="left"/>
   </keyframe>
 </keyframes>

@@ -9,6 +9,6 @@
     <place hand="P" location="chin" offset="0.01 -0.085 -0.08" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="180" hold="200">
-    <place hand="P" location="chin" offset="0 -0.015 0" palm="back" fingers="forward"/>
+    <place hand="P" location="chin" offset="0 -0.195 0" palm="back" fingers="forward"/>
   </keyframe>
 </keyframes>

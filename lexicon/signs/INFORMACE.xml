@@ -3,10 +3,10 @@
 <keyframes gloss="INFORMACE" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="forehead" offset="-0.065 -0.045 -0.035" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.065 -0.08 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="forehead" offset="-0.03 -0.085 -0.13" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.16 -0.075 -0.01" palm="back" fingers="left"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="MUŽ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="forehead" offset="-0.05 0.075 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.105 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.05 0.115 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.065 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="forehead" offset="-0.05 0.08 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.1 0" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,10 +3,10 @@
 <keyframes gloss="SPÁT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="eyes" offset="0.01 -0.045 -0.13" palm="back" fingers="up"/>
+    <place hand="P" location="eyes" offset="-0.13 -0.045 -0.01" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="eyes" offset="0 -0.11 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="eyes" offset="-0.035 -0.11 0" palm="back" fingers="left"/>
   </keyframe>
 </keyframes>

@@ -3,20 +3,20 @@
 <keyframes gloss="UČIT" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="forehead" offset="-0.05 -0.12 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.085 -0.12 0" palm="back" fingers="left"/>
     <handshape hand="L" name="flat-O"/>
-    <place hand="L" location="forehead" offset="0.05 -0.12 -0.035" palm="back" fingers="up"/>
+    <place hand="L" location="forehead" offset="0.085 -0.12 0" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.05 -0.09 -0.035" palm="back" fingers="up"/>
-    <place hand="L" location="forehead" offset="0.05 -0.09 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.085 -0.09 0" palm="back" fingers="left"/>
+    <place hand="L" location="forehead" offset="0.085 -0.09 0" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.05 -0.12 -0.035" palm="back" fingers="up"/>
-    <place hand="L" location="forehead" offset="0.05 -0.12 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.085 -0.12 0" palm="back" fingers="left"/>
+    <place hand="L" location="forehead" offset="0.085 -0.12 0" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="forehead" offset="-0.05 -0.09 -0.035" palm="back" fingers="up"/>
-    <place hand="L" location="forehead" offset="0.05 -0.09 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.085 -0.09 0" palm="back" fingers="left"/>
+    <place hand="L" location="forehead" offset="0.085 -0.09 0" palm="back" fingers="right"/>
   </keyframe>
 </keyframes>

@@ -3,12 +3,12 @@
 <keyframes gloss="UČITEL" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="forehead" offset="-0.05 -0.02 -0.035" palm="forward" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.085 -0.09 0" palm="back" fingers="left"/>
     <handshape hand="L" name="flat-O"/>
-    <place hand="L" location="forehead" offset="0.05 -0.02 -0.035" palm="forward" fingers="up"/>
+    <place hand="L" location="forehead" offset="0.085 -0.09 0" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="forehead" offset="-0.05 -0.14 -0.035" palm="forward" fingers="up"/>
-    <place hand="L" location="forehead" offset="0.05 -0.14 -0.035" palm="forward" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.085 -0.21 0" palm="back" fingers="left"/>
+    <place hand="L" location="forehead" offset="0.085 -0.21 0" palm="back" fingers="right"/>
   </keyframe>
 </keyframes>

@@ -3,15 +3,15 @@
 <keyframes gloss="ZNÁT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="forehead" offset="-0.02 -0.045 -0.13" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.16 -0.045 -0.01" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.02 -0.015 -0.13" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.16 -0.015 -0.01" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.02 -0.045 -0.13" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.16 -0.045 -0.01" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="forehead" offset="-0.02 -0.015 -0.13" palm="back" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.16 -0.015 -0.01" palm="back" fingers="left"/>
   </keyframe>
 </keyframes>

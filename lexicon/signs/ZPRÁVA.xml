@@ -3,9 +3,9 @@
 <keyframes gloss="ZPRÁVA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="forehead" offset="-0.065 -0.035 -0.035" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.065 -0.07 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="forehead" offset="-0.065 -0.155 -0.035" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.065 -0.19 0" palm="back" fingers="left"/>
   </keyframe>
 </keyframes>
