@@ -13,8 +13,8 @@ tries first) is answered straight from the index; any other word goes through si
 dictionary, so ``lemma(w) or w == simplemma.lemmatize(w, "cs")`` for every word (tested on the
 corpus).
 
-The index file is keyed by a digest of simplemma's data file (a new simplemma release gets a new
-file), built atomically (written beside the target, then renamed), and, where the cache
+The index file is keyed by a digest of simplemma's data file and version (a new simplemma release
+gets a new file), built atomically (written beside the target, then renamed), and, where the cache
 directory cannot be written, simplemma's in-memory dictionary is used instead.
 """
 
@@ -89,6 +89,10 @@ def _data_digest(data_file: Path) -> str:
     digest = hashlib.blake2b(digest_size=8)
     digest.update(f"format {_FORMAT}\n".encode())
     digest.update(data_file.read_bytes())
+    # simplemma's version too: a release may change how the same data is read.
+    metadata = data_file.parents[3] / "__metadata__.py"
+    if metadata.is_file():
+        digest.update(metadata.read_bytes())
     return digest.hexdigest()
 
 
