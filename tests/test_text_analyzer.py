@@ -280,6 +280,17 @@ def test_iterable_input_streams_with_whole_text_offsets():
     assert list(tokenize(lines)) == list(tokenize(text))
 
 
+def test_tokens_stream_lazily_from_an_endless_source():
+    import itertools
+
+    endless = itertools.repeat("Jedu do Jihlavy, tj. 1 250 lidí. ")
+    first = list(itertools.islice(tokenize(endless), 40))
+    assert [t.norm for t in first[:4]] == ["jedu", "do", "Jihlavy", ","]
+    assert first[-1].sentence >= 3
+    piece = len("Jedu do Jihlavy, tj. 1 250 lidí. ")
+    assert (first[9].surface, first[9].start) == ("Jedu", piece)  # offsets run on across pieces
+
+
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.text(alphabet="ab 1.,\n\u00a0„“-:tjč", max_size=60), st.randoms(use_true_random=False))
 def test_chunking_never_changes_tokens(text, rnd):
