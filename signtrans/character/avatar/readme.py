@@ -13,9 +13,10 @@ _AXIS_NAMES = {(1, 0, 0): "+x (avatar's left)", (-1, 0, 0): "−x (avatar's righ
 
 def _axis(v: np.ndarray) -> str:
     key = tuple(int(round(c)) for c in v)
-    if np.allclose(v, key, atol=1e-9) and key in _AXIS_NAMES:
+    # the skeleton file keeps 9 decimals, so an axis is exact to about 1e-9
+    if np.allclose(v, key, atol=1e-6) and key in _AXIS_NAMES:
         return _AXIS_NAMES[key]
-    return "(" + ", ".join(f"{c:+.2f}" for c in v) + ")"
+    return "(" + ", ".join(f"{round(c, 2) + 0.0:+.2f}" for c in v) + ")"
 
 
 def readme_text(model) -> str:

@@ -70,11 +70,12 @@ def _write_png(path: Path, image: np.ndarray) -> None:
 
 def render_review(out_dir: str | Path = "docs/images") -> list[Path]:
     """Render every review picture into ``out_dir``; returns the paths written."""
+    from ... import rotation
+    from ...errors import RenderError
     from ...paths import default_model_cfg
     from ...render.camera import Camera
     from ...render.renderer import Renderer
     from ..cal3d import load_model
-    from ... import rotation
     from ..kinematics import absolute_transforms, joint_positions, local_rotations, pose_transforms
 
     model = load_model(default_model_cfg())
@@ -84,6 +85,9 @@ def render_review(out_dir: str | Path = "docs/images") -> list[Path]:
     written: list[Path] = []
 
     def save(name: str, image: np.ndarray) -> None:
+        if float(np.std(image)) < 1.0:
+            # a blank picture means the renderer drew nothing: never overwrite good pictures
+            raise RenderError(f"the renderer drew an empty picture for {name!r}")
         path = out / f"avatar-{name}.png"
         _write_png(path, image)
         written.append(path)
