@@ -238,8 +238,10 @@ def test_number_words_can_be_switched_off():
 
 
 def test_abbreviations_can_be_kept():
-    tokens = toks("tj. atd.", expand_abbreviations=False, lemmatizer=TableLemmatizer({}))
-    assert [(t.norm, t.subkind) for t in tokens] == [("tj.", "abbreviation"), ("atd", "abbreviation"), (".", "end")]
+    tokens = toks("tj. s. r. o. atd.", expand_abbreviations=False, lemmatizer=TableLemmatizer({}))
+    assert [(t.norm, t.subkind) for t in tokens] == [
+        ("tj.", "abbreviation"), ("s. r. o.", "abbreviation"), ("atd", "abbreviation"),
+        (".", "end")]
 
 
 def test_symbols_urls_emails_other_scripts():

@@ -595,7 +595,11 @@ class Analyzer:
             if token.kind == "punct" and token.subkind == "end":
                 after_end = True
             previous_norm = token.norm if token.kind == "punct" else ""
-            if " " in token.norm and token.subkind in ("abbreviation", "symbol"):
+            if (
+                " " in token.norm
+                and token.subkind in ("abbreviation", "symbol")
+                and token.norm != token.surface  # "s. r. o." kept as written stays one token
+            ):
                 # A multi-word expansion ("atd." → a tak dále) becomes one token per word, all
                 # over the abbreviation's span, so that the lexicon sees ordinary words.
                 for norm, lemma in zip(token.norm.split(" "), token.lemma.split(" "), strict=True):
