@@ -301,9 +301,12 @@ def test_chunking_never_changes_tokens(text, rnd):
     assert list(tokenize(pieces)) == list(tokenize(text))
 
 
-def _check_anything(text: str) -> None:
+_PLAIN = Analyzer(TableLemmatizer({}), expand_abbreviations=False, number_words=False)
+
+
+def _check_anything(text: str, analyzer: Analyzer | None = None) -> None:
     try:
-        tokens = list(tokenize(text))
+        tokens = list(analyzer.tokens(text) if analyzer else tokenize(text))
     except SigntransError:
         return
     last_sentence = 0
@@ -323,6 +326,23 @@ def _check_anything(text: str) -> None:
 @given(st.text(max_size=80))
 def test_random_unicode_never_crashes_and_loses_nothing(text):
     _check_anything(text)
+
+
+_CZECHISH = st.lists(
+    st.one_of(
+        st.sampled_from(list("aáčdeěijlnoprsštuvyzžAČJNPS 0123456789.,:;-–„“'()%°\n\u00a0")),
+        st.sampled_from(["tj.", "s. r. o.", "dvacet", "jedna", "tisíc", "1. 5. ", "14:30",
+                         " IV.", "😀", "https://a.cz", "př. n. l.", "Karel"]),
+    ),
+    max_size=30,
+).map("".join)
+
+
+@settings(max_examples=300, deadline=None)
+@given(_CZECHISH)
+def test_czech_like_text_never_crashes_with_either_analyzer(text):
+    _check_anything(text)
+    _check_anything(text, _PLAIN)
 
 
 @pytest.mark.slow
