@@ -500,7 +500,8 @@ def sheet_entries(lexicon: Lexicon, only: str | None = None) -> list[tuple[str, 
         if group == "handshapes":
             names = sorted(lexicon.handshapes)
         elif group == "letters":
-            names = sorted(lexicon.letters)
+            # the generic repeat movement "+" has no shape of its own to show
+            names = sorted(g for g in lexicon.letters if g != "+")
         elif group == "numbers":
             names = sorted(lexicon.numbers, key=lambda g: (len(g), g))
         else:

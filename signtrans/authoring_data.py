@@ -739,6 +739,15 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
             f"{letter}+", spec, f"{letter_src}; repeat movement: signtrans convention",
             "L", "provisional: a repeated letter slides outward", extra=(REPEAT_SLIDE,),
             hold_last=120)
+    # The loader's fallback for a repeated letter without its own variant: the slide alone,
+    # with no shape and no palm or finger direction, so the hand keeps the letter as it is.
+    x, y, z = _to_avatar("P", REPEAT_SLIDE)
+    files["letters/+.xml"] = _document(
+        [("gloss", "+"), ("hands", "one"), ("source", "signtrans convention"),
+         ("confidence", "L"), ("note", "provisional: generic repeat movement")],
+        [_keyframe(120, ['<place hand="P" location="fingerspelling" offset="0 0 0"/>']),
+         _keyframe(STROKE_MS, [f'<place hand="P" location="fingerspelling" '
+                               f'offset="{_fmt(x)} {_fmt(y)} {_fmt(z)}"/>'], 120)])
     for letter, (base, mark) in DIACRITICS.items():
         spec = LETTERS[base]
         conf = "L" if mark == "kroužek" else min(spec.confidence, "M", key="HML".index)
