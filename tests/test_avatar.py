@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 from functools import cache
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -337,3 +338,96 @@ def test_spread_fingers_are_separate():
         for a, b in zip(FOUR, FOUR[1:], strict=False):
             gap = np.min(np.linalg.norm(pts[a][:, None, ::1] - pts[b][None, :, ::1], axis=2))
             assert gap > 0.003, (s, a, b)
+
+
+# --------------------------------------------------------------------------- the Cal3D library
+
+_CAL3D_POSE = r"""
+// Load a model with the Cal3D library, pose it from relative rotations read on stdin
+// ("bone x y z w" per line, Cal3D quaternions), print every skinned vertex.
+#include <cal3d/cal3d.h>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+int main(int argc, char** argv) {
+  std::string dir = argv[1];
+  int nmat = atoi(argv[2]);
+  CalCoreModel core("m");
+  if (!core.loadCoreSkeleton(dir + "/" + argv[3])) { CalError::printLastError(); return 1; }
+  int mesh = core.loadCoreMesh(dir + "/" + argv[4]);
+  if (mesh < 0) { CalError::printLastError(); return 2; }
+  for (int i = 0; i < nmat; ++i) {
+    int id = core.loadCoreMaterial(dir + "/" + argv[5 + i]);
+    if (id < 0) { CalError::printLastError(); return 3; }
+    core.createCoreMaterialThread(i);
+    core.setCoreMaterialId(i, 0, id);
+  }
+  CalModel model(&core);
+  model.attachMesh(mesh);
+  model.setMaterialSet(0);
+  CalSkeleton* sk = model.getSkeleton();
+  sk->clearState();
+  int b; float x, y, z, w;
+  // a bone with no blended state falls back to its core rest, so blend the pose in fully
+  while (std::cin >> b >> x >> y >> z >> w) {
+    CalBone* bone = sk->getBone(b);
+    bone->blendState(1.0f, bone->getCoreBone()->getTranslation(), CalQuaternion(x, y, z, w));
+  }
+  for (size_t i = 0; i < sk->getVectorBone().size(); ++i) sk->getBone(i)->lockState();
+  sk->calculateState();
+  model.getPhysique()->update();
+  CalRenderer* r = model.getRenderer();
+  r->beginRendering();
+  for (int s = 0; s < r->getSubmeshCount(0); ++s) {
+    r->selectMeshSubmesh(0, s);
+    int v = r->getVertexCount();
+    std::vector<float> pos(3 * v);
+    r->getVertices(&pos[0]);
+    for (int i = 0; i < v; ++i) printf("%.7g %.7g %.7g\n", pos[3*i], pos[3*i+1], pos[3*i+2]);
+  }
+  r->endRendering();
+  return 0;
+}
+"""
+
+
+@pytest.mark.slow
+def test_the_cal3d_library_loads_and_skins_the_avatar_as_we_do(tmp_path):
+    """The reference library (libcal3d, 0.11) reads every file and, posed, puts every vertex
+    where signtrans's own skinning does (to float precision)."""
+    import shutil
+    import subprocess
+
+    if shutil.which("g++") is None or not Path("/usr/include/cal3d/cal3d.h").exists():
+        pytest.skip("needs g++ and the Cal3D library headers (Debian: libcal3d12-dev)")
+    src = tmp_path / "pose.cpp"
+    src.write_text(_CAL3D_POSE)
+    exe = tmp_path / "pose"
+    subprocess.run(["g++", "-O1", str(src), "-o", str(exe), "-lcal3d"], check=True,
+                   capture_output=True)
+    m = model()
+    sk = m.skeleton
+    pose = {"PPredlokti": anatomical_rotation("PPredlokti", flex=110, twist=-60),
+            "PZapesti": anatomical_rotation("PZapesti", flex=30, spread=10),
+            "PUKazovacekA": anatomical_rotation("PUKazovacekA", flex=80),
+            "LPalecB": anatomical_rotation("LPalecB", flex=40),
+            "Hlava": anatomical_rotation("Hlava", twist=20),
+            "Celist": anatomical_rotation("Celist", flex=10),
+            "LVicko": anatomical_rotation("LVicko", flex=40),
+            "LPaze": anatomical_rotation("LPaze", spread=70)}
+    q = local_rotations(sk, pose)
+    lines = "\n".join(f"{i} " + " ".join(repr(float(c)) for c in rotation.to_cal3d(q[i]))
+                      for i in range(len(sk)))
+    mats = [f"{x.name}.xrf" for x in m.materials]
+    run = subprocess.run([str(exe), str(MODEL_DIR), str(len(mats)), "anna.xsf", "anna.xmf",
+                          *mats], input=lines, capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr
+    theirs = np.array([ln.split() for ln in run.stdout.splitlines()], float)
+    transforms = pose_transforms(sk, pose)
+    ours = np.concatenate([skin(s, transforms)[0] for _, s in submeshes()])
+    assert theirs.shape == ours.shape
+    assert np.abs(theirs - ours).max() < 1e-5
+    rest = np.concatenate([s.positions for _, s in submeshes()])
+    assert np.abs(theirs - rest).max() > 0.1  # the pose really moved the arm
