@@ -251,8 +251,9 @@ def test_symbols_urls_emails_other_scripts():
     assert ("https://example.cz/a?b=1", "symbol", "url") in kinds
     assert ("jan.novak@example.cz", "symbol", "email") in kinds
     assert [t.surface for t in tokens if t.subkind == "emoji"] == ["😀", "👍🏽", "🇨🇿"]
-    assert ("Привет", "word", "foreign") in kinds
-    assert ("日本", "word", "foreign") in kinds
+    assert ("Привет", "symbol", "foreign") in kinds
+    assert ("日本", "symbol", "foreign") in kinds
+    assert [t.kind for t in toks("Nguyễn naïve")] == ["word", "word"]  # Latin with diacritics
     assert ("∑", "symbol", "other") in kinds
     assert [t.norm for t in tokens if t.subkind == "symbol"] == ["procento", "paragraf"]
 

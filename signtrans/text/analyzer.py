@@ -495,8 +495,9 @@ _OPENERS = frozenset('"\'(–')
 _OPENERS_AFTER = frozenset('"\'(–:')
 
 
-# A letter beyond Latin Extended-B (Cyrillic, Greek, CJK, …): such words cannot be fingerspelled.
-_FOREIGN_LETTER = re.compile(r"[^\W\d_\x00-\u024f]")
+# A letter of another script than Latin (Cyrillic, Greek, CJK, …): such a word cannot be
+# fingerspelled with the Czech alphabet, so it is a symbol, reported rather than signed.
+_FOREIGN_LETTER = re.compile(r"[^\W\d_\x00-\u024f\u1e00-\u1eff]")
 
 
 def _is_foreign(word: str) -> bool:
@@ -629,8 +630,7 @@ class Analyzer:
                          proper, item.value, item.subkind)
         base = nz.clean_word(item.surface)
         if _is_foreign(base):
-            lowered = base.lower()
-            return Token(item.surface, lowered, lowered, "word", item.start, item.end, sentence,
+            return Token(item.surface, base, base, "symbol", item.start, item.end, sentence,
                          False, None, "foreign")
         capital = base[:1].isupper()
         found = None

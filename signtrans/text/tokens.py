@@ -32,10 +32,11 @@ class Token:
             ``"2024-05-01"``, ``"14:30"``); ``None`` otherwise.
         subkind: a finer class within ``kind`` (``""`` when there is none):
             word: ``abbreviation`` (expanded or kept), ``initial`` (``"J."``), ``symbol`` (a sign
-            with a word for it, ``"%"`` → ``"procento"``), ``foreign`` (letters of another script);
+            with a word for it, ``"%"`` → ``"procento"``);
             number: ``cardinal``, ``decimal``, ``ordinal``, ``date``, ``time``, ``ratio``;
             punct: ``end`` (. ! ? …), ``pause`` (, ; : –), ``quote``, ``bracket``, ``other``;
-            symbol: ``url``, ``email``, ``emoji``, ``other``.
+            symbol: ``url``, ``email``, ``emoji``, ``foreign`` (a word in another script than
+            Latin), ``other``.
     """
 
     surface: str
