@@ -64,7 +64,7 @@ JOINED = {
     "K": {(0, 1), (0, 2)},
     "P": {(0, 2)},
     "R": {(1, 2)},
-    "X": {(0, 2)},
+    "X": {(0, 4)},
 }
 MIN_TIP_GAP = 0.008
 #: Closest approach of two fingers' bone axes (radius ≈ 9 mm each, anatomy.md): under this
@@ -140,16 +140,29 @@ def test_letter_fingertips_not_joined_stay_apart(skeleton, lexicon, letter):
 @pytest.mark.parametrize("letter", sorted(EXPECTED))
 def test_letter_fingers_do_not_pass_through_each_other(skeleton, lexicon, letter):
     segs = hand_geometry(skeleton, _letter_pose(lexicon, letter)).segments()
-    for a in range(1, 5):  # neighbouring fingers (the thumb is checked against the palm)
-        b = a + 1
-        if b > 4:
-            continue
+    pairs = [(a, b) for a in range(1, 5) for b in range(a + 1, 5)]  # thumb: its own test
+    for a, b in pairs:
         for i in range(1, 3):  # middle and distal segments: the proximal ones share a base
             for j in range(1, 3):
                 d = _segment_distance(*segs[a, i], *segs[b, j])
                 assert d >= MIN_AXIS_GAP, (
                     f"{letter}: {DIGITS[a]} segment {i} and {DIGITS[b]} segment {j} are "
                     f"{d * 1000:.1f} mm apart"
+                )
+
+
+@pytest.mark.parametrize("letter", sorted(EXPECTED))
+def test_letter_thumb_does_not_pass_through_a_finger(skeleton, lexicon, letter):
+    """The thumb's two outer segments keep clear of every finger's bones, also where the
+    description joins them (touching pads are still a finger's thickness apart)."""
+    segs = hand_geometry(skeleton, _letter_pose(lexicon, letter)).segments()
+    for d in range(1, 5):
+        for i in (1, 2):
+            for j in range(3):
+                gap = _segment_distance(*segs[0, i], *segs[d, j])
+                assert gap >= MIN_AXIS_GAP, (
+                    f"{letter}: thumb segment {i} and {DIGITS[d]} segment {j} are "
+                    f"{gap * 1000:.1f} mm apart"
                 )
 
 
