@@ -122,8 +122,27 @@ def _frame_rotation(src: tuple[np.ndarray, np.ndarray], dst: tuple[np.ndarray, n
         y = _unit(_perp(secondary, x))
         return np.stack([x, y, np.cross(x, y)], axis=1)
 
-    m = frame(*dst) @ frame(*src).T
-    return rotation.from_matrix(m)
+    return _matrix_quat(frame(*dst) @ frame(*src).T)
+
+
+def _matrix_quat(m: np.ndarray) -> np.ndarray:
+    """The unit quaternion (``w x y z``) of one 3×3 rotation matrix (Shepperd's method; scipy's
+    batch converter costs more than the whole IK step for a single matrix)."""
+    tr = m[0, 0] + m[1, 1] + m[2, 2]
+    if tr > 0.0:
+        r = math.sqrt(1.0 + tr) * 2.0
+        q = [0.25 * r, (m[2, 1] - m[1, 2]) / r, (m[0, 2] - m[2, 0]) / r, (m[1, 0] - m[0, 1]) / r]
+    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+        r = math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2]) * 2.0
+        q = [(m[2, 1] - m[1, 2]) / r, 0.25 * r, (m[0, 1] + m[1, 0]) / r, (m[0, 2] + m[2, 0]) / r]
+    elif m[1, 1] > m[2, 2]:
+        r = math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2]) * 2.0
+        q = [(m[0, 2] - m[2, 0]) / r, (m[0, 1] + m[1, 0]) / r, 0.25 * r, (m[1, 2] + m[2, 1]) / r]
+    else:
+        r = math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1]) * 2.0
+        q = [(m[1, 0] - m[0, 1]) / r, (m[0, 2] + m[2, 0]) / r, (m[1, 2] + m[2, 1]) / r, 0.25 * r]
+    q = np.array(q)
+    return rotation.canonical(q / np.linalg.norm(q))
 
 
 def _chain(skeleton: Skeleton, hand: str) -> tuple[int, int, int]:
@@ -186,21 +205,22 @@ def solve_arm(
         ModelError: the skeleton lacks the arm chain.
     """
     target = np.asarray(target, dtype=np.float64).reshape(3)
+    base = _arm_base(skeleton, pose, hand)
     if hand_point is None:
-        return _solve_wrist(skeleton, pose, hand, target, palm, fingers, swivel)
+        return _solve_wrist(skeleton, pose, base, target, palm, fingers, swivel)[0]
     offset = np.asarray(hand_point, dtype=np.float64).reshape(3)
-    w = _chain(skeleton, hand)[2]
     wrist_target = target
-    for _ in range(12):
-        sol = _solve_wrist(skeleton, pose, hand, wrist_target, palm, fingers, swivel)
-        trial = np.array(pose, dtype=np.float64)
-        for bone, q in sol.rotations.items():
-            trial[skeleton.index(bone)] = q
-        hand_q = _forward(skeleton, trial)[1][w]
-        placed = sol.wrist + rotation.rotate(hand_q, offset)
-        if np.linalg.norm(placed - target) < 1e-10:
+    placed = None
+    for _ in range(25):
+        sol, hand_q = _solve_wrist(skeleton, pose, base, wrist_target, palm, fingers, swivel)
+        reach = rotation.rotate(hand_q, offset)
+        placed = sol.wrist + reach
+        # the hand's orientation depends (mildly) on where the wrist goes: fixed-point steps,
+        # until the wrist's target stays put (out of reach the placed point never gets there)
+        step = target - reach
+        if np.linalg.norm(placed - target) < 1e-11 or np.linalg.norm(step - wrist_target) < 1e-12:
             break
-        wrist_target = target - rotation.rotate(hand_q, offset)
+        wrist_target = step
     reachable = bool(sol.reachable and np.linalg.norm(placed - target) < 1e-6)
     return ArmSolution(sol.rotations, sol.wrist, target, reachable, placed)
 
@@ -217,16 +237,22 @@ def palm_centre(skeleton: Skeleton, hand: str) -> np.ndarray | None:
     return 0.5 * np.asarray(skeleton.translation[knuckle], dtype=np.float64)
 
 
-def _solve_wrist(skeleton, pose, hand, target, palm, fingers, swivel) -> ArmSolution:
-    """:func:`solve_arm` for the wrist joint itself."""
+def _arm_base(skeleton: Skeleton, pose: np.ndarray, hand: str):
+    """What the arm IK needs from the rest of the pose: the chain's bone ids, the shoulder
+    joint, the upper arm's rest orientation in the current pose, the wrist's current place."""
     s, e, w = _chain(skeleton, hand)
-    pose = np.array(pose, dtype=np.float64)
-    target = np.asarray(target, dtype=np.float64).reshape(3)
-    abs_t, abs_q = _forward(skeleton, pose)
+    abs_t, abs_q = _forward(skeleton, np.asarray(pose, dtype=np.float64))
     parent = skeleton.parents[s]
     parent_q = abs_q[parent] if parent >= 0 else rotation.IDENTITY
-    shoulder = abs_t[s]
     w_s = rotation.multiply(parent_q, skeleton.rotation[s])  # Paze's rest orientation, now
+    return s, e, w, abs_t[s], w_s, abs_t[w], hand
+
+
+def _solve_wrist(skeleton, pose, base, target, palm, fingers, swivel):
+    """The wrist joint at ``target``: ``(ArmSolution, absolute hand rotation)``."""
+    s, e, w, shoulder, w_s, wrist_now, hand = base
+    pose = np.asarray(pose, dtype=np.float64)
+    target = np.asarray(target, dtype=np.float64).reshape(3)
 
     t_e = skeleton.translation[e]  # elbow in the upper arm's frame
     t_w = skeleton.translation[w]  # wrist in the forearm's frame
@@ -268,7 +294,7 @@ def _solve_wrist(skeleton, pose, hand, target, palm, fingers, swivel) -> ArmSolu
     if dist > 1e-9:
         axis = to_target / dist
     else:
-        axis = _unit(abs_t[w] - shoulder)
+        axis = _unit(wrist_now - shoulder)
     outward = np.array([-1.0, 0.0, 0.0]) if hand == "P" else np.array([1.0, 0.0, 0.0])
     down = _perp(_DOWN, axis)
     if np.linalg.norm(down) < 1e-6:
@@ -312,14 +338,18 @@ def _solve_wrist(skeleton, pose, hand, target, palm, fingers, swivel) -> ArmSolu
         q_e = rotation.multiply(q_e, rotation.from_axis_angle(fore_axis, np.float64(tau)))
         q_w = rotation.multiply(rotation.from_axis_angle(a_w, np.float64(-tau)), q_w)
 
+    q_w = rotation.canonical(rotation.normalize(q_w))
     rotations = {
         skeleton.names[s]: rotation.canonical(q_s),
         skeleton.names[e]: rotation.canonical(q_e),
-        skeleton.names[w]: rotation.canonical(rotation.normalize(q_w)),
+        skeleton.names[w]: q_w,
     }
-    pose[s], pose[e], pose[w] = rotations.values()
-    wrist = _forward(skeleton, pose)[0][w]
-    return ArmSolution(rotations, wrist, target, bool(reachable))
+    # forward kinematics of the three bones, from the shoulder's state computed once
+    upper = rotation.multiply(w_s, q_s)
+    fore = rotation.multiply(upper, rotation.multiply(m_e, q_e))
+    wrist = shoulder + rotation.rotate(upper, t_e + rotation.rotate(rotation.multiply(m_e, q_e), t_w))
+    hand_q = rotation.multiply(fore, rotation.multiply(skeleton.rotation[w], q_w))
+    return ArmSolution(rotations, wrist, target, bool(reachable)), hand_q
 
 
 def _hand_orientation(current: np.ndarray, palm, fingers) -> np.ndarray:
@@ -333,7 +363,7 @@ def _hand_orientation(current: np.ndarray, palm, fingers) -> np.ndarray:
             pm = _perp(rotation.rotate(current, _Z), f)
         z = _unit(pm)
         m = np.stack([np.cross(f, z), f, z], axis=1)
-        return rotation.from_matrix(m)
+        return _matrix_quat(m)
     if fingers is not None:
         cur, want = rotation.rotate(current, _Y), _unit(np.asarray(fingers, dtype=np.float64))
     else:

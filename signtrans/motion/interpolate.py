@@ -384,6 +384,40 @@ class QuaternionSpline:
         seg, tau = self.segment_at(t)
         return self.evaluate_segments(seg, tau)
 
+    def peak_speeds(self, probes: int = 17, chunk: int = 16384) -> np.ndarray:
+        """``(K - 1,)`` the fastest any bone turns on each segment (rad/s), from ``probes``
+        evenly spaced samples per segment (a slight underestimate of the true peak).
+
+        Only the (segment, bone) pairs that move are evaluated, ``chunk`` at a time, so this
+        stays cheap and bounded in memory for long timelines.
+        """
+        n_seg = len(self.times) - 1
+        peak = np.zeros(max(n_seg, 0))
+        if n_seg <= 0:
+            return peak
+        moves = (
+            (np.abs(self.a).max(axis=-1) > 0)
+            | (np.abs(self.b).max(axis=-1) > 0)
+            | (np.abs(self.c).max(axis=-1) > 0)
+        )
+        seg, bone = np.nonzero(moves)
+        tau = np.linspace(0.0, 1.0, probes)
+        dt = np.diff(self.times)
+        for lo in range(0, len(seg), chunk):
+            s_, b_ = seg[lo : lo + chunk], bone[lo : lo + chunk]
+            u = _warp(tau[None, :], self.moving[s_, None], self.moving[s_ + 1, None])[..., None]
+            om = 1.0 - u
+            q = rotation.multiply(
+                self.keys[s_, b_][:, None], quat_exp((1.0 - om * om * om) * self.a[s_, b_][:, None])
+            )
+            q = rotation.multiply(q, quat_exp(u * u * (3.0 - 2.0 * u) * self.b[s_, b_][:, None]))
+            q = rotation.multiply(q, quat_exp(u * u * u * self.c[s_, b_][:, None]))
+            q /= np.linalg.norm(q, axis=-1, keepdims=True)
+            step = rotation.angle_between(q[:, :-1], q[:, 1:]).max(axis=1)
+            speed = step / (dt[s_] * (tau[1] - tau[0]))
+            np.maximum.at(peak, s_, speed)
+        return peak
+
     def evaluate_segments(self, seg: np.ndarray, tau: np.ndarray) -> np.ndarray:
         """``(..., B, 4)`` rotations at time fraction ``tau`` ``(...)`` of segments ``seg``."""
         seg = np.asarray(seg)

@@ -440,20 +440,15 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
                  linear: np.ndarray, clip_runs, max_speed: float) -> QuaternionSpline:
     """Fit the spline, lengthening segments until no joint turns faster than ``max_speed``."""
     durations = durations.copy()
-    probe = np.linspace(0.0, 1.0, 17)
+    probe = np.linspace(0.0, 1.0, 17)  # samples per segment for the speed check
     for _ in range(12):
         times = np.concatenate([[0.0], np.cumsum(durations)])
         spline = QuaternionSpline.fit(times, poses, stops=stops,
                                       linear=linear if linear.any() else None,
                                       velocities=_velocities(times, poses, stops, clip_runs))
-        n_seg = len(durations)
-        if n_seg == 0:
+        if len(durations) == 0:
             return spline
-        seg = np.repeat(np.arange(n_seg), len(probe))
-        u = np.tile(probe, n_seg)
-        q = spline.evaluate_segments(seg, u).reshape(n_seg, len(probe), -1, 4)
-        step = rotation.angle_between(q[:, :-1], q[:, 1:])  # (S, P-1, B)
-        peak = step.max(axis=(1, 2)) / (durations * (probe[1] - probe[0]))
+        peak = spline.peak_speeds(len(probe))
         # a little margin: sampled speeds slightly underestimate the true peak
         over = peak > max_speed * 0.98
         if not over.any():
