@@ -192,6 +192,21 @@ def test_every_handshape_leaves_the_fingertips_apart_or_joined(skeleton, lexicon
         assert d.min() > 0.003, f"handshape {name}: two fingertips {d.min() * 1000:.1f} mm apart"
 
 
+def test_no_handshape_passes_a_finger_through_another(skeleton, lexicon):
+    """Every named handshape, not only the letters' (numbers and signs use B, 3, claw, …)."""
+    for name in sorted(lexicon.handshapes):
+        segs = hand_geometry(skeleton, lexicon.handshape(name)).segments()
+        pairs = [(0, d, i, j) for d in range(1, 5) for i in (1, 2) for j in range(3)]
+        pairs += [(a, b, i, j) for a in range(1, 5) for b in range(a + 1, 5)
+                  for i in (1, 2) for j in (1, 2)]
+        for a, b, i, j in pairs:
+            gap = _segment_distance(*segs[a, i], *segs[b, j])
+            assert gap >= MIN_AXIS_GAP, (
+                f"handshape {name}: {DIGITS[a]} segment {i} and {DIGITS[b]} segment {j} are "
+                f"{gap * 1000:.1f} mm apart"
+            )
+
+
 def test_left_hand_mirrors_the_right(skeleton, lexicon):
     for name in ("B", "V", "O", "thumb"):
         right = hand_geometry(skeleton, lexicon.handshape(name, "P"), "P")
