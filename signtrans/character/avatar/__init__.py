@@ -139,6 +139,7 @@ def build_model():
 def build_sites():
     """The body sites, placed on Anna's rest pose (bone + offset in its rest frame)."""
     from ..sites import BodySite
+    from .face import MOUTH_Z
     from .skeleton import bone_specs
 
     spec = {s.name: s for s in bone_specs()}
@@ -147,7 +148,7 @@ def build_sites():
         ("forehead", "mid", "Hlava", (0.0, -0.108, 1.648), None),
         ("eyes", "mid", "Hlava", (0.0, -0.104, 1.583), None),
         ("nose", "mid", "Hlava", (0.0, -0.128, 1.543), None),
-        ("mouth", "mid", "Hlava", (0.0, -0.110, 1.508), None),
+        ("mouth", "mid", "Hlava", (0.0, -0.110, MOUTH_Z), None),
         ("chin", "mid", "Celist", (0.0, -0.100, 1.477), None),
         ("cheek", "same", "Hlava", (-0.052, -0.090, 1.545), None),
         ("ear", "same", "Hlava", (-0.090, 0.010, 1.577), None),

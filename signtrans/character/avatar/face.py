@@ -17,7 +17,7 @@ __all__ = ["build_face", "HEAD_CENTRE", "MOUTH_Z"]
 
 HEAD_CENTRE = np.array([0.0, 0.006, 1.592])
 HEAD_AXES = np.array([0.0745, 0.0975, 0.113])
-MOUTH_Z = 1.5085
+MOUTH_Z = 1.5150
 EYE_RADIUS = 0.0118
 
 
@@ -61,7 +61,8 @@ def head_surface(unit: np.ndarray) -> np.ndarray:
     u = np.asarray(unit, float)
     X, Y, Z = u[..., 0], u[..., 1], u[..., 2]
     low = np.clip(-Z, 0.0, 1.0)
-    x = HEAD_AXES[0] * X * (1.0 - 0.34 * low ** 1.5) * (1.0 + 0.04 * np.exp(-((Z + 0.2) / 0.3) ** 2))
+    # the jaw keeps its width down to the jaw angle, then narrows to the chin
+    x = HEAD_AXES[0] * X * (1.0 - 0.30 * low ** 2.2) * (1.0 + 0.05 * np.exp(-((Z + 0.3) / 0.3) ** 2))
     front = Y < 0
     back_taper = 1.0 - 0.42 * low ** 1.3
     y_scale = np.where(front, 0.93 * (1.0 - 0.05 * np.clip(Z - 0.2, 0, 1)), back_taper)
@@ -76,7 +77,7 @@ def head_surface(unit: np.ndarray) -> np.ndarray:
     px, pz = p[..., 0], p[..., 2]
     fr = smoothstep(-Y / 0.5)
     muzzle = 0.0055 * _gauss(px, pz, 0.0, MOUTH_Z + 0.002, 0.026, 0.022)
-    chin = 0.004 * _gauss(px, pz, 0.0, 1.482, 0.018, 0.012)
+    chin = 0.006 * _gauss(px, pz, 0.0, 1.484, 0.017, 0.011)
     socket = sum(0.0095 * _gauss(px, pz, ex, 1.583, 0.0155, 0.0105) for ex in (-0.0315, 0.0315))
     cheek = sum(0.003 * _gauss(px, pz, ex, 1.548, 0.02, 0.02) for ex in (-0.045, 0.045))
     p[..., 1] += fr * (-muzzle - chin + socket - cheek)
@@ -186,7 +187,7 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
     # --- nose: a ridge from the bridge to the tip, wings at its base
     s = np.linspace(0.0, 1.0, 16)
     zc = 1.588 - 0.050 * s
-    yc = _surface_y(surface, np.zeros_like(s), zc) - (0.001 + 0.0115 * s ** 1.6)
+    yc = _surface_y(surface, np.zeros_like(s), zc) - (0.001 + 0.0105 * s ** 1.6)
     r_w = 0.0050 + 0.0080 * s ** 2
     r_d = 0.006 + 0.005 * s
     cap = np.array([0.6, 0.3, 0.0])
@@ -221,7 +222,7 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
 
     # --- lids: upper lid (moves with PVicko), lower lid (fixed), lash line
     for lid_bone, r, lo, hi in (("PVicko", EYE_RADIUS + 0.0011, 0.0, 71.0),
-                                (None, EYE_RADIUS + 0.0009, 114.0, 180.0)):
+                                (None, EYE_RADIUS + 0.0005, 117.0, 180.0)):
         th_new = np.radians(np.linspace(lo, hi, 9))
         phi = 2.0 * np.pi * np.arange(24) / 24
         ring_dir = np.cos(phi)[:, None] * xaxis + np.sin(phi)[:, None] * np.cross(up, xaxis)
@@ -284,10 +285,12 @@ def _hair() -> Part:
     theta = theta_line[None, :] * (1.0 - k)  # rows from the hairline (k=0) to the crown
     unit = np.sin(theta)[..., None] * ring[None] + np.cos(theta)[..., None] * np.array([0, 0, 1])
     surface = head_surface(unit)
-    normals = _grid_normals(surface)
+    # offset straight out from the skull's centre: grid normals degenerate at the crown pole
+    normals = surface - HEAD_CENTRE
+    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
     # thickness: a fine edge at the hairline, full volume a little above it, more at the back
     rise = smoothstep(k / 0.18) * np.ones_like(theta)
-    back = smoothstep(np.sin(phi) / 0.9)[None, :]
+    back = smoothstep(unit[..., 1] / 0.9)  # of the direction itself, so the crown is one point
     lift = 0.0009 + rise * (0.0085 + 0.006 * back)
     pts = surface + normals * lift[..., None]
     # rows run up from the hairline and each ring turns counter-clockwise about +z, so the
