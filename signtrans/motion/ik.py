@@ -2,8 +2,9 @@
 
 The chain of one side ``s`` (``P`` right, ``L`` left) is ``sPaze`` (shoulder joint, upper arm),
 ``sPredlokti`` (elbow, forearm) and ``sZapesti`` (wrist, hand). Given a target point for the
-wrist joint in model space, :func:`solve_arm` returns the three bones' keyframe-relative
-rotations (design §2: a bone's local rotation is ``rest_local ⊗ q``):
+wrist joint in model space (or for a point of the hand, ``hand_point``: the timeline places the
+centre of the palm, :func:`palm_centre`), :func:`solve_arm` returns the three bones'
+keyframe-relative rotations (design §2: a bone's local rotation is ``rest_local ⊗ q``):
 
 * **elbow** (``Predlokti``): a pure flexion about the joint's X axis (anatomical rule,
   ``signtrans.character.anatomy``), within 0…145°, chosen in closed form so that the
