@@ -658,6 +658,8 @@ def preview_command(argv: list[str], parser_cls, usage_error, add_translate_opti
                    description="Play one keyframe file on its own (from rest and back).")
     p.add_argument("file", metavar="FILE.xml")
     p.add_argument("-o", "--output", required=True, metavar="PATH")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+    p.add_argument("-v", "--verbose", action="store_true", help="more detail on stderr")
     add_translate_options(p)
     args = p.parse_args(argv)
     w, h = parse_size(args.size)

@@ -286,3 +286,19 @@ def test_preview_writes_a_gif(tmp_path):
     result = preview_clip(LEXICON / "signs" / "HLAVA.xml", out,
                           settings=RenderSettings(width=64, height=48, fps=10, samples=0))
     assert out.exists() and result.frames >= 5
+
+
+@pytest.mark.gl
+def test_sentence_sheet_has_a_frame_per_keyframe(tmp_path):
+    _gl_or_skip()
+    import OpenImageIO as oiio
+
+    from signtrans.authoring import sentence_sheet
+    from signtrans.lexicon import Lexicon
+
+    lex = Lexicon.load(LEXICON)
+    out = tmp_path / "ahoj.png"
+    n = sentence_sheet("Ahoj, Eva.", out, tile=(48, 48), columns=20)
+    expected = sum(len(lex.clip(g).keyframes) for g in ("AHOJ", "E", "V", "A"))
+    assert n == expected
+    assert oiio.ImageBuf(str(out)).spec().width == n * 48
