@@ -317,6 +317,19 @@ def test_render_many_yields_independent_frames(gl, model):
 
 
 @pytest.mark.gl
+def test_two_renderers_alive_at_once_each_draw_their_own(gl, model):
+    """Each renderer owns a context and makes it current per call, so interleaved use of two
+    (a video and a preview, say) never draws with the other's GL objects."""
+    rest = pose_transforms(model.skeleton, {})
+    with _renderer(model, 32, 32, background="#ff0000") as red, \
+            _renderer(model, 32, 32, background="#0000ff") as blue:
+        for _ in range(2):
+            assert tuple(red.render(rest)[0, 0]) == (255, 0, 0)
+            assert tuple(blue.render(rest)[0, 0]) == (0, 0, 255)
+            assert red._ctx.error == "GL_NO_ERROR" and blue._ctx.error == "GL_NO_ERROR"
+
+
+@pytest.mark.gl
 def test_release_is_idempotent_and_final(gl, model):
     r = _renderer(model, 16, 16)
     r.release()

@@ -272,11 +272,13 @@ class Renderer:
 
         self._ctx = create_context()
         try:
-            self.antialias = self._choose_antialias(antialias, int(samples))
-            self.samples = (
-                min(int(samples), int(self._ctx.max_samples)) if self.antialias == "msaa" else 0
-            )
-            self._build(model, int(shadow_size))
+            with self._ctx:
+                self.antialias = self._choose_antialias(antialias, int(samples))
+                self.samples = (
+                    min(int(samples), int(self._ctx.max_samples))
+                    if self.antialias == "msaa" else 0
+                )
+                self._build(model, int(shadow_size))
             self.camera = camera  # type: ignore[assignment]  # the setter resolves presets
         except BaseException:
             self.release()
@@ -314,8 +316,12 @@ class Renderer:
             "MAX_MATERIALS": n_mat + 1,
             "SHADOWS": int(self.shadows),
         }
-        vert = _with_defines(_shader_source("skin.vert"), defines)
+        vert = _with_defines(_shader_source("skin.vert"), {**defines, "SKINNING": 0})
         try:
+            self._skin = self._keep(ctx.program(
+                vertex_shader=_with_defines(_shader_source("skin.vert"), {**defines, "SKINNING": 1}),
+                varyings=["tf_position", "tf_normal"],
+            ))
             self._shade = self._keep(ctx.program(
                 vertex_shader=vert,
                 fragment_shader=_with_defines(_shader_source("shade.frag"), defines),
@@ -333,8 +339,7 @@ class Renderer:
 
         self._bones_ubo = self._keep(ctx.buffer(reserve=bone_bytes))
         self._bones_ubo.bind_to_uniform_block(0)
-        for prog in (self._shade, self._flat):
-            prog["Bones"].binding = 0
+        self._skin["Bones"].binding = 0
         self._upload_materials(model, n_mat)
 
         self._vbo_pos = self._keep(ctx.buffer(geo.positions.tobytes()))
@@ -342,11 +347,18 @@ class Renderer:
         self._vbo_rest = self._keep(ctx.buffer(_interleave_influences(geo)))
         self._ibo = self._keep(ctx.buffer(geo.faces.tobytes()))
         rest_format, rest_names = _influence_layout(geo.influences)
+        self._n_vertices = len(geo.positions)
+        # Skinned once per frame into this buffer; both the shadow and the colour pass read it.
+        self._posed = self._keep(ctx.buffer(reserve=self._n_vertices * 24))
+        self._skin_vao = self._keep(ctx.vertex_array(self._skin, _active(self._skin, [
+            (self._vbo_pos, "3f", "in_position"),
+            (self._vbo_nrm, "3f", "in_normal"),
+            (self._vbo_rest, rest_format, *rest_names),
+        ])))
         self._vaos = {}
         for name, prog in (("shade", self._shade), ("flat", self._flat)):
             content = [
-                (self._vbo_pos, "3f", "in_position"),
-                (self._vbo_nrm, "3f", "in_normal"),
+                (self._posed, "3f 3f", "in_position", "in_normal"),
                 (self._vbo_rest, rest_format, *rest_names),
             ]
             self._vaos[name] = self._keep(ctx.vertex_array(
@@ -368,8 +380,8 @@ class Renderer:
             self._fbo_draw = self._keep(ctx.framebuffer([self._scene_tex], depth))
             out = self._keep(ctx.renderbuffer((w, h), 4))
             self._fbo_read = self._keep(ctx.framebuffer([out]))
-            self._fxaa["u_image"] = 1
-            self._fxaa["u_texel"] = (1.0 / w, 1.0 / h)
+            _set(self._fxaa, "u_image", 1)
+            _set(self._fxaa, "u_texel", (1.0 / w, 1.0 / h))
             self._fxaa_vao = self._keep(ctx.vertex_array(self._fxaa, []))
         else:
             color = self._keep(ctx.renderbuffer((w, h), 4))
@@ -431,6 +443,11 @@ class Renderer:
             value = Camera.preset(value or "front", self.model, aspect=self.width / self.height)
         if not isinstance(value, Camera):
             raise OptionError(f"camera must be a Camera or a preset name, not {value!r}")
+        self._check_open()
+        with self._ctx:
+            self._set_camera(value)
+
+    def _set_camera(self, value: Camera) -> None:
         self._camera = value
         aspect = self.width / self.height
         flip = np.diag([1.0, -1.0, 1.0, 1.0])  # top row first in memory
@@ -469,6 +486,11 @@ class Renderer:
             )
         self._transforms = np.asarray(t, dtype=np.float64)
         self._bones_ubo.write(np.ascontiguousarray(t, dtype=np.float32))
+        import moderngl
+
+        # A draw call, even one with the rasteriser off, needs a complete framebuffer bound.
+        self._fbo_draw.use()
+        self._skin_vao.transform(self._posed, mode=moderngl.POINTS, vertices=self._n_vertices)
 
     def _cull(self, flipped: bool) -> None:
         """Cull back faces when the mesh's winding is consistent: hidden back faces would
@@ -496,8 +518,6 @@ class Renderer:
 
     def _draw_frame(self, shade_vao, flat_vao, skinned: bool) -> None:
         ctx = self._ctx
-        for prog in (self._shade, self._flat):
-            _set(prog, "u_skinned", skinned)
         if self.shadows:
             self._draw_shadow(flat_vao)
         self._fbo_draw.use()
@@ -583,9 +603,10 @@ class Renderer:
             top row first.
         """
         self._check_open()
-        self._upload_bones(transforms)
-        self._draw_frame(self._vaos["shade"], self._vaos["flat"], True)
-        return self._read()
+        with self._ctx:  # current for this thread, even if another renderer was used since
+            self._upload_bones(transforms)
+            self._draw_frame(self._vaos["shade"], self._vaos["flat"], True)
+            return self._read()
 
     def render_many(self, transforms: Iterable) -> Iterator[np.ndarray]:
         """Pictures for many poses: ``(frames, n_bones, 3, 4)`` transforms (or any iterable of
@@ -596,9 +617,12 @@ class Renderer:
         """
         self._check_open()
         for t in transforms:
-            self._upload_bones(t)
-            self._draw_frame(self._vaos["shade"], self._vaos["flat"], True)
-            yield self._read()
+            # Made current per frame: the consumer may use other GL contexts between frames.
+            with self._ctx:
+                self._upload_bones(t)
+                self._draw_frame(self._vaos["shade"], self._vaos["flat"], True)
+                frame = self._read()
+            yield frame
 
     # -- masks, depth and pre-skinned geometry ------------------------------------------------
     def _static_vaos(self, positions: Sequence[np.ndarray], normals: Sequence[np.ndarray] | None):
@@ -642,13 +666,13 @@ class Renderer:
             normals: per submesh ``(v, 3)`` normals; the bind-pose normals when omitted.
         """
         self._check_open()
-        shade, flat = self._static_vaos(positions, normals)
-        self._draw_frame(shade, flat, False)
-        return self._read()
+        with self._ctx:
+            shade, flat = self._static_vaos(positions, normals)
+            self._draw_frame(shade, flat, False)
+            return self._read()
 
     def _draw_aux(self, vao, skinned: bool) -> None:
         ctx = self._ctx
-        _set(self._flat, "u_skinned", skinned)
         self._flat["u_view_proj"].write(self._view_proj.T.tobytes())
         self._fbo_aux.use()
         self._fbo_aux.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
@@ -663,21 +687,24 @@ class Renderer:
         Pass ``transforms`` (skinned on the GPU) or ``positions`` (per submesh, already posed).
         """
         self._check_open()
-        vao, skinned = self._aux_source(transforms, positions)
-        self._draw_aux(vao, skinned)
-        red = np.empty((self.height, self.width), dtype=np.uint8)
-        self._fbo_aux.read_into(red, components=1, alignment=1)
+        with self._ctx:
+            vao, skinned = self._aux_source(transforms, positions)
+            self._draw_aux(vao, skinned)
+            red = np.empty((self.height, self.width), dtype=np.uint8)
+            self._fbo_aux.read_into(red, components=1, alignment=1)
         return red > 127
 
     def render_depth(self, transforms=None, *, positions: Sequence[np.ndarray] | None = None):
         """``(height, width) float32`` distance in metres along the viewing axis to the nearest
         surface; ``inf`` where the background shows."""
         self._check_open()
-        vao, skinned = self._aux_source(transforms, positions)
-        self._draw_aux(vao, skinned)
-        raw = np.frombuffer(
-            self._fbo_aux.read(attachment=-1, components=1, dtype="f4", alignment=1), dtype=np.float32
-        ).reshape(self.height, self.width)
+        with self._ctx:
+            vao, skinned = self._aux_source(transforms, positions)
+            self._draw_aux(vao, skinned)
+            raw = np.frombuffer(
+                self._fbo_aux.read(attachment=-1, components=1, dtype="f4", alignment=1),
+                dtype=np.float32,
+            ).reshape(self.height, self.width)
         n, f = self._camera.near, self._camera.far
         ndc = raw.astype(np.float64) * 2.0 - 1.0
         depth = (2.0 * f * n / (f + n - ndc * (f - n))).astype(np.float32)
@@ -695,16 +722,18 @@ class Renderer:
     # -- lifetime ---------------------------------------------------------------------------
     def release(self) -> None:
         """Free every GL object and the context (idempotent)."""
-        for obj in list(self._static.values()) + self._objects[::-1]:
-            try:
-                obj.release()
-            except Exception:  # already gone with a lost context; nothing left to free
-                pass
+        if self._ctx is None:
+            return
+        ctx, self._ctx = self._ctx, None
+        with ctx:  # objects are freed in their own context
+            for obj in list(self._static.values()) + self._objects[::-1]:
+                try:
+                    obj.release()
+                except Exception:  # already gone with a lost context; nothing left to free
+                    pass
         self._static = {}
         self._objects = []
-        if self._ctx is not None:
-            ctx, self._ctx = self._ctx, None
-            ctx.release()
+        ctx.release()
 
     def __enter__(self) -> Renderer:
         return self

@@ -3,6 +3,11 @@
 // stored (never normalised), rotation-only normals, vertices without influences unchanged.
 // Bone transforms arrive as the three rows of each (3, 4) matrix, so the numpy array uploads
 // without a transpose.
+//
+// Two variants (compile-time, since a software rasteriser runs both sides of a branch):
+// SKINNING 1 skins each vertex once per frame into a buffer by transform feedback (the shadow
+// and colour passes both read it); SKINNING 0 draws already-posed vertices: those, or a
+// CPU-skinned reference.
 
 layout(std140) uniform Bones {
     vec4 bone_rows[3 * MAX_BONES];
@@ -16,7 +21,6 @@ layout(std140) uniform Materials {
 
 uniform mat4 u_view_proj;  // world -> clip (the camera's, or the key light's for shadows)
 uniform float u_scale;     // the cfg's scale, applied after skinning as the Cal3D viewers do
-uniform bool u_skinned;    // false: positions are already posed (CPU-skinned reference)
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -28,11 +32,16 @@ in vec4 in_weights2;
 #endif
 in int in_material;
 
+#if SKINNING
+out vec3 tf_position;  // model space, unscaled: the posed vertex buffer
+out vec3 tf_normal;
+#else
 out vec3 v_world;
 out vec3 v_normal;
 flat out vec3 v_diffuse;
 flat out vec3 v_ambient;   // what the sky/ground light multiplies
 flat out vec4 v_specular;
+#endif
 
 void accumulate(int b, float w, vec4 p, vec3 n, inout vec3 pos, inout vec3 nrm) {
     if (b < 0) return;
@@ -44,10 +53,11 @@ void accumulate(int b, float w, vec4 p, vec3 n, inout vec3 pos, inout vec3 nrm) 
 }
 
 void main() {
+#if SKINNING
     vec3 pos = in_position;
     vec3 nrm = in_normal;
     // Influences are packed valid-first, so slot 0 < 0 means "no influences".
-    if (u_skinned && in_bones.x >= 0) {
+    if (in_bones.x >= 0) {
         vec4 p = vec4(in_position, 1.0);
         pos = vec3(0.0);
         nrm = vec3(0.0);
@@ -62,10 +72,14 @@ void main() {
         accumulate(in_bones2.w, in_weights2.w, p, in_normal, pos, nrm);
 #endif
     }
-    v_world = pos * u_scale;
-    v_normal = nrm;
+    tf_position = pos;
+    tf_normal = nrm;
+#else
+    v_world = in_position * u_scale;
+    v_normal = in_normal;
     v_diffuse = mat_diffuse[in_material].rgb;
     v_ambient = 0.5 * (mat_diffuse[in_material].rgb + mat_ambient[in_material].rgb);
     v_specular = vec4(mat_specular[in_material].rgb, max(mat_specular[in_material].a, 1.0));
     gl_Position = u_view_proj * vec4(v_world, 1.0);
+#endif
 }
