@@ -99,6 +99,20 @@ def test_rest_frames_follow_the_rule():
             assert np.allclose(m[:, 0], [1.0, 0.0, 0.0], atol=1e-8), name  # self-mirror
 
 
+def test_rest_pose_palms_face_the_thighs_and_thumbs_point_forward():
+    f = frames({})
+    j = joints({})
+    for s, medial in (("P", 1.0), ("L", -1.0)):
+        palm = f[f"{s}Zapesti"][:, 2]
+        assert np.allclose(palm, [medial, 0.0, 0.0], atol=1e-9)
+        assert np.allclose(f[f"{s}Zapesti"][:, 1], [0.0, 0.0, -1.0], atol=1e-9)  # hanging
+        thumb_tip = tip(f"{s}PalecC", {}, 0.02)
+        assert thumb_tip[1] < j[f"{s}UKazovacekA"][1] - 0.01  # in front of the index
+        for finger in ("UKazovacek", "Prostrednicek", "Prstenicek", "Malicek"):
+            for k in "ABC":  # straight and together: parallel to the hand
+                assert np.allclose(f[f"{s}{finger}{k}"], f[f"{s}Zapesti"], atol=1e-9)
+
+
 def test_identity_pose_is_the_rest_pose():
     sk = skeleton()
     j = joint_positions(sk, {})

@@ -431,3 +431,30 @@ def test_the_cal3d_library_loads_and_skins_the_avatar_as_we_do(tmp_path):
     assert np.abs(theirs - ours).max() < 1e-5
     rest = np.concatenate([s.positions for _, s in submeshes()])
     assert np.abs(theirs - rest).max() > 0.1  # the pose really moved the arm
+
+
+def _posed(material: str, pose: dict):
+    sub = dict(submeshes())[material]
+    return sub, skin(sub, pose_transforms(model().skeleton, pose))[0]
+
+
+def test_jaw_lids_and_brows_move_the_face():
+    sk = model().skeleton
+    # the jaw opens the mouth: the lower lip drops, the upper lip stays
+    sub, posed = _posed("lips", {"Celist": anatomical_rotation("Celist", flex=12)})
+    lower = np.any(sub.influence_bones == sk.index("Celist"), axis=1)
+    drop = sub.positions[:, 2] - posed[:, 2]
+    assert lower.any() and (~lower).any()
+    assert drop[lower].max() > 0.008 and np.abs(drop[~lower]).max() < 1e-9
+    # a blink brings the upper lid down over the pupil
+    pupil = dict(submeshes())["pupil"]
+    pupil_p = pupil.positions[pupil.positions[:, 0] < 0]
+    sub, posed = _posed("skin", {"PVicko": anatomical_rotation("PVicko", flex=50)})
+    lid = sub.influence_bones[:, 0] == sk.index("PVicko")
+    assert sub.positions[lid, 2].min() > pupil_p[:, 2].max()  # open: above the pupil
+    assert posed[lid, 2].min() < pupil_p[:, 2].min()  # closed: below it
+    # a brow raise lifts the brow
+    sub, posed = _posed("brows", {"LOboci": anatomical_rotation("LOboci", flex=8)})
+    brow = sub.influence_bones[:, 0] == sk.index("LOboci")
+    lift = posed[brow, 2] - sub.positions[brow, 2]
+    assert lift.min() > 0.002 and lift.mean() > 0.004
