@@ -16,6 +16,12 @@ from signtrans.character.model import Animation, Material, Mesh, Skeleton, Subme
 from signtrans.errors import ModelError, SigntransError
 
 
+@pytest.fixture(autouse=True)
+def _parse_every_time(monkeypatch):
+    """These tests are about the parser: none is answered from the parse cache."""
+    monkeypatch.setenv("SIGNTRANS_NO_CACHE", "1")
+
+
 def write(tmp_path, name, text):
     p = tmp_path / name
     p.write_text(text, encoding="utf-8")

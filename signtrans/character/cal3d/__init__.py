@@ -3,7 +3,8 @@
 ``read_*`` choose the XML or binary reader exactly as Cal3D does, by the last three characters
 of the file name (``XSF``/``XMF``/``XAF``/``XRF``, any case, are XML; anything else is binary and
 must carry the binary magic). ``write_*`` choose by the extension too and refuse one that is
-neither Cal3D form. See ``docs/library-api.md``.
+neither Cal3D form. XML files go through a parse cache (:mod:`.cache`; off with
+``SIGNTRANS_NO_CACHE=1``) that returns bit-identical results. See ``docs/library-api.md``.
 """
 
 from __future__ import annotations
@@ -37,9 +38,9 @@ __all__ = [
 
 def _read(kind: str, path):
     if is_xml_name(path, kind):
-        from . import xml
+        from .cache import cached_read
 
-        return getattr(xml, f"read_{kind}_xml")(path)
+        return cached_read(kind, path)
     from . import binary
 
     return getattr(binary, f"read_{kind}_binary")(path)

@@ -17,6 +17,10 @@ attribute that disagrees with the number of elements, duplicate tracks or keyfra
 malformed XML (TinyXML tolerates a missing end tag) are all refused with a :class:`ModelError`
 naming the file, line and item.
 
+Each reader takes an optional ``data``, the file's bytes when the caller has read them already
+(the parse cache does, so that what it stores is the parse of exactly the bytes it hashed);
+``path`` then only names the part and the file in messages.
+
 Writers emit ``repr()`` floats (the shortest text that reads back exactly), so write → read
 gives identical arrays.
 """
@@ -64,10 +68,11 @@ _MAIN = {"skeleton": "SKELETON", "mesh": "MESH", "animation": "ANIMATION", "mate
 class _File:
     """One XML model file being read: its path, for messages, and its checked main element."""
 
-    def __init__(self, path: str | os.PathLike[str], kind: str) -> None:
+    def __init__(self, path: str | os.PathLike[str], kind: str, data: bytes | None = None) -> None:
         self.path = os.fspath(path)
         self.kind = kind
-        data = read_file_bytes(path)
+        if data is None:
+            data = read_file_bytes(path)
         try:
             root = parse_xml(data, self.path, wrap=True, max_bytes=MAX_FILE_BYTES)
         except XMLSecurityError:
@@ -206,9 +211,9 @@ class _Children:
             self.f.fail(f"unexpected <{el.tag}> ({what})", el, self.item)
 
 
-def read_skeleton_xml(path: str | os.PathLike[str]) -> Skeleton:
+def read_skeleton_xml(path: str | os.PathLike[str], data: bytes | None = None) -> Skeleton:
     """Read an XML skeleton (.xsf)."""
-    f = _File(path, "skeleton")
+    f = _File(path, "skeleton", data)
     names, parents, children, lines = [], [], [], []
     t, q, lt, lq = [], [], [], []
     for i, bone in enumerate(c for c in f.main if isinstance(c.tag, str)):
@@ -268,9 +273,9 @@ def _exact_count(f: _File, parent, name: str, count: int, attr: str, item: str, 
     return got, kids[start + count:]
 
 
-def read_mesh_xml(path: str | os.PathLike[str]) -> Mesh:
+def read_mesh_xml(path: str | os.PathLike[str], data: bytes | None = None) -> Mesh:
     """Read an XML mesh (.xmf). Faces are kept exactly as written (the XML loader never flips)."""
-    f = _File(path, "mesh")
+    f = _File(path, "mesh", data)
     n_sub = f.int_attr(f.main, "NUMSUBMESH", "MESH", minimum=0)
     subs, rest = _exact_count(f, f.main, "SUBMESH", n_sub, "NUMSUBMESH", "MESH")
     if rest:
@@ -461,9 +466,9 @@ def _check_ids(f: _File, ids: list[int], n: int, element, item: str) -> list[int
     return ids
 
 
-def read_material_xml(path: str | os.PathLike[str]) -> Material:
+def read_material_xml(path: str | os.PathLike[str], data: bytes | None = None) -> Material:
     """Read an XML material (.xrf)."""
-    f = _File(path, "material")
+    f = _File(path, "material", data)
     ch = _Children(f, f.main, "MATERIAL")
     colours = []
     for name in ("AMBIENT", "DIFFUSE", "SPECULAR"):
@@ -489,9 +494,9 @@ def read_material_xml(path: str | os.PathLike[str]) -> Material:
                     specular=colours[2], shininess=shininess, maps=tuple(maps))
 
 
-def read_animation_xml(path: str | os.PathLike[str]) -> Animation:
+def read_animation_xml(path: str | os.PathLike[str], data: bytes | None = None) -> Animation:
     """Read an XML animation (.xaf). Keyframes are sorted by TIME (stable), as Cal3D does."""
-    f = _File(path, "animation")
+    f = _File(path, "animation", data)
     duration = f.float_attr(f.main, "DURATION", "ANIMATION")
     if not duration > 0:
         f.fail(f"the duration of the animation is invalid: DURATION={duration!r} must be > 0",
