@@ -29,6 +29,8 @@ from functools import cache
 from pathlib import Path
 from typing import Protocol, runtime_checkable
 
+from ..cache import cache_dir  # shared with the model cache; re-exported here
+
 __all__ = [
     "Lemmatizer",
     "SimplemmaLemmatizer",
@@ -59,13 +61,6 @@ class Lemmatizer(Protocol):
     def lemma(self, word: str) -> str | None:
         """The base form of ``word``, or ``None`` if unknown."""
         ...
-
-
-def cache_dir() -> Path:
-    """``$XDG_CACHE_HOME/signtrans`` (default ``~/.cache/signtrans``)."""
-    base = os.environ.get("XDG_CACHE_HOME") or ""
-    root = Path(base) if os.path.isabs(base) else Path.home() / ".cache"
-    return root / "signtrans"
 
 
 def _simplemma_data_file() -> Path | None:
