@@ -149,6 +149,16 @@ def main() -> None:
         print(f"sentence boundaries in the 1000 PUD sentences joined by spaces: precision "
               f"{split.precision:.2%}, recall {split.recall:.2%} ({split.found} of {split.gold})")
 
+        # Hostile input: runs that a careless pattern rescans to their end at every position.
+        times = []
+        for count in (10_000, 40_000):
+            t = time.perf_counter()
+            for unit in ("a.", "a.b@", "1. ", "-1"):
+                sum(1 for _ in analyzer.tokens(unit * count))
+            times.append(time.perf_counter() - t)
+        print(f"hostile runs ('a.', 'a.b@', '1. ', '-1') x 10k: {times[0]:.2f} s, x 40k: "
+              f"{times[1]:.2f} s (ratio {times[1] / times[0]:.1f}; 4 = linear)")
+
         tokens, seconds, before, peak = _run(_STREAM, env, str(CORPUS)).split()
         print(f"10 MB text streamed line by line: {int(tokens)} tokens in {float(seconds):.1f} s, "
               f"peak RSS {float(peak):.0f} MiB (before: {float(before):.0f} MiB)  "

@@ -48,11 +48,13 @@ _EXTEND = "\ufe0e\ufe0f\u20e3\U0001f3fb-\U0001f3ff\U000e0020-\U000e007f" + _MARK
 
 @cache
 def _scanner() -> re.Pattern[str]:
+    # Every part that could run on is bounded (the e-mail's local part, as RFC 5321 does), so
+    # a long run like "a.a.a.…" costs linear time, not a scan to its end at every position.
     inner = f"[\\w{_MARKS}{nz.INVISIBLE}]"
     return re.compile(
         rf"""
         (?P<url>(?:(?:https?|ftp)://|www\.)[^\s<>"„“”«»]*[^\s<>"„“”«».,;:!?)'’])
-        |(?P<email>[\w.+-]+@[\w-]+(?:\.[\w-]+)+)
+        |(?P<email>[\w.+-]{{1,64}}@[\w-]{{1,63}}(?:\.[\w-]{{1,63}}){{1,8}})
         |(?P<num>[0-9]+(?:[.,:][0-9]+)*)
         |(?P<word>[^\W\d_]{inner}*(?:['’ʼ\-‐‑]{inner}+)*)
         |(?P<run>\.{{2,}}|[?!]{{2,}}|[-‐‑‒–—―]{{2,}})
