@@ -334,6 +334,8 @@ def _cmd_lexicon(argv: list[str]) -> int:
     if args.action == "coverage":
         from .lexicon import coverage
 
+        if args.top < 0:
+            raise UsageError(f"--top {args.top}: must be 0 or more")
         lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
         report = coverage(args.file, lexicon=lex, mode=args.mode)
         if args.json:

@@ -117,3 +117,12 @@ def test_gloss_and_json(capsys):
 def test_lexicon_check_bundled(capsys):
     code, out, err = run(capsys, "lexicon", "check")
     assert code == 0, out + err
+
+
+def test_coverage_top_zero_and_negative(capsys, corpus_path):
+    code, out, err = run(capsys, "lexicon", "coverage", str(corpus_path), "--top", "0")
+    assert code == 0, err
+    assert "signed" in out and "most frequent" not in out
+    code, out, err = run(capsys, "lexicon", "coverage", str(corpus_path), "--top", "-1")
+    assert code == 2
+    one_error_line(err)

@@ -85,7 +85,7 @@ class CoverageReport:
             "shares": {c: self.share(c) for c in COVERAGE_CLASSES},
             "distinct_fingerspelled": len(self.fingerspelled),
             "top_fingerspelled": [{"lemma": lemma, "count": n} for lemma, n in self.top(top)],
-            "skipped_characters": {c: n for c, n in self.skipped_chars.most_common(top)},
+            "skipped_characters": dict(self.skipped_chars.most_common()),
         }
 
     def format(self, top: int = 20) -> str:
@@ -96,7 +96,7 @@ class CoverageReport:
         ]
         for c in COVERAGE_CLASSES:
             lines.append(f"  {c:<14} {self.counts[c]:>8}  {100 * self.share(c):5.1f} %")
-        if self.fingerspelled:
+        if self.fingerspelled and top > 0:
             lines.append(
                 f"most frequent fingerspelled lemmas ({len(self.fingerspelled)} distinct):"
             )
@@ -104,7 +104,8 @@ class CoverageReport:
             for lemma, n in self.top(top):
                 lines.append(f"  {lemma:<{width}} {n:>6}")
         if self.skipped_chars:
-            chars = ", ".join(f"{c!r} ×{n}" for c, n in self.skipped_chars.most_common(top))
+            # Every unsignable character is listed: nothing the text holds is silently lost.
+            chars = ", ".join(f"{c!r} ×{n}" for c, n in self.skipped_chars.most_common())
             lines.append(f"characters that cannot be signed: {chars}")
         return "\n".join(lines)
 
