@@ -29,9 +29,10 @@ from .tokens import Token
 
 __all__ = ["Analyzer", "tokenize", "sentences", "MAX_LEMMATIZED_LENGTH"]
 
-#: Longer words are not lemmatised (no Czech word is this long; it keeps pathological input
-#: fast): their lemma is their normalised form.
-MAX_LEMMATIZED_LENGTH = 64
+#: Longer words are not lemmatised: their lemma is their normalised form. The longest Czech
+#: words have about 30 letters ("nejneobhospodařovávatelnějšími"), and simplemma's fallback
+#: strategies cost time in proportion to the length of an unknown word.
+MAX_LEMMATIZED_LENGTH = 40
 #: Text is scanned in pieces that end at whitespace; a piece without any whitespace is cut at
 #: this many characters.
 _MAX_PIECE = 1 << 20
