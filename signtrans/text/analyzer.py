@@ -514,8 +514,9 @@ class Analyzer:
         lemmatizer: anything with ``lemma(word) -> str | None`` (the :class:`Lemmatizer`
             protocol); default :func:`~.lemmatize.default_lemmatizer` (simplemma through the
             cached index, plus the override table), created on first use.
-        expand_abbreviations: write ``"tj."`` as ``norm="to jest"`` (otherwise it is kept as
-            written, still as one token that does not end a sentence).
+        expand_abbreviations: write ``"č."`` as ``norm="číslo"`` and ``"tj."`` as the two
+            words ``"to"``, ``"jest"`` (otherwise an abbreviation is kept as written, still as
+            one token that does not end a sentence).
         number_words: read ``"dvacet jedna"`` as the number 21.
     """
 
