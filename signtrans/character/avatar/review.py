@@ -28,7 +28,7 @@ HANDSHAPES: dict[str, dict[str, tuple[float, float, float]]] = {
              "PalecA": (0, 5, 0)},
     "fist": {**{f"{f}{j}": (a, 0, 0) for f in FOUR for j, a in zip("ABC", (90, 100, 65),
                                                                    strict=True)},
-             "PalecA": (28, 22, 25), "PalecB": (30, 0, 0), "PalecC": (25, 0, 0)},
+             "PalecA": (50, 30, 35), "PalecB": (35, 0, 0), "PalecC": (20, 0, 0)},
     "pointing": {**{f"{f}{j}": (a, 0, 0) for f in FOUR[1:] for j, a in zip("ABC", (90, 100, 65),
                                                                            strict=True)},
                  "UKazovacekA": (0, 0, 0),
@@ -37,11 +37,11 @@ HANDSHAPES: dict[str, dict[str, tuple[float, float, float]]] = {
                                                                 strict=True)},
           "PalecA": (-5, 40, 15), "PalecB": (10, 0, 0), "PalecC": (15, 0, 0)},
     "spread": {**{f"{f}A": (0, s, 0) for f, s in zip(FOUR, (16, 5, 12, 22), strict=True)},
-               "PalecA": (-25, 35, 0), "PalecB": (-5, 0, 0)},
+               "PalecA": (-8, 8, 0), "PalecB": (-5, 0, 0)},
 }
 
 #: The right arm raised so that the hand stands in front of the chest, palm to the viewer.
-ARM_UP = {"PPaze": (35, 18, 0), "PPredlokti": (110, 0, -80), "PZapesti": (5, 0, 0)}
+ARM_UP = {"PPaze": (35, 18, 0), "PPredlokti": (110, 0, 75), "PZapesti": (5, 0, 0)}
 #: The C is read from the side (its opening toward the viewer's side): palm toward the midline.
 ARM_SIDE = {"PPaze": (35, 18, 0), "PPredlokti": (110, 0, -5), "PZapesti": (5, 0, 0)}
 
