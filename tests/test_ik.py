@@ -153,3 +153,43 @@ def test_a_point_of_the_hand_is_placed(palm, fingers):
     assert np.allclose(sol.point, placed, atol=1e-12)
     far = solve_arm(SK, rotation.identity(N), "P", np.array([-0.2, -2.0, 1.4]), hand_point=centre)
     assert not far.reachable and far.error > 1.0
+
+
+def test_every_body_site_of_the_bundled_avatar_is_reached():
+    from pathlib import Path
+
+    cfg = Path(__file__).resolve().parents[1] / "models" / "anna" / "anna.cfg"
+    if not cfg.exists():
+        pytest.skip("the bundled avatar models/anna is not there")
+    from signtrans.character.cal3d import load_model
+    from signtrans.character.sites import SITE_NAMES, load_sites
+    from signtrans.motion.ik import palm_centre, resolve_site
+
+    model = load_model(cfg)
+    sk = model.skeleton
+    sites = load_sites(model)
+    rest = rotation.identity(len(sk))
+    abs_t, abs_q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, rest))
+    reached = 0
+    for hand in "PL":
+        centre = palm_centre(sk, hand)
+        for name in SITE_NAMES:
+            target, _ = resolve_site(sites, name, hand, sk, abs_t, abs_q)
+            # the hand in front of the site, palm toward the body, fingers up
+            target = target + np.array([0.0, -0.03, 0.0])
+            sol = solve_arm(sk, rest, hand, target, palm=np.array([0, 1.0, 0]),
+                            fingers=np.array([0, 0, 1.0]), hand_point=centre)
+            # the hand's own shoulder, and the ear right above it, need more than the elbow's
+            # 145° for a palm held in front: those get as close as the arm allows
+            if sol.reachable:
+                reached += 1
+                assert sol.error < 1e-3, (hand, name)
+            else:
+                assert name in ("shoulder", "ear"), (hand, name)
+            pose = rest.copy()
+            for bone, q in sol.rotations.items():
+                pose[sk.index(bone)] = q
+            j = joint_positions(sk, pose)
+            s, e, w = (j[sk.index(f"{hand}{b}")] for b in ("Paze", "Predlokti", "Zapesti"))
+            assert _elbow_below_line(s, e, w) < 0.0, (hand, name)
+    assert reached >= 2 * len(SITE_NAMES) - 4

@@ -381,8 +381,14 @@ class QuaternionSpline:
         t = np.asarray(t, dtype=np.float64)
         if len(self.times) == 1:
             return np.broadcast_to(self.keys[0], t.shape + self.keys.shape[1:]).copy()
-        seg, tau = self.segment_at(t)
-        return self.evaluate_segments(seg, tau)
+        flat = t.reshape(-1)
+        out = np.empty(flat.shape + self.keys.shape[1:])
+        # in chunks, so that the temporaries stay small for a long timeline sampled at once
+        step = max(1, 65536 // max(1, self.keys.shape[1]))
+        for lo in range(0, len(flat), step):
+            seg, tau = self.segment_at(flat[lo : lo + step])
+            out[lo : lo + step] = self.evaluate_segments(seg, tau)
+        return out.reshape(t.shape + self.keys.shape[1:])
 
     def peak_speeds(self, probes: int = 17, chunk: int = 16384) -> np.ndarray:
         """``(K - 1,)`` the fastest any bone turns on each segment (rad/s), from ``probes``
