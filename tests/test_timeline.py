@@ -137,6 +137,14 @@ def test_errors_name_the_file_line_and_item():
     bad = clip("Z", keyframe(0, NeniKost=rotation.IDENTITY))
     with pytest.raises(KeyframeError, match=r"signs/Z.xml.*NeniKost"):
         Timeline.build([(sign("Z", "z"), [bad])], SK)
+    for q in ([np.nan, 0, 0, 0], [0, 0, 0, 0], [1, 0, 0]):
+        with pytest.raises(KeyframeError, match="PUKazovacekA.*quaternion"):
+            Timeline.build([(sign("Q", "q"), [clip("Q", keyframe(0, PUKazovacekA=q))])], SK)
+    for bad_place in (place("P", [np.nan, 0, 1]), place("P", [0, -0.3, 1.2], palm=(0, 0, 0)),
+                      place("X", [0, -0.3, 1.2])):
+        with pytest.raises(KeyframeError, match="signs/B.xml"):
+            Timeline.build([(sign("B", "b"), [clip("B", keyframe(0, placements=[bad_place]))])],
+                           SK)
     odd = clip("E", keyframe(0, ease="bouncy", PUKazovacekA=rotation.IDENTITY))
     with pytest.raises(KeyframeError, match="easing"):
         Timeline.build([(sign("E", "e"), [odd])], SK)

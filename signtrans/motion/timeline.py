@@ -301,11 +301,17 @@ class Timeline:
                     dur /= speed
                     pose = b.poses[-1].copy()
                     for bone, q in kf.rotations.items():
+                        line = kf.lines.get(bone, kf.line)
                         if bone not in index:
-                            raise KeyframeError(
-                                "the avatar's skeleton has no such bone", clip.source,
-                                kf.lines.get(bone, kf.line), bone)
-                        pose[index[bone]] = q
+                            raise KeyframeError("the avatar's skeleton has no such bone",
+                                                clip.source, line, bone)
+                        q = np.asarray(q, dtype=np.float64)
+                        size = float(np.linalg.norm(q)) if q.shape == (4,) else 0.0
+                        if not (math.isfinite(size) and size > 1e-6):
+                            raise KeyframeError("the rotation is not a finite, non-zero "
+                                                f"quaternion: {q.tolist()!r}", clip.source,
+                                                line, bone)
+                        pose[index[bone]] = q / size
                     for placement in kf.placements:
                         _place(skeleton, pose, placement, sites, clip, kf)
                     ease = kf.ease
@@ -373,6 +379,19 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
     from .ik import palm_centre, resolve_site, solve_arm
 
     line = placement.line if placement.line is not None else kf.line
+    if placement.hand not in ("P", "L"):
+        raise KeyframeError(f"hand must be P or L, not {placement.hand!r}", clip.source, line,
+                            clip.name)
+    vectors = {"offset": placement.offset, "palm": placement.palm, "fingers": placement.fingers}
+    for what, v in vectors.items():
+        if v is None:
+            continue
+        v = np.asarray(v, dtype=np.float64)
+        if v.shape != (3,) or not np.all(np.isfinite(v)) or (
+                what != "offset" and not np.linalg.norm(v) > 1e-9):
+            raise KeyframeError(f"<place> {what} must be three finite numbers"
+                                + ("" if what == "offset" else ", not all zero"),
+                                clip.source, line, clip.name)
     offset = np.asarray(placement.offset, dtype=np.float64).reshape(3)
     palm, fingers = placement.palm, placement.fingers
     try:
