@@ -458,3 +458,85 @@ def test_jaw_lids_and_brows_move_the_face():
     brow = sub.influence_bones[:, 0] == sk.index("LOboci")
     lift = posed[brow, 2] - sub.positions[brow, 2]
     assert lift.min() > 0.002 and lift.mean() > 0.004
+
+
+# --------------------------------------------------------------------------- rendered
+
+
+@pytest.fixture(scope="module")
+def renderer():
+    from signtrans.errors import RenderError
+    from signtrans.render.renderer import Renderer
+
+    try:
+        r = Renderer(model(), 256, 256, samples=0, shadows=False)
+    except RenderError as e:
+        pytest.skip(f"no OpenGL context: {e}")
+    yield r
+    r.release()
+
+
+def _colour_at(renderer, camera, pose, points):
+    from signtrans.render.camera import Camera  # noqa: F401  (the type the renderer takes)
+
+    renderer.camera = camera
+    image = renderer.render(pose_transforms(model().skeleton, pose))
+    px, _ = camera.project(np.asarray(points, float), renderer.width, renderer.height)
+    return [image[int(y), int(x)].astype(int) for x, y in px]
+
+
+def _is_skin(c):
+    return c[0] > 120 and c[0] > c[1] > c[2] and c[0] - c[2] > 30
+
+
+def _is_dark(c):
+    return max(c) < 90
+
+
+@pytest.mark.gl
+def test_rendered_front_shows_skin_hands_and_face_on_a_dark_top(renderer):
+    """Faces point outward (the renderer culls back faces): the head, the raised palm and the
+    chest show their own materials from the front, the hair from behind."""
+    from signtrans.character.avatar.review import handshape_pose
+    from signtrans.render.camera import Camera
+
+    sk = model().skeleton
+    pose = handshape_pose("open")
+    j = {n: p for n, p in zip(sk.names, joint_positions(sk, pose), strict=True)}
+    palm = 0.5 * (j["PZapesti"] + j["PProstrednicekA"])
+    face = j["Hlava"] + np.array([0.025, -0.09, 0.0])  # the cheek beside the nose
+    chest = j["Zada"] + np.array([0.0, -0.1, 0.18])
+    front = Camera.orbit(np.array([0.0, 0.0, 1.35]), 1.6, 0.0, 0.0, fov=40)
+    c_face, c_palm, c_chest = _colour_at(renderer, front, pose, [face, palm, chest])
+    assert _is_skin(c_face), c_face
+    assert _is_skin(c_palm), c_palm
+    assert _is_dark(c_chest), c_chest
+    back = Camera.orbit(np.array([0.0, 0.0, 1.35]), 1.6, 180.0, 0.0, fov=40)
+    (c_hair,) = _colour_at(renderer, back, {}, [j["Hlava"] + np.array([0.0, 0.1, 0.08])])
+    assert c_hair[0] > c_hair[2] and max(c_hair) < 140, c_hair  # brown, not skin or background
+
+
+def _components(n: int, faces: np.ndarray) -> np.ndarray:
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    a = np.concatenate([faces[:, 0], faces[:, 1], faces[:, 2]])
+    b = np.concatenate([faces[:, 1], faces[:, 2], faces[:, 0]])
+    graph = coo_matrix((np.ones(len(a)), (a, b)), shape=(n, n))
+    return connected_components(graph, directed=False)[1]
+
+
+def test_every_piece_faces_outward():
+    """The renderer culls back faces, so an inside-out piece would vanish or show its far
+    side: every connected piece encloses a positive volume as seen from its own centre."""
+    pieces = 0
+    for name, sub in submeshes():
+        label = _components(len(sub.positions), sub.faces)
+        face_label = label[sub.faces[:, 0]]
+        for k in np.unique(face_label):
+            f = sub.faces[face_label == k]
+            p = sub.positions - sub.positions[np.unique(f)].mean(axis=0)
+            volume = np.einsum("ij,ij->i", p[f[:, 0]], np.cross(p[f[:, 1]], p[f[:, 2]])).sum()
+            assert volume > 0.0, (name, int(k), len(f))
+            pieces += 1
+    assert pieces >= 50  # fingers, nails, eyes, lids, lips … each its own piece
