@@ -49,7 +49,77 @@ def refusal(fn) -> tuple[float, float, str]:
     return dt, peak, msg
 
 
+def cold_process(code: str, env: dict[str, str], runs: int) -> float:
+    """Median wall-clock seconds of a fresh ``python3 -c code`` (interpreter start included)."""
+    import os
+    import subprocess
+
+    full = {**os.environ, "PYTHONPATH": str(ROOT), **env}
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=full, check=True)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def cache_figures(cfg: Path, runs: int = 7) -> None:
+    """Cold-process load_model with and without the parse cache, in a private cache folder."""
+    from signtrans.character.cal3d import cache, xml
+
+    load = f"from signtrans.character.cal3d import load_model; load_model({str(cfg)!r})"
+    floor = "import signtrans.character.cal3d"
+    with tempfile.TemporaryDirectory() as d:
+        on = {"XDG_CACHE_HOME": d, "SIGNTRANS_NO_CACHE": ""}
+        off = {"XDG_CACHE_HOME": d, "SIGNTRANS_NO_CACHE": "1"}
+        # interleaved, so that a busy machine weighs on every variant alike
+        t_floor, t_off, first, t_on = [], [], [], []
+        for _ in range(runs):
+            t_floor.append(cold_process(floor, off, 1))
+            t_off.append(cold_process(load, off, 1))
+            for entry in Path(d).glob("signtrans/cal3d/*.npz"):
+                entry.unlink()
+            first.append(cold_process(load, on, 1))
+            t_on.append(cold_process(load, on, 1))
+        entries = sorted(Path(d).glob("signtrans/cal3d/*.npz"))
+        size = sum(p.stat().st_size for p in entries)
+        med = statistics.median
+        print(f"cold process, import only:          {med(t_floor):8.3f} s (median of {runs})")
+        print(f"cold load_model, no cache:          {med(t_off):8.3f} s "
+              f"(SIGNTRANS_NO_CACHE=1; +{med(t_off) - med(t_floor):.3f} s over the import)")
+        print(f"cold load_model, first (stores):    {med(first):8.3f} s")
+        print(f"cold load_model, cached:            {med(t_on):8.3f} s "
+              f"(+{med(t_on) - med(t_floor):.3f} s over the import; {len(entries)} entries, "
+              f"{size / 1e6:.1f} MB)")
+
+        mesh_file = cal3d.read_cfg(cfg).meshes[0]
+        data = mesh_file.read_bytes()
+        print(f"in process: parse mesh XML:         "
+              f"{best(lambda: xml.read_mesh_xml(mesh_file), 3) * 1e3:8.1f} ms")
+        import os
+
+        saved = {k: os.environ.get(k) for k in ("XDG_CACHE_HOME", "SIGNTRANS_NO_CACHE")}
+        os.environ["XDG_CACHE_HOME"] = d
+        os.environ.pop("SIGNTRANS_NO_CACHE", None)
+        try:
+            cal3d.read_mesh(mesh_file)
+            print(f"in process: mesh from the cache:    "
+                  f"{best(lambda: cal3d.read_mesh(mesh_file), 7) * 1e3:8.1f} ms "
+                  f"(of which SHA-256 of {len(data) / 1e6:.1f} MB: "
+                  f"{best(lambda: cache._key('mesh', data), 7) * 1e3:.1f} ms)")
+        finally:
+            for k, v in saved.items():
+                if v is None:
+                    os.environ.pop(k, None)
+                else:
+                    os.environ[k] = v
+
+
 def main() -> None:
+    import os
+
+    # The file figures are of the parsers themselves; the cache has its own section.
+    os.environ["SIGNTRANS_NO_CACHE"] = "1"
     cfg = ROOT / "models" / "anna" / "anna.cfg"
     if not cfg.exists():
         cfg = ROOT / "tests" / "data" / "cal3d" / "chain.cfg"
@@ -61,7 +131,10 @@ def main() -> None:
           f"mesh file {mesh_file.stat().st_size / 1e6:.1f} MB")
 
     print("\n-- files")
-    print(f"load_model (XML, whole cfg):        {best(lambda: cal3d.load_model(cfg), 3):8.3f} s")
+    print(f"load_model (XML parse, whole cfg):  {best(lambda: cal3d.load_model(cfg), 3):8.3f} s")
+
+    print("\n-- parse cache (signtrans.character.cal3d.cache)")
+    cache_figures(cfg)
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
         mesh = model.meshes[0]
