@@ -326,3 +326,24 @@ def test_trimmed_least_recently_used_first(cache_home, monkeypatch):
     remaining = entries(cache_home)
     assert first in remaining and last in remaining
     assert second not in remaining and len(remaining) == len(found) - 1
+
+
+def test_another_signtrans_version_or_parser_does_not_reuse_entries(cache_home, monkeypatch):
+    import signtrans
+
+    cal3d.read_mesh(DATA / "chain.xmf")
+    calls = []
+    real = cache._parse
+    monkeypatch.setattr(cache, "_parse", lambda *a: calls.append(a) or real(*a))
+    cache._code_digest.cache_clear()
+    monkeypatch.setattr(signtrans, "__version__", "99.0")
+    try:
+        cal3d.read_mesh(DATA / "chain.xmf")
+        assert len(calls) == 1
+        cache._code_digest.cache_clear()
+        monkeypatch.setattr(cache, "_SOURCES", cache._SOURCES[:-1])  # a different parser
+        cal3d.read_mesh(DATA / "chain.xmf")
+        assert len(calls) == 2
+    finally:
+        cache._code_digest.cache_clear()
+    assert len(entries(cache_home)) == 3
