@@ -297,9 +297,7 @@ def _load(entry: Path, kind: str, key: str):
                 buffers[dt] = b
         obj = _decode(meta["tree"], buffers)
         _check(kind, obj)
-    except FileNotFoundError:
-        return None
-    except Exception:  # noqa: BLE001 - any damage to our own cache is a miss, never an error
+    except Exception:  # noqa: BLE001 - missing or damaged in any way: a miss, never an error
         return None
     try:
         os.utime(entry)  # recently used: kept when the directory is trimmed
