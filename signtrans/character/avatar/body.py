@@ -91,10 +91,15 @@ class _Builder:
             pl = np.interp(tt, st, palmar) * scale
             x = w * cx
             z = np.where(sz > 0, pl * sz, d * sz)
-            # the thenar side of the palm is fuller toward the wrist
-            z = z + np.where(sz > 0, 0.004 * smoothstep((x / w + 0.2) / 1.2) * (1 - tt), 0.0)
             y_end = np.interp(x, knuckle_x, knuckle_y)
             y = hy0 + tt * (y_end - hy0) + (ti - tt) * 0.05
+            # the palm's pads: the thenar (thumb side, toward the wrist), the hypothenar
+            # (little-finger side) and a hollow between them
+            u = x / w
+            pads = (0.0075 * np.exp(-((u - 0.55) / 0.40) ** 2 - ((y - 0.030) / 0.028) ** 2)
+                    + 0.0040 * np.exp(-((u + 0.60) / 0.35) ** 2 - ((y - 0.045) / 0.030) ** 2)
+                    - 0.0020 * np.exp(-(u / 0.35) ** 2 - ((y - 0.055) / 0.020) ** 2))
+            z = z + np.where(sz > 0, pads * sz * scale, 0.0)
             pts[i] = (x[:, None] * hx + y[:, None] * hy + z[:, None] * hz)
         wrist = self.spec["PZapesti"].joint
         part = Part("skin", wrist + pts.reshape(-1, 3), _ring_faces(len(t), n_around))
@@ -206,7 +211,7 @@ class _Builder:
         for i, si in enumerate(s_all):
             bump = sum(np.exp(-((si - joints_s[k]) / (0.35 * r0)) ** 2) for k in (1, 2))
             # the thenar pad: the metacarpal's palmar side is a thick muscle
-            thenar = 1.0 + 0.45 * np.exp(-((si - 0.012) / 0.018) ** 2)
+            thenar = 1.0 + 0.75 * np.exp(-((si - 0.015) / 0.020) ** 2)
             pad = 1.0 + 0.12 * np.exp(-((si - (length - 0.009)) / 0.007) ** 2)
             radii[i, :, 0] = r[i]
             # ring B is the back of the thumb (−z): sin φ < 0 is the pad side
