@@ -94,6 +94,21 @@ def test_omitted_bones_hold_their_value():
     assert _same(at[IDX["PUKazovacekA"]], flex("PUKazovacekA", 10))
 
 
+def test_the_other_hand_drops_when_the_next_sign_does_not_use_it():
+    both = clip("OBA", keyframe(0, PPaze=flex("PPaze", 50), LPaze=flex("LPaze", 50),
+                                Hlava=flex("Hlava", 15)))
+    one = clip("JEDNA", keyframe(0, PPaze=flex("PPaze", 30)), keyframe(300, PPaze=flex("PPaze", 40)))
+    items = [(sign("OBA", "oba"), [both]), (sign("JEDNA", "jedna", 1), [one])]
+    tl = Timeline.build(items, SK)
+    k = [r.key for r in tl.keys if r.role == "keyframe" and r.item == 1][0]
+    at = tl.pose_at(tl.times[k])
+    assert _same(at[IDX["LPaze"]], rotation.IDENTITY) and _same(at[IDX["Hlava"]], rotation.IDENTITY)
+    assert _same(at[IDX["PPaze"]], flex("PPaze", 30))
+    held = Timeline.build(items, SK, policy=TransitionPolicy(relax_unused=False))
+    at = held.pose_at(held.times[k])
+    assert _same(at[IDX["LPaze"]], flex("LPaze", 50))  # the seed's rule across signs too
+
+
 def test_holds_and_zero_time_keyframes():
     c = clip("H", keyframe(0, PUKazovacekA=flex("PUKazovacekA", 40)),
              keyframe(0, 250, PUKazovacekA=flex("PUKazovacekA", 40)),
@@ -215,10 +230,16 @@ def plans(draw):
 
 
 def _expected_keyframe_poses(items):
-    """Every keyframe's full pose, walked independently: omitted bones hold."""
+    """Every keyframe's full pose, walked independently: omitted bones hold within an item,
+    bones an item never sets go back to rest when it starts."""
     pose = rotation.identity(N)
     out = {}
     for ii, (_, clips) in enumerate(items):
+        used = {b for c in clips for kf in c.keyframes for b in kf.rotations}
+        if clips:
+            for b in SK.names:
+                if b not in used:
+                    pose[IDX[b]] = rotation.IDENTITY
         for ci, c in enumerate(clips):
             for ki, kf in enumerate(c.keyframes):
                 for b, q in kf.rotations.items():

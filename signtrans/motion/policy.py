@@ -39,6 +39,11 @@ class TransitionPolicy:
             teleports). 12 rad/s ≈ 690°/s: brisk fingerspelling, not a jump.
         min_segment: the shortest time between two different poses (a keyframe ``time="0"``
             that changes the pose is given at least this long before the speed limit applies).
+        relax_unused: bones that a signed item never sets (directly or through a hand
+            placement) return to the rest pose over the transition into it, so the other hand
+            drops after a two-handed sign and the head straightens after a tilt. Within an item
+            (a word's letters, a compound's parts) and within a clip, omitted bones hold, as
+            the seed program did; ``False`` holds them across items too.
     """
 
     lead_in: float = 0.2
@@ -54,10 +59,13 @@ class TransitionPolicy:
     default_pause: float = 0.3
     max_speed: float = 12.0
     min_segment: float = 0.02
+    relax_unused: bool = True
 
     def __post_init__(self) -> None:
         for f in fields(self):
             value = getattr(self, f.name)
+            if f.name == "relax_unused":
+                continue
             if f.name == "pauses":
                 for key, seconds in value.items():
                     _check_seconds(f"pauses[{key!r}]", seconds)

@@ -9,7 +9,9 @@ per skeleton bone):
    in order. A clip's first keyframe is reached from wherever the previous one ended, over a
    transition whose length the policy chooses (``from_rest``, ``between_signs``,
    ``between_letters`` inside a fingerspelled word, ``after_pause``); every later keyframe
-   takes its own ``time``. Bones a keyframe omits keep their previous value. A keyframe's
+   takes its own ``time``. Bones a keyframe omits keep their previous value, except that
+   bones an item never sets relax to rest over the transition into it
+   (``policy.relax_unused``: the other hand drops after a two-handed sign). A keyframe's
    ``hold`` (and the policy's ``sign_hold``/``letter_hold`` at a clip's last keyframe) adds a
    second key with the same pose;
 3. back to the rest pose over ``policy.to_rest``, held for ``policy.lead_out``.
@@ -282,6 +284,7 @@ class Timeline:
                 continue
             item_before = b.last
             prev_letter = None
+            relax = _unused_bones(played, index) if policy.relax_unused else ()
             for ci, clip in played:
                 letter = _is_letter(item, ci, clip)
                 clip_before = b.last
@@ -300,6 +303,8 @@ class Timeline:
                         dur = kf.time
                     dur /= speed
                     pose = b.poses[-1].copy()
+                    if ki == 0 and ci == played[0][0]:
+                        pose[list(relax)] = rotation.IDENTITY
                     for bone, q in kf.rotations.items():
                         line = kf.lines.get(bone, kf.line)
                         if bone not in index:
@@ -364,6 +369,18 @@ class Timeline:
                      for name, a, z in clip_spans]
         return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
                    left_handed)
+
+
+def _unused_bones(played, index: dict[str, int]) -> tuple[int, ...]:
+    """Indices of the skeleton bones that no keyframe of these clips sets (directly, or
+    through a hand placement's arm chain)."""
+    used: set[str] = set()
+    for _, clip in played:
+        for kf in clip.keyframes:
+            used.update(kf.rotations)
+            for placement in kf.placements:
+                used.update(f"{placement.hand}{b}" for b in ("Paze", "Predlokti", "Zapesti"))
+    return tuple(i for name, i in index.items() if name not in used)
 
 
 def _check_fps(fps: float) -> None:
