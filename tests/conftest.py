@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -31,3 +33,12 @@ def signtrans_exe() -> list[str]:
             return [str(exe_dir)]
         pytest.skip("the signtrans console script is not installed (pip install -e .)")
     return [exe]
+
+
+def pytest_configure(config):
+    # Test runs keep their caches (lemma index, parsed model) out of the user's ~/.cache; the
+    # subprocesses of the end-to-end tests inherit the same folder, so each is built once.
+    if "SIGNTRANS_TEST_KEEP_CACHE" not in os.environ:
+        cache = tempfile.mkdtemp(prefix="signtrans-test-cache-")
+        os.environ["XDG_CACHE_HOME"] = cache
+        config.add_cleanup(lambda: shutil.rmtree(cache, ignore_errors=True))
