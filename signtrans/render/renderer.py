@@ -146,6 +146,23 @@ class _Geometry:
         self.vertex_counts = [len(p) for p in positions]
         self.winding = self._winding()
         self._bone_boxes(len(model.skeleton))
+        self.arm_faces = self._arm_faces(model.skeleton)
+
+    def _arm_faces(self, skeleton) -> np.ndarray:
+        """``(f,) bool``: triangles moved mainly by the arm chains (shoulder to fingertips),
+        the shadow casters that matter for signing. All True if the skeleton has none."""
+        from ..character.bones import ARM_BONES, FINGERS, side_of
+
+        arm = np.array([
+            side_of(n) is not None and (n[1:] in ARM_BONES or n[1:].startswith(FINGERS))
+            for n in skeleton.names
+        ] + [False])  # index -1 (no influence) maps to the extra False
+        w = np.where(self.bones >= 0, self.weights, -np.inf)
+        dominant = self.bones[np.arange(len(w)), np.argmax(w, axis=1)]
+        on_arm = arm[dominant]
+        faces = self.faces.reshape(-1, 3)
+        casters = on_arm[faces].any(axis=1)
+        return casters if casters.any() else np.ones(len(faces), dtype=bool)
 
     def _winding(self) -> int:
         """+1 when the triangles wind counter-clockwise seen from where their vertex normals
@@ -223,6 +240,8 @@ class Renderer:
             not premultiplied, alpha).
         shadows: the key light's soft shadow (the hands on the body).
         shadow_size: side of the square shadow map in texels.
+        shadow_casters: ``"arms"`` (default: the arms and hands cast shadows on everything,
+            at less than half the geometry of the whole avatar) or ``"all"``.
 
     Use as a context manager, or call :meth:`release` (idempotent) when done.
 
@@ -243,7 +262,8 @@ class Renderer:
         background=DEFAULT_BACKGROUND,
         transparent: bool = False,
         shadows: bool = True,
-        shadow_size: int = 512,
+        shadow_size: int = 1024,
+        shadow_casters: str = "arms",
     ) -> None:
         if not (isinstance(width, int | np.integer) and isinstance(height, int | np.integer)):
             raise OptionError(f"picture size {width!r}x{height!r}: must be whole pixels")
@@ -255,6 +275,9 @@ class Renderer:
             raise OptionError(
                 f"anti-aliasing {antialias!r}: choose one of {', '.join(ANTIALIAS_MODES)}"
             )
+        if shadow_casters not in ("arms", "all"):
+            raise OptionError(f"shadow casters {shadow_casters!r}: use 'arms' or 'all'")
+        self.shadow_casters = shadow_casters
         if not (isinstance(shadow_size, int | np.integer) and 16 <= shadow_size <= 8192):
             raise OptionError(f"shadow map size {shadow_size!r}: use 16..8192 texels")
         self.model = model
@@ -365,6 +388,19 @@ class Renderer:
                 prog, _active(prog, content), index_buffer=self._ibo, index_element_size=4
             ))
         self._index_count = int(geo.faces.size)
+        casters = geo.faces.reshape(-1, 3)
+        if self.shadow_casters == "arms":
+            casters = casters[geo.arm_faces]
+        self._ibo_casters = self._keep(ctx.buffer(np.ascontiguousarray(casters).tobytes()))
+        self._caster_count = int(casters.size)
+        self._shadow_vao = self._keep(ctx.vertex_array(
+            self._flat,
+            _active(self._flat, [
+                (self._posed, "3f 3f", "in_position", "in_normal"),
+                (self._vbo_rest, rest_format, *rest_names),
+            ]),
+            index_buffer=self._ibo_casters, index_element_size=4,
+        ))
 
         w, h = self.width, self.height
         if self.antialias == "msaa":
@@ -506,20 +542,20 @@ class Renderer:
         ctx.cull_face = "back"
         ctx.enable(ctx.CULL_FACE)
 
-    def _draw_shadow(self, vao) -> None:
+    def _draw_shadow(self, vao, count: int) -> None:
         ctx = self._ctx
         self._fbo_shadow.use()
         self._fbo_shadow.clear(depth=1.0)
         self._flat["u_view_proj"].write(self._light_view_proj.T.tobytes())
         ctx.enable(ctx.DEPTH_TEST)
         self._cull(flipped=False)
-        vao.render(vertices=self._index_count)
+        vao.render(vertices=count)
         ctx.disable(ctx.CULL_FACE)
 
-    def _draw_frame(self, shade_vao, flat_vao, skinned: bool) -> None:
+    def _draw_frame(self, shade_vao, shadow_vao, skinned: bool) -> None:
         ctx = self._ctx
         if self.shadows:
-            self._draw_shadow(flat_vao)
+            self._draw_shadow(shadow_vao, self._caster_count)
         self._fbo_draw.use()
         bg = self.background
         if self.transparent:
@@ -605,7 +641,7 @@ class Renderer:
         self._check_open()
         with self._ctx:  # current for this thread, even if another renderer was used since
             self._upload_bones(transforms)
-            self._draw_frame(self._vaos["shade"], self._vaos["flat"], True)
+            self._draw_frame(self._vaos["shade"], self._shadow_vao, True)
             return self._read()
 
     def render_many(self, transforms: Iterable) -> Iterator[np.ndarray]:
@@ -620,7 +656,7 @@ class Renderer:
             # Made current per frame: the consumer may use other GL contexts between frames.
             with self._ctx:
                 self._upload_bones(t)
-                self._draw_frame(self._vaos["shade"], self._vaos["flat"], True)
+                self._draw_frame(self._vaos["shade"], self._shadow_vao, True)
                 frame = self._read()
             yield frame
 
@@ -653,6 +689,10 @@ class Renderer:
             self._static[name] = ctx.vertex_array(
                 prog, _active(prog, content), index_buffer=self._ibo, index_element_size=4
             )
+        self._static["shadow"] = ctx.vertex_array(
+            self._flat, _active(self._flat, content), index_buffer=self._ibo_casters,
+            index_element_size=4,
+        )
         return self._static["shade"], self._static["flat"]
 
     def render_posed(
@@ -667,8 +707,8 @@ class Renderer:
         """
         self._check_open()
         with self._ctx:
-            shade, flat = self._static_vaos(positions, normals)
-            self._draw_frame(shade, flat, False)
+            shade, _ = self._static_vaos(positions, normals)
+            self._draw_frame(shade, self._static["shadow"], False)
             return self._read()
 
     def _draw_aux(self, vao, skinned: bool) -> None:
