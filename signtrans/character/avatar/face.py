@@ -201,6 +201,11 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
         frames[i] = np.stack([a, np.cross(t, a), t], axis=1)
     radii = np.stack([np.concatenate([r_w, r_w[-1] * cap]), np.concatenate([r_d, r_d[-1] * cap])], -1)
     out.append((rigid(tube("skin", centres, frames, radii, 20), "Hlava"), False))
+    # a rounded tip over the end of the ridge
+    tip_unit, _ = _sphere_grid(10, 20, up, xaxis)
+    tip = tip_unit * np.array([0.0085, 0.0080, 0.0080]) + np.array([0.0, yc[-1] + 0.0035,
+                                                                     zc[-1] + 0.0015])
+    out.append((rigid(_grid_part("skin", tip), "Hlava"), False))
     for sx in (-1.0, 1.0):  # nostril wings
         wing_unit, _ = _sphere_grid(8, 16, up, xaxis)
         wing = wing_unit * np.array([0.0065, 0.0075, 0.0058]) + \
@@ -221,7 +226,7 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
         out.append((rigid(piece, "Hlava"), True))
 
     # --- lids: upper lid (moves with PVicko), lower lid (fixed), lash line
-    for lid_bone, r, lo, hi in (("PVicko", EYE_RADIUS + 0.0011, 0.0, 71.0),
+    for lid_bone, r, lo, hi in (("PVicko", EYE_RADIUS + 0.0011, 0.0, 66.0),
                                 (None, EYE_RADIUS + 0.0005, 117.0, 180.0)):
         th_new = np.radians(np.linspace(lo, hi, 9))
         phi = 2.0 * np.pi * np.arange(24) / 24
