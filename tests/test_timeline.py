@@ -339,3 +339,24 @@ def test_four_keyframe_circle_of_the_hand_is_round():
     dw -= np.outer(dw @ normal, normal)
     rw = np.linalg.norm(dw, axis=1)
     assert rw.min() > 0.9 * rw.mean() and rw.max() < 1.1 * rw.mean()
+
+
+def test_via_keys_keep_the_hand_from_sweeping_out_on_long_transitions():
+    from signtrans.character.kinematics import joint_positions
+
+    # the fingerspelling place beside the shoulder, fingers up, then back to rest
+    c = clip("F", keyframe(0, placements=[place("P", [-0.21, -0.33, 1.48], palm=(0, -1, 0),
+                                                 fingers=(0, 0, 1))]))
+
+    def sideways(via):
+        tl = Timeline.build([(sign("F", "f"), [c])], SK, policy=TransitionPolicy(via_keys=via))
+        t = np.linspace(0, tl.duration, 800)
+        wrist = joint_positions(SK, tl.poses_at(t))[:, IDX["PZapesti"]]
+        return -wrist[:, 0].min(), tl  # how far to the avatar's right the wrist gets
+
+    rest_x = -joint_positions(SK, rotation.identity(N))[IDX["PZapesti"], 0]
+    with_via, tl = sideways(True)
+    without, _ = sideways(False)
+    assert [k.role for k in tl.keys].count("via") == 2  # out of rest and back
+    assert with_via < without
+    assert with_via < max(rest_x, 0.21) + 0.06

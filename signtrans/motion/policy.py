@@ -44,6 +44,9 @@ class TransitionPolicy:
             drops after a two-handed sign and the head straightens after a tilt. Within an item
             (a word's letters, a compound's parts) and within a clip, omitted bones hold, as
             the seed program did; ``False`` holds them across items too.
+        via_keys: a transition in which a wrist travels far (12 cm or more) gets a via key
+            halfway, with the arm placed by IK on the hand's straight path, so that the hand
+            does not sweep out to the side (``signtrans.motion.timeline._add_via``).
     """
 
     lead_in: float = 0.2
@@ -60,11 +63,12 @@ class TransitionPolicy:
     max_speed: float = 12.0
     min_segment: float = 0.02
     relax_unused: bool = True
+    via_keys: bool = True
 
     def __post_init__(self) -> None:
         for f in fields(self):
             value = getattr(self, f.name)
-            if f.name == "relax_unused":
+            if f.name in ("relax_unused", "via_keys"):
                 continue
             if f.name == "pauses":
                 for key, seconds in value.items():

@@ -85,7 +85,8 @@ class KeyRef:
 
     Attributes:
         key: index of the key in :attr:`Timeline.times`.
-        role: ``rest``, ``keyframe``, ``hold`` (the end of a hold) or ``pause``.
+        role: ``rest``, ``keyframe``, ``hold`` (the end of a hold), ``pause`` or ``via`` (a key
+            the sequencer put halfway through a long transition).
         item: index of the plan item (``-1`` for the rest keys).
         clip: index of the clip among the item's clips (``-1`` when not a keyframe/hold).
         keyframe: index of the keyframe in its clip (``-1`` when not a keyframe/hold).
@@ -331,6 +332,8 @@ class Timeline:
                         dur = max(dur, policy.min_segment / speed)
                         if ease == "in":
                             b.stops[-1] = True
+                        if ki == 0 and policy.via_keys:
+                            dur = _add_via(b, skeleton, pose, dur, ease == "linear")
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -346,8 +349,10 @@ class Timeline:
                 prev_letter = letter
             item_spans.append((item_index, item_before, b.last))
         if state != "rest":
-            k = b.add(policy.to_rest / speed if policy.to_rest > 0 else policy.min_segment / speed,
-                      rotation.identity(n), stop=True)
+            dur = max(policy.to_rest, policy.min_segment) / speed
+            if policy.via_keys:
+                dur = _add_via(b, skeleton, rotation.identity(n), dur, False)
+            k = b.add(dur, rotation.identity(n), stop=True)
             b.refs.append(KeyRef(k, "rest"))
         b.hold(policy.lead_out / speed, "rest")
         if b.last == 0:
@@ -369,6 +374,56 @@ class Timeline:
                      for name, a, z in clip_spans]
         return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
                    left_handed)
+
+
+#: A transition moves a wrist at least this far (m) before it gets a via key.
+_VIA_TRAVEL = 0.12
+
+
+def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
+             linear: bool) -> float:
+    """Add a via key halfway through a long transition; returns the rest of the duration.
+
+    Joint-space interpolation between two distant arm poses lets the elbow straighten before
+    the shoulder has come round, so the hand sweeps far out to the side (most visibly on the
+    way back to rest). Halfway through a transition in which a wrist travels more than
+    :data:`_VIA_TRAVEL`, the arm is put by IK where the hand would be on a straight path
+    (midway between its two places, a little in front of that line so that it passes in front
+    of the body) with the natural elbow; every other bone, the wrist included, is at the
+    halfway rotation of its own shortest arc.
+    """
+    from ..character.kinematics import absolute_transforms, local_rotations
+    from ..errors import ModelError
+    from .ik import solve_arm
+
+    start = b.poses[-1]
+    both = np.stack([start, pose])
+    abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
+                                          local_rotations(skeleton, both))
+    via = None
+    for hand in ("P", "L"):
+        try:
+            w = skeleton.index(f"{hand}Zapesti")
+        except KeyError:
+            continue
+        a, z = abs_t[0, w], abs_t[1, w]
+        travel = float(np.linalg.norm(z - a))
+        if travel < _VIA_TRAVEL:
+            continue
+        if via is None:
+            via = rotation.slerp(start, pose, 0.5)
+        target = 0.5 * (a + z) + np.array([0.0, -0.25 * travel, 0.0])
+        try:
+            solution = solve_arm(skeleton, via, hand, target)
+        except ModelError:  # a skeleton without a usable arm chain: no via key for it
+            continue
+        for bone, q in solution.rotations.items():
+            via[skeleton.index(bone)] = q
+    if via is None:
+        return dur
+    k = b.add(0.5 * dur, via, linear=linear)
+    b.refs.append(KeyRef(k, "via"))
+    return 0.5 * dur
 
 
 def _unused_bones(played, index: dict[str, int]) -> tuple[int, ...]:
