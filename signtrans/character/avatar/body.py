@@ -230,7 +230,6 @@ class _Builder:
     def sleeve(self) -> None:
         sh = self.spec["PPaze"]
         el = self.spec["PPredlokti"]
-        wr = self.spec["PZapesti"]
         down = sh.frame[:, 1]
         upper, fore = sh.length, el.length
         total = upper + fore
@@ -274,7 +273,6 @@ class _Builder:
         moved = on_girdle & (part.weights[:, 1] > 0)
         part.weights[moved, 1] *= keep[moved]
         part.weights[moved, 0] = 1.0 - part.weights[moved, 1]
-        del wr
         self.add(part)
 
     def torso(self) -> None:
@@ -295,7 +293,7 @@ class _Builder:
         radii = np.stack([np.interp(zs, z, a), np.interp(zs, z, b)], -1)
         part = tube("top", centres, frames, radii, 48, np.interp(zs, z, ex))
         # neckline: close the top inward so that no gap shows around the neck
-        part = _close_end(part, 48, 0.0)
+        part = _close_end(part, 48)
         joints = [self.joint("Zada", 0.06), self.joint("Krk", 0.03)]
         chain_weights(part, "Panev", joints)
         p = part.positions
@@ -326,7 +324,7 @@ class _Builder:
         ra = np.interp(zs, [0.78, 0.86, 0.92, 1.00], [0.150, 0.162, 0.164, 0.154])
         rb = np.interp(zs, [0.78, 0.86, 0.92, 1.00], [0.090, 0.102, 0.104, 0.098])
         part = _close_end(tube("trousers", centres, frames, np.stack([ra, rb], -1), 48, 2.6),
-                          48, 1.0, at_start=True)
+                          48, at_start=True)
         self.add(rigid(part, "Panev"), mirror=False)
         # a plain leg: thigh, knee, calf, ankle, then a shoe
         zs = np.array([0.86, 0.78, 0.66, 0.55, 0.50, 0.44, 0.34, 0.22, 0.12, 0.07])
@@ -369,12 +367,11 @@ def _drop_degenerate(part: Part) -> Part:
     return part
 
 
-def _close_end(part: Part, n_around: int, inset: float, at_start: bool = False) -> Part:
+def _close_end(part: Part, n_around: int, at_start: bool = False) -> Part:
     """Close a tube's last (or first) ring with a fan around its centre."""
     p = part.positions
     ring = np.arange(n_around) if at_start else np.arange(len(p) - n_around, len(p))
     centre = p[ring].mean(axis=0)
-    centre = centre + (np.array([0.0, 0.0, -inset * 0.01]) if at_start else 0.0)
     part.positions = np.concatenate([p, centre[None]])
     c = len(p)
     nxt = np.roll(ring, -1)

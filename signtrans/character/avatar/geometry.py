@@ -88,7 +88,6 @@ def tube(
     radii: np.ndarray,
     n_around: int,
     exponent: float | np.ndarray = 2.0,
-    angle_offset: float = 0.0,
 ) -> Part:
     """A surface swept through rings.
 
@@ -104,7 +103,7 @@ def tube(
     centres = np.asarray(centres, float)
     frames = np.asarray(frames, float)
     m = len(centres)
-    phi = angle_offset + 2.0 * np.pi * np.arange(n_around) / n_around
+    phi = 2.0 * np.pi * np.arange(n_around) / n_around
     c, s = np.cos(phi), np.sin(phi)
     e = np.broadcast_to(np.asarray(exponent, float), (m,))[:, None]
     cx = np.sign(c) * np.abs(c) ** (2.0 / e)
