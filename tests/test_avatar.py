@@ -216,7 +216,7 @@ def test_mesh_is_mirror_symmetric():
         p = np.round(sub.positions, 5)
         key = {tuple(v) for v in p}
         mirrored = {(-x + 0.0, y, z) for x, y, z in p}
-        assert len(key ^ mirrored) <= 0.002 * len(key), name
+        assert key == mirrored, name
 
 
 # --------------------------------------------------------------------------- skin weights
@@ -329,6 +329,10 @@ def test_spread_fingers_are_separate():
         for f, a in zip(FOUR, (20, 8, 15, 25), strict=True):
             pose[f"{s}{f}A"] = anatomical_rotation(f"{s}{f}A", spread=a)
     sub = dict(submeshes())["skin"]
+    finger_of = np.array([_limb(n)[1] if _limb(n) else None for n in sk.names], dtype=object)
+    for row in sub.faces:  # no web: no triangle spans two fingers
+        fingers = {finger_of[sub.influence_bones[v, 0]] for v in row} - {None}
+        assert len(fingers) <= 1, fingers
     posed, _ = skin(sub, pose_transforms(sk, pose))
     for s in "LP":
         pts = {}
