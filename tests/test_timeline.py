@@ -220,8 +220,15 @@ def plans(draw):
             for _ in range(draw(st.integers(1, 4))):
                 bones = draw(st.lists(st.sampled_from(ARM_AND_FINGERS), min_size=1, max_size=3,
                                       unique=True))
+                placements = []
+                if draw(st.integers(0, 3)) == 0:
+                    point = [draw(st.floats(-0.4, 0.4)), draw(st.floats(-0.6, -0.05)),
+                             draw(st.floats(0.9, 1.7))]
+                    placements.append(place(draw(st.sampled_from("PL")), point,
+                                            palm=draw(st.sampled_from([None, (0, -1, 0)])),
+                                            fingers=draw(st.sampled_from([None, (0, 0, 1)]))))
                 kfs.append(keyframe(draw(st.sampled_from([0, 50, 150, 400])),
-                                    draw(st.sampled_from([0, 0, 100])),
+                                    draw(st.sampled_from([0, 0, 100])), placements=placements,
                                     **{b: draw(unit_q) for b in bones}))
             clips.append(clip(f"C{i}{j}", *kfs))
         kind = draw(st.sampled_from(["sign", "fingerspelled"]))
@@ -236,6 +243,8 @@ def _expected_keyframe_poses(items):
     out = {}
     for ii, (_, clips) in enumerate(items):
         used = {b for c in clips for kf in c.keyframes for b in kf.rotations}
+        used |= {f"{p.hand}{b}" for c in clips for kf in c.keyframes for p in kf.placements
+                 for b in ("Paze", "Predlokti", "Zapesti")}
         if clips:
             for b in SK.names:
                 if b not in used:
@@ -244,14 +253,17 @@ def _expected_keyframe_poses(items):
             for ki, kf in enumerate(c.keyframes):
                 for b, q in kf.rotations.items():
                     pose[IDX[b]] = q
+                for p in kf.placements:  # solved by IK: unknown here, compared elsewhere
+                    for b in ("Paze", "Predlokti", "Zapesti"):
+                        pose[IDX[f"{p.hand}{b}"]] = np.nan
                 out[(ii, ci, ki)] = pose.copy()
     return out
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(plans(), st.sampled_from([1.0, 1.5]))
-def test_timeline_properties(items, speed):
-    tl = Timeline.build(items, SK, speed=speed)
+@given(plans(), st.sampled_from([1.0, 1.5]), st.booleans())
+def test_timeline_properties(items, speed, left_handed):
+    tl = Timeline.build(items, SK, speed=speed, left_handed=left_handed)
     # 1. unit quaternions everywhere
     fine = np.linspace(0, tl.duration, 1500)
     poses = tl.poses_at(fine)
@@ -261,7 +273,13 @@ def test_timeline_properties(items, speed):
     for ref in tl.keys:
         if ref.role == "keyframe":
             got = tl.pose_at(tl.times[ref.key])
-            assert _same(got, expected[(ref.item, ref.clip, ref.keyframe)], atol=1e-12)
+            want = expected[(ref.item, ref.clip, ref.keyframe)]
+            if left_handed:
+                from signtrans.motion.mirror import mirror_poses
+
+                want = mirror_poses(want, SK)
+            known = ~np.isnan(want[:, 0])
+            assert _same(got[known], want[known], atol=1e-12)
     # 3. no joint faster than the policy's maximum (times the speed factor)
     fps = 400.0
     sampled = tl.sample(fps)
