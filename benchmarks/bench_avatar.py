@@ -36,6 +36,13 @@ def main() -> None:
     folder = default_model_cfg().parent
     sizes = {p.name: p.stat().st_size for p in folder.iterdir()}
     t_load = _best(lambda: load_model(default_model_cfg()), 3)
+    import os
+
+    os.environ["SIGNTRANS_NO_CACHE"] = "1"  # the XML parse itself, without the parse cache
+    try:
+        t_parse = _best(lambda: load_model(default_model_cfg()), 2)
+    finally:
+        del os.environ["SIGNTRANS_NO_CACHE"]
     model = load_model(default_model_cfg())
     subs = model.meshes[0].submeshes
     tris = sum(len(s.faces) for s in subs)
@@ -53,7 +60,8 @@ def main() -> None:
     print(f"generate (write all files)    {t_gen:.2f} s")
     print(f"files                         {sum(sizes.values()) / 1e6:.2f} MB in {len(sizes)} "
           f"(mesh {sizes['anna.xmf'] / 1e6:.2f} MB)")
-    print(f"load_model(anna.cfg)          {t_load * 1000:.0f} ms")
+    print(f"load_model(anna.cfg)          {t_load * 1000:.0f} ms cached, "
+          f"{t_parse * 1000:.0f} ms parsing the XML")
     print(f"CPU skinning, one frame       {t_skin * 1000:.1f} ms")
     print(f"pose_transforms, 25 frames    {t_pose * 1000:.1f} ms")
     print(f"({Path(folder)})")
