@@ -17,8 +17,11 @@ per skeleton bone):
 3. back to the rest pose over ``policy.to_rest``, held for ``policy.lead_out``.
 
 Everything is divided by ``speed``. Hand placements are solved by arm IK when their keyframe
-is laid down (:mod:`signtrans.motion.ik`), so later keyframes hold the solved arm like any
-other bone. A left-handed timeline mirrors every key pose (:mod:`signtrans.motion.mirror`).
+is laid down (:mod:`signtrans.motion.ik`; the palm centre goes to the target), so later
+keyframes hold the solved arm like any other bone. A transition in which a wrist travels far
+gets a *via* key halfway, with the arm placed by IK on the hand's straight path, so that the
+hand does not sweep out sideways (``policy.via_keys``). A left-handed timeline mirrors every
+key pose (:mod:`signtrans.motion.mirror`).
 
 The keys are joined by the rotation spline of :mod:`signtrans.motion.interpolate`. Inside a
 clip its key velocities follow the C² condition of the clip's own keys (a clip whose last key
@@ -249,8 +252,9 @@ class Timeline:
         subtitles show the whole sentence and do not blink off at a comma.
 
         Raises:
-            KeyframeError: a keyframe names a bone the skeleton lacks, an unknown easing, or a
-                body site the avatar does not have.
+            KeyframeError: a keyframe names a bone the skeleton lacks, has a rotation that is
+                not a finite non-zero quaternion, an unknown easing, a malformed placement, or
+                a body site the avatar does not have (file, line and item in the message).
             OptionError: a speed that is not a positive number.
         """
         policy = policy or DEFAULT_POLICY
