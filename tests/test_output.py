@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from signtrans.errors import OutputError
 from signtrans.output import open_sink, output_kind, write_still
@@ -399,3 +401,21 @@ def test_empty_video_is_an_error_not_a_broken_file(tmp_path):
         with open_sink(tmp_path / "empty.mp4", fps=25, width=W, height=H):
             pass
     assert os.listdir(tmp_path) == []
+
+
+@given(st.floats(0.01, 1000.0))
+def test_frame_rate_is_an_exact_fraction_near_the_request(fps):
+    from signtrans.output.sink import frame_rate
+
+    rate = frame_rate(fps, "x")
+    assert isinstance(rate, Fraction) and rate.denominator <= 1001
+    assert abs(float(rate) - fps) <= max(1e-3 * fps, 1e-3)
+
+
+@given(st.text(max_size=30))
+def test_output_kind_never_fails_with_anything_but_output_error(name):
+    try:
+        kind = output_kind(name.replace("\x00", ""))
+    except OutputError:
+        return
+    assert kind in ("stream", "video", "gif", "images")

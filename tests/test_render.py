@@ -387,3 +387,38 @@ def test_golden(gl, model, name):
     # Drivers differ in the last bit and along edges; the look may not.
     assert np.mean(diff <= 6) >= 0.99, f"{name}: {np.mean(diff > 6):.2%} pixels differ"
     assert diff.max() <= 96, f"{name}: a pixel differs by {diff.max()}"
+
+
+# -- small pure helpers ------------------------------------------------------------------------
+
+
+def test_importing_render_and_output_loads_no_heavy_library():
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, signtrans.render, signtrans.output, signtrans.render.camera\n"
+        "heavy = [m for m in ('moderngl', 'av', 'OpenImageIO') if m in sys.modules]\n"
+        "assert not heavy, heavy\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[1])
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.one_of(st.text(max_size=12), st.lists(st.floats(allow_nan=True), max_size=4)))
+def test_parse_background_accepts_colours_or_raises_option_error(value):
+    from signtrans.render.renderer import parse_background
+
+    try:
+        rgb = parse_background(value)
+    except OptionError:
+        return
+    assert len(rgb) == 3 and all(0.0 <= c <= 1.0 for c in rgb)
+
+
+@given(st.integers(0, 255), st.integers(0, 255), st.integers(0, 255))
+def test_parse_background_hex_round_trip(r, g, b):
+    from signtrans.render.renderer import parse_background
+
+    rgb = parse_background(f"#{r:02x}{g:02X}{b:02x}")
+    assert [round(c * 255) for c in rgb] == [r, g, b]
