@@ -301,6 +301,59 @@ def test_gpu_skinning_matches_cpu_skinning(gl, model):
             rows = np.clip(px[:, 1].astype(int), 0, 511)
             missed = [model.skeleton.names[i] for i in np.flatnonzero(~gpu[rows, cols])]
             assert not missed, (pose.keys(), missed)
+        # The comparison can fail: another pose's CPU mesh does not match.
+        a, b = (pose_transforms(model.skeleton, p) for p in sample_poses()[:2])
+        other = r.render_mask(positions=[p for mesh in skin_model(model, b) for p, _ in mesh])
+        gpu = r.render_mask(a)
+        assert np.count_nonzero(gpu & other) / np.count_nonzero(gpu | other) < 0.95
+
+
+@pytest.mark.gl
+@pytest.mark.slow
+def test_gpu_skinning_matches_cpu_skinning_on_the_bundled_avatar(gl):
+    from signtrans.character.anatomy import anatomical_rotation
+    from signtrans.character.cal3d import load_model
+    from signtrans.paths import default_model_cfg
+
+    try:
+        cfg = default_model_cfg()
+    except Exception as exc:  # no bundled avatar in this checkout
+        pytest.skip(str(exc))
+    if not cfg.exists():
+        pytest.skip(f"{cfg} not generated yet")
+    avatar = load_model(cfg)
+    names = set(avatar.skeleton.names)
+    poses = [{}]
+    for flex, spread, elbow, fingers in ((60, 30, 90, 70), (100, 10, 40, 20), (30, 50, 120, 90)):
+        pose = {}
+        for side in "LP":
+            pose[f"{side}Paze"] = anatomical_rotation(f"{side}Paze", flex, spread)
+            pose[f"{side}Predlokti"] = anatomical_rotation(f"{side}Predlokti", elbow, 0, 30)
+            for b in names:
+                if b[0] == side and b[1:-1] in ("UKazovacek", "Prostrednicek", "Prstenicek",
+                                                "Malicek", "Palec"):
+                    pose[b] = anatomical_rotation(b, fingers)
+        poses.append({k: v for k, v in pose.items() if k in names})
+    for camera in ("front", "three-quarter-right"):
+        full = Camera.preset(camera, avatar, aspect=1.0, framing="full")
+        with _renderer(avatar, 512, 512, camera=full) as r:
+            for pose in poses:
+                t = pose_transforms(avatar.skeleton, pose)
+                gpu = r.render_mask(t)
+                cpu = r.render_mask(
+                    positions=[p for mesh in skin_model(avatar, t) for p, _ in mesh]
+                )
+                iou = np.count_nonzero(gpu & cpu) / np.count_nonzero(gpu | cpu)
+                assert iou >= 0.99, (camera, sorted(pose), iou)
+                px, _ = r.camera.project(joint_positions(avatar.skeleton, pose), 512, 512)
+                # A hand raised above the head may leave the picture; judge the joints in it.
+                seen = np.all((px >= 0) & (px < 512), axis=1)
+                assert seen.mean() > 0.7
+                cols = np.clip(px[:, 0].astype(int), 0, 511)
+                rows = np.clip(px[:, 1].astype(int), 0, 511)
+                missed = [avatar.skeleton.names[i]
+                          for i in np.flatnonzero(seen & ~gpu[rows, cols])]
+                assert not missed, (camera, missed)
 
 
 @pytest.mark.gl
