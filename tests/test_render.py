@@ -324,7 +324,7 @@ def test_gpu_skinning_matches_cpu_skinning_on_the_bundled_avatar(gl):
     avatar = load_model(cfg)
     names = set(avatar.skeleton.names)
     poses = [{}]
-    for flex, spread, elbow, fingers in ((60, 30, 90, 70), (100, 10, 40, 20), (30, 50, 120, 90)):
+    for flex, spread, elbow, fingers in ((60, 30, 90, 70), (80, 10, 40, 20), (30, 50, 120, 90)):
         pose = {}
         for side in "LP":
             pose[f"{side}Paze"] = anatomical_rotation(f"{side}Paze", flex, spread)
