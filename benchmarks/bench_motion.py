@@ -82,6 +82,20 @@ def main() -> None:
     print(f"motion: sample whole timeline   {sample * 1e3:8.2f} ms  ({n} frames)")
     print(f"motion: pose_at (one frame)     {one * 1e6:8.1f} µs")
 
+    # hand placement by IK: the wrist alone, and the palm centre with a palm/finger direction
+    from signtrans import rotation
+    from signtrans.motion.ik import palm_centre, solve_arm
+
+    if "PZapesti" in skeleton.names:
+        rest = rotation.identity(len(skeleton))
+        target = np.array([-0.1, -0.3, 1.2])
+        wrist = _best(lambda: solve_arm(skeleton, rest, "P", target), 50)
+        centre = palm_centre(skeleton, "P")
+        palm = _best(lambda: solve_arm(skeleton, rest, "P", target, palm=np.array([0, -1.0, 0]),
+                                       fingers=np.array([0, 0, 1.0]), hand_point=centre), 50)
+        print(f"motion: IK, wrist at a point     {wrist * 1e3:8.2f} ms")
+        print(f"motion: IK, palm centre + facing {palm * 1e3:8.2f} ms")
+
 
 if __name__ == "__main__":
     main()
