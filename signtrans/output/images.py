@@ -63,12 +63,20 @@ def _oiio():
     return oiio
 
 
+def _linear_table() -> np.ndarray:
+    c = np.arange(256, dtype=np.float64) / 255.0
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
+
+
+_SRGB_TO_LINEAR = _linear_table()
+
+
 def srgb_to_linear(frame: np.ndarray) -> np.ndarray:
     """``(h, w, c) float32`` linear values of an 8-bit sRGB frame (alpha, if any, stays
-    linear as it is)."""
-    f = frame.astype(np.float32) / 255.0
-    rgb = f[..., :3]
-    f[..., :3] = np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    linear as it is). A 256-entry table: per-pixel ``pow`` would dominate EXR writing."""
+    f = _SRGB_TO_LINEAR[frame]
+    if frame.shape[-1] == 4:
+        f[..., 3] = frame[..., 3] * np.float32(1.0 / 255.0)
     return f
 
 
