@@ -286,11 +286,17 @@ def test_timeline_properties(items, speed, left_handed):
     assert angular_speed(sampled, 1 / fps).max() <= P.max_speed * speed * 1.001
     # 4. angular velocity continuous at every key
     h = 1e-5
+
+    def velocity(a, b):
+        return 2 * quat_log(rotation.multiply(rotation.conjugate(a), b)) / h
+
     for t in tl.times[1:-1]:
-        q = tl.poses_at(np.array([t - 3 * h, t - 2 * h, t + 2 * h, t + 3 * h]))
-        left = 2 * quat_log(rotation.multiply(rotation.conjugate(q[0]), q[1])) / h
-        right = 2 * quat_log(rotation.multiply(rotation.conjugate(q[2]), q[3])) / h
-        assert np.allclose(left, right, atol=0.05 + 0.02 * np.abs(left).max())
+        q = tl.poses_at(t + h * np.array([-3.0, -2.0, -1.0, 1.0, 2.0, 3.0]))
+        # centred differences at t ∓ 1.5h and t ∓ 2.5h, extrapolated linearly to t: O(h²)
+        l1, l2 = velocity(q[1], q[2]), velocity(q[0], q[1])
+        r1, r2 = velocity(q[3], q[4]), velocity(q[4], q[5])
+        left, right = l1 + 1.5 * (l1 - l2), r1 - 1.5 * (r2 - r1)
+        assert np.allclose(left, right, atol=0.01 + 0.01 * np.abs(left).max())
     # 5. rest at both ends
     assert _same(poses[0], rotation.identity(N)) and _same(poses[-1], rotation.identity(N))
 

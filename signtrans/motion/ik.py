@@ -242,11 +242,32 @@ def _arm_base(skeleton: Skeleton, pose: np.ndarray, hand: str):
     """What the arm IK needs from the rest of the pose: the chain's bone ids, the shoulder
     joint, the upper arm's rest orientation in the current pose, the wrist's current place."""
     s, e, w = _chain(skeleton, hand)
-    abs_t, abs_q = _forward(skeleton, np.asarray(pose, dtype=np.float64))
+    abs_t, abs_q = _path_forward(skeleton, np.asarray(pose, dtype=np.float64), w)
     parent = skeleton.parents[s]
     parent_q = abs_q[parent] if parent >= 0 else rotation.IDENTITY
     w_s = rotation.multiply(parent_q, skeleton.rotation[s])  # Paze's rest orientation, now
     return s, e, w, abs_t[s], w_s, abs_t[w], hand
+
+
+def _path_forward(skeleton: Skeleton, pose: np.ndarray, bone: int):
+    """Absolute positions and rotations of ``bone`` and its ancestors only (a dict each):
+    the arm needs the path from the root to the wrist, not the fingers or the other side."""
+    path = []
+    b = bone
+    while b >= 0:
+        path.append(b)
+        b = int(skeleton.parents[b])
+    abs_t: dict[int, np.ndarray] = {}
+    abs_q: dict[int, np.ndarray] = {}
+    for b in reversed(path):
+        local = rotation.multiply(skeleton.rotation[b], pose[b])
+        p = int(skeleton.parents[b])
+        if p < 0:
+            abs_t[b], abs_q[b] = np.array(skeleton.translation[b], dtype=np.float64), local
+        else:
+            abs_t[b] = abs_t[p] + rotation.rotate(abs_q[p], skeleton.translation[b])
+            abs_q[b] = rotation.multiply(abs_q[p], local)
+    return abs_t, abs_q
 
 
 def _solve_wrist(skeleton, pose, base, target, palm, fingers, swivel):
