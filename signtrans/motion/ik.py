@@ -163,15 +163,6 @@ def _chain(skeleton: Skeleton, hand: str) -> tuple[int, int, int]:
     return s, e, w
 
 
-def _forward(skeleton: Skeleton, pose: np.ndarray):
-    from ..character.kinematics import absolute_transforms, local_rotations
-
-    abs_t, abs_q, _ = absolute_transforms(
-        skeleton, skeleton.translation, local_rotations(skeleton, pose)
-    )
-    return abs_t, abs_q
-
-
 def solve_arm(
     skeleton: Skeleton,
     pose: np.ndarray,
