@@ -21,12 +21,14 @@ the curve
 
 The key velocities come from a C² cubic-spline condition (solved as one banded linear system
 shared by all bones; exact in the one-axis case, a close approximation otherwise), which makes a
-few keys on a circle come out round. Keys marked as *stops* (the rest pose, both ends of a hold)
-get zero velocity. Then a monotonicity limiter in the style of Fritsch & Carlson removes
-overshoot: at a key where the motion reverses or halts, the velocity component that would carry
-the joint past the key is removed, and velocities are scaled down where the segment would
-otherwise bulge beyond its keys along its own direction (``α² + β² ≤ 9``). A joint therefore
-never swings past the range of its keyframes along the direction it is moving in.
+few keys on a circle come out round (:func:`key_velocities`, also periodic for closed loops).
+Keys marked as *stops* (the rest pose, both ends of a hold) come to rest without changing the
+path's shape: the segment's time is warped by a monotone cubic ``u(τ)`` with ``u' = 0`` at the
+stop. Then a monotonicity limiter in the style of Fritsch & Carlson removes overshoot: next to
+a hold the velocity is zero; at a key where the motion reverses, the velocity component that
+would carry the joint past the key is removed; and velocities are scaled down where the
+segment would otherwise bulge beyond its keys along its own direction (``α² + β² ≤ 9``). A joint
+therefore never swings past the range of its keyframes along the direction it is moving in.
 
 Each segment takes the shortest arc between its two keys.
 """
