@@ -500,6 +500,7 @@ class Renderer:
         _set(s, "u_ground_color", Lighting.ground_color)
         _set(s, "u_light_view_proj", self._light_view_proj.T.tobytes())
         _set(s, "u_shadow_texel", 2.0 * self._radius / self._shadow_map.width)
+        _set(s, "u_shadow_texel_uv", (1.0 / self._shadow_map.width, 1.0 / self._shadow_map.height))
         for prog in (self._shade, self._flat):
             _set(prog, "u_scale", float(self.model.scale or 1.0))
 

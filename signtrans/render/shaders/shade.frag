@@ -11,14 +11,14 @@ uniform vec3 u_fill_color;
 uniform vec3 u_sky_color;    // ambient from above
 uniform vec3 u_ground_color; // ambient from below
 uniform sampler2DShadow u_shadow_map;
-uniform mat4 u_light_view_proj;
-uniform float u_shadow_texel;  // one shadow-map texel in world units (metres)
+uniform vec2 u_shadow_texel_uv;  // one shadow-map texel in texture coordinates
 
 in vec3 v_world;
 in vec3 v_normal;
 flat in vec3 v_diffuse;   // the material's, linear (looked up per vertex: a per-pixel
 flat in vec3 v_ambient;   // gather from a uniform array is slow on a software rasteriser)
 flat in vec4 v_specular;  // rgb, a = shininess
+in vec3 v_shadow;         // shadow-map coordinates (xy) and depth (z) of the offset point
 
 out vec4 f_color;
 
@@ -33,16 +33,15 @@ vec3 to_srgb(vec3 c) {
     return mix(12.92 * c, curve, step(0.0031308, c));
 }
 
-float key_visibility(vec3 n, float n_dot_l) {
+float key_visibility() {
 #if !SHADOWS
     return 1.0;
 #else
-    // Normal offset against acne on surfaces at grazing angles to the light.
-    float offset = u_shadow_texel * (1.5 + 2.0 * (1.0 - n_dot_l));
-    vec4 lp = u_light_view_proj * vec4(v_world + n * offset, 1.0);
-    vec3 s = lp.xyz / lp.w * 0.5 + 0.5;
+    // v_shadow comes from the vertex shader: the light's projection is affine, so it
+    // interpolates exactly, and a software rasteriser is spared a matrix per pixel.
+    vec3 s = v_shadow;
     if (any(lessThan(s, vec3(0.0))) || any(greaterThan(s, vec3(1.0)))) return 1.0;
-    vec2 texel = vec2(1.0) / vec2(textureSize(u_shadow_map, 0));
+    vec2 texel = u_shadow_texel_uv;
     float ref = s.z - 0.0015;
     // Four bilinear comparisons (each a 2x2 PCF in hardware) on a rotated grid: a 4x4 footprint.
     float v = texture(u_shadow_map, vec3(s.xy + texel * vec2(-1.5, -0.5), ref));
@@ -65,7 +64,7 @@ void main() {
 
     float nk = dot(n, u_key_dir);
     if (nk > 0.0) {
-        float vis = key_visibility(n, nk);
+        float vis = key_visibility();
         vec3 h = normalize(u_key_dir + v);
         // Schlick's rational stand-in for pow(n·h, shininess), energy-normalised.
         float nh = max(dot(n, h), 0.0);

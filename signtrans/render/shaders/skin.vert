@@ -20,6 +20,9 @@ layout(std140) uniform Materials {
 };
 
 uniform mat4 u_view_proj;  // world -> clip (the camera's, or the key light's for shadows)
+uniform mat4 u_light_view_proj;  // world -> the key light's shadow-map clip space
+uniform vec3 u_key_dir;          // unit, toward the key light
+uniform float u_shadow_texel;    // one shadow-map texel in world units (metres)
 uniform float u_scale;     // the cfg's scale, applied after skinning as the Cal3D viewers do
 
 in vec3 in_position;
@@ -41,6 +44,7 @@ out vec3 v_normal;
 flat out vec3 v_diffuse;
 flat out vec3 v_ambient;   // what the sky/ground light multiplies
 flat out vec4 v_specular;
+out vec3 v_shadow;
 #endif
 
 void accumulate(int b, float w, vec4 p, vec3 n, inout vec3 pos, inout vec3 nrm) {
@@ -80,6 +84,11 @@ void main() {
     v_diffuse = mat_diffuse[in_material].rgb;
     v_ambient = 0.5 * (mat_diffuse[in_material].rgb + mat_ambient[in_material].rgb);
     v_specular = vec4(mat_specular[in_material].rgb, max(mat_specular[in_material].a, 1.0));
+    // Normal offset against shadow acne, larger at grazing angles to the light.
+    vec3 n = normalize(in_normal);
+    float offset = u_shadow_texel * (1.5 + 2.0 * (1.0 - max(dot(n, u_key_dir), 0.0)));
+    vec4 lp = u_light_view_proj * vec4(v_world + n * offset, 1.0);
+    v_shadow = lp.xyz / lp.w * 0.5 + 0.5;
     gl_Position = u_view_proj * vec4(v_world, 1.0);
 #endif
 }
