@@ -139,8 +139,13 @@ def sign(gloss: str, surface: str, k: int = 0, kind: str = "sign", clips=None) -
                     clips=tuple(clips) if clips else (gloss,))
 
 
+#: Pause lengths the test plans carry (the planner's job in real plans).
+TEST_PAUSES = {".": 0.6, ",": 0.25, "?": 0.8}
+
+
 def pause(punct: str, k: int = 0) -> PlanItem:
-    return PlanItem(gloss=punct, kind="pause", span=(k, k + 1), surface=punct)
+    return PlanItem(gloss=punct, kind="pause", span=(k, k + 1), surface=punct,
+                    pause=TEST_PAUSES.get(punct, 0.4))
 
 
 def flex(bone: str, degrees: float, spread: float = 0.0, twist: float = 0.0) -> np.ndarray:

@@ -8,7 +8,16 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from motion_support import clip, flex, keyframe, pause, place, sign, synthetic_skeleton
+from motion_support import (
+    TEST_PAUSES,
+    clip,
+    flex,
+    keyframe,
+    pause,
+    place,
+    sign,
+    synthetic_skeleton,
+)
 
 from signtrans import rotation
 from signtrans.errors import KeyframeError, OptionError
@@ -51,7 +60,7 @@ def test_transitions_between_signs_letters_and_after_pauses():
     one = 0.3 + P.sign_hold
     letter = 0.3 + P.letter_hold
     expected = (P.lead_in + P.from_rest + one + P.between_signs + letter + P.between_letters
-                + letter + P.pauses[","] + P.after_pause + one + P.to_rest + P.lead_out)
+                + letter + TEST_PAUSES[","] + P.after_pause + one + P.to_rest + P.lead_out)
     assert tl.duration == pytest.approx(expected)
     assert [c.text for c in tl.glosses] == ["A", "J-A", ",", "B"]
     assert [c.text for c in tl.clip_cues] == ["A", "J", "A", "B"]
@@ -145,7 +154,7 @@ def test_empty_plan_is_rest():
     assert _same(tl.sample(25), rotation.identity(N)[None])
     assert tl.words == [] and tl.glosses == []
     only_pause = Timeline.build([(pause("."), [])], SK)
-    assert only_pause.duration == pytest.approx(P.lead_in + P.pauses["."] + P.lead_out)
+    assert only_pause.duration == pytest.approx(P.lead_in + TEST_PAUSES["."] + P.lead_out)
 
 
 def test_errors_name_the_file_line_and_item():

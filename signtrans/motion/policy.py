@@ -9,10 +9,6 @@ from ..errors import OptionError
 __all__ = ["TransitionPolicy", "DEFAULT_POLICY"]
 
 
-def _default_pauses() -> dict[str, float]:
-    return {".": 0.5, "!": 0.5, "?": 0.6, "…": 0.6, ",": 0.25, ";": 0.35, ":": 0.35}
-
-
 @dataclass(frozen=True)
 class TransitionPolicy:
     """Durations (seconds, at speed 1) that the sequencer chooses; the lexicon's keyframes
@@ -31,9 +27,10 @@ class TransitionPolicy:
         lead_out: the rest pose shown at the end.
         sign_hold: minimum hold of a sign's last keyframe (a sign's final pose is readable).
         letter_hold: minimum hold of a letter's last keyframe.
-        pauses: seconds of stillness for a pause item, by its punctuation (the item's gloss).
-        default_pause: for a pause item whose punctuation is not in ``pauses`` and whose plan
-            item gives no length of its own.
+        pauses: overrides of the plan's pause lengths, by punctuation (the pause item's
+            gloss), in seconds. Empty by default: the planner decides how long each kind of
+            punctuation pauses (``signtrans.lexicon.planner.PAUSES``), and a plan item with
+            ``pause == 0`` (quotes, brackets) does not pause at all.
         max_speed: the fastest any joint may turn relative to its parent (rad/s, at speed 1).
             Segments whose motion would be faster are lengthened until it is not (no
             teleports). 12 rad/s ≈ 690°/s: brisk fingerspelling, not a jump.
@@ -58,8 +55,7 @@ class TransitionPolicy:
     lead_out: float = 0.3
     sign_hold: float = 0.1
     letter_hold: float = 0.12
-    pauses: dict[str, float] = field(default_factory=_default_pauses)
-    default_pause: float = 0.3
+    pauses: dict[str, float] = field(default_factory=dict)
     max_speed: float = 12.0
     min_segment: float = 0.02
     relax_unused: bool = True
@@ -85,13 +81,11 @@ class TransitionPolicy:
             )
 
     def pause_length(self, punctuation: str, planned: float = 0.0) -> float:
-        """Seconds of a pause item: the policy's length for its punctuation, else the plan's,
-        else :attr:`default_pause`."""
-        if punctuation in self.pauses:
-            return self.pauses[punctuation]
-        if planned > 0.0:
-            return planned
-        return self.default_pause
+        """Seconds of a pause item: an override for its punctuation, else the plan's length.
+
+        One table decides (the planner's); the policy only overrides it where a caller asks,
+        so the plan's ``--json`` and the video agree on every pause."""
+        return self.pauses.get(punctuation, planned)
 
 
 def _check_seconds(name: str, value: float) -> None:
