@@ -3,13 +3,8 @@
 // percentage-closer filtering, sRGB encoding on output (the framebuffer is plain RGBA8).
 // SHADOWS is a compile-time switch: software rasterisers run both sides of a uniform branch.
 
-uniform vec3 u_eye;
 uniform vec3 u_key_dir;      // unit, toward the light
 uniform vec3 u_key_color;
-uniform vec3 u_fill_dir;
-uniform vec3 u_fill_color;
-uniform vec3 u_sky_color;    // ambient from above
-uniform vec3 u_ground_color; // ambient from below
 uniform sampler2DShadow u_shadow_map;
 uniform vec2 u_shadow_texel_uv;  // one shadow-map texel in texture coordinates
 
@@ -19,6 +14,8 @@ flat in vec3 v_diffuse;   // the material's, linear (looked up per vertex: a per
 flat in vec3 v_ambient;   // gather from a uniform array is slow on a software rasteriser)
 flat in vec4 v_specular;  // rgb, a = shininess
 in vec3 v_shadow;         // shadow-map coordinates (xy) and depth (z) of the offset point
+in vec3 v_soft;           // ambient + fill light, linear
+in vec3 v_half;           // key light's half vector (unnormalised)
 
 out vec4 f_color;
 
@@ -57,24 +54,19 @@ void main() {
     // binary loader may flip, plays no part.
     vec3 n = normalize(v_normal);
     vec3 base = v_diffuse;
-    vec3 v = normalize(u_eye - v_world);
-
-    float hemi = 0.5 + 0.5 * n.z;
-    vec3 color = mix(u_ground_color, u_sky_color, hemi) * v_ambient;
+    // The ambient and the wrapped fill are smooth in the normal: lit per vertex (v_soft).
+    vec3 color = v_soft;
 
     float nk = dot(n, u_key_dir);
     if (nk > 0.0) {
         float vis = key_visibility();
-        vec3 h = normalize(u_key_dir + v);
+        vec3 h = normalize(v_half);
         // Schlick's rational stand-in for pow(n·h, shininess), energy-normalised.
         float nh = max(dot(n, h), 0.0);
         float e = v_specular.a;
         float s = nh / (e - e * nh + nh) * (e + 8.0) / 25.13;
         color += vis * nk * u_key_color * (base + v_specular.rgb * s);
     }
-    // Wrapped fill light: soft, shadowless, so nothing goes fully black.
-    float nf = max((dot(n, u_fill_dir) + 0.3) / 1.3, 0.0);
-    color += nf * u_fill_color * base;
 
     f_color = vec4(to_srgb(color), 1.0);
 }

@@ -23,6 +23,11 @@ uniform mat4 u_view_proj;  // world -> clip (the camera's, or the key light's fo
 uniform mat4 u_light_view_proj;  // world -> the key light's shadow-map clip space
 uniform vec3 u_key_dir;          // unit, toward the key light
 uniform float u_shadow_texel;    // one shadow-map texel in world units (metres)
+uniform vec3 u_eye;
+uniform vec3 u_fill_dir;         // unit, toward the fill light
+uniform vec3 u_fill_color;
+uniform vec3 u_sky_color;        // hemispheric ambient from above
+uniform vec3 u_ground_color;     // and from below
 uniform float u_scale;     // the cfg's scale, applied after skinning as the Cal3D viewers do
 
 in vec3 in_position;
@@ -45,6 +50,8 @@ flat out vec3 v_diffuse;
 flat out vec3 v_ambient;   // what the sky/ground light multiplies
 flat out vec4 v_specular;
 out vec3 v_shadow;
+out vec3 v_soft;   // ambient + wrapped fill: smooth in the normal, so lit per vertex
+out vec3 v_half;
 #endif
 
 void accumulate(int b, float w, vec4 p, vec3 n, inout vec3 pos, inout vec3 nrm) {
@@ -89,6 +96,11 @@ void main() {
     float offset = u_shadow_texel * (1.5 + 2.0 * (1.0 - max(dot(n, u_key_dir), 0.0)));
     vec4 lp = u_light_view_proj * vec4(v_world + n * offset, 1.0);
     v_shadow = lp.xyz / lp.w * 0.5 + 0.5;
+    vec3 ambient = mix(u_ground_color, u_sky_color, 0.5 + 0.5 * n.z) * v_ambient;
+    // Wrapped fill light: soft, shadowless, so nothing goes fully black.
+    float nf = max((dot(n, u_fill_dir) + 0.3) / 1.3, 0.0);
+    v_soft = ambient + nf * u_fill_color * v_diffuse;
+    v_half = u_key_dir + normalize(u_eye - v_world);
     gl_Position = u_view_proj * vec4(v_world, 1.0);
 #endif
 }
