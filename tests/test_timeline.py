@@ -393,3 +393,10 @@ def test_via_keys_keep_the_hand_from_sweeping_out_on_long_transitions():
     assert [k.role for k in tl.keys].count("via") == 2  # out of rest and back
     assert with_via < without
     assert with_via < max(rest_x, 0.21) + 0.06
+
+
+def test_repeated_letters_in_a_compound_count_as_letters():
+    from signtrans.motion.timeline import _is_letter
+
+    item = PlanItem("ANNA", "compound", (0, 1), "Anna", "Anna", ("A", "N", "N+", "CH+", "HLAVA"))
+    assert [_is_letter(item, i, None) for i in range(5)] == [True, True, True, True, False]

@@ -149,8 +149,10 @@ def _is_letter(item: PlanItem, clip_index: int, clip: Clip) -> bool:
     if item.kind != "compound":
         return False
     name = item.clips[clip_index] if clip_index < len(item.clips) else clip.name
-    # letter glosses are one letter ("J", "Á") or the digraph CH
-    return (len(name) == 1 and name.isalpha()) or name == "CH"
+    # letter glosses are one letter ("J", "Á") or the digraph CH, and a repeated letter is the
+    # letter's gloss with "+" (the lexicon's convention: "N+", "CH+")
+    base = name[:-1] if name.endswith("+") else name
+    return (len(base) == 1 and base.isalpha()) or base == "CH"
 
 
 class Timeline:
