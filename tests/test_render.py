@@ -268,6 +268,21 @@ def test_antialiasing_softens_silhouettes(gl, model, mode):
 
 
 @pytest.mark.gl
+def test_fxaa_limited_to_the_footprint_equals_the_full_frame_pass(gl, model, monkeypatch):
+    """The per-frame footprint (screen tiles bounded from per-bone boxes) must hold every
+    pixel the filter changes: limiting the pass to it may not alter the picture."""
+    with _renderer(model, 160, 120, antialias="fxaa", camera="three-quarter-right") as r:
+        for pose in sample_poses():
+            t = pose_transforms(model.skeleton, pose)
+            limited = r.render(t)
+            assert r._footprint_tiles(True) is not None
+            with monkeypatch.context() as m:
+                m.setattr(r, "_footprint_tiles", lambda skinned: None)
+                full = r.render(t)
+            assert np.array_equal(limited, full)
+
+
+@pytest.mark.gl
 def test_shadow_darkens_the_body_under_a_raised_arm(gl, model):
     from signtrans import rotation
 

@@ -29,6 +29,9 @@ ANTIALIAS_MODES = ("auto", "msaa", "fxaa", "none")
 
 _SHADERS = Path(__file__).resolve().parent / "shaders"
 
+# Side of the screen tiles that the FXAA pass filters (or skips, where the avatar is not).
+_TILE = 32
+
 # Cal3D influences beyond this many per vertex are dropped (the smallest weights first).
 _MAX_INFLUENCES = 8
 
@@ -357,6 +360,10 @@ class Renderer:
                     vertex_shader=_shader_source("fullscreen.vert"),
                     fragment_shader=_shader_source("fxaa.frag"),
                 ))
+                self._fxaa_tiles = self._keep(ctx.program(
+                    vertex_shader=_shader_source("tiles.vert"),
+                    fragment_shader=_shader_source("fxaa.frag"),
+                ))
         except Exception as exc:
             raise RenderError(f"the GL driver rejected the shaders: {exc}") from None
 
@@ -416,9 +423,15 @@ class Renderer:
             self._fbo_draw = self._keep(ctx.framebuffer([self._scene_tex], depth))
             out = self._keep(ctx.renderbuffer((w, h), 4))
             self._fbo_read = self._keep(ctx.framebuffer([out]))
-            _set(self._fxaa, "u_image", 1)
-            _set(self._fxaa, "u_texel", (1.0 / w, 1.0 / h))
+            for prog in (self._fxaa, self._fxaa_tiles):
+                _set(prog, "u_image", 1)
+                _set(prog, "u_texel", (1.0 / w, 1.0 / h))
             self._fxaa_vao = self._keep(ctx.vertex_array(self._fxaa, []))
+            tiles = (-(-w // _TILE)) * (-(-h // _TILE))
+            self._tile_vbo = self._keep(ctx.buffer(reserve=tiles * 6 * 8))
+            self._tile_vao = self._keep(ctx.vertex_array(
+                self._fxaa_tiles, [(self._tile_vbo, "2f", "in_position")]
+            ))
         else:
             color = self._keep(ctx.renderbuffer((w, h), 4))
             depth = self._keep(ctx.depth_renderbuffer((w, h)))
@@ -574,20 +587,24 @@ class Renderer:
         elif self.antialias == "fxaa":
             self._fbo_read.use()
             ctx.disable(ctx.DEPTH_TEST)
+            self._scene_tex.use(location=1)
             # Outside the avatar's footprint the picture is plain background: clear it and
-            # filter only the footprint (a software rasteriser pays per filtered pixel).
-            rect = self._footprint(skinned)
-            if rect is not None:
+            # filter only the screen tiles the avatar can reach (a software rasteriser pays
+            # per filtered pixel).
+            quads = self._footprint_tiles(skinned)
+            if quads is None:
+                self._fxaa_vao.render(vertices=3)
+            else:
                 bg = (0.0, 0.0, 0.0, 0.0) if self.transparent else (*self.background, 1.0)
                 self._fbo_read.clear(*bg)
-                ctx.scissor = rect
-            self._scene_tex.use(location=1)
-            self._fxaa_vao.render(vertices=3)
-            ctx.scissor = None
+                if len(quads):
+                    self._tile_vbo.write(quads)
+                    self._tile_vao.render(vertices=len(quads))
 
-    def _footprint(self, skinned: bool) -> tuple[int, int, int, int] | None:
-        """``(x, y, w, h)`` pixel rectangle (rows from the top) holding every pixel the avatar
-        can cover in the current pose, or None when it cannot be bounded."""
+    def _footprint_boxes(self, skinned: bool) -> np.ndarray | None:
+        """``(k, 4) float64`` pixel rectangles ``x0, y0, x1, y1`` (rows from the top), one per
+        bone (and one for unskinned vertices), that together hold every pixel the avatar can
+        cover in the current pose; None when that cannot be bounded."""
         geo = self._geometry
         if not skinned or not geo.boxes_bound or self._transforms is None:
             return None
@@ -596,26 +613,66 @@ class Renderer:
             [np.where(np.array([i & 1, i & 2, i & 4], bool), hi, lo) for i in range(8)], axis=1
         )  # (b, 8, 3)
         m = self._transforms[geo.box_bones]  # (b, 3, 4)
-        moved = np.einsum("bij,bkj->bki", m[:, :, :3], corners) + m[:, None, :, 3]
-        pts = moved.reshape(-1, 3)
+        groups = np.einsum("bij,bkj->bki", m[:, :, :3], corners) + m[:, None, :, 3]
         if geo.bare_box is not None:
-            pts = np.concatenate([pts, np.array(geo.bare_box)])
-        pts = pts * float(self.model.scale or 1.0)
-        clip = np.concatenate([pts, np.ones((len(pts), 1))], axis=1) @ self._view_proj.T
-        if np.any(clip[:, 3] <= 1e-6):
+            bare = np.array(geo.bare_box)
+            bare_corners = np.stack(
+                [np.where(np.array([i & 1, i & 2, i & 4], bool), bare[1], bare[0])
+                 for i in range(8)]
+            )
+            groups = np.concatenate([groups, bare_corners[None]])
+        pts = groups * float(self.model.scale or 1.0)
+        clip = np.concatenate([pts, np.ones(pts.shape[:2] + (1,))], axis=-1) @ self._view_proj.T
+        if np.any(clip[..., 3] <= 1e-6):
             return None  # part of the avatar is behind the camera plane
-        ndc = clip[:, :2] / clip[:, 3:4]
+        ndc = clip[..., :2] / clip[..., 3:4]
         # Window coordinates of the flipped projection: y counts rows from the top.
-        x = (ndc[:, 0] + 1.0) * 0.5 * self.width
-        y = (ndc[:, 1] + 1.0) * 0.5 * self.height
+        x = (ndc[..., 0] + 1.0) * 0.5 * self.width
+        y = (ndc[..., 1] + 1.0) * 0.5 * self.height
+        return np.stack([x.min(axis=1), y.min(axis=1), x.max(axis=1), y.max(axis=1)], axis=1)
+
+    def _footprint(self, skinned: bool) -> tuple[int, int, int, int] | None:
+        """``(x, y, w, h)``: the bounding rectangle of :meth:`_footprint_boxes`, padded."""
+        boxes = self._footprint_boxes(skinned)
+        if boxes is None:
+            return None
         pad = 12  # FXAA reads up to 8 pixels away along an edge
-        x0 = int(max(0, np.floor(x.min()) - pad))
-        y0 = int(max(0, np.floor(y.min()) - pad))
-        x1 = int(min(self.width, np.ceil(x.max()) + pad))
-        y1 = int(min(self.height, np.ceil(y.max()) + pad))
+        x0 = int(max(0, np.floor(boxes[:, 0].min()) - pad))
+        y0 = int(max(0, np.floor(boxes[:, 1].min()) - pad))
+        x1 = int(min(self.width, np.ceil(boxes[:, 2].max()) + pad))
+        y1 = int(min(self.height, np.ceil(boxes[:, 3].max()) + pad))
         if x1 <= x0 or y1 <= y0:
             return (0, 0, 1, 1)
         return (x0, y0, x1 - x0, y1 - y0)
+
+    def _footprint_tiles(self, skinned: bool) -> np.ndarray | None:
+        """Two triangles per run of covered screen tiles, ``(6 r, 2) float32`` in normalised
+        device coordinates; None when the footprint cannot be bounded."""
+        boxes = self._footprint_boxes(skinned)
+        if boxes is None:
+            return None
+        w, h = self.width, self.height
+        cols, rows = -(-w // _TILE), -(-h // _TILE)
+        pad = 12  # FXAA reads up to 8 pixels away along an edge
+        t = np.floor((boxes + np.array([-pad, -pad, pad, pad])) / _TILE).astype(np.int64)
+        t[:, [0, 2]] = np.clip(t[:, [0, 2]], 0, cols - 1)
+        t[:, [1, 3]] = np.clip(t[:, [1, 3]], 0, rows - 1)
+        grid = np.zeros((rows, cols + 1), dtype=bool)  # a spare False column ends every run
+        for tx0, ty0, tx1, ty1 in t:
+            grid[ty0 : ty1 + 1, tx0 : tx1 + 1] = True
+        # Runs of covered tiles per row: where the row switches on and off.
+        edges = np.diff(np.concatenate([np.zeros((rows, 1), bool), grid], axis=1).astype(np.int8))
+        r_on, c_on = np.nonzero(edges == 1)
+        r_off, c_off = np.nonzero(edges == -1)
+        x0 = c_on * _TILE / w * 2.0 - 1.0
+        x1 = np.minimum(c_off * _TILE, w) / w * 2.0 - 1.0
+        y0 = r_on * _TILE / h * 2.0 - 1.0
+        y1 = np.minimum((r_on + 1) * _TILE, h) / h * 2.0 - 1.0
+        quads = np.stack([
+            np.stack([x0, y0], 1), np.stack([x1, y0], 1), np.stack([x1, y1], 1),
+            np.stack([x0, y0], 1), np.stack([x1, y1], 1), np.stack([x0, y1], 1),
+        ], axis=1)
+        return np.ascontiguousarray(quads.reshape(-1, 2), dtype=np.float32)
 
     def _read(self) -> np.ndarray:
         frame = np.empty((self.height, self.width, self.components), dtype=np.uint8)
