@@ -100,6 +100,14 @@ def test_full_framing_shows_every_vertex_and_face_is_closer(model):
     assert face.distance < hands.distance < signing.distance < full.distance
 
 
+def test_skeleton_only_framing_estimates_the_head_top(model):
+    # Without a mesh the top of the head comes from proportions; it stays within a few cm.
+    with_mesh = framing_box(model, "signing")
+    bones_only = framing_box(model.skeleton, "signing")
+    assert bones_only.hi[2] == pytest.approx(with_mesh.hi[2], abs=0.05)
+    assert np.allclose(bones_only.lo[[0, 2]], with_mesh.lo[[0, 2]])
+
+
 def test_framing_follows_the_model_scale():
     metres = Camera.preset("front", make_character())
     centimetres = Camera.preset("front", make_character(scale=0.01))

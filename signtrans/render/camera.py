@@ -51,9 +51,10 @@ DEFAULT_FOV = 30.0
 #: Fraction of the picture's half-extent left free around the framed box.
 _MARGIN = 0.06
 
-# A human head is about a quarter of the hip-to-skull-base height above its pivot joint; used
+# A head reaches about 0.3 of the hip-to-skull-base height above its pivot joint (the bundled
+# avatar: 0.30; adult proportions: 0.28-0.32); used
 # only when no mesh tells where the top of the head is.
-_HEAD_TOP_FRACTION = 0.23
+_HEAD_TOP_FRACTION = 0.30
 
 
 @dataclass(frozen=True)
