@@ -390,7 +390,7 @@ class _Scene:
         self.model = load_model(cfg)
         self.sites = load_sites(self.model) if model_cfg is None else load_sites(cfg)
         w, h = size
-        cam = Camera.preset(camera, self.model.skeleton, aspect=w / h, azimuth=azimuth,
+        cam = Camera.preset(camera, self.model, aspect=w / h, azimuth=azimuth,
                             elevation=elevation, distance=distance, framing=framing)
         self.renderer = Renderer(self.model, w, h, camera=cam, samples=samples,
                                  background=background)

@@ -191,7 +191,7 @@ class Pipeline:
 
         camera = Camera.preset(
             settings.camera,
-            self.model.skeleton,
+            self.model,
             aspect=settings.width / settings.height,
             azimuth=settings.azimuth,
             elevation=settings.elevation,
