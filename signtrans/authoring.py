@@ -390,8 +390,17 @@ class _Scene:
         self.model = load_model(cfg)
         self.sites = load_sites(self.model) if model_cfg is None else load_sites(cfg)
         w, h = size
-        cam = Camera.preset(camera, self.model, aspect=w / h, azimuth=azimuth,
-                            elevation=elevation, distance=distance, framing=framing)
+        if framing == HAND_CLOSE_UP:
+            # Letters and handshapes are read from the hand alone: orbit the place where the
+            # dominant hand fingerspells, close enough that the fingers fill the tile.
+            from .character.sites import site_position
+
+            target = site_position(self.sites["fingerspelling"], "P", self.model.skeleton)
+            az = 0.0 if azimuth is None else azimuth
+            cam = Camera.orbit(target, distance or 0.55, az, elevation or 0.0)
+        else:
+            cam = Camera.preset(camera, self.model, aspect=w / h, azimuth=azimuth,
+                                elevation=elevation, distance=distance, framing=framing)
         self.renderer = Renderer(self.model, w, h, camera=cam, samples=samples,
                                  background=background)
 
@@ -412,7 +421,7 @@ def render_pose_still(
     model_cfg=None,
     size: tuple[int, int] = (640, 480),
     camera: str = "front",
-    framing: str | None = "face",
+    framing: str | None = "signing",
     azimuth: float | None = None,
     elevation: float | None = None,
     distance: float | None = None,
@@ -461,7 +470,10 @@ def preview_clip(
 # ------------------------------------------------------------------------- contact sheet
 
 #: The groups of a contact sheet, in order, and the framing their thumbnails use.
-SHEET_GROUPS = {"handshapes": "signing", "letters": "signing", "numbers": "signing",
+#: A close-up of the dominant hand at the fingerspelling place (not a renderer framing).
+HAND_CLOSE_UP = "hand"
+
+SHEET_GROUPS = {"handshapes": HAND_CLOSE_UP, "letters": HAND_CLOSE_UP, "numbers": "signing",
                 "signs": "signing"}
 
 
@@ -593,7 +605,9 @@ def _pose_parser(parser_cls):
     p.add_argument("-o", "--output", metavar="IMAGE", help="also render a still here")
     p.add_argument("--size", default="640x480")
     p.add_argument("--camera", default="front")
-    p.add_argument("--framing", default="face")
+    p.add_argument("--framing", default="signing",
+                   help="signing (default), face, hands, full, or hand (a close-up of the "
+                        "fingerspelling hand)")
     p.add_argument("--azimuth", type=float)
     p.add_argument("--elevation", type=float)
     p.add_argument("--distance", type=float)
