@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from signtrans.errors import SigntransError, TextError
 from signtrans.text import Analyzer, read_conllu, sentences, tokenize
+from signtrans.text import normalize as nz
 from signtrans.text.normalize import ABBREVIATIONS, SYMBOL_WORDS
 
 
@@ -319,8 +322,10 @@ def _check_anything(text: str, analyzer: Analyzer | None = None) -> None:
     covered = set()
     for token in tokens:
         covered.update(range(token.start, token.end))
-    invisible = "\u00ad\u200b\u200c\u200d\u2060\ufeff"
-    assert all(text[i].isspace() or text[i] in invisible for i in range(len(text)) if i not in covered)
+    # What no token covers is white space, a glyphless format character or a control
+    # character (which never reaches a token: it would garble a terminal printing the gloss).
+    skippable = re.compile(f"[\\s{nz.INVISIBLE}{nz.CONTROLS}]")
+    assert all(skippable.fullmatch(text[i]) for i in range(len(text)) if i not in covered)
 
 
 @settings(max_examples=300, deadline=None)
@@ -412,3 +417,15 @@ def test_ten_megabytes_stream_in_bounded_memory(corpus_path):
     count, peak = map(int, out.stdout.split())
     assert count > 1_000_000
     assert peak < 300 * 2**20
+
+
+@pytest.mark.parametrize("text", ["ahoj\x1b[31m dům", "ahoj\x00dům", "ahoj\x07\x7f\x9bdům",
+                                  "\u200fahoj\u200e \u2067x\u2069 \u202edům\u202c"])
+def test_control_and_bidi_characters_never_reach_a_token(text):
+    # A gloss printed to a terminal must not carry ESC sequences or invisible direction marks.
+    tokens = list(tokenize(text))
+    words = [t.norm for t in tokens if t.kind == "word"]
+    assert words[0] == "ahoj" and words[-1] == "dům"
+    for t in tokens:
+        assert not re.search(f"[{nz.CONTROLS}\u200e\u200f\u202a-\u202e\u2066-\u2069]",
+                             t.norm or t.surface), t

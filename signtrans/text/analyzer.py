@@ -59,7 +59,7 @@ def _scanner() -> re.Pattern[str]:
         |(?P<num>[0-9]+(?:[.,:][0-9]+)*)
         |(?P<word>[^\W\d_]{inner}*(?:['’ʼ\-‐‑]{inner}+)*)
         |(?P<run>\.{{2,}}|[?!]{{2,}}|[-‐‑‒–—―]{{2,}})
-        |(?P<other>[\U0001f1e6-\U0001f1ff]{{2}}|[^\s{nz.INVISIBLE}](?:[{_EXTEND}]|\u200d[^\s])*)
+        |(?P<other>[\U0001f1e6-\U0001f1ff]{{2}}|[^\s{nz.INVISIBLE}{nz.CONTROLS}](?:[{_EXTEND}]|\u200d[^\s{nz.CONTROLS}])*)
         """,
         re.VERBOSE,
     )

@@ -17,6 +17,7 @@ __all__ = [
     "SENTENCE_END",
     "PAUSE_PUNCT",
     "INVISIBLE",
+    "CONTROLS",
     "ABBREVIATIONS",
     "SENTENCE_FINAL_ABBREVIATIONS",
     "SYMBOL_WORDS",
@@ -39,8 +40,17 @@ SENTENCE_END = frozenset(".!?…‼⁇⁈⁉")
 #: Punctuation that the planner turns into pauses (``norm`` values).
 PAUSE_PUNCT = frozenset(".!?…,;:–")
 #: Characters without a glyph that may sit inside words (soft hyphen, zero-width space and
-#: joiners, word joiner, BOM); dropped from ``norm`` and skipped between tokens.
-INVISIBLE = "\u00ad\u200b\u200c\u200d\u2060\ufeff"
+#: joiners, word joiner, BOM, and the bidirectional marks, embeddings and isolates that
+#: copy-pasted right-to-left text brings along); dropped from ``norm`` and skipped between
+#: tokens.
+INVISIBLE = (
+    "\u00ad\u200b\u200c\u200d\u2060\ufeff"
+    "\u200e\u200f\u061c\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069"
+)
+#: C0 and C1 control characters that are not white space (NUL, ESC, …), as a regex class
+#: body: never part of a token, so they separate words and never reach a gloss printed to a
+#: terminal.
+CONTROLS = "\x00-\x08\x0e-\x1b\x7f-\x84\x86-\x9f"
 _INVISIBLE_TABLE = {ord(c): None for c in INVISIBLE}
 _WORD_TABLE = {
     **_INVISIBLE_TABLE,
