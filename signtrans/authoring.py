@@ -13,6 +13,7 @@ contact sheet. The library never prints; the CLI (``signtrans pose``, ``signtran
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -341,37 +342,11 @@ def clip_pose(clip: Clip, skeleton, sites, key: int = 0) -> np.ndarray:
 
 
 def _write_image(frame: np.ndarray, path: str | os.PathLike[str]) -> None:
-    """Write an ``(h, w, 3|4) uint8`` image atomically (OpenImageIO picks the format)."""
-    import tempfile
+    """Write an ``(h, w, 3|4) uint8`` image atomically; the output stage's still writer, so
+    the extension, the folder and a directory in the way are checked as for ``--still``."""
+    from .output import write_still
 
-    import OpenImageIO as oiio
-
-    from .errors import OutputError
-
-    path = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(path))
-    ext = os.path.splitext(path)[1] or ".png"
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=ext, dir=directory)
-        os.close(fd)
-    except OSError as e:
-        raise OutputError(f"{path}: cannot write: {e.strerror or e}") from None
-    h, w, c = frame.shape
-    out = oiio.ImageOutput.create(tmp)
-    if out is None:
-        os.unlink(tmp)
-        raise OutputError(f"{path}: no image writer for {ext!r}")
-    try:
-        ok = out.open(tmp, oiio.ImageSpec(w, h, c, oiio.UINT8)) and out.write_image(
-            np.ascontiguousarray(frame))
-        out.close()
-        if not ok:
-            raise OutputError(f"{path}: {out.geterror() or 'cannot write the image'}")
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; an image is for sharing
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    write_still(frame, path)
 
 
 class _Scene:
@@ -627,6 +602,19 @@ def pose_command(argv: list[str], parser_cls, usage_error, stdout=None) -> int:
     from .pipeline import parse_size
 
     args = _pose_parser(parser_cls).parse_args(argv)
+    if not (math.isfinite(args.time) and args.time >= 0):
+        raise usage_error(f"--time {args.time:g}: milliseconds, 0 or more")
+    if args.output:
+        # The still's options and target before anything is printed: a bad -o must not
+        # come after the XML, as if the command had half worked.
+        from .pipeline import RenderSettings, check_target
+
+        w, h = parse_size(args.size)
+        still = RenderSettings(width=w, height=h, camera=args.camera, framing=args.framing,
+                               azimuth=args.azimuth, elevation=args.elevation,
+                               distance=args.distance)
+        still.validate()
+        check_target(args.output, still, still=True)
     shapes = {}
     for spec in args.handshape:
         hand, _, name = spec.rpartition(":")
@@ -638,7 +626,7 @@ def pose_command(argv: list[str], parser_cls, usage_error, stdout=None) -> int:
             values = [float(v) for v in parts[1:]]
         except ValueError:
             raise usage_error(f"--angles {spec!r}: BONE:FLEX[:SPREAD[:TWIST]] in degrees") from None
-        if not 1 <= len(values) <= 3:
+        if not 1 <= len(values) <= 3 or not all(math.isfinite(v) for v in values):
             raise usage_error(f"--angles {spec!r}: BONE:FLEX[:SPREAD[:TWIST]] in degrees")
         angles.append((parts[0], *(values + [0.0] * (3 - len(values)))))
     places = []
@@ -666,7 +654,7 @@ def pose_command(argv: list[str], parser_cls, usage_error, stdout=None) -> int:
 
 def preview_command(argv: list[str], parser_cls, usage_error, add_translate_options) -> int:
     """``signtrans preview FILE.xml -o clip.gif``: play one sign file on its own."""
-    from .pipeline import RenderSettings, parse_size
+    from .pipeline import RenderSettings, TranslateOptions, check_target, parse_size
 
     p = parser_cls(prog="signtrans preview",
                    description="Play one keyframe file on its own (from rest and back).")
@@ -676,12 +664,19 @@ def preview_command(argv: list[str], parser_cls, usage_error, add_translate_opti
     p.add_argument("-v", "--verbose", action="store_true", help="more detail on stderr")
     add_translate_options(p)
     args = p.parse_args(argv)
+    if args.stream_format is not None and args.output != "-":
+        raise OptionError(f"--stream-format {args.stream_format}: only for '-o -' (stdout); a "
+                          "file's format comes from its extension")
     w, h = parse_size(args.size)
     settings = RenderSettings(width=w, height=h, fps=args.fps, camera=args.camera,
                               azimuth=args.azimuth, elevation=args.elevation,
                               distance=args.distance, framing=args.framing,
                               background=args.background, transparent=args.transparent,
-                              samples=args.samples, shadows=not args.no_shadows)
+                              samples=args.samples, shadows=not args.no_shadows,
+                              stream_format=args.stream_format or "y4m")
+    settings.validate()
+    TranslateOptions(speed=args.speed).validate()
+    check_target(args.output, settings)
     preview_clip(args.file, args.output, lexicon_dir=args.lexicon, model_cfg=args.model,
                  settings=settings, speed=args.speed)
     return 0

@@ -21,6 +21,9 @@ from .pipeline import Pipeline, RenderSettings, TranslateOptions
 
 __all__ = ["Job", "BatchSummary", "collect_jobs", "run_batch"]
 
+#: Output extensions a batch can write (one file per item).
+FORMATS = ("mp4", "webm", "mkv", "mov", "gif")
+
 #: Largest batch input file, read whole: bigger ones are refused with a clear error.
 MAX_BATCH_FILE_BYTES = 64 * 1024 * 1024
 
@@ -50,35 +53,30 @@ def collect_jobs(
 ) -> list[Job]:
     """One job per non-blank line of each file (or per file with ``per_file``)."""
     ext = ext.lower().lstrip(".")
-    if ext not in ("mp4", "webm", "mkv", "mov", "gif"):
+    if ext not in FORMATS:
         raise OptionError(f"--format {ext!r}: choose mp4, webm, mkv, mov or gif")
+    texts = [(name, _read_text_file(name)) for name in files]
+    if not any(text.strip() for _, text in texts):
+        raise TextError(f"{', '.join(files)}: no text to translate (only blank lines)")
     out = Path(out_dir)
+    # The folder is made only once every input has been read: a typo in a file name must not
+    # leave an empty output folder behind.
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"{out_dir}: is a file; the output (-o) of a batch is a folder")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise OutputError(f"{out_dir}: cannot create the output folder ({e.strerror or e})") from None
-    if not os.access(out, os.W_OK):
+    if not os.access(out, os.W_OK | os.X_OK):
         raise OutputError(f"{out_dir}: output folder is not writable")
     jobs: list[Job] = []
-    for name in files:
+    for name, text in texts:
         path = Path(name)
-        try:
-            if path.stat().st_size > MAX_BATCH_FILE_BYTES:
-                raise TextError(f"{name}: larger than {MAX_BATCH_FILE_BYTES // 2**20} MB")
-            data = path.read_bytes()
-        except FileNotFoundError:
-            raise TextError(f"{name}: no such file") from None
-        except IsADirectoryError:
-            raise TextError(f"{name}: is a directory, not a text file") from None
-        except OSError as e:
-            raise TextError(f"{name}: cannot read ({e.strerror or e})") from None
-        try:
-            text = data.decode("utf-8-sig")
-        except UnicodeDecodeError as e:
-            raise TextError(f"{name}: not UTF-8 text (byte {e.start})") from None
         stem = path.stem or "text"
         sub_ext = f".{subtitles}" if subtitles else None
         if per_file:
+            if not text.strip():
+                continue
             target = out / f"{stem}.{ext}"
             jobs.append(Job(name, text, str(target),
                             str(target.with_suffix(sub_ext)) if sub_ext else None))
@@ -90,6 +88,24 @@ def collect_jobs(
             jobs.append(Job(f"{name}:{lineno}", line, str(target),
                             str(target.with_suffix(sub_ext)) if sub_ext else None))
     return jobs
+
+
+def _read_text_file(name: str) -> str:
+    path = Path(name)
+    try:
+        if path.stat().st_size > MAX_BATCH_FILE_BYTES:
+            raise TextError(f"{name}: larger than {MAX_BATCH_FILE_BYTES // 2**20} MB")
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise TextError(f"{name}: no such file") from None
+    except IsADirectoryError:
+        raise TextError(f"{name}: is a directory, not a text file") from None
+    except OSError as e:
+        raise TextError(f"{name}: cannot read ({e.strerror or e})") from None
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        raise TextError(f"{name}: not UTF-8 text (byte {e.start})") from None
 
 
 # -- the worker side ------------------------------------------------------------------------
@@ -110,9 +126,10 @@ def _run_job(job: Job) -> dict:
               "error": None}
     try:
         assert _worker_pipeline is not None and _worker_settings is not None
+        from .pipeline import require_signable
+
         items = _worker_pipeline.plan(job.text)
-        if not any(i.kind not in ("dropped", "skipped", "pause") for i in items):
-            raise TextError("nothing to sign in the text")
+        require_signable(items)
         timeline = _worker_pipeline.timeline(items)
         if job.subtitles:
             from .pipeline import write_subtitles

@@ -14,7 +14,7 @@ import sys
 import time
 
 from . import __version__
-from .errors import OptionError, SigntransError, TextError
+from .errors import OptionError, OutputError, SigntransError, TextError
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 COMMANDS = ("batch", "lexicon", "pose", "preview")
@@ -82,8 +82,8 @@ def _add_translate_options(p: argparse.ArgumentParser) -> None:
                    help="transparent background (PNG/TIFF/EXR sequences, WebM, MOV)")
     r.add_argument("--samples", type=int, default=4, help="anti-aliasing samples: 0, 2, 4 (default) or 8")
     r.add_argument("--no-shadows", action="store_true", help="switch the soft hand shadows off")
-    r.add_argument("--stream-format", choices=("y4m", "matroska"), default="y4m",
-                   help="format of '-o -' (default y4m)")
+    r.add_argument("--stream-format", choices=("y4m", "matroska"),
+                   help="format of '-o -' (default y4m; matroska keeps transparency)")
 
 
 def _add_common(p: argparse.ArgumentParser) -> None:
@@ -198,15 +198,18 @@ def _read_text(args) -> str:
         raise TextError(f"stdin: not UTF-8 text (byte {e.start})") from None
 
 
-def _settings(args):
+def _settings(args, output: str | None = None):
     from .pipeline import RenderSettings, parse_size
 
+    if args.stream_format is not None and output != "-":
+        raise OptionError(f"--stream-format {args.stream_format}: only for '-o -' (stdout); a "
+                          "file's format comes from its extension")
     width, height = parse_size(args.size)
     s = RenderSettings(
         width=width, height=height, fps=args.fps, camera=args.camera, azimuth=args.azimuth,
         elevation=args.elevation, distance=args.distance, framing=args.framing,
         background=args.background, transparent=args.transparent, samples=args.samples,
-        shadows=not args.no_shadows, stream_format=args.stream_format,
+        shadows=not args.no_shadows, stream_format=args.stream_format or "y4m",
     )
     s.validate()
     return s
@@ -235,13 +238,36 @@ def _log(args, message: str) -> None:
 # -- commands ---------------------------------------------------------------------------------
 def _cmd_translate(argv: list[str]) -> int:
     args = _main_parser().parse_args(argv)
-    if not (args.gloss or args.json) and not args.output:
+    printing = args.gloss or args.json
+    if not printing and not args.output:
         raise UsageError("-o/--output is required (or use --gloss / --json to print the plan)")
-    settings = _settings(args) if not (args.gloss or args.json) else None
+    settings = None
+    if not printing:
+        from .pipeline import check_side_output, check_subtitles_path, check_target
+
+        # Every option and target is checked before the text is read or anything rendered,
+        # so a mistake costs nothing and leaves no partial outputs.
+        settings = _settings(args, args.output)
+        check_target(args.output, settings, still=args.still is not None)
+        if args.subtitles:
+            check_subtitles_path(args.subtitles)
+        if args.export_xaf:
+            check_side_output(args.export_xaf, "--export-xaf")
+    elif args.still is not None or args.subtitles or args.export_xaf:
+        raise UsageError("--still, --subtitles and --export-xaf need a render (-o), not "
+                         "--gloss / --json")
     text = _read_text(args)
+    if not text.strip():
+        raise TextError("nothing to sign: the text is empty")
     pipe = _pipeline(args)
-    if args.gloss or args.json:
+    if printing:
+        if sys.stdout is None:
+            raise OutputError("standard output is closed; nowhere to print the plan")
         items = pipe.plan(text)
+        if not items:  # a plan of skipped items is still worth printing; an empty one is not
+            from .pipeline import require_signable
+
+            require_signable(items)
         if args.json:
             doc = {"text": text, "mode": args.mode, "plan": [i.to_json() for i in items]}
             if any(i.kind not in ("dropped", "skipped", "pause") for i in items):
@@ -259,11 +285,20 @@ def _cmd_translate(argv: list[str]) -> int:
 
             print(format_gloss(items))
         return EXIT_OK
+    from .pipeline import require_signable
+
     t0 = time.monotonic()
     with pipe:
         items = pipe.plan(text)
-        _require_signable(items)
+        require_signable(items)
         timeline = pipe.timeline(items)
+        if args.still is not None:
+            pipe.render_still(timeline, args.still, args.output, settings)
+            result = None
+        else:
+            bar = ProgressBar("frames", enabled=not args.quiet and args.output != "-")
+            result = pipe.render_timeline(timeline, args.output, settings, progress=bar)
+        # Side outputs only after the main one is complete: a failed render leaves none.
         if args.subtitles:
             from .pipeline import write_subtitles
 
@@ -272,23 +307,12 @@ def _cmd_translate(argv: list[str]) -> int:
             from .motion import export_xaf
 
             export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps)
-        if args.still is not None:
-            pipe.render_still(timeline, args.still, args.output, settings)
-            _log(args, f"wrote {args.output}")
-            return EXIT_OK
-        stdout = sys.stdout.buffer if args.output == "-" else None
-        bar = ProgressBar("frames", enabled=not args.quiet and args.output != "-")
-        result = pipe.render_timeline(timeline, args.output, settings, progress=bar, stdout=stdout)
-    _log(args, f"wrote {result.output}: {result.frames} frames, {result.duration:.2f} s of signing "
-               f"in {time.monotonic() - t0:.2f} s")
+    if result is None:
+        _log(args, f"wrote {args.output}")
+    else:
+        _log(args, f"wrote {result.output}: {result.frames} frames, {result.duration:.2f} s of "
+                   f"signing in {time.monotonic() - t0:.2f} s")
     return EXIT_OK
-
-
-def _require_signable(items) -> None:
-    if not any(i.kind not in ("dropped", "skipped", "pause") for i in items):
-        skipped = [i.note or i.surface for i in items if i.kind == "skipped"]
-        why = f" (skipped: {'; '.join(skipped)})" if skipped else ""
-        raise TextError(f"nothing to sign in the text{why}")
 
 
 def _cmd_batch(argv: list[str]) -> int:
@@ -296,9 +320,14 @@ def _cmd_batch(argv: list[str]) -> int:
     if args.jobs < 1 or args.jobs > 64:
         raise OptionError(f"-j {args.jobs}: must be between 1 and 64")
     from . import batch
+    from .pipeline import check_target
 
     settings = _settings(args)
     options = _options(args)
+    # The format's limits (transparency) once for the whole batch, not once per failed item.
+    fmt = args.format.lower().lstrip(".")
+    if fmt in batch.FORMATS:
+        check_target(os.path.join(args.output, f"*.{fmt}"), settings, folders=False)
     jobs = batch.collect_jobs(args.files, args.output, per_file=args.per_file, ext=args.format,
                               subtitles=args.subtitles)
     bar = ProgressBar("items", enabled=not args.quiet)
@@ -338,6 +367,9 @@ def _cmd_lexicon(argv: list[str]) -> int:
             raise UsageError(f"--top {args.top}: must be 0 or more")
         lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
         report = coverage(args.file, lexicon=lex, mode=args.mode)
+        if report.words == 0:
+            # Shares of nothing are no report; most likely the wrong file.
+            raise TextError(f"{args.file}: no words to measure (the file is empty or blank)")
         if args.json:
             print(json.dumps(report.to_json(top=args.top), ensure_ascii=False, indent=2))
         else:
@@ -345,7 +377,9 @@ def _cmd_lexicon(argv: list[str]) -> int:
         return EXIT_OK
     if args.action == "sheet":
         from .authoring import contact_sheet
+        from .pipeline import RenderSettings, check_target
 
+        check_target(args.output, RenderSettings(), still=True)
         lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
         contact_sheet(lex, args.output, model_cfg=args.model, only=args.only)
         return EXIT_OK
@@ -364,6 +398,26 @@ def _cmd_preview(argv: list[str]) -> int:
     return preview_command(argv, _Parser, UsageError, _add_translate_options)
 
 
+def _stdout_name() -> str:
+    return "standard output"
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so the interpreter's final flush of what could not be
+    written does not print a second error."""
+    try:
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - lives until the process exits
+    except OSError:
+        pass
+
+
+def _flush_stdout() -> None:
+    # Printed text sits in a buffer until exit; flush it here so that a failure (a full disk,
+    # a closed pipe) is reported like any other instead of by the interpreter at exit.
+    if sys.stdout is not None:
+        sys.stdout.flush()
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``signtrans`` console script; returns the exit code."""
     argv = sys.argv[1:] if argv is None else list(argv)
@@ -372,10 +426,13 @@ def main(argv: list[str] | None = None) -> int:
         if argv and argv[0] in COMMANDS:
             handler = {"batch": _cmd_batch, "lexicon": _cmd_lexicon, "pose": _cmd_pose,
                        "preview": _cmd_preview}[argv[0]]
-            return handler(argv[1:])
-        if argv and argv[0] == "--":
-            argv = argv[1:]
-        return _cmd_translate(argv)
+            code = handler(argv[1:])
+        else:
+            if argv and argv[0] == "--":
+                argv = argv[1:]
+            code = _cmd_translate(argv)
+        _flush_stdout()
+        return code
     except UsageError as e:
         print(f"Error: {e}", file=sys.stderr)
         return EXIT_USAGE
@@ -387,15 +444,23 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_FAILED
     except BrokenPipeError:
         # The reader of our stdout (a player, head, …) went away: nothing more to say.
-        try:
-            sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - silence the interpreter's flush
-        except OSError:
-            pass
+        _silence_stdout()
         print("Error: output pipe closed by the reader", file=sys.stderr)
         return EXIT_FAILED
     except KeyboardInterrupt:
         print("Error: interrupted", file=sys.stderr)
         return 130
+    except OSError as e:
+        # An I/O failure the library did not wrap (a full disk under stdout, a device error):
+        # bad circumstances rather than a bug, so say what failed without a traceback.
+        if verbose:
+            import traceback
+
+            traceback.print_exc()
+        where = e.filename if e.filename is not None else _stdout_name()
+        _silence_stdout()
+        print(f"Error: {where}: {e.strerror or e}", file=sys.stderr)
+        return EXIT_FAILED
     except SystemExit as e:  # argparse --help / --version
         return int(e.code or 0) if not isinstance(e.code, str) else EXIT_USAGE
     except Exception as e:  # a bug: say so plainly, show the traceback only with -v

@@ -13,13 +13,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .errors import OptionError
+from .errors import OptionError, OutputError, TextError
 
 if TYPE_CHECKING:
     from .character.model import CoreModel
     from .lexicon.plan import PlanItem
 
 __all__ = ["RenderSettings", "TranslateOptions", "RenderResult", "Pipeline", "parse_size",
+           "check_target", "check_side_output", "check_subtitles_path", "stdout_stream",
+           "require_signable", "write_subtitles",
            "MODES", "SPELLINGS"]
 
 MODES = ("simplified", "signed")
@@ -62,10 +64,151 @@ class RenderSettings:
     stream_format: str = "y4m"
 
     def validate(self) -> None:
+        """Check every setting now, before any work: a bad camera or colour found only when
+        the renderer is made would come after side outputs (subtitles, xaf) were written."""
+        import math
+
+        from .render.camera import FRAMINGS, PRESETS, Camera
+        from .render.renderer import parse_background
+
         if not (1 <= self.fps <= 240):
             raise OptionError(f"--fps {self.fps:g}: must be between 1 and 240")
         if self.samples not in (0, 1, 2, 4, 8):
             raise OptionError(f"--samples {self.samples}: must be 0, 1, 2, 4 or 8")
+        key = (self.camera or "front").strip().lower().replace("_", "-").replace(" ", "-")
+        if key not in PRESETS:
+            raise OptionError(f"--camera {self.camera!r}: choose one of {', '.join(PRESETS)}")
+        if self.framing is not None and self.framing not in FRAMINGS:
+            raise OptionError(f"--framing {self.framing!r}: choose one of {', '.join(FRAMINGS)}")
+        for name, value in (("azimuth", self.azimuth), ("elevation", self.elevation),
+                            ("distance", self.distance)):
+            if value is not None and not math.isfinite(value):
+                raise OptionError(f"--{name} {value:g}: must be a finite number")
+        # The camera's own rules for angles and distance, on a stand-in target.
+        Camera.orbit(
+            (0.0, 0.0, 0.0),
+            1.0 if self.distance is None else self.distance,
+            PRESETS[key][0] if self.azimuth is None else self.azimuth,
+            PRESETS[key][1] if self.elevation is None else self.elevation,
+        )
+        try:
+            parse_background(self.background)
+        except OptionError:
+            raise OptionError(f"--background {self.background!r}: use a colour like "
+                              "'#d9dde3' (#rrggbb or #rgb)") from None
+        if self.stream_format not in ("y4m", "matroska"):
+            raise OptionError(f"--stream-format {self.stream_format!r}: choose y4m or matroska")
+
+
+def stdout_stream(stdout=None):
+    """The binary stream that ``-o -`` writes to: ``stdout`` or this process's standard output.
+
+    Raises:
+        OutputError: standard output is closed, or is a terminal (binary video would only
+            garble it).
+    """
+    import sys
+
+    stream = stdout
+    if stream is None:
+        if sys.stdout is None:
+            raise OutputError("-: standard output is closed")
+        stream = getattr(sys.stdout, "buffer", None)
+        if stream is None:
+            raise OutputError("-: standard output cannot take binary data")
+    isatty = getattr(stream, "isatty", None)
+    try:
+        tty = bool(isatty()) if isatty else False
+    except (OSError, ValueError):  # closed under us
+        raise OutputError("-: standard output is closed") from None
+    if tty:
+        raise OutputError("-: refusing to write video to a terminal; pipe it into a player "
+                          "(-o - | mpv -) or give a file name")
+    return stream
+
+
+def check_target(
+    target: str | os.PathLike[str], settings: RenderSettings, *, still: bool = False,
+    stdout=None, folders: bool = True,
+) -> None:
+    """Refuse, before any work is done, an output that cannot be written as asked: an unknown
+    extension, transparency in a format without alpha, a missing or unwritable folder, a
+    terminal as the stream. The sinks check the same when they open; checking first means a
+    bad ``-o`` costs no rendering and leaves no side outputs behind. ``folders=False`` checks
+    only the format (for targets whose folder is yet to be made).
+
+    Raises:
+        OutputError: naming the target.
+    """
+    from .output import output_kind
+    from .output.images import IMAGE_EXTENSIONS, sequence_paths
+    from .output.sink import check_writable_dir
+    from .output.video import VIDEO_FORMATS
+
+    text = os.fspath(target)
+    path = Path(text)
+    parent = path.parent if str(path.parent) else Path(".")
+    if still:
+        ext = path.suffix.lower()
+        if text == "-" or ext not in IMAGE_EXTENSIONS:
+            raise OutputError(f"{text}: one picture needs an image file name ending in "
+                              + ", ".join(IMAGE_EXTENSIONS))
+        if settings.transparent and not IMAGE_EXTENSIONS[ext]:
+            raise OutputError(f"{text}: {ext} cannot carry a transparent background; use "
+                              ".png, .tif or .exr")
+        if path.is_dir():
+            raise OutputError(f"{text}: is a directory; give an image file name")
+        if folders:
+            check_writable_dir(parent, text)
+        return
+    kind = output_kind(text)
+    if kind == "stream":
+        if settings.transparent and settings.stream_format == "y4m":
+            raise OutputError("-: y4m has no alpha channel; use --stream-format matroska for a "
+                              "transparent background")
+        stdout_stream(stdout)
+        return
+    if kind == "video":
+        ext = path.suffix.lower()
+        if settings.transparent and VIDEO_FORMATS[ext].alpha_codec is None:
+            raise OutputError(f"{text}: {ext} cannot carry a transparent background; use "
+                              ".webm or .mov (or a .png sequence)")
+        if folders:
+            check_writable_dir(parent, text)
+        return
+    if kind == "gif":
+        if folders:
+            check_writable_dir(parent, text)
+        return
+    directory, pattern, ext = sequence_paths(text)
+    if ext not in IMAGE_EXTENSIONS:
+        raise OutputError(f"{text}: unknown image extension {ext or '(none)'!r}; use "
+                          + ", ".join(IMAGE_EXTENSIONS))
+    if settings.transparent and not IMAGE_EXTENSIONS[ext]:
+        raise OutputError(f"{text}: JPEG has no alpha channel; use .png, .tif or .exr for a "
+                          "transparent background")
+    try:
+        pattern % 0
+    except (TypeError, ValueError):
+        raise OutputError(f"{text}: the file name may hold no '%' besides the frame number "
+                          "(write a literal % as %%)") from None
+    if not folders:
+        return
+    if text.endswith(("/", os.sep)) and not directory.exists():
+        check_writable_dir(directory.parent if str(directory.parent) else Path("."), text)
+    else:
+        check_writable_dir(directory, text)
+
+
+def check_side_output(path: str | os.PathLike[str], option: str) -> None:
+    """OutputError unless ``path`` (a subtitle or animation file) can be created."""
+    from .output.sink import check_writable_dir
+
+    text = os.fspath(path)
+    p = Path(text)
+    if p.is_dir():
+        raise OutputError(f"{text}: {option} names a directory; give a file name")
+    check_writable_dir(p.parent if str(p.parent) else Path("."), text)
 
 
 @dataclass
@@ -226,6 +369,8 @@ class Pipeline:
         from .output import open_sink
 
         settings.validate()
+        if os.fspath(target) == "-":
+            stdout = stdout_stream(stdout)
         renderer = self.renderer(settings)
         poses = timeline.sample(settings.fps)
         n = len(poses)
@@ -300,6 +445,30 @@ class Pipeline:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+#: Plan item kinds that produce no signing.
+_UNSIGNED = ("dropped", "skipped", "pause")
+
+
+def require_signable(items: Iterable[PlanItem]) -> None:
+    """TextError unless the plan signs something; the message says what was skipped and why
+    (an emoji, a script without letters to fingerspell) or that the text was empty."""
+    items = list(items)
+    if any(i.kind not in _UNSIGNED for i in items):
+        return
+    if not items:
+        raise TextError("nothing to sign: the text holds only invisible or control characters")
+    skipped = [i.note or i.surface for i in items if i.kind == "skipped"]
+    why = f" (skipped: {'; '.join(skipped[:5])}{' …' if len(skipped) > 5 else ''})" if skipped else ""
+    raise TextError(f"nothing to sign in the text{why}")
+
+
+def check_subtitles_path(path: str | os.PathLike[str]) -> None:
+    """OptionError unless ``path`` ends in .srt or .vtt; OutputError if it cannot be created."""
+    if Path(path).suffix.lower() not in (".srt", ".vtt"):
+        raise OptionError(f"--subtitles {os.fspath(path)!r}: use a .srt or .vtt file name")
+    check_side_output(path, "--subtitles")
 
 
 def write_subtitles(timeline, path: str | os.PathLike[str]) -> None:

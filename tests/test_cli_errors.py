@@ -1,0 +1,275 @@
+"""Bad input from a hostile user, in-process: every mistake is one ``Error:`` line with the right
+exit code (1 bad input, 2 usage), checked before any work, and leaves no output behind."""
+
+from __future__ import annotations
+
+import errno
+import io
+import sys
+
+import pytest
+
+from signtrans import cli
+from signtrans.errors import OutputError
+
+SMALL = ["--size", "64x36", "--fps", "5", "--samples", "0", "--no-shadows"]
+
+
+def run(capsys, *argv):
+    code = cli.main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def one_error(err: str) -> str:
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1, err
+    assert lines[0].startswith("Error: "), err
+    assert "Traceback" not in err and "internal error" not in err, err
+    return lines[0]
+
+
+class _Terminal(io.TextIOWrapper):
+    """A text stdout whose binary buffer says it is a terminal."""
+
+    def __init__(self):
+        class Tty(io.BytesIO):
+            def isatty(self):
+                return True
+
+        super().__init__(Tty(), encoding="utf-8")
+
+    def isatty(self):
+        return True
+
+
+# -- options are checked before anything is read, rendered or written ------------------------
+@pytest.mark.parametrize(("option", "named"), [
+    (["--camera", "nonsense"], "--camera 'nonsense'"),
+    (["--framing", "x"], "--framing 'x'"),
+    (["--background", "notacolour"], "--background 'notacolour'"),
+    (["--azimuth", "nan"], "--azimuth nan"),
+    (["--elevation", "inf"], "--elevation inf"),
+    (["--elevation", "95"], "elevation 95"),
+    (["--distance", "0"], "distance 0"),
+    (["--stream-format", "matroska"], "--stream-format matroska"),
+    (["--subtitles", "x.txt"], "x.txt"),
+])
+def test_bad_option_is_a_usage_error_and_writes_nothing(capsys, tmp_path, option, named):
+    srt, xaf, video = tmp_path / "a.srt", tmp_path / "a.xaf", tmp_path / "a.mp4"
+    argv = ["Ahoj", "-o", str(video), *SMALL, "--subtitles", str(srt), "--export-xaf", str(xaf)]
+    code, out, err = run(capsys, *argv, *option)
+    assert code == 2, err
+    assert named in one_error(err)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(("target", "still", "named"), [
+    ("a.mp4", False, ".mp4 cannot carry"),
+    ("frames/%04d.jpg", False, "JPEG has no alpha"),
+    ("a.jpg", True, ".jpg cannot carry"),
+    ("-", False, "y4m has no alpha"),
+])
+def test_transparency_where_the_format_has_none_is_refused_up_front(
+        capsys, tmp_path, monkeypatch, target, still, named):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "frames").mkdir()
+    argv = ["Ahoj", "-o", target, *SMALL, "--transparent"] + (["--still", "0.1"] if still else [])
+    code, out, err = run(capsys, *argv)
+    assert code == 1
+    assert named in one_error(err)
+    assert out == ""
+    assert list((tmp_path / "frames").iterdir()) == []
+
+
+@pytest.mark.parametrize(("target", "named"), [
+    ("frames/%n%04d.png", "no '%' besides the frame number"),
+    ("nodir/%04d.png", "does not exist"),
+    ("a.avi", "unknown output extension"),
+    ("noext", "unknown output extension"),
+])
+def test_bad_targets_fail_before_rendering(capsys, tmp_path, monkeypatch, target, named):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "frames").mkdir()
+    code, out, err = run(capsys, "Ahoj", "-o", target, *SMALL)
+    assert code == 1
+    line = one_error(err)
+    assert target in line and named in line
+
+
+@pytest.mark.parametrize("target", ["a.mp4", "a.gif", "-", "adir"])
+def test_still_needs_an_image_file_name(capsys, tmp_path, monkeypatch, target):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "adir").mkdir()
+    code, out, err = run(capsys, "Ahoj", "-o", target, "--still", "0.1", *SMALL)
+    assert code == 1
+    assert "image file name" in one_error(err)
+    assert out == ""
+
+
+def test_side_output_into_a_missing_folder_fails_first(capsys, tmp_path):
+    video = tmp_path / "a.mp4"
+    code, out, err = run(capsys, "Ahoj", "-o", str(video), *SMALL,
+                         "--export-xaf", str(tmp_path / "nodir" / "a.xaf"))
+    assert code == 1
+    assert "nodir" in one_error(err)
+    assert not video.exists()
+
+
+def test_print_only_commands_refuse_render_options(capsys):
+    code, out, err = run(capsys, "--gloss", "Ahoj", "--still", "1")
+    assert code == 2
+    one_error(err)
+
+
+# -- text ---------------------------------------------------------------------------------------
+@pytest.mark.parametrize("text", ["", "   \n\t", "\u200f\u200e"])
+def test_empty_or_invisible_text_is_bad_input_even_for_gloss(capsys, text):
+    code, out, err = run(capsys, "--gloss", "--", text)
+    assert code == 1
+    assert "nothing to sign" in one_error(err)
+
+
+def test_gloss_never_prints_control_characters(capsys):
+    code, out, err = run(capsys, "--gloss", "ahoj\x1b[31m dům\x07 \u202eden")
+    assert code == 0, err
+    assert "\x1b" not in out and "\x07" not in out and "\u202e" not in out
+    assert out.split()[0] == "AHOJ"
+
+
+# -- stdout ---------------------------------------------------------------------------------
+def test_video_to_a_terminal_is_refused(capsys, monkeypatch):
+    monkeypatch.setattr(sys, "stdout", _Terminal())
+    code = cli.main(["Ahoj", "-o", "-", *SMALL])
+    err = capsys.readouterr().err
+    assert code == 1
+    assert "refusing to write video to a terminal" in one_error(err)
+    assert sys.stdout.buffer.getvalue() == b""
+
+
+@pytest.mark.parametrize("argv", [["Ahoj", "-o", "-", *SMALL], ["--gloss", "Ahoj"]])
+def test_closed_stdout_is_one_error_line(capsys, monkeypatch, argv):
+    monkeypatch.setattr(sys, "stdout", None)
+    code = cli.main(argv)
+    err = capsys.readouterr().err
+    assert code == 1
+    assert "standard output is closed" in one_error(err)
+
+
+def test_full_disk_under_stdout_is_one_error_line(capsys, monkeypatch):
+    class Full(io.StringIO):
+        def flush(self):
+            raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(sys, "stdout", Full())
+    code = cli.main(["--gloss", "Ahoj"])
+    monkeypatch.undo()
+    err = capsys.readouterr().err
+    assert code == 1
+    assert "No space left on device" in one_error(err)
+
+
+# -- a failing run leaves what was there ------------------------------------------------------
+def test_failed_run_keeps_the_old_file_and_writes_no_side_outputs(capsys, tmp_path, monkeypatch):
+    video = tmp_path / "a.mp4"
+    video.write_bytes(b"an earlier, good video")
+
+    def fail(self, *args, **kwargs):
+        raise OutputError(f"{video}: encoding failed (disk on fire)")
+
+    monkeypatch.setattr("signtrans.pipeline.Pipeline.render_timeline", fail)
+    code, out, err = run(capsys, "Ahoj", "-o", str(video), *SMALL,
+                         "--subtitles", str(tmp_path / "a.srt"),
+                         "--export-xaf", str(tmp_path / "a.xaf"))
+    assert code == 1
+    assert "disk on fire" in one_error(err)
+    assert video.read_bytes() == b"an earlier, good video"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.mp4"]
+
+
+# -- batch ------------------------------------------------------------------------------------
+def test_batch_with_a_missing_input_creates_no_output_folder(capsys, tmp_path):
+    out_dir = tmp_path / "out"
+    code, out, err = run(capsys, "batch", str(tmp_path / "none.txt"), "-o", str(out_dir), *SMALL)
+    assert code == 1
+    assert "no such file" in one_error(err)
+    assert not out_dir.exists()
+
+
+def test_batch_of_blank_files_is_bad_input(capsys, tmp_path):
+    (tmp_path / "blank.txt").write_text("\n  \n", encoding="utf-8")
+    out_dir = tmp_path / "out"
+    code, out, err = run(capsys, "batch", str(tmp_path / "blank.txt"), "-o", str(out_dir), *SMALL)
+    assert code == 1
+    assert "no text to translate" in one_error(err)
+    assert not out_dir.exists()
+
+
+def test_batch_output_that_is_a_file(capsys, tmp_path):
+    (tmp_path / "t.txt").write_text("Ahoj\n", encoding="utf-8")
+    (tmp_path / "out").write_text("mine", encoding="utf-8")
+    code, out, err = run(capsys, "batch", str(tmp_path / "t.txt"), "-o", str(tmp_path / "out"),
+                         *SMALL)
+    assert code == 1
+    assert "is a file" in one_error(err)
+    assert (tmp_path / "out").read_text(encoding="utf-8") == "mine"
+
+
+def test_batch_transparency_in_mp4_is_one_error_not_one_per_item(capsys, tmp_path):
+    (tmp_path / "t.txt").write_text("Ahoj\nDobrý den\n", encoding="utf-8")
+    out_dir = tmp_path / "out"
+    code, out, err = run(capsys, "batch", str(tmp_path / "t.txt"), "-o", str(out_dir), *SMALL,
+                         "--transparent")
+    assert code == 1
+    assert ".mp4 cannot carry a transparent background" in one_error(err)
+    assert not out_dir.exists()
+
+
+def test_batch_refuses_stream_format(capsys, tmp_path):
+    (tmp_path / "t.txt").write_text("Ahoj\n", encoding="utf-8")
+    code, out, err = run(capsys, "batch", str(tmp_path / "t.txt"), "-o", str(tmp_path / "o"),
+                         "--stream-format", "y4m")
+    assert code == 2
+    one_error(err)
+
+
+# -- lexicon, pose, preview -----------------------------------------------------------------------
+def test_coverage_of_an_empty_file_is_bad_input(capsys, tmp_path):
+    (tmp_path / "empty.txt").write_text("", encoding="utf-8")
+    code, out, err = run(capsys, "lexicon", "coverage", str(tmp_path / "empty.txt"))
+    assert code == 1
+    assert "no words" in one_error(err)
+
+
+@pytest.mark.parametrize("argv", [
+    ["--angles", "PUKazovacekA:nan"],
+    ["--angles", "PUKazovacekA:inf:0"],
+    ["--time", "-5"],
+    ["--time", "nan"],
+    ["--handshape", "B", "-o", "x.png", "--camera", "bad"],
+])
+def test_pose_bad_numbers_are_usage_errors(capsys, argv):
+    code, out, err = run(capsys, "pose", *argv)
+    assert code == 2, err
+    one_error(err)
+    assert out == ""
+
+
+@pytest.mark.parametrize("target", ["x.mp4", "adir"])
+def test_pose_still_target_is_checked_before_the_xml_is_printed(capsys, tmp_path, monkeypatch,
+                                                                target):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "adir").mkdir()
+    code, out, err = run(capsys, "pose", "--handshape", "B", "-o", target, "--size", "64x36")
+    assert code == 1
+    assert target in one_error(err)
+    assert out == ""
+
+
+def test_preview_refuses_stream_format_for_a_file(capsys, tmp_path):
+    clip = tmp_path / "X.xml"
+    clip.write_text('<keyframes><keyframe time="300"/></keyframes>', encoding="utf-8")
+    code, out, err = run(capsys, "preview", str(clip), "-o", str(tmp_path / "p.gif"),
+                         "--stream-format", "y4m")
+    assert code == 2
+    one_error(err)
