@@ -346,6 +346,16 @@ def test_10k_random_unicode_strings(lex, text):
 
 _STREAM_10MB = """
 import resource, sys
+def peak_rss():
+    # VmHWM is this process's own high-water mark; ru_maxrss on Linux carries the peak of the
+    # parent that forked us (pytest, hundreds of MB) across exec, so it cannot tell.
+    try:
+        for line in open("/proc/self/status"):
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1])
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 from signtrans.lexicon import Lexicon, Planner
 from signtrans.text.conllu import read_conllu
 try:
@@ -359,9 +369,9 @@ def chunks():  # the text as a stream of pieces, never one 10 MB string
         yield sample
 planner = Planner(Lexicon.load(sys.argv[2]), analyzer=tokenize)
 list(planner.plan(sample[:2000]))
-before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+before = peak_rss()
 n = sum(1 for _ in planner.plan_tokens(tokenize(chunks())))
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+peak = peak_rss()
 print(repeats * len(sample.encode()), n, before * 1024, peak * 1024)
 """
 
