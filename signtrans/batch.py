@@ -59,16 +59,6 @@ def collect_jobs(
     if not any(text.strip() for _, text in texts):
         raise TextError(f"{', '.join(files)}: no text to translate (only blank lines)")
     out = Path(out_dir)
-    # The folder is made only once every input has been read: a typo in a file name must not
-    # leave an empty output folder behind.
-    if out.exists() and not out.is_dir():
-        raise OutputError(f"{out_dir}: is a file; the output (-o) of a batch is a folder")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise OutputError(f"{out_dir}: cannot create the output folder ({e.strerror or e})") from None
-    if not os.access(out, os.W_OK | os.X_OK):
-        raise OutputError(f"{out_dir}: output folder is not writable")
     jobs: list[Job] = []
     for name, text in texts:
         path = Path(name)
@@ -87,6 +77,24 @@ def collect_jobs(
             target = out / f"{stem}-{lineno:04d}.{ext}"
             jobs.append(Job(f"{name}:{lineno}", line, str(target),
                             str(target.with_suffix(sub_ext)) if sub_ext else None))
+    # Outputs are named by the input's stem: a/t.txt and b/t.txt (or one file given twice)
+    # would write one video over the other, and a rerun would skip the loser as done.
+    seen: dict[str, str] = {}
+    for job in jobs:
+        if job.output in seen:
+            raise OptionError(f"{job.input}: its output {job.output} is also that of "
+                              f"{seen[job.output]}; give input files different names, each once")
+        seen[job.output] = job.input
+    # The folder is made only once every input has been read and named: a typo in a file
+    # name or a clash of names must not leave an empty output folder behind.
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"{out_dir}: is a file; the output (-o) of a batch is a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"{out_dir}: cannot create the output folder ({e.strerror or e})") from None
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise OutputError(f"{out_dir}: output folder is not writable")
     return jobs
 
 

@@ -259,6 +259,10 @@ class Pipeline:
 
         self.options = options or TranslateOptions()
         self.options.validate()
+        # An empty path (an unset shell variable) must not quietly mean the bundled data.
+        for option, value in (("--lexicon", lexicon_dir), ("--model", model_cfg)):
+            if value is not None and not os.fspath(value).strip():
+                raise OptionError(f"{option} '': an empty path")
         self.lexicon_dir = Path(lexicon_dir) if lexicon_dir else paths.default_lexicon_dir()
         self.model_cfg = Path(model_cfg) if model_cfg else paths.default_model_cfg()
         self._lexicon = None

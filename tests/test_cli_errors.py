@@ -273,3 +273,24 @@ def test_preview_refuses_stream_format_for_a_file(capsys, tmp_path):
                          "--stream-format", "y4m")
     assert code == 2
     one_error(err)
+
+
+@pytest.mark.parametrize("same_file", [False, True])
+def test_batch_inputs_whose_outputs_clash_are_refused(capsys, tmp_path, same_file):
+    for d in ("a", "b"):
+        (tmp_path / d).mkdir()
+        (tmp_path / d / "t.txt").write_text("Ahoj\n", encoding="utf-8")
+    second = tmp_path / ("a" if same_file else "b") / "t.txt"
+    out_dir = tmp_path / "out"
+    code, out, err = run(capsys, "batch", str(tmp_path / "a" / "t.txt"), str(second),
+                         "-o", str(out_dir), "--per-file", *SMALL)
+    assert code == 2
+    assert "is also that of" in one_error(err)
+    assert not out_dir.exists()
+
+
+@pytest.mark.parametrize("option", ["--lexicon", "--model"])
+def test_empty_data_path_is_not_the_bundled_one(capsys, option):
+    code, out, err = run(capsys, "--gloss", "Ahoj", option, "")
+    assert code == 2
+    assert f"{option} ''" in one_error(err)
