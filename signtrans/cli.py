@@ -418,9 +418,49 @@ def _flush_stdout() -> None:
         sys.stdout.flush()
 
 
+class _Terminated(BaseException):
+    """SIGTERM or SIGHUP arrived; raised in the main thread so that open outputs are aborted
+    (their temporary files removed) exactly as on Ctrl-C."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _raise_terminated(signum, frame):
+    raise _Terminated(signum)
+
+
+def _catch_termination() -> dict:
+    """Route SIGTERM/SIGHUP to :class:`_Terminated`; returns the handlers to restore."""
+    import signal
+
+    previous = {}
+    for name in ("SIGTERM", "SIGHUP"):
+        signum = getattr(signal, name, None)
+        if signum is None:
+            continue
+        try:
+            previous[signum] = signal.signal(signum, _raise_terminated)
+        except (ValueError, OSError):  # not the main thread, or not allowed here
+            pass
+    return previous
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``signtrans`` console script; returns the exit code."""
     argv = sys.argv[1:] if argv is None else list(argv)
+    previous = _catch_termination()
+    try:
+        return _main(argv)
+    finally:
+        import signal
+
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+
+
+def _main(argv: list[str]) -> int:
     verbose = "-v" in argv or "--verbose" in argv
     try:
         if argv and argv[0] in COMMANDS:
@@ -450,6 +490,11 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("Error: interrupted", file=sys.stderr)
         return 130
+    except _Terminated as e:
+        import signal
+
+        print(f"Error: stopped by {signal.Signals(e.signum).name}", file=sys.stderr)
+        return 128 + e.signum
     except OSError as e:
         # An I/O failure the library did not wrap (a full disk under stdout, a device error):
         # bad circumstances rather than a bug, so say what failed without a traceback.

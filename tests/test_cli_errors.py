@@ -294,3 +294,28 @@ def test_empty_data_path_is_not_the_bundled_one(capsys, option):
     code, out, err = run(capsys, "--gloss", "Ahoj", option, "")
     assert code == 2
     assert f"{option} ''" in one_error(err)
+
+
+@pytest.mark.slow
+@pytest.mark.gl
+@pytest.mark.parametrize("signame", ["SIGTERM", "SIGINT"])
+def test_killed_render_leaves_no_partial_file(tmp_path, signtrans_exe, signame):
+    import signal
+    import subprocess
+    import time
+
+    target = tmp_path / "a.mp4"
+    text = "Jedu do Jihlavy a pak domů. " * 40
+    proc = subprocess.Popen([*signtrans_exe, text, "-o", str(target), *SMALL, "--fps", "25"],
+                            stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while not any(".partial" in p.name for p in tmp_path.iterdir()):
+        if proc.poll() is not None or time.monotonic() > deadline:
+            proc.kill()
+            pytest.skip(f"the render ended before it could be stopped: {proc.stderr.read()}")
+        time.sleep(0.05)
+    proc.send_signal(getattr(signal, signame))
+    err = proc.communicate(timeout=60)[1]
+    assert proc.returncode == 128 + getattr(signal, signame), err
+    assert one_error(err)
+    assert list(tmp_path.iterdir()) == []
