@@ -263,10 +263,12 @@ def _cmd_translate(argv: list[str]) -> int:
     if printing:
         if sys.stdout is None:
             raise OutputError("standard output is closed; nowhere to print the plan")
+        from .pipeline import require_signable
+
+        if args.gloss and not args.json:
+            return _print_gloss(pipe, text)
         items = pipe.plan(text)
         if not items:  # a plan of skipped items is still worth printing; an empty one is not
-            from .pipeline import require_signable
-
             require_signable(items)
         if args.json:
             doc = {"text": text, "mode": args.mode, "plan": [i.to_json() for i in items]}
@@ -280,10 +282,6 @@ def _cmd_translate(argv: list[str]) -> int:
                     doc["glosses"] = [c.to_json() for c in tl.glosses]
                     doc["words"] = [c.to_json() for c in tl.words]
             print(json.dumps(doc, ensure_ascii=False, indent=2))
-        else:
-            from .lexicon import format_gloss
-
-            print(format_gloss(items))
         return EXIT_OK
     from .pipeline import require_signable
 
@@ -312,6 +310,25 @@ def _cmd_translate(argv: list[str]) -> int:
     else:
         _log(args, f"wrote {result.output}: {result.frames} frames, {result.duration:.2f} s of "
                    f"signing in {time.monotonic() - t0:.2f} s")
+    return EXIT_OK
+
+
+def _print_gloss(pipe, text: str) -> int:
+    """Print the plan's glosses sentence by sentence as the planner streams them, so that a
+    book-sized text needs memory for one sentence, not for its whole plan."""
+    from itertools import groupby
+
+    from .lexicon import format_gloss
+    from .pipeline import require_signable
+
+    planned = False
+    for _, sentence in groupby(pipe.planner.plan(text), key=lambda item: item.sentence):
+        planned = True
+        line = format_gloss(sentence)
+        if line:
+            print(line)
+    if not planned:
+        require_signable([])
     return EXIT_OK
 
 

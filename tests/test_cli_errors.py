@@ -319,3 +319,27 @@ def test_killed_render_leaves_no_partial_file(tmp_path, signtrans_exe, signame):
     assert proc.returncode == 128 + getattr(signal, signame), err
     assert one_error(err)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_gloss_streams_sentence_by_sentence(capsys, monkeypatch):
+    # A 10 MB text must not be held as one plan: each sentence is printed before the planner
+    # has read the next one (memory for a sentence, not for the book).
+    from signtrans.pipeline import Pipeline
+
+    real_plan = Pipeline(None, None).planner.__class__.plan
+    seen_before_second: list[str] = []
+
+    def watching(self, text):
+        for item in real_plan(self, text):
+            yield item
+            # Resumed after handing over the second sentence's first item: by now the first
+            # sentence's line must be out.
+            if item.sentence == 1 and not seen_before_second:
+                seen_before_second.append(capsys.readouterr().out)
+
+    monkeypatch.setattr("signtrans.lexicon.Planner.plan", watching)
+    code = cli.main(["--gloss", "Dobrý den. Jedu do Jihlavy."])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert seen_before_second == ["DOBRÝ-DEN.\n"]
+    assert out.strip().endswith(".") and "JIHLAVA" in out
