@@ -38,13 +38,17 @@ def _time(cmd: list[str], runs: int = 3, **kw) -> float:
 
 
 def _sentences(n: int) -> list[str]:
+    """The n shortest corpus sentences of three or more words.
+
+    A whole PUD sentence is mostly fingerspelled names and runs 20–60 s of signing, so 100 of
+    them would be an hour of video; short ones keep the benchmark to minutes and weigh the
+    per-item overhead (plan, IK, encoder set-up) more, so the ratio errs on the low side.
+    """
     out = []
     if CORPUS.exists():
-        for line in CORPUS.read_text(encoding="utf-8").splitlines():
-            if line.startswith("# text = "):
-                out.append(line[9:])
-                if len(out) == n:
-                    break
+        texts = [line[9:] for line in CORPUS.read_text(encoding="utf-8").splitlines()
+                 if line.startswith("# text = ")]
+        out = sorted((t for t in texts if len(t.split()) >= 3), key=len)[:n]
     while len(out) < n:
         out.append("Jedu do Jihlavy.")
     return out
@@ -69,7 +73,7 @@ def main() -> None:
         recs = [json.loads(x) for x in (tmp / "videos" / "manifest.jsonl").read_text().splitlines()]
         seconds = sum(r["duration"] or 0 for r in recs if r["status"] == "done")
         failed = sum(r["status"] == "failed" for r in recs)
-        print(f"batch of 100 PUD sentences, -j 2: {seconds:.1f} s of video in {wall:.1f} s wall "
+        print(f"batch of the 100 shortest PUD sentences at 1280x720, -j 2: {seconds:.1f} s of video in {wall:.1f} s wall "
               f"= {seconds / wall:.2f} s video per s (target >= 1.5); {failed} failed")
 
 
