@@ -101,9 +101,12 @@ def collect_jobs(
 def _read_text_file(name: str) -> str:
     path = Path(name)
     try:
-        if path.stat().st_size > MAX_BATCH_FILE_BYTES:
+        # A bounded read, not stat(): a pipe (<(cmd)) or a device reports size 0, and
+        # /dev/zero would otherwise be read until memory runs out.
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_BATCH_FILE_BYTES + 1)
+        if len(data) > MAX_BATCH_FILE_BYTES:
             raise TextError(f"{name}: larger than {MAX_BATCH_FILE_BYTES // 2**20} MB")
-        data = path.read_bytes()
     except FileNotFoundError:
         raise TextError(f"{name}: no such file") from None
     except IsADirectoryError:

@@ -343,3 +343,12 @@ def test_gloss_streams_sentence_by_sentence(capsys, monkeypatch):
     assert code == 0
     assert seen_before_second == ["DOBRÝ-DEN.\n"]
     assert out.strip().endswith(".") and "JIHLAVA" in out
+
+
+@pytest.mark.skipif(not __import__("os").path.exists("/dev/zero"), reason="needs /dev/zero")
+def test_batch_input_without_end_is_refused_not_read_forever(capsys, tmp_path):
+    # stat() says 0 bytes for a device or a pipe; only a bounded read stops /dev/zero.
+    code, out, err = run(capsys, "batch", "/dev/zero", "-o", str(tmp_path / "out"), *SMALL)
+    assert code == 1
+    assert "/dev/zero: larger than" in one_error(err)
+    assert not (tmp_path / "out").exists()
