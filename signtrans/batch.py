@@ -124,8 +124,28 @@ _worker_pipeline: Pipeline | None = None
 _worker_settings: RenderSettings | None = None
 
 
-def _init_worker(lexicon_dir, model_cfg, options: TranslateOptions, settings: RenderSettings):
+def _exit_with_parent(parent: int, interval: float = 0.5) -> None:
+    """End this worker soon after the batch process dies (killed, crashed).
+
+    A worker whose parent was SIGKILLed is re-parented and would otherwise go on rendering the
+    items already queued to it, for nobody, on the cores the rerun needs.
+    """
+    import threading
+
+    def watch() -> None:
+        while True:
+            time.sleep(interval)
+            if os.getppid() != parent:
+                os._exit(1)
+
+    threading.Thread(target=watch, name="signtrans-parent-watch", daemon=True).start()
+
+
+def _init_worker(lexicon_dir, model_cfg, options: TranslateOptions, settings: RenderSettings,
+                 parent: int | None = None):
     global _worker_pipeline, _worker_settings
+    if parent is not None:
+        _exit_with_parent(parent)
     _worker_pipeline = Pipeline(lexicon_dir, model_cfg, options)
     _worker_settings = settings
 
@@ -212,7 +232,7 @@ def run_batch(
         ctx = mp.get_context("spawn")
         with ProcessPoolExecutor(
             max_workers=min(workers, len(todo)), mp_context=ctx, initializer=_init_worker,
-            initargs=(lexicon_dir, model_cfg, options, settings),
+            initargs=(lexicon_dir, model_cfg, options, settings, os.getpid()),
         ) as pool:
             futures = {pool.submit(_run_job, job): job for job in todo}
             for fut in as_completed(futures):

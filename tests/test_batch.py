@@ -1,0 +1,64 @@
+"""Batch runner behaviour that the end-to-end tests do not reach."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text()
+            except OSError:
+                continue
+            # the ppid is the 2nd field after the parenthesised command name
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
+                out.append(int(entry.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+@pytest.mark.slow
+@pytest.mark.gl
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+def test_workers_exit_when_the_batch_process_is_killed(signtrans_exe, tmp_path):
+    texts = tmp_path / "texts.txt"
+    texts.write_text("\n".join(["Dobrý den, jak se máš?"] * 40) + "\n", encoding="utf-8")
+    cmd = signtrans_exe + ["batch", str(texts), "-o", str(tmp_path / "out"), "-j", "2",
+                           "--size", "64x36", "--fps", "5", "--samples", "0", "--no-shadows"]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                         start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        workers: list[int] = []
+        while time.monotonic() < deadline and len(workers) < 2:
+            workers = [c for c in _children(p.pid) if "spawn_main" in
+                       Path(f"/proc/{c}/cmdline").read_bytes().decode(errors="replace")]
+            time.sleep(0.1)
+        assert workers, "the batch started no worker processes"
+        os.kill(p.pid, signal.SIGKILL)  # only the parent: the workers are orphaned
+        p.wait()
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline and any(_alive(w) for w in workers):
+            time.sleep(0.1)
+        assert not any(_alive(w) for w in workers), "orphaned workers kept running"
+    finally:
+        try:
+            os.killpg(p.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
