@@ -243,7 +243,7 @@ def _cmd_translate(argv: list[str]) -> int:
         raise UsageError("-o/--output is required (or use --gloss / --json to print the plan)")
     settings = None
     if not printing:
-        from .pipeline import check_side_output, check_subtitles_path, check_target
+        from .pipeline import check_animation_path, check_subtitles_path, check_target
 
         # Every option and target is checked before the text is read or anything rendered,
         # so a mistake costs nothing and leaves no partial outputs.
@@ -252,7 +252,7 @@ def _cmd_translate(argv: list[str]) -> int:
         if args.subtitles:
             check_subtitles_path(args.subtitles)
         if args.export_xaf:
-            check_side_output(args.export_xaf, "--export-xaf")
+            check_animation_path(args.export_xaf)
     elif args.still is not None or args.subtitles or args.export_xaf:
         raise UsageError("--still, --subtitles and --export-xaf need a render (-o), not "
                          "--gloss / --json")
@@ -345,10 +345,14 @@ def _cmd_batch(argv: list[str]) -> int:
     fmt = args.format.lower().lstrip(".")
     if fmt in batch.FORMATS:
         check_target(os.path.join(args.output, f"*.{fmt}"), settings, folders=False)
+    manifest = args.manifest or os.path.join(args.output, "manifest.jsonl")
+    for name in args.files:
+        if os.path.realpath(name) == os.path.realpath(manifest):
+            raise UsageError(f"--manifest {manifest!r}: is the input {name}; the manifest is "
+                             "appended to")
     jobs = batch.collect_jobs(args.files, args.output, per_file=args.per_file, ext=args.format,
                               subtitles=args.subtitles)
     bar = ProgressBar("items", enabled=not args.quiet)
-    manifest = args.manifest or os.path.join(args.output, "manifest.jsonl")
     summary = batch.run_batch(
         jobs, manifest=manifest, settings=settings, options=options, lexicon_dir=args.lexicon,
         model_cfg=args.model, workers=args.jobs, progress=bar,

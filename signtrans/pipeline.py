@@ -20,7 +20,8 @@ if TYPE_CHECKING:
     from .lexicon.plan import PlanItem
 
 __all__ = ["RenderSettings", "TranslateOptions", "RenderResult", "Pipeline", "parse_size",
-           "check_target", "check_side_output", "check_subtitles_path", "stdout_stream",
+           "check_target", "check_side_output", "check_subtitles_path", "check_animation_path",
+           "stdout_stream",
            "require_signable", "write_subtitles",
            "MODES", "SPELLINGS"]
 
@@ -473,6 +474,19 @@ def check_subtitles_path(path: str | os.PathLike[str]) -> None:
     if Path(path).suffix.lower() not in (".srt", ".vtt"):
         raise OptionError(f"--subtitles {os.fspath(path)!r}: use a .srt or .vtt file name")
     check_side_output(path, "--subtitles")
+
+
+def check_animation_path(path: str | os.PathLike[str]) -> None:
+    """OutputError unless ``path`` names a Cal3D animation (.xaf / .caf) that can be created:
+    checked before the render, as the animation is written after it."""
+    from .character.cal3d import BINARY_MAGIC, XML_MAGIC
+
+    text = os.fspath(path)
+    kinds = (XML_MAGIC["animation"], BINARY_MAGIC["animation"][:3].decode())
+    if text[-3:].upper() not in kinds:
+        raise OutputError(f"{text}: a Cal3D animation file must end in "
+                          f".{kinds[0].lower()} (XML) or .{kinds[1].lower()} (binary)")
+    check_side_output(path, "--export-xaf")
 
 
 def write_subtitles(timeline, path: str | os.PathLike[str]) -> None:

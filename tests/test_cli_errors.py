@@ -352,3 +352,23 @@ def test_batch_input_without_end_is_refused_not_read_forever(capsys, tmp_path):
     assert code == 1
     assert "/dev/zero: larger than" in one_error(err)
     assert not (tmp_path / "out").exists()
+
+
+def test_animation_with_a_wrong_extension_fails_before_the_video(capsys, tmp_path):
+    video = tmp_path / "a.mp4"
+    code, out, err = run(capsys, "Ahoj", "-o", str(video), *SMALL,
+                         "--export-xaf", str(tmp_path / "a.txt"))
+    assert code == 1
+    assert ".xaf" in one_error(err)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_batch_manifest_that_is_an_input_is_refused(capsys, tmp_path):
+    texts = tmp_path / "t.txt"
+    texts.write_text("Ahoj\n", encoding="utf-8")
+    code, out, err = run(capsys, "batch", str(texts), "-o", str(tmp_path / "out"), *SMALL,
+                         "--manifest", str(texts))
+    assert code == 2
+    assert "is the input" in one_error(err)
+    assert texts.read_text(encoding="utf-8") == "Ahoj\n"
+    assert not (tmp_path / "out").exists()
