@@ -186,7 +186,14 @@ class ProgressBar:
 
 def _read_text(args) -> str:
     if args.text:
-        return " ".join(args.text)
+        text = " ".join(args.text)
+        try:
+            # Python hands undecodable argv bytes over as lone surrogates; they would be
+            # printed back as raw bytes. Refuse them as stdin's invalid UTF-8 is refused.
+            text.encode("utf-8")
+        except UnicodeEncodeError as e:
+            raise TextError(f"text argument: not UTF-8 text (character {e.start})") from None
+        return text
     if sys.stdin is None or sys.stdin.isatty():
         raise UsageError("no text given: pass it as arguments or on stdin (see 'signtrans --help')")
     data = sys.stdin.buffer.read(MAX_TEXT_BYTES + 1)

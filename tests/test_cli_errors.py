@@ -372,3 +372,11 @@ def test_batch_manifest_that_is_an_input_is_refused(capsys, tmp_path):
     assert "is the input" in one_error(err)
     assert texts.read_text(encoding="utf-8") == "Ahoj\n"
     assert not (tmp_path / "out").exists()
+
+
+def test_undecodable_argument_bytes_are_refused_like_stdin(capsys):
+    # os.fsdecode(b"\xff") is what sys.argv holds for a byte that is not UTF-8.
+    code, out, err = run(capsys, "--gloss", "ahoj \udcff")
+    assert code == 1
+    assert "not UTF-8" in one_error(err)
+    assert out == ""
