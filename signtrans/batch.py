@@ -230,12 +230,16 @@ def run_batch(
 
         # spawn, not fork: a GL context or encoder threads must not be inherited half-made.
         ctx = mp.get_context("spawn")
-        with ProcessPoolExecutor(
+        pool = ProcessPoolExecutor(
             max_workers=min(workers, len(todo)), mp_context=ctx, initializer=_init_worker,
             initargs=(lexicon_dir, model_cfg, options, settings, os.getpid()),
-        ) as pool:
-            futures = {pool.submit(_run_job, job): job for job in todo}
+        )
+        futures: dict = {}
+        recorded: set = set()
+        try:
+            futures.update({pool.submit(_run_job, job): job for job in todo})
             for fut in as_completed(futures):
+                recorded.add(fut)
                 try:
                     rec = fut.result()
                 except Exception as e:  # the worker process died (killed, out of memory)
@@ -243,4 +247,16 @@ def run_batch(
                     rec = {"input": job.input, "output": job.output, "duration": None,
                            "status": "failed", "error": f"worker died ({type(e).__name__})"}
                 record(rec)
+        except BaseException:
+            # Ctrl-C or SIGTERM: the items being rendered finish (their outputs are atomic),
+            # the queued ones never start; the context manager's plain shutdown would run the
+            # whole rest of the batch before the interrupt took effect.
+            pool.shutdown(wait=True, cancel_futures=True)
+            # What finished meanwhile goes into the manifest too, so it matches the folder.
+            for fut in futures:
+                if fut not in recorded and fut.done() and not fut.cancelled() \
+                        and fut.exception() is None:
+                    record(fut.result())
+            raise
+        pool.shutdown(wait=True)
     return summary

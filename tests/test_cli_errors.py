@@ -380,3 +380,35 @@ def test_undecodable_argument_bytes_are_refused_like_stdin(capsys):
     assert code == 1
     assert "not UTF-8" in one_error(err)
     assert out == ""
+
+
+@pytest.mark.slow
+@pytest.mark.gl
+def test_stopped_parallel_batch_stops_soon_and_its_manifest_matches_its_folder(tmp_path,
+                                                                               signtrans_exe):
+    import json
+    import signal
+    import subprocess
+    import time
+
+    texts = tmp_path / "t.txt"
+    texts.write_text("Jedu do Jihlavy a pak domů.\n" * 20, encoding="utf-8")
+    out_dir = tmp_path / "out"
+    manifest = out_dir / "manifest.jsonl"
+    proc = subprocess.Popen([*signtrans_exe, "batch", str(texts), "-o", str(out_dir), "-j", "2",
+                             *SMALL, "--fps", "25"], stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    deadline = time.monotonic() + 120
+    while not (manifest.exists() and manifest.stat().st_size > 0):
+        if proc.poll() is not None or time.monotonic() > deadline:
+            proc.kill()
+            pytest.fail(f"no item finished: {proc.stderr.read()}")
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    err = proc.communicate(timeout=120)[1]
+    assert proc.returncode == 128 + signal.SIGTERM, err
+    done = {json.loads(line)["output"] for line in manifest.read_text().splitlines()}
+    videos = {str(p) for p in out_dir.glob("*.mp4")}
+    assert videos == done
+    assert len(videos) < 20  # the queued items never started
+    assert not [p for p in out_dir.iterdir() if ".partial" in p.name]
