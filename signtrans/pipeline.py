@@ -188,11 +188,6 @@ def check_target(
     if settings.transparent and not IMAGE_EXTENSIONS[ext]:
         raise OutputError(f"{text}: JPEG has no alpha channel; use .png, .tif or .exr for a "
                           "transparent background")
-    try:
-        pattern % 0
-    except (TypeError, ValueError):
-        raise OutputError(f"{text}: the file name may hold no '%' besides the frame number "
-                          "(write a literal % as %%)") from None
     if not folders:
         return
     if text.endswith(("/", os.sep)) and not directory.exists():

@@ -83,7 +83,7 @@ def test_transparency_where_the_format_has_none_is_refused_up_front(
 
 
 @pytest.mark.parametrize(("target", "named"), [
-    ("frames/%n%04d.png", "no '%' besides the frame number"),
+    ("frames/%n%04d.png", "one frame number conversion"),
     ("nodir/%04d.png", "does not exist"),
     ("a.avi", "unknown output extension"),
     ("noext", "unknown output extension"),

@@ -419,3 +419,35 @@ def test_output_kind_never_fails_with_anything_but_output_error(name):
     except OutputError:
         return
     assert kind in ("stream", "video", "gif", "images")
+
+
+def test_an_existing_directory_needs_a_trailing_slash(tmp_path):
+    from signtrans.output import output_kind
+
+    with pytest.raises(OutputError, match="existing directory; end the path with '/'"):
+        output_kind(str(tmp_path))
+    assert output_kind(str(tmp_path) + "/") == "images"
+
+
+@pytest.mark.parametrize("name", ["100%_%04d.png", "%n%04d.png", "%04d_%04d.png"])
+def test_a_sequence_pattern_has_exactly_one_number(tmp_path, name):
+    from signtrans.output import output_kind
+
+    with pytest.raises(OutputError, match="one frame number conversion"):
+        output_kind(str(tmp_path / name))
+    assert output_kind(str(tmp_path / "100%%_%04d.png")) == "images"
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full")
+def test_a_full_stdout_is_an_output_error():
+    from signtrans.output import open_sink
+
+    full = open("/dev/full", "wb")  # noqa: SIM115 - closed below, whatever its buffer holds
+    sink = open_sink("-", fps=25, width=16, height=16, stdout=full)
+    with pytest.raises(OutputError, match="cannot write the stream"):
+        with sink:
+            sink.write(np.zeros((16, 16, 3), np.uint8))
+    try:
+        full.close()
+    except OSError:
+        pass  # the unwritable buffer is flushed once more on close

@@ -38,19 +38,36 @@ def output_kind(target: str | os.PathLike[str]) -> str:
     text = os.fspath(target)
     if text == "-":
         return "stream"
-    if text.endswith(("/", os.sep)) or Path(text).is_dir():
+    if text.endswith(("/", os.sep)):
         return "images"
+    if Path(text).is_dir():
+        # Only an explicit trailing "/" turns a folder into an image sequence: `-o .` or a
+        # folder that happens to be called x.mp4 must not fill (and renumber) it with frames.
+        raise OutputError(
+            f"{text}: is an existing directory; end the path with '/' to write an image "
+            "sequence into it, or name a file"
+        )
     ext = Path(text).suffix.lower()
     if ext in _VIDEO:
         return "video"
     if ext == ".gif":
         return "gif"
     if ext in _IMAGES:
-        if "%" not in Path(text).name:
+        name = Path(text).name
+        if "%" not in name:
             raise OutputError(
                 f"{text}: an image sequence needs a frame number pattern such as "
                 f"frames/%04d{ext} (or a directory ending in '/'); for a single picture "
                 "render a still"
+            )
+        try:  # exactly one integer conversion; a literal percent sign is written %%
+            numbered = {name % 0, name % 1}
+        except (TypeError, ValueError):
+            numbered = set()
+        if len(numbered) != 2:
+            raise OutputError(
+                f"{text}: the file name must hold one frame number conversion such as %04d "
+                "(write a literal percent sign as %%)"
             )
         return "images"
     raise OutputError(

@@ -121,13 +121,25 @@ class StreamSink(BaseSink):
             self._header_sent = True
             parts.append(b"FRAME\n")
             parts.extend(p.tobytes() for p in planes)
-            self._out.write(b"".join(parts))
-            self._out.flush()
+            self._send(b"".join(parts))
             return
         vf = self._yuv(frame, self._pix_fmt)
         vf.pts = index
         for packet in self._stream.encode(vf):
             self._container.mux(packet)
+
+    def _send(self, data: bytes) -> None:
+        """Write and flush; a failing stdout (a full disk, a closed descriptor) is an
+        OutputError, while a reader that went away stays a BrokenPipeError for the CLI."""
+        try:
+            if data:
+                self._out.write(data)
+            self._out.flush()
+        except BrokenPipeError:
+            raise
+        except (OSError, ValueError) as e:  # ValueError: write to a closed file object
+            reason = getattr(e, "strerror", None) or str(e)
+            raise OutputError(f"-: cannot write the stream ({reason})") from None
 
     def _write(self, frame: np.ndarray) -> None:
         self._worker.put((frame, self.frames))
@@ -141,8 +153,8 @@ class StreamSink(BaseSink):
             self._container = None
         elif not self._header_sent:
             # An empty but valid stream rather than nothing at all.
-            self._out.write(y4m_header(self.width, self.height, self.rate))
-        self._out.flush()
+            self._send(y4m_header(self.width, self.height, self.rate))
+        self._send(b"")
 
     def _discard(self) -> None:
         self._worker.cancel()
