@@ -497,6 +497,18 @@ def sheet_entries(lexicon: Lexicon, only: str | None = None) -> list[tuple[str, 
     return out
 
 
+def _tile_grid(tiles: list[np.ndarray], columns: int) -> np.ndarray:
+    """Equal ``(h, w, 3) uint8`` tiles laid out row by row on a dark ground."""
+    columns = max(1, min(columns, len(tiles)))
+    rows = -(-len(tiles) // columns)
+    th, tw, _ = tiles[0].shape
+    sheet = np.full((rows * th, columns * tw, 3), 40, np.uint8)
+    for i, t in enumerate(tiles):
+        r, c = divmod(i, columns)
+        sheet[r * th:(r + 1) * th, c * tw:(c + 1) * tw] = t
+    return sheet
+
+
 def contact_sheet(
     lexicon: Lexicon,
     out_path: str | os.PathLike[str],
@@ -541,14 +553,7 @@ def contact_sheet(
     finally:
         for scene in scenes.values():
             scene.close()
-    columns = max(1, min(columns, len(tiles)))
-    rows = -(-len(tiles) // columns)
-    th, tw, _ = tiles[0].shape
-    sheet = np.full((rows * th, columns * tw, 3), 40, np.uint8)
-    for i, t in enumerate(tiles):
-        r, c = divmod(i, columns)
-        sheet[r * th:(r + 1) * th, c * tw:(c + 1) * tw] = t
-    _write_image(sheet, out_path)
+    _write_image(_tile_grid(tiles, columns), out_path)
     return len(tiles)
 
 
@@ -718,12 +723,5 @@ def sentence_sheet(
         pipe.close()
     if not tiles:
         raise OptionError(f"{text!r}: nothing is signed")
-    columns = max(1, min(columns, len(tiles)))
-    rows = -(-len(tiles) // columns)
-    th, tw, _ = tiles[0].shape
-    sheet = np.full((rows * th, columns * tw, 3), 40, np.uint8)
-    for i, t in enumerate(tiles):
-        r, c = divmod(i, columns)
-        sheet[r * th:(r + 1) * th, c * tw:(c + 1) * tw] = t
-    _write_image(sheet, out_path)
+    _write_image(_tile_grid(tiles, columns), out_path)
     return len(tiles)
