@@ -615,7 +615,9 @@ def pose_command(argv: list[str], parser_cls, usage_error, stdout=None) -> int:
         from .pipeline import RenderSettings, check_target
 
         w, h = parse_size(args.size)
-        still = RenderSettings(width=w, height=h, camera=args.camera, framing=args.framing,
+        # The hand close-up is this tool's own camera, not a renderer framing.
+        framing = None if args.framing == HAND_CLOSE_UP else args.framing
+        still = RenderSettings(width=w, height=h, camera=args.camera, framing=framing,
                                azimuth=args.azimuth, elevation=args.elevation,
                                distance=args.distance)
         still.validate()

@@ -302,3 +302,16 @@ def test_sentence_sheet_has_a_frame_per_keyframe(tmp_path):
     expected = sum(len(lex.clip(g).keyframes) for g in ("AHOJ", "E", "V", "A"))
     assert n == expected
     assert oiio.ImageBuf(str(out)).spec().width == n * 48
+
+
+@pytest.mark.gl
+def test_pose_command_hand_close_up(tmp_path, capsys):
+    from signtrans import cli
+
+    out = tmp_path / "c.png"
+    code = cli.main(["pose", "--handshape", "C", "--place", "fingerspelling", "--palm", "forward",
+                     "--framing", "hand", "-o", str(out), "--size", "64x48"])
+    captured = capsys.readouterr()
+    assert code == 0, captured.err
+    assert '<handshape hand="P" name="C"/>' in captured.out
+    assert out.stat().st_size > 0
