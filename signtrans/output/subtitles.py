@@ -16,9 +16,7 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from collections.abc import Iterable
-from pathlib import Path
 
 from ..errors import OutputError
 
@@ -81,26 +79,12 @@ def format_vtt(cues: Iterable) -> str:
 
 
 def _write_atomic(text: str, path: str | os.PathLike[str]) -> None:
-    target = Path(path)
-    directory = target.parent if str(target.parent) else Path(".")
+    from ..fileio import write_atomic
+
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
-    except OSError as exc:
-        raise OutputError(
-            f"{os.fspath(path)}: cannot write subtitles: {exc.strerror or exc}"
-        ) from None
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.replace(tmp, target)
-    except OSError as exc:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise OutputError(
-            f"{os.fspath(path)}: cannot write subtitles: {exc.strerror or exc}"
-        ) from None
+        write_atomic(path, text)
+    except OutputError as e:
+        raise OutputError(f"{e} (subtitles)") from None
 
 
 def write_srt(cues: Iterable, path: str | os.PathLike[str]) -> None:

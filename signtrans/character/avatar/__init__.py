@@ -218,13 +218,6 @@ def generate(out: str | os.PathLike[str] = "models") -> list[Path]:
 
 def _write_text(path: Path, text: str) -> None:
     """Write beside the target and rename, so an interrupted run leaves no half file."""
-    from ...errors import OutputError
+    from ...fileio import write_atomic
 
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        with open(tmp, "w", encoding="utf-8", newline="\n") as out:
-            out.write(text)
-        os.replace(tmp, path)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise OutputError(f"{path}: cannot write: {e.strerror or e}") from None
+    write_atomic(path, text)

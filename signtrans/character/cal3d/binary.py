@@ -27,6 +27,7 @@ import numpy as np
 
 from ... import rotation
 from ...errors import ModelError, OutputError
+from ...fileio import write_atomic
 from ..model import Animation, Material, Mesh, Skeleton, Submesh, Track
 from .common import (
     BINARY_MAGIC,
@@ -346,13 +347,7 @@ def _write(path, kind: str, build) -> None:
         data = b"".join(build())
     except ValueError as e:
         raise OutputError(f"{target}: {kind}: {e}") from None
-    tmp = target.with_name(f".{target.name}.tmp{os.getpid()}")
-    try:
-        tmp.write_bytes(data)
-        os.replace(tmp, target)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise OutputError(f"{target}: cannot write: {e.strerror or e}") from None
+    write_atomic(target, data)
 
 
 def write_skeleton_binary(skeleton: Skeleton, path: str | os.PathLike[str]) -> None:

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ...errors import ModelError, OutputError
+from ...fileio import write_atomic
 from .common import read_file_bytes
 
 __all__ = ["ModelCfg", "read_cfg", "write_cfg"]
@@ -142,11 +143,4 @@ def write_cfg(
             if "\n" in n or "\r" in n or not n.strip() or n != n.strip():
                 raise OutputError(f"{path}: cannot write the file name {n!r}")
             out.append(f"{key}={n}")
-    target = Path(path)
-    tmp = target.with_name(f".{target.name}.tmp{os.getpid()}")
-    try:
-        tmp.write_text("\n".join(out) + "\n", encoding="utf-8")
-        os.replace(tmp, target)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise OutputError(f"{target}: cannot write: {e.strerror or e}") from None
+    write_atomic(path, "\n".join(out) + "\n")

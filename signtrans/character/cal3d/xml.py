@@ -29,12 +29,12 @@ from __future__ import annotations
 
 import os
 import re
-from pathlib import Path
 
 import numpy as np
 
 from ... import rotation
 from ...errors import InputFileError, ModelError, OutputError, XMLSecurityError
+from ...fileio import write_atomic
 from ...xmlsafe import parse_xml
 from ..model import Animation, Material, Mesh, Skeleton, Submesh, Track
 from .common import (
@@ -562,16 +562,7 @@ def _escape(text: str) -> str:
 
 def _write_text(path: str | os.PathLike[str], lines: list[str]) -> None:
     """Write beside the target and rename, so a failed write never leaves half a file."""
-    target = Path(path)
-    tmp = target.with_name(f".{target.name}.tmp{os.getpid()}")
-    try:
-        with open(tmp, "w", encoding="utf-8", newline="\n") as out:
-            out.write("\n".join(lines))
-            out.write("\n")
-        os.replace(tmp, target)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise OutputError(f"{target}: cannot write: {e.strerror or e}") from None
+    write_atomic(path, "\n".join(lines) + "\n")
 
 
 def _header(kind: str) -> str:
