@@ -99,6 +99,17 @@ def test_damaged_index_is_rebuilt(tmp_path):
     assert len(LemmaIndex.open(path)) > 100_000
 
 
+def test_truncated_index_is_rebuilt(indexed, index_dir, tmp_path):
+    """A good index cut short (a full disk, a killed copy) is rebuilt, not a BufferError."""
+    good = index_path(index_dir).read_bytes()
+    path = index_path(tmp_path)
+    path.write_bytes(good[:-100])
+    lemmatizer = SimplemmaLemmatizer(tmp_path)
+    assert lemmatizer.lemma("psa") == "pes"
+    assert lemmatizer.source == "index"
+    assert path.read_bytes() == good
+
+
 def test_prepare_index(indexed, index_dir, tmp_path):
     path = index_path(index_dir)
     stamp = path.stat().st_mtime_ns

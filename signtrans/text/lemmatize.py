@@ -205,10 +205,13 @@ class LemmaIndex(Mapping[str, str]):
         table_end = _HEADER + 4 * (count + 1)
         if len(buffer) < table_end:
             raise ValueError(f"{source}: truncated lemma index")
+        # Checked before any memoryview exists: an exported view would keep the caller from
+        # closing the mmap of a damaged file (BufferError), and the index could not be rebuilt.
+        last = int.from_bytes(buffer[table_end - 4 : table_end], sys.byteorder)
+        if len(buffer) - table_end != last:
+            raise ValueError(f"{source}: truncated lemma index")
         self._view = memoryview(buffer)
         self._offsets = self._view[_HEADER:table_end].cast("I")
-        if len(buffer) - table_end != self._offsets[count]:
-            raise ValueError(f"{source}: truncated lemma index")
         self._base = table_end
         self._count = count
         self._buffer = buffer
