@@ -118,6 +118,12 @@ def parse_xml(
         raise InputFileError(f"malformed XML: {msg}", path=source, line=line) from None
     except ValueError as e:  # e.g. unicode strings with encoding declarations
         raise InputFileError(f"malformed XML: {e}", path=source) from None
+    # The byte scan above cannot see a DOCTYPE in UTF-16 or UTF-32; the parsed document can.
+    info = root.getroottree().docinfo
+    if info.doctype or info.internalDTD is not None or info.externalDTD is not None:
+        raise XMLSecurityError(
+            "document type / entity declarations are not allowed (DOCTYPE)", path=source, line=1
+        )
     return root
 
 

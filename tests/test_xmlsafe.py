@@ -158,3 +158,11 @@ def test_wrapped_document_keeps_its_declared_encoding(tmp_path):
     assert cal3d.read_skeleton(p).names[1] == "Předloktí"
     root = parse_xml(data, "x.xsf", wrap=True)
     assert root[1][1].get("NAME") == "Předloktí" and root[1][1].sourceline == 13
+
+
+@pytest.mark.parametrize("encoding", ["utf-16", "utf-16-be", "utf-32"])
+def test_doctype_in_another_encoding_is_refused(encoding):
+    doc = ('<?xml version="1.0" encoding="%s"?>\n<!DOCTYPE a [<!ENTITY b "bomb">]>\n<a>&b;</a>'
+           % encoding.upper()).encode(encoding)
+    with pytest.raises(XMLSecurityError, match="DOCTYPE"):
+        parse_xml(doc, "wide.xml")
