@@ -71,7 +71,9 @@ def collect_jobs(
             jobs.append(Job(name, text, str(target),
                             str(target.with_suffix(sub_ext)) if sub_ext else None))
             continue
-        for lineno, line in enumerate(text.splitlines(), start=1):
+        # Lines as an editor counts them: str.splitlines also breaks at form feeds, U+2028 …
+        for lineno, line in enumerate(text.split("\n"), start=1):
+            line = line.removesuffix("\r")
             if not line.strip():
                 continue
             target = out / f"{stem}-{lineno:04d}.{ext}"
@@ -162,11 +164,11 @@ def _run_job(job: Job) -> dict:
         items = _worker_pipeline.plan(job.text)
         require_signable(items)
         timeline = _worker_pipeline.timeline(items)
-        if job.subtitles:
+        result = _worker_pipeline.render_timeline(timeline, job.output, _worker_settings)
+        if job.subtitles:  # after the video, so a failed render leaves no orphan subtitles
             from .pipeline import write_subtitles
 
             write_subtitles(timeline, job.subtitles)
-        result = _worker_pipeline.render_timeline(timeline, job.output, _worker_settings)
         record.update(status="done", duration=round(result.duration, 3), frames=result.frames)
     except SigntransError as e:
         record["error"] = str(e)
@@ -209,7 +211,9 @@ def run_batch(
 
     with mf:
         for job in jobs:
-            if os.path.exists(job.output):
+            # Finished means the (atomically written) output and, if asked for, its subtitles
+            # are there; anything else is redone.
+            if os.path.isfile(job.output) and (not job.subtitles or os.path.isfile(job.subtitles)):
                 record({"input": job.input, "output": job.output, "duration": None,
                         "status": "skipped", "error": None})
             else:

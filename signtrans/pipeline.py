@@ -427,9 +427,9 @@ class Pipeline:
         settings = settings or RenderSettings()
         items = self.plan(text)
         timeline = self.timeline(items)
-        if subtitles:
-            write_subtitles(timeline, subtitles)
         result = self.render_timeline(timeline, target, settings, progress=progress, stdout=stdout)
+        if subtitles:  # side outputs after the main one, as the CLI does
+            write_subtitles(timeline, subtitles)
         result.plan = items
         return result
 

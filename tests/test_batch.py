@@ -62,3 +62,29 @@ def test_workers_exit_when_the_batch_process_is_killed(signtrans_exe, tmp_path):
             os.killpg(p.pid, signal.SIGKILL)
         except ProcessLookupError:
             pass
+
+
+def test_lines_are_numbered_as_an_editor_counts_them(tmp_path):
+    from signtrans.batch import collect_jobs
+
+    texts = tmp_path / "t.txt"
+    texts.write_bytes("Ahoj\x0cPraha\r\n\nBrno\u2028Praha\n".encode())
+    jobs = collect_jobs([str(texts)], str(tmp_path / "out"))
+    assert [(j.input.rsplit(":", 1)[1], j.text) for j in jobs] == [
+        ("1", "Ahoj\x0cPraha"), ("3", "Brno\u2028Praha")]
+    assert jobs[1].output.endswith("t-0003.mp4")
+
+
+@pytest.mark.gl
+def test_rerun_with_subtitles_writes_them_and_subtitles_follow_the_video(tmp_path, capsys):
+    from signtrans import cli
+
+    texts = tmp_path / "t.txt"
+    texts.write_text("Ahoj\n", encoding="utf-8")
+    out = tmp_path / "out"
+    small = ["--size", "32x18", "--fps", "4", "--samples", "0", "--no-shadows", "-q"]
+    assert cli.main(["batch", str(texts), "-o", str(out), *small]) == 0
+    assert not (out / "t-0001.srt").exists()
+    assert cli.main(["batch", str(texts), "-o", str(out), "--subtitles", "srt", *small]) == 0
+    assert "Ahoj" in (out / "t-0001.srt").read_text(encoding="utf-8")
+    capsys.readouterr()
