@@ -37,10 +37,13 @@ def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
         with os.fdopen(fd, "wb") as out:
             out.write(raw)
         os.replace(tmp, target)
-    except OSError as e:
+    except BaseException as e:
+        # Also on Ctrl-C or the CLI's SIGTERM exception: never leave the temporary file.
         try:
             tmp.unlink()
         except OSError:
             pass
-        raise OutputError(f"{target}: cannot write: {e.strerror or e}") from None
+        if isinstance(e, OSError):
+            raise OutputError(f"{target}: cannot write: {e.strerror or e}") from None
+        raise
     return target

@@ -678,9 +678,11 @@ def write_keyframes(clip: Clip, path: str | os.PathLike[str]) -> None:
             mode = 0o644
         os.chmod(tmp, mode)
         os.replace(tmp, path)
-    except OSError as e:
+    except BaseException as e:  # Ctrl-C too: no temporary file is left in the lexicon
         try:
             os.unlink(tmp)
         except OSError:
             pass
-        raise InputFileError(f"cannot write: {e.strerror or e}", path=path) from None
+        if isinstance(e, OSError):
+            raise InputFileError(f"cannot write: {e.strerror or e}", path=path) from None
+        raise
