@@ -372,8 +372,8 @@ class Pipeline:
         if os.fspath(target) == "-":
             stdout = stdout_stream(stdout)
         renderer = self.renderer(settings)
-        poses = timeline.sample(settings.fps)
-        n = len(poses)
+        times = timeline.frame_times(settings.fps)
+        n = len(times)
         skeleton = self.model.skeleton
         sink = open_sink(
             os.fspath(target) if target != "-" else "-",
@@ -385,11 +385,13 @@ class Pipeline:
             stdout=stdout,
         )
         with sink:
-            # Poses → bone transforms in chunks: vectorised, but bounded in memory for long texts.
+            # Times → poses → bone transforms in chunks: vectorised, but bounded in memory for
+            # any length of text (a whole timeline's poses are ~0.2 GB per hour of signing).
             chunk = 64
             done = 0
             for start in range(0, n, chunk):
-                transforms = pose_transforms(skeleton, poses[start:start + chunk])
+                poses = timeline.poses_at(times[start:start + chunk])
+                transforms = pose_transforms(skeleton, poses)
                 for frame in renderer.render_many(transforms):
                     sink.write(frame)
                     done += 1
