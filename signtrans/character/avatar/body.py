@@ -18,15 +18,6 @@ from .skeleton import HAND, MIRROR, BoneSpec
 __all__ = ["build_parts"]
 
 
-def _interp(stations, values, s):
-    """Piecewise-linear profile ``values`` (rows) at ``stations``, sampled at ``s``."""
-    values = np.asarray(values, float)
-    if values.ndim == 1:
-        return np.interp(s, stations, values)
-    return np.stack([np.interp(s, stations, values[:, k]) for k in range(values.shape[1])],
-                    axis=-1)
-
-
 def _straight_frames(axis: np.ndarray, a_hint: np.ndarray, m: int) -> np.ndarray:
     """``(m, 3, 3)`` identical ring frames: columns A (≈ a_hint), B, T = axis."""
     t = np.asarray(axis, float) / np.linalg.norm(axis)
@@ -408,14 +399,6 @@ def _mirror_part(part: Part) -> Part:
     if part.normals is not None:
         out.normals = part.normals @ MIRROR.T
     return out
-
-
-def _orient_closed(part: Part) -> None:
-    """Flip a closed surface's faces if they point inward (negative enclosed volume)."""
-    p, f = part.positions, part.faces
-    volume = np.sum(np.einsum("ij,ij->i", p[f[:, 0]], np.cross(p[f[:, 1]], p[f[:, 2]])))
-    if volume < 0.0:
-        part.faces = f[:, [0, 2, 1]]
 
 
 def add_head(builder: _Builder) -> None:

@@ -302,17 +302,3 @@ def _hair() -> Part:
     # faces point outward as built
     return _grid_part("hair", pts)
 
-
-def _grid_normals(pts: np.ndarray) -> np.ndarray:
-    """Outward unit normals of a ring grid ``(m, n, 3)`` by central differences."""
-    du = np.roll(pts, -1, axis=1) - np.roll(pts, 1, axis=1)
-    dv = np.gradient(pts, axis=0)
-    n = np.cross(du, dv)
-    length = np.linalg.norm(n, axis=-1, keepdims=True)
-    n = np.where(length > 1e-12, n / np.maximum(length, 1e-300), 0.0)
-    # poles: straight out from the centre
-    radial = pts - HEAD_CENTRE
-    radial /= np.linalg.norm(radial, axis=-1, keepdims=True)
-    n = np.where(length > 1e-12, n, radial)
-    flip = np.sum(n * radial, axis=-1, keepdims=True) < 0
-    return np.where(flip, -n, n)
