@@ -451,3 +451,15 @@ def test_a_full_stdout_is_an_output_error():
         full.close()
     except OSError:
         pass  # the unwritable buffer is flushed once more on close
+
+
+def test_a_sequence_whose_frame_name_is_a_directory_fails_cleanly(tmp_path):
+    from signtrans.output import open_sink
+
+    (tmp_path / "f_0001.png").mkdir()
+    sink = open_sink(str(tmp_path / "f_%04d.png"), fps=5, width=8, height=8)
+    with pytest.raises(OutputError, match="is a directory"):
+        with sink:
+            for _ in range(3):
+                sink.write(np.zeros((8, 8, 3), np.uint8))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f_0001.png"]

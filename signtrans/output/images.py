@@ -254,6 +254,11 @@ class ImageSequenceSink(BaseSink):
 
     def _finish(self) -> None:
         self._worker.finish()
+        # Every name is checked before the first rename, so a failure cannot leave a mix of
+        # this run's frames and the previous run's.
+        for _, final in self._pending:
+            if final.is_dir():
+                raise OutputError(f"{final}: is a directory, cannot write a frame there")
         for tmp, final in self._pending:
             os.replace(tmp, final)
         self._remove_stale(len(self._pending))

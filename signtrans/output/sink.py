@@ -170,6 +170,10 @@ class BaseSink:
         self._state = "closing"
         try:
             self._finish()
+        except OSError as e:  # the final rename or flush: one clear error, nothing left behind
+            self._state = "aborted"
+            self._discard()
+            raise OutputError(f"{self.target}: cannot finish writing ({e.strerror or e})") from None
         except BaseException:
             self._state = "aborted"
             self._discard()
