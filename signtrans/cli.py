@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import time
@@ -414,16 +415,134 @@ def _cmd_lexicon(argv: list[str]) -> int:
     raise UsageError(f"unknown lexicon action {args.action!r}")
 
 
-def _cmd_pose(argv: list[str]) -> int:
-    from .authoring import pose_command
 
-    return pose_command(argv, _Parser, UsageError)
+
+def _pose_parser() -> argparse.ArgumentParser:
+    p = _Parser(
+        prog="signtrans pose",
+        description="Pose the avatar from the command line, print the keyframe XML to paste "
+                    "into a sign file, and optionally render a still.",
+        epilog="examples:\n"
+               "  signtrans pose --handshape V --place fingerspelling --palm forward -o v.png\n"
+               "  signtrans pose --angles PUKazovacekA:40 --angles PZapesti:20:0:-30\n"
+               "  signtrans pose --from lexicon/signs/HLAVA.xml --camera side -o hlava.png",
+    )
+    p.add_argument("--from", dest="base", metavar="FILE.xml",
+                   help="start from this keyframe file's pose (its keys merged)")
+    p.add_argument("--handshape", action="append", default=[], metavar="[HAND:]NAME",
+                   help="a named handshape, for the right hand unless prefixed L:")
+    p.add_argument("--angles", action="append", default=[], metavar="BONE:FLEX[:SPREAD[:TWIST]]",
+                   help="joint angles in degrees (repeatable)")
+    p.add_argument("--place", metavar="SITE", help="body site for the hand (e.g. chin)")
+    p.add_argument("--hand", default="P", choices=("P", "L"), help="hand for --place")
+    p.add_argument("--offset", metavar="X,Y,Z", help="metres from the site (avatar space)")
+    p.add_argument("--palm", help="palm direction: forward back left right up down or X,Y,Z")
+    p.add_argument("--fingers", help="finger direction, as --palm")
+    p.add_argument("--time", type=float, default=300.0, help="the keyframe's time in ms")
+    p.add_argument("-o", "--output", metavar="IMAGE", help="also render a still here")
+    p.add_argument("--size", default="640x480")
+    p.add_argument("--camera", default="front")
+    p.add_argument("--framing", default="signing",
+                   help="signing (default), face, hands, full, or hand (a close-up of the "
+                        "fingerspelling hand)")
+    p.add_argument("--azimuth", type=float)
+    p.add_argument("--elevation", type=float)
+    p.add_argument("--distance", type=float)
+    p.add_argument("--lexicon", metavar="DIR")
+    p.add_argument("--model", metavar="CFG")
+    return p
+
+
+def _cmd_pose(argv: list[str]) -> int:
+    """``signtrans pose``: print the keyframe XML of a pose, render a still with ``-o``."""
+    from . import paths
+    from .authoring import HAND_CLOSE_UP, keyframe_xml, pose_keyframe, render_pose_still
+    from .lexicon import Lexicon
+    from .lexicon.keyframes import read_keyframes
+    from .pipeline import parse_size
+
+    args = _pose_parser().parse_args(argv)
+    if not (math.isfinite(args.time) and args.time >= 0):
+        raise UsageError(f"--time {args.time:g}: milliseconds, 0 or more")
+    if args.output:
+        # The still's options and target before anything is printed: a bad -o must not
+        # come after the XML, as if the command had half worked.
+        from .pipeline import RenderSettings, check_target
+
+        w, h = parse_size(args.size)
+        # The hand close-up is this tool's own camera, not a renderer framing.
+        framing = None if args.framing == HAND_CLOSE_UP else args.framing
+        still = RenderSettings(width=w, height=h, camera=args.camera, framing=framing,
+                               azimuth=args.azimuth, elevation=args.elevation,
+                               distance=args.distance)
+        still.validate()
+        check_target(args.output, still, still=True)
+    shapes = {}
+    for spec in args.handshape:
+        hand, _, name = spec.rpartition(":")
+        shapes[hand or "P"] = name
+    angles = []
+    for spec in args.angles:
+        parts = spec.split(":")
+        try:
+            values = [float(v) for v in parts[1:]]
+        except ValueError:
+            raise UsageError(f"--angles {spec!r}: BONE:FLEX[:SPREAD[:TWIST]] in degrees") from None
+        if not 1 <= len(values) <= 3 or not all(math.isfinite(v) for v in values):
+            raise UsageError(f"--angles {spec!r}: BONE:FLEX[:SPREAD[:TWIST]] in degrees")
+        angles.append((parts[0], *(values + [0.0] * (3 - len(values)))))
+    places = []
+    if args.place or args.offset:
+        places.append({"hand": args.hand, "location": args.place,
+                       "offset": args.offset.replace(",", " ") if args.offset else None,
+                       "palm": args.palm.replace(",", " ") if args.palm else None,
+                       "fingers": args.fingers.replace(",", " ") if args.fingers else None})
+    lexicon = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
+    for name in shapes.values():
+        if name not in lexicon.handshapes:
+            raise OptionError(f"unknown handshape {name!r}; one of "
+                              f"{', '.join(sorted(lexicon.handshapes))}")
+    base = read_keyframes(args.base) if args.base else None
+    clip = pose_keyframe(handshapes=shapes, angles=angles, places=places, base=base,
+                         time_ms=args.time)
+    sys.stdout.write(keyframe_xml(clip))
+    if args.output:
+        render_pose_still(clip, args.output, lexicon=lexicon, model_cfg=args.model,
+                          size=parse_size(args.size), camera=args.camera,
+                          framing=args.framing, azimuth=args.azimuth,
+                          elevation=args.elevation, distance=args.distance)
+    return EXIT_OK
 
 
 def _cmd_preview(argv: list[str]) -> int:
-    from .authoring import preview_command
+    """``signtrans preview FILE.xml -o clip.gif``: play one sign file on its own."""
+    from .authoring import preview_clip
+    from .pipeline import RenderSettings, TranslateOptions, check_target, parse_size
 
-    return preview_command(argv, _Parser, UsageError, _add_translate_options)
+    p = _Parser(prog="signtrans preview",
+                   description="Play one keyframe file on its own (from rest and back).")
+    p.add_argument("file", metavar="FILE.xml")
+    p.add_argument("-o", "--output", required=True, metavar="PATH")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+    p.add_argument("-v", "--verbose", action="store_true", help="more detail on stderr")
+    _add_translate_options(p)
+    args = p.parse_args(argv)
+    if args.stream_format is not None and args.output != "-":
+        raise OptionError(f"--stream-format {args.stream_format}: only for '-o -' (stdout); a "
+                          "file's format comes from its extension")
+    w, h = parse_size(args.size)
+    settings = RenderSettings(width=w, height=h, fps=args.fps, camera=args.camera,
+                              azimuth=args.azimuth, elevation=args.elevation,
+                              distance=args.distance, framing=args.framing,
+                              background=args.background, transparent=args.transparent,
+                              samples=args.samples, shadows=not args.no_shadows,
+                              stream_format=args.stream_format or "y4m")
+    settings.validate()
+    TranslateOptions(speed=args.speed).validate()
+    check_target(args.output, settings)
+    preview_clip(args.file, args.output, lexicon_dir=args.lexicon, model_cfg=args.model,
+                 settings=settings, speed=args.speed)
+    return EXIT_OK
 
 
 def _stdout_name() -> str:

@@ -133,29 +133,19 @@ def test_pose_keyframe_rejects_bad_settings(kwargs, message):
         pose_keyframe(**kwargs)
 
 
-def test_pose_command_prints_xml_without_rendering():
-    import argparse
+def test_pose_command_prints_xml_without_rendering(capsys):
+    from signtrans import cli
 
-    from signtrans.authoring import pose_command
-
-    class Usage(Exception):
-        pass
-
-    class Parser(argparse.ArgumentParser):
-        def error(self, message):
-            raise Usage(message)
-
-    out = io.StringIO()
-    code = pose_command(["--handshape", "B", "--place", "chest", "--palm", "back",
-                         "--angles", "PZapesti:10:0:5"], Parser, Usage, stdout=out)
-    assert code == 0
-    text = out.getvalue()
-    assert '<handshape hand="P" name="B"/>' in text and 'location="chest"' in text
-    assert 'boneName="PZapesti" flex="10" twist="5"' in text
-    with pytest.raises(Usage):
-        pose_command(["--angles", "PZapesti:x"], Parser, Usage, stdout=out)
-    with pytest.raises(OptionError, match="unknown handshape"):
-        pose_command(["--handshape", "NOPE"], Parser, Usage, stdout=out)
+    code = cli.main(["pose", "--handshape", "B", "--place", "chest", "--palm", "back",
+                     "--angles", "PZapesti:10:0:5"])
+    out, err = capsys.readouterr()
+    assert code == 0, err
+    assert '<handshape hand="P" name="B"/>' in out and 'location="chest"' in out
+    assert 'boneName="PZapesti" flex="10" twist="5"' in out
+    assert cli.main(["pose", "--angles", "PZapesti:x"]) == 2
+    assert cli.main(["pose", "--handshape", "NOPE"]) == 2
+    out, err = capsys.readouterr()
+    assert "BONE:FLEX" in err and "unknown handshape" in err and out == ""
 
 
 def test_sign_table_reader_reports_lines(tmp_path):
