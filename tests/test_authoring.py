@@ -3,7 +3,6 @@ table reader, and (with GL) the still, preview and contact sheet."""
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import numpy as np

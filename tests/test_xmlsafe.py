@@ -162,7 +162,7 @@ def test_wrapped_document_keeps_its_declared_encoding(tmp_path):
 
 @pytest.mark.parametrize("encoding", ["utf-16", "utf-16-be", "utf-32"])
 def test_doctype_in_another_encoding_is_refused(encoding):
-    doc = ('<?xml version="1.0" encoding="%s"?>\n<!DOCTYPE a [<!ENTITY b "bomb">]>\n<a>&b;</a>'
-           % encoding.upper()).encode(encoding)
+    decl = f'<?xml version="1.0" encoding="{encoding.upper()}"?>\n'
+    doc = (decl + '<!DOCTYPE a [<!ENTITY b "bomb">]>\n<a>&b;</a>').encode(encoding)
     with pytest.raises(XMLSecurityError, match="DOCTYPE"):
         parse_xml(doc, "wide.xml")
