@@ -81,6 +81,12 @@ class StreamSink(BaseSink):
 
     def _open_matroska(self, alpha: bool) -> None:
         av = self._av
+        try:
+            self._open_matroska_stream(av, alpha)
+        except av.FFmpegError as exc:
+            raise OutputError(f"-: cannot start the Matroska stream ({exc})") from None
+
+    def _open_matroska_stream(self, av, alpha: bool) -> None:
         # flush_packets: every packet reaches the pipe at once, so the player starts early.
         self._container = av.open(
             self._out, "w", format="matroska", options={"flush_packets": "1", "live": "1"}

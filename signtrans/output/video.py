@@ -177,6 +177,10 @@ class VideoSink(BaseSink):
             self._pix_fmt = pix_fmt
             self._src_fmt = "rgba" if alpha else "rgb24"
             self._av = av
+        except (av.FFmpegError, OSError) as exc:  # FFmpeg refused the file or an option
+            self._close_container()
+            remove_quietly(self._tmp)
+            raise OutputError(f"{target}: cannot open the video for writing ({exc})") from None
         except BaseException:
             self._close_container()
             remove_quietly(self._tmp)
