@@ -463,3 +463,21 @@ def test_a_sequence_whose_frame_name_is_a_directory_fails_cleanly(tmp_path):
             for _ in range(3):
                 sink.write(np.zeros((8, 8, 3), np.uint8))
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f_0001.png"]
+
+
+def test_a_reader_that_went_away_stays_a_broken_pipe():
+    """The CLI reports a closed pipe in its own words; the sink must not turn it into a
+    'cannot finish writing' OutputError (which printed two Error lines)."""
+    from signtrans.output import open_sink
+
+    class GoneReader(io.RawIOBase):
+        def writable(self):
+            return True
+
+        def write(self, data):
+            raise BrokenPipeError(32, "Broken pipe")
+
+    sink = open_sink("-", fps=5, width=16, height=16, stdout=GoneReader())
+    with pytest.raises(BrokenPipeError):
+        with sink:
+            sink.write(np.zeros((16, 16, 3), np.uint8))

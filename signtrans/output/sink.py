@@ -170,6 +170,10 @@ class BaseSink:
         self._state = "closing"
         try:
             self._finish()
+        except BrokenPipeError:  # the reader went away: the CLI says so in its own words
+            self._state = "aborted"
+            self._discard()
+            raise
         except OSError as e:  # the final rename or flush: one clear error, nothing left behind
             self._state = "aborted"
             self._discard()
