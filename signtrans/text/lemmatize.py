@@ -146,17 +146,11 @@ def build_index(path: Path, entries: Mapping[str, str] | None = None) -> Path:
 
         entries = DefaultDictionaryFactory(cache_max_size=1).get_dictionary(LANG)
     content = _index_bytes(entries)
+    from ..fileio import atomic_file
+
     path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_name(f".{path.name}.{os.getpid()}.{threading.get_ident()}.tmp")
-    try:
-        with open(temporary, "wb") as handle:
-            handle.write(content)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(temporary, path)
-    finally:
-        if temporary.exists():
-            temporary.unlink()
+    with atomic_file(path, fsync=True) as handle:
+        handle.write(content)
     return path
 
 

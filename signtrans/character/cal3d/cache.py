@@ -35,7 +35,6 @@ entry's mtime).
 from __future__ import annotations
 
 import os
-import threading
 import time
 from dataclasses import fields, is_dataclass, replace
 from functools import cache
@@ -310,7 +309,8 @@ def _store(entry: Path, kind: str, key: str, obj) -> None:
     """Write ``obj`` as ``entry``, atomically; silently nothing if that is impossible."""
     import json
 
-    temporary = entry.with_name(f".{entry.name}.{os.getpid()}.{threading.get_ident()}.tmp")
+    from ...fileio import atomic_file
+
     try:
         packer = _Packer()
         tree = packer.encode(obj)
@@ -319,16 +319,8 @@ def _store(entry: Path, kind: str, key: str, obj) -> None:
                            "buffers": [[dt, packer.sizes[dt]] for dt in packer.dtypes],
                            "tree": tree}, ensure_ascii=False).encode("utf-8")
         entry.parent.mkdir(parents=True, exist_ok=True)
-        try:
-            with open(temporary, "wb") as handle:
-                np.savez(handle, allow_pickle=False, meta=np.frombuffer(meta, np.uint8),
-                         **buffers)
-                handle.flush()
-                os.fsync(handle.fileno())
-            os.replace(temporary, entry)
-        finally:
-            if temporary.exists():
-                temporary.unlink()
+        with atomic_file(entry, fsync=True) as handle:
+            np.savez(handle, allow_pickle=False, meta=np.frombuffer(meta, np.uint8), **buffers)
         _trim(entry.parent, entry)
     except (OSError, ValueError, TypeError):  # read-only, full, or not ours to write
         pass
