@@ -312,7 +312,8 @@ def _cmd_translate(argv: list[str]) -> int:
         if args.export_xaf:
             from .motion import export_xaf
 
-            export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps)
+            export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps,
+                       model=pipe.model)
     if result is None:
         _log(args, f"wrote {args.output}")
     else:

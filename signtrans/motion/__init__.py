@@ -13,8 +13,8 @@ __all__ = ["Timeline", "Cue", "KeyRef", "TransitionPolicy", "DEFAULT_POLICY", "f
            "export_xaf"]
 
 
-def export_xaf(timeline, skeleton, path, fps: float = 25):
+def export_xaf(timeline, skeleton, path, fps: float = 25, **options):
     """The whole timeline as a Cal3D ``.xaf`` animation (see :mod:`signtrans.motion.export`)."""
     from .export import export_xaf as _export
 
-    return _export(timeline, skeleton, path, fps=fps)
+    return _export(timeline, skeleton, path, fps=fps, **options)
