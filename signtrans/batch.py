@@ -1,92 +1,260 @@
 """Batch translation: many texts, one output each, in parallel worker processes.
 
-Each worker owns one :class:`~signtrans.pipeline.Pipeline` (so one lexicon, one avatar and one GL
-context) for all its items. The batch is resumable: outputs are written atomically (temp file +
-rename), so an output that exists is complete and is skipped on a rerun, and an item that was
-interrupted left nothing under its name and is redone. The parent process is the only writer of
-the manifest, one JSON line per item as it finishes.
+**Keys and names.** Each output is keyed on what decides its content: the text, the settings
+that change the picture (size, fps, camera, background, samples, shadows, the format) and the
+translation options, plus a fingerprint of the lexicon and avatar files. One line's output is
+named ``<file stem>-<first words>-<hash>.<ext>`` (the hash covers the text and the settings),
+so a changed line gets a new output, an inserted line leaves every other name alone, and
+identical lines share one output. With ``per_file`` the output is ``<file stem>.<ext>``, redone
+when the file's text or the settings change.
+
+**Done.** An item is skipped when the manifest's latest record for its key says it was
+finished (or skipped) and its output is still a regular file (not a symbolic link) of the size
+that was recorded, and the same for its subtitles when they are asked for. Anything else is
+redone; outputs are written atomically (temp file + rename), so an interrupted item left
+nothing under its name.
+
+**Manifest.** The parent process is the only writer: one JSON line per item and run, with the
+status words the summary uses (``finished``, ``skipped``, ``failed``, ``interrupted``). It is
+locked while a batch runs and never written through a symbolic link.
+
+**Workers.** Each worker process owns one :class:`~signtrans.pipeline.Pipeline` (one lexicon,
+one avatar, one GL context) and is given one item at a time, so a worker that dies (killed,
+out of memory, a crash in a driver) costs only the item it had; that item is retried once, in
+a fresh worker. On Ctrl-C or SIGTERM nothing new is started, the items in flight are
+interrupted and discarded (their outputs never appear), and the batch stops within about two
+seconds.
 """
 
 from __future__ import annotations
 
+import contextlib
+import errno
+import hashlib
 import json
 import os
+import re
+import signal
+import stat
 import time
-from collections.abc import Callable, Iterable
+import unicodedata
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import OptionError, OutputError, SigntransError, TextError
 from .pipeline import Pipeline, RenderSettings, TranslateOptions
 
-__all__ = ["Job", "BatchSummary", "collect_jobs", "run_batch"]
+__all__ = ["Job", "BatchSummary", "STATUSES", "collect_jobs", "run_batch", "output_key"]
 
 #: Output extensions a batch can write (one file per item).
 FORMATS = ("mp4", "webm", "mkv", "mov", "gif")
 
+#: The words for an item's outcome, in the manifest and in the summary alike.
+STATUSES = ("finished", "skipped", "failed", "interrupted")
+
 #: Largest batch input file, read whole: bigger ones are refused with a clear error.
 MAX_BATCH_FILE_BYTES = 64 * 1024 * 1024
+
+#: Longest manifest line read back; longer ones (not written by signtrans) are ignored.
+MAX_MANIFEST_LINE = 1024 * 1024
+
+#: Hex digits of the hash in an output's name: 40 bits, so that two different lines with the
+#: same first words collide with odds of about 1 in 10^12.
+NAME_HASH_DIGITS = 10
+
+#: Most characters of a line's first words in its output's name.
+SLUG_CHARS = 40
+
+#: How long the items in flight get to stop on Ctrl-C before their workers are killed.
+STOP_GRACE_S = 1.2
+
+#: Suffixes of the lexicon files that can change a rendering (index, keyframe files).
+_LEXICON_SUFFIXES = (".txt", ".xml")
 
 
 @dataclass(frozen=True)
 class Job:
-    """One item of a batch: where its text came from, the text, and where it goes."""
+    """One item of a batch: where its text came from, the text, and where it goes.
+
+    ``key`` decides whether a finished output is still the one asked for (see the module
+    docstring); ``duplicates`` are further lines with the same text, served by this output.
+    """
 
     input: str  # "texts.txt:12" or "texts.txt"
     text: str
     output: str
     subtitles: str | None = None
+    key: str = ""
+    text_hash: str = ""
+    duplicates: tuple[str, ...] = ()
 
 
 @dataclass
 class BatchSummary:
-    """Counts and the failed records of a finished batch."""
+    """What a batch did: counts per status, and the records of failed and interrupted items.
 
-    done: int = 0
+    ``not_started`` counts the items that an interrupt kept from starting; ``retried`` the
+    items whose worker died and which were run again in a fresh one.
+    """
+
+    finished: int = 0
     skipped: int = 0
     failed: list[dict] = field(default_factory=list)
+    interrupted: list[dict] = field(default_factory=list)
+    not_started: int = 0
+    retried: int = 0
+
+    @property
+    def recorded(self) -> int:
+        return self.finished + self.skipped + len(self.failed) + len(self.interrupted)
+
+
+# -- keys and names -----------------------------------------------------------------------
+def _settings_document(settings: RenderSettings, options: TranslateOptions, ext: str) -> dict:
+    """The settings that change an output's content, in a canonical form: spellings of the
+    same camera or colour (``three_quarter_left``, ``#DDD``) give the same key."""
+    from .render.renderer import parse_background
+
+    camera = (settings.camera or "front").strip().lower().replace("_", "-").replace(" ", "-")
+    return {
+        "format": ext, "width": settings.width, "height": settings.height,
+        "fps": float(settings.fps), "camera": camera, "azimuth": settings.azimuth,
+        "elevation": settings.elevation, "distance": settings.distance,
+        "framing": settings.framing,
+        "background": [round(c, 6) for c in parse_background(settings.background)],
+        "transparent": settings.transparent, "samples": settings.samples,
+        "shadows": settings.shadows, "mode": options.mode, "spell": options.spell,
+        "speed": float(options.speed), "left_handed": options.left_handed,
+    }
+
+
+def data_fingerprint(lexicon_dir=None, model_cfg=None) -> str:
+    """A digest of the lexicon's files and the avatar's files: editing a sign (or the avatar)
+    changes every key, so that a batch redoes what the edit may have changed.
+
+    Reads the lexicon folder's ``.txt``/``.xml`` files (hidden folders skipped) and the files
+    the avatar's ``.cfg`` names, about 8 MB for the bundled data. A missing folder counts as
+    empty here; the workers report it for each item.
+    """
+    from . import paths
+    from .character.cal3d.cfg import read_cfg
+
+    h = hashlib.sha256(b"signtrans-batch-data 1\n")
+    lexicon = Path(lexicon_dir) if lexicon_dir else paths.default_lexicon_dir()
+    files: list[tuple[str, Path]] = []
+    for root, dirs, names in os.walk(lexicon):
+        dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+        for name in names:
+            if name.endswith(_LEXICON_SUFFIXES) and not name.startswith("."):
+                full = Path(root, name)
+                files.append(("lexicon/" + full.relative_to(lexicon).as_posix(), full))
+    cfg_path = Path(model_cfg) if model_cfg else paths.default_model_cfg()
+    cfg = read_cfg(cfg_path)
+    from .character.sites import SITES_FILE
+
+    for part in (cfg.source, cfg.skeleton, *cfg.meshes, *cfg.materials, *cfg.animations,
+                 cfg_path.resolve().parent / SITES_FILE):
+        files.append(("model/" + Path(part).name, Path(part)))
+    for label, path in sorted(files):
+        h.update(label.encode("utf-8", "surrogateescape") + b"\0")
+        try:
+            data = path.read_bytes()
+        except OSError:
+            data = b"\xff(unreadable)"  # the worker reports the file; here it only keys
+        h.update(len(data).to_bytes(8, "little") + hashlib.sha256(data).digest())
+    return h.hexdigest()
+
+
+def output_key(text: str, settings_doc: dict, data: str = "") -> tuple[str, str, str]:
+    """``(name hash, key, text hash)`` of one text under the given settings.
+
+    The name hash covers the text and the settings; the key adds the data fingerprint, so a
+    lexicon edit redoes an output under the same name instead of adding another beside it.
+    """
+    text_hash = hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest()
+    settings = json.dumps(settings_doc, sort_keys=True, separators=(",", ":"))
+    name_hash = hashlib.sha256(f"{settings}\n{text_hash}".encode()).hexdigest()
+    key = hashlib.sha256(f"{name_hash}\n{data}".encode()).hexdigest()
+    return name_hash, key, text_hash
+
+
+def slug(text: str, limit: int = SLUG_CHARS) -> str:
+    """A line's first words for a file name: ``"Dobrý den, jak se máš?"`` → ``dobry-den-jak-se-mas``.
+
+    Letters lose their diacritics, everything but ASCII letters and digits separates words,
+    and whole words are kept up to ``limit`` characters ("" when nothing is left, e.g. emoji).
+    """
+    folded = unicodedata.normalize("NFKD", text).encode("ascii", "ignore").decode().lower()
+    words = re.findall(r"[a-z0-9]+", folded)
+    out = ""
+    for word in words:
+        longer = f"{out}-{word}" if out else word
+        if len(longer) > limit:
+            break
+        out = longer
+    return out or (words[0][:limit] if words else "")
 
 
 def collect_jobs(
     files: Iterable[str], out_dir: str, *, per_file: bool = False, ext: str = "mp4",
-    subtitles: str | None = None,
+    subtitles: str | None = None, settings: RenderSettings | None = None,
+    options: TranslateOptions | None = None, lexicon_dir=None, model_cfg=None,
 ) -> list[Job]:
-    """One job per non-blank line of each file (or per file with ``per_file``)."""
+    """One job per distinct non-blank line of each file (or per file with ``per_file``).
+
+    Lines are numbered as an editor counts them. Identical lines of one file become one job
+    (the others are its ``duplicates``): they would render the same video.
+    """
+    files = list(files)
     ext = ext.lower().lstrip(".")
     if ext not in FORMATS:
         raise OptionError(f"--format {ext!r}: choose mp4, webm, mkv, mov or gif")
     texts = [(name, _read_text_file(name)) for name in files]
     if not any(text.strip() for _, text in texts):
         raise TextError(f"{', '.join(files)}: no text to translate (only blank lines)")
+    doc = _settings_document(settings or RenderSettings(), options or TranslateOptions(), ext)
+    data = data_fingerprint(lexicon_dir, model_cfg)
     out = Path(out_dir)
+    sub_ext = f".{subtitles}" if subtitles else None
     jobs: list[Job] = []
+    by_output: dict[str, int] = {}
+
+    def add(source: str, text: str, name_of: Callable[[str], str]) -> None:
+        name_hash, key, text_hash = output_key(text, doc, data)
+        target = out / name_of(name_hash)
+        job = Job(source, text, str(target), str(target.with_suffix(sub_ext)) if sub_ext else None,
+                  key, text_hash)
+        first = by_output.get(job.output)
+        if first is None:
+            by_output[job.output] = len(jobs)
+            jobs.append(job)
+            return
+        earlier = jobs[first]
+        if per_file or earlier.text != text:
+            # Per file, outputs are named by the input's stem: a/t.txt and b/t.txt (or one
+            # file given twice) would write one video over the other.
+            raise OptionError(f"{source}: its output {job.output} is also that of "
+                              f"{earlier.input}; give input files different names, each once")
+        jobs[first] = Job(earlier.input, earlier.text, earlier.output, earlier.subtitles,
+                          earlier.key, earlier.text_hash, (*earlier.duplicates, source))
+
     for name, text in texts:
-        path = Path(name)
-        stem = path.stem or "text"
-        sub_ext = f".{subtitles}" if subtitles else None
+        stem = Path(name).stem or "text"
         if per_file:
-            if not text.strip():
-                continue
-            target = out / f"{stem}.{ext}"
-            jobs.append(Job(name, text, str(target),
-                            str(target.with_suffix(sub_ext)) if sub_ext else None))
+            if text.strip():
+                add(name, text, lambda _h, stem=stem: f"{stem}.{ext}")
             continue
         # Lines as an editor counts them: str.splitlines also breaks at form feeds, U+2028 …
         for lineno, line in enumerate(text.split("\n"), start=1):
             line = line.removesuffix("\r")
             if not line.strip():
                 continue
-            target = out / f"{stem}-{lineno:04d}.{ext}"
-            jobs.append(Job(f"{name}:{lineno}", line, str(target),
-                            str(target.with_suffix(sub_ext)) if sub_ext else None))
-    # Outputs are named by the input's stem: a/t.txt and b/t.txt (or one file given twice)
-    # would write one video over the other, and a rerun would skip the loser as done.
-    seen: dict[str, str] = {}
-    for job in jobs:
-        if job.output in seen:
-            raise OptionError(f"{job.input}: its output {job.output} is also that of "
-                              f"{seen[job.output]}; give input files different names, each once")
-        seen[job.output] = job.input
+            words = slug(line)
+            add(f"{name}:{lineno}", line,
+                lambda h, stem=stem, words=words: "-".join(
+                    p for p in (stem, words, h[:NAME_HASH_DIGITS]) if p) + f".{ext}")
     # The folder is made only once every input has been read and named: a typo in a file
     # name or a clash of names must not leave an empty output folder behind.
     if out.exists() and not out.is_dir():
@@ -121,16 +289,160 @@ def _read_text_file(name: str) -> str:
         raise TextError(f"{name}: not UTF-8 text (byte {e.start})") from None
 
 
+# -- the manifest ---------------------------------------------------------------------------
+class Manifest:
+    """The batch's JSON-lines record, opened for reading back and appending.
+
+    The file is opened without following a symbolic link (a link planted at the name would
+    make the batch append to whatever it points at), must be a regular file, and is locked
+    for the run, so that two batches on one folder do not render the same items twice.
+
+    Raises:
+        OutputError: naming the manifest.
+    """
+
+    def __init__(self, path: str | os.PathLike[str]) -> None:
+        self.path = os.fspath(path)
+        flags = (os.O_RDWR | os.O_CREAT | os.O_APPEND | getattr(os, "O_NOFOLLOW", 0)
+                 | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
+        try:
+            fd = os.open(self.path, flags, 0o666)
+        except OSError as e:
+            if e.errno == errno.ELOOP:
+                raise OutputError(f"{self.path}: the manifest is a symbolic link; refusing to "
+                                  "write through it (remove the link or give --manifest a "
+                                  "file)") from None
+            raise OutputError(f"{self.path}: cannot write the manifest "
+                              f"({e.strerror or e})") from None
+        try:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):
+                raise OutputError(f"{self.path}: the manifest is not a regular file")
+            try:
+                import fcntl
+
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except ImportError:  # not POSIX: no lock
+                pass
+            except OSError as e:
+                if e.errno in (errno.EAGAIN, errno.EWOULDBLOCK, errno.EACCES):
+                    raise OutputError(f"{self.path}: another batch is using this manifest; "
+                                      "wait for it to end or give another output folder") from None
+                # a file system without locks (some network mounts): run unlocked
+            self._fh = os.fdopen(fd, "r+b")
+        except BaseException:
+            os.close(fd)
+            raise
+        try:
+            self.latest = self._read()
+        except BaseException:
+            self._fh.close()
+            raise
+
+    def _read(self) -> dict[str, dict]:
+        """The latest record of each key. Lines that are not such records (an older
+        manifest's, one cut short by a kill, an overlong one) are passed over: their items
+        are redone."""
+        latest: dict[str, dict] = {}
+        fh = self._fh
+        fh.seek(0)
+        while line := fh.readline(MAX_MANIFEST_LINE + 1):
+            if not line.endswith(b"\n"):
+                while line and not line.endswith(b"\n"):  # the rest of an overlong line
+                    line = fh.readline(MAX_MANIFEST_LINE)
+                continue
+            try:
+                rec = json.loads(line)
+            except ValueError:
+                continue
+            if isinstance(rec, dict) and isinstance(rec.get("key"), str) \
+                    and rec.get("status") in STATUSES:
+                latest[rec["key"]] = rec
+        end = fh.seek(0, os.SEEK_END)
+        if end:
+            fh.seek(end - 1)
+            if fh.read(1) != b"\n":
+                # A run killed in mid-line left a fragment: end it, so the next record is
+                # a line of its own.
+                fh.write(b"\n")
+                fh.flush()
+        return latest
+
+    def append(self, record: dict) -> None:
+        self._fh.write(json.dumps(record, ensure_ascii=False).encode("utf-8") + b"\n")
+        self._fh.flush()
+
+    def close(self) -> None:
+        self._fh.close()  # releases the lock
+
+
+def _regular_size(path: str) -> int | None:
+    """The size of ``path`` if it is a regular file itself (a symbolic link is not)."""
+    try:
+        st = os.lstat(path)
+    except OSError:
+        return None
+    return st.st_size if stat.S_ISREG(st.st_mode) else None
+
+
+def _still_finished(job: Job, rec: dict | None) -> bool:
+    """Whether ``rec`` (the manifest's latest for the job's key) proves the output is done."""
+    if rec is None or rec.get("status") not in ("finished", "skipped"):
+        return False
+    size = rec.get("bytes")
+    if not isinstance(size, int) or _regular_size(job.output) != size:
+        return False
+    if job.subtitles:
+        sub_size = rec.get("subtitles_bytes")
+        if rec.get("subtitles") != job.subtitles or not isinstance(sub_size, int) \
+                or _regular_size(job.subtitles) != sub_size:
+            return False
+    return True
+
+
+def _record(job: Job, status: str, **fields) -> dict:
+    rec = {"key": job.key, "text_hash": job.text_hash, "input": job.input,
+           "output": job.output, "status": status, "error": None}
+    if job.duplicates:
+        rec["duplicates"] = list(job.duplicates)
+    if job.subtitles:
+        rec["subtitles"] = job.subtitles
+    rec.update(fields)
+    return rec
+
+
+def _remove_partials(job: Job, worker: int) -> None:
+    """Remove the temporary files that a killed worker left for ``job`` (an interrupted
+    worker removes its own; SIGKILL gives it no chance)."""
+    import glob
+
+    from .output.sink import TEMP_MARK
+
+    for target in (job.output, job.subtitles):
+        if not target:
+            continue
+        path = Path(target)
+        # The names of sink.temp_path_beside and of fileio.atomic_file.
+        patterns = (f".{glob.escape(path.stem)}.*{TEMP_MARK}{glob.escape(path.suffix)}",
+                    f".{glob.escape(path.name)}.{worker}.*.tmp")
+        for pattern in patterns:
+            for leftover in path.parent.glob(pattern):
+                with contextlib.suppress(OSError):
+                    leftover.unlink()
+
+
 # -- the worker side ------------------------------------------------------------------------
 _worker_pipeline: Pipeline | None = None
 _worker_settings: RenderSettings | None = None
+
+_STOP_SIGNALS = tuple(s for s in (getattr(signal, "SIGINT", None),
+                                  getattr(signal, "SIGTERM", None)) if s is not None)
 
 
 def _exit_with_parent(parent: int, interval: float = 0.5) -> None:
     """End this worker soon after the batch process dies (killed, crashed).
 
     A worker whose parent was SIGKILLed is re-parented and would otherwise go on rendering the
-    items already queued to it, for nobody, on the cores the rerun needs.
+    item it has, for nobody, on the cores the rerun needs.
     """
     import threading
 
@@ -152,11 +464,45 @@ def _init_worker(lexicon_dir, model_cfg, options: TranslateOptions, settings: Re
     _worker_settings = settings
 
 
+def _stop_once(signum, frame):
+    # The first Ctrl-C or SIGTERM interrupts the item (its sink removes its temporary file);
+    # a second one, from the parent passing it on, must not interrupt that clean-up.
+    for s in _STOP_SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
+    raise KeyboardInterrupt
+
+
+def _worker_main(conn, lexicon_dir, model_cfg, options, settings, parent) -> None:
+    """A worker process: one item at a time from ``conn``, its result back; ``None`` ends."""
+    try:
+        for s in _STOP_SIGNALS:
+            signal.signal(s, _stop_once)
+        # Started with these signals blocked (see _signals_blocked): one that came while the
+        # interpreter started is delivered here, where it ends the worker quietly.
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
+        _serve(conn, lexicon_dir, model_cfg, options, settings, parent)
+    except (KeyboardInterrupt, EOFError, OSError):
+        pass  # interrupted, or the parent went away: the parent records what happened
+
+
+def _serve(conn, lexicon_dir, model_cfg, options, settings, parent) -> None:
+    _init_worker(lexicon_dir, model_cfg, options, settings, parent)
+    try:
+        while True:
+            job = conn.recv()
+            if job is None:
+                break
+            conn.send(_run_job(job))
+    finally:
+        if _worker_pipeline is not None:
+            _worker_pipeline.close()
+
+
 def _run_job(job: Job) -> dict:
-    """Translate one job in this worker; never raises (a failure is a record)."""
+    """Translate one job in this process; returns the record's fields. Never raises for a
+    failed item (a failure is a record); KeyboardInterrupt passes through."""
     t0 = time.monotonic()
-    record = {"input": job.input, "output": job.output, "duration": None, "status": "failed",
-              "error": None}
+    fields: dict = {"status": "failed", "error": None, "duration": None}
     try:
         assert _worker_pipeline is not None and _worker_settings is not None
         from .pipeline import require_signable
@@ -169,13 +515,269 @@ def _run_job(job: Job) -> dict:
             from .pipeline import write_subtitles
 
             write_subtitles(timeline, job.subtitles)
-        record.update(status="done", duration=round(result.duration, 3), frames=result.frames)
+        size = _regular_size(job.output)
+        sub_size = _regular_size(job.subtitles) if job.subtitles else None
+        if size is None or (job.subtitles and sub_size is None):
+            raise OutputError(f"{job.output}: the output vanished as soon as it was written")
+        fields.update(status="finished", duration=round(result.duration, 3),
+                      frames=result.frames, bytes=size)
+        if job.subtitles:
+            fields["subtitles_bytes"] = sub_size
     except SigntransError as e:
-        record["error"] = str(e)
+        fields["error"] = str(e)
     except Exception as e:  # a bug: keep the batch going, say what happened
-        record["error"] = f"internal error ({type(e).__name__}: {e})"
-    record["seconds"] = round(time.monotonic() - t0, 3)
-    return record
+        fields["error"] = f"internal error ({type(e).__name__}: {e})"
+    fields["seconds"] = round(time.monotonic() - t0, 3)
+    return fields
+
+
+# -- the parent side ------------------------------------------------------------------------
+@contextlib.contextmanager
+def _signals_blocked() -> Iterator[None]:
+    """Hold SIGINT/SIGTERM while a worker is spawned: the child inherits the mask, so a
+    Ctrl-C during its start-up waits for _worker_main instead of printing a traceback from
+    the middle of an import; here the signal is delivered as soon as the block ends."""
+    try:
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+    except (AttributeError, ValueError, OSError):
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+@contextlib.contextmanager
+def _signals_ignored() -> Iterator[None]:
+    """Ignore further Ctrl-C/SIGTERM while an interrupted batch stops (at most a couple of
+    seconds): a second press must not leave workers or temporary files behind."""
+    previous = {}
+    for s in _STOP_SIGNALS:
+        try:
+            previous[s] = signal.signal(s, signal.SIG_IGN)
+        except (ValueError, OSError):  # not the main thread: nothing to ignore
+            pass
+    try:
+        yield
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+
+
+def _death(exitcode: int | None) -> str:
+    if exitcode is not None and exitcode < 0:
+        try:
+            return f"killed by {signal.Signals(-exitcode).name}"
+        except ValueError:
+            return f"killed by signal {-exitcode}"
+    return f"exited with status {exitcode}"
+
+
+class _Worker:
+    """One worker process and the item it is working on (``task``: job, attempt, note)."""
+
+    def __init__(self, ctx, initargs: tuple) -> None:
+        self.conn, child = ctx.Pipe(duplex=True)
+        self.process = ctx.Process(target=_worker_main, args=(child, *initargs), daemon=True,
+                                   name="signtrans-batch-worker")
+        with _signals_blocked():
+            self.process.start()
+        child.close()
+        self.task: tuple[Job, int, str | None] | None = None
+
+    def give(self, task) -> None:
+        self.task = task
+        try:
+            self.conn.send(task[0])
+        except OSError:
+            pass  # it died already: its sentinel says so, and the item is retried
+
+    def result(self) -> dict | None:
+        """The finished item's fields, if the worker sent them (else it died)."""
+        try:
+            if self.conn.poll():
+                return self.conn.recv()
+        except (EOFError, OSError):
+            pass
+        return None
+
+    def retire(self) -> None:
+        with contextlib.suppress(OSError):
+            self.conn.send(None)
+
+    def kill(self) -> None:
+        with contextlib.suppress(OSError, AttributeError, ValueError):
+            self.process.kill()
+
+    def reap(self, timeout: float | None = None) -> None:
+        self.process.join(timeout)
+        if self.process.exitcode is None:
+            self.kill()
+            self.process.join()
+        self.conn.close()
+
+
+class _Runner:
+    """Runs the items not already finished and records each outcome once."""
+
+    def __init__(self, manifest: Manifest, summary: BatchSummary, total: int,
+                 progress: Callable[[int, int], None] | None) -> None:
+        self.manifest = manifest
+        self.summary = summary
+        self.total = total
+        self.progress = progress
+
+    def record(self, rec: dict) -> None:
+        self.manifest.append(rec)
+        status = rec["status"]
+        if status == "finished":
+            self.summary.finished += 1
+        elif status == "skipped":
+            self.summary.skipped += 1
+        elif status == "interrupted":
+            self.summary.interrupted.append(rec)
+        else:
+            self.summary.failed.append(rec)
+        if rec.get("attempts", 1) > 1:
+            self.summary.retried += 1
+        if self.progress:
+            self.progress(self.summary.recorded, self.total)
+
+    def record_result(self, task, fields: dict, worker: int) -> None:
+        job, attempt, note = task
+        extra = {"retried_after": note} if note else {}
+        self.record(_record(job, attempts=attempt, worker=worker, **extra, **fields))
+
+    # -- in this process ------------------------------------------------------------------
+    def run_here(self, todo: list[Job], initargs: tuple) -> None:
+        global _worker_pipeline
+        _init_worker(*initargs)
+        current: Job | None = None
+        ended = 0
+        try:
+            for job in todo:
+                current = job
+                fields = _run_job(job)
+                current = None
+                ended += 1
+                self.record_result((job, 1, None), fields, os.getpid())
+        except BaseException:
+            with _signals_ignored():
+                if current is not None:  # Ctrl-C in the middle of an item: its sink discarded it
+                    self.record(_record(current, "interrupted", attempts=1, worker=os.getpid()))
+                self.summary.not_started = len(todo) - ended - (current is not None)
+            raise
+        finally:
+            if _worker_pipeline is not None:
+                _worker_pipeline.close()
+                _worker_pipeline = None
+
+    # -- in worker processes --------------------------------------------------------------
+    def run_workers(self, todo: list[Job], workers: int, initargs: tuple) -> None:
+        import multiprocessing as mp
+        from multiprocessing.connection import wait
+
+        # spawn, not fork: a GL context or encoder threads must not be inherited half-made.
+        ctx = mp.get_context("spawn")
+        initargs = (*initargs, os.getpid())
+        pending: deque = deque((job, 1, None) for job in todo)
+        pool: list[_Worker] = []
+        retired: list[_Worker] = []
+        size = min(workers, len(todo))
+        try:
+            while pending or pool:
+                # One item per worker at a time: an item never waits in a queue it cannot be
+                # taken back from, and a dead worker's item is known.
+                for w in list(pool):
+                    if w.task is None and pending:
+                        if not w.process.is_alive():  # died between items: costs no item
+                            pool.remove(w)
+                            w.reap()
+                            continue
+                        w.give(pending.popleft())
+                while len(pool) < size and pending:
+                    w = _Worker(ctx, initargs)
+                    pool.append(w)
+                    w.give(pending.popleft())
+                for w in [w for w in pool if w.task is None]:
+                    w.retire()  # nothing left for it: free its GL context and memory now
+                    pool.remove(w)
+                    retired.append(w)
+                if not pool:
+                    break
+                ready = set(wait([w.conn for w in pool] + [w.process.sentinel for w in pool]))
+                for w in list(pool):
+                    if w.conn not in ready and w.process.sentinel not in ready:
+                        continue
+                    fields = w.result()
+                    if fields is not None:
+                        task, w.task = w.task, None
+                        self.record_result(task, fields, w.process.pid)
+                        continue
+                    # The worker died with the item: it alone pays, with one retry.
+                    pool.remove(w)
+                    w.reap(timeout=5)
+                    job, attempt, note = w.task
+                    _remove_partials(job, w.process.pid)
+                    why = f"worker {w.process.pid} {_death(w.process.exitcode)}"
+                    if attempt == 1:
+                        fresh = _Worker(ctx, initargs)
+                        pool.append(fresh)
+                        fresh.give((job, 2, why))
+                    else:
+                        self.record(_record(job, "failed", attempts=attempt,
+                                            worker=w.process.pid, retried_after=note,
+                                            error=f"the worker died twice ({note}; then {why})"))
+        except BaseException:
+            with _signals_ignored():
+                self._stop(pool, retired, pending)
+            raise
+        for w in retired:
+            w.reap(timeout=10)
+
+    def _stop(self, pool: list[_Worker], retired: list[_Worker], pending: deque) -> None:
+        """Ctrl-C or SIGTERM: start nothing more, interrupt the items in flight, and give
+        their workers a moment to discard them before they are killed."""
+        from multiprocessing.connection import wait
+
+        self.summary.not_started = len(pending)
+        pending.clear()
+        deadline = time.monotonic() + STOP_GRACE_S
+        for w in retired + [w for w in pool if w.task is None]:
+            w.kill()  # nothing in flight: nothing to clean up
+        busy = [w for w in pool if w.task is not None]
+        for w in busy:
+            # A Ctrl-C at the terminal reached the workers already (their process group);
+            # `kill -INT` or SIGTERM reached only this process. A second signal is ignored.
+            with contextlib.suppress(OSError):
+                os.kill(w.process.pid, signal.SIGINT)
+        while busy:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                break
+            ready = set(wait([w.conn for w in busy] + [w.process.sentinel for w in busy],
+                             timeout=left))
+            for w in list(busy):
+                if w.conn not in ready and w.process.sentinel not in ready:
+                    continue
+                fields = w.result()
+                busy.remove(w)
+                if fields is not None:  # it finished just before the signal reached it
+                    self.record_result(w.task, fields, w.process.pid)
+                    w.task = None
+                w.kill()
+        for w in pool:
+            w.kill()
+            if w.task is not None:
+                job, attempt, note = w.task
+                w.reap()
+                _remove_partials(job, w.process.pid)
+                extra = {"retried_after": note} if note else {}
+                self.record(_record(job, "interrupted", attempts=attempt,
+                                    worker=w.process.pid, **extra))
+        for w in pool + retired:
+            w.reap(timeout=1)
 
 
 def run_batch(
@@ -188,79 +790,37 @@ def run_batch(
     model_cfg=None,
     workers: int = 1,
     progress: Callable[[int, int], None] | None = None,
+    summary: BatchSummary | None = None,
 ) -> BatchSummary:
-    """Run the jobs, skipping finished outputs; append one manifest line per item."""
-    summary = BatchSummary()
-    todo = []
+    """Run the jobs, skipping finished outputs; append one manifest line per item.
+
+    ``summary`` (filled in as items end) lets a caller report an interrupted batch: on
+    KeyboardInterrupt (or another BaseException) the items in flight are recorded as
+    ``interrupted``, ``summary.not_started`` counts the rest, and the exception propagates.
+
+    Raises:
+        OutputError: the manifest cannot be used (a symbolic link, not a file, locked).
+    """
+    summary = summary if summary is not None else BatchSummary()
+    mf = Manifest(manifest)
     try:
-        mf = open(manifest, "a", encoding="utf-8")  # noqa: SIM115 - closed below
-    except OSError as e:
-        raise OutputError(f"{manifest}: cannot write the manifest ({e.strerror or e})") from None
-
-    def record(rec: dict) -> None:
-        mf.write(json.dumps(rec, ensure_ascii=False) + "\n")
-        mf.flush()
-        if rec["status"] == "done":
-            summary.done += 1
-        elif rec["status"] == "skipped":
-            summary.skipped += 1
-        else:
-            summary.failed.append(rec)
-        if progress:
-            progress(summary.done + summary.skipped + len(summary.failed), len(jobs))
-
-    with mf:
+        runner = _Runner(mf, summary, len(jobs), progress)
+        todo = []
         for job in jobs:
-            # Finished means the (atomically written) output and, if asked for, its subtitles
-            # are there; anything else is redone.
-            if os.path.isfile(job.output) and (not job.subtitles or os.path.isfile(job.subtitles)):
-                record({"input": job.input, "output": job.output, "duration": None,
-                        "status": "skipped", "error": None})
+            previous = mf.latest.get(job.key)
+            if _still_finished(job, previous):
+                kept = {k: previous[k] for k in ("duration", "frames", "bytes",
+                                                  "subtitles_bytes") if k in previous}
+                runner.record(_record(job, "skipped", **kept))
             else:
                 todo.append(job)
         if not todo:
             return summary
+        initargs = (lexicon_dir, model_cfg, options, settings)
         if workers <= 1 or len(todo) == 1:
-            _init_worker(lexicon_dir, model_cfg, options, settings)
-            try:
-                for job in todo:
-                    record(_run_job(job))
-            finally:
-                if _worker_pipeline is not None:
-                    _worker_pipeline.close()
-            return summary
-        import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor, as_completed
-
-        # spawn, not fork: a GL context or encoder threads must not be inherited half-made.
-        ctx = mp.get_context("spawn")
-        pool = ProcessPoolExecutor(
-            max_workers=min(workers, len(todo)), mp_context=ctx, initializer=_init_worker,
-            initargs=(lexicon_dir, model_cfg, options, settings, os.getpid()),
-        )
-        futures: dict = {}
-        recorded: set = set()
-        try:
-            futures.update({pool.submit(_run_job, job): job for job in todo})
-            for fut in as_completed(futures):
-                recorded.add(fut)
-                try:
-                    rec = fut.result()
-                except Exception as e:  # the worker process died (killed, out of memory)
-                    job = futures[fut]
-                    rec = {"input": job.input, "output": job.output, "duration": None,
-                           "status": "failed", "error": f"worker died ({type(e).__name__})"}
-                record(rec)
-        except BaseException:
-            # Ctrl-C or SIGTERM: the items being rendered finish (their outputs are atomic),
-            # the queued ones never start; the context manager's plain shutdown would run the
-            # whole rest of the batch before the interrupt took effect.
-            pool.shutdown(wait=True, cancel_futures=True)
-            # What finished meanwhile goes into the manifest too, so it matches the folder.
-            for fut in futures:
-                if fut not in recorded and fut.done() and not fut.cancelled() \
-                        and fut.exception() is None:
-                    record(fut.result())
-            raise
-        pool.shutdown(wait=True)
+            runner.run_here(todo, initargs)
+        else:
+            runner.run_workers(todo, workers, initargs)
+    finally:
+        mf.close()
     return summary

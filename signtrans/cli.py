@@ -58,7 +58,7 @@ exit codes: 0 success, 1 bad input or a failed item, 2 usage error.
 """
 
 
-def _add_translate_options(p: argparse.ArgumentParser) -> None:
+def _add_translate_options(p: argparse.ArgumentParser, *, stream: bool = True) -> None:
     g = p.add_argument_group("translation")
     g.add_argument("--mode", choices=("simplified", "signed"), default="simplified",
                    help="simplified (default) drops function words ČZJ does not sign; "
@@ -83,6 +83,8 @@ def _add_translate_options(p: argparse.ArgumentParser) -> None:
                    help="transparent background (PNG/TIFF/EXR sequences, WebM, MOV)")
     r.add_argument("--samples", type=int, default=4, help="anti-aliasing samples: 0, 2, 4 (default) or 8")
     r.add_argument("--no-shadows", action="store_true", help="switch the soft hand shadows off")
+    if not stream:  # batch writes files only: a stream format would mean nothing there
+        return
     r.add_argument("--stream-format", choices=("y4m", "matroska"),
                    help="format of '-o -' (default y4m; matroska keeps transparency)")
 
@@ -122,9 +124,13 @@ examples:
   signtrans batch texts.txt -o videos/
   signtrans batch a.txt b.txt -o out/ --per-file -j 2 --format webm
 
-A finished output is skipped when the batch is run again, so a killed batch resumes where it
-stopped. The manifest (DIR/manifest.jsonl) gets one JSON line per item: input, output,
-duration, status (done, skipped, failed) and error. Exit status 1 if any item failed.""",
+Each line's video is named by its first words and a hash of its text and settings
+(DIR/texts-dobry-den-3f9a1c2e07.mp4), so a changed line is redone, an inserted line leaves the
+others alone, and a killed or interrupted batch resumes where it stopped: an output is skipped
+when the manifest recorded it finished and it is still there, unchanged in size. The manifest
+(DIR/manifest.jsonl) gets one JSON line per item: key, text_hash, input, output, status
+(finished, skipped, failed, interrupted) and error. Ctrl-C starts nothing new and discards the
+items in flight (exit 130). Exit status 1 if any item failed. See docs/batch.md.""",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("files", nargs="+", metavar="FILE", help="text files (UTF-8)")
@@ -134,7 +140,7 @@ duration, status (done, skipped, failed) and error. Exit status 1 if any item fa
     p.add_argument("--format", default="mp4", help="output extension: mp4 (default), webm, mkv, mov, gif")
     p.add_argument("--manifest", metavar="PATH", help="manifest file (default DIR/manifest.jsonl)")
     p.add_argument("--subtitles", choices=("srt", "vtt"), help="also write a subtitle file per item")
-    _add_translate_options(p)
+    _add_translate_options(p, stream=False)
     _add_common(p)
     return p
 
@@ -169,6 +175,7 @@ class ProgressBar:
         self.label = label
         self.enabled = enabled and sys.stderr.isatty()
         self._last = 0.0
+        self._open = False  # a bar is drawn and not yet ended by a newline
 
     def __call__(self, done: int, total: int) -> None:
         if not self.enabled:
@@ -180,9 +187,17 @@ class ProgressBar:
         width = 30
         filled = int(width * done / max(total, 1))
         sys.stderr.write(f"\r{self.label} [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
+        self._open = done < total
         if done >= total:
             sys.stderr.write("\n")
         sys.stderr.flush()
+
+    def end(self) -> None:
+        """End a bar that was cut short (Ctrl-C), so that the next message starts a line."""
+        if self._open:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+            self._open = False
 
 
 def _read_text(args) -> str:
@@ -209,15 +224,16 @@ def _read_text(args) -> str:
 def _settings(args, output: str | None = None):
     from .pipeline import RenderSettings, parse_size
 
-    if args.stream_format is not None and output != "-":
-        raise OptionError(f"--stream-format {args.stream_format}: only for '-o -' (stdout); a "
+    stream_format = getattr(args, "stream_format", None)
+    if stream_format is not None and output != "-":
+        raise OptionError(f"--stream-format {stream_format}: only for '-o -' (stdout); a "
                           "file's format comes from its extension")
     width, height = parse_size(args.size)
     s = RenderSettings(
         width=width, height=height, fps=args.fps, camera=args.camera, azimuth=args.azimuth,
         elevation=args.elevation, distance=args.distance, framing=args.framing,
         background=args.background, transparent=args.transparent, samples=args.samples,
-        shadows=not args.no_shadows, stream_format=args.stream_format or "y4m",
+        shadows=not args.no_shadows, stream_format=stream_format or "y4m",
     )
     s.validate()
     return s
@@ -359,18 +375,51 @@ def _cmd_batch(argv: list[str]) -> int:
             raise UsageError(f"--manifest {manifest!r}: is the input {name}; the manifest is "
                              "appended to")
     jobs = batch.collect_jobs(args.files, args.output, per_file=args.per_file, ext=args.format,
-                              subtitles=args.subtitles)
+                              subtitles=args.subtitles, settings=settings, options=options,
+                              lexicon_dir=args.lexicon, model_cfg=args.model)
     bar = ProgressBar("items", enabled=not args.quiet)
-    summary = batch.run_batch(
-        jobs, manifest=manifest, settings=settings, options=options, lexicon_dir=args.lexicon,
-        model_cfg=args.model, workers=args.jobs, progress=bar,
-    )
+    summary = batch.BatchSummary()
+    try:
+        batch.run_batch(
+            jobs, manifest=manifest, settings=settings, options=options,
+            lexicon_dir=args.lexicon, model_cfg=args.model, workers=args.jobs, progress=bar,
+            summary=summary,
+        )
+    except (KeyboardInterrupt, _Terminated) as e:
+        import signal
+
+        bar.end()
+        for rec in summary.failed:
+            print(f"Error: {rec['input']}: {rec['error']}", file=sys.stderr)
+        how = ("interrupted" if isinstance(e, KeyboardInterrupt)
+               else f"stopped by {signal.Signals(e.signum).name}")
+        print(f"Error: {how}: {_in_flight(summary)}; {_counts(summary)}, "
+              f"{summary.not_started} not started; run the same command again to resume "
+              f"(manifest: {manifest})", file=sys.stderr)
+        return 130 if isinstance(e, KeyboardInterrupt) else 128 + e.signum
     for rec in summary.failed:
         print(f"Error: {rec['input']}: {rec['error']}", file=sys.stderr)
     if not args.quiet:
-        print(f"{summary.done} done, {summary.skipped} already done, {len(summary.failed)} failed "
-              f"(manifest: {manifest})", file=sys.stderr)
+        retried = (f"; {summary.retried} retried in a fresh worker after theirs died"
+                   if summary.retried else "")
+        print(f"{_counts(summary)}{retried} (manifest: {manifest})", file=sys.stderr)
     return EXIT_FAILED if summary.failed else EXIT_OK
+
+
+def _counts(summary) -> str:
+    """The summary's counts in the manifest's status words."""
+    return (f"{summary.finished} finished, {summary.skipped} skipped, "
+            f"{len(summary.failed)} failed, {len(summary.interrupted)} interrupted")
+
+
+def _in_flight(summary) -> str:
+    """What became of the items in flight when a batch was stopped."""
+    names = [rec["input"] for rec in summary.interrupted]
+    if not names:
+        return "no item was in flight"
+    shown = ", ".join(names[:4]) + (", …" if len(names) > 4 else "")
+    what = "the item" if len(names) == 1 else f"the {len(names)} items"
+    return f"{what} in flight discarded, no output written ({shown})"
 
 
 def _cmd_lexicon(argv: list[str]) -> int:
