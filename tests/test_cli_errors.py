@@ -392,7 +392,8 @@ def test_stopped_parallel_batch_stops_soon_and_its_manifest_matches_its_folder(t
     import time
 
     texts = tmp_path / "t.txt"
-    texts.write_text("Jedu do Jihlavy a pak domů.\n" * 20, encoding="utf-8")
+    texts.write_text("".join(f"Jedu do Jihlavy a pak domů {i}.\n" for i in range(20)),
+                     encoding="utf-8")
     out_dir = tmp_path / "out"
     manifest = out_dir / "manifest.jsonl"
     proc = subprocess.Popen([*signtrans_exe, "batch", str(texts), "-o", str(out_dir), "-j", "2",
@@ -407,8 +408,10 @@ def test_stopped_parallel_batch_stops_soon_and_its_manifest_matches_its_folder(t
     proc.send_signal(signal.SIGTERM)
     err = proc.communicate(timeout=120)[1]
     assert proc.returncode == 128 + signal.SIGTERM, err
-    done = {json.loads(line)["output"] for line in manifest.read_text().splitlines()}
+    recs = [json.loads(line) for line in manifest.read_text().splitlines()]
+    done = {r["output"] for r in recs if r["status"] == "finished"}
     videos = {str(p) for p in out_dir.glob("*.mp4")}
     assert videos == done
+    assert {r["status"] for r in recs} <= {"finished", "interrupted"}
     assert len(videos) < 20  # the queued items never started
     assert not [p for p in out_dir.iterdir() if ".partial" in p.name]

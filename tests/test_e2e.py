@@ -76,8 +76,9 @@ def test_stdout_stream_plays_through_ffmpeg(signtrans_exe):
 
 
 def _batch_lines(n: int, bad_at: int | None = None) -> str:
+    # Distinct lines: identical ones would share one output.
     words = ["Ahoj", "Dobrý den", "Děkuji", "Jedu do Jihlavy", "Praha", "Brno", "Máma a táta"]
-    lines = [words[i % len(words)] for i in range(n)]
+    lines = [f"{words[i % len(words)]} {i}" if i >= len(words) else words[i] for i in range(n)]
     if bad_at is not None:
         lines[bad_at] = "😀 ☃ 🎉"
     return "\n".join(lines) + "\n"
@@ -99,7 +100,7 @@ def test_batch_with_a_bad_line(signtrans_exe, tmp_path):
     failed = [r for r in recs if r["status"] == "failed"]
     assert [f["input"] for f in failed] == [f"{texts}:7"]
     assert "nothing to sign" in failed[0]["error"]
-    done = [r for r in recs if r["status"] == "done"]
+    done = [r for r in recs if r["status"] == "finished"]
     assert len(done) == 19 and all(os.path.exists(r["output"]) and r["duration"] > 0 for r in done)
     assert not os.path.exists(failed[0]["output"])
 
@@ -115,13 +116,13 @@ def test_batch_killed_midway_resumes(signtrans_exe, tmp_path):
     manifest = out / "manifest.jsonl"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
-        if manifest.exists() and manifest.read_text().count('"done"') >= 2:
+        if manifest.exists() and manifest.read_text().count('"finished"') >= 2:
             break
         time.sleep(0.05)
     os.killpg(p.pid, signal.SIGKILL)
     p.wait()
     first = {json.loads(x)["output"] for x in manifest.read_text().splitlines()
-             if json.loads(x)["status"] == "done"}
+             if json.loads(x)["status"] == "finished"}
     assert 2 <= len(first) < 8
     mtimes = {f: os.stat(f).st_mtime_ns for f in first}
     r = subprocess.run(cmd, capture_output=True, text=True)
@@ -129,7 +130,7 @@ def test_batch_killed_midway_resumes(signtrans_exe, tmp_path):
     recs = [json.loads(x) for x in manifest.read_text().splitlines()]
     second = recs[-8:]
     assert {r["output"] for r in second if r["status"] == "skipped"} >= first
-    assert all(r["status"] in ("done", "skipped") for r in second)
+    assert all(r["status"] in ("finished", "skipped") for r in second)
     assert {os.stat(f).st_mtime_ns for f in first} == set(mtimes.values())
     videos = sorted(p.name for p in out.iterdir() if p.suffix == ".mp4")
     assert len(videos) == 8
