@@ -167,17 +167,25 @@ def data_fingerprint(lexicon_dir=None, model_cfg=None) -> str:
     return h.hexdigest()
 
 
-def output_key(text: str, settings_doc: dict, data: str = "") -> tuple[str, str, str]:
-    """``(name hash, key, text hash)`` of one text under the given settings.
+def output_key(text: str, settings_doc: dict | str, data: str = "") -> tuple[str, str, str]:
+    """``(name hash, key, text hash)`` of one text under the given settings (a document from
+    :func:`_settings_document`, or its canonical JSON).
 
     The name hash covers the text and the settings; the key adds the data fingerprint, so a
     lexicon edit redoes an output under the same name instead of adding another beside it.
     """
+    settings = settings_doc if isinstance(settings_doc, str) else _canonical(settings_doc)
     text_hash = hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest()
-    settings = json.dumps(settings_doc, sort_keys=True, separators=(",", ":"))
     name_hash = hashlib.sha256(f"{settings}\n{text_hash}".encode()).hexdigest()
     key = hashlib.sha256(f"{name_hash}\n{data}".encode()).hexdigest()
     return name_hash, key, text_hash
+
+
+def _canonical(doc: dict) -> str:
+    return json.dumps(doc, sort_keys=True, separators=(",", ":"))
+
+
+_MARKS = re.compile("[\u0300-\u036f]")
 
 
 def slug(text: str, limit: int = SLUG_CHARS) -> str:
@@ -186,8 +194,11 @@ def slug(text: str, limit: int = SLUG_CHARS) -> str:
     Letters lose their diacritics, everything but ASCII letters and digits separates words,
     and whole words are kept up to ``limit`` characters ("" when nothing is left, e.g. emoji).
     """
-    folded = unicodedata.normalize("NFKD", text).encode("ascii", "ignore").decode().lower()
-    words = re.findall(r"[a-z0-9]+", folded)
+    head = text[: limit * 4]  # the words past the limit do not matter, however long the line
+    if not head.isascii():
+        # Marks go (á → a); any other character outside ASCII separates words, as a space does.
+        head = _MARKS.sub("", unicodedata.normalize("NFKD", head))
+    words = re.findall(r"[a-z0-9]+", head.lower())
     out = ""
     for word in words:
         longer = f"{out}-{word}" if out else word
@@ -214,7 +225,8 @@ def collect_jobs(
     texts = [(name, _read_text_file(name)) for name in files]
     if not any(text.strip() for _, text in texts):
         raise TextError(f"{', '.join(files)}: no text to translate (only blank lines)")
-    doc = _settings_document(settings or RenderSettings(), options or TranslateOptions(), ext)
+    doc = _canonical(_settings_document(settings or RenderSettings(),
+                                        options or TranslateOptions(), ext))
     data = data_fingerprint(lexicon_dir, model_cfg)
     out = Path(out_dir)
     sub_ext = f".{subtitles}" if subtitles else None
@@ -303,6 +315,7 @@ class Manifest:
 
     def __init__(self, path: str | os.PathLike[str]) -> None:
         self.path = os.fspath(path)
+        self._failed = False
         flags = (os.O_RDWR | os.O_CREAT | os.O_APPEND | getattr(os, "O_NOFOLLOW", 0)
                  | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
         try:
@@ -368,11 +381,23 @@ class Manifest:
         return latest
 
     def append(self, record: dict) -> None:
-        self._fh.write(json.dumps(record, ensure_ascii=False).encode("utf-8") + b"\n")
-        self._fh.flush()
+        """Add one record. A failed write (a full disk) is an OutputError once; after it,
+        the records of the batch's wind-down are dropped rather than raising again."""
+        if self._failed:
+            return
+        try:
+            self._fh.write(json.dumps(record, ensure_ascii=False).encode("utf-8") + b"\n")
+            self._fh.flush()
+        except OSError as e:
+            self._failed = True
+            raise OutputError(f"{self.path}: cannot write the manifest "
+                              f"({e.strerror or e})") from None
 
     def close(self) -> None:
-        self._fh.close()  # releases the lock
+        try:
+            self._fh.close()  # releases the lock
+        except OSError:
+            pass  # the failed write was reported by append
 
 
 def _regular_size(path: str) -> int | None:
@@ -393,8 +418,9 @@ def _still_finished(job: Job, rec: dict | None) -> bool:
         return False
     if job.subtitles:
         sub_size = rec.get("subtitles_bytes")
-        if rec.get("subtitles") != job.subtitles or not isinstance(sub_size, int) \
-                or _regular_size(job.subtitles) != sub_size:
+        recorded = rec.get("subtitles")
+        if not isinstance(recorded, str) or Path(recorded).name != Path(job.subtitles).name \
+                or not isinstance(sub_size, int) or _regular_size(job.subtitles) != sub_size:
             return False
     return True
 
@@ -680,6 +706,13 @@ class _Runner:
 
         # spawn, not fork: a GL context or encoder threads must not be inherited half-made.
         ctx = mp.get_context("spawn")
+        # The first spawn starts multiprocessing's resource tracker, which unblocks SIGINT and
+        # SIGTERM when done (not restoring the mask): started now, before _signals_blocked, so
+        # that the workers really start with them blocked.
+        with contextlib.suppress(Exception):
+            from multiprocessing import resource_tracker
+
+            resource_tracker.ensure_running()
         initargs = (*initargs, os.getpid())
         pending: deque = deque((job, 1, None) for job in todo)
         pool: list[_Worker] = []

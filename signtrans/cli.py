@@ -400,7 +400,7 @@ def _cmd_batch(argv: list[str]) -> int:
     for rec in summary.failed:
         print(f"Error: {rec['input']}: {rec['error']}", file=sys.stderr)
     if not args.quiet:
-        retried = (f"; {summary.retried} retried in a fresh worker after theirs died"
+        retried = (f"; {summary.retried} retried in a fresh worker after a worker died"
                    if summary.retried else "")
         print(f"{_counts(summary)}{retried} (manifest: {manifest})", file=sys.stderr)
     return EXIT_FAILED if summary.failed else EXIT_OK

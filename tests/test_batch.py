@@ -384,3 +384,32 @@ def test_a_killed_worker_costs_only_its_item_which_is_retried_in_a_fresh_worker(
     assert "1 retried" in err
     assert len(list(out.glob("*.mp4"))) == 6
     assert not [v for v in out.iterdir() if v.name.startswith(".")], "temporary files left"
+
+
+@pytest.mark.slow
+@pytest.mark.gl
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+def test_ctrl_c_while_workers_start_prints_one_line_and_no_traceback(signtrans_exe, tmp_path):
+    texts = tmp_path / "t.txt"
+    texts.write_text("".join(f"Ahoj {i}\n" for i in range(6)), encoding="utf-8")
+    cmd = signtrans_exe + ["batch", str(texts), "-o", str(tmp_path / "out"), "-j", "2", *SMALL]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while len(_workers_of(p.pid)) < 2 and time.monotonic() < deadline and p.poll() is None:
+            time.sleep(0.005)
+        # 0.1 s on: the workers are past the interpreter's own start-up and still importing,
+        # where a signal used to print their tracebacks.
+        time.sleep(0.1)
+        os.killpg(p.pid, signal.SIGINT)
+        err = p.communicate(timeout=10)[1]
+    finally:
+        try:
+            os.killpg(p.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    assert p.returncode == 130, err
+    assert "Traceback" not in err and "Fatal" not in err, err
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("Error: interrupted"), err
