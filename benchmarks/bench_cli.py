@@ -71,7 +71,7 @@ def main() -> None:
                        check=False)
         wall = time.perf_counter() - t0
         recs = [json.loads(x) for x in (tmp / "videos" / "manifest.jsonl").read_text().splitlines()]
-        seconds = sum(r["duration"] or 0 for r in recs if r["status"] == "done")
+        seconds = sum(r["duration"] or 0 for r in recs if r["status"] == "finished")
         failed = sum(r["status"] == "failed" for r in recs)
         print(f"batch of the 100 shortest PUD sentences at 1280x720, -j 2: {seconds:.1f} s of video in {wall:.1f} s wall "
               f"= {seconds / wall:.2f} s video per s (target >= 1.5); {failed} failed")

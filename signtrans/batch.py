@@ -460,8 +460,9 @@ def _remove_partials(job: Job, worker: int) -> None:
 _worker_pipeline: Pipeline | None = None
 _worker_settings: RenderSettings | None = None
 
-_STOP_SIGNALS = tuple(s for s in (getattr(signal, "SIGINT", None),
-                                  getattr(signal, "SIGTERM", None)) if s is not None)
+#: What stops a batch (cli.py turns SIGTERM and SIGHUP into an exception, as Ctrl-C is one).
+_STOP_SIGNALS = tuple(s for s in (getattr(signal, "SIGINT", None), getattr(signal, "SIGTERM", None),
+                                  getattr(signal, "SIGHUP", None)) if s is not None)
 
 
 def _exit_with_parent(parent: int, interval: float = 0.5) -> None:
@@ -560,7 +561,7 @@ def _run_job(job: Job) -> dict:
 # -- the parent side ------------------------------------------------------------------------
 @contextlib.contextmanager
 def _signals_blocked() -> Iterator[None]:
-    """Hold SIGINT/SIGTERM while a worker is spawned: the child inherits the mask, so a
+    """Hold the stop signals while a worker is spawned: the child inherits the mask, so a
     Ctrl-C during its start-up waits for _worker_main instead of printing a traceback from
     the middle of an import; here the signal is delivered as soon as the block ends."""
     try:
@@ -576,7 +577,7 @@ def _signals_blocked() -> Iterator[None]:
 
 @contextlib.contextmanager
 def _signals_ignored() -> Iterator[None]:
-    """Ignore further Ctrl-C/SIGTERM while an interrupted batch stops (at most a couple of
+    """Ignore further stop signals while an interrupted batch stops (at most a couple of
     seconds): a second press must not leave workers or temporary files behind."""
     previous = {}
     for s in _STOP_SIGNALS:
@@ -707,7 +708,7 @@ class _Runner:
         # spawn, not fork: a GL context or encoder threads must not be inherited half-made.
         ctx = mp.get_context("spawn")
         # The first spawn starts multiprocessing's resource tracker, which unblocks SIGINT and
-        # SIGTERM when done (not restoring the mask): started now, before _signals_blocked, so
+        # SIGTERM when done (instead of restoring the mask): started now, before _signals_blocked, so
         # that the workers really start with them blocked.
         with contextlib.suppress(Exception):
             from multiprocessing import resource_tracker
