@@ -681,19 +681,16 @@ class _Runner:
         global _worker_pipeline
         _init_worker(*initargs)
         current: Job | None = None
-        ended = 0
         try:
             for job in todo:
                 current = job
                 fields = _run_job(job)
                 current = None
-                ended += 1
                 self.record_result((job, 1, None), fields, os.getpid())
         except BaseException:
             with _signals_ignored():
                 if current is not None:  # Ctrl-C in the middle of an item: its sink discarded it
                     self.record(_record(current, "interrupted", attempts=1, worker=os.getpid()))
-                self.summary.not_started = len(todo) - ended - (current is not None)
             raise
         finally:
             if _worker_pipeline is not None:
@@ -775,7 +772,6 @@ class _Runner:
         their workers a moment to discard them before they are killed."""
         from multiprocessing.connection import wait
 
-        self.summary.not_started = len(pending)
         pending.clear()
         deadline = time.monotonic() + STOP_GRACE_S
         for w in retired + [w for w in pool if w.task is None]:
@@ -786,6 +782,7 @@ class _Runner:
             # `kill -INT` or SIGTERM reached only this process. A second signal is ignored.
             with contextlib.suppress(OSError):
                 os.kill(w.process.pid, signal.SIGINT)
+        ended: list[tuple] = []  # (task, fields or None, worker pid), recorded once all stopped
         while busy:
             left = deadline - time.monotonic()
             if left <= 0:
@@ -793,25 +790,26 @@ class _Runner:
             ready = set(wait([w.conn for w in busy] + [w.process.sentinel for w in busy],
                              timeout=left))
             for w in list(busy):
-                if w.conn not in ready and w.process.sentinel not in ready:
-                    continue
-                fields = w.result()
-                busy.remove(w)
-                if fields is not None:  # it finished just before the signal reached it
-                    self.record_result(w.task, fields, w.process.pid)
-                    w.task = None
-                w.kill()
-        for w in pool:
-            w.kill()
-            if w.task is not None:
-                job, attempt, note = w.task
-                w.reap()
-                _remove_partials(job, w.process.pid)
-                extra = {"retried_after": note} if note else {}
-                self.record(_record(job, "interrupted", attempts=attempt,
-                                    worker=w.process.pid, **extra))
+                if w.conn in ready or w.process.sentinel in ready:
+                    busy.remove(w)
+                    # fields: it finished just before the signal reached it
+                    ended.append((w.task, w.result(), w.process.pid))
+        for w in busy:
+            ended.append((w.task, None, w.process.pid))
         for w in pool + retired:
+            w.kill()
             w.reap(timeout=1)
+        for task, fields, pid in ended:
+            job, attempt, note = task
+            try:
+                if fields is not None:
+                    self.record_result(task, fields, pid)
+                    continue
+                _remove_partials(job, pid)
+                extra = {"retried_after": note} if note else {}
+                self.record(_record(job, "interrupted", attempts=attempt, worker=pid, **extra))
+            except OutputError:
+                pass  # the manifest failed (reported once); the interrupt is what is reported
 
 
 def run_batch(
@@ -855,6 +853,9 @@ def run_batch(
             runner.run_here(todo, initargs)
         else:
             runner.run_workers(todo, workers, initargs)
+    except BaseException:
+        summary.not_started = len(jobs) - summary.recorded
+        raise
     finally:
         mf.close()
     return summary
