@@ -29,6 +29,7 @@ seconds.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import errno
 import hashlib
 import json
@@ -59,6 +60,9 @@ MAX_BATCH_FILE_BYTES = 64 * 1024 * 1024
 
 #: Longest manifest line read back; longer ones (not written by signtrans) are ignored.
 MAX_MANIFEST_LINE = 1024 * 1024
+
+#: Most further lines with the same text that one manifest record lists by name.
+MAX_LISTED_DUPLICATES = 100
 
 #: Hex digits of the hash in an output's name: 40 bits, so that two different lines with the
 #: same first words collide with odds of about 1 in 10^12.
@@ -232,25 +236,30 @@ def collect_jobs(
     sub_ext = f".{subtitles}" if subtitles else None
     jobs: list[Job] = []
     by_output: dict[str, int] = {}
+    by_text: dict[tuple[str, str], int] = {}  # (stem, line): a repeated line costs no hashing
+    duplicates: dict[int, list[str]] = {}
 
-    def add(source: str, text: str, name_of: Callable[[str], str]) -> None:
+    base = str(out)
+
+    def add(source: str, text: str, name_of: Callable[[str], str]) -> int:
+        """Add a job, or the source to the job with the same output; its index."""
         name_hash, key, text_hash = output_key(text, doc, data)
-        target = out / name_of(name_hash)
-        job = Job(source, text, str(target), str(target.with_suffix(sub_ext)) if sub_ext else None,
-                  key, text_hash)
+        target = os.path.join(base, name_of(name_hash))
+        subs = os.path.splitext(target)[0] + sub_ext if sub_ext else None
+        job = Job(source, text, target, subs, key, text_hash)
         first = by_output.get(job.output)
         if first is None:
             by_output[job.output] = len(jobs)
             jobs.append(job)
-            return
+            return len(jobs) - 1
         earlier = jobs[first]
         if per_file or earlier.text != text:
             # Per file, outputs are named by the input's stem: a/t.txt and b/t.txt (or one
             # file given twice) would write one video over the other.
             raise OptionError(f"{source}: its output {job.output} is also that of "
                               f"{earlier.input}; give input files different names, each once")
-        jobs[first] = Job(earlier.input, earlier.text, earlier.output, earlier.subtitles,
-                          earlier.key, earlier.text_hash, (*earlier.duplicates, source))
+        duplicates.setdefault(first, []).append(source)
+        return first
 
     for name, text in texts:
         stem = Path(name).stem or "text"
@@ -263,10 +272,17 @@ def collect_jobs(
             line = line.removesuffix("\r")
             if not line.strip():
                 continue
+            seen = by_text.get((stem, line))
+            if seen is not None:
+                duplicates.setdefault(seen, []).append(f"{name}:{lineno}")
+                continue
             words = slug(line)
-            add(f"{name}:{lineno}", line,
+            by_text[(stem, line)] = add(
+                f"{name}:{lineno}", line,
                 lambda h, stem=stem, words=words: "-".join(
                     p for p in (stem, words, h[:NAME_HASH_DIGITS]) if p) + f".{ext}")
+    for index, sources in duplicates.items():
+        jobs[index] = dataclasses.replace(jobs[index], duplicates=tuple(sources))
     # The folder is made only once every input has been read and named: a typo in a file
     # name or a clash of names must not leave an empty output folder behind.
     if out.exists() and not out.is_dir():
@@ -429,7 +445,11 @@ def _record(job: Job, status: str, **fields) -> dict:
     rec = {"key": job.key, "text_hash": job.text_hash, "input": job.input,
            "output": job.output, "status": status, "error": None}
     if job.duplicates:
-        rec["duplicates"] = list(job.duplicates)
+        # A bounded list: a file of one line repeated a million times must not make a record
+        # too long to be read back (MAX_MANIFEST_LINE).
+        rec["duplicates"] = list(job.duplicates[:MAX_LISTED_DUPLICATES])
+        if len(job.duplicates) > MAX_LISTED_DUPLICATES:
+            rec["more_duplicates"] = len(job.duplicates) - MAX_LISTED_DUPLICATES
     if job.subtitles:
         rec["subtitles"] = job.subtitles
     rec.update(fields)

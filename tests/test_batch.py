@@ -413,3 +413,16 @@ def test_ctrl_c_while_workers_start_prints_one_line_and_no_traceback(signtrans_e
     assert "Traceback" not in err and "Fatal" not in err, err
     lines = [line for line in err.splitlines() if line.strip()]
     assert len(lines) == 1 and lines[0].startswith("Error: interrupted"), err
+
+
+def test_a_line_repeated_many_times_is_one_job_and_one_readable_record(tmp_path):
+    from signtrans.batch import MAX_LISTED_DUPLICATES, MAX_MANIFEST_LINE, _record, collect_jobs
+
+    texts = tmp_path / "t.txt"
+    texts.write_text("Ahoj\n" * 100_000, encoding="utf-8")
+    (job,) = collect_jobs([str(texts)], str(tmp_path / "o"))
+    assert len(job.duplicates) == 99_999
+    rec = _record(job, "finished")
+    assert len(rec["duplicates"]) == MAX_LISTED_DUPLICATES
+    assert rec["more_duplicates"] == 99_999 - MAX_LISTED_DUPLICATES
+    assert len(json.dumps(rec)) < MAX_MANIFEST_LINE
