@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import time
 
 import pytest
 
@@ -41,3 +42,90 @@ def test_interrupt_leaves_no_temporary_file(tmp_path, monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         write_atomic(tmp_path / "a.txt", "x")
     assert list(tmp_path.iterdir()) == []
+
+
+# -- temporary names, locks and leftovers ---------------------------------------------------
+
+
+@pytest.mark.parametrize("name", ["a" * 251 + ".srt", "ž" * 123 + ".xaf", "b" * 255])
+def test_the_longest_legal_name_can_be_written(tmp_path, name):
+    # The temporary name used to add 30 characters: ENAMETOOLONG for any name over 225.
+    assert len(os.fsencode(name)) <= 255
+    target = write_atomic(tmp_path / name, "x")
+    assert target.read_text() == "x"
+    assert sorted(p.name for p in tmp_path.iterdir()) == [name]
+
+
+def test_temp_names_are_short_hidden_and_keep_the_extension(tmp_path):
+    from signtrans.fileio import TEMP_MARK, temp_name
+
+    t = temp_name(tmp_path / ("ž" * 127 + ".mp4"))
+    assert t.parent == tmp_path
+    assert t.name.startswith(".ž") and t.name.endswith(TEMP_MARK + ".mp4")
+    assert len(os.fsencode(t.name)) <= 255
+    t.name.encode("utf-8")  # cut on a whole character, not in the middle of one
+
+
+def test_a_name_longer_than_the_file_system_allows_is_refused(tmp_path):
+    from signtrans.fileio import check_name_length
+
+    check_name_length(tmp_path / ("a" * 255))
+    with pytest.raises(OutputError, match=r"file name is too long \(256 bytes"):
+        check_name_length(tmp_path / ("a" * 256), "the target")
+
+
+def _leftover(directory, name, age):
+    p = directory / name
+    p.write_bytes(b"left by a killed run")
+    os.utime(p, (time.time() - age, time.time() - age))
+    return p
+
+
+def test_only_unlocked_still_leftovers_of_ours_are_removed(tmp_path):
+    import fcntl
+
+    from signtrans.fileio import remove_stale_temporaries
+
+    old = _leftover(tmp_path, ".a.1a2b3c4d.partial.mp4", 60)
+    fresh = _leftover(tmp_path, ".b.1a2b3c4d.partial.mp4", 0)  # may be about to be locked
+    held = _leftover(tmp_path, ".c.1a2b3c4d.partial.png", 3600)
+    other = _leftover(tmp_path, ".d.notatoken.partial.mp4", 3600)  # not our name
+    mine = _leftover(tmp_path, "e.1a2b3c4d.partial.mp4", 3600)  # not hidden: a user's file
+    frames = tmp_path / ".0000.5e6f7a8b.partial"
+    frames.mkdir()
+    _leftover(frames, "0000.png", 60)
+    os.utime(frames, (time.time() - 60, time.time() - 60))
+    link = tmp_path / ".f.1a2b3c4d.partial.mp4"
+    link.symlink_to(mine)
+    fd = os.open(held, os.O_RDONLY)
+    fcntl.flock(fd, fcntl.LOCK_EX)  # a live writer (another open file: the lock conflicts)
+    try:
+        assert remove_stale_temporaries(tmp_path, force=True) == 2
+    finally:
+        os.close(fd)
+    assert not old.exists() and not frames.exists()
+    assert fresh.exists() and held.exists() and other.exists() and mine.exists()
+    assert link.is_symlink()
+
+
+def test_a_folder_with_anything_but_plain_files_is_not_removed(tmp_path):
+    from signtrans.fileio import remove_stale_temporaries
+
+    odd = tmp_path / ".0000.5e6f7a8b.partial"
+    (odd / "sub").mkdir(parents=True)
+    os.utime(odd, (time.time() - 60, time.time() - 60))
+    assert remove_stale_temporaries(tmp_path, force=True) == 0
+    assert (odd / "sub").is_dir()
+
+
+def test_atomic_file_syncs_before_the_rename(tmp_path, monkeypatch):
+    from signtrans.fileio import atomic_file
+
+    order = []
+    real_fsync, real_replace = os.fsync, os.replace
+    monkeypatch.setattr(os, "fsync", lambda fd: (order.append("fsync"), real_fsync(fd)))
+    monkeypatch.setattr(os, "replace", lambda a, b: (order.append("replace"), real_replace(a, b)))
+    with atomic_file(tmp_path / "a.bin") as out:
+        out.write(b"data")
+    assert order == ["fsync", "replace"]
+    assert (tmp_path / "a.bin").read_bytes() == b"data"
