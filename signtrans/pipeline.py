@@ -141,14 +141,14 @@ def check_target(
     Raises:
         OutputError: naming the target.
     """
+    from .fileio import check_name_length
     from .output import output_kind
     from .output.images import IMAGE_EXTENSIONS, sequence_paths
-    from .output.sink import check_writable_dir
+    from .output.sink import check_file_target, check_writable_dir, is_directory
     from .output.video import VIDEO_FORMATS
 
     text = os.fspath(target)
     path = Path(text)
-    parent = path.parent if str(path.parent) else Path(".")
     if still:
         ext = path.suffix.lower()
         if text == "-" or ext not in IMAGE_EXTENSIONS:
@@ -157,10 +157,10 @@ def check_target(
         if settings.transparent and not IMAGE_EXTENSIONS[ext]:
             raise OutputError(f"{text}: {ext} cannot carry a transparent background; use "
                               ".png, .tif or .exr")
-        if path.is_dir():
+        if is_directory(path):
             raise OutputError(f"{text}: is a directory; give an image file name")
         if folders:
-            check_writable_dir(parent, text)
+            check_file_target(path, text)
         return
     kind = output_kind(text)
     if kind == "stream":
@@ -175,11 +175,11 @@ def check_target(
             raise OutputError(f"{text}: {ext} cannot carry a transparent background; use "
                               ".webm or .mov (or a .png sequence)")
         if folders:
-            check_writable_dir(parent, text)
+            check_file_target(path, text)
         return
     if kind == "gif":
         if folders:
-            check_writable_dir(parent, text)
+            check_file_target(path, text)
         return
     directory, pattern, ext = sequence_paths(text)
     if ext not in IMAGE_EXTENSIONS:
@@ -190,21 +190,23 @@ def check_target(
                           "transparent background")
     if not folders:
         return
-    if text.endswith(("/", os.sep)) and not directory.exists():
+    # A missing folder of a sequence is made by the sink, for frames/%04d.png as for frames/.
+    if not os.path.exists(directory):
         check_writable_dir(directory.parent if str(directory.parent) else Path("."), text)
     else:
         check_writable_dir(directory, text)
+    check_name_length(directory / (pattern % 0), text)
 
 
 def check_side_output(path: str | os.PathLike[str], option: str) -> None:
     """OutputError unless ``path`` (a subtitle or animation file) can be created."""
-    from .output.sink import check_writable_dir
+    from .output.sink import check_file_target, is_directory
 
     text = os.fspath(path)
     p = Path(text)
-    if p.is_dir():
+    if is_directory(p):
         raise OutputError(f"{text}: {option} names a directory; give a file name")
-    check_writable_dir(p.parent if str(p.parent) else Path("."), text)
+    check_file_target(p, text)
 
 
 @dataclass

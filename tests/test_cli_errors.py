@@ -84,7 +84,9 @@ def test_transparency_where_the_format_has_none_is_refused_up_front(
 
 @pytest.mark.parametrize(("target", "named"), [
     ("frames/%n%04d.png", "one frame number conversion"),
-    ("nodir/%04d.png", "does not exist"),
+    # A missing folder of a sequence is created, but not a missing folder above it.
+    ("nodir/sub/%04d.png", "does not exist"),
+    ("nodir/a.mp4", "does not exist"),
     ("a.avi", "unknown output extension"),
     ("noext", "unknown output extension"),
 ])
@@ -412,3 +414,31 @@ def test_stopped_parallel_batch_stops_soon_and_its_manifest_matches_its_folder(t
     assert videos == done
     assert len(videos) < 20  # the queued items never started
     assert not [p for p in out_dir.iterdir() if ".partial" in p.name]
+
+
+def test_a_name_too_long_is_refused_before_rendering(capsys, tmp_path):
+    target = tmp_path / ("a" * 300 + ".mp4")
+    code, out, err = run(capsys, "Ahoj", "-o", str(target), *SMALL)
+    assert code == 1
+    assert "file name is too long (304 bytes" in one_error(err)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("still", [False, True])
+def test_a_244_character_output_name_is_written(capsys, tmp_path, still):
+    name = "a" * 240 + (".png" if still else ".mp4")
+    argv = ["Ahoj", "-o", str(tmp_path / name), *SMALL] + (["--still", "0.2"] if still else [])
+    code, out, err = run(capsys, *argv)
+    assert code == 0, err
+    assert [p.name for p in tmp_path.iterdir()] == [name]
+
+
+@pytest.mark.gl
+def test_the_readme_sequence_example_creates_its_folder(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run(capsys, "Ahoj", "-o", "frames/%04d.png", "--transparent", *SMALL)
+    assert code == 0, err
+    names = sorted(p.name for p in (tmp_path / "frames").iterdir())
+    assert names and names[0] == "0000.png"
+    assert all(n.endswith(".png") and not n.startswith(".") for n in names)

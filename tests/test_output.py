@@ -481,3 +481,60 @@ def test_a_reader_that_went_away_stays_a_broken_pipe():
     with pytest.raises(BrokenPipeError):
         with sink:
             sink.write(np.zeros((16, 16, 3), np.uint8))
+
+
+# -- output paths: long names, a sequence's folder ------------------------------------------
+
+
+@pytest.mark.parametrize("ext", [".mp4", ".gif", ".webm"])
+def test_a_244_character_name_is_written(tmp_path, ext):
+    # The temporary name added 18 characters: 244 + 18 > 255, "File name too long" at the end.
+    name = "a" * (244 - len(ext)) + ext
+    write_all(tmp_path / name, frames(3))
+    assert sorted(p.name for p in tmp_path.iterdir()) == [name]
+
+
+def test_a_244_character_still_and_frame_name_are_written(tmp_path):
+    still = "s" * 240 + ".png"
+    write_still(frames(1)[0], tmp_path / still)
+    seq = tmp_path / "seq"
+    write_all(str(seq / ("f" * 236 + "%04d.png")), frames(2))
+    assert {p.name for p in tmp_path.iterdir()} == {still, "seq"}
+    assert sorted(len(p.name) for p in seq.iterdir()) == [244, 244]
+
+
+def test_a_name_too_long_for_the_file_system_is_refused_when_opening(tmp_path):
+    with pytest.raises(OutputError, match="file name is too long"):
+        open_sink(tmp_path / ("a" * 256 + ".mp4"), fps=25, width=W, height=H)
+    with pytest.raises(OutputError, match="file name is too long"):
+        open_sink(str(tmp_path / ("a" * 250 + "%04d.png")), fps=25, width=W, height=H)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_sequence_pattern_creates_its_folder(tmp_path):
+    target = tmp_path / "frames" / "%04d.png"
+    write_all(str(target), frames(2, alpha=True))
+    assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["0000.png", "0001.png"]
+
+
+def test_an_aborted_sequence_removes_the_folder_it_made_and_nothing_else(tmp_path):
+    with pytest.raises(RuntimeError):
+        with open_sink(str(tmp_path / "new" / "%04d.png"), fps=25, width=W, height=H) as s:
+            s.write(frames(1)[0])
+            raise RuntimeError("interrupted")
+    assert list(tmp_path.iterdir()) == []
+    (tmp_path / "old").mkdir()
+    (tmp_path / "old" / "keep.txt").write_text("x")
+    with pytest.raises(RuntimeError):
+        with open_sink(str(tmp_path / "old" / "%04d.png"), fps=25, width=W, height=H) as s:
+            s.write(frames(1)[0])
+            raise RuntimeError("interrupted")
+    assert [p.name for p in (tmp_path / "old").iterdir()] == ["keep.txt"]
+
+
+def test_a_sequence_folder_is_made_only_one_level_deep(tmp_path):
+    with pytest.raises(OutputError, match="does not exist"):
+        open_sink(str(tmp_path / "no" / "frames" / "%04d.png"), fps=25, width=W, height=H)
+    with pytest.raises(OutputError, match="does not exist"):
+        open_sink(tmp_path / "no" / "a.mp4", fps=25, width=W, height=H)  # a single file: never
+    assert list(tmp_path.iterdir()) == []

@@ -40,7 +40,9 @@ def output_kind(target: str | os.PathLike[str]) -> str:
         return "stream"
     if text.endswith(("/", os.sep)):
         return "images"
-    if Path(text).is_dir():
+    from .sink import is_directory
+
+    if is_directory(Path(text)):
         # Only an explicit trailing "/" turns a folder into an image sequence: `-o .` or a
         # folder that happens to be called x.mp4 must not fill (and renumber) it with frames.
         raise OutputError(

@@ -14,6 +14,7 @@ with premultiplied alpha, as that format expects.
 
 from __future__ import annotations
 
+import errno
 import os
 import re
 from pathlib import Path
@@ -21,14 +22,16 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import OutputError
+from ..fileio import TempDir, TempFile, check_name_length, remove_stale_temporaries, write_all
 from .sink import (
     BackgroundWorker,
     BaseSink,
+    check_file_target,
     check_frame,
     check_writable_dir,
     frame_rate,
+    is_directory,
     remove_quietly,
-    temp_path_beside,
     with_channels,
 )
 
@@ -92,6 +95,10 @@ def _spec(oiio, width: int, height: int, channels: int, ext: str):
             spec.attribute("Compression", "jpeg:92")
         elif ext in (".tif", ".tiff"):
             spec.attribute("compression", "zip")
+            # There are no Exif data to write; trying anyway leaves OpenImageIO's error state
+            # set ("failed TIFFWriteCustomDirectory() of the Exif data"), which would hide a
+            # real error from the check after every write.
+            spec.attribute("tiff:write_exif", 0)
         elif ext == ".png":
             # Level 3 compresses nearly as well as the default 6 at a fraction of the time.
             spec.attribute("png:compressionLevel", 3)
@@ -106,34 +113,111 @@ def _spec(oiio, width: int, height: int, channels: int, ext: str):
     return spec
 
 
+class _Scratch:
+    """An in-memory file that OpenImageIO encodes into, by its ``/proc/self/fd`` path (Linux
+    ``memfd``; elsewhere a file in the system's temporary folder).
+
+    OpenImageIO never writes to the target's disk itself: several of its formats do not report
+    a failed write (PNG, GIF: a full disk gave empty files and exit 0) and libjpeg even ends
+    the process on one. Our own code writes the encoded bytes (:func:`signtrans.fileio.
+    write_all`), so every failure is an ``OSError`` that names the file.
+    """
+
+    def __init__(self) -> None:
+        self._file: str | None = None
+        fd = -1
+        if hasattr(os, "memfd_create") and os.path.isdir("/proc/self/fd"):
+            try:
+                fd = os.memfd_create("signtrans-image", os.MFD_CLOEXEC)
+            except OSError:
+                fd = -1
+        if fd >= 0:
+            self.path = f"/proc/self/fd/{fd}"
+        else:  # pragma: no cover - not Linux
+            import tempfile
+
+            fd, self._file = tempfile.mkstemp(prefix="signtrans-", suffix=".img")
+            self.path = self._file
+        self.fd = fd
+        self._taken = 0
+
+    def encode(self, oiio, frame: np.ndarray, ext: str, where: str) -> bytes:
+        """The bytes of ``frame`` as one ``ext`` image; OutputError if OpenImageIO fails."""
+        h, w, c = frame.shape
+        out = oiio.ImageOutput.create(ext.lstrip("."))
+        if out is None:
+            raise OutputError(f"{where}: cannot write this image format ({oiio.geterror()})")
+        if not out.open(self.path, _spec(oiio, w, h, c, ext)):
+            raise OutputError(f"{where}: {out.geterror() or 'cannot encode the image'}")
+        try:
+            data = frame
+            if ext == ".exr":
+                data = srgb_to_linear(frame)
+                if c == 4:
+                    data[..., :3] *= data[..., 3:4]  # OpenEXR stores premultiplied colour
+            # Some formats return True and only record the error: check both.
+            if not out.write_image(data) or out.has_error:
+                raise OutputError(f"{where}: {out.geterror() or 'encoding the image failed'}")
+        finally:
+            closed = out.close()
+        if not closed or out.has_error:
+            raise OutputError(f"{where}: {out.geterror() or 'encoding the image failed'}")
+        self._taken = 0
+        return self.take()
+
+    def take(self) -> bytes:
+        """What was written since the last call, freeing its memory (an encoder that appends,
+        as the GIF one does, goes on writing at its own offset into a sparse file)."""
+        size = os.fstat(self.fd).st_size  # after a take: 0 until the encoder writes again
+        if size <= self._taken:
+            return b""
+        data = os.pread(self.fd, size - self._taken, self._taken)
+        if len(data) != size - self._taken:
+            raise OSError(errno.EIO, "short read of the encoded image")
+        self._taken = size
+        os.ftruncate(self.fd, 0)
+        return data
+
+    def close(self) -> None:
+        if self.fd >= 0:
+            os.close(self.fd)
+            self.fd = -1
+        if self._file is not None:
+            remove_quietly(Path(self._file))
+            self._file = None
+
+
+def _cannot_write(where: str, exc: OSError) -> OutputError:
+    return OutputError(f"{where}: cannot write ({exc.strerror or exc})")
+
+
 def write_image(frame: np.ndarray, path: str | os.PathLike[str], *, target: str | None = None) -> None:
-    """Write one frame to ``path`` exactly (no temporary file); the format is the extension's.
+    """Write one frame to ``path`` exactly (no temporary file, no rename; for atomic writes use
+    :func:`write_still`); the format is the extension's. The data are synced to the disk.
 
     Raises:
-        OutputError: OpenImageIO cannot write it.
+        OutputError: the image cannot be encoded or written (a full disk included).
     """
     oiio = _oiio()
     path = os.fspath(path)
     where = target or path
-    ext = _ext_of(path)
-    h, w, c = frame.shape
-    out = oiio.ImageOutput.create(path)
-    if out is None:
-        raise OutputError(f"{where}: cannot write this image format ({oiio.geterror()})")
+    scratch = _Scratch()
     try:
-        if not out.open(path, _spec(oiio, w, h, c, ext)):
-            raise OutputError(f"{where}: {out.geterror() or 'cannot open for writing'}")
-        data = frame
-        if ext == ".exr":
-            data = srgb_to_linear(frame)
-            if c == 4:
-                data[..., :3] *= data[..., 3:4]  # OpenEXR stores premultiplied colour
-        if not out.write_image(data):
-            raise OutputError(f"{where}: {out.geterror() or 'write failed'}")
-        if not out.close():
-            raise OutputError(f"{where}: {out.geterror() or 'close failed'}")
+        data = scratch.encode(oiio, frame, _ext_of(path), where)
     finally:
-        out.close()
+        scratch.close()
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | _CLOEXEC, 0o666)
+        try:
+            write_all(fd, data)
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+    except OSError as e:
+        raise _cannot_write(where, e) from None
+
+
+_CLOEXEC = getattr(os, "O_CLOEXEC", 0)
 
 
 def _ext_of(path: str) -> str:
@@ -141,7 +225,8 @@ def _ext_of(path: str) -> str:
 
 
 def write_still(frame: np.ndarray, path: str | os.PathLike[str]) -> Path:
-    """A single preview image (``.png``, ``.jpg``, ``.tif`` or ``.exr``), written atomically.
+    """A single preview image (``.png``, ``.jpg``, ``.tif`` or ``.exr``), written atomically
+    (temporary file, ``fsync``, rename): a failure leaves the previous file as it was.
 
     Args:
         frame: ``(h, w, 3|4) uint8`` (top row first).
@@ -150,7 +235,7 @@ def write_still(frame: np.ndarray, path: str | os.PathLike[str]) -> Path:
         the path written.
 
     Raises:
-        OutputError: an unknown extension, alpha for JPEG, or an unwritable place.
+        OutputError: an unknown extension, an unwritable place, a full disk.
     """
     target = Path(os.fspath(path))
     where = os.fspath(path)
@@ -164,13 +249,25 @@ def write_still(frame: np.ndarray, path: str | os.PathLike[str]) -> Path:
     a = check_frame(a, a.shape[1] if a.ndim == 3 else 0, a.shape[0] if a.ndim == 3 else 0, where)
     if a.shape[2] == 4 and not IMAGE_EXTENSIONS[ext]:
         a = with_channels(a, 3)  # JPEG keeps the picture, drops transparency
-    check_writable_dir(target.parent if target.parent != Path("") else Path("."), where)
-    tmp = temp_path_beside(target)
+    check_file_target(target, where)
+    oiio = _oiio()
+    scratch = _Scratch()
     try:
-        write_image(a, tmp, target=where)
-        os.replace(tmp, target)
+        data = scratch.encode(oiio, a, ext, where)
+    finally:
+        scratch.close()
+    try:
+        tmp = TempFile(target)
+    except OSError as e:
+        raise _cannot_write(where, e) from None
+    try:
+        tmp.write(data)
+        tmp.commit()
+    except OSError as e:
+        tmp.discard()
+        raise _cannot_write(where, e) from None
     except BaseException:
-        remove_quietly(tmp)
+        tmp.discard()
         raise
     return target
 
@@ -182,7 +279,7 @@ def sequence_paths(target: str) -> tuple[Path, str, str]:
     directory → ``(frames, "frame_%04d.png", ".png")``.
     """
     p = Path(target)
-    if target.endswith(("/", os.sep)) or p.is_dir():
+    if target.endswith(("/", os.sep)) or is_directory(p):
         return p, "frame_%04d.png", ".png"
     if len(_PATTERN.findall(p.name)) != 1 or _PATTERN.search(str(p.parent)):
         raise OutputError(
@@ -194,6 +291,12 @@ def sequence_paths(target: str) -> tuple[Path, str, str]:
 
 class ImageSequenceSink(BaseSink):
     """Frames as numbered image files (see the module docstring for naming).
+
+    A missing folder of the sequence is created (its parent must exist), ``frames/%04d.png``
+    as ``frames/``; it is removed again if the sequence is aborted and it is still empty.
+    The frames are written into a hidden locked folder beside them
+    (``.0000.1a2b3c4d.partial/``), each one synced to the disk, and moved into place together
+    when the sequence is closed.
 
     Args:
         target: ``dir/%04d.ext`` or ``dir/``.
@@ -222,20 +325,37 @@ class ImageSequenceSink(BaseSink):
                 "transparent background"
             )
         super().__init__(target, width, height, 4 if alpha else 3)
-        if target.endswith(("/", os.sep)) and not directory.exists():
-            parent = directory.parent if str(directory.parent) else Path(".")
-            check_writable_dir(parent, target)
-            try:
-                directory.mkdir()
-            except OSError as exc:
-                raise OutputError(f"{target}: cannot create the directory ({exc.strerror})") from None
-        check_writable_dir(directory, target)
         _oiio()
         self.directory = directory
         self.pattern = pattern
         self.ext = ext
         self.start_number = int(start_number)
-        self._pending: list[tuple[Path, Path]] = []
+        check_name_length(self.path_of(0), target)
+        self._made_dir = False
+        if not os.path.exists(directory):  # (False, not an error, for too long a name)
+            parent = directory.parent if str(directory.parent) else Path(".")
+            check_writable_dir(parent, target)
+            try:
+                directory.mkdir()
+            except FileExistsError:
+                pass  # made by someone else meanwhile: checked below like any folder
+            except OSError as exc:
+                raise OutputError(f"{target}: cannot create the directory ({exc.strerror})") from None
+            else:
+                self._made_dir = True
+        try:
+            check_writable_dir(directory, target)
+            self._stage = TempDir(self.path_of(0))
+        except OSError as exc:
+            self._remove_made_dir()
+            raise OutputError(f"{target}: cannot write in {os.fspath(directory)!r} "
+                              f"({exc.strerror or exc})") from None
+        except BaseException:
+            self._remove_made_dir()
+            raise
+        self._scratch = _Scratch()
+        self._oiio = _oiio()
+        self._names: list[str] = []
         self._worker = BackgroundWorker(self._encode, name="signtrans-images", depth=4)
 
     def path_of(self, index: int) -> Path:
@@ -243,26 +363,37 @@ class ImageSequenceSink(BaseSink):
         return self.directory / (self.pattern % (self.start_number + index))
 
     def _encode(self, item) -> None:
-        frame, tmp = item
-        write_image(frame, tmp, target=self.target)
+        frame, name = item
+        where = os.fspath(self.directory / name)
+        data = self._scratch.encode(self._oiio, frame, self.ext, where)
+        try:
+            self._stage.write_file(name, data)
+        except OSError as e:
+            raise _cannot_write(where, e) from None
 
     def _write(self, frame: np.ndarray) -> None:
         final = self.path_of(self.frames)
-        tmp = temp_path_beside(final)
-        self._pending.append((tmp, final))
-        self._worker.put((frame, tmp))
+        if final.parent != self.directory:  # a pattern that formats to a slash
+            raise OutputError(f"{self.target}: frame name {final.name!r} is not a file name")
+        check_name_length(final, os.fspath(final))
+        self._names.append(final.name)
+        self._worker.put((frame, final.name))
 
     def _finish(self) -> None:
         self._worker.finish()
         # Every name is checked before the first rename, so a failure cannot leave a mix of
         # this run's frames and the previous run's.
-        for _, final in self._pending:
-            if final.is_dir():
-                raise OutputError(f"{final}: is a directory, cannot write a frame there")
-        for tmp, final in self._pending:
-            os.replace(tmp, final)
-        self._remove_stale(len(self._pending))
-        self._pending = []
+        for name in self._names:
+            if (self.directory / name).is_dir():
+                raise OutputError(f"{self.directory / name}: is a directory, cannot write a "
+                                  "frame there")
+        for name in self._names:
+            os.replace(self._stage.path / name, self.directory / name)
+        self._stage.remove()
+        self._scratch.close()
+        self._remove_stale(len(self._names))
+        self._names = []
+        remove_stale_temporaries(self.directory)
 
     def _remove_stale(self, count: int) -> None:
         # A previous, longer run of the same pattern would leave its tail behind.
@@ -276,9 +407,18 @@ class ImageSequenceSink(BaseSink):
 
     def _discard(self) -> None:
         self._worker.cancel()
-        for tmp, _ in self._pending:
-            remove_quietly(tmp)
-        self._pending = []
+        self._stage.remove()
+        self._scratch.close()
+        self._names = []
+        self._remove_made_dir()
+
+    def _remove_made_dir(self) -> None:
+        if self._made_dir:
+            try:
+                self.directory.rmdir()  # only if still empty: never anyone's files
+            except OSError:
+                pass
+            self._made_dir = False
 
 
 class GifSink(BaseSink):
@@ -287,17 +427,19 @@ class GifSink(BaseSink):
     GIF stores frame delays in hundredths of a second, so a rate that does not divide 100
     (e.g. 30 fps) plays at the nearest one; 25 and 50 fps are exact. Transparency is one bit
     (pixels with alpha < 50 % are clear).
+
+    OpenImageIO encodes into memory; after every frame what it has produced is appended to the
+    locked temporary file beside the target by our own writes (OpenImageIO's GIF writer does
+    not notice a full disk), so memory stays bounded by a frame or two.
     """
 
     def __init__(self, target: str, *, fps: float, width: int, height: int, alpha: bool = False):
         super().__init__(target, width, height, 4 if alpha else 3)
         self.path = Path(target)
-        parent = self.path.parent if str(self.path.parent) else Path(".")
-        check_writable_dir(parent, target)
+        check_file_target(self.path, target)
         self.rate = frame_rate(fps, target)
         oiio = _oiio()
         self._oiio = oiio
-        self._tmp = temp_path_beside(self.path)
         self._out = None
         self._spec = oiio.ImageSpec(width, height, self.channels, "uint8")
         self._spec.attribute(
@@ -307,20 +449,33 @@ class GifSink(BaseSink):
         )
         self._spec.attribute("oiio:Movie", 1)
         self._spec.attribute("gif:LoopCount", 0)
+        try:
+            self._tmp = TempFile(self.path)
+        except OSError as e:
+            raise _cannot_write(target, e) from None
+        self._scratch = _Scratch()
         self._worker = BackgroundWorker(self._encode, name="signtrans-gif", depth=4)
 
     def _encode(self, frame: np.ndarray) -> None:
         if self._out is None:
-            self._out = self._oiio.ImageOutput.create(os.fspath(self._tmp))
+            self._out = self._oiio.ImageOutput.create("gif")
             if self._out is None:
                 raise OutputError(f"{self.target}: cannot write GIF ({self._oiio.geterror()})")
             mode = "create"
         else:
             mode = "appendsubimage"
-        if not self._out.open(os.fspath(self._tmp), self._spec, mode):
+        if not self._out.open(self._scratch.path, self._spec, mode):
             raise OutputError(f"{self.target}: {self._out.geterror() or 'cannot open'}")
-        if not self._out.write_image(frame):
+        if not self._out.write_image(frame) or self._out.has_error:
             raise OutputError(f"{self.target}: {self._out.geterror() or 'write failed'}")
+        self._save()
+
+    def _save(self) -> None:
+        """Append what the encoder has produced so far to the temporary file."""
+        try:
+            self._tmp.write(self._scratch.take())
+        except OSError as e:
+            raise _cannot_write(self.target, e) from None
 
     def _write(self, frame: np.ndarray) -> None:
         self._worker.put(frame)
@@ -332,9 +487,11 @@ class GifSink(BaseSink):
         ok = self._out.close()
         err = self._out.geterror()
         self._out = None
-        if not ok:
+        if not ok or err:
             raise OutputError(f"{self.target}: {err or 'closing the GIF failed'}")
-        os.replace(self._tmp, self.path)
+        self._save()
+        self._scratch.close()
+        self._tmp.commit()
 
     def _discard(self) -> None:
         self._worker.cancel()
@@ -344,4 +501,5 @@ class GifSink(BaseSink):
             except Exception:
                 pass
             self._out = None
-        remove_quietly(self._tmp)
+        self._tmp.discard()
+        self._scratch.close()

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import os
 import queue
-import secrets
+import stat
 import threading
 from collections.abc import Callable
 from fractions import Fraction
@@ -21,21 +21,19 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from ..errors import OutputError
+from ..fileio import TEMP_MARK, check_name_length
 
 __all__ = [
     "FrameSink",
     "BaseSink",
     "check_frame",
-    "temp_path_beside",
     "check_writable_dir",
+    "check_file_target",
+    "is_directory",
     "frame_rate",
     "BackgroundWorker",
     "TEMP_MARK",
 ]
-
-#: Part of every temporary file's name (``.<name>.<random>.partial<ext>``); a crashed run's
-#: leftovers can be recognised (and deleted) by it.
-TEMP_MARK = ".partial"
 
 
 @runtime_checkable
@@ -103,21 +101,35 @@ def frame_rate(fps, where: str) -> Fraction:
     return rate
 
 
+def is_directory(path: Path) -> bool:
+    """``path.is_dir()``, but False rather than an OSError for a name the system refuses to
+    look up (too long): the name checks that follow say what is wrong with it."""
+    try:
+        return path.is_dir()
+    except OSError:
+        return False
+
+
 def check_writable_dir(directory: Path, target: str) -> None:
     """OutputError naming ``target`` unless ``directory`` exists and is writable."""
-    if not directory.exists():
-        raise OutputError(f"{target}: directory {os.fspath(directory)!r} does not exist")
-    if not directory.is_dir():
+    try:
+        st = os.stat(directory)
+    except (FileNotFoundError, NotADirectoryError):
+        raise OutputError(f"{target}: directory {os.fspath(directory)!r} does not exist") from None
+    except OSError as e:  # a folder name too long, a loop of links, no permission to look
+        raise OutputError(f"{target}: directory {os.fspath(directory)!r}: "
+                          f"{e.strerror or e}") from None
+    if not stat.S_ISDIR(st.st_mode):
         raise OutputError(f"{target}: {os.fspath(directory)!r} is not a directory")
     if not os.access(directory, os.W_OK | os.X_OK):
         raise OutputError(f"{target}: directory {os.fspath(directory)!r} is not writable")
 
 
-def temp_path_beside(target: Path) -> Path:
-    """A fresh hidden file name in ``target``'s directory that keeps its extension (several
-    libraries pick the format by it): ``dir/.name.ab12cd34.partial.ext``."""
-    token = secrets.token_hex(4)
-    return target.with_name(f".{target.stem}.{token}{TEMP_MARK}{target.suffix}")
+def check_file_target(path: Path, target: str) -> None:
+    """OutputError naming ``target`` unless a file can be created at ``path``: its folder
+    exists and is writable, and its name is not longer than the file system allows."""
+    check_writable_dir(path.parent if str(path.parent) else Path("."), target)
+    check_name_length(path, target)
 
 
 def remove_quietly(path: Path | None) -> None:

@@ -11,6 +11,10 @@ stays sent. If the reader goes away, ``BrokenPipeError`` propagates (the CLI rep
 
 from __future__ import annotations
 
+import os
+import stat
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import BinaryIO
 
 import numpy as np
@@ -131,8 +135,9 @@ class StreamSink(BaseSink):
             return
         vf = self._yuv(frame, self._pix_fmt)
         vf.pts = index
-        for packet in self._stream.encode(vf):
-            self._container.mux(packet)
+        with _stream_errors():
+            for packet in self._stream.encode(vf):
+                self._container.mux(packet)
 
     def _send(self, data: bytes) -> None:
         """Write and flush; a failing stdout (a full disk, a closed descriptor) is an
@@ -153,14 +158,30 @@ class StreamSink(BaseSink):
     def _finish(self) -> None:
         self._worker.finish()
         if self._container is not None:
-            for packet in self._stream.encode(None):
-                self._container.mux(packet)
-            self._container.close()
+            with _stream_errors():
+                for packet in self._stream.encode(None):
+                    self._container.mux(packet)
+                self._container.close()
             self._container = None
         elif not self._header_sent:
             # An empty but valid stream rather than nothing at all.
             self._send(y4m_header(self.width, self.height, self.rate))
         self._send(b"")
+        self._sync()
+
+    def _sync(self) -> None:
+        """``-o - > file``: make the data durable, as the file writers do before their rename
+        (a pipe or a terminal has nothing to sync)."""
+        try:
+            fd = self._out.fileno()
+            regular = stat.S_ISREG(os.fstat(fd).st_mode)
+        except (AttributeError, OSError, ValueError):  # not a real file (io.BytesIO, a socket)
+            return
+        if regular:
+            try:
+                os.fsync(fd)
+            except OSError as e:
+                raise OutputError(f"-: cannot write the stream ({e.strerror or e})") from None
 
     def _discard(self) -> None:
         self._worker.cancel()
@@ -170,3 +191,15 @@ class StreamSink(BaseSink):
             except Exception:
                 pass  # the reader may be gone; nothing more can be sent
             self._container = None
+
+
+@contextmanager
+def _stream_errors() -> Iterator[None]:
+    """FFmpeg's failures to write stdout (a full disk under ``-o - > file``) as OutputErrors;
+    a reader that went away stays a BrokenPipeError, which the CLI reports in its own words."""
+    try:
+        yield
+    except BrokenPipeError:
+        raise
+    except OSError as e:
+        raise OutputError(f"-: cannot write the stream ({e.strerror or e})") from None

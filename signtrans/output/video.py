@@ -19,14 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import OutputError
-from .sink import (
-    BackgroundWorker,
-    BaseSink,
-    check_writable_dir,
-    frame_rate,
-    remove_quietly,
-    temp_path_beside,
-)
+from ..fileio import TempFile
+from .sink import BackgroundWorker, BaseSink, check_file_target, frame_rate
 
 __all__ = ["VIDEO_FORMATS", "VideoSink", "VideoFormat", "EncoderSettings"]
 
@@ -145,15 +139,18 @@ class VideoSink(BaseSink):
                 f"{target}: {codec} in {pix_fmt} needs even width and height, not "
                 f"{width}x{height} (try {width + width % 2}x{height + height % 2})"
             )
-        parent = self.path.parent if str(self.path.parent) else Path(".")
-        check_writable_dir(parent, target)
+        check_file_target(self.path, target)
         self.rate = frame_rate(fps, target)
         av = _av()
-        self._tmp = temp_path_beside(self.path)
+        try:
+            # Our locked temporary file; FFmpeg opens it again by name and writes into it.
+            self._tmp = TempFile(self.path)
+        except OSError as exc:
+            raise _write_error(target, exc) from None
         self._container = None
         try:
             self._container = av.open(
-                os.fspath(self._tmp), "w", format=fmt.muxer, options=dict(fmt.muxer_options)
+                os.fspath(self._tmp.path), "w", format=fmt.muxer, options=dict(fmt.muxer_options)
             )
             try:
                 stream = self._container.add_stream(codec, rate=self.rate)
@@ -179,11 +176,13 @@ class VideoSink(BaseSink):
             self._av = av
         except (av.FFmpegError, OSError) as exc:  # FFmpeg refused the file or an option
             self._close_container()
-            remove_quietly(self._tmp)
+            self._tmp.discard()
+            if _errno_of(exc) is not None:
+                raise _write_error(target, exc) from None
             raise OutputError(f"{target}: cannot open the video for writing ({exc})") from None
         except BaseException:
             self._close_container()
-            remove_quietly(self._tmp)
+            self._tmp.discard()
             raise
         self._worker = BackgroundWorker(self._encode, name="signtrans-video", depth=6)
 
@@ -199,10 +198,10 @@ class VideoSink(BaseSink):
         try:
             for packet in self._stream.encode(vf):
                 self._container.mux(packet)
-        except av.FFmpegError as exc:
+        except (av.FFmpegError, OSError) as exc:
+            if _errno_of(exc) is not None:  # the disk: full, gone, read-only
+                raise _write_error(self.target, exc) from None
             raise OutputError(f"{self.target}: encoding failed ({exc})") from None
-        except OSError as exc:
-            raise OutputError(f"{self.target}: cannot write ({exc.strerror or exc})") from None
 
     def _write(self, frame: np.ndarray) -> None:
         self._worker.put((frame, self.frames))
@@ -216,12 +215,15 @@ class VideoSink(BaseSink):
             for packet in self._stream.encode(None):
                 self._container.mux(packet)
             self._container.close()
-        except av.FFmpegError as exc:
+        except (av.FFmpegError, OSError) as exc:
+            if _errno_of(exc) is not None:
+                raise _write_error(self.target, exc) from None
             raise OutputError(f"{self.target}: finishing the video failed ({exc})") from None
-        except OSError as exc:
-            raise OutputError(f"{self.target}: cannot write ({exc.strerror or exc})") from None
         self._container = None
-        os.replace(self._tmp, self.path)
+        try:
+            self._tmp.commit()  # fsync (FFmpeg does not), then rename over the target
+        except OSError as exc:
+            raise _write_error(self.target, exc) from None
 
     def _close_container(self) -> None:
         if self._container is not None:
@@ -234,4 +236,15 @@ class VideoSink(BaseSink):
     def _discard(self) -> None:
         self._worker.cancel()
         self._close_container()
-        remove_quietly(self._tmp)
+        self._tmp.discard()
+
+
+def _errno_of(exc: BaseException) -> int | None:
+    """The system error number behind an exception (PyAV's errors that come from the file
+    system are OSErrors too), or None for an encoder's own complaint."""
+    return getattr(exc, "errno", None) if isinstance(exc, OSError) else None
+
+
+def _write_error(target: str, exc: BaseException) -> OutputError:
+    reason = getattr(exc, "strerror", None) or str(exc)
+    return OutputError(f"{target}: cannot write ({reason})")

@@ -58,14 +58,10 @@ def handshape_pose(shape: str, side: str = "P", arm: dict | None = None) -> dict
 
 
 def _write_png(path: Path, image: np.ndarray) -> None:
-    import OpenImageIO as oiio
+    # The still writer: atomic, and a full disk is an error rather than an empty picture.
+    from ...output import write_still
 
-    out = oiio.ImageOutput.create(str(path))
-    spec = oiio.ImageSpec(image.shape[1], image.shape[0], image.shape[2], "uint8")
-    if out is None or not out.open(str(path), spec):
-        raise OSError(f"cannot write {path}")
-    out.write_image(np.ascontiguousarray(image))
-    out.close()
+    write_still(np.ascontiguousarray(image), path)
 
 
 def render_review(out_dir: str | Path = "docs/images") -> list[Path]:
