@@ -594,9 +594,32 @@ def _catch_termination() -> dict:
     return previous
 
 
+def _reserve_standard_fds() -> None:
+    """Started with descriptor 0, 1 or 2 closed (``2>&-``), the next file opened would get
+    that number: C libraries would write their diagnostics into a video being written, and
+    print() with ``sys.stderr`` None writes to stdout, into a ``-o -`` stream. Closed ones are
+    pointed at /dev/null; a closed stderr then swallows the ``Error:`` line (the exit code
+    still tells), while a closed stdin or stdout stays None, so that ``-o -`` and reading
+    stdin are still refused."""
+    for fd in (0, 1, 2):
+        try:
+            os.fstat(fd)
+        except OSError:
+            try:
+                null = os.open(os.devnull, os.O_RDWR)
+            except OSError:
+                return
+            if null != fd:
+                os.dup2(null, fd)
+                os.close(null)
+    if sys.stderr is None:
+        sys.stderr = open(os.devnull, "w")  # noqa: SIM115 - lives until the process exits
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``signtrans`` console script; returns the exit code."""
     argv = sys.argv[1:] if argv is None else list(argv)
+    _reserve_standard_fds()
     previous = _catch_termination()
     try:
         return _main(argv)

@@ -416,6 +416,38 @@ def test_stopped_parallel_batch_stops_soon_and_its_manifest_matches_its_folder(t
     assert not [p for p in out_dir.iterdir() if ".partial" in p.name]
 
 
+def test_with_stderr_closed_the_error_never_goes_to_stdout():
+    # `2>&-`: Python starts with sys.stderr None, and print(file=None) writes to stdout, into
+    # whatever `-o -` is sending there.
+    import os
+    import subprocess
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")]))
+    r = subprocess.run([sys.executable, "-m", "signtrans", "--gloss", ""], stdout=subprocess.PIPE,
+                       preexec_fn=lambda: os.close(2), env=env, cwd=root, timeout=120)
+    assert r.returncode == 1
+    assert r.stdout == b""
+
+
+def test_closed_standard_descriptors_are_not_handed_to_output_files():
+    # With fd 2 closed, the next file opened (a video being written) would become "stderr"
+    # for every C library that reports something there.
+    import os
+    import subprocess
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    code = ("import os, sys; from signtrans.cli import _reserve_standard_fds; "
+            "_reserve_standard_fds(); fd = os.open('/dev/zero', os.O_RDONLY); "
+            "print(fd > 2, os.path.realpath('/proc/self/fd/2'), sys.stderr is not None)")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")]))
+    r = subprocess.run([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True,
+                       preexec_fn=lambda: os.close(2), env=env, cwd=root, timeout=120)
+    assert r.stdout.split() == ["True", os.devnull, "True"]
+
+
 def test_a_name_too_long_is_refused_before_rendering(capsys, tmp_path):
     target = tmp_path / ("a" * 300 + ".mp4")
     code, out, err = run(capsys, "Ahoj", "-o", str(target), *SMALL)
