@@ -348,8 +348,12 @@ def atomic_file(path: str | os.PathLike[str], *, fsync: bool = True) -> Iterator
     The data are made durable (``fsync``) before the rename unless ``fsync=False``. On any
     exception, Ctrl-C included, the temporary file is removed and the exception propagates
     unchanged (``OSError`` for I/O failures, a full disk included).
+
+    The temporary name has no extension (``.name.1a2b3c4d.partial``): code that lists a folder
+    by extension, such as the model cache's trimming of ``*.npz``, must never take a file
+    still being written for a finished one.
     """
-    tmp = TempFile(path)
+    tmp = TempFile(path, suffix="")
     try:
         with os.fdopen(tmp.fd, "wb", closefd=False) as out:
             yield out

@@ -129,3 +129,14 @@ def test_atomic_file_syncs_before_the_rename(tmp_path, monkeypatch):
         out.write(b"data")
     assert order == ["fsync", "replace"]
     assert (tmp_path / "a.bin").read_bytes() == b"data"
+
+
+def test_a_file_being_written_never_looks_finished_to_a_glob(tmp_path):
+    # The model cache trims "*.npz" by age and size: a temporary "....partial.npz" of another
+    # process would be counted, and deleted, as an entry.
+    from signtrans.fileio import atomic_file
+
+    with atomic_file(tmp_path / "skeleton-1234.npz") as out:
+        out.write(b"x")
+        assert [p.suffix for p in tmp_path.iterdir()] == [".partial"]
+        assert list(tmp_path.glob("*.npz")) == []

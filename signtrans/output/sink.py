@@ -1,10 +1,12 @@
 """What every frame sink shares: the protocol, frame checks, atomic temporary files, and the
 background worker that lets encoding overlap rendering.
 
-A sink writes into a temporary file *beside* its target (same directory, so the final rename
-is atomic on POSIX) and renames it only in :meth:`FrameSink.close`. An exception inside a
-``with`` block, a crash or a kill therefore never leaves a truncated file under the target's
-name, and a previous file there stays untouched until the new one is complete.
+A sink writes into a locked temporary file *beside* its target (same directory, so the final
+rename is atomic on POSIX; :class:`signtrans.fileio.TempFile`), syncs it and renames it only in
+:meth:`FrameSink.close`. An exception inside a ``with`` block, a full disk, a crash or a kill
+therefore never leaves an empty or truncated file under the target's name, and a previous
+file there stays untouched until the new one is complete; what a killed run leaves behind is
+removed by the next writer in that folder (:func:`signtrans.fileio.remove_stale_temporaries`).
 """
 
 from __future__ import annotations
