@@ -456,24 +456,15 @@ def _record(job: Job, status: str, **fields) -> dict:
     return rec
 
 
-def _remove_partials(job: Job, worker: int) -> None:
+def _remove_partials(job: Job) -> None:
     """Remove the temporary files that a killed worker left for ``job`` (an interrupted
-    worker removes its own; SIGKILL gives it no chance)."""
-    import glob
-
-    from .output.sink import TEMP_MARK
+    worker removes its own; SIGKILL gives it no chance). Its locks died with it; a live
+    writer's temporaries stay locked and are left alone."""
+    from .fileio import remove_temporaries_of
 
     for target in (job.output, job.subtitles):
-        if not target:
-            continue
-        path = Path(target)
-        # The names of sink.temp_path_beside and of fileio.atomic_file.
-        patterns = (f".{glob.escape(path.stem)}.*{TEMP_MARK}{glob.escape(path.suffix)}",
-                    f".{glob.escape(path.name)}.{worker}.*.tmp")
-        for pattern in patterns:
-            for leftover in path.parent.glob(pattern):
-                with contextlib.suppress(OSError):
-                    leftover.unlink()
+        if target:
+            remove_temporaries_of(target)
 
 
 # -- the worker side ------------------------------------------------------------------------
@@ -770,7 +761,7 @@ class _Runner:
                     pool.remove(w)
                     w.reap(timeout=5)
                     job, attempt, note = w.task
-                    _remove_partials(job, w.process.pid)
+                    _remove_partials(job)
                     why = f"worker {w.process.pid} {_death(w.process.exitcode)}"
                     if attempt == 1:
                         fresh = _Worker(ctx, initargs)
@@ -825,7 +816,7 @@ class _Runner:
                 if fields is not None:
                     self.record_result(task, fields, pid)
                     continue
-                _remove_partials(job, pid)
+                _remove_partials(job)
                 extra = {"retried_after": note} if note else {}
                 self.record(_record(job, "interrupted", attempts=attempt, worker=pid, **extra))
             except OutputError:

@@ -45,6 +45,7 @@ __all__ = [
     "write_all",
     "lock_exclusive",
     "remove_stale_temporaries",
+    "remove_temporaries_of",
     "STALE_AFTER_SECONDS",
 ]
 
@@ -104,16 +105,47 @@ def _fit_bytes(text: str, budget: int) -> str:
     return os.fsdecode(cut)
 
 
+def _temp_parts(t: Path, suffix: str | None) -> tuple[str, str]:
+    """The name part (shortened to fit) and the extension of ``t``'s temporary names."""
+    ext = t.suffix if suffix is None else suffix
+    stem = t.name[: len(t.name) - len(t.suffix)] if t.suffix else t.name
+    fixed = 1 + 1 + _TOKEN_HEX + len(TEMP_MARK) + len(os.fsencode(ext))
+    return _fit_bytes(stem, name_max(t.parent if str(t.parent) else ".") - fixed), ext
+
+
 def temp_name(target: str | os.PathLike[str], *, suffix: str | None = None) -> Path:
     """A fresh hidden name beside ``target`` that keeps its extension (libraries pick the format
     by it): ``dir/.name.1a2b3c4d.partial.ext``. The name part is shortened where needed, so the
     temporary name is never longer than the file system allows when the target's is not."""
     t = Path(os.fspath(target))
-    ext = t.suffix if suffix is None else suffix
-    stem = t.name[: len(t.name) - len(t.suffix)] if t.suffix else t.name
-    fixed = 1 + 1 + _TOKEN_HEX + len(TEMP_MARK) + len(os.fsencode(ext))
-    stem = _fit_bytes(stem, name_max(t.parent if str(t.parent) else ".") - fixed)
+    stem, ext = _temp_parts(t, suffix)
     return t.with_name(f".{stem}.{secrets.token_hex(_TOKEN_HEX // 2)}{TEMP_MARK}{ext}")
+
+
+def remove_temporaries_of(target: str | os.PathLike[str]) -> int:
+    """Delete the temporaries of ``target`` that no process holds locked, however recent: a
+    sink's (``.name.<hex>.partial.ext``) and an atomic file's (``.name.<hex>.partial``). For a
+    caller that has seen their writer die (a batch worker killed mid-item), which need not
+    wait for :data:`STALE_AFTER_SECONDS`. Never raises; returns how many were removed."""
+    t = Path(os.fspath(target))
+    names = [_temp_parts(t, suffix) for suffix in (None, "")]
+    pattern = re.compile("|".join(
+        re.escape(f".{stem}.") + f"[0-9a-f]{{{_TOKEN_HEX}}}" + re.escape(TEMP_MARK + ext)
+        for stem, ext in names), re.DOTALL)
+    removed = 0
+    try:
+        entries = list(os.scandir(t.parent if str(t.parent) else "."))
+    except OSError:
+        return 0
+    for entry in entries:
+        if pattern.fullmatch(entry.name):
+            try:
+                info = entry.stat(follow_symlinks=False)
+            except OSError:
+                continue
+            if stat.S_ISREG(info.st_mode) or stat.S_ISDIR(info.st_mode):
+                removed += _remove_if_unlocked(entry.path, info)
+    return removed
 
 
 def write_all(fd: int, data) -> None:

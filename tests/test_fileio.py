@@ -140,3 +140,24 @@ def test_a_file_being_written_never_looks_finished_to_a_glob(tmp_path):
         out.write(b"x")
         assert [p.suffix for p in tmp_path.iterdir()] == [".partial"]
         assert list(tmp_path.glob("*.npz")) == []
+
+
+def test_a_dead_writers_temporaries_of_one_target_are_removed_at_once(tmp_path):
+    """What a batch does when it sees a worker killed: that target's unlocked temporaries go,
+    however recent; a live writer's (locked) and another target's stay."""
+    from signtrans.fileio import TempFile, remove_temporaries_of, temp_name
+
+    target = tmp_path / ("v" * 240 + ".mp4")  # a long name: the temporaries' is shortened
+    dead_sink = temp_name(target)
+    dead_atomic = temp_name(target, suffix="")
+    for p in (dead_sink, dead_atomic):
+        p.write_bytes(b"half a video")
+    other = temp_name(tmp_path / "other.mp4")
+    other.write_bytes(b"x")
+    live = TempFile(target)
+    try:
+        assert remove_temporaries_of(target) == 2
+        assert not dead_sink.exists() and not dead_atomic.exists()
+        assert live.path.exists() and other.exists()
+    finally:
+        live.discard()
