@@ -5,7 +5,7 @@
   (target ≥ 1.5);
 * cold ``signtrans --gloss "Jedu do Jihlavy"`` (target < 0.5 s).
 
-Sentences come from the PUD corpus (``../shared/corpus``) when it is there.
+Sentences come from the PUD corpus (``../shared/corpus``, else ``tests/data/corpus``).
 """
 
 from __future__ import annotations
@@ -20,7 +20,11 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+#: The PUD corpus: the workspace's shared copy where there is one, else the copy shipped with
+#: the tests (tests/data/corpus/README.md: source and CC BY-SA 4.0 licence).
 CORPUS = ROOT.parent / "shared" / "corpus" / "cs_pud-ud-test.conllu"
+if not CORPUS.exists():
+    CORPUS = ROOT / "tests" / "data" / "corpus" / "cs_pud-ud-test.conllu"
 
 
 def _signtrans() -> list[str]:

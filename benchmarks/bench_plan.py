@@ -16,7 +16,11 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+#: The PUD corpus: the workspace's shared copy where there is one, else the copy shipped with
+#: the tests (tests/data/corpus/README.md: source and CC BY-SA 4.0 licence).
 CORPUS = ROOT.parent / "shared" / "corpus" / "cs_pud-ud-test.conllu"
+if not CORPUS.exists():
+    CORPUS = ROOT / "tests" / "data" / "corpus" / "cs_pud-ud-test.conllu"
 
 COLD = (
     "from signtrans.lexicon import Lexicon, Planner, format_gloss\n"

@@ -11,15 +11,17 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-SHARED = ROOT.parent / "shared"
-CORPUS = SHARED / "corpus" / "cs_pud-ud-test.conllu"
+#: UD Czech-PUD (CC BY-SA 4.0), shipped with the tests so that every clone runs them all;
+#: source and licence in tests/data/corpus/README.md.
+CORPUS = ROOT / "tests" / "data" / "corpus" / "cs_pud-ud-test.conllu"
 
 
 @pytest.fixture(scope="session")
 def corpus_path() -> Path:
-    """The PUD CoNLL-U file (skips where ../shared is absent)."""
-    if not CORPUS.exists():
-        pytest.skip(f"corpus not found at {CORPUS}")
+    """The PUD CoNLL-U file shipped in ``tests/data/corpus/``."""
+    # A missing corpus is a broken checkout, not a reason to skip: the tests it feeds are
+    # the only measurement of lemmatisation and coverage on real text.
+    assert CORPUS.is_file(), f"test corpus missing: {CORPUS} (see tests/data/corpus/README.md)"
     return CORPUS
 
 

@@ -16,7 +16,6 @@ from signtrans.authoring import DIGITS, finger_states, hand_geometry
 
 ROOT = Path(__file__).resolve().parent.parent
 LEXICON = ROOT / "lexicon"
-CORPUS = ROOT.parent / "shared" / "corpus" / "cs_pud-ud-test.conllu"
 
 #: The reference table (reference/czech-signing.md §1.1), transcribed independently of the
 #: generator: thumb, index, middle, ring, little. E extended, C curled (fist), H hooked, B bent
@@ -360,11 +359,10 @@ def test_sign_table_errors_name_the_line(tmp_path):
         read_sign_table(table)
 
 
-@pytest.mark.skipif(not CORPUS.exists(), reason="the PUD corpus is not next to the repository")
-def test_top_150_content_lemmas_of_pud_are_covered(lexicon):
+def test_top_150_content_lemmas_of_pud_are_covered(lexicon, corpus_path):
     content = {"NOUN", "VERB", "ADJ", "ADV", "PRON", "NUM", "PROPN"}
     counts: Counter = Counter()
-    for line in CORPUS.read_text(encoding="utf-8").splitlines():
+    for line in corpus_path.read_text(encoding="utf-8").splitlines():
         if not line or line.startswith("#"):
             continue
         cols = line.split("\t")

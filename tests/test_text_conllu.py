@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import pytest
 
 from signtrans.errors import InputFileError
@@ -67,3 +70,20 @@ def test_lemma_accuracy_counts_words_not_punctuation(tmp_path):
     result = lemma_accuracy(path, table.get)
     assert (result.correct, result.total) == (3, 4)  # "by" is kept as written and is wrong
     assert result.ratio == 0.75
+
+
+def test_the_pud_corpus_ships_with_the_tests(corpus_path):
+    # A clone outside this workspace has no ../shared: the corpus the tests measure on must be
+    # inside the repository, with its CC BY-SA attribution beside it.
+    tests = Path(__file__).resolve().parent
+    assert corpus_path.resolve().is_relative_to(tests / "data")
+    readme = (corpus_path.parent / "README.md").read_text(encoding="utf-8")
+    assert "UD_Czech-PUD" in readme and "CC BY-SA 4.0" in readme
+    assert sum(1 for _ in read_conllu(corpus_path)) == 1000
+
+
+def test_no_test_reads_data_from_outside_the_repository():
+    outside = re.compile(r"""["']\.\./shared|parent\s*/\s*["']shared["']""")
+    tests = Path(__file__).resolve().parent
+    offenders = [p.name for p in sorted(tests.glob("*.py")) if outside.search(p.read_text("utf-8"))]
+    assert not offenders, f"tests that need ../shared: {offenders}"
