@@ -1,8 +1,12 @@
 """Where signtrans keeps the files it prepares once and reuses (lemma index, parsed models).
 
-Only the location and the switch live here, so that every stage agrees on them without
-importing one another (importing :mod:`signtrans.text` just for a folder name would cost a
-cold start 20 ms or more).
+Only the location, the switch and the reporting of a skipped cache live here, so that every
+stage agrees on them without importing one another (importing :mod:`signtrans.text` just for a
+folder name would cost a cold start 20 ms or more).
+
+A cache is an optimisation, never a requirement: one that cannot be written (a read-only or
+full disk, no home directory) is skipped, and :func:`report_skipped` says so on the
+``signtrans.cache`` logger, which the command line shows under ``--verbose``.
 """
 
 from __future__ import annotations
@@ -10,7 +14,12 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["cache_dir", "cache_disabled"]
+__all__ = ["cache_dir", "cache_disabled", "free_bytes", "report_skipped", "LOGGER"]
+
+#: The logger that skipped caches are reported on (WARNING level).
+LOGGER = "signtrans.cache"
+
+_reported: set[str] = set()
 
 
 def cache_dir() -> Path:
@@ -29,3 +38,42 @@ def cache_dir() -> Path:
 def cache_disabled() -> bool:
     """True when ``SIGNTRANS_NO_CACHE`` is set to anything but empty or ``0``."""
     return os.environ.get("SIGNTRANS_NO_CACHE", "").strip() not in ("", "0")
+
+
+def free_bytes(directory: str | os.PathLike[str]) -> int | None:
+    """Bytes an ordinary process may still write under ``directory``, or ``None`` when it
+    cannot write there at all.
+
+    ``directory`` need not exist yet: its nearest existing ancestor is asked, since that is
+    where it would be created (and must be writable for that).
+    """
+    path = Path(directory)
+    while not path.exists():
+        if path.parent == path:
+            return None
+        path = path.parent
+    if not path.is_dir() or not os.access(path, os.W_OK | os.X_OK):
+        return None
+    try:
+        st = os.statvfs(path)
+    except OSError:
+        return None
+    return st.f_bavail * st.f_frsize
+
+
+def report_skipped(message: str) -> None:
+    """Report a cache that is skipped for this process (once per message).
+
+    The library never prints: this is a WARNING on the :data:`LOGGER` logger. A
+    ``NullHandler`` on the ``signtrans`` logger keeps :mod:`logging`'s last-resort handler
+    from printing it where nobody asked for it; the CLI adds a handler under ``--verbose``.
+    """
+    if message in _reported:
+        return
+    _reported.add(message)
+    import logging  # only on this rare path: importing logging costs a cold start ~10 ms
+
+    root = logging.getLogger("signtrans")
+    if not any(isinstance(h, logging.NullHandler) for h in root.handlers):
+        root.addHandler(logging.NullHandler())
+    logging.getLogger(LOGGER).warning(message)

@@ -607,8 +607,30 @@ def main(argv: list[str] | None = None) -> int:
             signal.signal(signum, handler)
 
 
+def _show_library_warnings():
+    """Print what the library reports on its loggers (a skipped cache, …) as ``Warning:``
+    lines on stderr, for ``--verbose``: none of it changes the result. Returns a function
+    that removes the handler again (``main`` may be called more than once in a process)."""
+    import logging
+
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("Warning: %(message)s"))
+    logger = logging.getLogger("signtrans")
+    logger.addHandler(handler)
+    return lambda: logger.removeHandler(handler)
+
+
 def _main(argv: list[str]) -> int:
     verbose = "-v" in argv or "--verbose" in argv
+    remove_handler = _show_library_warnings() if verbose else None
+    try:
+        return _run(argv, verbose)
+    finally:
+        if remove_handler is not None:
+            remove_handler()
+
+
+def _run(argv: list[str], verbose: bool) -> int:
     try:
         if argv and argv[0] in COMMANDS:
             handler = {"batch": _cmd_batch, "lexicon": _cmd_lexicon, "pose": _cmd_pose,

@@ -110,6 +110,58 @@ def test_truncated_index_is_rebuilt(indexed, index_dir, tmp_path):
     assert path.read_bytes() == good
 
 
+def test_a_short_index_is_never_memory_mapped(indexed, index_dir, tmp_path, monkeypatch):
+    """A mapped page past the end of its file is SIGBUS, not an exception: a file that does
+    not hold every byte its header promises is refused before anything is mapped."""
+    import mmap
+
+    good = index_path(index_dir).read_bytes()
+    mapped = []
+    real_mmap = mmap.mmap
+
+    def spy(fd, length, *args, **kwargs):
+        mapped.append(length)
+        return real_mmap(fd, length, *args, **kwargs)
+
+    monkeypatch.setattr(mmap, "mmap", spy)
+    for cut in (len(good) - 1, len(good) // 2, 20, 0):
+        path = tmp_path / f"cut{cut}.idx"
+        path.write_bytes(good[:cut])
+        with pytest.raises(ValueError, match="lemma index"):
+            LemmaIndex.open(path)
+    assert mapped == []
+    path = tmp_path / "whole.idx"
+    path.write_bytes(good)
+    LemmaIndex.open(path).close()
+    assert mapped == [len(good)]  # exactly the verified length
+
+
+def test_a_full_disk_skips_the_index_decodes_once_and_says_so(tmp_path, monkeypatch, caplog):
+    import errno
+
+    from signtrans.text import lemmatize
+
+    decoded = []
+    real = lemmatize._simplemma_dictionary
+
+    def counting():
+        decoded.append(1)
+        return real()
+
+    def full(path, entries=None):
+        raise OSError(errno.ENOSPC, "No space left on device", str(path))
+
+    monkeypatch.setattr(lemmatize, "_simplemma_dictionary", counting)
+    monkeypatch.setattr(lemmatize, "build_index", full)
+    with caplog.at_level("WARNING", logger="signtrans.cache"):
+        lemmatizer = SimplemmaLemmatizer(tmp_path / "full")
+        assert lemmatizer.lemma("Jedu") == "jet" and lemmatizer.lemma("psa") == "pes"
+    assert lemmatizer.source == "memory"
+    assert decoded == [1]  # the dictionary decoded for the build serves the look-ups
+    assert any("cannot write the lemma index (No space left on device)" in r.getMessage()
+               for r in caplog.records)
+
+
 def test_prepare_index(indexed, index_dir, tmp_path):
     path = index_path(index_dir)
     stamp = path.stat().st_mtime_ns

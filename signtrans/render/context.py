@@ -4,21 +4,103 @@ Rendering is headless: an EGL standalone context (Mesa's llvmpipe on a machine w
 the vendor driver where there is one). Nothing else in the project calls
 ``moderngl.create_context``; a caller that needs GL asks this module, and the error for a
 machine without usable EGL says what to install.
+
+It is also where Mesa's on-disk shader cache is checked, because Mesa reads its settings from
+the environment when the context's screen is created. Mesa 22.3 (Debian 12) keeps the cache's
+index as a 1.3 MB memory-mapped file that it grows with ``ftruncate`` (it is built without
+``posix_fallocate``): on a full disk the first write into a page of it kills the process with
+SIGBUS. So where Mesa's cache folder cannot be written or has too little room, the cache is
+switched off (``MESA_SHADER_CACHE_DISABLE``) for the context, and the skip is reported.
 """
 
 from __future__ import annotations
 
 import os
+from pathlib import Path
 
+from ..cache import free_bytes, report_skipped
 from ..errors import RenderError
 
-__all__ = ["create_context", "DEFAULT_GL_VERSION", "SYSTEM_PACKAGES"]
+__all__ = ["create_context", "mesa_cache_dir", "mesa_cache_problem", "DEFAULT_GL_VERSION",
+           "SYSTEM_PACKAGES", "MESA_INDEX_BYTES", "MESA_MIN_FREE_BYTES"]
 
 #: OpenGL core version the shaders are written for (GLSL 330).
 DEFAULT_GL_VERSION = 330
 
 #: Debian/Ubuntu packages that provide headless EGL with a software fallback.
 SYSTEM_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1"
+
+
+#: Mesa's multi-file cache index: a 64-bit size counter and 65536 keys of 20 bytes (disk_cache).
+MESA_INDEX_BYTES = 8 + 65536 * 20
+#: Free room below which Mesa's shader cache is switched off, besides what its index still
+#: needs: the index is written through a memory map long after this check, so the margin is
+#: what keeps another writer filling the disk in between from turning into SIGBUS.
+MESA_MIN_FREE_BYTES = 16 * 1024 * 1024
+
+_TRUE = ("1", "true", "yes", "y")  # what Mesa's env_var_as_boolean reads as true
+
+
+def _mesa_flag(environ, name: str) -> bool:
+    return environ.get(name, "").strip().lower() in _TRUE
+
+
+def mesa_cache_dir(environ=None) -> Path | None:
+    """The folder Mesa would put its shader cache in, as Mesa 22.3's ``disk_cache`` finds it
+    (``None`` where it finds none, which leaves the cache off anyway).
+
+    Args:
+        environ: the environment to read (default ``os.environ``).
+    """
+    env = os.environ if environ is None else environ
+    if _mesa_flag(env, "MESA_DISK_CACHE_SINGLE_FILE"):
+        name = "mesa_shader_cache_sf"
+    elif _mesa_flag(env, "MESA_DISK_CACHE_DATABASE"):
+        name = "mesa_shader_cache_db"
+    else:
+        name = "mesa_shader_cache"
+    base = env.get("MESA_SHADER_CACHE_DIR") or env.get("MESA_GLSL_CACHE_DIR") \
+        or env.get("XDG_CACHE_HOME")
+    if base:
+        return Path(base) / name
+    try:  # Mesa asks the password database, not $HOME
+        import pwd
+
+        return Path(pwd.getpwuid(os.getuid()).pw_dir) / ".cache" / name
+    except (ImportError, KeyError, OSError):
+        return None
+
+
+def mesa_cache_problem(environ=None) -> str | None:
+    """Why Mesa's shader cache must be switched off for a context created now, or ``None``
+    when it is safe to use (or already off).
+
+    Args:
+        environ: the environment to read (default ``os.environ``).
+    """
+    env = os.environ if environ is None else environ
+    if _mesa_flag(env, "MESA_SHADER_CACHE_DISABLE") or _mesa_flag(env, "MESA_GLSL_CACHE_DISABLE"):
+        return None  # the user switched it off already
+    folder = mesa_cache_dir(env)
+    if folder is None:
+        return None
+    index = folder / "index"
+    unallocated = MESA_INDEX_BYTES
+    try:
+        st = index.stat()
+    except OSError:
+        pass  # no index yet: Mesa creates it, all of it to be allocated
+    else:
+        if not os.access(index, os.W_OK):
+            return f"{index} cannot be written"
+        # Pages of the index that are already on disk need no room when Mesa writes them.
+        unallocated = max(0, MESA_INDEX_BYTES - st.st_blocks * 512)
+    free = free_bytes(folder)
+    if free is None:
+        return f"{folder} cannot be written"
+    if free < unallocated + MESA_MIN_FREE_BYTES:
+        return f"only {free // 1024} KiB free under {folder}"
+    return None
 
 
 def _install_hint() -> str:
@@ -59,6 +141,12 @@ def create_context(*, require: int = DEFAULT_GL_VERSION, device_index: int | Non
                 ) from None
     if device_index is not None:
         kwargs["device_index"] = device_index
+    problem = mesa_cache_problem()
+    saved = os.environ.get("MESA_SHADER_CACHE_DISABLE")
+    if problem is not None:
+        report_skipped(f"Mesa's shader cache is off for this run ({problem}); shaders are "
+                       "compiled every time")
+        os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
     try:
         ctx = moderngl.create_context(**kwargs)
     except Exception as exc:  # moderngl raises plain Exception for every EGL failure
@@ -72,6 +160,14 @@ def create_context(*, require: int = DEFAULT_GL_VERSION, device_index: int | Non
         raise RenderError(
             f"cannot create a headless OpenGL (EGL) context: {detail}; {_install_hint()}"
         ) from None
+    finally:
+        # Mesa has read it by now; the caller's environment (and its child processes) keep
+        # their own setting.
+        if problem is not None:
+            if saved is None:
+                os.environ.pop("MESA_SHADER_CACHE_DISABLE", None)
+            else:
+                os.environ["MESA_SHADER_CACHE_DISABLE"] = saved
     return ctx
 
 

@@ -130,6 +130,13 @@ def _index_bytes(entries: Mapping[str, str]) -> bytes:
     return _MAGIC + tag + count + offsets.tobytes() + b"".join(chunks)
 
 
+def _simplemma_dictionary() -> Mapping[str, str]:
+    """simplemma's Czech dictionary, freshly decoded (not kept in simplemma's own cache)."""
+    from simplemma.strategies.dictionaries.dictionary_factory import DefaultDictionaryFactory
+
+    return DefaultDictionaryFactory(cache_max_size=1).get_dictionary(LANG)
+
+
 def build_index(path: Path, entries: Mapping[str, str] | None = None) -> Path:
     """Write the index for ``entries`` (default: simplemma's Czech dictionary) to ``path``.
 
@@ -140,11 +147,7 @@ def build_index(path: Path, entries: Mapping[str, str] | None = None) -> Path:
         OSError: if the directory cannot be written.
     """
     if entries is None:
-        from simplemma.strategies.dictionaries.dictionary_factory import (
-            DefaultDictionaryFactory,
-        )
-
-        entries = DefaultDictionaryFactory(cache_max_size=1).get_dictionary(LANG)
+        entries = _simplemma_dictionary()
     content = _index_bytes(entries)
     from ..fileio import atomic_file
 
@@ -213,7 +216,12 @@ class LemmaIndex(Mapping[str, str]):
 
     @classmethod
     def open(cls, path: Path) -> LemmaIndex:
-        """Memory-map the index file at ``path``.
+        """Memory-map the index file at ``path``, once it is known to be complete.
+
+        The header and the end of the offset table are read first and must account for the
+        file's size exactly; only then is the file mapped, and only that many bytes. A partial
+        or truncated file is never mapped: touching a mapped page that lies past the end of
+        its file is SIGBUS, not an exception.
 
         Raises:
             OSError: if the file cannot be read; ValueError: if it is not a valid index.
@@ -221,10 +229,12 @@ class LemmaIndex(Mapping[str, str]):
         import mmap
 
         with open(path, "rb") as handle:
-            try:
-                mapped = mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ)
-            except ValueError:  # an empty file cannot be mapped
-                raise ValueError(f"{path}: empty lemma index") from None
+            fd = handle.fileno()
+            size = os.fstat(fd).st_size
+            expected = cls._expected_size(os.pread(fd, _HEADER, 0), fd, path)
+            if size != expected:
+                raise ValueError(f"{path}: truncated lemma index ({size} of {expected} bytes)")
+            mapped = mmap.mmap(fd, size, access=mmap.ACCESS_READ)
         try:
             index = cls(mapped, source=os.fspath(path))
         except ValueError:
@@ -232,6 +242,20 @@ class LemmaIndex(Mapping[str, str]):
             raise
         index._mmap = mapped
         return index
+
+    @staticmethod
+    def _expected_size(header: bytes, fd: int, path) -> int:
+        """The size the file must have, from its header and last record offset (read with
+        ``pread``, not through a map)."""
+        tag = b"LE\0\0" if sys.byteorder == "little" else b"BE\0\0"
+        if len(header) < _HEADER or header[: len(_MAGIC)] != _MAGIC or header[8:12] != tag:
+            raise ValueError(f"{path}: not a lemma index for this machine")
+        count = int.from_bytes(header[12:16], sys.byteorder)
+        table_end = _HEADER + 4 * (count + 1)
+        last = os.pread(fd, 4, table_end - 4)
+        if len(last) < 4:
+            raise ValueError(f"{path}: truncated lemma index")
+        return table_end + int.from_bytes(last, sys.byteorder)
 
     def _record(self, i: int) -> bytes:
         return self._buffer[self._base + self._offsets[i] : self._base + self._offsets[i + 1]]
@@ -334,10 +358,14 @@ class SimplemmaLemmatizer:
             return self._dictionary
 
     def _open(self) -> Mapping[str, str]:
-        index = self._open_index() if self._directory is not False else None
-        if index is not None:
-            self.source = "index"
-            return index
+        if self._directory is not False:
+            found = self._open_index()
+            if isinstance(found, LemmaIndex):
+                self.source = "index"
+                return found
+            if found is not None:  # decoded for an index that could not be written
+                self.source = "memory"
+                return found
         try:
             from simplemma.strategies.dictionaries.dictionary_factory import (
                 DEFAULT_DICTIONARY_FACTORY,
@@ -351,20 +379,33 @@ class SimplemmaLemmatizer:
         self.source = "memory"
         return DEFAULT_DICTIONARY_FACTORY.get_dictionary(LANG)
 
-    def _open_index(self) -> LemmaIndex | None:
-        """The index file, built if missing or damaged; ``None`` where no cache can be used
-        (no home directory, a read-only or full disk): the translation must still work."""
+    def _open_index(self) -> Mapping[str, str] | None:
+        """The index file, built if missing or damaged. Where no cache can be used (no home
+        directory, a read-only or full disk) the translation must still work: then the
+        dictionary decoded for the build is returned as it is (or ``None`` if none was
+        decoded), and the skipped cache is reported."""
+        from ..cache import report_skipped
+
         directory = None if self._directory in (None, True) else Path(self._directory)
         try:
             path = index_path(directory)
-            try:
-                return LemmaIndex.open(path)
-            except (FileNotFoundError, ValueError):
-                # Missing, or damaged (a disk error, another machine's byte order): rebuild.
-                build_index(path)
-                return LemmaIndex.open(path)
-        except (OSError, ValueError, RuntimeError):  # RuntimeError: Path.home() failed
+        except (OSError, RuntimeError) as err:  # RuntimeError: Path.home() failed
+            report_skipped(f"cannot place the lemma index ({err}); using simplemma's "
+                           "in-memory dictionary (slower start)")
             return None
+        try:
+            return LemmaIndex.open(path)
+        except (OSError, ValueError):
+            pass  # missing, or damaged (a disk error, another machine's byte order): rebuild
+        entries = _simplemma_dictionary()
+        try:
+            build_index(path, entries)
+            return LemmaIndex.open(path)
+        except (OSError, ValueError) as err:
+            reason = err.strerror if isinstance(err, OSError) and err.strerror else err
+            report_skipped(f"{path}: cannot write the lemma index ({reason}); using simplemma's "
+                           "in-memory dictionary (slower start)")
+            return entries
 
     def _full_pipeline(self, word: str) -> str | None:
         if self._strategy is None:

@@ -23,11 +23,14 @@ Safety, in order of what could go wrong:
 * **No pickle**: everything is a numeric array; the object tree and strings are JSON in a
   ``uint8`` array, and loading uses ``allow_pickle=False``.
 * **Optional**: a missing home directory, an unwritable or full disk, or ``SIGNTRANS_NO_CACHE=1``
-  just means every read parses. Nothing is printed and no cache problem is ever raised; errors
-  in the source file come from the XML parse, exactly as without the cache (only a successful
-  parse is stored, and a changed file has a new key).
+  just means every read parses. Nothing is printed and no cache problem is ever raised (one
+  that cannot be written is reported on the ``signtrans.cache`` logger, which ``--verbose``
+  shows); errors in the source file come from the XML parse, exactly as without the cache
+  (only a successful parse is stored, and a changed file has a new key).
 
-Entries are written beside their final name and renamed (atomic). The directory is kept under
+Entries are written beside their final name and renamed (atomic), and read into memory
+(``np.load`` without ``mmap_mode``, the zip CRC checked), never memory-mapped: a mapped file
+that shrinks or is cut short is SIGBUS, not an exception. The directory is kept under
 :data:`MAX_CACHE_BYTES` by deleting the least recently used entries (a hit refreshes the
 entry's mtime).
 """
@@ -42,7 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ...cache import cache_dir, cache_disabled
+from ...cache import cache_dir, cache_disabled, report_skipped
 from ..model import Animation, Material, Mesh, Skeleton, Submesh, Track
 from .common import check_skeleton_links, read_file_bytes, stem
 
@@ -118,7 +121,8 @@ def cached_read(kind: str, path: str | os.PathLike[str]):
     try:
         key = _key(kind, data)
         entry = cache_directory() / f"{kind}-{key}.npz"
-    except (OSError, RuntimeError):  # sources unreadable; no home directory
+    except (OSError, RuntimeError) as err:  # sources unreadable; no home directory
+        report_skipped(f"no model cache ({err}); models are parsed every time")
         return _parse(kind, path, data)
     obj = _load(entry, kind, key)
     if obj is None:
@@ -322,7 +326,10 @@ def _store(entry: Path, kind: str, key: str, obj) -> None:
         with atomic_file(entry, fsync=True) as handle:
             np.savez(handle, allow_pickle=False, meta=np.frombuffer(meta, np.uint8), **buffers)
         _trim(entry.parent, entry)
-    except (OSError, ValueError, TypeError):  # read-only, full, or not ours to write
+    except OSError as err:  # read-only or full: parse next time too, and say so
+        report_skipped(f"{entry.parent}: cannot write the model cache "
+                       f"({err.strerror or err}); models are parsed every time")
+    except (ValueError, TypeError):  # not ours to encode: such a model is never cached
         pass
 
 

@@ -1,0 +1,84 @@
+"""Caches on a disk that cannot take them: skipped, reported under --verbose, never a crash."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+
+import pytest
+
+from signtrans import cache, cli
+
+#: Runs inside a private mount namespace (the mount disappears with it): a 256 KiB tmpfs,
+#: filled to the last byte, is the cache folder of one render.
+_ON_A_FULL_DISK = """
+set -e
+mount -t tmpfs -o size=256k tmpfs "$FULL"
+echo mounted >&2
+mkdir "$FULL/cache"
+dd if=/dev/zero of="$FULL/filler" bs=4k 2>/dev/null || true
+export XDG_CACHE_HOME="$FULL/cache"
+exec "$@"
+"""
+
+
+def _namespace() -> list[str] | None:
+    exe = shutil.which("unshare")
+    if exe is None:
+        return None
+    return [exe, "--mount"] if os.geteuid() == 0 else [exe, "--user", "--map-root-user",
+                                                        "--mount"]
+
+
+@pytest.mark.slow
+@pytest.mark.gl
+def test_a_full_cache_disk_renders_and_warns_instead_of_sigbus(signtrans_exe, tmp_path):
+    # Mesa 22.3 memory-maps its shader cache index, grown with ftruncate: on a full disk the
+    # first write into it was SIGBUS (exit 135) before the render started.
+    prefix = _namespace()
+    if prefix is None:
+        pytest.skip("needs unshare(1) to mount a private tmpfs")
+    full = tmp_path / "full"
+    full.mkdir()
+    out = tmp_path / "ahoj.mp4"
+    env = {**os.environ, "FULL": str(full)}
+    env.pop("MESA_SHADER_CACHE_DISABLE", None)
+    r = subprocess.run(prefix + ["sh", "-c", _ON_A_FULL_DISK, "sh", *signtrans_exe, "ahoj",
+                                 "-o", str(out), "--size", "64x48", "-v"],
+                       env=env, capture_output=True, text=True, timeout=300)
+    if "mounted" not in r.stderr:
+        pytest.skip(f"cannot mount a tmpfs in a private namespace here: {r.stderr.strip()}")
+    assert r.returncode == 0, r.stderr
+    assert out.stat().st_size > 0
+    warnings = [line for line in r.stderr.splitlines() if line.startswith("Warning: ")]
+    assert any("Mesa's shader cache is off" in w for w in warnings), r.stderr
+    assert any("cannot write the lemma index (No space left on device)" in w
+               for w in warnings), r.stderr
+    assert any("cannot write the model cache (No space left on device)" in w
+               for w in warnings), r.stderr
+    assert "Error" not in r.stderr
+
+
+def test_skipped_caches_show_only_under_verbose(capsys, monkeypatch):
+    def translate(argv):
+        cache.report_skipped(f"cache test {len(argv)}")
+        return cli.EXIT_OK
+
+    monkeypatch.setattr(cli, "_cmd_translate", translate)
+    monkeypatch.setattr(cache, "_reported", set())
+    assert cli.main(["ahoj"]) == 0
+    assert capsys.readouterr().err == ""  # a warning nobody asked for is not printed
+    monkeypatch.setattr(cache, "_reported", set())
+    assert cli.main(["-v", "ahoj"]) == 0
+    assert capsys.readouterr().err == "Warning: cache test 2\n"
+    monkeypatch.setattr(cache, "_reported", set())
+    assert cli.main(["-v", "x"]) == 0  # one handler per call: not printed twice
+    assert capsys.readouterr().err == "Warning: cache test 2\n"
+
+
+def test_each_skipped_cache_is_reported_once(caplog):
+    with caplog.at_level("WARNING", logger=cache.LOGGER):
+        for _ in range(3):
+            cache.report_skipped("the same folder, three models")
+    assert [r.getMessage() for r in caplog.records] == ["the same folder, three models"]
