@@ -338,6 +338,8 @@ DROP: tuple[str, ...] = (
 #: Compounds: gloss → (parts, lemmas). Proper names without a sign of their own are spelled.
 COMPOUNDS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "JIHLAVA": (("J", "I", "HLAVA"), ("Jihlava",)),
+    # A station is where trains stop: its own sign, not the train's (vlak was signed NÁDRAŽÍ).
+    "NÁDRAŽÍ": (("VLAK", "MÍSTO"), ("nádraží",)),
     "TRUMP": (("T", "R", "U", "M", "P"), ("Trump",)),
     "ČÍNA": (("Č", "Í", "N", "A"), ("Čína",)),
     "BRITÁNIE": (("B", "R", "I", "T", "Á", "N", "I", "E"), ("Británie",)),

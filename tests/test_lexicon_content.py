@@ -374,3 +374,29 @@ def test_top_150_content_lemmas_of_pud_are_covered(lexicon, corpus_path):
     top = [lemma for lemma, _ in counts.most_common(150)]
     missing = [w for w in top if lexicon.lookup(w) is None and not w.isdigit()]
     assert not missing, f"top-150 content lemmas without an entry: {missing}"
+
+
+def _glosses(lexicon, text: str) -> list[str]:
+    from signtrans.lexicon import Planner
+
+    return [i.gloss for i in Planner(lexicon).plan(text) if i.kind not in ("pause", "dropped")]
+
+
+def test_pronouns_get_their_own_signs(lexicon):
+    assert _glosses(lexicon, "Ty jsi můj přítel.") == ["TY", "MŮJ", "PŘÍTEL"]
+    assert _glosses(lexicon, "Vy jste naši přátelé, oni jsou jejich.") == [
+        "VY", "NÁŠ", "PŘÍTEL", "ONI", "JEJICH"]
+    assert _glosses(lexicon, "Pomozte nám i vám.")[1:] == ["MY", "VY"]
+
+
+def test_no_synonym_is_signed_as_another_word(lexicon):
+    # Each pair: a word and the sign it was once listed under, which means something else.
+    for word, other in [("vlak", "NÁDRAŽÍ"), ("léto", "ROK"), ("ředitel", "ÚŘAD"),
+                        ("investice", "OBCHODNÍ"), ("skupina", "ŘADA"),
+                        ("mezinárodní", "SVĚTOVÝ"), ("zatím", "ZATÍMCO"),
+                        ("univerzita", "ŠKOLA"), ("číslo", "POČET"), ("zhruba", "TÉMĚŘ"),
+                        ("přibližně", "TÉMĚŘ"), ("volební", "HLAS"), ("obchod", "TRH")]:
+        entry = lexicon.lookup(word)
+        assert entry is None or entry.gloss != other, (word, other)
+    assert lexicon.lookup("vlak").gloss == "VLAK"
+    assert lexicon.leaves("NÁDRAŽÍ") == ("VLAK", "MÍSTO")

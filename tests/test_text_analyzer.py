@@ -429,3 +429,58 @@ def test_control_and_bidi_characters_never_reach_a_token(text):
     for t in tokens:
         assert not re.search(f"[{nz.CONTROLS}\u200e\u200f\u202a-\u202e\u2066-\u2069]",
                              t.norm or t.surface), t
+
+
+# -- pronouns (issue 11, item 16) -------------------------------------------------------------
+
+
+@pytest.mark.parametrize("text, lemma", [
+    ("Ty jsi můj přítel.", "ty"),
+    ("Ty se máš!", "ty"),
+    ("Ty už víš všechno.", "ty"),
+    ("A ty?", "ty"),
+    ("Kdo jsi ty", "ty"),
+    ("Ty knihy jsou moje.", "ten"),
+    ("Ty, které přišly, odešly.", "ten"),
+    ("To jsou ty nejlepší.", "ten"),
+])
+def test_ty_is_the_pronoun_before_its_verb_or_at_the_end(text, lemma):
+    ty = [t for t in tokenize(text) if t.norm == "ty"]
+    assert [t.lemma for t in ty] == [lemma], text
+
+
+def test_ty_keeps_every_token_and_its_order():
+    text = "Ty se už máš, ty ty knihy? A ty"
+    tokens = list(tokenize(text))
+    assert "".join(t.surface for t in tokens) == text.replace(" ", "")
+    assert [t.lemma for t in tokens if t.norm == "ty"] == ["ty", "ten", "ten", "ty"]
+
+
+def test_pronoun_lexemes_keep_person_and_number():
+    # The UD lemma of a pronoun keeps its person, not its number: "nás" is "já", "naše" is
+    # "můj". The lexicon is searched by the pronoun that is signed (MY, NÁŠ), the lemma stays.
+    text = "Vy jste naši přátelé, oni jsou jejich a vás i nás to těší. Dej to nám."
+    got = {t.norm: (t.lemma, t.lexeme) for t in tokenize(text) if t.kind == "word"}
+    assert got["nás"] == ("já", "my") and got["nám"] == ("já", "my")
+    assert got["vy"][1] == "vy" and got["vás"][1] == "vy"
+    assert got["naši"] == ("můj", "náš")
+    assert got["oni"] == ("on", "oni") and got["jejich"] == ("jeho", "jejich")
+    assert got["přátelé"][0] == got["přátelé"][1] == "přítel"  # other words: lexeme = lemma
+
+
+def test_nam_with_a_dot_is_the_square_only_before_its_name():
+    assert [t.norm for t in tokenize("Dej to nám.")] == ["dej", "to", "nám", "."]
+    assert [t.norm for t in tokenize("Sraz je na nám. Míru.")][3] == "náměstí"
+
+
+def test_the_ty_rule_never_fires_on_the_demonstratives_of_pud(corpus_path):
+    # PUD's 9 "ty" are all the plural of "ten" (gold lemma ten): none may become the pronoun.
+    seen = 0
+    for text, words in read_conllu(corpus_path):
+        if not any(form.lower() == "ty" for form, _, _ in words):
+            continue
+        for t in tokenize(text):
+            if t.norm == "ty":
+                seen += 1
+                assert t.lemma == "ten", text
+    assert seen == 9

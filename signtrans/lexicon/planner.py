@@ -4,7 +4,8 @@ For each word, in order (design §1, stage 2):
 
 1. the longest multi-word entry on the lemma sequence starting here ("dobrý den");
 2. in the simplified mode, a listed function word is *dropped* (kept in the plan as such);
-3. the entry of the lemma, then of the surface form (exact, then ignoring case; a proper
+3. the entry of the lemma (``Token.lexeme``: for pronouns the one that keeps person and
+   number, ``nás`` → ``my``), then of the surface form (exact, then ignoring case; a proper
    noun only exactly, so that the surname Hlava is not the sign HLAVA);
 4. fingerspelling of the base form (the lemma; ``spell="surface"`` spells the word as written).
 
@@ -158,34 +159,36 @@ class Planner:
         # 1. the longest multi-word entry
         starts = self.lexicon.multiword_starts
         longest = self.lexicon.max_words if (
-            tok.lemma.lower() in starts or tok.norm.lower() in starts) else 1
+            tok.lexeme.lower() in starts or tok.norm.lower() in starts) else 1
         for n in range(min(len(buf), longest), 1, -1):
             toks = [buf[i] for i in range(n)]
             if any(t.kind != "word" or t.sentence != tok.sentence for t in toks):
                 continue
-            entry = self.lexicon.lookup(tuple(t.lemma for t in toks))
+            entry = self.lexicon.lookup(tuple(t.lexeme for t in toks))
             if entry is None:
                 entry = self.lexicon.lookup(tuple(t.norm for t in toks))
             if entry is not None:
                 surface = " ".join(t.surface for t in toks)
-                lemma = " ".join(t.lemma for t in toks)
+                lemma = " ".join(t.lexeme for t in toks)
                 return n, [self._entry_item(entry, (pos, pos + n), surface, lemma, tok.sentence)]
 
         # 2. function words
         if self.mode == "simplified" and (
-            self.lexicon.is_dropped(tok.lemma) or self.lexicon.is_dropped(tok.norm)
+            self.lexicon.is_dropped(tok.lexeme) or self.lexicon.is_dropped(tok.norm)
         ):
             return 1, [PlanItem(tok.lemma.upper(), "dropped", span, tok.surface, tok.lemma,
                                 note="function word (simplified mode)", sentence=tok.sentence)]
 
-        # 3. lemma, then surface form
+        # 3. lemma, then surface form. The lemma as the lexicon knows it (``lexeme``): a pronoun's
+        # dictionary lemma may be another pronoun's (nás → já), signed differently (MY).
         # A proper noun matches only as written: the surname Hlava is not the sign HLAVA.
         exact = tok.is_proper
-        for form in (tok.lemma, tok.surface, tok.norm):
+        lexeme = tok.lexeme
+        for form in (lexeme, tok.surface, tok.norm):
             if form:
                 entry = self.lexicon.lookup_word(form, exact=exact)
                 if entry is not None:
-                    return 1, [self._entry_item(entry, span, tok.surface, tok.lemma, tok.sentence)]
+                    return 1, [self._entry_item(entry, span, tok.surface, lexeme, tok.sentence)]
 
         # 4. fingerspelling
         return 1, self._fingerspelled(tok, span)

@@ -19,12 +19,14 @@ import re
 import unicodedata
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
+from dataclasses import replace
 from functools import cache, lru_cache
 
 from ..errors import TextError
 from . import normalize as nz
 from . import numbers as nb
 from .lemmatize import Lemmatizer
+from .pronouns import TY_CLITICS, is_pronoun_ty
 from .tokens import Token
 
 __all__ = ["Analyzer", "tokenize", "sentences", "MAX_LEMMATIZED_LENGTH"]
@@ -435,8 +437,15 @@ def _merge_word(
             if found is not None:
                 best, key = count, found
                 break
+        after = _at(window, best) if best else None
+        if best and key in nz.WORD_ABBREVIATIONS and not (
+            after is not None and after.gap < _NEWLINE and after.kind == "word"
+            and after.text[:1].isupper()
+        ):
+            # "nám." is the square only before its name ("nám. Míru"); otherwise it is the
+            # pronoun and a full stop ("Dej to nám.").
+            best = 0
         if best:
-            after = _at(window, best)
             final = key in nz.SENTENCE_FINAL_ABBREVIATIONS and (
                 after is None
                 or after.gap >= _NEWLINE
@@ -564,6 +573,9 @@ class Analyzer:
         return self._tokens(text)
 
     def _tokens(self, text: str | Iterable[str]) -> Iterator[Token]:
+        return _resolve_ty(self._raw_tokens(text))
+
+    def _raw_tokens(self, text: str | Iterable[str]) -> Iterator[Token]:
         items = _merge(_scan(text), self.expand_abbreviations, self.number_words)
         sentence = 0
         started = False  # the sentence has a token
@@ -676,6 +688,42 @@ class Analyzer:
             end = token.end
         if start is not None:
             yield text[start:end]
+
+
+def _resolve_ty(tokens: Iterator[Token]) -> Iterator[Token]:
+    """The tokens, with the lemma of the pronoun *ty* (you) set to ``ty``: the dictionary
+    answers ``ten`` (*ty knihy*, those books) for every *ty*. The context rule is
+    :func:`~.pronouns.is_pronoun_ty`; a *ty* waits for at most three tokens to be decided."""
+    held: list[Token] = []  # a "ty" and the tokens after it, until it is decided
+
+    def decide(end: bool) -> Iterator[Token]:
+        first = held[0]
+        following: list = [t for t in held[1:] if t.sentence == first.sentence]
+        if end or len(following) < len(held) - 1:
+            following.append(None)
+        if is_pronoun_ty(following):
+            first = replace(first, lemma="ty")
+        yield first
+        rest = held[1:]
+        held.clear()
+        for tok in rest:  # another "ty" among them is decided in turn
+            yield from push(tok)
+
+    def push(tok: Token) -> Iterator[Token]:
+        if held:
+            held.append(tok)
+            if len(held) > 3 or tok.kind != "word" or tok.sentence != held[0].sentence \
+                    or tok.norm not in TY_CLITICS:
+                yield from decide(False)
+        elif tok.kind == "word" and tok.norm == "ty" and tok.lemma != "ty":
+            held.append(tok)
+        else:
+            yield tok
+
+    for token in tokens:
+        yield from push(token)
+    while held:
+        yield from decide(True)
 
 
 @cache

@@ -20,6 +20,7 @@ __all__ = [
     "CONTROLS",
     "ABBREVIATIONS",
     "SENTENCE_FINAL_ABBREVIATIONS",
+    "WORD_ABBREVIATIONS",
     "SYMBOL_WORDS",
     "normalize_punct",
     "clean_word",
@@ -162,6 +163,11 @@ SENTENCE_FINAL_ABBREVIATIONS = frozenset(
     {"atd.", "apod.", "atp.", "aj.", "etc.", "př.n.l.", "s.r.o.", "a.s.", "Sb.",
      "Ph.D.", "PhD.", "CSc.", "DrSc.", "sr.", "ml.", "stol.", "r."}
 )
+
+#: Abbreviations whose letters are also a common word: read as the abbreviation only before a
+#: capitalised word on the same line (a name: "nám. Míru"), else as the word and a full stop
+#: ("Dej to nám.", the pronoun).
+WORD_ABBREVIATIONS = frozenset({"nám."})
 
 #: Dotless abbreviations and symbols with a signable expansion → (expansion, lemma). Units are
 #: only expanded as whole tokens (``"5 km"``), never inside words.

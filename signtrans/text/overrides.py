@@ -49,6 +49,14 @@ LEMMA_OVERRIDES: dict[str, str] = {
     "jím": "on",
     "hodiny": "hodina",
     "tečou": "téci",
+    # Found among the 100 most frequent wrongly lemmatised forms of PUD. "von" (in names,
+    # "von Braun") is not a form of "on" (simplemma; it was signed ON, "he"). "léta" is far
+    # more often the plural of "rok" (years) than of "léto" (summer): +2 −1. "odhadem" and
+    # "blogu" are missing from the dictionary. +2, +1, +2, +1.
+    "von": "von",
+    "léta": "rok",
+    "odhadem": "odhad",
+    "blogu": "blog",
     # Comparative and superlative of "dobrý": gold lemmas are the positive; simplemma answers
     # "lepšit" (to improve) or leaves the form. Family +6.
     **{form: "dobrý" for form in _BETTER_FORMS},

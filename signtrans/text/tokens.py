@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .pronouns import PRONOUN_LEXEMES
+
 __all__ = ["Token", "TOKEN_KINDS"]
 
 #: ``word``: letters (possibly with digits or inner hyphens/apostrophes); ``number``: a numeric
@@ -22,8 +24,13 @@ class Token:
             quotes and hyphens; an abbreviation expanded, e.g. ``"č."`` → ``"číslo"``; an
             expansion of several words, ``"tj."`` → ``"to jest"``, is one token per word, each
             with the abbreviation's surface and span and ``subkind="abbreviation"``).
-        lemma: the base form (simplemma plus the project's overrides); for punctuation the
-            punctuation itself; for numbers the canonical digits (``"1250"``, ``"3,5"``).
+        lemma: the base form (simplemma plus the project's overrides, in the UD convention);
+            for punctuation the punctuation itself; for numbers the canonical digits
+            (``"1250"``, ``"3,5"``).
+        lexeme: (a property) what the lexicon is searched by: the lemma, except for the
+            personal and possessive pronouns whose lemma merges them with another pronoun
+            that is signed differently (``nás`` → ``my``, lemma ``já``; ``naše`` → ``náš``,
+            lemma ``můj``); see :mod:`signtrans.text.pronouns`.
         kind: one of :data:`TOKEN_KINDS`.
         start, end: character offsets of ``surface`` in the input text (``text[start:end]``).
         sentence: index of the sentence the token belongs to (0-based, over the whole input).
@@ -49,3 +56,10 @@ class Token:
     is_proper: bool = False
     value: str | None = None
     subkind: str = ""
+
+    @property
+    def lexeme(self) -> str:
+        """The word the lexicon is searched by (see the class docstring)."""
+        if self.kind == "word":
+            return PRONOUN_LEXEMES.get(self.norm.lower(), self.lemma)
+        return self.lemma
