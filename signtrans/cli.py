@@ -267,6 +267,7 @@ def _cmd_translate(argv: list[str]) -> int:
     text = _read_text(args)
     if not text.strip():
         raise TextError("nothing to sign: the text is empty")
+    _warn_if_not_czech(text)
     pipe = _pipeline(args)
     if printing:
         if sys.stdout is None:
@@ -319,6 +320,18 @@ def _cmd_translate(argv: list[str]) -> int:
         _log(args, f"wrote {result.output}: {result.frames} frames, {result.duration:.2f} s of "
                    f"signing in {time.monotonic() - t0:.2f} s")
     return EXIT_OK
+
+
+def _warn_if_not_czech(text: str) -> None:
+    """Say so when the text is probably not Czech: it is still translated (a Czech text may
+    quote English), but every word without a sign comes out fingerspelled."""
+    from .text.language import probably_not_czech
+
+    share = probably_not_czech(text)
+    if share is not None:
+        print(f"Warning: the text does not look like Czech ({share.known} of {share.sampled} "
+              "common words known to the Czech dictionary); signtrans translates Czech, so "
+              "words it has no sign for are fingerspelled letter by letter", file=sys.stderr)
 
 
 def _print_gloss(pipe, text: str) -> int:
