@@ -1,8 +1,18 @@
 """The command line: the only module that parses arguments, prints and picks exit codes.
 
-Exit codes: 0 success; 1 bad input or a failed item; 2 usage error (unknown option, bad
-option value, missing argument). Errors are one ``Error: …`` line on stderr, never a traceback
-(``-v`` shows one for internal errors, which are bugs).
+Exit codes, the same for the same mistake whatever the command:
+
+* 0: success (warnings, such as text that does not look like Czech, do not change it);
+* 1: bad input or a failed item: a text with nothing to sign (also for ``--gloss`` and
+  ``--json``, which still print the plan), a file or lexicon that is missing or malformed, an
+  output folder that is missing or not writable, a failed render, any failed batch item;
+* 2: usage: an unknown option, a bad option value, a missing argument, or an output name or
+  option combination that can never work (``-o a.avi``, ``--transparent`` with ``.mp4``,
+  ``--still`` with a video name, ``--subtitles a.txt``);
+* 130, 128 + N: interrupted by Ctrl-C, stopped by signal N.
+
+Errors are one ``Error: …`` line on stderr, never a traceback (``-v`` shows one for internal
+errors, which are bugs).
 """
 
 from __future__ import annotations
@@ -54,7 +64,9 @@ other commands:
 
 output formats by extension: .mp4 .webm .mkv .mov (video), .gif, .png/.jpg/.tif/.exr
 sequences (with %04d or a directory ending in /), '-' for a y4m/matroska stream on stdout.
-exit codes: 0 success, 1 bad input or a failed item, 2 usage error.
+exit codes: 0 success; 1 bad input or a failed item (a text with nothing to sign, also with
+--gloss/--json; a missing file or folder); 2 usage error (unknown option, bad value, an output
+name or option combination that cannot work, e.g. --transparent with .mp4).
 """
 
 
@@ -291,6 +303,9 @@ def _cmd_translate(argv: list[str]) -> int:
                     doc["glosses"] = [c.to_json() for c in tl.glosses]
                     doc["words"] = [c.to_json() for c in tl.words]
             print(json.dumps(doc, ensure_ascii=False, indent=2))
+        # Printed, because it says what was skipped and why; but a text with nothing to sign
+        # fails here as its render would (exit 1), not only when rendered.
+        require_signable(items)
         return EXIT_OK
     from .pipeline import require_signable
 
@@ -342,14 +357,22 @@ def _print_gloss(pipe, text: str) -> int:
     from .lexicon import format_gloss
     from .pipeline import require_signable
 
-    planned = False
+    signable = False
+    unsigned: list = []  # the first items, while none is signable: the error names them
     for _, sentence in groupby(pipe.planner.plan(text), key=lambda item: item.sentence):
-        planned = True
+        sentence = list(sentence)
+        if not signable:
+            try:
+                require_signable(sentence)
+                signable = True
+            except TextError:
+                unsigned.extend(sentence[:8 - len(unsigned)])
         line = format_gloss(sentence)
         if line:
             print(line)
-    if not planned:
-        require_signable([])
+    if not signable:
+        # As the render of the same text would: exit 1, after the glosses that show why.
+        require_signable(unsigned)
     return EXIT_OK
 
 

@@ -139,7 +139,10 @@ def check_target(
     only the format (for targets whose folder is yet to be made).
 
     Raises:
-        OutputError: naming the target.
+        OptionError: a name or option combination that no output can satisfy (an extension
+            without the picture or the transparency asked for): a usage error.
+        OutputError: where the name is fine but the place is not (a missing or unwritable
+            folder, an existing directory, a terminal); both name the target.
     """
     from .output import output_kind
     from .output.images import IMAGE_EXTENSIONS, sequence_paths
@@ -152,27 +155,33 @@ def check_target(
     if still:
         ext = path.suffix.lower()
         if text == "-" or ext not in IMAGE_EXTENSIONS:
-            raise OutputError(f"{text}: one picture needs an image file name ending in "
+            raise OptionError(f"{text}: one picture needs an image file name ending in "
                               + ", ".join(IMAGE_EXTENSIONS))
         if settings.transparent and not IMAGE_EXTENSIONS[ext]:
-            raise OutputError(f"{text}: {ext} cannot carry a transparent background; use "
+            raise OptionError(f"{text}: {ext} cannot carry a transparent background; use "
                               ".png, .tif or .exr")
         if path.is_dir():
             raise OutputError(f"{text}: is a directory; give an image file name")
         if folders:
             check_writable_dir(parent, text)
         return
-    kind = output_kind(text)
+    try:
+        kind = output_kind(text)
+    except OutputError as err:
+        if path.is_dir():
+            raise  # an existing directory: the place is the problem, not the name
+        # A name no output can have (an unknown extension, no frame number): a usage error.
+        raise OptionError(str(err)) from None
     if kind == "stream":
         if settings.transparent and settings.stream_format == "y4m":
-            raise OutputError("-: y4m has no alpha channel; use --stream-format matroska for a "
+            raise OptionError("-: y4m has no alpha channel; use --stream-format matroska for a "
                               "transparent background")
         stdout_stream(stdout)
         return
     if kind == "video":
         ext = path.suffix.lower()
         if settings.transparent and VIDEO_FORMATS[ext].alpha_codec is None:
-            raise OutputError(f"{text}: {ext} cannot carry a transparent background; use "
+            raise OptionError(f"{text}: {ext} cannot carry a transparent background; use "
                               ".webm or .mov (or a .png sequence)")
         if folders:
             check_writable_dir(parent, text)
@@ -183,10 +192,10 @@ def check_target(
         return
     directory, pattern, ext = sequence_paths(text)
     if ext not in IMAGE_EXTENSIONS:
-        raise OutputError(f"{text}: unknown image extension {ext or '(none)'!r}; use "
+        raise OptionError(f"{text}: unknown image extension {ext or '(none)'!r}; use "
                           + ", ".join(IMAGE_EXTENSIONS))
     if settings.transparent and not IMAGE_EXTENSIONS[ext]:
-        raise OutputError(f"{text}: JPEG has no alpha channel; use .png, .tif or .exr for a "
+        raise OptionError(f"{text}: JPEG has no alpha channel; use .png, .tif or .exr for a "
                           "transparent background")
     if not folders:
         return
@@ -474,14 +483,14 @@ def check_subtitles_path(path: str | os.PathLike[str]) -> None:
 
 
 def check_animation_path(path: str | os.PathLike[str]) -> None:
-    """OutputError unless ``path`` names a Cal3D animation (.xaf / .caf) that can be created:
-    checked before the render, as the animation is written after it."""
+    """OptionError unless ``path`` names a Cal3D animation (.xaf / .caf), OutputError unless it
+    can be created: checked before the render, as the animation is written after it."""
     from .character.cal3d import BINARY_MAGIC, XML_MAGIC
 
     text = os.fspath(path)
     kinds = (XML_MAGIC["animation"], BINARY_MAGIC["animation"][:3].decode())
     if text[-3:].upper() not in kinds:
-        raise OutputError(f"{text}: a Cal3D animation file must end in "
+        raise OptionError(f"{text}: a Cal3D animation file must end in "
                           f".{kinds[0].lower()} (XML) or .{kinds[1].lower()} (binary)")
     check_side_output(path, "--export-xaf")
 

@@ -98,7 +98,7 @@ def test_unwritable_output(capsys, tmp_path):
 
 def test_unknown_output_extension(capsys, tmp_path):
     code, out, err = run(capsys, "Ahoj", "-o", str(tmp_path / "x.docx"))
-    assert code == 1
+    assert code == 2
     assert ".docx" in one_error_line(err)
 
 

@@ -76,23 +76,24 @@ def test_transparency_where_the_format_has_none_is_refused_up_front(
     (tmp_path / "frames").mkdir()
     argv = ["Ahoj", "-o", target, *SMALL, "--transparent"] + (["--still", "0.1"] if still else [])
     code, out, err = run(capsys, *argv)
-    assert code == 1
+    assert code == 2  # options that cannot go together: a usage error
     assert named in one_error(err)
     assert out == ""
     assert list((tmp_path / "frames").iterdir()) == []
 
 
-@pytest.mark.parametrize(("target", "named"), [
-    ("frames/%n%04d.png", "one frame number conversion"),
-    ("nodir/%04d.png", "does not exist"),
-    ("a.avi", "unknown output extension"),
-    ("noext", "unknown output extension"),
+@pytest.mark.parametrize(("target", "named", "exit_code"), [
+    ("frames/%n%04d.png", "one frame number conversion", 2),  # no output has such a name
+    ("nodir/%04d.png", "does not exist", 1),  # a good name in a missing place
+    ("a.avi", "unknown output extension", 2),
+    ("noext", "unknown output extension", 2),
 ])
-def test_bad_targets_fail_before_rendering(capsys, tmp_path, monkeypatch, target, named):
+def test_bad_targets_fail_before_rendering(capsys, tmp_path, monkeypatch, target, named,
+                                           exit_code):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "frames").mkdir()
     code, out, err = run(capsys, "Ahoj", "-o", target, *SMALL)
-    assert code == 1
+    assert code == exit_code
     line = one_error(err)
     assert target in line and named in line
 
@@ -102,7 +103,7 @@ def test_still_needs_an_image_file_name(capsys, tmp_path, monkeypatch, target):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "adir").mkdir()
     code, out, err = run(capsys, "Ahoj", "-o", target, "--still", "0.1", *SMALL)
-    assert code == 1
+    assert code == 2
     assert "image file name" in one_error(err)
     assert out == ""
 
@@ -220,7 +221,7 @@ def test_batch_transparency_in_mp4_is_one_error_not_one_per_item(capsys, tmp_pat
     out_dir = tmp_path / "out"
     code, out, err = run(capsys, "batch", str(tmp_path / "t.txt"), "-o", str(out_dir), *SMALL,
                          "--transparent")
-    assert code == 1
+    assert code == 2
     assert ".mp4 cannot carry a transparent background" in one_error(err)
     assert not out_dir.exists()
 
@@ -261,7 +262,7 @@ def test_pose_still_target_is_checked_before_the_xml_is_printed(capsys, tmp_path
     monkeypatch.chdir(tmp_path)
     (tmp_path / "adir").mkdir()
     code, out, err = run(capsys, "pose", "--handshape", "B", "-o", target, "--size", "64x36")
-    assert code == 1
+    assert code == 2
     assert target in one_error(err)
     assert out == ""
 
@@ -358,7 +359,7 @@ def test_animation_with_a_wrong_extension_fails_before_the_video(capsys, tmp_pat
     video = tmp_path / "a.mp4"
     code, out, err = run(capsys, "Ahoj", "-o", str(video), *SMALL,
                          "--export-xaf", str(tmp_path / "a.txt"))
-    assert code == 1
+    assert code == 2  # as --subtitles a.txt
     assert ".xaf" in one_error(err)
     assert list(tmp_path.iterdir()) == []
 
