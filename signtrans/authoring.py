@@ -42,6 +42,9 @@ __all__ = [
     "sheet_entries",
     "SHEET_GROUPS",
     "sentence_sheet",
+    "vocabulary",
+    "VocabularyEntry",
+    "VOCABULARY_KINDS",
 ]
 
 #: The digits in the order of the hand tables: thumb, index, middle, ring, little.
@@ -491,6 +494,81 @@ def sheet_entries(lexicon: Lexicon, only: str | None = None) -> list[tuple[str, 
         else:
             names = sorted(g for g, e in lexicon.entries.items() if e.kind == "sign")
         out += [(group, n) for n in names]
+    return out
+
+
+#: The entry kinds :func:`vocabulary` lists, in its order.
+VOCABULARY_KINDS = ("sign", "compound", "number", "letter")
+
+
+@dataclass(frozen=True)
+class VocabularyEntry:
+    """One lexicon entry as ``signtrans lexicon list`` shows it.
+
+    Attributes:
+        gloss, kind: the entry's gloss and kind (:data:`VOCABULARY_KINDS`).
+        lemmas: the lemmas (multi-word ones joined by spaces) that the index maps to it.
+        source: where the form comes from (the file's ``source``; for a compound, its parts).
+        confidence: ``H``, ``M`` or ``L`` (a compound: its least sure part), or ``""``.
+        note: the file's ``note`` (``"provisional"`` for a placeholder), or ``""``.
+        parts: a compound's parts, in order.
+        path: the keyframe file, relative to the lexicon folder (``""`` for a compound).
+    """
+
+    gloss: str
+    kind: str
+    lemmas: tuple[str, ...]
+    source: str
+    confidence: str
+    note: str = ""
+    parts: tuple[str, ...] = ()
+    path: str = ""
+
+    def to_json(self) -> dict:
+        return {"gloss": self.gloss, "kind": self.kind, "lemmas": list(self.lemmas),
+                "source": self.source, "confidence": self.confidence, "note": self.note,
+                "parts": list(self.parts), "file": self.path}
+
+
+def vocabulary(lexicon: Lexicon, kinds: tuple[str, ...] = VOCABULARY_KINDS
+               ) -> list[VocabularyEntry]:
+    """Every entry of ``kinds``, kind by kind in :data:`VOCABULARY_KINDS` order, each kind by
+    gloss, with the source and confidence its file records.
+
+    Raises:
+        OptionError: an unknown kind.
+        LexiconError, KeyframeError: an entry's file is missing or invalid (naming it).
+    """
+    from .lexicon.keyframes import CONFIDENCES
+
+    unknown = [k for k in kinds if k not in VOCABULARY_KINDS]
+    if unknown:
+        raise OptionError(f"unknown entry kind {unknown[0]!r}; one of "
+                          f"{', '.join(VOCABULARY_KINDS)}")
+    by_kind: dict[str, list] = {k: [] for k in VOCABULARY_KINDS}
+    for entry in lexicon.entries.values():
+        if entry.kind in kinds and entry.gloss != "+":  # "+": the repeat movement, no letter
+            by_kind[entry.kind].append(entry)
+    sure = {c: i for i, c in enumerate(CONFIDENCES)}
+    out = []
+    for kind in VOCABULARY_KINDS:
+        order = (lambda e: (len(e.gloss), e.gloss)) if kind == "number" else (lambda e: e.gloss)
+        for entry in sorted(by_kind[kind], key=order):
+            lemmas = tuple(" ".join(key) for key in entry.lemmas)
+            if entry.kind == "compound":
+                leaves = lexicon.leaves(entry.gloss)
+                levels = [lexicon.clip(g).metadata.get("confidence", "") for g in set(leaves)]
+                known = [c for c in levels if c in sure]
+                confidence = max(known, key=sure.get) if known else ""
+                out.append(VocabularyEntry(entry.gloss, kind, lemmas,
+                                           "compound of " + " ".join(entry.parts), confidence,
+                                           parts=entry.parts))
+                continue
+            meta = lexicon.clip(entry.gloss).metadata
+            path = os.path.relpath(entry.path, lexicon.directory) if entry.path else ""
+            out.append(VocabularyEntry(entry.gloss, kind, lemmas, meta.get("source", ""),
+                                       meta.get("confidence", ""), meta.get("note", ""),
+                                       path=path.replace(os.sep, "/")))
     return out
 
 

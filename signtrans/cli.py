@@ -58,6 +58,7 @@ other commands:
   signtrans batch FILE... -o DIR      many texts, one video each (resumable, parallel)
   signtrans lexicon check [DIR]       validate a lexicon
   signtrans lexicon coverage FILE     what share of a text is signed / fingerspelled
+  signtrans lexicon list [--json]     the vocabulary: gloss, lemmas, source, confidence
   signtrans lexicon sheet -o S.png    contact sheet of every handshape, letter and sign
   signtrans pose ...                  pose the avatar, print keyframe XML, render a still
   signtrans preview FILE.xml -o C.gif play one sign file on its own
@@ -164,6 +165,14 @@ def _lexicon_parser() -> argparse.ArgumentParser:
     cov.add_argument("--mode", choices=("simplified", "signed"), default="simplified")
     cov.add_argument("--top", type=int, default=30, help="how many frequent fingerspelled lemmas to list")
     cov.add_argument("--json", action="store_true", help="print the report as JSON")
+    ls = sub.add_parser("list", help="the vocabulary: every entry's gloss, lemmas, source and "
+                                     "confidence",
+                        description="List the lexicon's entries: gloss, kind, confidence "
+                                    "(H/M/L), lemmas and where the form comes from.")
+    ls.add_argument("--lexicon", metavar="DIR", help="lexicon folder (default: the bundled one)")
+    ls.add_argument("--kind", action="append", choices=("sign", "compound", "number", "letter"),
+                    help="only entries of this kind (repeatable; default: all)")
+    ls.add_argument("--json", action="store_true", help="print a JSON list instead of a table")
     sh = sub.add_parser("sheet", help="contact sheet of every handshape, letter and sign")
     sh.add_argument("-o", "--output", required=True, metavar="PNG")
     sh.add_argument("--lexicon", metavar="DIR")
@@ -409,6 +418,18 @@ def _cmd_batch(argv: list[str]) -> int:
     return EXIT_FAILED if summary.failed else EXIT_OK
 
 
+def _print_vocabulary(entries) -> None:
+    """One aligned line per entry: gloss, kind, confidence, lemmas, source."""
+    rows = [("GLOSS", "KIND", "CONF", "LEMMAS", "SOURCE")]
+    rows += [(e.gloss, e.kind, e.confidence or "-", ", ".join(e.lemmas) or "-",
+              e.source or "-") for e in entries]
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    lemma_width = min(40, max(len(r[3]) for r in rows))
+    for r in rows:
+        head = "  ".join(c.ljust(w) for c, w in zip(r[:3], widths, strict=True))
+        print(f"{head}  {r[3].ljust(lemma_width)}  {r[4]}")
+
+
 def _cmd_lexicon(argv: list[str]) -> int:
     args = _lexicon_parser().parse_args(argv)
     from . import paths
@@ -440,6 +461,16 @@ def _cmd_lexicon(argv: list[str]) -> int:
         else:
             print(report.format(top=args.top))
         return EXIT_OK
+    if args.action == "list":
+        from .authoring import VOCABULARY_KINDS, vocabulary
+
+        lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
+        entries = vocabulary(lex, tuple(args.kind) if args.kind else VOCABULARY_KINDS)
+        if args.json:
+            print(json.dumps([e.to_json() for e in entries], ensure_ascii=False, indent=2))
+        else:
+            _print_vocabulary(entries)
+        return EXIT_OK
     if args.action == "sheet":
         from .authoring import contact_sheet
         from .pipeline import RenderSettings, check_target
@@ -459,9 +490,12 @@ def _pose_parser() -> argparse.ArgumentParser:
         description="Pose the avatar from the command line, print the keyframe XML to paste "
                     "into a sign file, and optionally render a still.",
         epilog="examples:\n"
+               "  signtrans pose --handshape C --hand P -o c.png\n"
                "  signtrans pose --handshape V --place fingerspelling --palm forward -o v.png\n"
                "  signtrans pose --angles PUKazovacekA:40 --angles PZapesti:20:0:-30\n"
-               "  signtrans pose --from lexicon/signs/HLAVA.xml --camera side -o hlava.png",
+               "  signtrans pose --from lexicon/signs/HLAVA.xml --camera side -o hlava.png\n"
+               "  signtrans pose --handshape B --framing hand -o b-close.png",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--from", dest="base", metavar="FILE.xml",
                    help="start from this keyframe file's pose (its keys merged)")
@@ -476,16 +510,18 @@ def _pose_parser() -> argparse.ArgumentParser:
     p.add_argument("--fingers", help="finger direction, as --palm")
     p.add_argument("--time", type=float, default=300.0, help="the keyframe's time in ms")
     p.add_argument("-o", "--output", metavar="IMAGE", help="also render a still here")
-    p.add_argument("--size", default="640x480")
-    p.add_argument("--camera", default="front")
+    p.add_argument("--size", default="640x480", help="WIDTHxHEIGHT of the still (default 640x480)")
+    p.add_argument("--camera", default="front",
+                   help="front (default), three-quarter-left, three-quarter-right, side")
     p.add_argument("--framing", default="signing",
                    help="signing (default), face, hands, full, or hand (a close-up of the "
-                        "fingerspelling hand)")
-    p.add_argument("--azimuth", type=float)
-    p.add_argument("--elevation", type=float)
-    p.add_argument("--distance", type=float)
-    p.add_argument("--lexicon", metavar="DIR")
-    p.add_argument("--model", metavar="CFG")
+                        "posed hand)")
+    p.add_argument("--azimuth", type=float,
+                   help="camera azimuth in degrees (0 = front, + = to the avatar's left)")
+    p.add_argument("--elevation", type=float, help="camera elevation in degrees")
+    p.add_argument("--distance", type=float, help="camera distance in metres")
+    p.add_argument("--lexicon", metavar="DIR", help="use this lexicon folder (handshapes, sites)")
+    p.add_argument("--model", metavar="CFG", help="render this Cal3D avatar (.cfg)")
     return p
 
 
