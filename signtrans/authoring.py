@@ -36,6 +36,8 @@ __all__ = [
     "keyframe_xml",
     "clip_pose",
     "render_pose_still",
+    "shown_at_fingerspelling_place",
+    "posed_hand",
     "preview_clip",
     "contact_sheet",
     "resolve_handshapes",
@@ -378,6 +380,23 @@ class _Scene:
                                 elevation=elevation, distance=distance, framing=framing)
         self.renderer = Renderer(self.model, w, h, camera=cam, samples=samples,
                                  background=background)
+        self._orbit = (azimuth, elevation, distance)
+
+    def look_at_hand(self, pose: np.ndarray, hand: str) -> None:
+        """Aim the close-up at ``hand`` (``"P"``/``"L"``) where ``pose`` puts it: the middle
+        of its wrist and finger joints."""
+        from .character.kinematics import joint_positions
+        from .render.camera import Camera
+
+        names = self.model.skeleton.names
+        bones = [i for i, n in enumerate(names)
+                 if n == hand + "Zapesti" or (n[:1] == hand and n[1:].startswith(DIGITS))]
+        if not bones:
+            return  # an avatar without that hand's bones: keep the fingerspelling place
+        target = joint_positions(self.model.skeleton, pose)[bones].mean(axis=0)
+        azimuth, elevation, distance = self._orbit
+        self.renderer.camera = Camera.orbit(target, distance or 0.55, azimuth or 0.0,
+                                            elevation or 0.0)
 
     def render(self, pose: np.ndarray) -> np.ndarray:
         from .character.kinematics import pose_transforms
@@ -386,6 +405,48 @@ class _Scene:
 
     def close(self) -> None:
         self.renderer.release()
+
+
+#: Where a handshape shown on its own is held: the fingerspelling place, palm to the viewer,
+#: fingers up (as on the contact sheet).
+SHOW_PLACE = {"location": "fingerspelling", "palm": "forward", "fingers": "up"}
+_ARM = ("Rameno", "Paze", "Predlokti", "Zapesti")
+
+
+def shown_at_fingerspelling_place(clip: Clip) -> Clip:
+    """``clip`` with each hand that has a handshape but neither a placement nor arm angles
+    held up at :data:`SHOW_PLACE`: a handshape alone is shown where a reader looks for one.
+
+    In a sign file such a keyframe only changes the fingers and leaves the arm where the sign
+    put it; a still of it from the rest pose would show the hand hanging below the frame.
+    """
+    from dataclasses import replace
+
+    from .lexicon.keyframes import DIRECTIONS, HandPlacement
+
+    keys = []
+    for k in clip.keyframes:
+        placed = {p.hand for p in k.placements}
+        extra = tuple(
+            HandPlacement(hand, SHOW_PLACE["location"], np.zeros(3),
+                          np.array(DIRECTIONS[SHOW_PLACE["palm"]], float),
+                          np.array(DIRECTIONS[SHOW_PLACE["fingers"]], float))
+            for hand in sorted(k.handshapes)
+            if hand not in placed and not any(b.startswith(hand) and b[1:] in _ARM
+                                              for b in k.rotations))
+        keys.append(replace(k, placements=k.placements + extra) if extra else k)
+    return replace(clip, keyframes=tuple(keys))
+
+
+def posed_hand(clip: Clip, default: str = "P") -> str:
+    """The hand a pose is about: the first placed one, else one with a handshape (``default``
+    if it has one), else ``default``."""
+    k = clip.keyframes[0] if clip.keyframes else None
+    if k is not None and k.placements:
+        return k.placements[0].hand
+    if k is not None and k.handshapes and default not in k.handshapes:
+        return sorted(k.handshapes)[0]
+    return default
 
 
 def render_pose_still(
@@ -401,17 +462,27 @@ def render_pose_still(
     elevation: float | None = None,
     distance: float | None = None,
     key: int = 0,
+    hand: str | None = None,
 ) -> None:
     """Render ``clip``'s keyframe ``key`` (handshapes from ``lexicon``, the bundled one by
-    default; placements through the IK) to an image file, from any camera."""
+    default; placements through the IK) to an image file, from any camera.
+
+    A hand with a handshape and nothing that places it is shown at the fingerspelling place
+    (:func:`shown_at_fingerspelling_place`). The ``hand`` close-up framing
+    (:data:`HAND_CLOSE_UP`) looks at ``hand`` (default :func:`posed_hand`) where the pose
+    puts it.
+    """
     from . import paths
     from .lexicon import Lexicon
 
     lexicon = lexicon or Lexicon.load(paths.default_lexicon_dir())
+    shown = shown_at_fingerspelling_place(clip)
     scene = _Scene(model_cfg, size, camera, framing, azimuth, elevation, distance)
     try:
-        pose = clip_pose(resolve_handshapes(clip, lexicon), scene.model.skeleton, scene.sites,
+        pose = clip_pose(resolve_handshapes(shown, lexicon), scene.model.skeleton, scene.sites,
                          key)
+        if framing == HAND_CLOSE_UP:
+            scene.look_at_hand(pose, hand or posed_hand(shown))
         _write_image(scene.render(pose), out_path)
     finally:
         scene.close()

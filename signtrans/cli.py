@@ -500,11 +500,14 @@ def _pose_parser() -> argparse.ArgumentParser:
     p.add_argument("--from", dest="base", metavar="FILE.xml",
                    help="start from this keyframe file's pose (its keys merged)")
     p.add_argument("--handshape", action="append", default=[], metavar="[HAND:]NAME",
-                   help="a named handshape, for the right hand unless prefixed L:")
+                   help="a named handshape, for --hand unless prefixed P: or L:; without "
+                        "--place it is shown at the fingerspelling place")
     p.add_argument("--angles", action="append", default=[], metavar="BONE:FLEX[:SPREAD[:TWIST]]",
                    help="joint angles in degrees (repeatable)")
     p.add_argument("--place", metavar="SITE", help="body site for the hand (e.g. chin)")
-    p.add_argument("--hand", default="P", choices=("P", "L"), help="hand for --place")
+    p.add_argument("--hand", default="P", choices=("P", "L"),
+                   help="the hand posed: P right (default) or L left, for --place, "
+                        "--handshape and --framing hand")
     p.add_argument("--offset", metavar="X,Y,Z", help="metres from the site (avatar space)")
     p.add_argument("--palm", help="palm direction: forward back left right up down or X,Y,Z")
     p.add_argument("--fingers", help="finger direction, as --palm")
@@ -552,7 +555,7 @@ def _cmd_pose(argv: list[str]) -> int:
     shapes = {}
     for spec in args.handshape:
         hand, _, name = spec.rpartition(":")
-        shapes[hand or "P"] = name
+        shapes[hand or args.hand] = name
     angles = []
     for spec in args.angles:
         parts = spec.split(":")
@@ -582,7 +585,8 @@ def _cmd_pose(argv: list[str]) -> int:
         render_pose_still(clip, args.output, lexicon=lexicon, model_cfg=args.model,
                           size=parse_size(args.size), camera=args.camera,
                           framing=args.framing, azimuth=args.azimuth,
-                          elevation=args.elevation, distance=args.distance)
+                          elevation=args.elevation, distance=args.distance,
+                          hand=args.hand if args.place or args.offset else None)
     return EXIT_OK
 
 

@@ -236,7 +236,7 @@ def test_render_pose_still_shows_the_hand(tmp_path):
     still = pose_keyframe(handshapes={"P": "5"}, places=[
         {"hand": "P", "location": "fingerspelling", "palm": "forward", "fingers": "up"}])
     render_pose_still(still, out, size=(96, 64), framing="signing")
-    rest = pose_keyframe(handshapes={"P": "5"})
+    rest = pose_keyframe()  # a handshape alone would be shown raised too
     render_pose_still(rest, tmp_path / "rest.png", size=(96, 64), framing="signing")
     a = oiio.ImageBuf(str(out)).get_pixels(oiio.UINT8)
     b = oiio.ImageBuf(str(tmp_path / "rest.png")).get_pixels(oiio.UINT8)
@@ -304,3 +304,52 @@ def test_pose_command_hand_close_up(tmp_path, capsys):
     assert code == 0, captured.err
     assert '<handshape hand="P" name="C"/>' in captured.out
     assert out.stat().st_size > 0
+
+
+def test_a_handshape_alone_is_shown_at_the_fingerspelling_place():
+    from signtrans.authoring import posed_hand, shown_at_fingerspelling_place
+
+    alone = pose_keyframe(handshapes={"P": "C"})
+    shown = shown_at_fingerspelling_place(alone).keyframes[0]
+    assert [(p.hand, p.location) for p in shown.placements] == [("P", "fingerspelling")]
+    assert np.allclose(shown.placements[0].palm, (0, -1, 0))  # to the viewer
+    assert "<place" not in keyframe_xml(alone)  # the XML stays what was asked for
+    left = shown_at_fingerspelling_place(pose_keyframe(handshapes={"L": "V"}))
+    assert [p.hand for p in left.keyframes[0].placements] == ["L"]
+    assert posed_hand(left) == "L"
+    # A placement or the arm's own angles already say where the hand is.
+    placed = pose_keyframe(handshapes={"P": "C"}, places=[{"hand": "P", "location": "chin"}])
+    assert shown_at_fingerspelling_place(placed).keyframes[0].placements == \
+        placed.keyframes[0].placements
+    arm = pose_keyframe(handshapes={"P": "C"}, angles=[("PPaze", 30.0, 0.0, 0.0)])
+    assert shown_at_fingerspelling_place(arm).keyframes[0].placements == ()
+
+
+def _skin(img: np.ndarray) -> np.ndarray:
+    """Pixels of the avatar's skin: warm and light (the background is cool grey, the top
+    dark)."""
+    r, g, b = (img[..., i].astype(int) for i in range(3))
+    return (r > 150) & (r > b + 30) & (r >= g)
+
+
+@pytest.mark.gl
+def test_pose_with_a_handshape_alone_shows_the_raised_hand(tmp_path, capsys):
+    """The README's `signtrans pose --handshape C --hand P -o c.png` rendered the rest pose,
+    the hand below the frame; `--framing hand` without --place showed an empty close-up."""
+    _gl_or_skip()
+    import OpenImageIO as oiio
+
+    from signtrans import cli
+
+    still, close = tmp_path / "c.png", tmp_path / "c-hand.png"
+    assert cli.main(["pose", "--handshape", "C", "--hand", "P", "-o", str(still),
+                     "--size", "96x64"]) == 0
+    assert cli.main(["pose", "--handshape", "C", "--framing", "hand", "-o", str(close),
+                     "--size", "64x48"]) == 0
+    assert "<place" not in capsys.readouterr().out
+    img = oiio.ImageBuf(str(still)).get_pixels(oiio.UINT8)
+    # The avatar faces the viewer: its right hand, raised beside the shoulder, is in the
+    # image's upper left, away from the face in the middle.
+    assert _skin(img[:32, :36]).sum() >= 20
+    hand = _skin(oiio.ImageBuf(str(close)).get_pixels(oiio.UINT8))
+    assert hand[20:28, 28:36].mean() > 0.5 and hand.mean() > 0.1  # the hand in the middle
