@@ -36,12 +36,17 @@ __all__ = [
     "keyframe_xml",
     "clip_pose",
     "render_pose_still",
+    "shown_at_fingerspelling_place",
+    "posed_hand",
     "preview_clip",
     "contact_sheet",
     "resolve_handshapes",
     "sheet_entries",
     "SHEET_GROUPS",
     "sentence_sheet",
+    "vocabulary",
+    "VocabularyEntry",
+    "VOCABULARY_KINDS",
 ]
 
 #: The digits in the order of the hand tables: thumb, index, middle, ring, little.
@@ -375,6 +380,23 @@ class _Scene:
                                 elevation=elevation, distance=distance, framing=framing)
         self.renderer = Renderer(self.model, w, h, camera=cam, samples=samples,
                                  background=background)
+        self._orbit = (azimuth, elevation, distance)
+
+    def look_at_hand(self, pose: np.ndarray, hand: str) -> None:
+        """Aim the close-up at ``hand`` (``"P"``/``"L"``) where ``pose`` puts it: the middle
+        of its wrist and finger joints."""
+        from .character.kinematics import joint_positions
+        from .render.camera import Camera
+
+        names = self.model.skeleton.names
+        bones = [i for i, n in enumerate(names)
+                 if n == hand + "Zapesti" or (n[:1] == hand and n[1:].startswith(DIGITS))]
+        if not bones:
+            return  # an avatar without that hand's bones: keep the fingerspelling place
+        target = joint_positions(self.model.skeleton, pose)[bones].mean(axis=0)
+        azimuth, elevation, distance = self._orbit
+        self.renderer.camera = Camera.orbit(target, distance or 0.55, azimuth or 0.0,
+                                            elevation or 0.0)
 
     def render(self, pose: np.ndarray) -> np.ndarray:
         from .character.kinematics import pose_transforms
@@ -383,6 +405,48 @@ class _Scene:
 
     def close(self) -> None:
         self.renderer.release()
+
+
+#: Where a handshape shown on its own is held: the fingerspelling place, palm to the viewer,
+#: fingers up (as on the contact sheet).
+SHOW_PLACE = {"location": "fingerspelling", "palm": "forward", "fingers": "up"}
+_ARM = ("Rameno", "Paze", "Predlokti", "Zapesti")
+
+
+def shown_at_fingerspelling_place(clip: Clip) -> Clip:
+    """``clip`` with each hand that has a handshape but neither a placement nor arm angles
+    held up at :data:`SHOW_PLACE`: a handshape alone is shown where a reader looks for one.
+
+    In a sign file such a keyframe only changes the fingers and leaves the arm where the sign
+    put it; a still of it from the rest pose would show the hand hanging below the frame.
+    """
+    from dataclasses import replace
+
+    from .lexicon.keyframes import DIRECTIONS, HandPlacement
+
+    keys = []
+    for k in clip.keyframes:
+        placed = {p.hand for p in k.placements}
+        extra = tuple(
+            HandPlacement(hand, SHOW_PLACE["location"], np.zeros(3),
+                          np.array(DIRECTIONS[SHOW_PLACE["palm"]], float),
+                          np.array(DIRECTIONS[SHOW_PLACE["fingers"]], float))
+            for hand in sorted(k.handshapes)
+            if hand not in placed and not any(b.startswith(hand) and b[1:] in _ARM
+                                              for b in k.rotations))
+        keys.append(replace(k, placements=k.placements + extra) if extra else k)
+    return replace(clip, keyframes=tuple(keys))
+
+
+def posed_hand(clip: Clip, default: str = "P") -> str:
+    """The hand a pose is about: the first placed one, else one with a handshape (``default``
+    if it has one), else ``default``."""
+    k = clip.keyframes[0] if clip.keyframes else None
+    if k is not None and k.placements:
+        return k.placements[0].hand
+    if k is not None and k.handshapes and default not in k.handshapes:
+        return sorted(k.handshapes)[0]
+    return default
 
 
 def render_pose_still(
@@ -398,17 +462,27 @@ def render_pose_still(
     elevation: float | None = None,
     distance: float | None = None,
     key: int = 0,
+    hand: str | None = None,
 ) -> None:
     """Render ``clip``'s keyframe ``key`` (handshapes from ``lexicon``, the bundled one by
-    default; placements through the IK) to an image file, from any camera."""
+    default; placements through the IK) to an image file, from any camera.
+
+    A hand with a handshape and nothing that places it is shown at the fingerspelling place
+    (:func:`shown_at_fingerspelling_place`). The ``hand`` close-up framing
+    (:data:`HAND_CLOSE_UP`) looks at ``hand`` (default :func:`posed_hand`) where the pose
+    puts it.
+    """
     from . import paths
     from .lexicon import Lexicon
 
     lexicon = lexicon or Lexicon.load(paths.default_lexicon_dir())
+    shown = shown_at_fingerspelling_place(clip)
     scene = _Scene(model_cfg, size, camera, framing, azimuth, elevation, distance)
     try:
-        pose = clip_pose(resolve_handshapes(clip, lexicon), scene.model.skeleton, scene.sites,
+        pose = clip_pose(resolve_handshapes(shown, lexicon), scene.model.skeleton, scene.sites,
                          key)
+        if framing == HAND_CLOSE_UP:
+            scene.look_at_hand(pose, hand or posed_hand(shown))
         _write_image(scene.render(pose), out_path)
     finally:
         scene.close()
@@ -491,6 +565,81 @@ def sheet_entries(lexicon: Lexicon, only: str | None = None) -> list[tuple[str, 
         else:
             names = sorted(g for g, e in lexicon.entries.items() if e.kind == "sign")
         out += [(group, n) for n in names]
+    return out
+
+
+#: The entry kinds :func:`vocabulary` lists, in its order.
+VOCABULARY_KINDS = ("sign", "compound", "number", "letter")
+
+
+@dataclass(frozen=True)
+class VocabularyEntry:
+    """One lexicon entry as ``signtrans lexicon list`` shows it.
+
+    Attributes:
+        gloss, kind: the entry's gloss and kind (:data:`VOCABULARY_KINDS`).
+        lemmas: the lemmas (multi-word ones joined by spaces) that the index maps to it.
+        source: where the form comes from (the file's ``source``; for a compound, its parts).
+        confidence: ``H``, ``M`` or ``L`` (a compound: its least sure part), or ``""``.
+        note: the file's ``note`` (``"provisional"`` for a placeholder), or ``""``.
+        parts: a compound's parts, in order.
+        path: the keyframe file, relative to the lexicon folder (``""`` for a compound).
+    """
+
+    gloss: str
+    kind: str
+    lemmas: tuple[str, ...]
+    source: str
+    confidence: str
+    note: str = ""
+    parts: tuple[str, ...] = ()
+    path: str = ""
+
+    def to_json(self) -> dict:
+        return {"gloss": self.gloss, "kind": self.kind, "lemmas": list(self.lemmas),
+                "source": self.source, "confidence": self.confidence, "note": self.note,
+                "parts": list(self.parts), "file": self.path}
+
+
+def vocabulary(lexicon: Lexicon, kinds: tuple[str, ...] = VOCABULARY_KINDS
+               ) -> list[VocabularyEntry]:
+    """Every entry of ``kinds``, kind by kind in :data:`VOCABULARY_KINDS` order, each kind by
+    gloss, with the source and confidence its file records.
+
+    Raises:
+        OptionError: an unknown kind.
+        LexiconError, KeyframeError: an entry's file is missing or invalid (naming it).
+    """
+    from .lexicon.keyframes import CONFIDENCES
+
+    unknown = [k for k in kinds if k not in VOCABULARY_KINDS]
+    if unknown:
+        raise OptionError(f"unknown entry kind {unknown[0]!r}; one of "
+                          f"{', '.join(VOCABULARY_KINDS)}")
+    by_kind: dict[str, list] = {k: [] for k in VOCABULARY_KINDS}
+    for entry in lexicon.entries.values():
+        if entry.kind in kinds and entry.gloss != "+":  # "+": the repeat movement, no letter
+            by_kind[entry.kind].append(entry)
+    sure = {c: i for i, c in enumerate(CONFIDENCES)}
+    out = []
+    for kind in VOCABULARY_KINDS:
+        order = (lambda e: (len(e.gloss), e.gloss)) if kind == "number" else (lambda e: e.gloss)
+        for entry in sorted(by_kind[kind], key=order):
+            lemmas = tuple(" ".join(key) for key in entry.lemmas)
+            if entry.kind == "compound":
+                leaves = lexicon.leaves(entry.gloss)
+                levels = [lexicon.clip(g).metadata.get("confidence", "") for g in set(leaves)]
+                known = [c for c in levels if c in sure]
+                confidence = max(known, key=sure.get) if known else ""
+                out.append(VocabularyEntry(entry.gloss, kind, lemmas,
+                                           "compound of " + " ".join(entry.parts), confidence,
+                                           parts=entry.parts))
+                continue
+            meta = lexicon.clip(entry.gloss).metadata
+            path = os.path.relpath(entry.path, lexicon.directory) if entry.path else ""
+            out.append(VocabularyEntry(entry.gloss, kind, lemmas, meta.get("source", ""),
+                                       meta.get("confidence", ""), meta.get("note", ""),
+                                       path=path.replace(os.sep, "/")))
     return out
 
 

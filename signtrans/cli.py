@@ -1,8 +1,18 @@
 """The command line: the only module that parses arguments, prints and picks exit codes.
 
-Exit codes: 0 success; 1 bad input or a failed item; 2 usage error (unknown option, bad
-option value, missing argument). Errors are one ``Error: …`` line on stderr, never a traceback
-(``-v`` shows one for internal errors, which are bugs).
+Exit codes, the same for the same mistake whatever the command:
+
+* 0: success (warnings, such as text that does not look like Czech, do not change it);
+* 1: bad input or a failed item: a text with nothing to sign (also for ``--gloss`` and
+  ``--json``, which still print the plan), a file or lexicon that is missing or malformed, an
+  output folder that is missing or not writable, a failed render, any failed batch item;
+* 2: usage: an unknown option, a bad option value, a missing argument, or an output name or
+  option combination that can never work (``-o a.avi``, ``--transparent`` with ``.mp4``,
+  ``--still`` with a video name, ``--subtitles a.txt``);
+* 130, 128 + N: interrupted by Ctrl-C, stopped by signal N.
+
+Errors are one ``Error: …`` line on stderr, never a traceback (``-v`` shows one for internal
+errors, which are bugs).
 """
 
 from __future__ import annotations
@@ -48,13 +58,16 @@ other commands:
   signtrans batch FILE... -o DIR      many texts, one video each (resumable, parallel)
   signtrans lexicon check [DIR]       validate a lexicon
   signtrans lexicon coverage FILE     what share of a text is signed / fingerspelled
+  signtrans lexicon list [--json]     the vocabulary: gloss, lemmas, source, confidence
   signtrans lexicon sheet -o S.png    contact sheet of every handshape, letter and sign
   signtrans pose ...                  pose the avatar, print keyframe XML, render a still
   signtrans preview FILE.xml -o C.gif play one sign file on its own
 
 output formats by extension: .mp4 .webm .mkv .mov (video), .gif, .png/.jpg/.tif/.exr
 sequences (with %04d or a directory ending in /), '-' for a y4m/matroska stream on stdout.
-exit codes: 0 success, 1 bad input or a failed item, 2 usage error.
+exit codes: 0 success; 1 bad input or a failed item (a text with nothing to sign, also with
+--gloss/--json; a missing file or folder); 2 usage error (unknown option, bad value, an output
+name or option combination that cannot work, e.g. --transparent with .mp4).
 """
 
 
@@ -158,6 +171,14 @@ def _lexicon_parser() -> argparse.ArgumentParser:
     cov.add_argument("--mode", choices=("simplified", "signed"), default="simplified")
     cov.add_argument("--top", type=int, default=30, help="how many frequent fingerspelled lemmas to list")
     cov.add_argument("--json", action="store_true", help="print the report as JSON")
+    ls = sub.add_parser("list", help="the vocabulary: every entry's gloss, lemmas, source and "
+                                     "confidence",
+                        description="List the lexicon's entries: gloss, kind, confidence "
+                                    "(H/M/L), lemmas and where the form comes from.")
+    ls.add_argument("--lexicon", metavar="DIR", help="lexicon folder (default: the bundled one)")
+    ls.add_argument("--kind", action="append", choices=("sign", "compound", "number", "letter"),
+                    help="only entries of this kind (repeatable; default: all)")
+    ls.add_argument("--json", action="store_true", help="print a JSON list instead of a table")
     sh = sub.add_parser("sheet", help="contact sheet of every handshape, letter and sign")
     sh.add_argument("-o", "--output", required=True, metavar="PNG")
     sh.add_argument("--lexicon", metavar="DIR")
@@ -283,6 +304,7 @@ def _cmd_translate(argv: list[str]) -> int:
     text = _read_text(args)
     if not text.strip():
         raise TextError("nothing to sign: the text is empty")
+    _warn_if_not_czech(text)
     pipe = _pipeline(args)
     if printing:
         if sys.stdout is None:
@@ -306,6 +328,9 @@ def _cmd_translate(argv: list[str]) -> int:
                     doc["glosses"] = [c.to_json() for c in tl.glosses]
                     doc["words"] = [c.to_json() for c in tl.words]
             print(json.dumps(doc, ensure_ascii=False, indent=2))
+        # Printed, because it says what was skipped and why; but a text with nothing to sign
+        # fails here as its render would (exit 1), not only when rendered.
+        require_signable(items)
         return EXIT_OK
     from .pipeline import require_signable
 
@@ -338,6 +363,18 @@ def _cmd_translate(argv: list[str]) -> int:
     return EXIT_OK
 
 
+def _warn_if_not_czech(text: str) -> None:
+    """Say so when the text is probably not Czech: it is still translated (a Czech text may
+    quote English), but every word without a sign comes out fingerspelled."""
+    from .text.language import probably_not_czech
+
+    share = probably_not_czech(text)
+    if share is not None:
+        print(f"Warning: the text does not look like Czech ({share.known} of {share.sampled} "
+              "common words known to the Czech dictionary); signtrans translates Czech, so "
+              "words it has no sign for are fingerspelled letter by letter", file=sys.stderr)
+
+
 def _print_gloss(pipe, text: str) -> int:
     """Print the plan's glosses sentence by sentence as the planner streams them, so that a
     book-sized text needs memory for one sentence, not for its whole plan."""
@@ -346,14 +383,22 @@ def _print_gloss(pipe, text: str) -> int:
     from .lexicon import format_gloss
     from .pipeline import require_signable
 
-    planned = False
+    signable = False
+    unsigned: list = []  # the first items, while none is signable: the error names them
     for _, sentence in groupby(pipe.planner.plan(text), key=lambda item: item.sentence):
-        planned = True
+        sentence = list(sentence)
+        if not signable:
+            try:
+                require_signable(sentence)
+                signable = True
+            except TextError:
+                unsigned.extend(sentence[:8 - len(unsigned)])
         line = format_gloss(sentence)
         if line:
             print(line)
-    if not planned:
-        require_signable([])
+    if not signable:
+        # As the render of the same text would: exit 1, after the glosses that show why.
+        require_signable(unsigned)
     return EXIT_OK
 
 
@@ -423,6 +468,18 @@ def _in_flight(summary) -> str:
     return f"{what} in flight discarded, no output written ({shown})"
 
 
+def _print_vocabulary(entries) -> None:
+    """One aligned line per entry: gloss, kind, confidence, lemmas, source."""
+    rows = [("GLOSS", "KIND", "CONF", "LEMMAS", "SOURCE")]
+    rows += [(e.gloss, e.kind, e.confidence or "-", ", ".join(e.lemmas) or "-",
+              e.source or "-") for e in entries]
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    lemma_width = min(40, max(len(r[3]) for r in rows))
+    for r in rows:
+        head = "  ".join(c.ljust(w) for c, w in zip(r[:3], widths, strict=True))
+        print(f"{head}  {r[3].ljust(lemma_width)}  {r[4]}")
+
+
 def _cmd_lexicon(argv: list[str]) -> int:
     args = _lexicon_parser().parse_args(argv)
     from . import paths
@@ -454,6 +511,16 @@ def _cmd_lexicon(argv: list[str]) -> int:
         else:
             print(report.format(top=args.top))
         return EXIT_OK
+    if args.action == "list":
+        from .authoring import VOCABULARY_KINDS, vocabulary
+
+        lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
+        entries = vocabulary(lex, tuple(args.kind) if args.kind else VOCABULARY_KINDS)
+        if args.json:
+            print(json.dumps([e.to_json() for e in entries], ensure_ascii=False, indent=2))
+        else:
+            _print_vocabulary(entries)
+        return EXIT_OK
     if args.action == "sheet":
         from .authoring import contact_sheet
         from .pipeline import RenderSettings, check_target
@@ -473,33 +540,41 @@ def _pose_parser() -> argparse.ArgumentParser:
         description="Pose the avatar from the command line, print the keyframe XML to paste "
                     "into a sign file, and optionally render a still.",
         epilog="examples:\n"
+               "  signtrans pose --handshape C --hand P -o c.png\n"
                "  signtrans pose --handshape V --place fingerspelling --palm forward -o v.png\n"
                "  signtrans pose --angles PUKazovacekA:40 --angles PZapesti:20:0:-30\n"
-               "  signtrans pose --from lexicon/signs/HLAVA.xml --camera side -o hlava.png",
+               "  signtrans pose --from lexicon/signs/HLAVA.xml --camera side -o hlava.png\n"
+               "  signtrans pose --handshape B --framing hand -o b-close.png",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--from", dest="base", metavar="FILE.xml",
                    help="start from this keyframe file's pose (its keys merged)")
     p.add_argument("--handshape", action="append", default=[], metavar="[HAND:]NAME",
-                   help="a named handshape, for the right hand unless prefixed L:")
+                   help="a named handshape, for --hand unless prefixed P: or L:; without "
+                        "--place it is shown at the fingerspelling place")
     p.add_argument("--angles", action="append", default=[], metavar="BONE:FLEX[:SPREAD[:TWIST]]",
                    help="joint angles in degrees (repeatable)")
     p.add_argument("--place", metavar="SITE", help="body site for the hand (e.g. chin)")
-    p.add_argument("--hand", default="P", choices=("P", "L"), help="hand for --place")
+    p.add_argument("--hand", default="P", choices=("P", "L"),
+                   help="the hand posed: P right (default) or L left, for --place, "
+                        "--handshape and --framing hand")
     p.add_argument("--offset", metavar="X,Y,Z", help="metres from the site (avatar space)")
     p.add_argument("--palm", help="palm direction: forward back left right up down or X,Y,Z")
     p.add_argument("--fingers", help="finger direction, as --palm")
     p.add_argument("--time", type=float, default=300.0, help="the keyframe's time in ms")
     p.add_argument("-o", "--output", metavar="IMAGE", help="also render a still here")
-    p.add_argument("--size", default="640x480")
-    p.add_argument("--camera", default="front")
+    p.add_argument("--size", default="640x480", help="WIDTHxHEIGHT of the still (default 640x480)")
+    p.add_argument("--camera", default="front",
+                   help="front (default), three-quarter-left, three-quarter-right, side")
     p.add_argument("--framing", default="signing",
                    help="signing (default), face, hands, full, or hand (a close-up of the "
-                        "fingerspelling hand)")
-    p.add_argument("--azimuth", type=float)
-    p.add_argument("--elevation", type=float)
-    p.add_argument("--distance", type=float)
-    p.add_argument("--lexicon", metavar="DIR")
-    p.add_argument("--model", metavar="CFG")
+                        "posed hand)")
+    p.add_argument("--azimuth", type=float,
+                   help="camera azimuth in degrees (0 = front, + = to the avatar's left)")
+    p.add_argument("--elevation", type=float, help="camera elevation in degrees")
+    p.add_argument("--distance", type=float, help="camera distance in metres")
+    p.add_argument("--lexicon", metavar="DIR", help="use this lexicon folder (handshapes, sites)")
+    p.add_argument("--model", metavar="CFG", help="render this Cal3D avatar (.cfg)")
     return p
 
 
@@ -530,7 +605,7 @@ def _cmd_pose(argv: list[str]) -> int:
     shapes = {}
     for spec in args.handshape:
         hand, _, name = spec.rpartition(":")
-        shapes[hand or "P"] = name
+        shapes[hand or args.hand] = name
     angles = []
     for spec in args.angles:
         parts = spec.split(":")
@@ -560,7 +635,8 @@ def _cmd_pose(argv: list[str]) -> int:
         render_pose_still(clip, args.output, lexicon=lexicon, model_cfg=args.model,
                           size=parse_size(args.size), camera=args.camera,
                           framing=args.framing, azimuth=args.azimuth,
-                          elevation=args.elevation, distance=args.distance)
+                          elevation=args.elevation, distance=args.distance,
+                          hand=args.hand if args.place or args.offset else None)
     return EXIT_OK
 
 
@@ -680,8 +756,30 @@ def main(argv: list[str] | None = None) -> int:
             signal.signal(signum, handler)
 
 
+def _show_library_warnings():
+    """Print what the library reports on its loggers (a skipped cache, …) as ``Warning:``
+    lines on stderr, for ``--verbose``: none of it changes the result. Returns a function
+    that removes the handler again (``main`` may be called more than once in a process)."""
+    import logging
+
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("Warning: %(message)s"))
+    logger = logging.getLogger("signtrans")
+    logger.addHandler(handler)
+    return lambda: logger.removeHandler(handler)
+
+
 def _main(argv: list[str]) -> int:
     verbose = "-v" in argv or "--verbose" in argv
+    remove_handler = _show_library_warnings() if verbose else None
+    try:
+        return _run(argv, verbose)
+    finally:
+        if remove_handler is not None:
+            remove_handler()
+
+
+def _run(argv: list[str], verbose: bool) -> int:
     try:
         if argv and argv[0] in COMMANDS:
             handler = {"batch": _cmd_batch, "lexicon": _cmd_lexicon, "pose": _cmd_pose,
