@@ -54,6 +54,7 @@ GENERATED_NOTE = (
     "lexicon/tools/signs.txt); edit those, not this file"
 )
 REF = "reference/czech-signing.md"
+_ISWA = "ISWA 2010 hand symbol (docs/signwriting.md), finger states read from its name"
 PROVISIONAL_SOURCE = "provisional: iconic placeholder by the signtrans authors, no ČZJ source"
 
 # --------------------------------------------------------------------------- handshapes
@@ -204,6 +205,22 @@ HANDSHAPES: dict[str, HandshapeSpec] = {
                  confidence="L"),
     "claw": _H("HHHH", "c", "spread fingers hooked like a claw", spread=(12, 4, 10, 18),
                confidence="L"),
+    # Shapes that ISWA 2010 hand symbols name and the alphabet does not use (the FSW
+    # importer's table, docs/signwriting.md): finger states as the ISWA names say them.
+    "B-thumb": _H("EEEE", "out", "flat hand, fingers together, thumb out to the side "
+                  "(ISWA Flat, Thumb Side)", source=_ISWA, confidence="M"),
+    "1-hinge": _H("BCCC", "front", "index bent at the knuckle, straight, the others curled "
+                  "(ISWA Index Hinge)", source=_ISWA, confidence="M",
+                  joins=(("Palec", "Prostrednicek"),)),
+    "1-curved": _H("cCCC", "front", "index curved like a cup, the others curled "
+                   "(ISWA Index Cup)", source=_ISWA, confidence="M",
+                   joins=(("Palec", "Prostrednicek"),)),
+    "V-hook": _H("HHCC", "hold", "index and middle spread and hooked (ISWA Index Middle "
+                 "Bent)", spread=(12, -12, 0, 0), source=_ISWA, confidence="M",
+                 joins=(("Palec", "Prstenicek"), ("Palec", "Malicek"))),
+    "U-hinge": _H("BBCC", "hold", "index and middle together, bent at the knuckles (ISWA "
+                  "Index Middle Hinge)", source=_ISWA, confidence="M",
+                  joins=(("Palec", "Prstenicek"), ("Palec", "Malicek"))),
 }
 
 # ----------------------------------------------------------------------------- alphabet
@@ -404,8 +421,10 @@ CONTACT_SITES = ("forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear", "n
 #: the wrist toward the fingers, z out of the palm), by handshape; the others touch with the
 #: palm on the body and with the fingertips on the face.
 CONTACT_POINTS: dict[str, tuple[float, float, float]] = {
-    **dict.fromkeys(("1", "L", "X", "X-hook", "D", "Q", "G"), (0.027, 0.165, 0.0)),
-    **dict.fromkeys(("V", "U", "H", "K", "R", "N", "CH", "3", "P"), (0.018, 0.17, 0.0)),
+    **dict.fromkeys(("1", "L", "X", "X-hook", "D", "Q", "G", "1-hinge", "1-curved"),
+                    (0.027, 0.165, 0.0)),
+    **dict.fromkeys(("V", "U", "H", "K", "R", "N", "CH", "3", "P", "V-hook", "U-hinge"),
+                    (0.018, 0.17, 0.0)),
     **dict.fromkeys(("A", "S", "thumb", "E", "O", "flat-O", "C", "claw"), (0.0, 0.085, 0.035)),
 }
 PALM_CONTACT = (0.0, 0.06, 0.012)

@@ -49,6 +49,7 @@ other commands:
   signtrans lexicon check [DIR]       validate a lexicon
   signtrans lexicon coverage FILE     what share of a text is signed / fingerspelled
   signtrans lexicon sheet -o S.png    contact sheet of every handshape, letter and sign
+  signtrans lexicon import-fsw SRC -o DIR  SignWriting (SPML, TSV, …) into a lexicon
   signtrans pose ...                  pose the avatar, print keyframe XML, render a still
   signtrans preview FILE.xml -o C.gif play one sign file on its own
 
@@ -152,6 +153,26 @@ def _lexicon_parser() -> argparse.ArgumentParser:
     cov.add_argument("--mode", choices=("simplified", "signed"), default="simplified")
     cov.add_argument("--top", type=int, default=30, help="how many frequent fingerspelled lemmas to list")
     cov.add_argument("--json", action="store_true", help="print the report as JSON")
+    im = sub.add_parser(
+        "import-fsw", help="import SignWriting signs (SPML, TSV/CSV/JSON Lines of FSW or SWU)",
+        description="Import SignWriting signs into a lexicon folder: keyframe files, the "
+                    "handshapes they use and index lines (docs/signwriting.md). A problem "
+                    "with one sign is one line naming it; the others are still imported. "
+                    "Exit 1 if any failed.")
+    im.add_argument("sources", nargs="+", metavar="SOURCE",
+                    help=".spml/.xml (SignPuddle export), .tsv, .csv, .jsonl or .json")
+    im.add_argument("-o", "--output", required=True, metavar="LEXDIR",
+                    help="lexicon folder to write (created if missing; an existing one is "
+                         "merged into)")
+    im.add_argument("--source", metavar="TEXT", dest="source_label",
+                    help="where the signs come from, for each file's source= (default: the "
+                         "SPML puddle, else the file name)")
+    im.add_argument("--license", metavar="TEXT",
+                    help="licence of the signs, for each file's license= (default: CC BY-SA "
+                         "3.0 for SPML, else none)")
+    im.add_argument("--format", choices=("spml", "tsv", "csv", "jsonl", "json"),
+                    help="source format (default: by the file's suffix)")
+    im.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
     sh = sub.add_parser("sheet", help="contact sheet of every handshape, letter and sign")
     sh.add_argument("-o", "--output", required=True, metavar="PNG")
     sh.add_argument("--lexicon", metavar="DIR")
@@ -405,6 +426,20 @@ def _cmd_lexicon(argv: list[str]) -> int:
         else:
             print(report.format(top=args.top))
         return EXIT_OK
+    if args.action == "import-fsw":
+        from .importers.fsw import import_fsw
+
+        report = import_fsw(args.sources, args.output, source_label=args.source_label,
+                            license=args.license, fmt=args.format)
+        for p in report.problems:
+            print(f"Error: {p}", file=sys.stderr)
+        if not args.quiet:
+            replaced = (f"; replaced {len(report.replaced)} provisional: "
+                        f"{', '.join(report.replaced)}" if report.replaced else "")
+            print(f"{args.output}: imported {report.imported} of {report.signs} signs as "
+                  f"{len(report.entries)} entries, {len(report.problems)} problem(s)"
+                  f"{replaced}", file=sys.stderr)
+        return EXIT_FAILED if report.problems else EXIT_OK
     if args.action == "sheet":
         from .authoring import contact_sheet
         from .pipeline import RenderSettings, check_target

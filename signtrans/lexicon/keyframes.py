@@ -79,7 +79,7 @@ DIRECTIONS: dict[str, tuple[float, float, float]] = {
 CONFIDENCES = ("H", "M", "L")
 
 #: Metadata attributes of ``<keyframes>``, kept verbatim in :attr:`Clip.metadata`.
-_META_ATTRS = ("gloss", "source", "confidence", "note", "hands")
+_META_ATTRS = ("gloss", "source", "confidence", "note", "hands", "license", "fsw", "variants")
 _HANDS_VALUES = ("one", "both")
 #: Seed files were typed by hand: a quaternion this close to unit length is normalised, one
 #: further off is a typo. Below the exactness threshold it is kept bit for bit (round trips).

@@ -471,6 +471,32 @@ class Lexicon:
             return Clip(gloss, tuple(keyframes), os.fspath(self.index_path), {}, True)
         return self._resolve(self._read(entry.path, gloss))
 
+    def provenance(self, gloss: str) -> str:
+        """``"sourced"`` or ``"provisional"``: whether an entry's form comes from a source
+        (design §3.1).
+
+        A sign, number or letter file is provisional when its ``note`` or ``source`` says so
+        (``note="provisional"``, ``source="provisional: …"``) or it names no source; a
+        compound is sourced only if every part it plays is a sourced sign or number (a
+        spelled name is not a sign). Reads the entry's file (cached like its clip).
+
+        Raises:
+            LexiconError: an unknown gloss, or a file that cannot be read.
+        """
+        entry = self._entry(gloss)
+        if entry is None:  # a repeated letter
+            return "provisional"
+        if entry.kind == "compound":
+            leaves = self.leaves(gloss)
+            ok = all(self.entries.get(g) is not None and self.entries[g].kind != "letter"
+                     and self.provenance(g) == "sourced" for g in leaves)
+            return "sourced" if ok else "provisional"
+        meta = self._read(entry.path, gloss).metadata
+        note, source = meta.get("note", ""), meta.get("source", "")
+        if not source or source.startswith("provisional") or note.startswith("provisional"):
+            return "provisional"
+        return "sourced"
+
     def clips_for(self, item: PlanItem) -> list[Clip]:
         """The resolved clips a plan item plays, in order (empty for pauses, dropped, skipped)."""
         return [self.clip(g) for g in item.clips]
