@@ -694,17 +694,29 @@ def _sign_file(row: SignRow) -> str:
     return _document(meta, keys)
 
 
-def _index(rows: list[SignRow]) -> str:
+def _index(rows: list[SignRow], imported: list[str] | None = None,
+           claimed: set[str] | None = None) -> str:
+    """index.txt: the table's entries, then the import block as it is (``imported``, its
+    lines with markers). Entries whose gloss or lemma the block claims are left out: a
+    sourced sign replaces the provisional one (docs/signwriting.md)."""
+    claimed = claimed or set()
     out = [f"# {GENERATED_NOTE}",
-           "# Every sign below is a provisional placeholder (see NOTES.md); letters and",
+           "# The signs, compounds and numbers down to the import block are provisional",
+           "# placeholders (see NOTES.md); the block's entries are sourced. Letters and",
            "# handshapes need no index line.", "", "# signs"]
     for row in rows:
+        if row.gloss in claimed or claimed.intersection(row.lemmas):
+            continue
         out.append(f"sign {row.gloss}: {', '.join(row.lemmas)}")
     out += ["", "# compounds (parts resolve by reference)"]
     for gloss, (parts, lemmas) in COMPOUNDS.items():
+        if gloss in claimed or claimed.intersection(lemmas):
+            continue
         out.append(f"compound {gloss} = {' '.join(parts)}: {', '.join(lemmas)}")
     out += ["", "# numbers (a guess, reference §2)"]
     for number, (_, _, words) in NUMBERS.items():
+        if number in claimed or claimed.intersection(words):
+            continue
         out.append(f"number {number}: {', '.join(words)}")
     out += ["", "# function words the simplified mode leaves out (reference §5)"]
     seen: list[str] = []
@@ -713,6 +725,8 @@ def _index(rows: list[SignRow]) -> str:
             seen.append(w)
     for i in range(0, len(seen), 12):
         out.append("drop: " + ", ".join(seen[i:i + 12]))
+    if imported:
+        out += [""] + imported
     return "\n".join(out) + "\n"
 
 
@@ -737,6 +751,26 @@ def _check_rows(rows: list[SignRow], path) -> None:
             lemmas[lemma] = row.gloss
 
 
+def _import_block(index: Path) -> tuple[list[str], set[str]]:
+    """The import block of an existing index.txt (its lines, markers included) and the glosses
+    and lemmas its entries claim (``signtrans lexicon import-fsw`` writes it)."""
+    from .importers.block import END, parse_block, split_index
+
+    if not index.is_file():
+        return [], set()
+    before, block, after = split_index(index.read_text(encoding="utf-8"))
+    if not block and not any(line.startswith("# begin import-fsw") for line in before):
+        return [], set()
+    start = len(before)
+    lines = index.read_text(encoding="utf-8").splitlines()
+    marker = lines[start]
+    claimed: set[str] = set()
+    for entry in parse_block(block):
+        claimed.add(entry.gloss)
+        claimed.update(entry.lemmas)
+    return [marker, *block, END], claimed
+
+
 def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
     """Write every generated file under ``lexicon_dir``; returns counts per folder.
 
@@ -747,6 +781,7 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
     table = root / "tools" / "signs.txt"
     rows = read_sign_table(table)
     _check_rows(rows, table)
+    imported, claimed = _import_block(root / "index.txt")
     files: dict[str, str] = {}
     for name, spec in HANDSHAPES.items():
         files[f"handshapes/{name}.xml"] = _handshape_file(name, spec)
@@ -775,11 +810,15 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
         files[f"letters/{letter}.xml"] = _letter_file(
             letter, spec, f"{REF} §1.0 (Martinik 2025: base letter + mark movement)", conf,
             note, extra=MARKS[mark])
-    for number, (right, left, _) in NUMBERS.items():
+    for number, (right, left, words) in NUMBERS.items():
+        if number in claimed or claimed.intersection(words):
+            continue  # an imported number replaces it
         files[f"numbers/{number}.xml"] = _number_file(number, right, left)
     keep: set[str] = set()
     for row in rows:
         rel = f"signs/{row.gloss}.xml"
+        if row.gloss in claimed or claimed.intersection(row.lemmas):
+            continue  # an imported, sourced sign replaces this placeholder
         if row.movement == HAND_WRITTEN:
             if not (root / rel).exists():
                 raise LexiconError(f"movement {HAND_WRITTEN!r} needs the hand-written {rel}",
@@ -787,7 +826,7 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
             keep.add(rel)
             continue
         files[rel] = _sign_file(row)
-    files["index.txt"] = _index(rows)
+    files["index.txt"] = _index(rows, imported, claimed)
 
     counts: dict[str, int] = {}
     for rel, text in files.items():

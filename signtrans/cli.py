@@ -300,7 +300,7 @@ def _cmd_translate(argv: list[str]) -> int:
         if not items:  # a plan of skipped items is still worth printing; an empty one is not
             require_signable(items)
         if args.json:
-            doc = {"text": text, "mode": args.mode, "plan": [i.to_json() for i in items]}
+            doc = {"text": text, "mode": args.mode, "plan": [_item_json(pipe, i) for i in items]}
             if any(i.kind not in ("dropped", "skipped", "pause") for i in items):
                 try:
                     tl = pipe.timeline(items)
@@ -341,6 +341,17 @@ def _cmd_translate(argv: list[str]) -> int:
         _log(args, f"wrote {result.output}: {result.frames} frames, {result.duration:.2f} s of "
                    f"signing in {time.monotonic() - t0:.2f} s")
     return EXIT_OK
+
+
+def _item_json(pipe, item) -> dict:
+    """A plan item's JSON, with ``"form"``: whether a sign's form is ``sourced`` (a real
+    sign, from a dictionary) or ``provisional`` (a placeholder), design §3.1."""
+    doc = item.to_json()
+    if item.kind in ("sign", "compound", "number"):
+        forms = {pipe.lexicon.provenance(c) for c in (
+            (item.gloss,) if item.gloss in pipe.lexicon.entries else item.clips)}
+        doc["form"] = "sourced" if forms == {"sourced"} else "provisional"
+    return doc
 
 
 def _print_gloss(pipe, text: str) -> int:

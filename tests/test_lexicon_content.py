@@ -303,10 +303,12 @@ def test_signs_record_source_and_confidence():
 
 
 def test_signs_are_distinct(lexicon):
-    """No two signs have the same handshapes, places and movement (they would be homonyms)."""
+    """No two placeholders have the same handshapes, places and movement (they would be
+    homonyms). Sourced signs are as their dictionary writes them: two may share a manual form
+    (CO and PREDMET differ only in the face)."""
     seen: dict = {}
     for gloss, entry in lexicon.entries.items():
-        if entry.kind != "sign":
+        if entry.kind != "sign" or lexicon.provenance(gloss) == "sourced":
             continue
         clip = lexicon.clip(gloss)
         form = tuple(
@@ -322,8 +324,10 @@ def test_signs_are_distinct(lexicon):
 
 
 def test_two_handed_signs_keep_the_hands_apart(lexicon):
+    """The generator's two-handed placeholders (an imported sign keeps its hands as written,
+    at least 7 cm apart: tests/test_importers_fsw.py)."""
     for gloss, entry in lexicon.entries.items():
-        if entry.kind != "sign":
+        if entry.kind != "sign" or lexicon.provenance(gloss) == "sourced":
             continue
         for k in lexicon.clip(gloss).keyframes:
             hands = {p.hand: p for p in k.placements}

@@ -57,6 +57,10 @@ class CoverageReport:
         counts: :data:`COVERAGE_CLASSES` → words.
         fingerspelled: lemma → how often it was fingerspelled.
         skipped_chars: character → how often it could not be signed.
+        forms: of the signed and number words, how many have a ``sourced`` sign (from a
+            dictionary) and how many a ``provisional`` one (design §3.1).
+        provisional: lemma → how often it was signed with a provisional sign (the list of
+            placeholders to replace next).
     """
 
     source: str
@@ -66,10 +70,18 @@ class CoverageReport:
     counts: dict[str, int] = field(default_factory=lambda: dict.fromkeys(COVERAGE_CLASSES, 0))
     fingerspelled: Counter = field(default_factory=Counter)
     skipped_chars: Counter = field(default_factory=Counter)
+    forms: dict[str, int] = field(default_factory=lambda: {"sourced": 0, "provisional": 0})
+    provisional: Counter = field(default_factory=Counter)
 
     def share(self, cls: str) -> float:
         """The share (0–1) of words in class ``cls``."""
         return self.counts.get(cls, 0) / self.words if self.words else 0.0
+
+    def form_share(self, form: str) -> float:
+        """The share (0–1) of the signed and number words whose sign is ``form``
+        (``"sourced"`` or ``"provisional"``)."""
+        total = sum(self.forms.values())
+        return self.forms.get(form, 0) / total if total else 0.0
 
     def top(self, n: int = 20) -> list[tuple[str, int]]:
         """The ``n`` most frequently fingerspelled lemmas with their counts."""
@@ -86,6 +98,10 @@ class CoverageReport:
             "distinct_fingerspelled": len(self.fingerspelled),
             "top_fingerspelled": [{"lemma": lemma, "count": n} for lemma, n in self.top(top)],
             "skipped_characters": dict(self.skipped_chars.most_common()),
+            "forms": dict(self.forms),
+            "form_shares": {f: self.form_share(f) for f in self.forms},
+            "top_provisional": [{"lemma": lemma, "count": n}
+                                for lemma, n in self.provisional.most_common(top)],
         }
 
     def format(self, top: int = 20) -> str:
@@ -96,6 +112,10 @@ class CoverageReport:
         ]
         for c in COVERAGE_CLASSES:
             lines.append(f"  {c:<14} {self.counts[c]:>8}  {100 * self.share(c):5.1f} %")
+        if sum(self.forms.values()):
+            lines.append("signed and number words by the form of their sign:")
+            for f in ("sourced", "provisional"):
+                lines.append(f"  {f:<14} {self.forms[f]:>8}  {100 * self.form_share(f):5.1f} %")
         if self.fingerspelled and top > 0:
             lines.append(
                 f"most frequent fingerspelled lemmas ({len(self.fingerspelled)} distinct):"
@@ -103,6 +123,10 @@ class CoverageReport:
             width = max(len(lemma) for lemma, _ in self.top(top))
             for lemma, n in self.top(top):
                 lines.append(f"  {lemma:<{width}} {n:>6}")
+        if self.provisional and top > 0:
+            common = ", ".join(f"{lemma} ×{n}" for lemma, n in self.provisional.most_common(
+                min(top, 10)))
+            lines.append(f"most frequent lemmas with a provisional sign: {common}")
         if self.skipped_chars:
             # Every unsignable character is listed: nothing the text holds is silently lost.
             chars = ", ".join(f"{c!r} ×{n}" for c, n in self.skipped_chars.most_common())
@@ -214,6 +238,16 @@ def _count(report: CoverageReport, planner, tokens: Iterable[Token]) -> None:
             kinds[i] = tok.kind
             yield tok
 
+    forms: dict[str, str] = {}  # gloss → its form, read once per gloss
+
+    def form(item) -> str:
+        if item.gloss not in forms:
+            lex = planner.lexicon
+            glosses = (item.gloss,) if item.gloss in lex.entries else item.clips
+            kinds = {lex.provenance(g) for g in glosses}
+            forms[item.gloss] = "sourced" if kinds == {"sourced"} else "provisional"
+        return forms[item.gloss]
+
     done = 0  # tokens before this index are counted
     for item in planner.plan_tokens(recorded()):
         first, last = item.span
@@ -227,6 +261,11 @@ def _count(report: CoverageReport, planner, tokens: Iterable[Token]) -> None:
                 report.counts[cls] += 1
                 if cls == "fingerspelled":
                     report.fingerspelled[item.lemma or item.surface] += 1
+                elif cls in ("signed", "number"):
+                    f = form(item)
+                    report.forms[f] += 1
+                    if f == "provisional":
+                        report.provisional[item.lemma or item.surface] += 1
         done = max(done, last)
         sentences.add(item.sentence)
     report.sentences += len(sentences)

@@ -227,6 +227,12 @@ class Planner:
 
     def _number(self, tok: Token, span) -> PlanItem:
         value = tok.value or tok.lemma or tok.surface
+        if getattr(tok, "subkind", "") == "ordinal":
+            # An ordinal ("10.") has a sign of its own where the lexicon indexes it (the
+            # imported "10. (pořadí)"); otherwise it is signed as its number.
+            entry = self.lexicon.lookup_word(value, exact=True)
+            if entry is not None:
+                return self._entry_item(entry, span, tok.surface, tok.lemma, tok.sentence)
         numbers = self.lexicon.numbers
         if value in numbers:
             return PlanItem(value, "number", span, tok.surface, tok.lemma, (value,),

@@ -1,0 +1,21 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<keyframes gloss="ENERGETICKÝ" source="SignPuddle Online, puddle 52 Slovník CZ (via J22Melody/signwriting-translation); entry source UPOL" confidence="M" note="SignWriting 'energetický A'; not played: body symbols, face symbols; two hands, base" hands="both" license="CC BY-SA 3.0" fsw="M519x575S37909465x526S37906465x566S20304502x560S20352468x523S2033e458x551S2aa02480x535S32a00483x488S30114482x477S20500453x527S20500443x554">
+  <keyframe time="350">
+    <handshape hand="P" name="S"/>
+    <handshape hand="L" name="S"/>
+    <place hand="P" location="neutral" offset="-0.0021 0.0 -0.0734" palm="back" fingers="down"/>
+    <place hand="L" location="neutral" offset="-0.0521 0.0 -0.0734" palm="up" fingers="left"/>
+  </keyframe>
+  <keyframe time="255">
+    <place hand="P" location="neutral" offset="-0.0712 0.0 -0.1489" palm="back" fingers="down"/>
+  </keyframe>
+  <keyframe time="255">
+    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1939" palm="back" fingers="down"/>
+  </keyframe>
+  <keyframe time="255">
+    <place hand="P" location="neutral" offset="-0.1612 0.0 -0.1489" palm="back" fingers="down"/>
+  </keyframe>
+  <keyframe time="255" hold="200">
+    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1039" palm="down" fingers="left"/>
+  </keyframe>
+</keyframes>

@@ -1,0 +1,25 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<keyframes gloss="MONOUŽIVATELSKÝ" source="SignPuddle Online, puddle 52 Slovník CZ (via J22Melody/signwriting-translation); entry source IMoTeSP" confidence="M" note="SignWriting 'monouživatelský'; not played: body symbols, face symbols; two hands, independent" hands="both" license="CC BY-SA 3.0" fsw="M564x702S1f502493x504S33b00483x482S20500517x508S36d00479x571S1dc10505x585S1dc18469x585S20e00493x591S22f20488x576S1ed26545x641S22b04544x672">
+  <keyframe time="350">
+    <handshape hand="P" name="thumb"/>
+    <handshape hand="L" name="L"/>
+    <place hand="P" location="neutral" offset="0.1783 0.0 0.2338" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.1283 0.0 0.2338" palm="right" fingers="up"/>
+  </keyframe>
+  <keyframe time="302">
+    <place hand="P" location="neutral" offset="0.1473 0.0 0.6085" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.1594 0.0 0.0392" palm="right" fingers="up"/>
+  </keyframe>
+  <keyframe time="302">
+    <place hand="P" location="neutral" offset="0.1473 0.0 0.5185" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.1594 0.0 -0.0508" palm="right" fingers="up"/>
+  </keyframe>
+  <keyframe time="302">
+    <place hand="P" location="neutral" offset="0.1473 0.0 0.6085" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.1594 0.0 0.0392" palm="right" fingers="up"/>
+  </keyframe>
+  <keyframe time="302" hold="200">
+    <handshape hand="P" name="C"/>
+    <place hand="P" location="neutral" offset="0.1473 0.0 0.5185" palm="forward" fingers="right"/>
+  </keyframe>
+</keyframes>

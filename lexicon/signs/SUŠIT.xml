@@ -1,0 +1,15 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<keyframes gloss="SUŠIT" source="SignPuddle Online, puddle 52 Slovník CZ (via J22Melody/signwriting-translation); entry source UPOL" confidence="M" note="SignWriting 'sušit'; not played: face symbols; two hands, mirrored" hands="both" license="CC BY-SA 3.0" fsw="M561x599S14c40537x546S14c48446x547S26502520x561S26516468x561S20340502x561S20348485x561S20500496x547S34600482x483S2f804483x588">
+  <keyframe time="490">
+    <handshape hand="P" name="5"/>
+    <handshape hand="L" name="5"/>
+    <place hand="P" location="neutral" offset="0.0157 0.0 0.022" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0343 0.0 0.022" palm="right" fingers="forward"/>
+  </keyframe>
+  <keyframe time="322" hold="200">
+    <handshape hand="P" name="S"/>
+    <handshape hand="L" name="S"/>
+    <place hand="P" location="neutral" offset="-0.2094 0.0 0.0254" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1908 0.0 0.0186" palm="right" fingers="forward"/>
+  </keyframe>
+</keyframes>

@@ -1,0 +1,25 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<keyframes gloss="ZOUFALÝ" source="SignPuddle Online, puddle 52 Slovník CZ (via J22Melody/signwriting-translation); entry source UPOL" confidence="M" note="SignWriting 'zoufalý A'; not played: face symbols; two hands, mirrored" hands="both" license="CC BY-SA 3.0" fsw="M527x580S35b04482x483S14c38473x533S14c30503x533S2e852483x564">
+  <keyframe time="350">
+    <handshape hand="P" name="5"/>
+    <handshape hand="L" name="5"/>
+    <place hand="P" location="neutral" offset="-0.0434 0.0 0.0" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0434 0.0 0.0" palm="up" fingers="forward"/>
+  </keyframe>
+  <keyframe time="255">
+    <place hand="P" location="neutral" offset="0.0016 0.0 -0.045" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0884 0.0 -0.045" palm="up" fingers="forward"/>
+  </keyframe>
+  <keyframe time="255">
+    <place hand="P" location="neutral" offset="-0.0434 0.0 -0.09" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0434 0.0 -0.09" palm="up" fingers="forward"/>
+  </keyframe>
+  <keyframe time="255">
+    <place hand="P" location="neutral" offset="-0.0884 0.0 -0.045" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0016 0.0 -0.045" palm="up" fingers="forward"/>
+  </keyframe>
+  <keyframe time="255" hold="200">
+    <place hand="P" location="neutral" offset="-0.0434 0.0 0.0" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0434 0.0 0.0" palm="up" fingers="forward"/>
+  </keyframe>
+</keyframes>
