@@ -34,7 +34,7 @@ def _run(*args, cwd=None):
                           text=True, env=env, cwd=cwd, timeout=300)
 
 
-def _no_reach(*_):
+def _no_reach(*_, **__):
     return True
 
 

@@ -3,26 +3,26 @@
   <keyframe time="350">
     <handshape hand="P" name="F"/>
     <handshape hand="L" name="F"/>
-    <place hand="P" location="neutral" offset="0.0589 0.0 -0.2079" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.0643 0.0 -0.2384" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="0.0283 0.0 -0.2371" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.031 0.0 -0.2524" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="-0.0047 -0.0636 -0.2079" palm="left" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0035 -0.0318 -0.2371" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.0853 -0.0636 -0.2079" palm="left" fingers="up"/>
+    <place hand="P" location="neutral" offset="0.0415 -0.0318 -0.2371" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="-0.0047 -0.0636 -0.2079" palm="left" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0035 -0.0318 -0.2371" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.0853 -0.0636 -0.2079" palm="left" fingers="up"/>
+    <place hand="P" location="neutral" offset="0.0415 -0.0318 -0.2371" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="-0.0047 -0.0636 -0.2079" palm="left" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0035 -0.0318 -0.2371" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="302" hold="200">
     <handshape hand="P" name="B-thumb"/>
-    <place hand="P" location="neutral" offset="0.0853 -0.0636 -0.2079" palm="left" fingers="up"/>
+    <place hand="P" location="neutral" offset="0.0415 -0.0318 -0.2371" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,7 +3,7 @@
   <keyframe time="350" hold="200">
     <handshape hand="P" name="V"/>
     <handshape hand="L" name="V"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="neutral" offset="0.0521 0.0 -0.0269" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.0021 0.0 -0.0269" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
   </keyframe>
 </keyframes>

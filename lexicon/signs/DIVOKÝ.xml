@@ -3,19 +3,19 @@
   <keyframe time="350">
     <handshape hand="P" name="5"/>
     <handshape hand="L" name="5"/>
-    <place hand="P" location="neutral" offset="-0.2145 0.0 0.0102" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.2145 0.0 -0.0102" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.2281 0.0 0.3459" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.2009 0.0 0.3256" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="-0.2781 0.0 0.0738" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.2781 0.0 0.0534" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.2917 0.0 0.4095" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.2645 0.0 0.3892" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="-0.2145 0.0 0.0102" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.2145 0.0 -0.0102" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.2281 0.0 0.3459" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.2009 0.0 0.3256" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="302" hold="200">
-    <place hand="P" location="neutral" offset="-0.2781 0.0 0.0738" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.2781 0.0 0.0534" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.2917 0.0 0.4095" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.2645 0.0 0.3892" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,8 +3,8 @@
   <keyframe time="350">
     <handshape hand="P" name="C"/>
     <handshape hand="L" name="C"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0034" palm="down" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 -0.0034" palm="down" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.025 0.0 0.0025" palm="down" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.025 0.0 -0.0025" palm="down" fingers="right"/>
   </keyframe>
   <keyframe time="230" hold="200">
     <place hand="P" location="neutral" offset="0.025 0.0 0.0034" palm="down" fingers="left"/>

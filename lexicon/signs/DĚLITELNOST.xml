@@ -3,15 +3,15 @@
   <keyframe time="350">
     <handshape hand="P" name="1"/>
     <handshape hand="L" name="B"/>
-    <place hand="P" location="neutral" offset="0.0267 0.0 0.3702" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.0233 0.0 0.3702" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="0.025 0.0765 0.5975" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.025 0.0765 0.5975" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="420">
-    <place hand="P" location="neutral" offset="-0.0264 0.05 0.3567" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.0434 0.0 -0.3685" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0211 0.114 0.5873" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0417 0.0 0.0579" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="140" hold="200">
     <handshape hand="P" name="F"/>
-    <place hand="P" location="neutral" offset="-0.0264 0.05 0.3567" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0211 0.114 0.5873" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,19 +3,19 @@
   <keyframe time="350">
     <handshape hand="P" name="S"/>
     <handshape hand="L" name="S"/>
-    <place hand="P" location="neutral" offset="-0.0021 0.0 -0.0734" palm="back" fingers="down"/>
-    <place hand="L" location="neutral" offset="-0.0521 0.0 -0.0734" palm="up" fingers="left"/>
+    <place hand="P" location="shoulder-other" offset="0.0 -0.035 0.035" palm="back" fingers="down"/>
+    <place hand="L" location="neutral" offset="0.184 0.0 -0.0133" palm="up" fingers="left"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.0712 0.0 -0.1489" palm="back" fingers="down"/>
+    <place hand="P" location="shoulder-other" offset="0.045 -0.035 -0.01" palm="back" fingers="down"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1939" palm="back" fingers="down"/>
+    <place hand="P" location="shoulder-other" offset="0.0 -0.035 -0.055" palm="back" fingers="down"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.1612 0.0 -0.1489" palm="back" fingers="down"/>
+    <place hand="P" location="shoulder-other" offset="-0.045 -0.035 -0.01" palm="back" fingers="down"/>
   </keyframe>
   <keyframe time="255" hold="200">
-    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1039" palm="down" fingers="left"/>
+    <place hand="P" location="shoulder-other" offset="0.0 -0.035 0.035" palm="down" fingers="left"/>
   </keyframe>
 </keyframes>

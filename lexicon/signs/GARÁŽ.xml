@@ -3,15 +3,15 @@
   <keyframe time="350">
     <handshape hand="P" name="S"/>
     <handshape hand="L" name="S"/>
-    <place hand="P" location="neutral" offset="-0.1433 0.0 0.0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1433 0.0 0.0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1399 0.102 0.2103" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1467 0.0 0.2103" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="-0.1433 0.0 -0.09" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1433 0.0 -0.09" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1399 0.102 0.1203" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1467 0.0 0.1203" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="302" hold="200">
-    <place hand="P" location="neutral" offset="-0.1433 0.0 -0.18" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1433 0.0 -0.18" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1399 0.102 0.0303" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1467 0.0 0.0303" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

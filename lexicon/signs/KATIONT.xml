@@ -3,7 +3,7 @@
   <keyframe time="350" hold="200">
     <handshape hand="P" name="1"/>
     <handshape hand="L" name="1"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0" palm="down" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0233 0.0 -0.1336" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.0267 0.0 -0.1336" palm="down" fingers="right"/>
   </keyframe>
 </keyframes>

@@ -3,11 +3,11 @@
   <keyframe time="171">
     <handshape hand="P" name="C"/>
     <handshape hand="L" name="C"/>
-    <place hand="P" location="neutral" offset="0.2701 0.0 0.0" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.3704 0.0 0.0" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="0.2464 0.0 0.0138" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.3467 0.0 0.0138" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="148" hold="200">
-    <place hand="P" location="neutral" offset="0.1801 0.0 0.0" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.2804 0.0 0.0" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="0.1564 0.0 0.0138" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.2567 0.0 0.0138" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

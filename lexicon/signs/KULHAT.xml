@@ -3,13 +3,13 @@
   <keyframe time="350">
     <handshape hand="P" name="1"/>
     <handshape hand="L" name="1"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 -0.0136" palm="right" fingers="down"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0136" palm="left" fingers="down"/>
+    <place hand="P" location="neutral" offset="0.0487 0.0 -0.0913" palm="right" fingers="down"/>
+    <place hand="L" location="neutral" offset="-0.0013 0.0 -0.0642" palm="left" fingers="down"/>
   </keyframe>
   <keyframe time="294">
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0564" palm="right" fingers="down"/>
+    <place hand="P" location="neutral" offset="0.0487 0.0 -0.0213" palm="right" fingers="down"/>
   </keyframe>
   <keyframe time="294" hold="200">
-    <place hand="P" location="neutral" offset="0.025 0.0 0.1264" palm="right" fingers="down"/>
+    <place hand="P" location="neutral" offset="0.0487 0.0 0.0487" palm="right" fingers="down"/>
   </keyframe>
 </keyframes>

@@ -3,39 +3,39 @@
   <keyframe time="350">
     <handshape hand="P" name="5"/>
     <handshape hand="L" name="5"/>
-    <place hand="P" location="neutral" offset="-0.0823 0.0 0.0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0823 0.0 0.0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0756 0.0 0.0002" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0891 0.0 0.0002" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="204">
-    <place hand="P" location="neutral" offset="-0.1073 0.0 0.025" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1073 0.0 -0.025" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1006 0.0 0.0252" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1141 0.0 -0.0248" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="204">
-    <place hand="P" location="neutral" offset="-0.0823 0.0 0.05" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0823 0.0 -0.05" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0756 0.0 0.0502" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0891 0.0 -0.0498" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="204">
-    <place hand="P" location="neutral" offset="-0.0573 0.0 0.025" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0573 0.0 -0.025" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0506 0.0 0.0252" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0641 0.0 -0.0248" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="204">
-    <place hand="P" location="neutral" offset="-0.0823 0.0 0.0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0823 0.0 0.0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0756 0.0 0.0002" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0891 0.0 0.0002" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="204">
-    <place hand="P" location="neutral" offset="-0.1073 0.0 0.025" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1073 0.0 -0.025" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1006 0.0 0.0252" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1141 0.0 -0.0248" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="204">
-    <place hand="P" location="neutral" offset="-0.0823 0.0 0.05" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0823 0.0 -0.05" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0756 0.0 0.0502" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0891 0.0 -0.0498" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="204">
-    <place hand="P" location="neutral" offset="-0.0573 0.0 0.025" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0573 0.0 -0.025" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0506 0.0 0.0252" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0641 0.0 -0.0248" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="204" hold="200">
-    <place hand="P" location="neutral" offset="-0.0823 0.0 0.0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0823 0.0 0.0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0756 0.0 0.0002" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0891 0.0 0.0002" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -4,7 +4,7 @@
     <handshape hand="P" name="U"/>
     <handshape hand="L" name="C"/>
     <place hand="P" location="neck" offset="0.0 -0.045 0.0" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.1264 0.0 -0.7114" palm="back" fingers="right"/>
+    <place hand="L" location="neutral" offset="0.0316 0.0 -0.1779" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="195">
     <place hand="P" location="neck" offset="0.0175 -0.045 0.025" palm="left" fingers="up"/>

@@ -3,23 +3,23 @@
   <keyframe time="350">
     <handshape hand="P" name="thumb"/>
     <handshape hand="L" name="L"/>
-    <place hand="P" location="neutral" offset="0.1783 0.0 0.2338" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.1283 0.0 0.2338" palm="right" fingers="up"/>
+    <place hand="P" location="chin" offset="-0.035 -0.035 0.0" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0567 0.0 -0.254" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.1473 0.0 0.6085" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.1594 0.0 0.0392" palm="right" fingers="up"/>
+    <place hand="P" location="chin" offset="-0.035 -0.035 0.09" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0756 0.0 -0.2487" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.1473 0.0 0.5185" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.1594 0.0 -0.0508" palm="right" fingers="up"/>
+    <place hand="P" location="chin" offset="-0.035 -0.035 0.0" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0567 0.0 -0.254" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.1473 0.0 0.6085" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.1594 0.0 0.0392" palm="right" fingers="up"/>
+    <place hand="P" location="chin" offset="-0.035 -0.035 0.09" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0756 0.0 -0.2487" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="302" hold="200">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="neutral" offset="0.1473 0.0 0.5185" palm="forward" fingers="right"/>
+    <place hand="P" location="chin" offset="-0.035 -0.035 0.0" palm="forward" fingers="right"/>
   </keyframe>
 </keyframes>

@@ -3,39 +3,39 @@
   <keyframe time="350">
     <handshape hand="P" name="5"/>
     <handshape hand="L" name="5"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="-0.0021 0.0 -0.1557" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0521 0.0 -0.1557" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="0.0542 0.0 -0.0348" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.0544 0.0 -0.0102" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0271 0.0 -0.1905" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0273 0.0 -0.1658" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="0.0092 0.0 -0.0798" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.0544 0.0 -0.0738" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="-0.0179 0.0 -0.2355" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0273 0.0 -0.2294" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.0358 0.0 -0.0348" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.0092 0.0 -0.0738" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="-0.0629 0.0 -0.1905" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0363 0.0 -0.2294" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="0.0092 0.0 0.0102" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.0092 0.0 -0.0102" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="-0.0179 0.0 -0.1455" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0363 0.0 -0.1658" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="0.0542 0.0 -0.0348" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.0544 0.0 -0.0102" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0271 0.0 -0.1905" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0273 0.0 -0.1658" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="0.0092 0.0 -0.0798" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.0544 0.0 -0.0738" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="-0.0179 0.0 -0.2355" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.0273 0.0 -0.2294" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.0358 0.0 -0.0348" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.0092 0.0 -0.0738" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="-0.0629 0.0 -0.1905" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0363 0.0 -0.2294" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="255" hold="200">
-    <place hand="P" location="neutral" offset="0.0092 0.0 0.0102" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.0092 0.0 -0.0102" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="-0.0179 0.0 -0.1455" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0363 0.0 -0.1658" palm="back" fingers="right"/>
   </keyframe>
 </keyframes>

@@ -3,23 +3,23 @@
   <keyframe time="350">
     <handshape hand="P" name="C"/>
     <handshape hand="L" name="C"/>
-    <place hand="P" location="neutral" offset="-0.1399 0.0 0.0491" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.1399 0.0 -0.0491" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1637 0.0 0.2612" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.1162 0.0 0.1629" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="197">
-    <place hand="P" location="neutral" offset="-0.1174 0.0 0.0266" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.1174 0.0 -0.0266" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1412 0.0 0.2387" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.0937 0.0 0.1854" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="231">
-    <place hand="P" location="neutral" offset="-0.0949 0.0 0.0716" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.0949 0.0 -0.0716" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1187 0.0 0.2837" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.0712 0.0 0.1404" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="231">
-    <place hand="P" location="neutral" offset="-0.0724 0.0 0.0266" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.0724 0.0 -0.0266" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0962 0.0 0.2387" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.0487 0.0 0.1854" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="197" hold="200">
-    <place hand="P" location="neutral" offset="-0.0499 0.0 0.0491" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.0499 0.0 -0.0491" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0737 0.0 0.2612" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.0262 0.0 0.1629" palm="right" fingers="up"/>
   </keyframe>
 </keyframes>

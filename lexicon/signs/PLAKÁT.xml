@@ -3,15 +3,15 @@
   <keyframe time="612">
     <handshape hand="P" name="thumb"/>
     <handshape hand="L" name="thumb"/>
-    <place hand="P" location="neutral" offset="-0.0451 0.0 -0.0068" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0451 0.0 0.0068" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.3229 0.0 0.1934" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.2328 0.102 0.2069" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="418">
-    <place hand="P" location="neutral" offset="-0.0356 0.0 -0.0609" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0546 0.0 -0.0473" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.3134 0.0 0.1393" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.2233 0.102 0.1528" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="418" hold="200">
-    <place hand="P" location="neutral" offset="0.0185 0.0 -0.0704" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1087 0.0 -0.0568" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.2593 0.0 0.1298" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.1692 0.102 0.1433" palm="right" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,41 +3,41 @@
   <keyframe time="350">
     <handshape hand="P" name="S"/>
     <handshape hand="L" name="C"/>
-    <place hand="P" location="neutral" offset="-0.119 0.0 -0.1034" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.169 0.0 0.0932" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1091 0.0 -0.2641" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.1591 0.0 -0.1557" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.119 -0.045 -0.1034" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.169 0.045 0.0932" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1035 -0.0338 -0.2641" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.1535 0.045 -0.1557" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.119 -0.09 -0.1034" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.169 0.09 0.0932" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1027 -0.045 -0.1761" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.1526 0.09 -0.1557" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.119 -0.045 -0.1034" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.169 0.045 0.0932" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1148 -0.0338 -0.2641" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.1647 0.045 -0.1557" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.119 0.0 -0.1034" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.169 0.0 0.0932" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1091 0.0 -0.2641" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.1591 0.0 -0.1557" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.119 -0.045 -0.1034" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.169 0.045 0.0932" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1035 -0.0338 -0.2641" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.1535 0.045 -0.1557" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.119 -0.09 -0.1034" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.169 0.09 0.0932" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1027 -0.045 -0.1761" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.1526 0.09 -0.1557" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.119 -0.045 -0.1034" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="-0.169 0.045 0.0932" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1148 -0.0338 -0.2641" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="-0.1647 0.045 -0.1557" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="255" hold="200">
     <handshape hand="P" name="C"/>
     <handshape hand="L" name="S"/>
-    <place hand="P" location="neutral" offset="-0.119 0.0 -0.1034" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="-0.169 0.0 0.0932" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1091 0.0 -0.2641" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.1591 0.0 -0.1557" palm="right" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,22 +3,22 @@
   <keyframe time="350">
     <handshape hand="P" name="B-thumb"/>
     <handshape hand="L" name="B-thumb"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0" palm="up" fingers="-0.707106781187 -0.707106781187 0.0"/>
+    <place hand="P" location="neutral" offset="0.0131 0.0 -0.1285" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0368 0.0 -0.1285" palm="up" fingers="-0.707106781187 -0.707106781187 0.0"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.021 -0.09 0.0068" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0092 -0.09 -0.1218" palm="left" fingers="forward"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.021 0.0 0.0068" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0092 0.0 -0.1218" palm="left" fingers="forward"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.021 -0.09 0.0068" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0092 -0.09 -0.1218" palm="left" fingers="forward"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.021 0.0 0.0068" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0092 0.0 -0.1218" palm="left" fingers="forward"/>
   </keyframe>
   <keyframe time="302" hold="200">
-    <place hand="P" location="neutral" offset="0.021 -0.09 0.0068" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0092 -0.09 -0.1218" palm="left" fingers="forward"/>
   </keyframe>
 </keyframes>

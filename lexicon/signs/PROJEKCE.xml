@@ -6,6 +6,6 @@
   </keyframe>
   <keyframe time="302" hold="200">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="neutral" offset="0.0017 -0.09 -0.2508" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0013 -0.0675 -0.1881" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,7 +3,7 @@
   <keyframe time="350" hold="200">
     <handshape hand="P" name="B-thumb"/>
     <handshape hand="L" name="B-thumb"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0" palm="up" fingers="0.707106781187 -0.707106781187 0.0"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0" palm="up" fingers="-0.707106781187 -0.707106781187 0.0"/>
+    <place hand="P" location="neutral" offset="-0.1241 0.0 -0.1353" palm="up" fingers="0.707106781187 -0.707106781187 0.0"/>
+    <place hand="L" location="neutral" offset="-0.1741 0.0 -0.1353" palm="up" fingers="-0.707106781187 -0.707106781187 0.0"/>
   </keyframe>
 </keyframes>

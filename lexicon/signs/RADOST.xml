@@ -3,27 +3,27 @@
   <keyframe time="350">
     <handshape hand="P" name="B-thumb"/>
     <handshape hand="L" name="B-thumb"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0114 0.0 0.0341" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0385 0.0 0.0341" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.025 0.0 -0.0188" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0188" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0114 0.0 0.0153" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0385 0.0 0.0529" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0712" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 -0.0712" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0114 0.0 0.1053" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0385 0.0 -0.0371" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.025 0.0 -0.0188" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0188" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0114 0.0 0.0153" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0385 0.0 0.0529" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="302">
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0712" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 -0.0712" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0114 0.0 0.1053" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0385 0.0 -0.0371" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="302" hold="200">
-    <place hand="P" location="neutral" offset="0.025 0.0 -0.0188" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0188" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="0.0114 0.0 0.0153" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="-0.0385 0.0 0.0529" palm="back" fingers="right"/>
   </keyframe>
 </keyframes>

@@ -3,27 +3,27 @@
   <keyframe time="350">
     <handshape hand="P" name="U"/>
     <handshape hand="L" name="U"/>
-    <place hand="P" location="neutral" offset="-0.0959 0.0 0.3482" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="0.1366 0.0 0.2025" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1061 0.102 0.3391" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.1264 0.102 0.1934" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.1409 0.045 0.3482" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="0.0916 0.045 0.2025" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1511 0.147 0.3391" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.0814 0.147 0.1934" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.1859 0.0 0.3482" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="0.0466 0.0 0.2025" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1961 0.102 0.3391" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.0364 0.102 0.1934" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.1409 -0.045 0.3482" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="0.0916 -0.045 0.2025" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1511 0.057 0.3391" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.0814 0.057 0.1934" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.0959 0.0 0.3482" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="0.1366 0.0 0.2025" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1061 0.102 0.3391" palm="0.707106781187 0.0 -0.707106781187" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.1264 0.102 0.1934" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="302" hold="200">
-    <place hand="P" location="neutral" offset="-0.0959 0.0 0.2582" palm="up" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1366 0.0 0.1125" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.1061 0.102 0.2491" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1264 0.102 0.1034" palm="right" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,13 +3,13 @@
   <keyframe time="350">
     <handshape hand="P" name="bent-B"/>
     <handshape hand="L" name="bent-B"/>
-    <place hand="P" location="neutral" offset="0.0529 0.0 -0.0238" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.003 0.0 -0.0238" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.2518 0.0 -0.051" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.3018 0.0 -0.051" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="230" hold="200">
     <handshape hand="P" name="5"/>
     <handshape hand="L" name="5"/>
-    <place hand="P" location="neutral" offset="0.0202 0.0 -0.0568" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0357 0.0 0.0093" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.3229 0.0 -0.0938" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.3074 0.0 -0.0277" palm="up" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,27 +3,27 @@
   <keyframe time="350">
     <handshape hand="P" name="claw"/>
     <handshape hand="L" name="claw"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0665 0.0 -0.1641" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.1165 0.0 -0.1641" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="140">
-    <place hand="P" location="neutral" offset="-0.0247 0.0 0.0017" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0247 0.0 -0.0017" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1624" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0668 0.0 -0.1658" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="140">
-    <place hand="P" location="neutral" offset="-0.0247 0.0 0.0017" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0247 0.0 -0.0017" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1624" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0668 0.0 -0.1658" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="140">
-    <place hand="P" location="neutral" offset="-0.0247 0.0 0.0017" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0247 0.0 -0.0017" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1624" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0668 0.0 -0.1658" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="140">
-    <place hand="P" location="neutral" offset="-0.0247 0.0 0.0017" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0247 0.0 -0.0017" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1624" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0668 0.0 -0.1658" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="140" hold="200">
-    <place hand="P" location="neutral" offset="-0.0247 0.0 0.0017" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0247 0.0 -0.0017" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1162 0.0 -0.1624" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0668 0.0 -0.1658" palm="up" fingers="forward"/>
   </keyframe>
 </keyframes>

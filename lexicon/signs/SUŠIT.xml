@@ -3,13 +3,13 @@
   <keyframe time="490">
     <handshape hand="P" name="5"/>
     <handshape hand="L" name="5"/>
-    <place hand="P" location="neutral" offset="0.0157 0.0 0.022" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="-0.0343 0.0 0.022" palm="right" fingers="forward"/>
+    <place hand="P" location="stomach" offset="0.0 0.0 0.045" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.2247 0.0 -0.0777" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="322" hold="200">
     <handshape hand="P" name="S"/>
     <handshape hand="L" name="S"/>
-    <place hand="P" location="neutral" offset="-0.2094 0.0 0.0254" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1908 0.0 0.0186" palm="right" fingers="forward"/>
+    <place hand="P" location="stomach" offset="0.05 0.0 0.045" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1747 0.0 -0.0777" palm="right" fingers="forward"/>
   </keyframe>
 </keyframes>

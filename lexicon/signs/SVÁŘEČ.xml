@@ -3,16 +3,16 @@
   <keyframe time="245">
     <handshape hand="P" name="L"/>
     <handshape hand="L" name="1"/>
-    <place hand="P" location="neutral" offset="0.0092 0.0 0.1237" palm="left" fingers="forward"/>
-    <place hand="L" location="neutral" offset="-0.0092 0.0 -0.1237" palm="back" fingers="right"/>
+    <place hand="P" location="neutral" offset="-0.0383 0.0 0.0443" palm="left" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0566 0.0 -0.2031" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="98">
-    <place hand="P" location="neutral" offset="0.0092 0.0 0.1237" palm="left" fingers="0.0 -0.7808688094430303 -0.6246950475544243"/>
+    <place hand="P" location="neutral" offset="-0.0383 0.0 0.0443" palm="left" fingers="0.0 -0.7808688094430303 -0.6246950475544243"/>
   </keyframe>
   <keyframe time="98">
-    <place hand="P" location="neutral" offset="0.0092 0.0 0.1237" palm="left" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0383 0.0 0.0443" palm="left" fingers="forward"/>
   </keyframe>
   <keyframe time="98" hold="200">
-    <place hand="P" location="neutral" offset="0.0092 0.0 0.1237" palm="left" fingers="0.0 -0.7808688094430303 -0.6246950475544243"/>
+    <place hand="P" location="neutral" offset="-0.0383 0.0 0.0443" palm="left" fingers="0.0 -0.7808688094430303 -0.6246950475544243"/>
   </keyframe>
 </keyframes>

@@ -3,13 +3,13 @@
   <keyframe time="350">
     <handshape hand="P" name="1"/>
     <handshape hand="L" name="B-thumb"/>
-    <place hand="P" location="neutral" offset="0.0634 0.0 -0.0983" palm="back" fingers="left"/>
-    <place hand="L" location="neutral" offset="0.1061 0.0 -0.0441" palm="right" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.1346 0.0 -0.0811" palm="back" fingers="left"/>
+    <place hand="L" location="neutral" offset="0.1772 0.0 -0.0269" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="188">
-    <place hand="P" location="neutral" offset="0.074 0.0 -0.123" palm="back" fingers="left"/>
+    <place hand="P" location="neutral" offset="0.1452 0.0 -0.1058" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="189" hold="200">
-    <place hand="P" location="neutral" offset="0.0988 0.0 -0.1337" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="neutral" offset="0.17 0.0 -0.1165" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
   </keyframe>
 </keyframes>

@@ -3,23 +3,23 @@
   <keyframe time="350">
     <handshape hand="P" name="5"/>
     <handshape hand="L" name="5"/>
-    <place hand="P" location="neutral" offset="-0.062 0.0 -0.0034" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.062 0.0 0.0034" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0313 0.0 -0.2387" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0823 0.0 -0.3116" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="294">
-    <place hand="P" location="neutral" offset="-0.013 0.0 0.0666" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.111 0.0 0.0734" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0073 0.0 -0.2483" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1313 0.0 -0.2416" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="294">
-    <place hand="P" location="neutral" offset="-0.062 0.0 0.1366" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.062 0.0 0.1434" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0417 0.0 -0.1783" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0823 0.0 -0.1716" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="294">
-    <place hand="P" location="neutral" offset="0.0221 0.0 0.1514" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1461 0.0 0.1582" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0424 0.0 -0.1635" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1664 0.0 -0.1568" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="294" hold="200">
-    <place hand="P" location="neutral" offset="0.037 0.0 0.2356" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.161 0.0 0.2424" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="0.0573 0.0 -0.0793" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1813 0.0 -0.0726" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,17 +3,17 @@
   <keyframe time="350">
     <handshape hand="P" name="flat-O"/>
     <handshape hand="L" name="flat-O"/>
-    <place hand="P" location="neutral" offset="-0.2552 0.0 0.0068" palm="up" fingers="right"/>
-    <place hand="L" location="neutral" offset="0.2552 0.0 -0.0068" palm="up" fingers="left"/>
+    <place hand="P" location="neutral" offset="-0.2518 0.0 0.3018" palm="up" fingers="right"/>
+    <place hand="L" location="neutral" offset="0.2586 0.0 0.2883" palm="up" fingers="left"/>
   </keyframe>
   <keyframe time="230">
-    <place hand="P" location="neutral" offset="-0.2052 0.0 0.0068" palm="up" fingers="right"/>
-    <place hand="L" location="neutral" offset="0.2052 0.0 -0.0068" palm="up" fingers="left"/>
+    <place hand="P" location="neutral" offset="-0.2018 0.0 0.3018" palm="up" fingers="right"/>
+    <place hand="L" location="neutral" offset="0.2086 0.0 0.2883" palm="up" fingers="left"/>
   </keyframe>
   <keyframe time="140" hold="200">
     <handshape hand="P" name="S"/>
     <handshape hand="L" name="S"/>
-    <place hand="P" location="neutral" offset="-0.2052 0.0 0.0068" palm="up" fingers="right"/>
-    <place hand="L" location="neutral" offset="0.2052 0.0 -0.0068" palm="up" fingers="left"/>
+    <place hand="P" location="neutral" offset="-0.2018 0.0 0.3018" palm="up" fingers="right"/>
+    <place hand="L" location="neutral" offset="0.2086 0.0 0.2883" palm="up" fingers="left"/>
   </keyframe>
 </keyframes>

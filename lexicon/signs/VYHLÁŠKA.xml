@@ -3,15 +3,15 @@
   <keyframe time="350">
     <handshape hand="P" name="bent-B"/>
     <handshape hand="L" name="bent-B"/>
-    <place hand="P" location="neutral" offset="-0.0772 0.0 0.0085" palm="back" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.0806 0.0 0.0085" palm="back" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0756 0.102 0.2612" palm="back" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.0823 0.102 0.2612" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="239">
-    <place hand="P" location="neutral" offset="-0.0457 -0.045 0.0085" palm="back" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.1121 -0.045 0.0085" palm="back" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0441 0.057 0.2612" palm="back" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.1138 0.057 0.2612" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="239" hold="200">
-    <place hand="P" location="neutral" offset="-0.0772 -0.09 0.0085" palm="forward" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.0806 -0.09 0.0085" palm="forward" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0756 0.012 0.2612" palm="forward" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.0823 0.012 0.2612" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

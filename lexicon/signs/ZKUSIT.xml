@@ -3,15 +3,15 @@
   <keyframe time="350">
     <handshape hand="P" name="1"/>
     <handshape hand="L" name="1"/>
-    <place hand="P" location="neutral" offset="-0.0722 0.0 0.0" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="0.0722 0.0 0.0" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="neutral" offset="-0.0722 0.102 0.1832" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.0722 0.102 0.1832" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
   </keyframe>
   <keyframe time="239">
-    <place hand="P" location="neutral" offset="-0.1172 -0.0315 0.0" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="0.1172 0.0315 0.0" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="neutral" offset="-0.1172 0.0705 0.1832" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.1172 0.1335 0.1832" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
   </keyframe>
   <keyframe time="239" hold="200">
-    <place hand="P" location="neutral" offset="-0.1622 0.0 0.0" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
-    <place hand="L" location="neutral" offset="0.1622 0.0 0.0" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="neutral" offset="-0.1622 0.102 0.1832" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="neutral" offset="0.1622 0.102 0.1832" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
   </keyframe>
 </keyframes>

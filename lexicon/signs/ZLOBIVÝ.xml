@@ -3,23 +3,23 @@
   <keyframe time="350">
     <handshape hand="P" name="S"/>
     <handshape hand="L" name="S"/>
-    <place hand="P" location="neutral" offset="-0.0925 0.0 0.0" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.0925 0.0 0.0" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0925 0.0 0.0002" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.0925 0.0 0.0002" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="197">
-    <place hand="P" location="neutral" offset="-0.07 0.0 0.0225" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.115 0.0 0.0225" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.07 0.0 0.0227" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.115 0.0 0.0227" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="231">
-    <place hand="P" location="neutral" offset="-0.115 0.0 0.045" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.07 0.0 0.045" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.115 0.0 0.0452" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.07 0.0 0.0452" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="231">
-    <place hand="P" location="neutral" offset="-0.07 0.0 0.0675" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.115 0.0 0.0675" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.07 0.0 0.0677" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.115 0.0 0.0677" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="197" hold="200">
-    <place hand="P" location="neutral" offset="-0.0925 0.0 0.09" palm="left" fingers="up"/>
-    <place hand="L" location="neutral" offset="0.0925 0.0 0.09" palm="right" fingers="up"/>
+    <place hand="P" location="neutral" offset="-0.0925 0.0 0.0902" palm="left" fingers="up"/>
+    <place hand="L" location="neutral" offset="0.0925 0.0 0.0902" palm="right" fingers="up"/>
   </keyframe>
 </keyframes>

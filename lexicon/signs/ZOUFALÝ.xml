@@ -3,23 +3,23 @@
   <keyframe time="350">
     <handshape hand="P" name="5"/>
     <handshape hand="L" name="5"/>
-    <place hand="P" location="neutral" offset="-0.0434 0.0 0.0" palm="up" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0434 0.0 0.0" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0451 0.0 0.0206" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0417 0.0 0.0206" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="0.0016 0.0 -0.045" palm="up" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0884 0.0 -0.045" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0001 0.0 -0.0244" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0867 0.0 -0.0244" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.0434 0.0 -0.09" palm="up" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0434 0.0 -0.09" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0451 0.0 -0.0694" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0417 0.0 -0.0694" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="255">
-    <place hand="P" location="neutral" offset="-0.0884 0.0 -0.045" palm="up" fingers="forward"/>
-    <place hand="L" location="neutral" offset="-0.0016 0.0 -0.045" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0901 0.0 -0.0244" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="-0.0033 0.0 -0.0244" palm="up" fingers="forward"/>
   </keyframe>
   <keyframe time="255" hold="200">
-    <place hand="P" location="neutral" offset="-0.0434 0.0 0.0" palm="up" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0434 0.0 0.0" palm="up" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0451 0.0 0.0206" palm="up" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0417 0.0 0.0206" palm="up" fingers="forward"/>
   </keyframe>
 </keyframes>

@@ -3,11 +3,11 @@
   <keyframe time="350">
     <handshape hand="P" name="bent-B"/>
     <handshape hand="L" name="bent-B"/>
-    <place hand="P" location="neutral" offset="0.025 0.0 0.0" palm="back" fingers="down"/>
-    <place hand="L" location="neutral" offset="-0.025 0.0 0.0" palm="back" fingers="down"/>
+    <place hand="P" location="neutral" offset="0.0216 0.0 -0.0947" palm="back" fingers="down"/>
+    <place hand="L" location="neutral" offset="-0.0284 0.0 -0.0947" palm="back" fingers="down"/>
   </keyframe>
   <keyframe time="302" hold="200">
-    <place hand="P" location="neutral" offset="0.025 0.09 0.0" palm="back" fingers="down"/>
-    <place hand="L" location="neutral" offset="-0.025 0.09 0.0" palm="back" fingers="down"/>
+    <place hand="P" location="neutral" offset="0.0216 0.09 -0.0947" palm="back" fingers="down"/>
+    <place hand="L" location="neutral" offset="-0.0284 0.09 -0.0947" palm="back" fingers="down"/>
   </keyframe>
 </keyframes>

@@ -3,27 +3,27 @@
   <keyframe time="350">
     <handshape hand="P" name="Y"/>
     <handshape hand="L" name="Y"/>
-    <place hand="P" location="neutral" offset="-0.0484 0.0 0.0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.0484 0.0 0.0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.0586 0.0 -0.1692" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.0383 0.0 -0.1692" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="392">
-    <place hand="P" location="neutral" offset="-0.1884 0.0 0.0" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1884 0.0 0.0" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1986 0.0 -0.1692" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1783 0.0 -0.1692" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="197">
-    <place hand="P" location="neutral" offset="-0.1659 0.0 0.0225" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.2109 0.0 0.0225" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1761 0.0 -0.1467" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.2008 0.0 -0.1467" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="231">
-    <place hand="P" location="neutral" offset="-0.2109 0.0 0.045" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1659 0.0 0.045" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.2211 0.0 -0.1242" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1558 0.0 -0.1242" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="231">
-    <place hand="P" location="neutral" offset="-0.1659 0.0 0.0675" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.2109 0.0 0.0675" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1761 0.0 -0.1017" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.2008 0.0 -0.1017" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="197" hold="200">
-    <place hand="P" location="neutral" offset="-0.1884 0.0 0.09" palm="down" fingers="forward"/>
-    <place hand="L" location="neutral" offset="0.1884 0.0 0.09" palm="down" fingers="forward"/>
+    <place hand="P" location="neutral" offset="-0.1986 0.0 -0.0792" palm="down" fingers="forward"/>
+    <place hand="L" location="neutral" offset="0.1783 0.0 -0.0792" palm="down" fingers="forward"/>
   </keyframe>
 </keyframes>

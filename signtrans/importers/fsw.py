@@ -544,14 +544,16 @@ def _lemma_key(gloss: Gloss, analyzer: Callable[[str], Iterable]) -> tuple[str, 
 
 
 def avatar_reach(model_cfg=None):
-    """A ``reach(hand, site, offset, palm, fingers) -> bool`` test on the avatar (the bundled
-    one by default): whether its arm IK, from the rest pose, puts the palm centre at the site
-    plus the offset with that palm and finger direction (:func:`signtrans.motion.ik.
-    solve_arm`)."""
+    """A ``reach(hand, site, offset, palm, fingers, exact=True) -> bool`` test on the avatar
+    (the bundled one by default): whether its arm IK, from the rest pose, puts the palm
+    centre at the site plus the offset with that palm and finger direction
+    (:func:`signtrans.motion.ik.solve_arm`); ``exact=False`` only checks that the point is
+    within the arm's length (quick, for hands that touch nothing)."""
     import numpy as np
 
     from .. import paths
     from ..character.cal3d import load_model
+    from ..character.kinematics import joint_positions
     from ..character.sites import load_sites, site_position
     from ..motion.ik import palm_centre, solve_arm
 
@@ -559,12 +561,26 @@ def avatar_reach(model_cfg=None):
     sites = load_sites(model)
     skeleton = model.skeleton
     rest = np.tile([1.0, 0.0, 0.0, 0.0], (len(skeleton.names), 1))
+    joints = joint_positions(skeleton, rest)
+    arm = {}
+    for hand in ("P", "L"):
+        s, e, w = (skeleton.index(f"{hand}{b}") for b in ("Paze", "Predlokti", "Zapesti"))
+        length = (np.linalg.norm(joints[e] - joints[s]) + np.linalg.norm(joints[w] - joints[e])
+                  + np.linalg.norm(palm_centre(skeleton, hand)))
+        arm[hand] = (joints[s], 0.97 * length)
+    points = {(name, hand): site_position(site, hand, skeleton)
+              for name, site in sites.items() for hand in ("P", "L")}
     cache: dict = {}
 
-    def reach(hand, site, offset, palm, fingers) -> bool:
+    def reach(hand, site, offset, palm, fingers, exact: bool = True) -> bool:
+        if not exact:
+            # the quick test, for hands that touch nothing: within the arm's length
+            shoulder, length = arm[hand]
+            target = points[site, hand] + np.asarray(offset)
+            return bool(np.linalg.norm(target - shoulder) <= length)
         key = (hand, site, tuple(offset), tuple(palm), tuple(fingers))
         if key not in cache:
-            target = site_position(sites[site], hand, skeleton) + np.asarray(offset)
+            target = points[site, hand] + np.asarray(offset)
             sol = solve_arm(skeleton, rest, hand, target, palm=np.asarray(palm),
                             fingers=np.asarray(fingers), hand_point=palm_centre(skeleton, hand))
             cache[key] = bool(sol.reachable)

@@ -70,6 +70,8 @@ SITE_POINTS: dict[str, tuple[float, float, float]] = {
     "chest": (0.0, -0.128, 1.28), "stomach": (0.0, -0.108, 1.11),
     "shoulder": (-0.165, -0.07, 1.395), "neutral": (-0.06, -0.33, 1.22),
 }
+#: A face symbol at least this large (pixels) is a whole head drawn with its feature.
+HEAD_GLYPH = 30
 #: The head symbol's centre in avatar space: halfway between forehead and chin.
 HEAD_CENTRE = (0.0, -0.11, 1.5625)
 
@@ -216,6 +218,7 @@ def _sites_by_distance(u: float, v: float, hand: str) -> list[tuple[str, float]]
 #: the wrist toward the fingers, z out of the palm); the fingertip and palm points are the
 #: handshape's (``authoring_data.CONTACT_POINTS``) where it has its own.
 _BACK_OF_HAND = (0.0, 0.06, -0.015)
+_FIST_END = (0.0, 0.105, 0.01)
 _THUMB_EDGE = (0.045, 0.05, 0.0)
 _LITTLE_EDGE = (-0.045, 0.05, 0.0)
 #: The direction in which a hand moves onto each site (avatar space, right hand; the left
@@ -227,12 +230,18 @@ _APPROACH = {"cheek": (0.7, 0.7, 0.0), "ear": (1.0, 0.0, 0.0), "shoulder": (0.0,
 
 def _contact_offset(shape: str, fingers, palm, site: str, hand: str):
     """Avatar-space offset from a site to the palm centre that puts the part of the hand
-    that leads toward the site (fingertips, palm, back, thumb or little-finger edge) on it.
+    that touches (palm, back, fingertips, thumb or little-finger edge) on the site.
 
-    The part is the one farthest along the direction from which the hand comes to the site
-    (:data:`_APPROACH`; the front for the others), given the hand's orientation.
+    Which part depends on how the hand, as oriented, faces the direction in which it moves
+    onto the site (:data:`_APPROACH`; from the front for the sites not listed).
     """
-    from ..authoring_data import CONTACT_POINTS, FINGERTIP_CONTACT, PALM_CONTACT, PLACED_POINT
+    from ..authoring_data import (
+        CONTACT_POINTS,
+        FACE_SITES,
+        FINGERTIP_CONTACT,
+        PALM_CONTACT,
+        PLACED_POINT,
+    )
 
     y = _unit(fingers)
     z = tuple(p - y[i] * sum(a * b for a, b in zip(palm, y, strict=True))
@@ -250,16 +259,26 @@ def _contact_offset(shape: str, fingers, palm, site: str, hand: str):
     if hand == "L":
         approach = (-approach[0], approach[1], approach[2])
     closed = shape in CONTACT_POINTS and CONTACT_POINTS[shape][2] > 0.0
-    candidates = [CONTACT_POINTS.get(shape, FINGERTIP_CONTACT),
-                  CONTACT_POINTS[shape] if closed else PALM_CONTACT,
-                  _BACK_OF_HAND, _THUMB_EDGE, _LITTLE_EDGE]
-    best, lead = None, -math.inf
-    for point in candidates:
-        hx, hy, hz = (a - b for a, b in zip(point, PLACED_POINT, strict=True))
-        shift = _add(_add(_scale(x, hx), _scale(y, hy)), _scale(z, hz))
-        along = sum(a * b for a, b in zip(shift, approach, strict=True))
-        if along > lead + 1e-9:
-            best, lead = shift, along
+    # a closed hand's CONTACT_POINTS entry is the front of the fist; its far end is the
+    # curled fingers' knuckles
+    tip = _FIST_END if closed else CONTACT_POINTS.get(shape, FINGERTIP_CONTACT)
+
+    def dot(a, b):
+        return sum(p * q for p, q in zip(a, b, strict=True))
+
+    # The hand touches with the side of it that faces the site: the palm (or the front of a
+    # fist) or the back when the palm faces the site or away from it, else the fingertips
+    # when they point at it, else the leading edge of the hand.
+    if dot(z, approach) >= 0.5:
+        point = CONTACT_POINTS[shape] if closed else PALM_CONTACT
+    elif dot(z, approach) <= -0.5:
+        point = _BACK_OF_HAND
+    elif dot(y, approach) >= 0.3 or (not closed and site in FACE_SITES):
+        point = tip
+    else:
+        point = _THUMB_EDGE if dot(x, approach) > 0 else _LITTLE_EDGE
+    hx, hy, hz = (a - b for a, b in zip(point, PLACED_POINT, strict=True))
+    best = _add(_add(_scale(x, hx), _scale(y, hy)), _scale(z, hz))
     return _round(_scale(best, -1.0))
 
 
@@ -362,7 +381,10 @@ def map_sign(symbols: list[Symbol], reach=None) -> SignForm:
         notes.append("written with the left hand; signed with the dominant hand, mirrored")
     by_hand = {"P": right, "L": left} if left else {"P": right}
 
-    heads = [s for s in symbols if s.kind == "head"]
+    # The head: a head symbol, else a face symbol drawn as a whole head (the eyes, mouth,
+    # cheeks and ears symbols are head circles with the feature, 36 px across).
+    heads = [s for s in symbols if s.kind == "head"] or [
+        s for s in symbols if s.kind == "face" and min(s.width, s.height) >= HEAD_GLYPH]
     head = heads[0] if heads else None
     contacts = [s for s in symbols if s.kind == "contact"]
     arrows = [s for s in symbols if s.kind == "arrow"]
@@ -514,6 +536,9 @@ def map_sign(symbols: list[Symbol], reach=None) -> SignForm:
             contact.key = 0
         tracks.append(track)
 
+    if reach is not None:
+        for t in tracks:
+            _within_reach(t, reach)
     if len(tracks) == 2:
         relation = _relation(tracks, by_hand, arrows)
         if any(c.site is None for c in read_contacts):
@@ -550,6 +575,19 @@ def _relation(tracks, by_hand, arrows) -> str:
     if p.base == q.base and p.fill == q.fill and p.rotation == q.rotation % 8:
         return "parallel"
     return "independent"
+
+
+def _within_reach(track: HandTrack, reach) -> None:
+    """A pose that touches nothing but lies beyond the arm's reach (as the layout put it)
+    is drawn toward its site, in quarter steps, until the arm reaches it."""
+    for i, (ms, shape, f, p, loc, offset) in enumerate(track.poses):
+        if loc != "neutral" or reach(track.hand, loc, offset, p, f, exact=False):
+            continue
+        for k in (0.75, 0.5, 0.25, 0.0):
+            nearer = _round(_scale(offset, k))
+            if reach(track.hand, loc, nearer, p, f, exact=False):
+                track.poses[i] = (ms, shape, f, p, loc, nearer)
+                break
 
 
 def _keep_apart(tracks) -> None:
