@@ -41,6 +41,10 @@ __all__ = [
     "resolve_handshapes",
     "sheet_entries",
     "SHEET_GROUPS",
+    "imported_entries",
+    "signwriting_tile",
+    "signwriting_sheet",
+    "key_poses",
     "sentence_sheet",
 ]
 
@@ -592,3 +596,97 @@ def sentence_sheet(
         raise OptionError(f"{text!r}: nothing is signed")
     _write_image(_tile_grid(tiles, columns), out_path)
     return len(tiles)
+
+
+# ---------------------------------------------------------------- SignWriting beside the avatar
+
+
+def imported_entries(lexicon: Lexicon, glosses=None) -> list[tuple[str, str]]:
+    """``(gloss, fsw)`` of every entry imported from SignWriting (its file keeps ``fsw=``),
+    by gloss, or of ``glosses`` in that order.
+
+    Raises:
+        OptionError: a gloss given is not an imported entry.
+    """
+    out = []
+    names = list(glosses) if glosses else sorted(
+        g for g, e in lexicon.entries.items() if e.kind in ("sign", "number"))
+    for gloss in names:
+        entry = lexicon.entries.get(gloss)
+        fsw = None
+        if entry is not None and entry.path is not None and entry.kind in ("sign", "number"):
+            fsw = lexicon._read(entry.path, gloss).metadata.get("fsw")
+        if fsw:
+            out.append((gloss, fsw))
+        elif glosses:
+            raise OptionError(f"{gloss}: not an entry imported from SignWriting (no fsw=)")
+    return out
+
+
+def signwriting_tile(fsw: str, size: tuple[int, int]) -> np.ndarray:
+    """``(h, w, 3) uint8``: the sign drawn by the ``signwriting`` package's visualizer (its
+    Sutton SignWriting fonts ship in the wheel), scaled to fit ``size`` on white."""
+    try:
+        from PIL import Image
+        from signwriting.visualizer.visualize import signwriting_to_image
+    except ImportError as e:
+        raise OptionError(f"the SignWriting picture needs the 'signwriting' package: pip "
+                          f"install signwriting ({e})") from None
+    w, h = size
+    sign = signwriting_to_image(fsw.split())
+    scale = min((w - 8) / max(1, sign.width), (h - 8) / max(1, sign.height), 3.0)
+    sign = sign.resize((max(1, int(sign.width * scale)), max(1, int(sign.height * scale))),
+                       Image.LANCZOS)
+    ground = Image.new("RGB", (w, h), (255, 255, 255))
+    ground.paste(sign, ((w - sign.width) // 2, (h - sign.height) // 2), sign)
+    return np.asarray(ground, dtype=np.uint8)
+
+
+def key_poses(clip: Clip, skeleton, sites) -> list[np.ndarray]:
+    """``(n_bones, 4)`` pose at each keyframe of the resolved ``clip``, played from rest."""
+    timeline = _timeline_of(clip, skeleton, sites)
+    poses = {ref.keyframe: np.asarray(timeline.key_poses[ref.key])
+             for ref in timeline.keys if ref.role == "keyframe"}
+    return [poses[i] for i in sorted(poses)]
+
+
+def signwriting_sheet(
+    lexicon: Lexicon,
+    out_path: str | os.PathLike[str],
+    *,
+    glosses=None,
+    model_cfg=None,
+    tile: tuple[int, int] = (160, 160),
+    frames: int = 4,
+    progress=None,
+) -> int:
+    """One row per entry imported from SignWriting: the SignWriting picture, then the avatar
+    at up to ``frames`` of its keyframes (the first, the last and evenly between), each
+    labelled, so anyone can compare the two. Returns the number of rows."""
+    entries = imported_entries(lexicon, glosses)
+    if not entries:
+        raise OptionError("the lexicon has no entries imported from SignWriting")
+    w, h = tile
+    label_h = max(12, h // 8)
+    scene = _Scene(model_cfg, (w, h), "front", "signing", samples=0)
+    rows = []
+    try:
+        for n, (gloss, fsw) in enumerate(entries):
+            clip = lexicon.clip(gloss)
+            poses = key_poses(clip, scene.model.skeleton, scene.sites)
+            count = min(frames, len(poses))
+            picks = sorted({round(i * (len(poses) - 1) / max(1, count - 1))
+                            for i in range(count)})
+            row = [_label(signwriting_tile(fsw, tile), gloss, label_h)]
+            for i in picks:
+                row.append(_label(scene.render(poses[i])[..., :3], f"{gloss} {i + 1}/"
+                                  f"{len(poses)}", label_h))
+            while len(row) < frames + 1:
+                row.append(np.full_like(row[0], 40))
+            rows.append(np.concatenate(row, axis=1))
+            if progress:
+                progress(n + 1, len(entries))
+    finally:
+        scene.close()
+    _write_image(np.concatenate(rows, axis=0), out_path)
+    return len(rows)

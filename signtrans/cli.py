@@ -177,8 +177,11 @@ def _lexicon_parser() -> argparse.ArgumentParser:
     sh.add_argument("-o", "--output", required=True, metavar="PNG")
     sh.add_argument("--lexicon", metavar="DIR")
     sh.add_argument("--model", metavar="CFG")
-    sh.add_argument("--only", choices=("handshapes", "letters", "numbers", "signs"),
-                    help="only one group of entries")
+    sh.add_argument("--only", choices=("handshapes", "letters", "numbers", "signs", "imported"),
+                    help="only one group of entries; 'imported': each sign imported from "
+                         "SignWriting as its SignWriting picture beside the avatar's frames")
+    sh.add_argument("--gloss", action="append", metavar="GLOSS",
+                    help="with --only imported: only these entries, in this order (repeat)")
     return p
 
 
@@ -457,6 +460,13 @@ def _cmd_lexicon(argv: list[str]) -> int:
 
         check_target(args.output, RenderSettings(), still=True)
         lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
+        if args.only == "imported":
+            from .authoring import signwriting_sheet
+
+            signwriting_sheet(lex, args.output, glosses=args.gloss, model_cfg=args.model)
+            return EXIT_OK
+        if args.gloss:
+            raise UsageError("--gloss goes with --only imported")
         contact_sheet(lex, args.output, model_cfg=args.model, only=args.only)
         return EXIT_OK
     raise UsageError(f"unknown lexicon action {args.action!r}")

@@ -256,10 +256,11 @@ def test_contact_sheet_has_one_labelled_tile_per_entry(tmp_path):
     lex = Lexicon.load(LEXICON)
     out = tmp_path / "numbers.png"
     n = contact_sheet(lex, out, only="numbers", tile=(48, 48), columns=4)
-    assert n == len(lex.numbers) == 11
+    # 0–10 and the imported 16 and 700
+    assert n == len(lex.numbers) == 13
     img = oiio.ImageBuf(str(out)).get_pixels(oiio.UINT8)
     label = max(12, 48 // 8)
-    assert img.shape == (3 * (48 + label), 4 * 48, 3)
+    assert img.shape == (4 * (48 + label), 4 * 48, 3)
     with pytest.raises(OptionError, match="unknown sheet group"):
         contact_sheet(lex, out, only="glosses")
 

@@ -184,3 +184,39 @@ def test_an_imported_ordinal_is_signed_for_an_ordinal_number(bundled):
     ordinal, cardinal = (i for i in items if i.surface.startswith("10"))
     assert (ordinal.gloss, ordinal.kind) == ("10.", "sign")
     assert cardinal.kind == "number" and cardinal.gloss == "10"
+
+
+def test_signwriting_tile_draws_the_sign_on_white():
+    from signtrans.authoring import signwriting_tile
+
+    tile = signwriting_tile("M534x521S2ff00482x483S15b10509x494S15b18481x493", (64, 48))
+    assert tile.shape == (48, 64, 3) and tile.dtype == np.uint8
+    dark = (tile.sum(axis=2) < 200).mean()
+    assert 0.02 < dark < 0.5  # the strokes of the head and the hands, on white
+    assert tile[0, 0].tolist() == [255, 255, 255]
+
+
+@pytest.mark.gl
+def test_sheet_shows_the_signwriting_beside_the_avatar(tmp_path, bundled):
+    from test_authoring import _gl_or_skip
+
+    _gl_or_skip()
+    import OpenImageIO as oiio
+
+    from signtrans.authoring import imported_entries, signwriting_sheet
+    from signtrans.errors import OptionError
+
+    out = tmp_path / "sw.png"
+    assert signwriting_sheet(bundled, out, glosses=["SESTRA", "JET"], tile=(48, 48),
+                             frames=3) == 2
+    img = oiio.ImageBuf(str(out)).get_pixels(oiio.UINT8)
+    label = 12
+    assert img.shape == (2 * (48 + label), 4 * 48, 3)
+    picture, frame = img[:48, :48].astype(int), img[:48, 48:96].astype(int)
+    assert (picture.sum(axis=2) > 700).mean() > 0.5  # white ground of the SignWriting
+    assert (frame.sum(axis=2) > 700).mean() < 0.1  # the avatar's grey background
+    assert len(imported_entries(bundled)) == 284
+    with pytest.raises(OptionError, match="HLAVA: not an entry imported"):
+        signwriting_sheet(bundled, out, glosses=["HLAVA"])
+    r = _run("lexicon", "sheet", "--gloss", "SESTRA", "-o", str(out))
+    assert r.returncode == 2 and "--gloss goes with --only imported" in r.stderr
