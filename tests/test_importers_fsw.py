@@ -329,3 +329,16 @@ def test_every_dgs_sign_of_the_signwriting_package_imports_or_says_why(tmp_path)
     assert imported / total >= 0.99
     check = _run("lexicon", "check", "-q", str(tmp_path / "dgs"))
     assert check.returncode == 0, check.stdout[:2000]
+
+
+def test_a_hostile_source_is_one_line_and_the_others_are_imported(tmp_path):
+    evil = tmp_path / "evil.spml"
+    evil.write_text('<?xml version="1.0"?>\n<!DOCTYPE spml [<!ENTITY a "aaaa">]>\n'
+                    "<spml><entry><term>&a;</term></entry></spml>\n", encoding="utf-8")
+    r = _run("lexicon", "import-fsw", str(evil), str(SAMPLE), "-o", str(tmp_path / "lex"))
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    errors = [line for line in r.stderr.splitlines() if line.startswith("Error: ")]
+    assert len(errors) == 2  # the hostile file, and _OTAZKA_ of the sample
+    assert re.match(rf"Error: {re.escape(str(evil))}:2: document type / entity declarations "
+                    r"are not allowed", errors[0])
+    assert "imported 9 of 10 signs as 8 entries" in r.stderr
