@@ -54,6 +54,7 @@ GENERATED_NOTE = (
     "lexicon/tools/signs.txt); edit those, not this file"
 )
 REF = "reference/czech-signing.md"
+_ISWA = "ISWA 2010 hand symbol (docs/signwriting.md), finger states read from its name"
 PROVISIONAL_SOURCE = "provisional: iconic placeholder by the signtrans authors, no ČZJ source"
 
 # --------------------------------------------------------------------------- handshapes
@@ -204,6 +205,22 @@ HANDSHAPES: dict[str, HandshapeSpec] = {
                  confidence="L"),
     "claw": _H("HHHH", "c", "spread fingers hooked like a claw", spread=(12, 4, 10, 18),
                confidence="L"),
+    # Shapes that ISWA 2010 hand symbols name and the alphabet does not use (the FSW
+    # importer's table, docs/signwriting.md): finger states as the ISWA names say them.
+    "B-thumb": _H("EEEE", "out", "flat hand, fingers together, thumb out to the side "
+                  "(ISWA Flat, Thumb Side)", source=_ISWA, confidence="M"),
+    "1-hinge": _H("BCCC", "front", "index bent at the knuckle, straight, the others curled "
+                  "(ISWA Index Hinge)", source=_ISWA, confidence="M",
+                  joins=(("Palec", "Prostrednicek"),)),
+    "1-curved": _H("cCCC", "front", "index curved like a cup, the others curled "
+                   "(ISWA Index Cup)", source=_ISWA, confidence="M",
+                   joins=(("Palec", "Prostrednicek"),)),
+    "V-hook": _H("HHCC", "hold", "index and middle spread and hooked (ISWA Index Middle "
+                 "Bent)", spread=(12, -12, 0, 0), source=_ISWA, confidence="M",
+                 joins=(("Palec", "Prstenicek"), ("Palec", "Malicek"))),
+    "U-hinge": _H("BBCC", "hold", "index and middle together, bent at the knuckles (ISWA "
+                  "Index Middle Hinge)", source=_ISWA, confidence="M",
+                  joins=(("Palec", "Prstenicek"), ("Palec", "Malicek"))),
 }
 
 # ----------------------------------------------------------------------------- alphabet
@@ -406,8 +423,10 @@ CONTACT_SITES = ("forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear", "n
 #: the wrist toward the fingers, z out of the palm), by handshape; the others touch with the
 #: palm on the body and with the fingertips on the face.
 CONTACT_POINTS: dict[str, tuple[float, float, float]] = {
-    **dict.fromkeys(("1", "L", "X", "X-hook", "D", "Q", "G"), (0.027, 0.165, 0.0)),
-    **dict.fromkeys(("V", "U", "H", "K", "R", "N", "CH", "3", "P"), (0.018, 0.17, 0.0)),
+    **dict.fromkeys(("1", "L", "X", "X-hook", "D", "Q", "G", "1-hinge", "1-curved"),
+                    (0.027, 0.165, 0.0)),
+    **dict.fromkeys(("V", "U", "H", "K", "R", "N", "CH", "3", "P", "V-hook", "U-hinge"),
+                    (0.018, 0.17, 0.0)),
     **dict.fromkeys(("A", "S", "thumb", "E", "O", "flat-O", "C", "claw"), (0.0, 0.085, 0.035)),
 }
 PALM_CONTACT = (0.0, 0.06, 0.012)
@@ -677,17 +696,29 @@ def _sign_file(row: SignRow) -> str:
     return _document(meta, keys)
 
 
-def _index(rows: list[SignRow]) -> str:
+def _index(rows: list[SignRow], imported: list[str] | None = None,
+           claimed: set[str] | None = None) -> str:
+    """index.txt: the table's entries, then the import block as it is (``imported``, its
+    lines with markers). Entries whose gloss or lemma the block claims are left out: a
+    sourced sign replaces the provisional one (docs/signwriting.md)."""
+    claimed = claimed or set()
     out = [f"# {GENERATED_NOTE}",
-           "# Every sign below is a provisional placeholder (see NOTES.md); letters and",
+           "# The signs, compounds and numbers down to the import block are provisional",
+           "# placeholders (see NOTES.md); the block's entries are sourced. Letters and",
            "# handshapes need no index line.", "", "# signs"]
     for row in rows:
+        if row.gloss in claimed or claimed.intersection(row.lemmas):
+            continue
         out.append(f"sign {row.gloss}: {', '.join(row.lemmas)}")
     out += ["", "# compounds (parts resolve by reference)"]
     for gloss, (parts, lemmas) in COMPOUNDS.items():
+        if gloss in claimed or claimed.intersection(lemmas):
+            continue
         out.append(f"compound {gloss} = {' '.join(parts)}: {', '.join(lemmas)}")
     out += ["", "# numbers (a guess, reference §2)"]
     for number, (_, _, words) in NUMBERS.items():
+        if number in claimed or claimed.intersection(words):
+            continue
         out.append(f"number {number}: {', '.join(words)}")
     out += ["", "# function words the simplified mode leaves out (reference §5)"]
     seen: list[str] = []
@@ -696,6 +727,8 @@ def _index(rows: list[SignRow]) -> str:
             seen.append(w)
     for i in range(0, len(seen), 12):
         out.append("drop: " + ", ".join(seen[i:i + 12]))
+    if imported:
+        out += [""] + imported
     return "\n".join(out) + "\n"
 
 
@@ -720,6 +753,26 @@ def _check_rows(rows: list[SignRow], path) -> None:
             lemmas[lemma] = row.gloss
 
 
+def _import_block(index: Path) -> tuple[list[str], set[str]]:
+    """The import block of an existing index.txt (its lines, markers included) and the glosses
+    and lemmas its entries claim (``signtrans lexicon import-fsw`` writes it)."""
+    from .importers.block import END, parse_block, split_index
+
+    if not index.is_file():
+        return [], set()
+    before, block, after = split_index(index.read_text(encoding="utf-8"))
+    if not block and not any(line.startswith("# begin import-fsw") for line in before):
+        return [], set()
+    start = len(before)
+    lines = index.read_text(encoding="utf-8").splitlines()
+    marker = lines[start]
+    claimed: set[str] = set()
+    for entry in parse_block(block):
+        claimed.add(entry.gloss)
+        claimed.update(entry.lemmas)
+    return [marker, *block, END], claimed
+
+
 def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
     """Write every generated file under ``lexicon_dir``; returns counts per folder.
 
@@ -730,6 +783,7 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
     table = root / "tools" / "signs.txt"
     rows = read_sign_table(table)
     _check_rows(rows, table)
+    imported, claimed = _import_block(root / "index.txt")
     files: dict[str, str] = {}
     for name, spec in HANDSHAPES.items():
         files[f"handshapes/{name}.xml"] = _handshape_file(name, spec)
@@ -758,11 +812,15 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
         files[f"letters/{letter}.xml"] = _letter_file(
             letter, spec, f"{REF} §1.0 (Martinik 2025: base letter + mark movement)", conf,
             note, extra=MARKS[mark])
-    for number, (right, left, _) in NUMBERS.items():
+    for number, (right, left, words) in NUMBERS.items():
+        if number in claimed or claimed.intersection(words):
+            continue  # an imported number replaces it
         files[f"numbers/{number}.xml"] = _number_file(number, right, left)
     keep: set[str] = set()
     for row in rows:
         rel = f"signs/{row.gloss}.xml"
+        if row.gloss in claimed or claimed.intersection(row.lemmas):
+            continue  # an imported, sourced sign replaces this placeholder
         if row.movement == HAND_WRITTEN:
             if not (root / rel).exists():
                 raise LexiconError(f"movement {HAND_WRITTEN!r} needs the hand-written {rel}",
@@ -770,7 +828,7 @@ def generate(lexicon_dir: str | os.PathLike[str]) -> dict[str, int]:
             keep.add(rel)
             continue
         files[rel] = _sign_file(row)
-    files["index.txt"] = _index(rows)
+    files["index.txt"] = _index(rows, imported, claimed)
 
     counts: dict[str, int] = {}
     for rel, text in files.items():

@@ -60,6 +60,7 @@ other commands:
   signtrans lexicon coverage FILE     what share of a text is signed / fingerspelled
   signtrans lexicon list [--json]     the vocabulary: gloss, lemmas, source, confidence
   signtrans lexicon sheet -o S.png    contact sheet of every handshape, letter and sign
+  signtrans lexicon import-fsw SRC -o DIR  SignWriting (SPML, TSV, …) into a lexicon
   signtrans pose ...                  pose the avatar, print keyframe XML, render a still
   signtrans preview FILE.xml -o C.gif play one sign file on its own
 
@@ -179,12 +180,35 @@ def _lexicon_parser() -> argparse.ArgumentParser:
     ls.add_argument("--kind", action="append", choices=("sign", "compound", "number", "letter"),
                     help="only entries of this kind (repeatable; default: all)")
     ls.add_argument("--json", action="store_true", help="print a JSON list instead of a table")
+    im = sub.add_parser(
+        "import-fsw", help="import SignWriting signs (SPML, TSV/CSV/JSON Lines of FSW or SWU)",
+        description="Import SignWriting signs into a lexicon folder: keyframe files, the "
+                    "handshapes they use and index lines (docs/signwriting.md). A problem "
+                    "with one sign is one line naming it; the others are still imported. "
+                    "Exit 1 if any failed.")
+    im.add_argument("sources", nargs="+", metavar="SOURCE",
+                    help=".spml/.xml (SignPuddle export), .tsv, .csv, .jsonl or .json")
+    im.add_argument("-o", "--output", required=True, metavar="LEXDIR",
+                    help="lexicon folder to write (created if missing; an existing one is "
+                         "merged into)")
+    im.add_argument("--source", metavar="TEXT", dest="source_label",
+                    help="where the signs come from, for each file's source= (default: the "
+                         "SPML puddle, else the file name)")
+    im.add_argument("--license", metavar="TEXT",
+                    help="licence of the signs, for each file's license= (default: CC BY-SA "
+                         "3.0 for SPML, else none)")
+    im.add_argument("--format", choices=("spml", "tsv", "csv", "jsonl", "json"),
+                    help="source format (default: by the file's suffix)")
+    im.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
     sh = sub.add_parser("sheet", help="contact sheet of every handshape, letter and sign")
     sh.add_argument("-o", "--output", required=True, metavar="PNG")
     sh.add_argument("--lexicon", metavar="DIR")
     sh.add_argument("--model", metavar="CFG")
-    sh.add_argument("--only", choices=("handshapes", "letters", "numbers", "signs"),
-                    help="only one group of entries")
+    sh.add_argument("--only", choices=("handshapes", "letters", "numbers", "signs", "imported"),
+                    help="only one group of entries; 'imported': each sign imported from "
+                         "SignWriting as its SignWriting picture beside the avatar's frames")
+    sh.add_argument("--gloss", action="append", metavar="GLOSS",
+                    help="with --only imported: only these entries, in this order (repeat)")
     return p
 
 
@@ -317,7 +341,7 @@ def _cmd_translate(argv: list[str]) -> int:
         if not items:  # a plan of skipped items is still worth printing; an empty one is not
             require_signable(items)
         if args.json:
-            doc = {"text": text, "mode": args.mode, "plan": [i.to_json() for i in items]}
+            doc = {"text": text, "mode": args.mode, "plan": [_item_json(pipe, i) for i in items]}
             if any(i.kind not in ("dropped", "skipped", "pause") for i in items):
                 try:
                     tl = pipe.timeline(items)
@@ -373,6 +397,15 @@ def _warn_if_not_czech(text: str) -> None:
         print(f"Warning: the text does not look like Czech ({share.known} of {share.sampled} "
               "common words known to the Czech dictionary); signtrans translates Czech, so "
               "words it has no sign for are fingerspelled letter by letter", file=sys.stderr)
+def _item_json(pipe, item) -> dict:
+    """A plan item's JSON, with ``"form"``: whether a sign's form is ``sourced`` (a real
+    sign, from a dictionary) or ``provisional`` (a placeholder), design §3.1."""
+    doc = item.to_json()
+    if item.kind in ("sign", "compound", "number"):
+        forms = {pipe.lexicon.provenance(c) for c in (
+            (item.gloss,) if item.gloss in pipe.lexicon.entries else item.clips)}
+        doc["form"] = "sourced" if forms == {"sourced"} else "provisional"
+    return doc
 
 
 def _print_gloss(pipe, text: str) -> int:
@@ -521,12 +554,33 @@ def _cmd_lexicon(argv: list[str]) -> int:
         else:
             _print_vocabulary(entries)
         return EXIT_OK
+    if args.action == "import-fsw":
+        from .importers.fsw import import_fsw
+
+        report = import_fsw(args.sources, args.output, source_label=args.source_label,
+                            license=args.license, fmt=args.format)
+        for p in report.problems:
+            print(f"Error: {p}", file=sys.stderr)
+        if not args.quiet:
+            replaced = (f"; replaced {len(report.replaced)} provisional: "
+                        f"{', '.join(report.replaced)}" if report.replaced else "")
+            print(f"{args.output}: imported {report.imported} of {report.signs} signs as "
+                  f"{len(report.entries)} entries, {len(report.problems)} problem(s)"
+                  f"{replaced}", file=sys.stderr)
+        return EXIT_FAILED if report.problems else EXIT_OK
     if args.action == "sheet":
         from .authoring import contact_sheet
         from .pipeline import RenderSettings, check_target
 
         check_target(args.output, RenderSettings(), still=True)
         lex = Lexicon.load(args.lexicon or paths.default_lexicon_dir())
+        if args.only == "imported":
+            from .authoring import signwriting_sheet
+
+            signwriting_sheet(lex, args.output, glosses=args.gloss, model_cfg=args.model)
+            return EXIT_OK
+        if args.gloss:
+            raise UsageError("--gloss goes with --only imported")
         contact_sheet(lex, args.output, model_cfg=args.model, only=args.only)
         return EXIT_OK
     raise UsageError(f"unknown lexicon action {args.action!r}")
