@@ -777,12 +777,13 @@ def signwriting_tile(fsw: str, size: tuple[int, int]) -> np.ndarray:
     Sutton SignWriting fonts ship in the wheel), scaled to fit ``size`` on white."""
     try:
         from PIL import Image
-        from signwriting.visualizer.visualize import signwriting_to_image
     except ImportError as e:
         raise OptionError(f"the SignWriting picture needs the 'signwriting' package: pip "
                           f"install signwriting ({e})") from None
+    from .importers.fsw import signwriting_visualizer
+
     w, h = size
-    sign = signwriting_to_image(fsw.split())
+    sign = signwriting_visualizer().signwriting_to_image(fsw.split())
     scale = min((w - 8) / max(1, sign.width), (h - 8) / max(1, sign.height), 3.0)
     sign = sign.resize((max(1, int(sign.width * scale)), max(1, int(sign.height * scale))),
                        Image.LANCZOS)

@@ -342,3 +342,21 @@ def test_a_hostile_source_is_one_line_and_the_others_are_imported(tmp_path):
     assert re.match(rf"Error: {re.escape(str(evil))}:2: document type / entity declarations "
                     r"are not allowed", errors[0])
     assert "imported 9 of 10 signs as 8 entries" in r.stderr
+
+
+def test_symbol_sizes_are_right_after_openimageio_has_drawn_text():
+    """OpenImageIO's text (the sheets' labels) used to leave Pillow's HarfBuzz layout giving
+    a 36 px head symbol a width of about 970,000 px, so a sign read after a sheet lost its
+    head (and its contacts). A fresh process, as the order matters."""
+    code = (
+        "import OpenImageIO as oiio\n"
+        "buf = oiio.ImageBuf(oiio.ImageSpec(64, 32, 3, 'uint8'))\n"
+        "assert oiio.ImageBufAlgo.render_text(buf, 2, 20, 'AB', 12)\n"
+        "from signtrans.importers.fsw import parse_sign\n"
+        f"head = [s for s in parse_sign({SESTRA!r}) if s.key == 'S2ff00'][0]\n"
+        "print(head.width, head.height)\n"
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.split() == ["36", "36"]

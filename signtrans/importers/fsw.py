@@ -374,16 +374,44 @@ def _read_table(text: str, path: Path, fmt: str):
 # --------------------------------------------------------------------------- FSW parsing
 
 
+def signwriting_visualizer():
+    """The ``signwriting`` package's visualizer module, its fonts set to Pillow's basic
+    layout.
+
+    Pillow lays text out with HarfBuzz (raqm) where it can, and in a process where
+    OpenImageIO has drawn text (the sheets' labels) that layout returns garbage widths
+    (970,819 px for a 36 px head symbol): OpenImageIO brings its own HarfBuzz and FreeType.
+    A SignWriting symbol is one glyph that needs no shaping, so the basic layout draws and
+    measures it the same, in any process.
+    """
+    try:
+        from PIL import ImageFont
+        from signwriting.visualizer import visualize
+    except ImportError as e:
+        raise SigntransError(f"{INSTALL_HINT} ({e})") from None
+    if not getattr(visualize, "_signtrans_basic_layout", False):
+        from functools import cache
+
+        @cache
+        def get_font(font_name: str):
+            path = Path(visualize.__file__).parent / f"{font_name}.ttf"
+            return ImageFont.truetype(str(path), 30, layout_engine=ImageFont.Layout.BASIC)
+
+        visualize.get_font = get_font  # the module's functions look it up when called
+        visualize.get_symbol_size.cache_clear()
+        visualize._signtrans_basic_layout = True
+    return visualize
+
+
 def _signwriting():
     try:
         from signwriting.formats.fsw_to_sign import fsw_to_sign
         from signwriting.formats.sign_to_fsw import sign_to_fsw
         from signwriting.formats.swu import is_swu
         from signwriting.formats.swu_to_fsw import swu2fsw
-        from signwriting.visualizer.visualize import get_symbol_size
     except ImportError as e:
         raise SigntransError(f"{INSTALL_HINT} ({e})") from None
-    return fsw_to_sign, sign_to_fsw, is_swu, swu2fsw, get_symbol_size
+    return fsw_to_sign, sign_to_fsw, is_swu, swu2fsw, signwriting_visualizer().get_symbol_size
 
 
 _PREFIX_RE = re.compile(r"^A(?:S[123][0-9a-f]{2}[0-5][0-9a-f])+")
