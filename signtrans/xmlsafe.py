@@ -1,4 +1,5 @@
-"""Hardened XML parsing shared by every reader (Cal3D files, keyframes, the lexicon index).
+"""Hardened reading and XML parsing shared by every reader (Cal3D files, keyframes, the lexicon
+index, the model's cfg and sites).
 
 Parsing never resolves entities, never loads a DTD and never touches the network. A document
 with a DOCTYPE or an entity declaration is refused outright (no XXE, no billion laughs), and
@@ -9,6 +10,7 @@ from __future__ import annotations
 
 import os
 import re
+import stat
 from typing import TYPE_CHECKING
 
 from .errors import InputFileError, XMLSecurityError
@@ -20,35 +22,111 @@ if TYPE_CHECKING:  # lxml is imported lazily: importing signtrans stays fast
 #: (a few MB); 64 MB leaves room for denser user models and still bounds memory.
 MAX_XML_BYTES = 64 * 1024 * 1024
 
+_O_NONBLOCK = getattr(os, "O_NONBLOCK", 0)  # absent on Windows, where FIFOs do not exist
+_O_CLOEXEC = getattr(os, "O_CLOEXEC", 0)
+
+# Numbers in data files are ASCII decimals, as C's strtod and atoi read them: Python's float()
+# and int() also take other scripts' digits ("٣٠٠" is 300) and underscores ("1_000").
+_FLOAT_RE = re.compile(
+    r"[+-]?(?:(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:e[+-]?[0-9]+)?|inf|infinity|nan)",
+    re.IGNORECASE | re.ASCII,
+)
+_INT_RE = re.compile(r"[+-]?[0-9]+", re.ASCII)
+_SPACE = " \t\r\n"
+
 _DTD_RE = re.compile(rb"<!\s*(DOCTYPE|ENTITY|ELEMENT|ATTLIST|NOTATION)", re.IGNORECASE)
 _XML_DECL_RE = re.compile(rb"^\s*(\xef\xbb\xbf)?\s*<\?xml[^>]*\?>")
 
 
-def read_bytes(path: str | os.PathLike[str], max_bytes: int = MAX_XML_BYTES) -> bytes:
-    """Read a whole file, refusing one larger than ``max_bytes`` before reading it."""
+def _kind_of(mode: int) -> str:
+    """What a file that is not a regular file is, for a message."""
+    for test, name in ((stat.S_ISFIFO, "a FIFO (named pipe)"),
+                       (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                       (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return name
+    return "a special file"
+
+
+def read_bytes(
+    path: str | os.PathLike[str],
+    max_bytes: int = MAX_XML_BYTES,
+    *,
+    error: type[InputFileError] = InputFileError,
+    too_large: type[InputFileError] = XMLSecurityError,
+) -> bytes:
+    """Read a whole regular file, refusing one larger than ``max_bytes`` before reading it.
+
+    Every file signtrans reads as data (keyframe and Cal3D files, ``index.txt``, a ``.cfg``,
+    ``sites.txt``) comes through here, so the same rules hold for all: only a regular file is
+    read (a FIFO would block for ever, ``/dev/zero`` never ends), and never more than
+    ``max_bytes``. The file is opened without blocking and checked on the open descriptor, so
+    a name swapped between the check and the read cannot get round it.
+
+    Raises:
+        ``error`` (an :class:`InputFileError` subclass): missing, unreadable, not a regular
+            file, or a name with a NUL byte. ``too_large``: bigger than ``max_bytes``.
+    """
     try:
-        size = os.stat(path).st_size
+        # Non-blocking, or opening a FIFO would wait for a writer before any check could run.
+        fd = os.open(path, os.O_RDONLY | _O_NONBLOCK | _O_CLOEXEC)
+    except FileNotFoundError:
+        raise error("no such file", path=path) from None
+    except IsADirectoryError:
+        raise error("is a directory, not a file", path=path) from None
+    except PermissionError:
+        raise error("permission denied", path=path) from None
+    except OSError as e:
+        raise error(f"cannot read: {e.strerror or e}", path=path) from None
+    except ValueError:  # os.open's "embedded null byte"
+        shown = os.fsdecode(path).replace("\0", "\\0")
+        raise error("the file name contains a NUL byte", path=shown) from None
+    try:
+        st = os.fstat(fd)
+        if stat.S_ISDIR(st.st_mode):
+            raise error("is a directory, not a file", path=path)
+        if not stat.S_ISREG(st.st_mode):
+            raise error(f"is {_kind_of(st.st_mode)}, not a regular file", path=path)
+        size = st.st_size
         if size > max_bytes:
-            raise XMLSecurityError(
-                f"file is {size} bytes, more than the limit of {max_bytes}", path=path
-            )
-        with open(path, "rb") as f:
-            # read(n) allocates n bytes up front: ask for what stat promised, and only a
-            # file that grew (or a device) gets a second, bounded read.
+            raise too_large(f"file is {size} bytes, more than the limit of {max_bytes}",
+                            path=path)
+        with os.fdopen(fd, "rb") as f:
+            fd = -1  # the file object closes it now
+            # read(n) allocates n bytes up front: ask for what fstat promised, and only a
+            # file that grew while we read it gets a second, bounded read.
             data = f.read(size + 1)
             if len(data) > size:
                 data += f.read(max_bytes + 1 - len(data))
-    except FileNotFoundError:
-        raise InputFileError("no such file", path=path) from None
-    except IsADirectoryError:
-        raise InputFileError("is a directory, not a file", path=path) from None
-    except PermissionError:
-        raise InputFileError("permission denied", path=path) from None
     except OSError as e:
-        raise InputFileError(f"cannot read: {e.strerror or e}", path=path) from None
-    if len(data) > max_bytes:  # grew while we read it, or a device file
-        raise XMLSecurityError(f"file is larger than the limit of {max_bytes} bytes", path=path)
+        raise error(f"cannot read: {e.strerror or e}", path=path) from None
+    finally:
+        if fd >= 0:
+            os.close(fd)
+    if len(data) > max_bytes:  # grew while we read it
+        raise too_large(f"file is larger than the limit of {max_bytes} bytes", path=path)
     return data
+
+
+def parse_float(text: str) -> float:
+    """``float(text)`` for an ASCII decimal (``"-1.5e3"``, also ``inf``/``nan``, which the
+    caller refuses as non-finite), surrounded by at most ASCII white space.
+
+    Raises:
+        ValueError: anything else: other scripts' digits, underscores, hexadecimal.
+    """
+    t = text.strip(_SPACE)
+    if not _FLOAT_RE.fullmatch(t):
+        raise ValueError(f"not an ASCII decimal number: {text!r}")
+    return float(t)
+
+
+def parse_int(text: str) -> int:
+    """``int(text)`` for ASCII digits with an optional sign; ValueError for anything else."""
+    t = text.strip(_SPACE)
+    if not _INT_RE.fullmatch(t):
+        raise ValueError(f"not an ASCII integer: {text!r}")
+    return int(t)  # more than 4300 digits: ValueError too
 
 
 def _parser() -> etree.XMLParser:

@@ -28,12 +28,15 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
+from ..xmlsafe import parse_float, read_bytes
 from .bones import mirror_name, side_of
 
 __all__ = ["BodySite", "SITE_NAMES", "SITES_FILE", "load_sites", "read_sites", "site_position",
            "site_palm", "format_sites"]
 
 SITES_FILE = "sites.txt"
+#: A sites file is a few dozen lines; anything bigger is not one.
+MAX_SITES_BYTES = 1024 * 1024
 
 #: The sites every avatar must define (docs/lexicon-format.md).
 SITE_NAMES = ("forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear", "neck", "chest",
@@ -80,12 +83,13 @@ class BodySite:
 def read_sites(path: str | os.PathLike[str]) -> dict[str, BodySite]:
     """Parse a sites file. Raises :class:`ModelError` naming the file and line."""
     path = Path(path)
+    if not path.exists() and not path.is_symlink():
+        raise ModelError("body-sites file not found", path)
+    data = read_bytes(path, MAX_SITES_BYTES, error=ModelError, too_large=ModelError)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ModelError("body-sites file not found", path) from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise ModelError(f"cannot read the body-sites file: {e}", path) from None
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise ModelError(f"not UTF-8 text (byte {e.start})", path) from None
     sites: dict[str, BodySite] = {}
     for n, raw in enumerate(text.splitlines(), start=1):
         line = raw.split("#", 1)[0].strip()
@@ -123,7 +127,7 @@ def read_sites(path: str | os.PathLike[str]) -> dict[str, BodySite]:
 
 def _numbers(words, count, path, line, item) -> np.ndarray:
     try:
-        values = np.array([float(w) for w in words])
+        values = np.array([parse_float(w) for w in words])
     except ValueError:
         raise ModelError(f"expected {count} numbers, not {' '.join(words)!r}", path, line,
                          item) from None

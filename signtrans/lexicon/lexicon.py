@@ -274,23 +274,21 @@ class Lexicon:
             what = "no such lexicon folder" if not directory.exists() else "not a folder"
             raise LexiconError(what, path=directory)
         index_path = directory / "index.txt"
-        try:
-            size = index_path.stat().st_size
-            if size > MAX_INDEX_BYTES:
-                raise LexiconError(
-                    f"index is {size} bytes, more than the limit of {MAX_INDEX_BYTES}",
-                    path=index_path,
-                )
-            raw = index_path.read_bytes()
-        except FileNotFoundError:
-            raise LexiconError("the lexicon has no index.txt", path=index_path) from None
-        except OSError as e:
-            raise LexiconError(f"cannot read: {e.strerror or e}", path=index_path) from None
+        if not index_path.exists() and not index_path.is_symlink():
+            raise LexiconError("the lexicon has no index.txt", path=index_path)
+        from ..xmlsafe import read_bytes
+
+        raw = read_bytes(index_path, MAX_INDEX_BYTES, error=LexiconError, too_large=LexiconError)
         try:
             text = raw.decode("utf-8-sig")
         except UnicodeDecodeError as e:
             line = raw.count(b"\n", 0, e.start) + 1
             raise LexiconError("not UTF-8 text", path=index_path, line=line) from None
+        if "\0" in text:
+            # A NUL would reach a file name (os.stat refuses it) or hide in a lemma: the index
+            # is text, and a NUL means it is not.
+            line = text.count("\n", 0, text.index("\0")) + 1
+            raise LexiconError("a NUL byte: not a text file", path=index_path, line=line)
         letters = _list_folder(directory / "letters")
         index = _parse_index(text, index_path, directory, letters)
         handshapes = _list_folder(directory / "handshapes")
@@ -501,7 +499,9 @@ class Lexicon:
                 continue
             if entry.path is None:
                 continue
-            if not entry.path.is_file():
+            # Only a name that is not there is missing; a FIFO or a directory in its place is
+            # reported by the reader, with what it is.
+            if not entry.path.exists() and not entry.path.is_symlink():
                 problems.append(
                     Problem(f"file missing: {_rel(entry.path, self.directory)}", index, entry.line, gloss)
                 )

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from ...errors import ModelError, OutputError
 from ...fileio import write_atomic
+from ...xmlsafe import parse_float
 from .common import read_file_bytes
 
 __all__ = ["ModelCfg", "read_cfg", "write_cfg"]
@@ -77,6 +78,12 @@ def read_cfg(path: str | os.PathLike[str]) -> ModelCfg:
     scale = 1.0
     unknown = []
     for number, raw in enumerate(text.splitlines(), start=1):
+        if any(ord(c) < 32 and c != "\t" for c in raw):
+            # A NUL would reach os.stat as a file name ("embedded null byte"); no control
+            # character belongs in a cfg line.
+            bad = next(c for c in raw if ord(c) < 32 and c != "\t")
+            raise ModelError(f"control character {bad!r} in the line (a cfg file is text)",
+                             path, number)
         line = raw.strip()
         if not line or line.startswith("#"):
             continue
@@ -91,7 +98,7 @@ def read_cfg(path: str | os.PathLike[str]) -> ModelCfg:
             continue
         if key == "scale":
             try:
-                scale = float(value)
+                scale = parse_float(value)
             except ValueError:
                 scale = math.nan
             if not (math.isfinite(scale) and scale > 0):

@@ -77,28 +77,11 @@ def check_binary_version(v: int, path) -> int:
 
 
 def read_file_bytes(path: str | os.PathLike[str], max_bytes: int = MAX_FILE_BYTES) -> bytes:
-    """A whole model file, refusing one over ``max_bytes`` before reading any of it."""
-    try:
-        size = os.stat(path).st_size
-        if size > max_bytes:
-            raise ModelError(f"file is {size} bytes, more than the limit of {max_bytes}", path)
-        with open(path, "rb") as f:
-            # read(n) allocates n bytes up front: ask for what stat promised, and only a
-            # file that grew (or a device) gets a second, bounded read.
-            data = f.read(size + 1)
-            if len(data) > size:
-                data += f.read(max_bytes + 1 - len(data))
-    except FileNotFoundError:
-        raise ModelError("no such file", path) from None
-    except IsADirectoryError:
-        raise ModelError("is a directory, not a file", path) from None
-    except PermissionError:
-        raise ModelError("permission denied", path) from None
-    except OSError as e:
-        raise ModelError(f"cannot read: {e.strerror or e}", path) from None
-    if len(data) > max_bytes:
-        raise ModelError(f"file is larger than the limit of {max_bytes} bytes", path)
-    return data
+    """A whole model file, refusing one over ``max_bytes`` (or one that is not a regular file:
+    a FIFO, a device) before reading any of it."""
+    from ...xmlsafe import read_bytes
+
+    return read_bytes(path, max_bytes, error=ModelError, too_large=ModelError)
 
 
 def stem(path: str | os.PathLike[str]) -> str:
