@@ -217,9 +217,11 @@ def test_random_markup_raises_only_signtrans_errors(text):
 # -------------------------------------------------------------------------- round trips
 
 BONES = list(POSE_BONES + HELPER_BONES)
-finite = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False, allow_infinity=False)
+# Within the loader's bounds (offsets to 10 m; a sign to 60 s, and a clip here has up to 4
+# keyframes of a time and a hold each).
+finite = st.floats(min_value=-10, max_value=10, allow_nan=False, allow_infinity=False)
 seconds = st.one_of(
-    st.floats(min_value=0, max_value=1e4, allow_nan=False, allow_infinity=False),
+    st.floats(min_value=0, max_value=7.5, allow_nan=False, allow_infinity=False),
     st.sampled_from([0.0, 0.1, 0.001, 1 / 3, 0.4, 2.5e-7]),
 )
 
@@ -314,8 +316,8 @@ def test_write_read_round_trip_is_exact(clip):
 
 
 @settings(max_examples=300, deadline=None)
-@given(st.floats(min_value=0, max_value=1e12, allow_nan=False, allow_infinity=False))
-def test_times_round_trip_through_milliseconds(t):
+@given(st.floats(min_value=0, max_value=60, allow_nan=False, allow_infinity=False))
+def test_times_round_trip_through_milliseconds(t):  # every time the loader accepts (<= 60 s)
     clip = Clip("T", (Keyframe(t, {}),))
     assert parse_keyframes(format_keyframes(clip), "t.xml").keyframes[0].time == t
 

@@ -48,6 +48,10 @@ __all__ = [
     "DIRECTIONS",
     "CONFIDENCES",
     "KNOWN_BONES",
+    "MAX_KEYFRAMES",
+    "MAX_KEY_MS",
+    "MAX_CLIP_SECONDS",
+    "MAX_KEYFRAME_BYTES",
     "finger_bones",
     "parse_keyframes",
     "read_keyframes",
@@ -81,6 +85,22 @@ CONFIDENCES = ("H", "M", "L")
 #: Metadata attributes of ``<keyframes>``, kept verbatim in :attr:`Clip.metadata`.
 _META_ATTRS = ("gloss", "source", "confidence", "note", "hands")
 _HANDS_VALUES = ("one", "both")
+#: Bounds on one keyframe file, checked by the loader that every command (and ``lexicon
+#: check``) uses, so that no file can ask for an hour of motion or gigabytes of poses. A sign
+#: of the bundled lexicon has at most 8 keyframes and lasts under 2 s, in files under 2 KB; a
+#: sign imported from a recording at 50 fps stays well inside these.
+MAX_KEYFRAMES = 1000
+#: Longest ``time`` or ``hold`` of one keyframe, and longest sign (every time and hold summed).
+MAX_KEY_MS = 60_000
+MAX_CLIP_SECONDS = MAX_KEY_MS / 1000
+#: Largest keyframe file: 1,000 keyframes setting every bone fit; parsing it stays well
+#: under a second.
+MAX_KEYFRAME_BYTES = 4 * 1024 * 1024
+#: Largest ``flex``/``spread``/``twist`` in degrees: a joint angle beyond a full turn is a typo.
+MAX_ANGLE_DEGREES = 360.0
+#: Largest ``offset`` component of a ``<place>``, in metres (the avatar is under 2 m tall).
+MAX_OFFSET_METRES = 10.0
+
 #: Seed files were typed by hand: a quaternion this close to unit length is normalised, one
 #: further off is a typo. Below the exactness threshold it is kept bit for bit (round trips).
 _QUAT_TOLERANCE = 0.01
@@ -96,6 +116,8 @@ def _known_bones() -> frozenset[str]:
 
 #: Every bone name a keyframe may address: the pose bones and the avatar's helper bones.
 KNOWN_BONES: frozenset[str] = _known_bones()
+#: Elements one keyframe can meaningfully hold: every bone once, two handshapes, two places.
+_MAX_KEY_ELEMENTS = len(KNOWN_BONES) + 4
 
 
 def finger_bones(hand: str) -> tuple[str, ...]:
@@ -207,13 +229,27 @@ def _number(text: str | None, what: str, line: int | None, out: _Collector) -> f
     if text is None:
         out.add(f"missing attribute {what}", line)
         return None
+    from ..xmlsafe import parse_float
+
     try:
-        value = float(text)
+        value = parse_float(text)
     except ValueError:
-        out.add(f"{what}={text!r} is not a number", line)
+        hint = " (digits must be ASCII 0-9)" if any(c.isdigit() for c in text) else ""
+        out.add(f"{what}={text!r} is not a number{hint}", line)
         return None
     if not math.isfinite(value):
         out.add(f"{what}={text!r} is not finite", line)
+        return None
+    return value
+
+
+def _bounded(text: str | None, what: str, limit: float, unit: str, line: int | None,
+             out: _Collector) -> float | None:
+    """:func:`_number` between ``-limit`` and ``limit``: checked before any arithmetic, so a
+    ``1e308`` is refused here and never overflows into a warning later."""
+    value = _number(text, what, line, out)
+    if value is not None and abs(value) > limit:
+        out.add(f"{what}={text!r} is out of range (-{limit:g}..{limit:g}{unit})", line)
         return None
     return value
 
@@ -225,6 +261,9 @@ def _milliseconds(text: str, what: str, line: int | None, out: _Collector) -> fl
         return None
     if ms < 0:
         out.add(f"{what}={text!r} is negative", line)
+        return None
+    if ms > MAX_KEY_MS:
+        out.add(f"{what}={text!r} is more than {MAX_KEY_MS} ms ({MAX_KEY_MS // 1000} s)", line)
         return None
     # float(text) / 1000 would round twice; the exact decimal rounded once is what the writer
     # inverts, which makes write -> read exact.
@@ -252,13 +291,17 @@ def _check_text(el: etree._Element, out: _Collector) -> None:
             out.add(f"unexpected text {child.tail.strip()[:20]!r}", child.sourceline)
 
 
-def _vector(text: str, what: str, line: int | None, out: _Collector) -> np.ndarray | None:
+def _vector(text: str, what: str, line: int | None, out: _Collector,
+            limit: float | None = None) -> np.ndarray | None:
     import numpy as np
     parts = text.split()
     if len(parts) != 3:
         out.add(f"{what}={text!r} needs three numbers", line)
         return None
-    values = [_number(p, what, line, out) for p in parts]
+    if limit is None:
+        values = [_number(p, what, line, out) for p in parts]
+    else:
+        values = [_bounded(p, what, limit, " m", line, out) for p in parts]
     if any(v is None for v in values):
         return None
     return np.array(values, dtype=np.float64)
@@ -278,10 +321,13 @@ def _direction(text: str, what: str, line: int | None, out: _Collector) -> np.nd
     v = _vector(name, what, line, out)
     if v is None:
         return None
-    n = float(np.linalg.norm(v))
-    if n == 0.0:
+    biggest = float(np.max(np.abs(v)))
+    if biggest == 0.0:
         out.add(f"{what}={text!r} is the zero vector", line)
         return None
+    if not 1e-100 < biggest < 1e100:
+        v = v / biggest  # only the direction counts; the norm of "1e308 0 0" would overflow
+    n = float(np.linalg.norm(v))
     return v if abs(n - 1.0) <= _EXACT_UNIT else v / n
 
 
@@ -299,7 +345,11 @@ def _bone(el: etree._Element, out: _Collector) -> str | None:
 def _quat(el: etree._Element, out: _Collector) -> np.ndarray | None:
     import numpy as np
     line = el.sourceline
-    values = [_number(el.get(c), c, line, out) for c in "wxyz"]
+    # A part beyond 1 + the tolerance cannot belong to a unit quaternion: refused before the
+    # norm, which would overflow for 1e308.
+    limit = 1.0 + _QUAT_TOLERANCE
+    values = [_bounded(el.get(c), c, limit, "", line, out) if el.get(c) is not None
+              else _number(None, c, line, out) for c in "wxyz"]
     if any(v is None for v in values):
         return None
     q = np.array(values, dtype=np.float64)
@@ -322,7 +372,8 @@ def _angles(el: etree._Element, bone: str, out: _Collector) -> np.ndarray | None
     values = []
     for axis in ("flex", "spread", "twist"):
         text = el.get(axis)
-        values.append(0.0 if text is None else _number(text, axis, line, out))
+        values.append(0.0 if text is None else
+                      _bounded(text, axis, MAX_ANGLE_DEGREES, " degrees", line, out))
     if any(v is None for v in values):
         return None
     return np.asarray(anatomical_rotation(bone, *values), dtype=np.float64)
@@ -357,7 +408,7 @@ def _place(el: etree._Element, out: _Collector) -> HandPlacement | None:
             out.add("<place>: needs a location, an offset, or both", line)
         offset = np.zeros(3)
     else:
-        offset = _vector(offset_text, "offset", line, out)
+        offset = _vector(offset_text, "offset", line, out, MAX_OFFSET_METRES)
     palm = _direction(el.get("palm"), "palm", line, out) if el.get("palm") is not None else None
     fingers = (
         _direction(el.get("fingers"), "fingers", line, out)
@@ -387,6 +438,12 @@ def _keyframe(el: etree._Element, out: _Collector) -> Keyframe | None:
     if ease is not None and ease not in EASINGS:
         out.add(f"<keyframe>: unknown ease={ease!r} (one of {', '.join(EASINGS)})", line)
 
+    if len(el) > _MAX_KEY_ELEMENTS:
+        # Each bone once, two handshapes, two places: more can only be repeats. One problem,
+        # not one per element of a file made of them.
+        out.add(f"<keyframe> has {len(el)} elements, more than one keyframe can hold "
+                f"({_MAX_KEY_ELEMENTS})", line)
+        return None
     rotations: dict[str, np.ndarray] = {}
     lines: dict[str, int] = {}
     named: dict[str, int] = {}  # bones named by <quat>/<angles>, for the duplicate check
@@ -471,7 +528,7 @@ def validate_keyframes(
     stem = name if name is not None else os.path.splitext(os.path.basename(source))[0]
     out = _Collector(source, stem or None)
     try:
-        root = parse_xml(data, source)
+        root = parse_xml(data, source, max_bytes=MAX_KEYFRAME_BYTES)
     except InputFileError as e:
         # A refused construct stays an XMLSecurityError; malformed XML is a keyframe problem.
         cls = type(e) if isinstance(e, XMLSecurityError) else KeyframeError
@@ -486,7 +543,13 @@ def validate_keyframes(
         out.add(f"confidence={metadata['confidence']!r} is not one of H, M, L", root.sourceline)
     if "hands" in metadata and metadata["hands"] not in _HANDS_VALUES:
         out.add(f"hands={metadata['hands']!r} is not one of one, both", root.sourceline)
+    if len(root) > MAX_KEYFRAMES:
+        # Refused before any keyframe is built: 100,000 of them would cost gigabytes of poses.
+        out.add(f"{len(root)} elements in <keyframes>, more than the limit of {MAX_KEYFRAMES} "
+                "keyframes", root.sourceline)
+        return None, out.errors
     keyframes = []
+    total = 0.0
     for child in root:
         if child.tag != "keyframe":
             out.add(f"unknown element <{child.tag}> in <keyframes>", child.sourceline)
@@ -494,6 +557,10 @@ def validate_keyframes(
         k = _keyframe(child, out)
         if k is not None:
             keyframes.append(k)
+            before, total = total, total + k.time + k.hold
+            if before <= MAX_CLIP_SECONDS < total:
+                out.add(f"the sign lasts {total:g} s by this keyframe, more than the limit of "
+                        f"{MAX_CLIP_SECONDS:g} s", k.line)
     if not len(root):
         out.add("no keyframes", root.sourceline)
     if out.errors:
@@ -530,7 +597,7 @@ def read_keyframes(path: str | os.PathLike[str], *, name: str | None = None) -> 
     from ..xmlsafe import read_bytes
 
     try:
-        data = read_bytes(path)
+        data = read_bytes(path, MAX_KEYFRAME_BYTES)
     except InputFileError as e:
         if type(e) is InputFileError:  # keep XMLSecurityError as it is
             raise KeyframeError(e.message, path=e.path, line=e.line, item=name) from None

@@ -18,7 +18,15 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ..errors import InputFileError, LexiconError
-from .keyframes import Clip, Keyframe, finger_bones, validate_keyframes
+from .keyframes import (
+    MAX_CLIP_SECONDS,
+    MAX_KEYFRAME_BYTES,
+    MAX_KEYFRAMES,
+    Clip,
+    Keyframe,
+    finger_bones,
+    validate_keyframes,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -382,7 +390,7 @@ class Lexicon:
             return cached[1]
         from ..xmlsafe import read_bytes
 
-        clip, errors = validate_keyframes(read_bytes(path), path, name=name)
+        clip, errors = validate_keyframes(read_bytes(path, MAX_KEYFRAME_BYTES), path, name=name)
         if errors:
             first = errors[0]
             more = f" (and {len(errors) - 1} more problems)" if len(errors) > 1 else ""
@@ -533,7 +541,7 @@ class Lexicon:
         from ..xmlsafe import read_bytes
 
         try:
-            data = read_bytes(path)
+            data = read_bytes(path, MAX_KEYFRAME_BYTES)
         except InputFileError as e:
             problems.append(Problem(e.message, e.path, e.line, name))
             return None
