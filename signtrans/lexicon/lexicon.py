@@ -48,6 +48,12 @@ REPEAT = "+"
 #: previous sign ended): inside a joined clip someone has to choose, and this is the choice.
 PART_TRANSITION = 0.15
 
+#: Bounds on compounds: the signs one expands to (its leaves) and how deep compounds may nest
+#: inside compounds. The bundled lexicon's longest compound has 8 signs and nests 2 deep; 21
+#: lines of "B_i = B_(i-1) B_(i-1)" would otherwise expand to two million signs.
+MAX_COMPOUND_SIGNS = 64
+MAX_COMPOUND_DEPTH = 16
+
 #: A sanity bound on ``index.txt`` (a 100,000-entry index is about 5 MB).
 MAX_INDEX_BYTES = 64 * 1024 * 1024
 
@@ -344,26 +350,43 @@ class Lexicon:
     def leaves(self, gloss: str) -> tuple[str, ...]:
         """The glosses a gloss plays, in order: a compound's resolved parts, else itself.
 
-        Raises:
-            LexiconError: an unknown gloss, or a compound that contains itself.
-        """
-        out: list[str] = []
-        self._leaves(gloss, out, ())
-        return tuple(out)
+        Expanded iteratively, so that no nesting can exhaust Python's stack, and bounded: at
+        most :data:`MAX_COMPOUND_SIGNS` signs and :data:`MAX_COMPOUND_DEPTH` levels.
 
-    def _leaves(self, gloss: str, out: list[str], stack: tuple[str, ...]) -> None:
+        Raises:
+            LexiconError: an unknown gloss, a compound that contains itself, or one that
+                nests too deep or expands to too many signs (naming ``gloss``'s index line).
+        """
         entry = self._entry(gloss)
-        if entry is None:
-            out.append(gloss)  # a repeated letter, resolved by clip()
-            return
-        if entry.kind != "compound":
-            out.append(gloss)
-            return
-        if gloss in stack:
-            cycle = " → ".join(stack[stack.index(gloss):] + (gloss,))
-            raise LexiconError(f"compound cycle {cycle}", self.index_path, entry.line, gloss)
-        for part in entry.parts:
-            self._leaves(part, out, stack + (gloss,))
+        if entry is None or entry.kind != "compound":
+            return (gloss,)  # a sign, letter or number; or a repeated letter, for clip()
+        index = self.index_path
+        out: list[str] = []
+        path = [gloss]
+        parts = [iter(entry.parts)]
+        while parts:
+            part = next(parts[-1], None)
+            if part is None:
+                parts.pop()
+                path.pop()
+                continue
+            sub = self._entry(part)
+            if sub is None or sub.kind != "compound":
+                if len(out) == MAX_COMPOUND_SIGNS:
+                    raise LexiconError(f"compound expands to more than {MAX_COMPOUND_SIGNS} "
+                                       "signs", index, entry.line, gloss)
+                out.append(part)
+                continue
+            if part in path:
+                cycle = " → ".join(path[path.index(part):] + [part])
+                raise LexiconError(f"compound cycle {cycle}", index, sub.line, part)
+            if len(path) == MAX_COMPOUND_DEPTH:
+                raise LexiconError(f"compounds nest more than {MAX_COMPOUND_DEPTH} deep "
+                                   f"({' → '.join(path[:2])} → … → {part})",
+                                   index, entry.line, gloss)
+            path.append(part)
+            parts.append(iter(sub.parts))
+        return tuple(out)
 
     def _entry(self, gloss: str) -> Entry | None:
         """The entry of ``gloss``; ``None`` for a repeated letter; raises when unknown."""
@@ -433,7 +456,14 @@ class Lexicon:
             return {b: q.copy() for b, q in shape.items()}
         return {mirror_name(b): mirror_rotation(q) for b, q in shape.items()}
 
-    def _resolve(self, clip: Clip) -> Clip:
+    def resolve(self, clip: Clip) -> Clip:
+        """``clip`` (read from any file) with its named handshapes expanded from this lexicon,
+        as :meth:`clip` resolves the lexicon's own entries: one path, one set of checks, for
+        every command that plays a clip (``preview`` and ``pose --from`` included).
+
+        Raises:
+            LexiconError: an unknown or invalid handshape, naming the clip's file and line.
+        """
         keyframes = []
         for k in clip.keyframes:
             if not k.handshapes:
@@ -463,7 +493,7 @@ class Lexicon:
             base = gloss[: -len(REPEAT)]
             for candidate in (gloss, REPEAT):
                 if candidate in self.letters:
-                    clip = self._resolve(self._read(self.letters[candidate].path, candidate))
+                    clip = self.resolve(self._read(self.letters[candidate].path, candidate))
                     return replace(clip, name=gloss)
             return replace(self.clip(base), name=gloss)
         if entry.kind == "compound":
@@ -474,8 +504,17 @@ class Lexicon:
                     if i > 0 and j == 0 and k.time == 0:
                         k = replace(k, time=PART_TRANSITION)
                     keyframes.append(k)
+            # A compound is a sign too: the bounds of one keyframe file hold for the join.
+            where = (self.index_path, entry.line, gloss)
+            if len(keyframes) > MAX_KEYFRAMES:
+                raise LexiconError(f"compound joins {len(keyframes)} keyframes, more than the "
+                                   f"limit of {MAX_KEYFRAMES}", *where)
+            duration = sum(k.time + k.hold for k in keyframes)
+            if duration > MAX_CLIP_SECONDS:
+                raise LexiconError(f"compound lasts {duration:g} s, more than the limit of "
+                                   f"{MAX_CLIP_SECONDS:g} s", *where)
             return Clip(gloss, tuple(keyframes), os.fspath(self.index_path), {}, True)
-        return self._resolve(self._read(entry.path, gloss))
+        return self.resolve(self._read(entry.path, gloss))
 
     def clips_for(self, item: PlanItem) -> list[Clip]:
         """The resolved clips a plan item plays, in order (empty for pauses, dropped, skipped)."""
@@ -523,7 +562,7 @@ class Lexicon:
                         problems.append(
                             Problem(f"unknown handshape {name!r}", clip.source, k.line, gloss)
                         )
-        problems += self._cycles()
+        problems += self._compound_problems()
         for folder, kind in (("signs", "sign"), ("numbers", "number")):
             for gloss, path in _list_folder(self.directory / folder).items():
                 entry = self.entries.get(gloss)
@@ -553,36 +592,101 @@ class Lexicon:
         problems += [Problem.from_error(e) for e in errors]
         return clip
 
-    def _cycles(self) -> list[Problem]:
-        problems = []
-        state: dict[str, int] = {}  # 1 = on the path, 2 = done
-        reported: set[frozenset[str]] = set()
+    def _compound_problems(self) -> list[Problem]:
+        """Cycles, compounds that nest too deep or expand to too many signs, and joins that
+        break a sign's bounds: what :meth:`leaves` and :meth:`clip` would raise at run time.
 
-        def visit(gloss: str, path: list[str]) -> None:
-            state[gloss] = 1
-            path.append(gloss)
-            for part in self.entries[gloss].parts:
-                entry = self.entries.get(part)
-                if entry is None or entry.kind != "compound":
+        One walk over the compound graph, iterative (a 2,000-deep chain must not exhaust the
+        stack), gives every compound its size in signs and its depth, both capped just above
+        their limits. A compound over a limit is reported only where its own parts are within
+        them: the compounds that use it fail for the same reason and are fixed with it.
+        """
+        index = os.fspath(self.index_path)
+        problems: list[Problem] = []
+        state: dict[str, int] = {}  # 1 = on the path, 2 = done
+        shape: dict[str, tuple[int, int] | None] = {}  # signs, depth; None in or over a cycle
+        reported: set[frozenset[str]] = set()
+        cap_size, cap_depth = MAX_COMPOUND_SIGNS + 1, MAX_COMPOUND_DEPTH + 1
+
+        def compound(gloss: str) -> Entry | None:
+            entry = self.entries.get(gloss)
+            return entry if entry is not None and entry.kind == "compound" else None
+
+        for root, root_entry in self.entries.items():
+            if root_entry.kind != "compound" or root in state:
+                continue
+            state[root] = 1
+            path = [root]
+            walk = [(root, iter(root_entry.parts))]
+            acc = {root: [0, 0, False]}  # signs, deepest part, through a cycle
+            while walk:
+                gloss, parts = walk[-1]
+                part = next(parts, None)
+                if part is None:
+                    walk.pop()
+                    path.pop()
+                    state[gloss] = 2
+                    size, depth, cyclic = acc.pop(gloss)
+                    shape[gloss] = None if cyclic else (size, min(depth + 1, cap_depth))
+                    if walk:
+                        self._merge(acc[walk[-1][0]], shape[gloss], cap_size)
                     continue
-                if state.get(part) == 1:
+                sub = compound(part)
+                if sub is None:
+                    acc[gloss][0] = min(acc[gloss][0] + 1, cap_size)
+                elif state.get(part) == 1:
                     cycle = path[path.index(part):] + [part]
                     key = frozenset(cycle)
                     if key not in reported:
                         reported.add(key)
-                        problems.append(
-                            Problem(f"compound cycle {' → '.join(cycle)}",
-                                    os.fspath(self.index_path), entry.line, part)
-                        )
-                elif part not in state:
-                    visit(part, path)
-            path.pop()
-            state[gloss] = 2
+                        problems.append(Problem(f"compound cycle {' → '.join(cycle)}", index,
+                                                sub.line, part))
+                    acc[gloss][2] = True
+                elif state.get(part) == 2:
+                    self._merge(acc[gloss], shape[part], cap_size)
+                else:
+                    state[part] = 1
+                    path.append(part)
+                    acc[part] = [0, 0, False]
+                    walk.append((part, iter(sub.parts)))
 
-        for gloss, entry in self.entries.items():
-            if entry.kind == "compound" and gloss not in state:
-                visit(gloss, [])
+        def over(gloss: str) -> bool:
+            s = shape.get(gloss)
+            return s is not None and (s[0] > MAX_COMPOUND_SIGNS or s[1] > MAX_COMPOUND_DEPTH)
+
+        for gloss, s in shape.items():
+            if s is None:
+                continue
+            entry = self.entries[gloss]
+            if over(gloss):
+                if any(over(p) for p in entry.parts if compound(p) is not None):
+                    continue
+                size, depth = s
+                if size > MAX_COMPOUND_SIGNS:
+                    exact = sum(shape[p][0] if compound(p) else 1 for p in entry.parts)
+                    problems.append(Problem(f"compound expands to {exact} signs, more than the "
+                                            f"limit of {MAX_COMPOUND_SIGNS}", index, entry.line,
+                                            gloss))
+                if depth > MAX_COMPOUND_DEPTH:
+                    problems.append(Problem(f"compounds nest more than {MAX_COMPOUND_DEPTH} "
+                                            "deep here", index, entry.line, gloss))
+                continue
+            try:
+                self.clip(gloss)  # the join's own bounds (keyframes, duration)
+            except InputFileError as e:
+                # Only what is wrong with the compound itself: a part's file reports its own.
+                if e.path == index and e.item == gloss:
+                    problems.append(Problem.from_error(e))
         return problems
+
+    @staticmethod
+    def _merge(acc: list, part: tuple[int, int] | None, cap_size: int) -> None:
+        """Add a compound part's (signs, depth) to its parent's running total."""
+        if part is None:
+            acc[2] = True
+        else:
+            acc[0] = min(acc[0] + part[0], cap_size)
+            acc[1] = max(acc[1], part[1])
 
 
 def _rel(path: Path, directory: Path) -> str:
