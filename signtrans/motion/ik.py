@@ -246,6 +246,9 @@ def _path_forward(skeleton: Skeleton, pose: np.ndarray, bone: int):
     path = []
     b = bone
     while b >= 0:
+        if len(path) == len(skeleton.parents):  # a hand-built skeleton with a parent loop
+            raise ModelError("the bone's parents form a loop: it has no root",
+                             item=skeleton.names[bone])
         path.append(b)
         b = int(skeleton.parents[b])
     abs_t: dict[int, np.ndarray] = {}

@@ -104,7 +104,8 @@ def check_skeleton_links(
     whose bone names a different PARENTID is computed from that other bone's *previous*
     state (``CalBone::calculateState`` reads the parent by PARENTID). Requiring every
     CHILDID to point back by PARENTID, once per parent, keeps the propagation a tree, so
-    the result does not depend on history. Bones reachable from no root stay legal: Cal3D
+    the result does not depend on history. PARENTID loops are refused (below). Bones
+    reachable from no root by CHILDID stay legal: Cal3D
     leaves them unposed with zero skinning matrices (§5, surprise 8), and so do we.
     """
     n = len(parents)
@@ -122,6 +123,25 @@ def check_skeleton_links(
         if p == i:
             line, item = where(i)
             raise ModelError("bone is its own parent", path, line, item)
+    # Every PARENTID chain must end at a root (-1). A loop (bone 0's parent 1, 1's parent 0)
+    # leaves its bones with no root to pose them from: Cal3D would leave them unposed, and
+    # walking up from a bone to its root would never end. Refused; each bone is visited once.
+    state = [0] * n  # 0 = not seen, 1 = on the current walk, 2 = leads to a root
+    for start in range(n):
+        walk = []
+        b = start
+        while b >= 0 and state[b] == 0:
+            state[b] = 1
+            walk.append(b)
+            b = int(parents[b])
+        if b >= 0 and state[b] == 1:  # came back to this walk: a loop
+            loop = walk[walk.index(b):]
+            line, item = where(b)
+            chain = " → ".join(str(x) for x in loop + [b])
+            raise ModelError(f"PARENTID links form a loop ({chain}): these bones have no root",
+                             path, line, item)
+        for x in walk:
+            state[x] = 2
     for i in range(n):
         seen = set()
         for c in children[i]:
