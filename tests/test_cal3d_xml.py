@@ -83,7 +83,8 @@ def test_write_model_then_load_model_is_exact(tmp_path):
 
 # ---- random data: exact round trips through repr() -------------------------------------------
 
-finite = st.floats(allow_nan=False, allow_infinity=False, width=64)
+# Every float64 within the float range Cal3D reads (beyond it, Cal3D reads infinity: refused).
+finite = st.floats(min_value=-3.4028234663852886e38, max_value=3.4028234663852886e38, width=64)
 
 
 @settings(max_examples=25, deadline=None)
@@ -491,7 +492,7 @@ def submeshes(draw):
     nv = draw(st.integers(0, 6))
     nt = draw(st.integers(0, 2))
     ns = draw(st.integers(0, 2)) if nv >= 2 else 0
-    fl = st.floats(allow_nan=False, allow_infinity=False)
+    fl = finite
 
     def arr(*shape):
         n = int(np.prod(shape))

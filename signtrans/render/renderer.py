@@ -116,14 +116,20 @@ class _Geometry:
             for s, sub in enumerate(mesh.submeshes):
                 pos = np.asarray(sub.positions, dtype=np.float32).reshape(-1, 3)
                 v = len(pos)
+                if v == 0:
+                    continue  # an empty submesh (Cal3D allows one) has nothing to draw
                 f = np.asarray(sub.faces, dtype=np.int64).reshape(-1, 3)
                 if f.size and (f.min() < 0 or f.max() >= v):
                     raise RenderError(
                         f"model {model.name!r}: mesh {mesh.name!r} submesh {s} has a face "
                         f"index outside its {v} vertices"
                     )
-                ids = np.asarray(sub.influence_bones, dtype=np.int32).reshape(v, -1)
-                w = np.asarray(sub.influence_weights, dtype=np.float32).reshape(v, -1)
+                # (v, k) as the readers give them; k may be 0 (no vertex has influences), which
+                # reshape(v, -1) cannot infer.
+                ids = np.asarray(sub.influence_bones, dtype=np.int32).reshape(v, -1) \
+                    if np.size(sub.influence_bones) else np.full((v, 1), -1, np.int32)
+                w = np.asarray(sub.influence_weights, dtype=np.float32).reshape(v, -1) \
+                    if np.size(sub.influence_weights) else np.zeros((v, 1), np.float32)
                 if np.any(ids >= len(model.skeleton)):
                     raise RenderError(
                         f"model {model.name!r}: mesh {mesh.name!r} submesh {s} names a bone "

@@ -31,6 +31,9 @@ from ...fileio import write_atomic
 from ..model import Animation, Material, Mesh, Skeleton, Submesh, Track
 from .common import (
     BINARY_MAGIC,
+    FLOAT32_MAX,
+    MAX_INFLUENCES,
+    MAX_TEXCOORD_SETS,
     WRITE_VERSION,
     check_binary_version,
     check_skeleton_links,
@@ -50,6 +53,12 @@ __all__ = [
 ]
 
 _I = struct.Struct("<i")
+
+
+def _finite32(bits: np.ndarray) -> np.ndarray:
+    """Which float32 bit patterns are finite (the exponent not all ones), tested on the bits:
+    casting a signalling NaN to float64 would raise numpy's "invalid value" warning first."""
+    return (bits & 0x7F800000) != 0x7F800000
 
 
 class _Reader:
@@ -89,9 +98,9 @@ class _Reader:
 
     def floats(self, n: int, item: str) -> np.ndarray:
         self.need(4 * n, item)
-        v = np.frombuffer(self.data, "<f4", n, self.pos).astype(np.float64)
-        if not np.all(np.isfinite(v)):
+        if not np.all(_finite32(np.frombuffer(self.data, "<u4", n, self.pos))):
             self.fail("non-finite number (NaN or infinity)", item)
+        v = np.frombuffer(self.data, "<f4", n, self.pos).astype(np.float64)
         self.pos += 4 * n
         return v
 
@@ -206,6 +215,9 @@ def read_mesh_binary(path: str | os.PathLike[str]) -> Mesh:
         if nv * per_vertex + ns * 16 + nf * 12 > len(r.data) - r.pos:
             r.fail(f"counts ({nv} vertices, {ns} springs, {nf} faces) need more bytes than the "
                    "file has left", item)
+        if nt > MAX_TEXCOORD_SETS:  # the byte check cannot see it in a submesh without vertices
+            r.fail(f"{nt} texture coordinate sets, more than the limit of {MAX_TEXCOORD_SETS}",
+                   item)
         pos, nrm, uv, cid, ccount, bones_a, weights_a, phys = _read_vertices(r, item, nv, nt, ns)
         springs = np.empty((ns, 2), np.int32)
         coef = np.empty(ns)
@@ -240,6 +252,7 @@ def _read_vertices(r: _Reader, item: str, nv: int, nt: int, ns: int):
     n_words = len(data) // 4
     words_i = np.frombuffer(data, "<i4", n_words)
     words_f = np.frombuffer(data, "<f4", n_words)
+    words_u = np.frombuffer(data, "<u4", n_words)
     # Every CMF field is 4 bytes, so records start on word boundaries.
     ints = memoryview(data)[:n_words * 4].cast("i") if sys.byteorder == "little" else words_i
     fixed = 8 + 2 * nt  # pos 3, normal 3, collapse id and count, texture coordinates
@@ -253,9 +266,11 @@ def _read_vertices(r: _Reader, item: str, nv: int, nt: int, ns: int):
             r.pos = 4 * w
             r.need(4 * (fixed + 1), f"{item} vertex {i}")
         c = int(ints[at])
-        if c < 0 or c > n_words:
+        if c < 0 or c > MAX_INFLUENCES:
             r.pos = 4 * at
-            r.fail(f"influence count {c} is negative or larger than the file", f"{item} vertex {i}")
+            r.fail(f"influence count {c} must be >= 0" if c < 0 else
+                   f"{c} influences, more than the limit of {MAX_INFLUENCES}",
+                   f"{item} vertex {i}")
         starts[i] = w
         counts[i] = c
         w = at + 1 + 2 * c + extra
@@ -264,13 +279,12 @@ def _read_vertices(r: _Reader, item: str, nv: int, nt: int, ns: int):
         r.need(4 * (w - int(starts[-1])), f"{item} vertex {nv - 1}")
 
     def floats(offsets, what):
-        v = words_f[offsets].astype(np.float64)
-        bad = ~np.isfinite(v)
+        bad = ~_finite32(words_u[offsets])
         if bad.any():
             i = int(np.argwhere(bad)[0, 0])
             r.pos = 4 * int(starts[i])
             r.fail(f"non-finite number (NaN or infinity) in the {what}", f"{item} vertex {i}")
-        return v
+        return words_f[offsets].astype(np.float64)
 
     s = starts[:, None]
     pos = floats(s + np.arange(3), "position")
@@ -290,11 +304,13 @@ def _read_vertices(r: _Reader, item: str, nv: int, nt: int, ns: int):
             r.pos = 4 * int(starts[i])
             r.fail(f"negative influence bone id {int(b.min())}", f"{item} vertex {i}")
         bones[used, j] = b
-        weights[used, j] = words_f[base[used] + 2 * j + 1]
-    if not np.all(np.isfinite(weights)):
-        i = int(np.argwhere(~np.isfinite(weights))[0, 0])
-        r.pos = 4 * int(starts[i])
-        r.fail("non-finite influence weight", f"{item} vertex {i}")
+        at = base[used] + 2 * j + 1
+        bad = ~_finite32(words_u[at])
+        if bad.any():
+            i = int(np.nonzero(used)[0][np.argmax(bad)])
+            r.pos = 4 * int(starts[i])
+            r.fail("non-finite influence weight", f"{item} vertex {i}")
+        weights[used, j] = words_f[at]
     phys = floats(base + 2 * counts, "physique weight") if ns else None
     r.pos = 4 * w
     return pos, nrm, uv, cid, ccount, bones, weights, phys
@@ -321,9 +337,16 @@ def _f32(values) -> bytes:
     if isinstance(values, (list, tuple)):
         values = np.concatenate([np.ravel(np.asarray(v, dtype=np.float64)) for v in values])
     a = np.asarray(values, dtype=np.float64).ravel()
+    _check_f32(a)
+    return a.astype("<f4").tobytes()
+
+
+def _check_f32(a: np.ndarray) -> None:
+    """Refuse what a float32 cannot hold (the cast would overflow to infinity, with a warning)."""
     if not np.all(np.isfinite(a)):
         raise ValueError("cannot write non-finite numbers")
-    return a.astype("<f4").tobytes()
+    if a.size and float(np.max(np.abs(a))) > FLOAT32_MAX:
+        raise ValueError(f"cannot write {float(np.max(np.abs(a))):g}: beyond the float range")
 
 
 def _i32(values) -> bytes:
@@ -420,8 +443,7 @@ def _vertex_records(s: Submesh, nt: int, ns: int) -> bytes:
 
     def put_floats(offsets, values):
         values = np.asarray(values, dtype=np.float64)
-        if not np.all(np.isfinite(values)):
-            raise ValueError("cannot write non-finite numbers")
+        _check_f32(values)
         fbuf[offsets] = values.astype(np.float32)
 
     put_floats(st + np.arange(3), s.positions)

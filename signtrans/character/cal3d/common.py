@@ -25,6 +25,17 @@ WRITE_VERSION = 1100
 #: Largest model file (XML or binary) any reader accepts: refused before it is read.
 MAX_FILE_BYTES = 64 * 1024 * 1024
 
+#: Bounds that Cal3D does not have, so that a count cannot ask for gigabytes: a vertex's
+#: influences become a dense ``(vertices, most influences)`` array, and a submesh's texture
+#: coordinate sets a ``(vertices, sets, 2)`` one. Exporters write 4 influences or fewer and
+#: one set; the renderer uses the 8 largest influences and the first set.
+MAX_INFLUENCES = 16
+MAX_TEXCOORD_SETS = 8
+
+#: The largest float32. Cal3D stores every number as a C float: a larger one in an XML file is
+#: infinite to Cal3D, and a float32 cast here (for the binary files and the GPU) overflows.
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
 #: The four file kinds, keyed by the magic of their XML / binary form.
 XML_MAGIC = {"skeleton": "XSF", "mesh": "XMF", "animation": "XAF", "material": "XRF"}
 BINARY_MAGIC = {"skeleton": b"CSF\0", "mesh": b"CMF\0", "animation": b"CAF\0", "material": b"CRF\0"}
@@ -160,8 +171,11 @@ def check_skeleton_links(
 
 
 def finite_float(x: float) -> str:
-    """The shortest text that reads back as exactly ``x`` (``repr``), refusing non-finite."""
+    """The shortest text that reads back as exactly ``x`` (``repr``), refusing non-finite
+    numbers and those beyond the float range Cal3D reads (which it would read as infinite)."""
     x = float(x)
     if not math.isfinite(x):
         raise ValueError(f"cannot write the non-finite number {x!r} to a Cal3D file")
+    if abs(x) > FLOAT32_MAX:
+        raise ValueError(f"cannot write {x!r} to a Cal3D file: beyond the float range")
     return repr(x)

@@ -35,10 +35,13 @@ import numpy as np
 from ... import rotation
 from ...errors import InputFileError, ModelError, OutputError, XMLSecurityError
 from ...fileio import write_atomic
-from ...xmlsafe import parse_xml
+from ...xmlsafe import parse_float, parse_int, parse_xml
 from ..model import Animation, Material, Mesh, Skeleton, Submesh, Track
 from .common import (
+    FLOAT32_MAX,
     MAX_FILE_BYTES,
+    MAX_INFLUENCES,
+    MAX_TEXCOORD_SETS,
     WRITE_VERSION,
     XML_MAGIC,
     check_skeleton_links,
@@ -144,11 +147,8 @@ class _File:
     # -- element text
 
     def parse_int(self, text: str, element, item: str) -> int:
-        t = text.strip()
-        if "_" in t:
-            self.fail(f"not an integer: {text!r}", element, item)
         try:
-            return int(t)
+            return parse_int(text)
         except ValueError:
             self.fail(f"not an integer: {text!r}", element, item)
 
@@ -161,15 +161,17 @@ class _File:
                 else "Cal3D would read the missing ones as 0"
             self.fail(f"expected {count} number{'s' * (count > 1)}, found {len(parts)} ({what})",
                       element, item)
-        if "_" in text:
-            self.fail(f"not a number: {text.strip()!r}", element, item)
         try:
-            values = [float(p) for p in parts]
+            values = [parse_float(p) for p in parts]
         except ValueError:
             self.fail(f"not a number: {text.strip()!r}", element, item)
         for v in values:
             if v != v or v in (float("inf"), float("-inf")):
                 self.fail(f"non-finite number in {text.strip()!r}", element, item)
+            if abs(v) > FLOAT32_MAX:
+                # Cal3D reads a float: 1e300 is infinity there, and a float32 cast here.
+                self.fail(f"number out of the float range Cal3D reads in {text.strip()!r}",
+                          element, item)
         return values
 
     def floats(self, element, count: int, item: str) -> list[float]:
@@ -292,16 +294,19 @@ def _read_submesh(f: _File, sub, k: int) -> Submesh:
     nl = f.int_attr(sub, "NUMLODSTEPS", item, minimum=0)
     ns = f.int_attr(sub, "NUMSPRINGS", item, minimum=0)
     nt = f.int_attr(sub, "NUMTEXCOORDS", item, minimum=0)
+    if nt > MAX_TEXCOORD_SETS:
+        f.fail(f"NUMTEXCOORDS={nt} is more than the limit of {MAX_TEXCOORD_SETS}", sub, item)
+    # Every count is checked against the elements present before anything is allocated.
     kids = [c for c in sub if isinstance(c.tag, str)]
     verts, rest = _exact_count(f, sub, "VERTEX", nv, "NUMVERTICES", item, kids=kids)
     fast = _fast_vertices(verts, nt, ns)
     pos, nrm, uv, cid, ccount, phys, inf_b, inf_w = fast if fast is not None else \
         _careful_vertices(f, verts, item, nt, ns)
+    spring_els, rest = _exact_count(f, sub, "SPRING", ns, "NUMSPRINGS", item, start=nv,
+                                    kids=kids)
     springs = np.zeros((ns, 2), np.int32)
     coef = np.zeros(ns)
     length = np.zeros(ns)
-    spring_els, rest = _exact_count(f, sub, "SPRING", ns, "NUMSPRINGS", item, start=nv,
-                                    kids=kids)
     for j, el in enumerate(spring_els):
         si = f"{item} SPRING {j}"
         springs[j] = _check_ids(f, f.int_list_attr(el, "VERTEXID", 2, si), nv, el, si)
@@ -346,6 +351,8 @@ def _careful_vertices(f: _File, verts, item: str, nt: int, ns: int):
     for i, v in enumerate(verts):
         vi = f"{item} VERTEX {i}"
         n_inf = f.int_attr(v, "NUMINFLUENCES", vi, minimum=0)
+        if n_inf > MAX_INFLUENCES:
+            f.fail(f"NUMINFLUENCES={n_inf} is more than the limit of {MAX_INFLUENCES}", v, vi)
         ch = _Children(f, v, vi)
         pos[i] = f.floats(ch.take("POS"), 3, vi + " POS")
         nrm[i] = f.floats(ch.take("NORM"), 3, vi + " NORM")
@@ -394,8 +401,9 @@ def _fast_vertices(verts, nt: int, ns: int):
         n_text = v.get("NUMINFLUENCES")
         pattern = patterns.get(n_text)
         if pattern is None:
-            if n_text is None or not _UINT_LINES.fullmatch(n_text + "\n"):
-                return None
+            if n_text is None or not _UINT_LINES.fullmatch(n_text + "\n") \
+                    or len(n_text) > 6 or int(n_text) > MAX_INFLUENCES:
+                return None  # the careful path says what is wrong (before any allocation)
             pattern = patterns[n_text] = ["POS", "NORM"] + ["TEXCOORD"] * nt + \
                 ["INFLUENCE"] * int(n_text) + tail
         kids = list(v)
@@ -422,13 +430,15 @@ def _fast_vertices(verts, nt: int, ns: int):
     if not _UINT_LINES.fullmatch("\n".join(ids) + "\n" if ids else ""):
         return None
     tokens = vec_tokens + w_tokens + p_tokens
-    if any("_" in t for t in tokens):
+    # ASCII and no underscore is what separates float()'s forms from C's: other scripts'
+    # digits and "1_0" go to the careful path, which refuses them with the place.
+    if any("_" in t for t in tokens) or not "".join(tokens).isascii():
         return None
     try:
         values = np.array([float(t) for t in tokens], dtype=np.float64)
     except ValueError:
         return None
-    if not np.all(np.isfinite(values)):
+    if not np.all(np.abs(values) <= FLOAT32_MAX):  # NaN and infinities fail this too
         return None
     n_vec = len(vec_tokens)
     block = values[:n_vec].reshape(nv, 6 + 2 * nt)
