@@ -307,17 +307,8 @@ def keyframe_xml(clip: Clip, *, indent: str = "  ") -> str:
 
 def resolve_handshapes(clip: Clip, lexicon: Lexicon) -> Clip:
     """``clip`` with its named handshapes expanded into finger rotations from ``lexicon``
-    (what the lexicon does for its own entries; for a file being authored outside it)."""
-    from dataclasses import replace
-
-    keys = []
-    for k in clip.keyframes:
-        rotations: dict[str, np.ndarray] = {}
-        for hand, name in k.handshapes.items():
-            rotations.update(lexicon.handshape(name, hand))
-        rotations.update(k.rotations)
-        keys.append(replace(k, rotations=rotations))
-    return replace(clip, keyframes=tuple(keys))
+    (for a file being authored outside it): :meth:`Lexicon.resolve`, the lexicon's own path."""
+    return lexicon.resolve(clip)
 
 
 def _timeline_of(clip: Clip, skeleton, sites, speed: float = 1.0):

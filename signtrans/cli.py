@@ -281,14 +281,12 @@ def _cmd_translate(argv: list[str]) -> int:
         if args.json:
             doc = {"text": text, "mode": args.mode, "plan": [i.to_json() for i in items]}
             if any(i.kind not in ("dropped", "skipped", "pause") for i in items):
-                try:
-                    tl = pipe.timeline(items)
-                except SigntransError:
-                    tl = None  # the plan is still useful without a timeline
-                if tl is not None:
-                    doc["duration"] = tl.duration
-                    doc["glosses"] = [c.to_json() for c in tl.glosses]
-                    doc["words"] = [c.to_json() for c in tl.words]
+                # The same clips, checks and errors as a render: a plan that could not be
+                # signed is not printed as if it could.
+                tl = pipe.timeline(items)
+                doc["duration"] = tl.duration
+                doc["glosses"] = [c.to_json() for c in tl.glosses]
+                doc["words"] = [c.to_json() for c in tl.words]
             print(json.dumps(doc, ensure_ascii=False, indent=2))
         return EXIT_OK
     from .pipeline import require_signable
