@@ -129,18 +129,48 @@ def parse_int(text: str) -> int:
     return int(t)  # more than 4300 digits: ValueError too
 
 
+_PARSER_OPTIONS = dict(
+    resolve_entities=False,
+    no_network=True,
+    load_dtd=False,
+    dtd_validation=False,
+    huge_tree=False,
+    remove_comments=True,
+    remove_pis=True,
+)
+#: Bytes fed to the counting parser at a time.
+_CHUNK = 64 * 1024
+
+
 def _parser() -> etree.XMLParser:
     from lxml import etree
 
-    return etree.XMLParser(
-        resolve_entities=False,
-        no_network=True,
-        load_dtd=False,
-        dtd_validation=False,
-        huge_tree=False,
-        remove_comments=True,
-        remove_pis=True,
-    )
+    return etree.XMLParser(**_PARSER_OPTIONS)
+
+
+def _parse_counting(data: bytes, source, limit: int) -> etree._Element:
+    """:func:`parse_xml`'s parse, refusing a root with more than ``limit`` child elements
+    as soon as the parser reaches the first one too many."""
+    from lxml import etree
+
+    parser = etree.XMLPullParser(events=("start", "end"), **_PARSER_OPTIONS)
+    depth = children = 0
+    for at in range(0, len(data), _CHUNK):
+        parser.feed(data[at:at + _CHUNK])
+        for event, element in parser.read_events():
+            if event == "end":
+                depth -= 1
+                continue
+            depth += 1
+            if depth == 1:
+                tag = element.tag
+            elif depth == 2:
+                children += 1
+                if children > limit:
+                    raise InputFileError(f"<{tag}> has more than {limit} child elements (the "
+                                         "limit for this file)", path=source,
+                                         line=element.sourceline)
+    return parser.close()
 
 
 def parse_xml(
@@ -149,16 +179,21 @@ def parse_xml(
     *,
     wrap: bool = False,
     max_bytes: int = MAX_XML_BYTES,
+    max_children: int | None = None,
 ) -> etree._Element:
     """Parse ``data`` (from ``source``, used in messages) into an lxml element.
 
     ``wrap=True`` puts the document inside a dummy root element, for Cal3D files, which have
     two top-level elements (HEADER and the main one) and so are not well-formed XML on their
-    own. Line numbers stay those of the file.
+    own. Line numbers stay those of the file. ``max_children`` bounds the root's child
+    elements: the document is then parsed piece by piece and refused at the first one too
+    many, before the rest is parsed (100,000 keyframes would take longer to parse than to
+    refuse).
 
     Raises:
         XMLSecurityError: the document declares a DTD or entities, or is too large.
-        InputFileError: the document is not well-formed (with the line of the error).
+        InputFileError: the document is not well-formed (with the line of the error), or its
+            root has more than ``max_children`` child elements.
     """
     from lxml import etree
 
@@ -186,7 +221,10 @@ def parse_xml(
             data = data[decl.end():]
         data = head + b"<signtrans-wrapper>" + data + b"</signtrans-wrapper>"
     try:
-        root = etree.fromstring(data, parser=_parser())
+        if max_children is None:
+            root = etree.fromstring(data, parser=_parser())
+        else:
+            root = _parse_counting(data, source, max_children)
     except etree.XMLSyntaxError as e:
         line = e.lineno if getattr(e, "lineno", None) else None
         msg = str(e.msg if hasattr(e, "msg") else e)

@@ -528,7 +528,7 @@ def validate_keyframes(
     stem = name if name is not None else os.path.splitext(os.path.basename(source))[0]
     out = _Collector(source, stem or None)
     try:
-        root = parse_xml(data, source, max_bytes=MAX_KEYFRAME_BYTES)
+        root = parse_xml(data, source, max_bytes=MAX_KEYFRAME_BYTES, max_children=MAX_KEYFRAMES)
     except InputFileError as e:
         # A refused construct stays an XMLSecurityError; malformed XML is a keyframe problem.
         cls = type(e) if isinstance(e, XMLSecurityError) else KeyframeError
@@ -543,11 +543,6 @@ def validate_keyframes(
         out.add(f"confidence={metadata['confidence']!r} is not one of H, M, L", root.sourceline)
     if "hands" in metadata and metadata["hands"] not in _HANDS_VALUES:
         out.add(f"hands={metadata['hands']!r} is not one of one, both", root.sourceline)
-    if len(root) > MAX_KEYFRAMES:
-        # Refused before any keyframe is built: 100,000 of them would cost gigabytes of poses.
-        out.add(f"{len(root)} elements in <keyframes>, more than the limit of {MAX_KEYFRAMES} "
-                "keyframes", root.sourceline)
-        return None, out.errors
     keyframes = []
     total = 0.0
     for child in root:
