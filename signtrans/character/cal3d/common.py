@@ -25,6 +25,17 @@ WRITE_VERSION = 1100
 #: Largest model file (XML or binary) any reader accepts: refused before it is read.
 MAX_FILE_BYTES = 64 * 1024 * 1024
 
+#: Bounds that Cal3D does not have, so that a count cannot ask for gigabytes: a vertex's
+#: influences become a dense ``(vertices, most influences)`` array, and a submesh's texture
+#: coordinate sets a ``(vertices, sets, 2)`` one. Exporters write 4 influences or fewer and
+#: one set; the renderer uses the 8 largest influences and the first set.
+MAX_INFLUENCES = 16
+MAX_TEXCOORD_SETS = 8
+
+#: The largest float32. Cal3D stores every number as a C float: a larger one in an XML file is
+#: infinite to Cal3D, and a float32 cast here (for the binary files and the GPU) overflows.
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
 #: The four file kinds, keyed by the magic of their XML / binary form.
 XML_MAGIC = {"skeleton": "XSF", "mesh": "XMF", "animation": "XAF", "material": "XRF"}
 BINARY_MAGIC = {"skeleton": b"CSF\0", "mesh": b"CMF\0", "animation": b"CAF\0", "material": b"CRF\0"}
@@ -77,28 +88,11 @@ def check_binary_version(v: int, path) -> int:
 
 
 def read_file_bytes(path: str | os.PathLike[str], max_bytes: int = MAX_FILE_BYTES) -> bytes:
-    """A whole model file, refusing one over ``max_bytes`` before reading any of it."""
-    try:
-        size = os.stat(path).st_size
-        if size > max_bytes:
-            raise ModelError(f"file is {size} bytes, more than the limit of {max_bytes}", path)
-        with open(path, "rb") as f:
-            # read(n) allocates n bytes up front: ask for what stat promised, and only a
-            # file that grew (or a device) gets a second, bounded read.
-            data = f.read(size + 1)
-            if len(data) > size:
-                data += f.read(max_bytes + 1 - len(data))
-    except FileNotFoundError:
-        raise ModelError("no such file", path) from None
-    except IsADirectoryError:
-        raise ModelError("is a directory, not a file", path) from None
-    except PermissionError:
-        raise ModelError("permission denied", path) from None
-    except OSError as e:
-        raise ModelError(f"cannot read: {e.strerror or e}", path) from None
-    if len(data) > max_bytes:
-        raise ModelError(f"file is larger than the limit of {max_bytes} bytes", path)
-    return data
+    """A whole model file, refusing one over ``max_bytes`` (or one that is not a regular file:
+    a FIFO, a device) before reading any of it."""
+    from ...xmlsafe import read_bytes
+
+    return read_bytes(path, max_bytes, error=ModelError, too_large=ModelError)
 
 
 def stem(path: str | os.PathLike[str]) -> str:
@@ -121,7 +115,8 @@ def check_skeleton_links(
     whose bone names a different PARENTID is computed from that other bone's *previous*
     state (``CalBone::calculateState`` reads the parent by PARENTID). Requiring every
     CHILDID to point back by PARENTID, once per parent, keeps the propagation a tree, so
-    the result does not depend on history. Bones reachable from no root stay legal: Cal3D
+    the result does not depend on history. PARENTID loops are refused (below). Bones
+    reachable from no root by CHILDID stay legal: Cal3D
     leaves them unposed with zero skinning matrices (§5, surprise 8), and so do we.
     """
     n = len(parents)
@@ -139,6 +134,25 @@ def check_skeleton_links(
         if p == i:
             line, item = where(i)
             raise ModelError("bone is its own parent", path, line, item)
+    # Every PARENTID chain must end at a root (-1). A loop (bone 0's parent 1, 1's parent 0)
+    # leaves its bones with no root to pose them from: Cal3D would leave them unposed, and
+    # walking up from a bone to its root would never end. Refused; each bone is visited once.
+    state = [0] * n  # 0 = not seen, 1 = on the current walk, 2 = leads to a root
+    for start in range(n):
+        walk = []
+        b = start
+        while b >= 0 and state[b] == 0:
+            state[b] = 1
+            walk.append(b)
+            b = int(parents[b])
+        if b >= 0 and state[b] == 1:  # came back to this walk: a loop
+            loop = walk[walk.index(b):]
+            line, item = where(b)
+            chain = " → ".join(str(x) for x in loop + [b])
+            raise ModelError(f"PARENTID links form a loop ({chain}): these bones have no root",
+                             path, line, item)
+        for x in walk:
+            state[x] = 2
     for i in range(n):
         seen = set()
         for c in children[i]:
@@ -157,8 +171,11 @@ def check_skeleton_links(
 
 
 def finite_float(x: float) -> str:
-    """The shortest text that reads back as exactly ``x`` (``repr``), refusing non-finite."""
+    """The shortest text that reads back as exactly ``x`` (``repr``), refusing non-finite
+    numbers and those beyond the float range Cal3D reads (which it would read as infinite)."""
     x = float(x)
     if not math.isfinite(x):
         raise ValueError(f"cannot write the non-finite number {x!r} to a Cal3D file")
+    if abs(x) > FLOAT32_MAX:
+        raise ValueError(f"cannot write {x!r} to a Cal3D file: beyond the float range")
     return repr(x)
