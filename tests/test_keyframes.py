@@ -376,3 +376,16 @@ def test_write_is_atomic_and_keeps_the_mode(tmp_path):
 def test_finger_bones():
     assert len(finger_bones("P")) == 15 and finger_bones("L")[0] == "LPalecA"
     assert set(finger_bones("P")) <= set(POSE_BONES)
+
+
+def test_a_direction_with_a_negative_zero_round_trips_bit_for_bit(tmp_path):
+    """(0, 1, -0) equals "back" but is not it bit for bit: the writer used to name it, and
+    the file read back with +0 (found by the round-trip property test)."""
+    from signtrans.lexicon.keyframes import HandPlacement, Keyframe, read_keyframes, write_keyframes
+
+    fingers = np.array([0.0, 1.0, -0.0])
+    clip = Clip("HLAVA", (Keyframe(time=0.0, rotations={}, placements=(
+        HandPlacement(hand="P", location=None, offset=np.zeros(3), fingers=fingers),)),))
+    write_keyframes(clip, tmp_path / "HLAVA.xml")
+    back = read_keyframes(tmp_path / "HLAVA.xml").keyframes[0].placements[0].fingers
+    assert np.array_equal(np.signbit(back), np.signbit(fingers))

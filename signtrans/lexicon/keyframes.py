@@ -650,7 +650,9 @@ def _num(x: float) -> str:
 def _direction_text(v: np.ndarray) -> str:
     t = tuple(float(c) for c in v)
     for name, d in DIRECTIONS.items():
-        if t == d:
+        # A name only for the very same vector: (0, 1, -0) is not "back" bit for bit, and
+        # a write → read round trip is exact.
+        if t == d and all(math.copysign(1, a) == math.copysign(1, b) for a, b in zip(t, d, strict=True)):
             return name
     return " ".join(_num(c) for c in t)
 
