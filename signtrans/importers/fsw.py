@@ -832,5 +832,8 @@ def import_fsw(
     report.entries = written
     report.replaced = replaced
     report.problems += refused
-    report.problems.sort(key=lambda p: (p.path or "", p.line or 0))
+    # In the order the sources were given, then by line within each.
+    order = {os.fspath(src): i for i, src in reversed(list(enumerate(sources)))}
+    report.problems.sort(key=lambda p: (order.get(p.path or "", len(order)), p.path or "",
+                                        p.line or 0))
     return report
