@@ -360,3 +360,15 @@ def test_symbol_sizes_are_right_after_openimageio_has_drawn_text():
                          timeout=60)
     assert run.returncode == 0, run.stderr
     assert run.stdout.split() == ["36", "36"]
+
+
+def test_a_fifo_source_is_refused_not_waited_on(tmp_path):
+    """Sources go through the project's bounded reader: a named pipe used to block the import
+    for ever (stat says 0 bytes, then the read waits for a writer)."""
+    fifo = tmp_path / "signs.tsv"
+    os.mkfifo(fifo)
+    r = subprocess.run([sys.executable, "-m", "signtrans", "lexicon", "import-fsw", str(fifo),
+                        "-o", str(tmp_path / "lex")], capture_output=True, text=True,
+                       timeout=60, env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert r.returncode == 1
+    assert f"Error: {fifo}: is a FIFO" in r.stderr and "Traceback" not in r.stderr

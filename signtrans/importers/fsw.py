@@ -26,6 +26,7 @@ from pathlib import Path
 
 from ..errors import InputFileError, LexiconError, SigntransError
 from ..lexicon.lexicon import Problem
+from ..xmlsafe import read_bytes
 
 __all__ = [
     "SourceSign",
@@ -170,18 +171,9 @@ def _problem(message: str, path, line=None, item=None) -> Problem:
 
 
 def _read(path: Path) -> bytes:
-    try:
-        size = path.stat().st_size
-        if size > MAX_SOURCE_BYTES:
-            raise InputFileError(f"file is {size} bytes, more than the limit of "
-                                 f"{MAX_SOURCE_BYTES}", path=path)
-        return path.read_bytes()
-    except FileNotFoundError:
-        raise InputFileError("no such file", path=path) from None
-    except IsADirectoryError:
-        raise InputFileError("is a directory, not a file", path=path) from None
-    except OSError as e:
-        raise InputFileError(f"cannot read: {e.strerror or e}", path=path) from None
+    # The project's one bounded reader: regular files only (a FIFO would block), the size
+    # checked on the open file before reading.
+    return read_bytes(path, MAX_SOURCE_BYTES, too_large=InputFileError)
 
 
 def _text(data: bytes, path: Path) -> str:
@@ -436,13 +428,7 @@ def parse_signs(text: str):
     Raises:
         FswError: a sign is not well formed, or names a symbol that ISWA 2010 does not have.
     """
-    _, _, is_swu, swu2fsw, _ = _signwriting()
-    text = text.strip()
-    if text and not text.isascii():
-        if not is_swu(text):
-            raise FswError("not a valid SignWriting in Unicode (SWU) sign")
-        text = swu2fsw(text)
-    parts = text.split()
+    parts = to_fsw(text).split()
     if not parts:
         raise FswError("empty sign")
     if len(parts) > MAX_SIGNS:
