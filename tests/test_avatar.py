@@ -446,7 +446,8 @@ def test_jaw_lids_and_brows_move_the_face():
     sk = model().skeleton
     # the jaw opens the mouth: the lower lip drops, the upper lip stays
     sub, posed = _posed("lips", {"Celist": anatomical_rotation("Celist", flex=12)})
-    lower = np.any(sub.influence_bones == sk.index("Celist"), axis=1)
+    # (the middle of the lower lip hangs on DolniRet, the jaw's child)
+    lower = np.isin(sub.influence_bones, [sk.index("Celist"), sk.index("DolniRet")]).any(axis=1)
     drop = sub.positions[:, 2] - posed[:, 2]
     assert lower.any() and (~lower).any()
     assert drop[lower].max() > 0.008 and np.abs(drop[~lower]).max() < 1e-9

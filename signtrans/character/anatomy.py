@@ -57,6 +57,12 @@ AXIS_SIGNS: dict[str, tuple[float, float]] = {
     "Celist": (1.0, 1.0),
     "Vicko": (1.0, 1.0),
     "Oboci": (1.0, 1.0),
+    # Eyes: flexion looks down, positive spread looks toward the avatar's own side (out).
+    "Oko": (1.0, 1.0),
+    # Lips and mouth corners (see the avatar's skeleton): flexion of a corner rounds the mouth.
+    "HorniRet": (1.0, 1.0),
+    "DolniRet": (1.0, 1.0),
+    "Koutek": (1.0, 1.0),
     # Shoulder girdle: flexion = protraction, spread = elevation (a shrug), twist rolls the
     # front of the shoulder down.
     "Rameno": (-1.0, -1.0),

@@ -30,6 +30,9 @@ HELPER_BONES: tuple[str, ...] = (
     "Celist",  # jaw
     "LVicko", "PVicko",  # upper eyelids
     "LOboci", "POboci",  # brows
+    "LOko", "POko",  # eyeballs (gaze)
+    "HorniRet", "DolniRet",  # upper and lower lip
+    "LKoutek", "PKoutek",  # mouth corners
 )
 
 

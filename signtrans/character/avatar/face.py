@@ -1,9 +1,10 @@
 """Anna's head: skull and face surface, eyes, lids, brows, nose, lips, mouth, ears, hair.
 
 The head surface is a deformed ellipsoid (a jaw taper, a flatter face, eye sockets, a mouth
-opening); the features are separate small meshes placed on it. The jaw, the upper lids and
-the brows are weighted to their bones (``Celist``, ``L/PVicko``, ``L/POboci``) so that
-mouthing, blinks and brow raises move them.
+opening); the features are separate small meshes placed on it. The jaw, the lips, the mouth
+corners, the eyeballs, the upper lids and the brows are weighted to their bones (``Celist``,
+``HorniRet``, ``DolniRet``, ``L/PKoutek``, ``L/POko``, ``L/PVicko``, ``L/POboci``) so that
+mouthing, gaze, blinks and brow raises move them.
 """
 
 from __future__ import annotations
@@ -117,21 +118,46 @@ def _jaw_share(p: np.ndarray) -> np.ndarray:
     return below * ahead
 
 
-def _weight_head(part: Part, share: np.ndarray) -> Part:
+def _weight_head(part: Part, share: np.ndarray, corner: np.ndarray | None = None,
+                 lip: tuple[str, np.ndarray] | None = None) -> Part:
+    """Weight a head part: ``share`` of each vertex to the jaw, ``corner`` to the mouth
+    corner on its side, ``lip`` (bone, share) to a lip bone; the head keeps the rest.
+
+    The corner takes its share of the whole vertex first, and the jaw and a lip bone share
+    what is left, so the weights sum to one.
+    """
+    n = len(part.positions)
+    corner = np.zeros(n) if corner is None else np.clip(corner, 0.0, 1.0)
+    share = np.clip(share, 0.0, 1.0) * (1.0 - corner)
+    lip_bone, lip_share = lip if lip is not None else ("", np.zeros(n))
+    lip_share = np.clip(lip_share, 0.0, 1.0) * (1.0 - corner)
+    if lip_bone == "DolniRet":  # the lower lip's bone rides on the jaw: it takes the jaw's part
+        lip_share = np.minimum(lip_share, share)
+        share = share - lip_share
+    head = np.clip(1.0 - corner - share - lip_share, 0.0, 1.0)
+    side = np.where(part.positions[:, 0] < 0.0, "PKoutek", "LKoutek")
+    columns = [(np.full(n, "Hlava", dtype=object), head),
+               (np.full(n, "Celist", dtype=object), share),
+               (side.astype(object), corner),
+               (np.full(n, lip_bone or "Hlava", dtype=object), lip_share)]
     part.bones[:, :] = ""
     part.weights[:, :] = 0.0
-    part.bones[:, 0] = "Hlava"
-    part.weights[:, 0] = 1.0 - share
-    jaw = share > 1e-4
-    part.bones[jaw, 1] = "Celist"
-    part.weights[jaw, 1] = share[jaw]
-    # wholly jaw: one influence
-    whole = share > 1.0 - 1e-4
-    part.bones[whole, 0] = "Celist"
-    part.weights[whole, 0] = 1.0
-    part.bones[whole, 1] = ""
-    part.weights[whole, 1] = 0.0
+    slot = np.zeros(n, dtype=np.int64)
+    for bone, w in columns:
+        use = w > 1e-4
+        rows = np.nonzero(use)[0]
+        part.bones[rows, slot[rows]] = bone[rows]
+        part.weights[rows, slot[rows]] = w[rows]
+        slot[rows] += 1
     return part
+
+
+def _corner_share(p: np.ndarray, reach: float) -> np.ndarray:
+    """How much of a vertex near the mouth follows its mouth corner: one at the corner,
+    fading over ``reach`` metres (the cheek and the lips stretch with it)."""
+    d2 = (np.abs(p[:, 0]) - 0.0255) ** 2 + ((p[:, 2] - MOUTH_Z) * 1.3) ** 2
+    front = smoothstep((-0.06 - p[:, 1]) / 0.02)
+    return 0.9 * np.exp(-d2 / reach ** 2) * front
 
 
 def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
@@ -156,7 +182,7 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
     c = p[head.faces].mean(axis=1)
     mouth = in_slot & (np.abs(c[:, 0]) < 0.019) & (c[:, 1] < -0.06)
     head.faces = head.faces[~mouth]
-    out.append((_weight_head(head, _jaw_share(p)), False))
+    out.append((_weight_head(head, _jaw_share(p), _corner_share(p, 0.013)), False))
     surface = head.positions
 
     # --- mouth: a dark cavity behind the opening, lips around it
@@ -180,9 +206,14 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
             r_out = 0.0001 + 0.0036 * bulge
         yc = _surface_y(surface, xs, zc) + 0.0032 * bulge
         lip = _curve_tube("lips", np.stack([xs, yc, zc], -1), up, r_up, r_out, 14)
-        share = (1.0 - 0.5 * smoothstep((np.abs(lip.positions[:, 0]) - 0.012) / 0.013)) \
+        lx = np.abs(lip.positions[:, 0])
+        share = (1.0 - 0.5 * smoothstep((lx - 0.012) / 0.013)) \
             if lower else np.zeros(len(lip.positions))
-        out.append((_weight_head(lip, share), False))
+        # the middle of each lip follows its lip bone; toward the corners the corner takes over
+        middle = 1.0 - smoothstep((lx - 0.006) / 0.014)
+        corner = 0.9 * smoothstep((lx - 0.008) / 0.0175)
+        lip_bone = ("DolniRet", share * middle) if lower else ("HorniRet", middle)
+        out.append((_weight_head(lip, share, corner, lip_bone), False))
 
     # --- nose: a ridge from the bridge to the tip, wings at its base
     s = np.linspace(0.0, 1.0, 16)
@@ -223,7 +254,7 @@ def build_face(spec: dict[str, BoneSpec]) -> list[tuple[Part, bool]]:
     for material, lo, hi in (("eye", 34.0, 181.0), ("iris", 13.0, 34.0), ("pupil", -1.0, 13.0)):
         keep = (fang > lo) & (fang <= hi)
         piece = Part(material, ball.positions.copy(), ball.faces[keep])
-        out.append((rigid(piece, "Hlava"), True))
+        out.append((rigid(piece, "POko"), True))
 
     # --- lids: upper lid (moves with PVicko), lower lid (fixed), lash line
     for lid_bone, r, lo, hi in (("PVicko", EYE_RADIUS + 0.0011, 0.0, 66.0),

@@ -138,6 +138,26 @@ def _right_and_midline() -> list[BoneSpec]:
     # (the frequent grammatical brow raise).
     brow = np.array([-0.032, -0.040, 1.600])
     add("POboci", "Hlava", brow, _frame(_FORWARD, -_LEFT), 0.055)
+    # The eyeball turns about its centre for gaze: flexion (about +x) looks down, spread
+    # (about the downward Z) looks sideways.
+    add("POko", "Hlava", eye, _frame(_FORWARD, _LEFT), 0.012)
+    # Mouthing needs more than the jaw. The upper lip hangs from the base of the nose
+    # (flexion about +x draws it back, negative flexion protrudes it); the lower lip stands on
+    # the chin at the jaw's end (flexion pouts it forward and out, negative flexion tucks it
+    # up to the upper teeth for f/v).
+    nose_base = np.array([0.0, -0.084, 1.536])
+    upper_lip = np.array([0.0, -0.094, 1.519])
+    add("HorniRet", "Hlava", nose_base, _frame(upper_lip - nose_base, _LEFT),
+        np.linalg.norm(upper_lip - nose_base))
+    lower_lip = np.array([0.0, -0.095, 1.511])
+    add("DolniRet", "Celist", chin, _frame(lower_lip - chin, _LEFT),
+        np.linalg.norm(lower_lip - chin))
+    # A mouth corner swings about a vertical axis through a pivot behind the lips: flexion
+    # brings it toward the midline and forward (rounding), negative flexion draws it out and
+    # back (spreading, a smile).
+    corner = np.array([-0.0255, -0.088, 1.515])
+    pivot = np.array([-0.002, -0.030, 1.515])
+    add("PKoutek", "Hlava", pivot, _frame(corner - pivot, _UP), np.linalg.norm(corner - pivot))
 
     # Shoulder girdle from the sternoclavicular joint out to the shoulder joint; flexion about
     # the vertical axis brings the shoulder forward (protraction).
