@@ -81,6 +81,9 @@ def _add_translate_options(p: argparse.ArgumentParser, *, stream: bool = True) -
                    help="fingerspell a word's base form (default) or the word as written")
     g.add_argument("--speed", type=float, default=1.0, help="signing speed factor (default 1.0)")
     g.add_argument("--left-handed", action="store_true", help="sign with the left hand dominant")
+    g.add_argument("--no-mouthing", dest="mouthing", action="store_false",
+                   help="keep the jaw and lips neutral (no mouthed words; eyes, brows, head and "
+                        "body still move)")
     g.add_argument("--lexicon", metavar="DIR", help="use this lexicon folder instead of the bundled one")
     g.add_argument("--model", metavar="CFG", help="use this Cal3D avatar (.cfg) instead of the bundled one")
     r = p.add_argument_group("rendering")
@@ -288,7 +291,7 @@ def _options(args):
     from .pipeline import TranslateOptions
 
     o = TranslateOptions(mode=args.mode, spell=args.spell, speed=args.speed,
-                         left_handed=args.left_handed)
+                         left_handed=args.left_handed, mouthing=args.mouthing)
     o.validate()
     return o
 
@@ -351,6 +354,10 @@ def _cmd_translate(argv: list[str]) -> int:
                     doc["duration"] = tl.duration
                     doc["glosses"] = [c.to_json() for c in tl.glosses]
                     doc["words"] = [c.to_json() for c in tl.words]
+                    if tl.nonmanual is not None:
+                        doc["nonmanual"] = [c.to_json() for c in tl.nonmanual.spans]
+                        doc["mouthing"] = [c.to_json() for c in tl.nonmanual.mouthing]
+                        doc["blinks"] = [round(float(t), 4) for t in tl.nonmanual.blinks]
             print(json.dumps(doc, ensure_ascii=False, indent=2))
         # Printed, because it says what was skipped and why; but a text with nothing to sign
         # fails here as its render would (exit 1), not only when rendered.

@@ -226,6 +226,8 @@ class TranslateOptions:
     spell: str = "lemma"
     speed: float = 1.0
     left_handed: bool = False
+    #: mouth the words (``--no-mouthing``: the jaw and lips stay neutral, all else the same)
+    mouthing: bool = True
 
     def validate(self) -> None:
         if self.mode not in MODES:
@@ -329,6 +331,8 @@ class Pipeline:
             sites=self.sites,
             speed=self.options.speed,
             left_handed=self.options.left_handed,
+            nonmanual=True,
+            mouthing=self.options.mouthing,
         )
 
     # -- timeline → frames → sink ------------------------------------------------------------

@@ -230,8 +230,12 @@ def test_plan_output(simplified):
     assert format_gloss(items) == "JET (do) JIHLAVA.\nDOBRÝ-DEN, fs:E-V-O?"
     doc = json.loads(json.dumps([i.to_json() for i in items], ensure_ascii=False))
     assert doc[0] == {"gloss": "JET", "kind": "sign", "span": [0, 1], "surface": "Jedu",
-                      "lemma": "jet", "clips": ["JET"], "pause": 0.0, "note": "", "sentence": 0}
+                      "lemma": "jet", "clips": ["JET"], "pause": 0.0, "note": "", "sentence": 0,
+                      "nonmanual": []}
     assert [d["sentence"] for d in doc][-1] == 1
+    # the question's signs carry its non-manual span (raised brows: no question word)
+    assert [d["nonmanual"] for d in doc if d["sentence"] == 1 and d["kind"] != "pause"] == [
+        ["yn-question"], ["yn-question"]]
     assert format_gloss([]) == ""
 
 

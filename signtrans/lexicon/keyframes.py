@@ -79,7 +79,9 @@ DIRECTIONS: dict[str, tuple[float, float, float]] = {
 CONFIDENCES = ("H", "M", "L")
 
 #: Metadata attributes of ``<keyframes>``, kept verbatim in :attr:`Clip.metadata`.
-_META_ATTRS = ("gloss", "source", "confidence", "note", "hands", "license", "fsw", "variants")
+_META_ATTRS = ("gloss", "source", "confidence", "note", "hands", "license", "fsw", "variants",
+               # the sign's own non-manual parts (signtrans.motion.nonmanual.NONMANUAL_ATTRS)
+               "mouthing", "mouth", "brows", "head", "gaze")
 _HANDS_VALUES = ("one", "both")
 #: Seed files were typed by hand: a quaternion this close to unit length is normalised, one
 #: further off is a typo. Below the exactness threshold it is kept bit for bit (round trips).
@@ -486,6 +488,10 @@ def validate_keyframes(
         out.add(f"confidence={metadata['confidence']!r} is not one of H, M, L", root.sourceline)
     if "hands" in metadata and metadata["hands"] not in _HANDS_VALUES:
         out.add(f"hands={metadata['hands']!r} is not one of one, both", root.sourceline)
+    from ..motion.nonmanual import check_nonmanual_attrs
+
+    for problem in check_nonmanual_attrs(metadata):
+        out.add(problem, root.sourceline)
     keyframes = []
     for child in root:
         if child.tag != "keyframe":

@@ -29,6 +29,9 @@ class PlanItem:
         note: a human-readable remark (why dropped or skipped, which characters, …).
         sentence: index of the sentence of the item's first token (for one-line-per-sentence
             output and subtitles).
+        nonmanual: the sentence-level non-manual spans the item is part of
+            (:data:`~signtrans.lexicon.nonmanual.NONMANUAL_MARKS`: ``yn-question``,
+            ``wh-question``, ``negation``, ``affirmation``); the face and head carry them.
     """
 
     gloss: str
@@ -40,6 +43,7 @@ class PlanItem:
     pause: float = 0.0
     note: str = ""
     sentence: int = 0
+    nonmanual: tuple[str, ...] = field(default_factory=tuple)
 
     def to_json(self) -> dict:
         """A JSON-ready dict (the ``--json`` plan output)."""
@@ -53,4 +57,5 @@ class PlanItem:
             "pause": self.pause,
             "note": self.note,
             "sentence": self.sentence,
+            "nonmanual": list(self.nonmanual),
         }

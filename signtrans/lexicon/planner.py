@@ -119,7 +119,13 @@ class Planner:
         return self.plan_tokens(self.analyzer(text))
 
     def plan_tokens(self, tokens: Iterable[Token]) -> Iterator[PlanItem]:
-        """The plan of a token stream, item by item (spans index the stream from 0)."""
+        """The plan of a token stream, item by item (spans index the stream from 0), with
+        the sentence-level non-manual marks (:func:`~.nonmanual.mark_nonmanual`)."""
+        from .nonmanual import mark_nonmanual
+
+        return mark_nonmanual(self._plan_tokens(tokens))
+
+    def _plan_tokens(self, tokens: Iterable[Token]) -> Iterator[PlanItem]:
         it = iter(tokens)
         window = max(1, self.lexicon.max_words)
         buf: deque[Token] = deque()

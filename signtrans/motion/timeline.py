@@ -166,11 +166,15 @@ class Timeline:
         glosses: one cue per signed item and pause, with its gloss and kind.
         clip_cues: one cue per played clip (a sign, a letter), with the clip's name.
         left_handed: whether the poses were mirrored.
+        nonmanual: the face, head and body channels
+            (:class:`~signtrans.motion.nonmanual.NonManualTrack`) composed onto the manual
+            poses by :meth:`pose_at`, :meth:`poses_at` and :meth:`sample`, or ``None``. The
+            spline (and :attr:`key_poses`) is the manual channel alone.
     """
 
     def __init__(self, bones: tuple[str, ...], spline: QuaternionSpline, keys: tuple[KeyRef, ...],
                  words: list[Cue], glosses: list[Cue], clip_cues: list[Cue],
-                 left_handed: bool = False) -> None:
+                 left_handed: bool = False, nonmanual=None) -> None:
         self.bones = bones
         self.spline = spline
         self.keys = keys
@@ -178,6 +182,7 @@ class Timeline:
         self.glosses = glosses
         self.clip_cues = clip_cues
         self.left_handed = left_handed
+        self.nonmanual = nonmanual
 
     # ------------------------------------------------------------------ queries
     @property
@@ -198,11 +203,15 @@ class Timeline:
     def pose_at(self, t: float) -> np.ndarray:
         """``(n_bones, 4) float64`` keyframe-relative rotations (``w x y z``, skeleton bone
         order, identity = rest) at time ``t`` seconds; clamped to ``[0, duration]``."""
-        return self.spline.evaluate(np.float64(t))
+        return self.poses_at(np.float64(t))
 
     def poses_at(self, times: np.ndarray) -> np.ndarray:
         """``(..., n_bones, 4)`` poses at an array of times ``(...)``."""
-        return self.spline.evaluate(np.asarray(times, dtype=np.float64))
+        times = np.asarray(times, dtype=np.float64)
+        poses = self.spline.evaluate(times)
+        if self.nonmanual is not None:
+            poses = self.nonmanual.apply(poses, np.clip(times, 0.0, self.duration))
+        return poses
 
     def frame_count(self, fps: float) -> int:
         """``floor(duration · fps) + 1`` (:func:`frame_count`)."""
@@ -216,7 +225,7 @@ class Timeline:
     def sample(self, fps: float) -> np.ndarray:
         """``(n_frames, n_bones, 4) float64`` poses of every frame (frame i at time i / fps,
         ``n_frames = floor(duration · fps) + 1``), computed in one vectorised pass."""
-        return self.spline.evaluate(self.frame_times(fps))
+        return self.poses_at(self.frame_times(fps))
 
     def __repr__(self) -> str:
         return (f"Timeline({self.duration:.3f} s, {len(self.times)} keys, "
@@ -233,6 +242,8 @@ class Timeline:
         policy: TransitionPolicy | None = None,
         speed: float = 1.0,
         left_handed: bool = False,
+        nonmanual: bool = False,
+        mouthing: bool = True,
     ) -> Timeline:
         """The timeline of a resolved plan.
 
@@ -246,6 +257,10 @@ class Timeline:
             policy: transition, hold and pause lengths (:data:`DEFAULT_POLICY`).
             speed: tempo factor: 2 signs twice as fast (every duration halves).
             left_handed: mirror every pose (the left hand leads).
+            nonmanual: add the face, head and body channels (:attr:`nonmanual`; the
+                pipeline does; off here so that a bare timeline is the manual channel).
+            mouthing: with ``nonmanual``, play the mouthing (``False``: the jaw and lips
+                stay neutral; every other bone is as with it).
 
         The :attr:`words` cues: one per signed item, from the start of the transition into it
         to the end of its last keyframe (with its hold). Words of dropped and skipped items are
@@ -276,6 +291,7 @@ class Timeline:
         item_spans: list[tuple[int, int, int]] = []  # (item, key before, last key)
         clip_spans: list[tuple[str, int, int]] = []
         pauses: list[tuple[int, int, int]] = []
+        item_keys: list[tuple[int, int, int, int]] = []  # (item, before, first keyframe, last)
         for item_index, (item, clips) in enumerate(items):
             if item.kind == "pause":
                 before = b.last
@@ -290,6 +306,7 @@ class Timeline:
                 item_spans.append((item_index, -1, -1))
                 continue
             item_before = b.last
+            item_first = -1
             prev_letter = None
             relax = _unused_bones(played, index) if policy.relax_unused else ()
             for ci, clip in played:
@@ -344,6 +361,8 @@ class Timeline:
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
                         first_key = b.last
+                        if ci == played[0][0]:
+                            item_first = b.last
                     last_key = b.last
                     hold = kf.hold
                     if ki == len(clip.keyframes) - 1:
@@ -354,6 +373,7 @@ class Timeline:
                 state = "sign"
                 prev_letter = letter
             item_spans.append((item_index, item_before, b.last))
+            item_keys.append((item_index, item_before, item_first, b.last))
         if state != "rest":
             dur = max(policy.to_rest, policy.min_segment) / speed
             if policy.via_keys:
@@ -378,8 +398,21 @@ class Timeline:
         words, glosses = _item_cues([it for it, _ in items], item_spans, pauses, times)
         clip_cues = [Cue(float(times[a]), float(times[z]), name, "clip")
                      for name, a, z in clip_spans]
+        track = None
+        if nonmanual:
+            from .nonmanual import ItemTiming, NonManualTrack
+
+            plan = [it for it, _ in items]
+            timings = [ItemTiming(i, float(times[a]), float(times[f]), float(times[z]))
+                       for i, a, f, z in item_keys]
+            attrs = [dict(clips[0].metadata) if it.kind in ("sign", "number") and clips
+                     else {} for it, clips in items]
+            track = NonManualTrack.build(
+                plan, timings, [(float(times[a]), float(times[z])) for _, a, z in pauses],
+                float(times[-1]), skeleton, spline.evaluate, attrs=attrs, mouthing=mouthing,
+                speed=speed)
         return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
-                   left_handed)
+                   left_handed, track)
 
 
 #: A transition moves a wrist at least this far (m) before it gets a via key.

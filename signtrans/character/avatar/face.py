@@ -114,8 +114,12 @@ def _jaw_share(p: np.ndarray) -> np.ndarray:
     """How much of a face vertex the jaw carries: the lower face in front of the hinge."""
     # broad bands: the cheeks stretch over the whole jaw instead of creasing at one line
     below = smoothstep((MOUTH_Z - 0.001 - p[:, 2]) / 0.022)
+    # right under the lower lip the skin goes wholly with the jaw, or the lip, which the jaw
+    # carries rigidly, slides back under the chin's skin when the mouth opens (mouthing)
+    near = 1.0 - smoothstep((np.abs(p[:, 0]) - 0.016) / 0.02)
+    under_lip = smoothstep((MOUTH_Z - 0.0005 - p[:, 2]) / 0.0015) * near
     ahead = smoothstep((0.004 - p[:, 1]) / 0.055)
-    return below * ahead
+    return np.maximum(below, under_lip) * ahead
 
 
 def _weight_head(part: Part, share: np.ndarray, corner: np.ndarray | None = None,
