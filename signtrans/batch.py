@@ -131,6 +131,8 @@ def _settings_document(settings: RenderSettings, options: TranslateOptions, ext:
         "transparent": settings.transparent, "samples": settings.samples,
         "shadows": settings.shadows, "mode": options.mode, "spell": options.spell,
         "speed": float(options.speed), "left_handed": options.left_handed,
+        # named only when off, so that the default key keeps its form
+        **({} if options.mouthing else {"mouthing": False}),
     }
 
 

@@ -113,7 +113,8 @@ def test_output_names_and_keys_follow_the_settings(tmp_path):
     base = job()
     assert job(settings=RenderSettings(background="#D9DDE3", camera="FRONT")) == base
     for other in (job(settings=RenderSettings(width=640, height=360)),
-                  job(options=TranslateOptions(speed=1.5)), job(ext="webm")):
+                  job(options=TranslateOptions(speed=1.5)), job(ext="webm"),
+                  job(options=TranslateOptions(mouthing=False))):
         assert other.output != base.output and other.key != base.key
     # Per file, the name is the file's; a changed setting changes the key, not the name.
     per_file = job(per_file=True)
