@@ -155,8 +155,8 @@ def test_brows_over_questions_only(timed):
     wh, yn = spans["wh-question"], spans["yn-question"]
     in_wh = (times >= wh.start + 0.1) & (times <= wh.end)
     in_yn = (times >= yn.start + 0.1) & (times <= yn.end)
-    assert brow[in_wh].max() < -4.0  # lowered
-    assert _channel(tl, angles, "LOboci", 2)[in_wh].min() > 4.0  # and drawn
+    assert brow[in_wh].max() < -6.0  # lowered
+    assert _channel(tl, angles, "LOboci", 2)[in_wh].min() > 7.0  # and drawn
     assert brow[in_yn].min() > 6.0  # raised
     assert _channel(tl, angles, "Hlava")[in_yn].min() > 4.0  # the head tilts forward
     elsewhere = np.ones_like(times, dtype=bool)

@@ -21,8 +21,8 @@ conventions) per bone:
   question, lowered, drawn brows over a question-word question, a head shake over a negated
   sign, a nod over an affirmation; an entry's own ``brows`` and ``head``;
 * **body** (``Panev``, ``Zada``, ``L/PRameno``): breathing and a slow weight shift all the
-  time (so that no stretch of frames is frozen), the torso and head turning a little toward
-  the active hand, the shoulders rising when the hands work high.
+  time (so that no stretch of frames is frozen), the torso (and the head on it) turning a little
+  toward the active hand, the shoulders rising when the hands work high.
 
 Every curve has continuous velocity (C¹: monotone cubic Hermite pieces, sin² bumps and
 sinusoids), so nothing pops. A channel's rotation is composed after the manual pose of the
@@ -385,8 +385,8 @@ def _sentence_feature(ch: _Channels, mark: str, a: float, z: float) -> None:
         _plateau(ch, "Krk", 0, 2.0, a, z + 0.25, 0.3)
     elif mark == "wh-question":
         for b in _both("Oboci"):
-            _plateau(ch, b, 0, -5.0, a, z + 0.25)  # lowered
-            _plateau(ch, b, 2, 6.0, a, z + 0.25)  # drawn: the inner ends down and together
+            _plateau(ch, b, 0, -6.5, a, z + 0.25)  # lowered
+            _plateau(ch, b, 2, 8.0, a, z + 0.25)  # drawn: the inner ends down and together
         _plateau(ch, "Hlava", 0, 2.5, a, z + 0.25, 0.3)
     elif mark == "negation":
         _shake(ch, a, z)
@@ -606,7 +606,6 @@ def _body(ch: _Channels, sample: _HandSampler, duration: float) -> None:
         ch.add(b, 1, wave(breath, 0.8, -0.5))
     ch.add("Panev", 1, wave(shift, 0.8))
     ch.add("Krk", 1, wave(shift, -0.6))  # the head stays level over the shifting hips
-    ch.add("Hlava", 0, wave(breath * 1.7, 0.5, 1.0))
     if not sample.ok:
         return
     t = sample.times
@@ -616,13 +615,14 @@ def _body(ch: _Channels, sample: _HandSampler, duration: float) -> None:
     # smooth the 10 Hz samples (a 0.5 s moving average), then a C¹ curve through them
     kernel = np.ones(5) / 5.0
     lead = np.convolve(np.pad(lead, 2, mode="edge"), kernel, mode="valid")
-    ch.add("Zada", 2, _Curve(t, np.clip(14.0 * lead, -3.5, 3.5)))
-    ch.add("Hlava", 2, _Curve(t, np.clip(8.0 * lead, -2.0, 2.0)))
+    # the torso turns and carries the head with it; the head does not turn on the neck by
+    # itself, or a hand placed at the face would slide over it
+    ch.add("Zada", 2, _Curve(t, np.clip(16.0 * lead, -4.0, 4.0)))
     for s in ("L", "P"):
         high = smoothstep((sample.wrists[s][:, 2] - (sample.shoulders[s][2] - 0.28)) / 0.25)
         high = np.convolve(np.pad(high * sample.active(s), 2, mode="edge"), kernel,
                            mode="valid")
-        ch.add(f"{s}Rameno", 1, _Curve(t, 3.0 * high))
+        ch.add(f"{s}Rameno", 1, _Curve(t, 2.0 * high))
 
 
 def viseme_pose(skeleton: Skeleton, viseme: str | None) -> np.ndarray:
