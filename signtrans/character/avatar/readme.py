@@ -49,9 +49,11 @@ def readme_text(model) -> str:
         "skin-coloured hands and face, as sign language interpreters wear, so that the hands "
         "stand out. Hands come first: a palm with a thenar pad, four fingers and a thumb in "
         "three segments each, knuckles, joint creases and nails, fingers separate so that "
-        "spread fingers show no webbing. The face has eyes with irises and pupils, upper lids "
-        "on `L/PVicko`, brows on `L/POboci`, a jaw on `Celist` with a mouth opening, lips, a "
-        "nose, ears and hair with a bun. The legs are plain and carried by `Panev`.",
+        "spread fingers show no webbing. The face has eyes with irises and pupils turning on "
+        "`L/POko`, upper lids on `L/PVicko`, brows on `L/POboci`, a jaw on `Celist` with a "
+        "mouth opening, lips on `HorniRet` and `DolniRet` with mouth corners on `L/PKoutek` "
+        "(for mouthing), a nose, ears and hair with a bun. The legs are plain and carried by "
+        "`Panev`.",
         "",
         f"Size: {verts} vertices, {tris} triangles (the budget is 60 000). Skin weights: at "
         "most 4 influences per vertex (2 along a limb, 3 at the top of the trunk), summing to "
