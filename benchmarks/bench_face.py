@@ -24,34 +24,42 @@ def main() -> None:
     settings = RenderSettings(width=1280, height=720)
     renderer = pipe.renderer(settings)
     skeleton = pipe.model.skeleton
+    from signtrans.character.kinematics import pose_transforms
+    from signtrans.output import open_sink
 
-    def render_only(tl):
-        from signtrans.character.kinematics import pose_transforms
-
-        times = tl.frame_times(settings.fps)
-        for start in range(0, len(times), 64):
-            for _ in renderer.render_many(pose_transforms(skeleton, tl.poses_at(
-                    times[start:start + 64]))):
-                pass
-        return len(times)
-
-    runs = {("render", "with face"): [], ("render", "manual only"): [],
-            ("render + encode", "with face"): [], ("render + encode", "manual only"): []}
-    with tempfile.TemporaryDirectory() as tmp:
-        pipe.render_timeline(manual, Path(tmp) / "warm.mp4", settings)  # GL and encoder warm
-        for _ in range(3):  # alternate, so that drift in the machine's load hits both
+    times = face.frame_times(settings.fps)
+    # The two timelines are rendered frame by frame in turn, so that the load of a shared
+    # machine, which drifts over seconds, falls on both alike.
+    spent = {"with face": 0.0, "manual only": 0.0}
+    frames = {"with face": [], "manual only": []}
+    renderer.render(pose_transforms(skeleton, manual.pose_at(0.0)))  # GL warm
+    for start in range(0, len(times), 32):
+        chunk = times[start:start + 32]
+        for i in range(len(chunk)):
             for name, tl in (("with face", face), ("manual only", manual)):
                 t0 = time.perf_counter()
-                frames = render_only(tl)
-                runs[("render", name)].append(time.perf_counter() - t0)
+                frame = renderer.render(pose_transforms(skeleton, tl.pose_at(chunk[i])))
+                spent[name] += time.perf_counter() - t0
+                if len(frames[name]) < 100:
+                    frames[name].append(frame)
+    print(f"720p, {len(times)} frames ({face.duration:.2f} s of signing)")
+    a, b = spent["with face"], spent["manual only"]
+    print(f"  render (poses + frames)  with face {a:6.2f} s, manual only {b:6.2f} s, "
+          f"ratio {a / b:5.3f}  (target < 1.10)")
+    # Encoding: the first 100 frames of each, H.264 as the default mp4, in turn, 3 times.
+    enc = {"with face": [], "manual only": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(3):
+            for name in enc:
                 t0 = time.perf_counter()
-                pipe.render_timeline(tl, Path(tmp) / "out.mp4", settings)
-                runs[("render + encode", name)].append(time.perf_counter() - t0)
-    print(f"720p, {frames} frames ({face.duration:.2f} s of signing), best of 3")
-    for what in ("render", "render + encode"):
-        a, b = min(runs[(what, "with face")]), min(runs[(what, "manual only")])
-        print(f"  {what:16s} with face {a:6.2f} s, manual only {b:6.2f} s, ratio {a / b:5.3f}"
-              "  (target < 1.10)")
+                with open_sink(Path(tmp) / "out.mp4", fps=settings.fps, width=1280,
+                               height=720) as sink:
+                    for frame in frames[name]:
+                        sink.write(frame)
+                enc[name].append(time.perf_counter() - t0)
+    a, b = min(enc["with face"]), min(enc["manual only"])
+    print(f"  encode 100 frames        with face {a:6.2f} s, manual only {b:6.2f} s, "
+          f"ratio {a / b:5.3f}")
     frame_times = face.frame_times(25.0)
     t0 = time.perf_counter()
     for _ in range(5):

@@ -339,3 +339,26 @@ def test_rendered_mouth_of_each_viseme(mouth_renders, viseme):
     if viseme == "spread":
         assert width > rest_width  # spread lips: wider
     assert 0 < width < 1280
+
+
+def test_a_hand_at_the_head_does_not_darken_the_eyes(pipe):
+    """CHLAPEC is signed with the hand at the forehead, between the key light and the right
+    eye: the eyes keep at least 90 % of their unshadowed brightness (the arm's full shadow
+    left the right eye at 69 %)."""
+    from signtrans.character.kinematics import absolute_transforms, local_rotations, pose_transforms
+    from signtrans.pipeline import RenderSettings
+
+    sk = pipe.model.skeleton
+    tl = pipe.timeline(pipe.plan("chlapec"))
+    g = tl.glosses[0]
+    pose = tl.pose_at(0.5 * (g.start + g.end))
+    joints = absolute_transforms(sk, sk.translation, local_rotations(sk, pose))[0]
+    brightness = {}
+    for shadows in (True, False):
+        renderer = pipe.renderer(RenderSettings(width=1280, height=720, shadows=shadows))
+        frame = np.asarray(renderer.render(pose_transforms(sk, pose)))[..., :3].astype(float)
+        px, _ = renderer.camera.project(joints[[sk.index("LOko"), sk.index("POko")]], 1280, 720)
+        brightness[shadows] = np.array([frame[y - 6:y + 7, x - 8:x + 9].mean()
+                                        for x, y in px.astype(int)])
+    pipe.close()
+    assert (brightness[True] / brightness[False]).min() > 0.9

@@ -371,6 +371,7 @@ class Renderer:
         self._bones_ubo.bind_to_uniform_block(0)
         self._skin["Bones"].binding = 0
         self._upload_materials(model, n_mat)
+        _set(self._shade, "u_shadow_receive", tuple(_shadow_receive(model.skeleton)))
 
         self._vbo_pos = self._keep(ctx.buffer(geo.positions.tobytes()))
         self._vbo_nrm = self._keep(ctx.buffer(geo.normals.tobytes()))
@@ -845,6 +846,27 @@ class Renderer:
         self._check_open()
         info = self._ctx.info
         return {k: str(info[k]) for k in ("GL_VENDOR", "GL_RENDERER", "GL_VERSION")}
+
+
+#: The share of the arms' shadow that the head (and every bone under it) receives: a hand
+#: in front of the face would otherwise put the eyes and mouth in the dark during signs at
+#: the head, and they carry the grammar (issue 14).
+FACE_SHADOW = 0.3
+
+
+def _shadow_receive(skeleton) -> list[float]:
+    """Per bone, the share of the key light's shadow its vertices take: :data:`FACE_SHADOW`
+    for ``Hlava`` and its descendants (the face), 1 elsewhere (and everywhere without it)."""
+    n = max(len(skeleton.names), 1)
+    out = [1.0] * n
+    if "Hlava" not in skeleton.names:
+        return out
+    stack = [skeleton.names.index("Hlava")]
+    while stack:
+        b = stack.pop()
+        out[b] = FACE_SHADOW
+        stack.extend(skeleton.children[b])
+    return out
 
 
 def _set(prog, name: str, value) -> None:

@@ -16,6 +16,9 @@ flat in vec4 v_specular;  // rgb, a = shininess
 in vec3 v_shadow;         // shadow-map coordinates (xy) and depth (z) of the offset point
 in vec3 v_soft;           // ambient + fill light, linear
 in vec3 v_half;           // key light's half vector (unnormalised)
+#if SHADOWS
+in float v_receive;       // how much of the shadow this point takes (less on the face)
+#endif
 
 out vec4 f_color;
 
@@ -45,7 +48,7 @@ float key_visibility() {
     v += texture(u_shadow_map, vec3(s.xy + texel * vec2(0.5, -1.5), ref));
     v += texture(u_shadow_map, vec3(s.xy + texel * vec2(1.5, 0.5), ref));
     v += texture(u_shadow_map, vec3(s.xy + texel * vec2(-0.5, 1.5), ref));
-    return v * 0.25;
+    return mix(1.0, v * 0.25, v_receive);
 #endif
 }
 

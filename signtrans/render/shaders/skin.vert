@@ -52,6 +52,18 @@ flat out vec4 v_specular;
 out vec3 v_shadow;
 out vec3 v_soft;   // ambient + wrapped fill: smooth in the normal, so lit per vertex
 out vec3 v_half;
+#if SHADOWS
+// How much of the key light's shadow each bone's vertices take (1 = all of it): the head
+// takes less, so that a hand's shadow does not darken the eyes and mouth (they carry grammar).
+uniform float u_shadow_receive[MAX_BONES];
+out float v_receive;
+#endif
+#endif
+
+#if !SKINNING && SHADOWS
+float receive(int b, float w) {
+    return b < 0 ? 0.0 : w * (u_shadow_receive[b] - 1.0);
+}
 #endif
 
 void accumulate(int b, float w, vec4 p, vec3 n, inout vec3 pos, inout vec3 nrm) {
@@ -96,6 +108,11 @@ void main() {
     float offset = u_shadow_texel * (1.5 + 2.0 * (1.0 - max(dot(n, u_key_dir), 0.0)));
     vec4 lp = u_light_view_proj * vec4(v_world + n * offset, 1.0);
     v_shadow = lp.xyz / lp.w * 0.5 + 0.5;
+#if SHADOWS
+    // weights as stored sum to one: the blend of the bones' shares (1 without influences)
+    v_receive = 1.0 + receive(in_bones.x, in_weights.x) + receive(in_bones.y, in_weights.y)
+        + receive(in_bones.z, in_weights.z) + receive(in_bones.w, in_weights.w);
+#endif
     vec3 ambient = mix(u_ground_color, u_sky_color, 0.5 + 0.5 * n.z) * v_ambient;
     // Wrapped fill light: soft, shadowless, so nothing goes fully black.
     float nf = max((dot(n, u_fill_dir) + 0.3) / 1.3, 0.0);
