@@ -12,10 +12,22 @@ from pathlib import Path
 import numpy as np
 
 
+def _font():
+    from PIL import ImageFont
+
+    # a font with the Czech letters (PIL's bitmap default has none)
+    for path in ("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "DejaVuSans.ttf"):
+        try:
+            return ImageFont.truetype(path, 15)
+        except OSError:
+            continue
+    return ImageFont.load_default(size=15)
+
+
 def _label(image, text):
     from PIL import ImageDraw
 
-    ImageDraw.Draw(image).text((8, 6), text, fill=(20, 20, 20))
+    ImageDraw.Draw(image).text((8, 6), text, fill=(20, 20, 20), font=_font())
     return image
 
 
@@ -52,7 +64,7 @@ def main(out: str = "docs/images") -> None:
     timeline = pipe.timeline(pipe.plan(text))
     spans = {s.text: s for s in timeline.nonmanual.spans}
     face_box = (470, 40, 810, 480)
-    shots = [("neutral", 0.05)]
+    shots = [("neutral", timeline.duration - 0.1)]
     for mark in ("wh-question", "yn-question"):
         s = spans[mark]
         shots.append((mark, 0.5 * (s.start + s.end)))

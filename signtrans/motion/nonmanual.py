@@ -58,7 +58,7 @@ MOUTH_BONES = ("Celist", "HorniRet", "DolniRet", "LKoutek", "PKoutek")
 #: Target shape of each viseme class, degrees per mouth channel (jaw, corner, upper, lower);
 #: ``None``: the viseme leaves that channel to its neighbours (coarticulation).
 VISEME_SHAPES: dict[str, tuple[float | None, ...]] = {
-    "closed": (0.0, 0.0, 4.0, -5.0),  # p b m: the lips pressed together
+    "closed": (0.0, 0.0, 2.0, -2.5),  # p b m: the lips pressed together
     "labiodental": (3.0, -1.5, -1.0, -14.0),  # f v: the lower lip up under the upper teeth
     "open": (13.0, -1.0, 0.0, 4.0),  # a á (the lower lip kept forward as the jaw swings)
     "spread": (5.5, -4.5, 1.5, 2.0),  # e é i í y ý (the upper lip drawn back a little)
