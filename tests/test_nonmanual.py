@@ -362,3 +362,24 @@ def test_a_hand_at_the_head_does_not_darken_the_eyes(pipe):
                                         for x, y in px.astype(int)])
     pipe.close()
     assert (brightness[True] / brightness[False]).min() > 0.9
+
+
+
+def test_lexicon_check_reports_a_bad_nonmanual_value(tmp_path):
+    import shutil
+    from pathlib import Path
+
+    lex = tmp_path / "lexicon"
+    shutil.copytree(Path(__file__).parent / "data" / "lexicon", lex)
+    sign = lex / "signs" / "AHOJ.xml"
+    text = sign.read_text(encoding="utf-8")
+    sign.write_text(text.replace("<keyframes", '<keyframes brows="wiggly"', 1), encoding="utf-8")
+    run = subprocess.run([sys.executable, "-m", "signtrans", "lexicon", "check", str(lex)],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 1
+    assert "AHOJ.xml" in run.stdout + run.stderr and "brows='wiggly'" in run.stdout + run.stderr
+    sign.write_text(text.replace("<keyframes", '<keyframes brows="raised" mouth="puffed"', 1),
+                    encoding="utf-8")
+    run = subprocess.run([sys.executable, "-m", "signtrans", "lexicon", "check", str(lex)],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stdout + run.stderr
