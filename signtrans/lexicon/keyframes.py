@@ -83,7 +83,9 @@ DIRECTIONS: dict[str, tuple[float, float, float]] = {
 CONFIDENCES = ("H", "M", "L")
 
 #: Metadata attributes of ``<keyframes>``, kept verbatim in :attr:`Clip.metadata`.
-_META_ATTRS = ("gloss", "source", "confidence", "note", "hands", "license", "fsw", "variants")
+_META_ATTRS = ("gloss", "source", "confidence", "note", "hands", "license", "fsw", "variants",
+               # the sign's own non-manual parts (signtrans.motion.nonmanual.NONMANUAL_ATTRS)
+               "mouthing", "mouth", "brows", "head", "gaze")
 _HANDS_VALUES = ("one", "both")
 #: Bounds on one keyframe file, checked by the loader that every command (and ``lexicon
 #: check``) uses, so that no file can ask for an hour of motion or gigabytes of poses. A sign
@@ -543,6 +545,10 @@ def validate_keyframes(
         out.add(f"confidence={metadata['confidence']!r} is not one of H, M, L", root.sourceline)
     if "hands" in metadata and metadata["hands"] not in _HANDS_VALUES:
         out.add(f"hands={metadata['hands']!r} is not one of one, both", root.sourceline)
+    from ..motion.nonmanual import check_nonmanual_attrs
+
+    for problem in check_nonmanual_attrs(metadata):
+        out.add(problem, root.sourceline)
     keyframes = []
     total = 0.0
     for child in root:
