@@ -1,0 +1,682 @@
+"""Import signs from pose-landmark recordings: ``signtrans lexicon import-pose CLIP.pose… -o DIR``.
+
+A clip is MediaPipe Holistic landmarks in the ``.pose`` format of the ``pose-format``
+package (body 33 points, both hands 21 points each). It is retargeted onto the avatar
+(``docs/pose-import.md``):
+
+* **clean-up**: landmarks with zero confidence are missing; gaps are filled by linear
+  interpolation along time, and the tracks are smoothed (a centred 5-frame Savitzky–Golay
+  filter) against the tracker's jitter; frames in which a hand the sign uses is missing at
+  the start or end are dropped;
+* **hold**: the window of lowest landmark speed is the held part; the keyframes cover the
+  clip from there, reduced (Douglas–Peucker on every landmark, :data:`KEY_TOLERANCE`);
+* **fingers**: each finger bone is turned so that it points where the recording's segment
+  points, in the hand's own frame (wrist, index and little-finger knuckles), then clamped to
+  the anatomical limits (:data:`LIMITS`, ``reference/anatomy.md``) with no twist;
+* **wrist**: the palm plane's frame, through the arm IK (:func:`signtrans.motion.ik.solve_arm`);
+* **arm**: the palm centre relative to the shoulders, scaled by the ratio of the avatar's
+  shoulder width to the signer's (sideways) and of the arm lengths (up and forward);
+* **contact**: where a fingertip of one hand is within :data:`CONTACT_DISTANCE` of the other
+  hand in the recording (after scaling), both hands are moved until the avatar's hands touch
+  at the same place (their finger surfaces, :data:`FINGER_RADIUS` round the bones), and
+  apart where a finger would pass into the other hand.
+
+The result is an ordinary keyframe file (``<quat>`` per bone) whose ``source=`` names the
+clip and the frame range it came from, so the entry can be re-derived. ``pose-format`` is
+imported only here.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputFileError, SigntransError
+from ..lexicon.lexicon import Problem
+
+__all__ = [
+    "Recording",
+    "PoseImportError",
+    "read_pose",
+    "landmark_angles",
+    "Retargeter",
+    "import_pose",
+    "FINGER_JOINTS",
+]
+
+INSTALL_HINT = "the pose importer needs the 'pose-format' package: pip install pose-format"
+#: A sanity bound on one clip (a minute of Holistic landmarks at 25 fps is ~30 MB).
+MAX_CLIP_BYTES = 512 * 1024 * 1024
+#: Hand-to-hand distance (m, after scaling) below which the recording's hands touch.
+CONTACT_DISTANCE = 0.02
+#: Half the thickness of a finger (reference/anatomy.md: 18–20 mm at the proximal segment).
+FINGER_RADIUS = 0.009
+#: Largest landmark error (m) the keyframe reduction leaves between keys.
+KEY_TOLERANCE = 0.015
+#: Milliseconds the avatar takes into the first key (as the hand-written letters).
+FIRST_KEY_MS = 250.0
+
+#: Landmark indices of each finger's chain, from the joint before the A bone to the tip:
+#: the segment ``[k] → [k+1]`` is the direction of bone k (A, B, C).
+FINGER_JOINTS = {
+    "Palec": (0, 1, 2, 3, 4),
+    "UKazovacek": (0, 5, 6, 7, 8),
+    "Prostrednicek": (0, 9, 10, 11, 12),
+    "Prstenicek": (0, 13, 14, 15, 16),
+    "Malicek": (0, 17, 18, 19, 20),
+}
+#: Anatomical limits (degrees): (flex min, flex max, spread min, spread max) per joint
+#: (reference/anatomy.md). The thumb's CMC carries its abduction as spread.
+LIMITS = {
+    "A": (-25.0, 90.0, -20.0, 20.0),
+    "B": (0.0, 110.0, 0.0, 0.0),
+    "C": (-10.0, 90.0, 0.0, 0.0),
+    "PalecA": (-20.0, 45.0, -20.0, 70.0),
+    "PalecB": (-10.0, 60.0, -10.0, 10.0),
+    "PalecC": (-15.0, 80.0, 0.0, 0.0),
+}
+#: Finger segment lengths beyond the last joint (m, the distal phalanx; reference/anatomy.md).
+DISTAL = {"Palec": 0.023, "UKazovacek": 0.016, "Prostrednicek": 0.017, "Prstenicek": 0.017,
+          "Malicek": 0.016}
+
+_HANDS = {"L": "LEFT_HAND_LANDMARKS", "P": "RIGHT_HAND_LANDMARKS"}
+_BODY = "POSE_LANDMARKS"
+_SHOULDER = {"L": 11, "P": 12}
+_ELBOW = {"L": 13, "P": 14}
+_WRIST = {"L": 15, "P": 16}
+# image (x right, y down, z away from the camera) → avatar (x its left, y back, z up): the
+# signer faces the camera, so the image's right is the signer's (and the avatar's) left.
+_TO_AVATAR = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+
+
+class PoseImportError(SigntransError):
+    """A recording cannot be turned into a sign (the message says why)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Recording:
+    """One clip's landmarks, in avatar axes (x the signer's left, y back, z up), the
+    recording's own units.
+
+    Attributes:
+        path: the file.
+        fps: frames per second.
+        hands: ``{"L"|"P": (n, 21, 3) float64}``, NaN where a landmark is missing.
+        body: ``(n, 33, 3) float64``, NaN where missing.
+    """
+
+    path: str
+    fps: float
+    hands: dict[str, np.ndarray]
+    body: np.ndarray
+
+    @property
+    def frames(self) -> int:
+        return len(self.body)
+
+
+def _pose_format():
+    try:
+        from pose_format import Pose
+    except ImportError:
+        raise PoseImportError(INSTALL_HINT) from None
+    return Pose
+
+
+def read_pose(path: str | os.PathLike[str]) -> Recording:
+    """Read a ``.pose`` file (MediaPipe Holistic components).
+
+    Raises:
+        InputFileError: the file is missing, not a readable ``.pose`` file, lacks the hand
+            or body components, or has no frame.
+    """
+    Pose = _pose_format()
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+        if size > MAX_CLIP_BYTES:
+            raise InputFileError(f"file is {size} bytes, more than the limit of "
+                                 f"{MAX_CLIP_BYTES}", path=p)
+        data = p.read_bytes()
+    except FileNotFoundError:
+        raise InputFileError("no such file", path=p) from None
+    except IsADirectoryError:
+        raise InputFileError("is a directory, not a file", path=p) from None
+    except OSError as e:
+        raise InputFileError(f"cannot read: {e.strerror or e}", path=p) from None
+    try:
+        pose = Pose.read(data)
+        header = pose.header
+        names = [c.name for c in header.components]
+        body = pose.body.data
+        conf = pose.body.confidence
+        fps = float(pose.body.fps)
+    except Exception as e:  # pose-format raises struct/index/value errors on bad bytes
+        raise InputFileError(f"not a readable .pose file ({type(e).__name__}"
+                             f"{': ' + str(e) if str(e) else ''})", path=p) from None
+    needed = [_BODY, *_HANDS.values()]
+    missing = [n for n in needed if n not in names]
+    if missing:
+        raise InputFileError(f"not a MediaPipe Holistic recording: no {missing[0]} component "
+                             f"(it has {', '.join(names) or 'none'})", path=p)
+    if body.ndim != 4 or body.shape[0] < 1:
+        raise InputFileError("the clip has no frame", path=p)
+    if not (np.isfinite(fps) and fps > 0):
+        raise InputFileError(f"frame rate {fps} is not a positive number", path=p)
+    starts = {}
+    offset = 0
+    for c in header.components:
+        starts[c.name] = (offset, len(c.points))
+        offset += len(c.points)
+    xyz = np.ma.filled(np.ma.asarray(body[:, 0], dtype=np.float64), np.nan)
+    ok = np.ma.filled(np.asarray(conf[:, 0], dtype=np.float64), 0.0) > 0
+    if xyz.shape[-1] == 2:
+        xyz = np.concatenate([xyz, np.zeros(xyz.shape[:-1] + (1,))], axis=-1)
+    xyz[~ok] = np.nan
+    xyz[~np.isfinite(xyz).all(axis=-1)] = np.nan
+    xyz = xyz @ _TO_AVATAR.T
+
+    def part(name):
+        start, count = starts[name]
+        return xyz[:, start:start + count]
+
+    hands = {h: part(n) for h, n in _HANDS.items()}
+    if any(v.shape[1] != 21 for v in hands.values()) or part(_BODY).shape[1] != 33:
+        raise InputFileError("not a MediaPipe Holistic recording: hands need 21 points and "
+                             "the body 33", path=p)
+    return Recording(os.fspath(p), fps, hands, part(_BODY))
+
+
+def landmark_angles(points: np.ndarray) -> np.ndarray:
+    """``(..., 5, 3)`` joint angles in degrees (A, B, C of thumb, index, middle, ring,
+    little) of ``(..., 21, 3)`` hand landmarks: at each joint, the angle between the segment
+    into it and the segment out of it (0 = straight). The formula the bars compare with."""
+    out = []
+    for chain in FINGER_JOINTS.values():
+        seg = np.diff(points[..., list(chain), :], axis=-2)  # (..., 4, 3)
+        a, b = seg[..., :-1, :], seg[..., 1:, :]
+        cos = np.sum(a * b, -1) / (np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1))
+        out.append(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
+    return np.stack(out, axis=-2)
+
+
+def _fill_and_smooth(track: np.ndarray) -> np.ndarray:
+    """Linear interpolation over missing frames (held at the ends), then the smoothing."""
+    out = track.copy()
+    n = len(out)
+    t = np.arange(n)
+    flat = out.reshape(n, -1)
+    for j in range(flat.shape[1]):
+        good = np.isfinite(flat[:, j])
+        if good.any() and not good.all():
+            flat[:, j] = np.interp(t, t[good], flat[good, j])
+    if n >= 5:
+        from scipy.signal import savgol_filter
+
+        flat[:] = savgol_filter(flat, 5, 2, axis=0, mode="nearest")
+    return flat.reshape(track.shape)
+
+
+def _hand_basis(points: np.ndarray, hand: str) -> np.ndarray:
+    """``(3, 3)`` columns: radial, distal, palm normal of one hand's 21 landmarks (the same
+    formula for the avatar and for the recording, so mapping between them needs no sign
+    convention)."""
+    wrist, index, middle, little = points[0], points[5], points[9], points[17]
+    distal = middle - wrist
+    distal /= np.linalg.norm(distal)
+    radial = index - little
+    radial -= np.dot(radial, distal) * distal
+    radial /= np.linalg.norm(radial)
+    normal = np.cross(radial, distal)
+    return np.stack([radial, distal, normal], axis=1)
+
+
+def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distances from points ``p (m, 3)`` to segments ``a→b (k, 3)``: ``(m, k)``."""
+    ab = b - a
+    ap = p[:, None, :] - a[None]
+    t = np.clip(np.sum(ap * ab, -1) / np.maximum(np.sum(ab * ab, -1), 1e-12), 0.0, 1.0)
+    return np.linalg.norm(ap - t[..., None] * ab[None], axis=-1)
+
+
+_SEGMENTS = np.array([(c[k], c[k + 1]) for c in FINGER_JOINTS.values() for k in range(4)]
+                     + [(5, 9), (9, 13), (13, 17), (0, 17)])
+_TIPS = np.array([4, 8, 12, 16, 20])
+
+
+def hand_gap(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
+    """``(contact, penetration)`` of two hands' ``(21, 3)`` landmarks, in metres: the
+    smallest distance from a fingertip of either hand to the bones of the other minus the
+    fingers' thickness (``2 × FINGER_RADIUS``), and how far the deepest fingertip passes
+    into the other hand (0 if none does)."""
+    d1 = _point_segment(a[_TIPS], b[_SEGMENTS[:, 0]], b[_SEGMENTS[:, 1]])
+    d2 = _point_segment(b[_TIPS], a[_SEGMENTS[:, 0]], a[_SEGMENTS[:, 1]])
+    d = min(d1.min(), d2.min())
+    return float(max(d - 2 * FINGER_RADIUS, 0.0)), float(max(2 * FINGER_RADIUS - d, 0.0))
+
+
+def _closest_pair(a: np.ndarray, b: np.ndarray):
+    """The fingertip of either hand nearest the other hand's bones: ``(tip_hand, tip index,
+    segment index, distance)`` with ``tip_hand`` 0 for ``a``, 1 for ``b``."""
+    d1 = _point_segment(a[_TIPS], b[_SEGMENTS[:, 0]], b[_SEGMENTS[:, 1]])
+    d2 = _point_segment(b[_TIPS], a[_SEGMENTS[:, 0]], a[_SEGMENTS[:, 1]])
+    if d1.min() <= d2.min():
+        i, j = np.unravel_index(np.argmin(d1), d1.shape)
+        return 0, int(_TIPS[i]), int(j), float(d1[i, j])
+    i, j = np.unravel_index(np.argmin(d2), d2.shape)
+    return 1, int(_TIPS[i]), int(j), float(d2[i, j])
+
+
+def _nearest_on(p, a, b):
+    ab = b - a
+    t = np.clip(np.dot(p - a, ab) / max(np.dot(ab, ab), 1e-12), 0.0, 1.0)
+    return a + t * ab
+
+
+class Retargeter:
+    """The avatar side of the import: its rest geometry, and poses for landmark frames."""
+
+    def __init__(self, model_cfg=None) -> None:
+        from .. import paths
+        from ..character.cal3d import load_model
+        from ..character.kinematics import joint_positions
+        from ..motion.ik import palm_centre
+
+        self.model = load_model(model_cfg or paths.default_model_cfg())
+        sk = self.skeleton = self.model.skeleton
+        self.rest = np.tile([1.0, 0.0, 0.0, 0.0], (len(sk.names), 1))
+        joints = joint_positions(sk, self.rest)
+        self.shoulders = {h: joints[sk.index(f"{h}Paze")] for h in "LP"}
+        self.arm_length = {h: float(np.linalg.norm(joints[sk.index(f"{h}Predlokti")]
+                                                   - self.shoulders[h])
+                                    + np.linalg.norm(joints[sk.index(f"{h}Zapesti")]
+                                                     - joints[sk.index(f"{h}Predlokti")]))
+                           for h in "LP"}
+        self.palm_point = {h: palm_centre(sk, h) for h in "LP"}
+
+    # -- forward kinematics
+
+    def _abs(self, pose):
+        from ..character.kinematics import absolute_transforms, local_rotations
+
+        sk = self.skeleton
+        t, q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, pose))
+        return t, q
+
+    def landmarks(self, pose: np.ndarray, hand: str) -> np.ndarray:
+        """``(21, 3)`` the avatar's hand landmarks in a pose (joint positions; fingertips
+        at the distal phalanx's length along the last bone)."""
+        from .. import rotation
+
+        t, q = self._abs(pose)
+        sk = self.skeleton
+        out = np.zeros((21, 3))
+        out[0] = t[sk.index(f"{hand}Zapesti")]
+        for finger, chain in FINGER_JOINTS.items():
+            for k, bone in enumerate("ABC"):
+                out[chain[k + 1]] = t[sk.index(f"{hand}{finger}{bone}")]
+            c = sk.index(f"{hand}{finger}C")
+            out[chain[4]] = t[c] + rotation.rotate(q[c], np.array([0.0, DISTAL[finger], 0.0]))
+        return out
+
+    # -- one hand's shape
+
+    def hand_rotations(self, points: np.ndarray, hand: str) -> dict[str, np.ndarray]:
+        """Finger bone rotations (keyframe quaternions) that point the avatar's finger bones
+        along the recording's segments, in the hand's frame, clamped to :data:`LIMITS`."""
+        from .. import rotation
+        from ..character.anatomy import anatomical_rotation, to_angles
+        from ..motion.ik import _min_rotation
+
+        sk = self.skeleton
+        pose = self.rest.copy()
+        rest_points = self.landmarks(pose, hand)
+        t, q = self._abs(pose)
+        # recorded vectors → world directions of the avatar's hand at rest
+        m = _hand_basis(rest_points, hand) @ _hand_basis(points, hand).T
+        out: dict[str, np.ndarray] = {}
+        for finger, chain in FINGER_JOINTS.items():
+            for k, bone in enumerate("ABC"):
+                name = f"{hand}{finger}{bone}"
+                i = sk.index(name)
+                t, q = self._abs(pose)
+                if k < 2:
+                    here = t[sk.index(f"{hand}{finger}{'ABC'[k + 1]}")] - t[i]
+                else:
+                    here = rotation.rotate(q[i], np.array([0.0, 1.0, 0.0]))
+                target = m @ (points[chain[k + 2]] - points[chain[k + 1]])
+                if not np.all(np.isfinite(target)) or np.linalg.norm(target) < 1e-9:
+                    continue
+                delta = _min_rotation(here / np.linalg.norm(here),
+                                      target / np.linalg.norm(target))
+                local = rotation.multiply(rotation.multiply(rotation.conjugate(q[i]), delta),
+                                          q[i])
+                flex, spread, _ = to_angles(name, local)
+                lim = LIMITS.get(f"{finger}{bone}", LIMITS[bone])
+                flex = float(np.clip(flex, lim[0], lim[1]))
+                spread = float(np.clip(spread, lim[2], lim[3]))
+                qq = anatomical_rotation(name, flex, spread, 0.0)
+                pose[i] = qq
+                out[name] = qq
+        return out
+
+    # -- a whole frame
+
+    def hand_orientation(self, points: np.ndarray, hand: str, pose: np.ndarray):
+        """``(palm, fingers)`` world directions for the IK that turn the avatar's hand to
+        the recording's palm frame."""
+        from .. import rotation
+
+        sk = self.skeleton
+        _, q = self._abs(self.rest)
+        h = sk.index(f"{hand}Zapesti")
+        rest_basis = _hand_basis(self.landmarks(pose, hand), hand)
+        turn = _hand_basis(points, hand) @ rest_basis.T  # world rotation, rest → recorded
+        palm = turn @ rotation.rotate(q[h], np.array([0.0, 0.0, 1.0]))
+        fingers = turn @ rotation.rotate(q[h], np.array([0.0, 1.0, 0.0]))
+        return palm, fingers
+
+    def solve(self, targets: dict[str, np.ndarray], shapes: dict[str, dict],
+              orient: dict[str, tuple]) -> np.ndarray:
+        """The pose with each hand's finger shape, palm frame and palm centre at its target."""
+        from ..motion.ik import solve_arm
+
+        sk = self.skeleton
+        pose = self.rest.copy()
+        for hand in targets:
+            for name, qq in shapes[hand].items():
+                pose[sk.index(name)] = qq
+        for hand, target in targets.items():
+            palm, fingers = orient[hand]
+            sol = solve_arm(sk, pose, hand, target, palm=palm, fingers=fingers,
+                            hand_point=self.palm_point[hand])
+            for name, qq in sol.rotations.items():
+                pose[sk.index(name)] = qq
+        return pose
+
+
+@dataclass
+class ClipResult:
+    """What one clip became: the entry, and the figures the bars check."""
+
+    entry: object
+    hands: tuple[str, ...]
+    hold: tuple[int, int]
+    keys: list[int]
+    recorded_angles: dict[str, np.ndarray]
+    avatar_angles: dict[str, np.ndarray]
+    contact: bool
+    gap: tuple[float, float] | None
+    pose: np.ndarray = field(repr=False, default=None)
+
+
+def _scale(rec: Recording, ret: Retargeter) -> tuple[float, float]:
+    """``(sideways, up/forward)`` scale factors: shoulder widths, then arm lengths."""
+    b = rec.body
+    sw = np.nanmedian(np.linalg.norm((b[:, 11] - b[:, 12])[:, [0, 2]], axis=-1))
+    arm = []
+    for h in "LP":
+        s, e, w = b[:, _SHOULDER[h]], b[:, _ELBOW[h]], b[:, _WRIST[h]]
+        arm.append(np.linalg.norm((e - s)[:, [0, 2]], axis=-1)
+                   + np.linalg.norm((w - e)[:, [0, 2]], axis=-1))
+    signer_arm = np.nanmax(np.concatenate(arm)) if np.isfinite(np.concatenate(arm)).any() else 0
+    avatar_sw = float(np.linalg.norm(ret.shoulders["L"] - ret.shoulders["P"]))
+    if not np.isfinite(sw) or sw <= 0:
+        raise PoseImportError("no shoulders in the recording (the body landmarks are missing)")
+    k_side = avatar_sw / sw
+    k_arm = (np.mean(list(ret.arm_length.values())) / signer_arm
+             if np.isfinite(signer_arm) and signer_arm > 0 else k_side)
+    return float(k_side), float(k_arm)
+
+
+def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, str]):
+    """Turn one recording into ``(Clip, ClipResult)``.
+
+    Raises:
+        PoseImportError: no hand is detected, or the clip is shorter than one frame.
+    """
+    from ..lexicon.keyframes import Clip, Keyframe
+
+    if rec.frames < 1:
+        raise PoseImportError("the clip has no frame")
+    seen = {h: np.isfinite(v).all(axis=-1).mean(axis=-1) > 0.5 for h, v in rec.hands.items()}
+    share = {h: float(s.mean()) for h, s in seen.items()}
+    hands = tuple(h for h in ("P", "L") if share[h] >= 0.3)
+    if not hands:
+        raise PoseImportError("no hand detected in any frame" if max(share.values()) == 0
+                              else "no hand detected in most frames")
+    present = np.all([seen[h] for h in hands], axis=0)
+    idx = np.flatnonzero(present)
+    first, last = int(idx[0]), int(idx[-1])
+    k_side, k_arm = _scale(rec, ret)
+    body = _fill_and_smooth(rec.body[first:last + 1])
+    mid = 0.5 * (body[:, 11] + body[:, 12])
+    av_mid = 0.5 * (ret.shoulders["L"] + ret.shoulders["P"])
+    # hands in metres, avatar space: the palm centre's place from the shoulders, the hand's
+    # own shape at the sideways scale
+    tracks = {}
+    for h in hands:
+        pts = _fill_and_smooth(rec.hands[h][first:last + 1])
+        rel = pts - mid[:, None, :]
+        wrist_depth = body[:, _WRIST[h], 1] - mid[:, 1]
+        shape = (pts - pts[:, :1]) * k_side
+        centre = rel[:, 0] + 0.5 * (pts[:, 9] - pts[:, 0])
+        place = np.stack([centre[:, 0] * k_side,
+                          np.minimum(wrist_depth * k_arm, -0.12),
+                          centre[:, 2] * k_arm], axis=-1)
+        tracks[h] = (shape, place)
+    n = last - first + 1
+    world = {h: tracks[h][0] + (tracks[h][1] - 0.5 * (tracks[h][0][:, 9]))[:, None, :]
+             for h in hands}
+    # the hold: the window of lowest landmark speed
+    allpts = np.concatenate([world[h] for h in hands], axis=1)
+    speed = np.zeros(n)
+    if n > 1:
+        speed[1:] = np.linalg.norm(np.diff(allpts, axis=0), axis=-1).mean(axis=-1) * rec.fps
+        speed[0] = speed[1]
+    win = min(5, n)
+    means = np.convolve(speed, np.ones(win) / win, mode="valid")
+    s0 = int(np.argmin(means))
+    limit = max(means[s0] * 1.5, 0.05)
+    h0, h1 = s0, s0 + win - 1
+    while h0 > 0 and speed[h0 - 1] <= limit:
+        h0 -= 1
+    while h1 < n - 1 and speed[h1 + 1] <= limit:
+        h1 += 1
+    # keyframes: the hold's pose, then the movement after it, reduced
+    seg = allpts[h0:]
+    keys = _reduce(seg[h1 - h0:], KEY_TOLERANCE) if h1 < n - 1 else [0]
+    keys = [0] + [h1 - h0 + k for k in keys if h1 - h0 + k > 0]
+    ret_shapes = {}
+    keyframes = []
+    hold_pose = None
+    gap = None
+    contact = False
+    prev = None
+    for kk, k in enumerate(keys):
+        f = h0 + k
+        shapes = {h: ret.hand_rotations(tracks[h][0][f], h) for h in hands}
+        targets = {h: av_mid + tracks[h][1][f] for h in hands}
+        pose = ret.rest.copy()
+        for h in hands:
+            for name, qq in shapes[h].items():
+                pose[ret.skeleton.index(name)] = qq
+        orient = {h: ret.hand_orientation(tracks[h][0][f], h, pose) for h in hands}
+        pose = ret.solve(targets, shapes, orient)
+        if len(hands) == 2:
+            rec_gap = hand_gap(world["P"][f], world["L"][f])
+            if rec_gap[0] <= CONTACT_DISTANCE - 2 * FINGER_RADIUS + 1e-9 or \
+                    _closest_pair(world["P"][f], world["L"][f])[3] <= CONTACT_DISTANCE:
+                pose, g = _make_contact(ret, pose, targets, shapes, orient,
+                                        world["P"][f], world["L"][f])
+                if kk == 0:
+                    contact, gap = True, g
+            elif kk == 0:
+                gap = hand_gap(ret.landmarks(pose, "P"), ret.landmarks(pose, "L"))
+        rotations = {name: pose[ret.skeleton.index(name)] for name in _bones(hands)}
+        ms = FIRST_KEY_MS if prev is None else 1000.0 * (f - prev) / rec.fps
+        hold = (h1 - h0 + 1) / rec.fps if kk == 0 else 0.0
+        keyframes.append(Keyframe(time=round(ms) / 1000.0, rotations=rotations,
+                                  hold=round(hold * 1000) / 1000.0))
+        if kk == 0:
+            hold_pose = pose
+            ret_shapes = shapes
+        prev = f
+    del ret_shapes
+    recorded = {h: landmark_angles(tracks[h][0][h0:h1 + 1]).mean(axis=0) for h in hands}
+    avatar = {h: landmark_angles(ret.landmarks(hold_pose, h)) for h in hands}
+    frames = (first + h0, first + n - 1)
+    metadata = dict(meta)
+    metadata["hands"] = "both" if len(hands) == 2 else "one"
+    metadata["source"] = (f"{meta.get('source', '') + '; ' if meta.get('source') else ''}"
+                          f"clip {Path(rec.path).name} frames {frames[0]}–{frames[1]} at "
+                          f"{rec.fps:g} fps (hold {first + h0}–{first + h1})")
+    metadata.setdefault("confidence", "M")
+    err = np.mean([np.abs(recorded[h] - avatar[h]).mean() for h in hands])
+    metadata["note"] = (f"retargeted from pose landmarks; finger angles within {err:.1f}° "
+                        f"of the recording at the hold; keys within {KEY_TOLERANCE * 100:g} "
+                        "cm of the tracked landmarks")
+    clip = Clip(gloss, tuple(keyframes), None, metadata)
+    result = ClipResult(None, hands, (first + h0, first + h1), [first + h0 + k for k in keys],
+                        recorded, avatar, contact, gap, hold_pose)
+    return clip, result
+
+
+def _bones(hands):
+    from ..lexicon.keyframes import finger_bones
+
+    out = []
+    for h in hands:
+        out += [f"{h}Paze", f"{h}Predlokti", f"{h}Zapesti", *finger_bones(h)]
+    return out
+
+
+def _reduce(points: np.ndarray, tol: float) -> list[int]:
+    """Douglas–Peucker on a ``(n, m, 3)`` landmark track: indices of keys such that linear
+    interpolation between them stays within ``tol`` of every landmark."""
+    n = len(points)
+    if n <= 2:
+        return list(range(n))
+    keep = {0, n - 1}
+    stack = [(0, n - 1)]
+    while stack:
+        a, b = stack.pop()
+        if b - a < 2:
+            continue
+        t = (np.arange(a + 1, b) - a) / (b - a)
+        lerp = points[a][None] + t[:, None, None] * (points[b] - points[a])[None]
+        err = np.linalg.norm(points[a + 1:b] - lerp, axis=-1).max(axis=-1)
+        i = int(np.argmax(err))
+        if err[i] > tol:
+            keep.add(a + 1 + i)
+            stack += [(a, a + 1 + i), (a + 1 + i, b)]
+    return sorted(keep)
+
+
+def _make_contact(ret: Retargeter, pose, targets, shapes, orient, rec_p, rec_l):
+    """Move both hands (half each) until the avatar's hands touch where the recording's do,
+    and apart where a fingertip would pass more than a few millimetres into the other."""
+    side, tip, segment, _ = _closest_pair(rec_p, rec_l)
+    targets = dict(targets)
+    for _ in range(6):
+        av = {"P": ret.landmarks(pose, "P"), "L": ret.landmarks(pose, "L")}
+        a, b = (av["P"], av["L"]) if side == 0 else (av["L"], av["P"])
+        near = _nearest_on(a[tip], b[_SEGMENTS[segment, 0]], b[_SEGMENTS[segment, 1]])
+        v = a[tip] - near
+        d = float(np.linalg.norm(v))
+        direction = v / d if d > 1e-9 else np.array([1.0, 0.0, 0.0])
+        move = (d - 2 * FINGER_RADIUS)
+        _, pen = hand_gap(av["P"], av["L"])
+        if abs(move) < 0.002 and pen <= 0.004:
+            break
+        if pen > 0.004:
+            move = min(move, -(pen - 0.003))
+        mover, other = ("P", "L") if side == 0 else ("L", "P")
+        targets[mover] = targets[mover] - 0.5 * move * direction
+        targets[other] = targets[other] + 0.5 * move * direction
+        pose = ret.solve(targets, shapes, orient)
+    av = {"P": ret.landmarks(pose, "P"), "L": ret.landmarks(pose, "L")}
+    return pose, hand_gap(av["P"], av["L"])
+
+
+@dataclass
+class PoseImportReport:
+    """What an import did: ``entries`` written, ``results`` per clip (figures), problems."""
+
+    clips: int = 0
+    entries: list = field(default_factory=list)
+    results: dict[str, ClipResult] = field(default_factory=dict)
+    problems: list[Problem] = field(default_factory=list)
+    replaced: list[str] = field(default_factory=list)
+    directory: str = ""
+
+
+def import_pose(
+    clips: list[str | os.PathLike[str]],
+    glosses: list[str],
+    directory: str | os.PathLike[str] | None,
+    *,
+    source_label: str | None = None,
+    license: str | None = None,
+    lemmas: list[list[str]] | None = None,
+    retargeter: Retargeter | None = None,
+) -> PoseImportReport:
+    """Import each clip as the sign ``glosses[i]`` into the lexicon ``directory`` (``None``:
+    retarget only, write nothing). A clip that fails is one problem; nothing is written for
+    it; the others are still imported.
+
+    Raises:
+        LexiconError: ``directory`` exists but is not a lexicon that can be written to.
+    """
+    from ..errors import LexiconError
+    from ..lexicon.keyframes import format_keyframes, validate_keyframes
+    from .fsw import ImportedEntry
+
+    report = PoseImportReport(clips=len(clips),
+                              directory=os.fspath(directory) if directory else "")
+    ret = retargeter or Retargeter()
+    entries = []
+    for i, (clip_path, gloss) in enumerate(zip(clips, glosses, strict=True)):
+        path = os.fspath(clip_path)
+        meta = {"gloss": gloss}
+        if source_label:
+            meta["source"] = source_label
+        if license:
+            meta["license"] = license
+        try:
+            rec = read_pose(path)
+            clip, result = retarget_clip(rec, ret, gloss, meta)
+        except InputFileError as e:
+            report.problems.append(Problem.from_error(e))
+            continue
+        except PoseImportError as e:
+            report.problems.append(Problem(str(e), path, None, gloss))
+            continue
+        data = format_keyframes(clip)
+        _, errors = validate_keyframes(data, f"signs/{gloss}.xml", name=gloss)
+        if errors:
+            report.problems.append(Problem(f"cannot write: {errors[0].message}", path, None,
+                                           gloss))
+            continue
+        lem = lemmas[i] if lemmas else [gloss.lower()]
+        entry = ImportedEntry(gloss, "sign", lem, data, [("-", "")], [(path, None)],
+                              confidence=clip.metadata["confidence"])
+        result.entry = entry
+        report.results[gloss] = result
+        entries.append(entry)
+    if directory is None:
+        report.entries = entries
+        return report
+    from .lexdir import write_entries
+
+    try:
+        written, replaced, refused = write_entries(Path(directory), entries)
+    except OSError as e:
+        raise LexiconError(f"cannot write: {e.strerror or e}", path=directory) from None
+    report.entries = written
+    report.replaced = replaced
+    report.problems += refused
+    return report
