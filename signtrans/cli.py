@@ -61,6 +61,7 @@ other commands:
   signtrans lexicon list [--json]     the vocabulary: gloss, lemmas, source, confidence
   signtrans lexicon sheet -o S.png    contact sheet of every handshape, letter and sign
   signtrans lexicon import-fsw SRC -o DIR  SignWriting (SPML, TSV, …) into a lexicon
+  signtrans lexicon import-pose CLIP.pose --gloss G -o DIR  a recording into a lexicon
   signtrans pose ...                  pose the avatar, print keyframe XML, render a still
   signtrans preview FILE.xml -o C.gif play one sign file on its own
 
@@ -200,6 +201,21 @@ def _lexicon_parser() -> argparse.ArgumentParser:
     im.add_argument("--format", choices=("spml", "tsv", "csv", "jsonl", "json"),
                     help="source format (default: by the file's suffix)")
     im.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
+    ip = sub.add_parser(
+        "import-pose", help="import signs from pose-landmark recordings (.pose clips)",
+        description="Retarget MediaPipe Holistic recordings (.pose, pose-format) onto the "
+                    "avatar and write each as a sign into a lexicon folder "
+                    "(docs/pose-import.md). A clip that fails is one line naming it; nothing "
+                    "is written for it. Exit 1 if any failed.")
+    ip.add_argument("clips", nargs="+", metavar="CLIP", help=".pose files, one sign each")
+    ip.add_argument("--gloss", action="append", required=True, metavar="G",
+                    help="the sign's gloss, once per clip in order")
+    ip.add_argument("-o", "--output", required=True, metavar="LEXDIR",
+                    help="lexicon folder to write (created if missing; merged into)")
+    ip.add_argument("--source", metavar="TEXT", dest="source_label",
+                    help="where the recordings come from, for each file's source=")
+    ip.add_argument("--license", metavar="TEXT", help="licence of the recordings (license=)")
+    ip.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
     sh = sub.add_parser("sheet", help="contact sheet of every handshape, letter and sign")
     sh.add_argument("-o", "--output", required=True, metavar="PNG")
     sh.add_argument("--lexicon", metavar="DIR")
@@ -567,6 +583,20 @@ def _cmd_lexicon(argv: list[str]) -> int:
             print(f"{args.output}: imported {report.imported} of {report.signs} signs as "
                   f"{len(report.entries)} entries, {len(report.problems)} problem(s)"
                   f"{replaced}", file=sys.stderr)
+        return EXIT_FAILED if report.problems else EXIT_OK
+    if args.action == "import-pose":
+        from .importers.pose import import_pose
+
+        if len(args.gloss) != len(args.clips):
+            raise UsageError(f"give one --gloss per clip ({len(args.clips)} clips, "
+                             f"{len(args.gloss)} glosses)")
+        report = import_pose(args.clips, args.gloss, args.output,
+                             source_label=args.source_label, license=args.license)
+        for p in report.problems:
+            print(f"Error: {p}", file=sys.stderr)
+        if not args.quiet:
+            print(f"{args.output}: imported {len(report.entries)} of {report.clips} clips, "
+                  f"{len(report.problems)} problem(s)", file=sys.stderr)
         return EXIT_FAILED if report.problems else EXIT_OK
     if args.action == "sheet":
         from .authoring import contact_sheet

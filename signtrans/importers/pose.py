@@ -296,6 +296,7 @@ class Retargeter:
                                                      - joints[sk.index(f"{h}Predlokti")]))
                            for h in "LP"}
         self.palm_point = {h: palm_centre(sk, h) for h in "LP"}
+        self._rest_angles: dict | None = None
 
     # -- forward kinematics
 
@@ -325,42 +326,32 @@ class Retargeter:
     # -- one hand's shape
 
     def hand_rotations(self, points: np.ndarray, hand: str) -> dict[str, np.ndarray]:
-        """Finger bone rotations (keyframe quaternions) that point the avatar's finger bones
-        along the recording's segments, in the hand's frame, clamped to :data:`LIMITS`."""
-        from .. import rotation
-        from ..character.anatomy import anatomical_rotation, to_angles
-        from ..motion.ik import _min_rotation
+        """Finger bone rotations (keyframe quaternions) from the recording's joint angles.
 
-        sk = self.skeleton
-        pose = self.rest.copy()
-        rest_points = self.landmarks(pose, hand)
-        t, q = self._abs(pose)
-        # recorded vectors → world directions of the avatar's hand at rest
-        m = _hand_basis(rest_points, hand) @ _hand_basis(points, hand).T
+        Each joint's landmark angle (:func:`landmark_angles`) becomes its anatomical flexion
+        (the thumb's CMC: its abduction), less the avatar's own angle there at rest, clamped
+        to :data:`LIMITS`. Why angles and not segment directions: the recordings' hand depth
+        is nearly flat (MediaPipe's per-hand z barely varies), so a bend toward the camera
+        shows as a bend in the image plane; read as a direction it would turn fingers
+        sideways, which fingers cannot do; read as an angle it is a flexion, which they do.
+        """
+        from ..character.anatomy import anatomical_rotation
+
+        if self._rest_angles is None:
+            self._rest_angles = {h: landmark_angles(self.landmarks(self.rest, h)) for h in "LP"}
+        angles = landmark_angles(points) - self._rest_angles[hand]
         out: dict[str, np.ndarray] = {}
-        for finger, chain in FINGER_JOINTS.items():
+        for f, finger in enumerate(FINGER_JOINTS):
             for k, bone in enumerate("ABC"):
-                name = f"{hand}{finger}{bone}"
-                i = sk.index(name)
-                t, q = self._abs(pose)
-                if k < 2:
-                    here = t[sk.index(f"{hand}{finger}{'ABC'[k + 1]}")] - t[i]
-                else:
-                    here = rotation.rotate(q[i], np.array([0.0, 1.0, 0.0]))
-                target = m @ (points[chain[k + 2]] - points[chain[k + 1]])
-                if not np.all(np.isfinite(target)) or np.linalg.norm(target) < 1e-9:
+                value = float(angles[f, k])
+                if not np.isfinite(value):
                     continue
-                delta = _min_rotation(here / np.linalg.norm(here),
-                                      target / np.linalg.norm(target))
-                local = rotation.multiply(rotation.multiply(rotation.conjugate(q[i]), delta),
-                                          q[i])
-                flex, spread, _ = to_angles(name, local)
                 lim = LIMITS.get(f"{finger}{bone}", LIMITS[bone])
-                flex = float(np.clip(flex, lim[0], lim[1]))
-                spread = float(np.clip(spread, lim[2], lim[3]))
-                qq = anatomical_rotation(name, flex, spread, 0.0)
-                pose[i] = qq
-                out[name] = qq
+                name = f"{hand}{finger}{bone}"
+                if finger == "Palec" and bone == "A":
+                    out[name] = anatomical_rotation(name, 0.0, float(np.clip(value, *lim[2:])))
+                else:
+                    out[name] = anatomical_rotation(name, float(np.clip(value, *lim[:2])))
         return out
 
     # -- a whole frame
@@ -667,7 +658,8 @@ def import_pose(
         result.entry = entry
         report.results[gloss] = result
         entries.append(entry)
-    if directory is None:
+    if directory is None or not entries:
+        # nothing to write: a failed import leaves no folder or index behind
         report.entries = entries
         return report
     from .lexdir import write_entries

@@ -1,0 +1,127 @@
+"""``signtrans lexicon import-pose``: retargeting recorded pose landmarks onto the avatar.
+
+The clips in ``tests/data/czj-two-handed-alphabet/`` are the Czech two-handed alphabet as
+MediaPipe Holistic landmarks (MIT, © ZurichNLP; from the spoken-to-signed 0.4.0 wheel, see
+the LICENSE and index.csv beside them).
+"""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pose_format")
+
+from signtrans.importers.pose import (  # noqa: E402
+    Retargeter,
+    import_pose,
+    landmark_angles,
+    read_pose,
+)
+from signtrans.lexicon.lexicon import Lexicon  # noqa: E402
+
+DATA = Path(__file__).parent / "data" / "czj-two-handed-alphabet"
+ROWS = list(csv.DictReader((DATA / "index.csv").open(encoding="utf-8")))
+CLIP = {r["words"]: DATA / r["path"] for r in ROWS}
+
+
+@pytest.fixture(scope="module")
+def retargeter():
+    return Retargeter()
+
+
+def _cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "signtrans", *args], cwd=cwd,
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_read_pose_converts_to_avatar_axes():
+    rec = read_pose(CLIP["A"])
+    assert rec.fps == 25 and rec.hands["P"].shape[1:] == (21, 3)
+    # the signer's left shoulder is on the avatar's left (+x), the head above the shoulders
+    b = rec.body
+    assert np.nanmean(b[:, 11, 0]) > np.nanmean(b[:, 12, 0])
+    assert np.nanmean(b[:, 0, 2]) > np.nanmean(b[:, 11, 2])
+
+
+def test_one_letter_imports_as_a_checked_lexicon_entry(tmp_path, retargeter):
+    out = tmp_path / "lex"
+    report = import_pose([CLIP["B"]], ["PISMENO-B"], out, license="MIT",
+                         retargeter=retargeter)
+    assert not report.problems
+    lex = Lexicon.load(out)
+    assert "PISMENO-B" in lex.entries
+    text = (out / "signs" / "PISMENO-B.xml").read_text(encoding="utf-8")
+    # the original is kept: the clip's name and the frame range
+    assert CLIP["B"].name in text and "frames" in text and 'license="MIT"' in text
+
+
+@pytest.mark.slow
+def test_finger_flexion_of_all_letters_matches_the_recording(retargeter):
+    """Bar: over all 34 letters and fingers, the avatar's flexion at the hold is within 15°
+    (mean absolute difference) of the recording's, by the same landmark-angle formula."""
+    report = import_pose([CLIP[r["words"]] for r in ROWS], [r["words"].upper() for r in ROWS],
+                         None, retargeter=retargeter)
+    assert not report.problems and len(report.results) == 34
+    diffs = []
+    for res in report.results.values():
+        for h in res.hands:
+            # per finger: the mean of its three joints' angles
+            rec = res.recorded_angles[h].mean(axis=1)
+            av = res.avatar_angles[h].mean(axis=1)
+            diffs += list(np.abs(rec - av))
+    assert np.mean(diffs) <= 15.0
+
+
+def test_hand_shape_follows_the_recording_not_the_rest_pose(retargeter):
+    rec = read_pose(CLIP["A"])
+    pts = rec.hands["P"][15]
+    shape = retargeter.hand_rotations(pts, "P")
+    pose = retargeter.rest.copy()
+    for name, q in shape.items():
+        pose[retargeter.skeleton.index(name)] = q
+    got = landmark_angles(retargeter.landmarks(pose, "P"))
+    want = landmark_angles(pts)
+    rest = landmark_angles(retargeter.landmarks(retargeter.rest, "P"))
+    assert np.abs(got - want).mean() < 0.5 * np.abs(rest - want).mean()
+
+
+@pytest.mark.parametrize("content,why", [
+    (b"", "not a readable .pose file"),
+    (b"<keyframes/>", "not a readable .pose file"),
+    (None, "not a readable .pose file"),  # a real clip cut in half
+])
+def test_bad_clip_is_one_line_exit_1_and_nothing_written(tmp_path, content, why):
+    bad = tmp_path / "bad.pose"
+    bad.write_bytes(content if content is not None else CLIP["A"].read_bytes()[:5000])
+    out = tmp_path / "lex"
+    r = _cli("lexicon", "import-pose", str(bad), "--gloss", "X", "-o", str(out), "-q",
+             cwd=tmp_path)
+    assert r.returncode == 1
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith(f"Error: {bad}: {why}")
+    assert "Traceback" not in r.stderr and not out.exists()
+
+
+def test_clip_without_hands_is_refused(tmp_path, retargeter):
+    from pose_format import Pose
+
+    pose = Pose.read(CLIP["C"].read_bytes())
+    start = sum(len(c.points) for c in pose.header.components[:2])
+    pose.body.confidence[:, :, start:start + 42] = 0
+    bad = tmp_path / "nohands.pose"
+    with bad.open("wb") as f:
+        pose.write(f)
+    report = import_pose([bad], ["X"], tmp_path / "lex", retargeter=retargeter)
+    assert [p.message for p in report.problems] == ["no hand detected in any frame"]
+    assert not (tmp_path / "lex").exists()
+
+
+def test_one_gloss_per_clip_is_a_usage_error(tmp_path):
+    r = _cli("lexicon", "import-pose", str(CLIP["A"]), str(CLIP["B"]), "--gloss", "X",
+             "-o", str(tmp_path / "lex"), cwd=tmp_path)
+    assert r.returncode == 2 and "one --gloss per clip" in r.stderr
