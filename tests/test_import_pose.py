@@ -125,3 +125,51 @@ def test_one_gloss_per_clip_is_a_usage_error(tmp_path):
     r = _cli("lexicon", "import-pose", str(CLIP["A"]), str(CLIP["B"]), "--gloss", "X",
              "-o", str(tmp_path / "lex"), cwd=tmp_path)
     assert r.returncode == 2 and "one --gloss per clip" in r.stderr
+
+
+def test_finger_rotations_are_anatomical_angles(retargeter):
+    """The fast single-angle quaternions are the anatomical convention's (both sides)."""
+    from signtrans.character.anatomy import to_angles
+
+    rec = read_pose(CLIP["Y"])
+    for hand in ("P", "L"):
+        pts = rec.hands[hand][15]
+        angles = landmark_angles(pts) - landmark_angles(retargeter.landmarks(retargeter.rest,
+                                                                             hand))
+        shape = retargeter.hand_rotations(pts, hand)
+        flex, spread, twist = to_angles(f"{hand}UKazovacekB", shape[f"{hand}UKazovacekB"])
+        assert flex == pytest.approx(np.clip(angles[1, 1], 0, 110), abs=1e-6)
+        assert spread == pytest.approx(0, abs=1e-6) and twist == pytest.approx(0, abs=1e-6)
+        flex, spread, twist = to_angles(f"{hand}PalecA", shape[f"{hand}PalecA"])
+        assert spread == pytest.approx(np.clip(angles[0, 0], -20, 70), abs=1e-6)
+        assert flex == pytest.approx(0, abs=1e-6)
+
+
+@pytest.mark.slow
+def test_contact_letters_touch_on_the_avatar(retargeter):
+    """Bar: where the recording's hands touch at the hold (fingertip within 2 cm of the
+    other hand after scaling), the avatar's are within 1.5 cm there, and no finger passes
+    more than 0.5 cm into the other hand."""
+    two = [r for r in ROWS if r["words"] not in ("C", "Č", "I", "J", "L", "O", "V")]
+    report = import_pose([CLIP[r["words"]] for r in two], [r["words"].upper() for r in two],
+                         None, retargeter=retargeter)
+    touching = {g: r for g, r in report.results.items() if r.contact}
+    assert len(touching) >= 23  # measured: all but Ch, U, Z, Ž (docs/pose-import.md)
+    for gloss, res in touching.items():
+        gap, into = res.gap
+        assert gap <= 0.015, gloss
+        assert into <= 0.005, gloss
+
+
+@pytest.mark.parametrize("letter", ["B", "R"])
+def test_touching_hands_are_brought_together(retargeter, monkeypatch, letter):
+    """Without the contact rounds the avatar's hands are apart (B: 7 cm) or one passes into
+    the other (R: 1.4 cm), since its hands are not the signer's; with them they touch."""
+    from signtrans.importers import pose as module
+
+    rec = read_pose(CLIP[letter])
+    _, res = module.retarget_clip(rec, retargeter, letter, {})
+    assert res.contact and res.gap[0] <= 0.015 and res.gap[1] <= 0.005
+    monkeypatch.setattr(module, "CONTACT_ROUNDS", 0)
+    _, raw = module.retarget_clip(rec, retargeter, letter, {})
+    assert raw.gap[0] > 0.015 or raw.gap[1] > 0.005

@@ -58,6 +58,12 @@ FINGER_RADIUS = 0.009
 KEY_TOLERANCE = 0.015
 #: Milliseconds the avatar takes into the first key (as the hand-written letters).
 FIRST_KEY_MS = 250.0
+#: How far (m) the hands may sink below the hold and still be signing (not dropping to rest).
+SIGN_SPACE_DROP = 0.03
+#: How far (m) a joint or fingertip may pass into the other hand's finger surface.
+MAX_PENETRATION = 0.005
+#: Rounds of IK that bring touching hands together.
+CONTACT_ROUNDS = 20
 
 #: Landmark indices of each finger's chain, from the joint before the A bone to the tip:
 #: the segment ``[k] → [k+1]`` is the direction of bone k (A, B, C).
@@ -214,10 +220,14 @@ def _fill_and_smooth(track: np.ndarray) -> np.ndarray:
         if good.any() and not good.all():
             flat[:, j] = np.interp(t, t[good], flat[good, j])
     if n >= 5:
-        from scipy.signal import savgol_filter
-
-        flat[:] = savgol_filter(flat, 5, 2, axis=0, mode="nearest")
+        # the 5-point quadratic Savitzky–Golay filter, the ends padded with their values
+        # (scipy.signal's import alone costs more than importing a whole alphabet)
+        padded = np.concatenate([flat[:1], flat[:1], flat, flat[-1:], flat[-1:]])
+        flat[:] = sum(c * padded[i:i + n] for i, c in enumerate(_SAVGOL))
     return flat.reshape(track.shape)
+
+
+_SAVGOL = np.array([-3.0, 12.0, 17.0, 12.0, -3.0]) / 35.0
 
 
 def _hand_basis(points: np.ndarray, hand: str) -> np.ndarray:
@@ -247,27 +257,32 @@ _SEGMENTS = np.array([(c[k], c[k + 1]) for c in FINGER_JOINTS.values() for k in 
 _TIPS = np.array([4, 8, 12, 16, 20])
 
 
+def _distances(a: np.ndarray, b: np.ndarray, points=_TIPS) -> np.ndarray:
+    """``(2, len(points), k)``: distances from ``points`` of each hand to the other's bones."""
+    return np.stack([_point_segment(a[points], b[_SEGMENTS[:, 0]], b[_SEGMENTS[:, 1]]),
+                     _point_segment(b[points], a[_SEGMENTS[:, 0]], a[_SEGMENTS[:, 1]])])
+
+
 def hand_gap(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
-    """``(contact, penetration)`` of two hands' ``(21, 3)`` landmarks, in metres: the
-    smallest distance from a fingertip of either hand to the bones of the other minus the
-    fingers' thickness (``2 × FINGER_RADIUS``), and how far the deepest fingertip passes
-    into the other hand (0 if none does)."""
-    d1 = _point_segment(a[_TIPS], b[_SEGMENTS[:, 0]], b[_SEGMENTS[:, 1]])
-    d2 = _point_segment(b[_TIPS], a[_SEGMENTS[:, 0]], a[_SEGMENTS[:, 1]])
-    d = min(d1.min(), d2.min())
-    return float(max(d - 2 * FINGER_RADIUS, 0.0)), float(max(2 * FINGER_RADIUS - d, 0.0))
+    """``(contact, penetration)`` of two hands' ``(21, 3)`` landmarks, in metres.
+
+    ``contact``: the gap between the surfaces of a fingertip of either hand and the other
+    hand's nearest bone (fingers :data:`FINGER_RADIUS` round their bones; 0 when touching).
+    ``penetration``: how far the deepest joint or fingertip of either hand passes into the
+    other hand's bones (0 if none does).
+    """
+    tips = _distances(a, b).min()
+    every = _distances(a, b, np.arange(21)).min()
+    return (float(max(tips - 2 * FINGER_RADIUS, 0.0)),
+            float(max(2 * FINGER_RADIUS - every, 0.0)))
 
 
-def _closest_pair(a: np.ndarray, b: np.ndarray):
-    """The fingertip of either hand nearest the other hand's bones: ``(tip_hand, tip index,
-    segment index, distance)`` with ``tip_hand`` 0 for ``a``, 1 for ``b``."""
-    d1 = _point_segment(a[_TIPS], b[_SEGMENTS[:, 0]], b[_SEGMENTS[:, 1]])
-    d2 = _point_segment(b[_TIPS], a[_SEGMENTS[:, 0]], a[_SEGMENTS[:, 1]])
-    if d1.min() <= d2.min():
-        i, j = np.unravel_index(np.argmin(d1), d1.shape)
-        return 0, int(_TIPS[i]), int(j), float(d1[i, j])
-    i, j = np.unravel_index(np.argmin(d2), d2.shape)
-    return 1, int(_TIPS[i]), int(j), float(d2[i, j])
+def _closest_pair(a: np.ndarray, b: np.ndarray, points=_TIPS):
+    """The point of either hand nearest the other hand's bones: ``(side, landmark, segment,
+    distance)`` with ``side`` 0 for a point of ``a``, 1 for one of ``b``."""
+    d = _distances(a, b, points)
+    side, i, j = np.unravel_index(np.argmin(d), d.shape)
+    return int(side), int(points[i]), int(j), float(d[side, i, j])
 
 
 def _nearest_on(p, a, b):
@@ -297,6 +312,7 @@ class Retargeter:
                            for h in "LP"}
         self.palm_point = {h: palm_centre(sk, h) for h in "LP"}
         self._rest_angles: dict | None = None
+        self._rest_hand: dict | None = None
 
     # -- forward kinematics
 
@@ -310,9 +326,13 @@ class Retargeter:
     def landmarks(self, pose: np.ndarray, hand: str) -> np.ndarray:
         """``(21, 3)`` the avatar's hand landmarks in a pose (joint positions; fingertips
         at the distal phalanx's length along the last bone)."""
-        from .. import rotation
 
         t, q = self._abs(pose)
+        return self._landmarks_from(t, q, hand)
+
+    def _landmarks_from(self, t, q, hand):
+        from .. import rotation
+
         sk = self.skeleton
         out = np.zeros((21, 3))
         out[0] = t[sk.index(f"{hand}Zapesti")]
@@ -322,6 +342,11 @@ class Retargeter:
             c = sk.index(f"{hand}{finger}C")
             out[chain[4]] = t[c] + rotation.rotate(q[c], np.array([0.0, DISTAL[finger], 0.0]))
         return out
+
+    def landmarks_both(self, pose: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`landmarks` of both hands from one forward-kinematics pass."""
+        t, q = self._abs(pose)
+        return {h: self._landmarks_from(t, q, h) for h in "LP"}
 
     # -- one hand's shape
 
@@ -335,7 +360,7 @@ class Retargeter:
         shows as a bend in the image plane; read as a direction it would turn fingers
         sideways, which fingers cannot do; read as an angle it is a flexion, which they do.
         """
-        from ..character.anatomy import anatomical_rotation
+        from ..character.anatomy import axis_signs
 
         if self._rest_angles is None:
             self._rest_angles = {h: landmark_angles(self.landmarks(self.rest, h)) for h in "LP"}
@@ -348,27 +373,41 @@ class Retargeter:
                     continue
                 lim = LIMITS.get(f"{finger}{bone}", LIMITS[bone])
                 name = f"{hand}{finger}{bone}"
+                # anatomical_rotation's formula for one angle, without its Euler
+                # conversion (a fifth of the import's time): flexion about X, the thumb's
+                # abduction about Z (signed per bone, mirrored on the left)
                 if finger == "Palec" and bone == "A":
-                    out[name] = anatomical_rotation(name, 0.0, float(np.clip(value, *lim[2:])))
+                    half = np.radians(axis_signs(name)[0] * np.clip(value, *lim[2:])) / 2
+                    q = np.array([np.cos(half), 0.0, 0.0, np.sin(half)])
+                    if hand == "L":
+                        q[3] = -q[3]
                 else:
-                    out[name] = anatomical_rotation(name, float(np.clip(value, *lim[:2])))
+                    half = np.radians(np.clip(value, *lim[:2])) / 2
+                    q = np.array([np.cos(half), np.sin(half), 0.0, 0.0])
+                out[name] = q
         return out
 
     # -- a whole frame
 
-    def hand_orientation(self, points: np.ndarray, hand: str, pose: np.ndarray):
-        """``(palm, fingers)`` world directions for the IK that turn the avatar's hand to
-        the recording's palm frame."""
+    def hand_orientation(self, points: np.ndarray, hand: str):
+        """``(palm, fingers, reach)``: world directions for the IK that turn the avatar's hand to
+        the recording's palm frame (wrist, index and little-finger knuckles, which the
+        fingers' own rotations do not move), and the palm centre's offset from the wrist
+        in that orientation."""
         from .. import rotation
 
-        sk = self.skeleton
-        _, q = self._abs(self.rest)
-        h = sk.index(f"{hand}Zapesti")
-        rest_basis = _hand_basis(self.landmarks(pose, hand), hand)
-        turn = _hand_basis(points, hand) @ rest_basis.T  # world rotation, rest → recorded
-        palm = turn @ rotation.rotate(q[h], np.array([0.0, 0.0, 1.0]))
-        fingers = turn @ rotation.rotate(q[h], np.array([0.0, 1.0, 0.0]))
-        return palm, fingers
+        if self._rest_hand is None:
+            _, q = self._abs(self.rest)
+            self._rest_hand = {}
+            for h in "LP":
+                qh = q[self.skeleton.index(f"{h}Zapesti")]
+                self._rest_hand[h] = (_hand_basis(self.landmarks(self.rest, h), h),
+                                      rotation.rotate(qh, np.array([0.0, 0.0, 1.0])),
+                                      rotation.rotate(qh, np.array([0.0, 1.0, 0.0])),
+                                      rotation.rotate(qh, self.palm_point[h]))
+        basis, palm, fingers, reach = self._rest_hand[hand]
+        turn = _hand_basis(points, hand) @ basis.T  # world rotation, rest → recorded
+        return turn @ palm, turn @ fingers, turn @ reach
 
     def solve(self, targets: dict[str, np.ndarray], shapes: dict[str, dict],
               orient: dict[str, tuple]) -> np.ndarray:
@@ -381,9 +420,10 @@ class Retargeter:
             for name, qq in shapes[hand].items():
                 pose[sk.index(name)] = qq
         for hand, target in targets.items():
-            palm, fingers = orient[hand]
-            sol = solve_arm(sk, pose, hand, target, palm=palm, fingers=fingers,
-                            hand_point=self.palm_point[hand])
+            palm, fingers, reach = orient[hand]
+            # palm and fingers fix the hand's orientation, so the wrist's target is known
+            # without solve_arm's fixed-point steps (a third of the import's time)
+            sol = solve_arm(sk, pose, hand, target - reach, palm=palm, fingers=fingers)
             for name, qq in sol.rotations.items():
                 pose[sk.index(name)] = qq
         return pose
@@ -423,6 +463,22 @@ def _scale(rec: Recording, ret: Retargeter) -> tuple[float, float]:
     return float(k_side), float(k_arm)
 
 
+def _hold(speed: np.ndarray) -> tuple[int, int]:
+    """The held part: the 5-frame window of least landmark speed, grown while the speed
+    stays under 1.5 times that window's mean."""
+    n = len(speed)
+    win = min(5, n)
+    means = np.convolve(speed, np.ones(win) / win, mode="valid")
+    s0 = int(np.argmin(means))
+    limit = max(means[s0] * 1.5, 0.05)
+    h0, h1 = s0, s0 + win - 1
+    while h0 > 0 and speed[h0 - 1] <= limit:
+        h0 -= 1
+    while h1 < n - 1 and speed[h1 + 1] <= limit:
+        h1 += 1
+    return h0, h1
+
+
 def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, str]):
     """Turn one recording into ``(Clip, ClipResult)``.
 
@@ -446,80 +502,89 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
     body = _fill_and_smooth(rec.body[first:last + 1])
     mid = 0.5 * (body[:, 11] + body[:, 12])
     av_mid = 0.5 * (ret.shoulders["L"] + ret.shoulders["P"])
-    # hands in metres, avatar space: the palm centre's place from the shoulders, the hand's
-    # own shape at the sideways scale
+    n = last - first + 1
+    pts = {h: _fill_and_smooth(rec.hands[h][first:last + 1]) for h in hands}
+    # Where the hands are, in metres from the avatar's shoulders: the hands' common centre
+    # scaled by the arm lengths (so that the avatar reaches as far, relative to its arms);
+    # each hand's shape and its offset from the other at the shoulder-width scale (so that
+    # hands that touch keep touching). A hand's own depth (z) is relative to its wrist in
+    # MediaPipe; both wrists get the depth of the body landmarks' wrists, on average.
+    centre = {h: 0.5 * (pts[h][:, 0] + pts[h][:, 9]) - mid for h in hands}
+    common = np.mean([centre[h] for h in hands], axis=0)
+    depth = np.mean([body[:, _WRIST[h], 1] - mid[:, 1] for h in hands], axis=0) * k_arm
+    depth = np.minimum(depth, -0.15)
+    world = {}
     tracks = {}
     for h in hands:
-        pts = _fill_and_smooth(rec.hands[h][first:last + 1])
-        rel = pts - mid[:, None, :]
-        wrist_depth = body[:, _WRIST[h], 1] - mid[:, 1]
-        shape = (pts - pts[:, :1]) * k_side
-        centre = rel[:, 0] + 0.5 * (pts[:, 9] - pts[:, 0])
-        place = np.stack([centre[:, 0] * k_side,
-                          np.minimum(wrist_depth * k_arm, -0.12),
-                          centre[:, 2] * k_arm], axis=-1)
+        shape = (pts[h] - pts[h][:, :1]) * k_side
+        place = common * k_arm + (centre[h] - common) * k_side
+        place[:, 1] = depth
+        world[h] = shape + (place - 0.5 * shape[:, 9])[:, None, :]
         tracks[h] = (shape, place)
-    n = last - first + 1
-    world = {h: tracks[h][0] + (tracks[h][1] - 0.5 * (tracks[h][0][:, 9]))[:, None, :]
-             for h in hands}
-    # the hold: the window of lowest landmark speed
     allpts = np.concatenate([world[h] for h in hands], axis=1)
     speed = np.zeros(n)
     if n > 1:
         speed[1:] = np.linalg.norm(np.diff(allpts, axis=0), axis=-1).mean(axis=-1) * rec.fps
         speed[0] = speed[1]
-    win = min(5, n)
-    means = np.convolve(speed, np.ones(win) / win, mode="valid")
-    s0 = int(np.argmin(means))
-    limit = max(means[s0] * 1.5, 0.05)
-    h0, h1 = s0, s0 + win - 1
-    while h0 > 0 and speed[h0 - 1] <= limit:
-        h0 -= 1
-    while h1 < n - 1 and speed[h1 + 1] <= limit:
-        h1 += 1
-    # keyframes: the hold's pose, then the movement after it, reduced
-    seg = allpts[h0:]
-    keys = _reduce(seg[h1 - h0:], KEY_TOLERANCE) if h1 < n - 1 else [0]
-    keys = [0] + [h1 - h0 + k for k in keys if h1 - h0 + k > 0]
-    ret_shapes = {}
+    h0, h1 = _hold(speed)
+    # the sign: the frames round the hold while the hands stay in its space (the clips
+    # raise the hands from rest before and drop them after; neither is part of the sign)
+    height = np.mean([tracks[h][1][:, 2] for h in hands], axis=0)
+    floor = height[h0:h1 + 1].min() - SIGN_SPACE_DROP
+    r0, r1 = h0, h1
+    while r0 > 0 and height[r0 - 1] >= floor:
+        r0 -= 1
+    while r1 < n - 1 and height[r1 + 1] >= floor:
+        r1 += 1
+    keys = [r0 + k for k in _reduce(allpts[r0:h0 + 1], KEY_TOLERANCE)]
+    keys += [h1 + k for k in _reduce(allpts[h1:r1 + 1], KEY_TOLERANCE) if k > 0]
     keyframes = []
     hold_pose = None
     gap = None
     contact = False
     prev = None
-    for kk, k in enumerate(keys):
-        f = h0 + k
+    # the hold first: where it needed the hands moved for contact, the other keys start
+    # from the same correction (their hands are close to the hold's), so their own contact
+    # rounds are few
+    correction = {h: np.zeros(3) for h in hands}
+    poses = {}
+    for f in sorted(keys, key=lambda k: k != h0):
         shapes = {h: ret.hand_rotations(tracks[h][0][f], h) for h in hands}
         targets = {h: av_mid + tracks[h][1][f] for h in hands}
-        pose = ret.rest.copy()
-        for h in hands:
-            for name, qq in shapes[h].items():
-                pose[ret.skeleton.index(name)] = qq
-        orient = {h: ret.hand_orientation(tracks[h][0][f], h, pose) for h in hands}
-        pose = ret.solve(targets, shapes, orient)
+        orient = {h: ret.hand_orientation(tracks[h][0][f], h) for h in hands}
+        touching = (len(hands) == 2
+                    and hand_gap(world["P"][f], world["L"][f])[0] <= CONTACT_DISTANCE)
+        if touching:
+            start = {h: targets[h] + correction[h] for h in hands}
+            pose, moved = _make_contact(ret, ret.solve(start, shapes, orient), start, shapes,
+                                        orient, world["P"][f], world["L"][f])
+            if f == h0:
+                correction = {h: moved[h] - targets[h] for h in hands}
+        else:
+            pose = ret.solve(targets, shapes, orient)
+        poses[f] = (pose, touching)
+    for f in keys:
+        pose, touching = poses[f]
         if len(hands) == 2:
-            rec_gap = hand_gap(world["P"][f], world["L"][f])
-            if rec_gap[0] <= CONTACT_DISTANCE - 2 * FINGER_RADIUS + 1e-9 or \
-                    _closest_pair(world["P"][f], world["L"][f])[3] <= CONTACT_DISTANCE:
-                pose, g = _make_contact(ret, pose, targets, shapes, orient,
-                                        world["P"][f], world["L"][f])
-                if kk == 0:
-                    contact, gap = True, g
-            elif kk == 0:
-                gap = hand_gap(ret.landmarks(pose, "P"), ret.landmarks(pose, "L"))
+            if f == h0:
+                contact = touching
+                av = ret.landmarks_both(pose)
+                gap = hand_gap(av["P"], av["L"])
         rotations = {name: pose[ret.skeleton.index(name)] for name in _bones(hands)}
-        ms = FIRST_KEY_MS if prev is None else 1000.0 * (f - prev) / rec.fps
-        hold = (h1 - h0 + 1) / rec.fps if kk == 0 else 0.0
+        if prev is None:
+            ms = FIRST_KEY_MS
+        else:
+            ms = 1000.0 * (f - (h1 if prev == h0 else prev)) / rec.fps
+        hold = (h1 - h0 + 1) / rec.fps if f == h0 else 0.0
         keyframes.append(Keyframe(time=round(ms) / 1000.0, rotations=rotations,
                                   hold=round(hold * 1000) / 1000.0))
-        if kk == 0:
+        if f == h0:
             hold_pose = pose
-            ret_shapes = shapes
         prev = f
-    del ret_shapes
     recorded = {h: landmark_angles(tracks[h][0][h0:h1 + 1]).mean(axis=0) for h in hands}
-    avatar = {h: landmark_angles(ret.landmarks(hold_pose, h)) for h in hands}
-    frames = (first + h0, first + n - 1)
+    av = ret.landmarks_both(hold_pose)
+    avatar = {h: landmark_angles(av[h]) for h in hands}
+    frames = (first + r0, first + r1)
     metadata = dict(meta)
     metadata["hands"] = "both" if len(hands) == 2 else "one"
     metadata["source"] = (f"{meta.get('source', '') + '; ' if meta.get('source') else ''}"
@@ -527,11 +592,11 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
                           f"{rec.fps:g} fps (hold {first + h0}–{first + h1})")
     metadata.setdefault("confidence", "M")
     err = np.mean([np.abs(recorded[h] - avatar[h]).mean() for h in hands])
-    metadata["note"] = (f"retargeted from pose landmarks; finger angles within {err:.1f}° "
-                        f"of the recording at the hold; keys within {KEY_TOLERANCE * 100:g} "
-                        "cm of the tracked landmarks")
+    metadata["note"] = (f"retargeted from pose landmarks; finger joint angles within "
+                        f"{err:.1f}° of the recording at the hold on average; keys within "
+                        f"{KEY_TOLERANCE * 100:g} cm of the tracked landmarks")
     clip = Clip(gloss, tuple(keyframes), None, metadata)
-    result = ClipResult(None, hands, (first + h0, first + h1), [first + h0 + k for k in keys],
+    result = ClipResult(None, hands, (first + h0, first + h1), [first + k for k in keys],
                         recorded, avatar, contact, gap, hold_pose)
     return clip, result
 
@@ -568,29 +633,65 @@ def _reduce(points: np.ndarray, tol: float) -> list[int]:
 
 
 def _make_contact(ret: Retargeter, pose, targets, shapes, orient, rec_p, rec_l):
-    """Move both hands (half each) until the avatar's hands touch where the recording's do,
-    and apart where a fingertip would pass more than a few millimetres into the other."""
+    """Move both hands, half each, until the fingertip that touches the other hand in the
+    recording touches the same bone on the avatar (surfaces, not bone centres, meet), and
+    apart where a joint or fingertip would pass more than :data:`MAX_PENETRATION` into the
+    other hand."""
     side, tip, segment, _ = _closest_pair(rec_p, rec_l)
     targets = dict(targets)
-    for _ in range(6):
-        av = {"P": ret.landmarks(pose, "P"), "L": ret.landmarks(pose, "L")}
-        a, b = (av["P"], av["L"]) if side == 0 else (av["L"], av["P"])
-        near = _nearest_on(a[tip], b[_SEGMENTS[segment, 0]], b[_SEGMENTS[segment, 1]])
-        v = a[tip] - near
-        d = float(np.linalg.norm(v))
-        direction = v / d if d > 1e-9 else np.array([1.0, 0.0, 0.0])
-        move = (d - 2 * FINGER_RADIUS)
-        _, pen = hand_gap(av["P"], av["L"])
-        if abs(move) < 0.002 and pen <= 0.004:
-            break
-        if pen > 0.004:
-            move = min(move, -(pen - 0.003))
-        mover, other = ("P", "L") if side == 0 else ("L", "P")
+
+    def shift(side_moved, direction, move):
+        mover, other = ("P", "L") if side_moved == 0 else ("L", "P")
         targets[mover] = targets[mover] - 0.5 * move * direction
         targets[other] = targets[other] + 0.5 * move * direction
-        pose = ret.solve(targets, shapes, orient)
-    av = {"P": ret.landmarks(pose, "P"), "L": ret.landmarks(pose, "L")}
-    return pose, hand_gap(av["P"], av["L"])
+        return ret.solve(targets, shapes, orient)
+
+    def gap_vector(a, b, point, seg):
+        v = a[point] - _nearest_on(a[point], b[_SEGMENTS[seg, 0]], b[_SEGMENTS[seg, 1]])
+        d = float(np.linalg.norm(v))
+        return (v / d if d > 1e-9 else np.array([1.0, 0.0, 0.0])), d
+
+    # first together: the recording's touching fingertip onto the same bone
+    for _ in range(CONTACT_ROUNDS):
+        av = ret.landmarks_both(pose)
+        a, b = (av["P"], av["L"]) if side == 0 else (av["L"], av["P"])
+        direction, d = gap_vector(a, b, tip, segment)
+        move = d - 2 * FINGER_RADIUS
+        if abs(move) < 0.002:
+            break
+        pose = shift(side, direction, move)
+    # then apart, where the avatar's other fingers (not the recording's: its fingers are
+    # thicker or longer) pass into the other hand: along the sum of every penetrating
+    # point's way out, since interlaced fingers pushed out one at a time push others in
+    for _ in range(CONTACT_ROUNDS):
+        av = ret.landmarks_both(pose)
+        out, deepest = _way_out(av["P"], av["L"])
+        if deepest <= MAX_PENETRATION - 0.001:
+            break
+        length = float(np.linalg.norm(out))
+        if length < 1e-9:
+            break
+        pose = shift(0, out / length, -1.5 * (deepest - MAX_PENETRATION + 0.002))
+    return pose, targets
+
+
+def _way_out(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, float]:
+    """``(direction, deepest)``: the penetration-weighted sum of the directions that take
+    each point of hand ``p`` out of hand ``q``'s bones (and each of ``q``'s out of ``p``'s,
+    reversed), and the deepest penetration."""
+    total = np.zeros(3)
+    deepest = 0.0
+    for sign, a, b in ((1.0, p, q), (-1.0, q, p)):
+        d = _point_segment(a, b[_SEGMENTS[:, 0]], b[_SEGMENTS[:, 1]])
+        j = np.argmin(d, axis=1)
+        depth = 2 * FINGER_RADIUS - d[np.arange(21), j]
+        for i in np.flatnonzero(depth > 0):
+            v = a[i] - _nearest_on(a[i], b[_SEGMENTS[j[i], 0]], b[_SEGMENTS[j[i], 1]])
+            n = float(np.linalg.norm(v))
+            if n > 1e-9:
+                total += sign * depth[i] * v / n
+        deepest = max(deepest, float(depth.max()))
+    return total, deepest
 
 
 @dataclass
@@ -605,6 +706,31 @@ class PoseImportReport:
     directory: str = ""
 
 
+_WORKER: dict = {}
+
+
+def _retarget_file(path: str, gloss: str, meta: dict[str, str], model_cfg=None,
+                   retargeter: Retargeter | None = None):
+    """``(clip, result, None)`` or ``(None, None, problem)`` for one clip (also the worker
+    of a process pool: problems come back as data, errors do not cross processes)."""
+    ret = retargeter or _WORKER.get(model_cfg)
+    if ret is None:
+        ret = _WORKER[model_cfg] = Retargeter(model_cfg)
+    try:
+        rec = read_pose(path)
+        clip, result = retarget_clip(rec, ret, gloss, meta)
+    except InputFileError as e:
+        return None, None, Problem.from_error(e)
+    except PoseImportError as e:
+        return None, None, Problem(str(e), path, None, gloss)
+    result.pose = None  # not needed past here, and large to send between processes
+    return clip, result, None
+
+
+#: Below this many clips a process pool costs more than it saves.
+MIN_CLIPS_PER_WORKER = 6
+
+
 def import_pose(
     clips: list[str | os.PathLike[str]],
     glosses: list[str],
@@ -614,10 +740,14 @@ def import_pose(
     license: str | None = None,
     lemmas: list[list[str]] | None = None,
     retargeter: Retargeter | None = None,
+    workers: int | None = None,
 ) -> PoseImportReport:
     """Import each clip as the sign ``glosses[i]`` into the lexicon ``directory`` (``None``:
     retarget only, write nothing). A clip that fails is one problem; nothing is written for
     it; the others are still imported.
+
+    ``workers``: processes that retarget clips in parallel (default: one per CPU, for
+    at least :data:`MIN_CLIPS_PER_WORKER` clips each; a given ``retargeter`` means one).
 
     Raises:
         LexiconError: ``directory`` exists but is not a lexicon that can be written to.
@@ -626,25 +756,38 @@ def import_pose(
     from ..lexicon.keyframes import format_keyframes, validate_keyframes
     from .fsw import ImportedEntry
 
+    if len(glosses) != len(clips):
+        raise ValueError(f"{len(clips)} clips but {len(glosses)} glosses")
+    _pose_format()  # the install hint before any work
     report = PoseImportReport(clips=len(clips),
                               directory=os.fspath(directory) if directory else "")
-    ret = retargeter or Retargeter()
-    entries = []
-    for i, (clip_path, gloss) in enumerate(zip(clips, glosses, strict=True)):
-        path = os.fspath(clip_path)
+    metas = []
+    for gloss in glosses:
         meta = {"gloss": gloss}
         if source_label:
             meta["source"] = source_label
         if license:
             meta["license"] = license
-        try:
-            rec = read_pose(path)
-            clip, result = retarget_clip(rec, ret, gloss, meta)
-        except InputFileError as e:
-            report.problems.append(Problem.from_error(e))
-            continue
-        except PoseImportError as e:
-            report.problems.append(Problem(str(e), path, None, gloss))
+        metas.append(meta)
+    paths = [os.fspath(c) for c in clips]
+    if workers is None:
+        workers = 1 if retargeter is not None else max(
+            1, min(os.cpu_count() or 1, len(paths) // MIN_CLIPS_PER_WORKER))
+    if workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(workers) as pool:
+            done = list(pool.map(_retarget_file, paths, glosses, metas,
+                                 chunksize=max(1, len(paths) // (4 * workers))))
+    else:
+        ret = retargeter or Retargeter()
+        done = [_retarget_file(p, g, m, retargeter=ret)
+                for p, g, m in zip(paths, glosses, metas, strict=True)]
+    entries = []
+    for i, (path, gloss, (clip, result, problem)) in enumerate(zip(paths, glosses, done,
+                                                                     strict=True)):
+        if problem is not None:
+            report.problems.append(problem)
             continue
         data = format_keyframes(clip)
         _, errors = validate_keyframes(data, f"signs/{gloss}.xml", name=gloss)
