@@ -131,6 +131,8 @@ def _settings_document(settings: RenderSettings, options: TranslateOptions, ext:
         "transparent": settings.transparent, "samples": settings.samples,
         "shadows": settings.shadows, "mode": options.mode, "spell": options.spell,
         "speed": float(options.speed), "left_handed": options.left_handed,
+        # only when not the default, so that outputs cached before the option stay valid
+        **({"alphabet": options.alphabet} if options.alphabet != "one-handed" else {}),
     }
 
 

@@ -82,6 +82,8 @@ def _add_translate_options(p: argparse.ArgumentParser, *, stream: bool = True) -
                    help="fingerspell a word's base form (default) or the word as written")
     g.add_argument("--speed", type=float, default=1.0, help="signing speed factor (default 1.0)")
     g.add_argument("--left-handed", action="store_true", help="sign with the left hand dominant")
+    g.add_argument("--alphabet", choices=("one-handed", "two-handed"), default="one-handed",
+                   help="fingerspell with the Czech one-handed (default) or two-handed alphabet")
     g.add_argument("--lexicon", metavar="DIR", help="use this lexicon folder instead of the bundled one")
     g.add_argument("--model", metavar="CFG", help="use this Cal3D avatar (.cfg) instead of the bundled one")
     r = p.add_argument_group("rendering")
@@ -304,7 +306,7 @@ def _options(args):
     from .pipeline import TranslateOptions
 
     o = TranslateOptions(mode=args.mode, spell=args.spell, speed=args.speed,
-                         left_handed=args.left_handed)
+                         left_handed=args.left_handed, alphabet=args.alphabet)
     o.validate()
     return o
 
@@ -357,7 +359,8 @@ def _cmd_translate(argv: list[str]) -> int:
         if not items:  # a plan of skipped items is still worth printing; an empty one is not
             require_signable(items)
         if args.json:
-            doc = {"text": text, "mode": args.mode, "plan": [_item_json(pipe, i) for i in items]}
+            doc = {"text": text, "mode": args.mode, "alphabet": pipe.lexicon.alphabet,
+                   "plan": [_item_json(pipe, i) for i in items]}
             if any(i.kind not in ("dropped", "skipped", "pause") for i in items):
                 try:
                     tl = pipe.timeline(items)
@@ -442,7 +445,7 @@ def _print_gloss(pipe, text: str) -> int:
                 signable = True
             except TextError:
                 unsigned.extend(sentence[:8 - len(unsigned)])
-        line = format_gloss(sentence)
+        line = format_gloss(sentence, alphabet=pipe.lexicon.alphabet)
         if line:
             print(line)
     if not signable:

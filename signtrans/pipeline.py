@@ -226,12 +226,18 @@ class TranslateOptions:
     spell: str = "lemma"
     speed: float = 1.0
     left_handed: bool = False
+    alphabet: str = "one-handed"
 
     def validate(self) -> None:
         if self.mode not in MODES:
             raise OptionError(f"--mode {self.mode!r}: choose one of {', '.join(MODES)}")
         if self.spell not in SPELLINGS:
             raise OptionError(f"--spell {self.spell!r}: choose one of {', '.join(SPELLINGS)}")
+        from .lexicon.lexicon import ALPHABETS
+
+        if self.alphabet not in ALPHABETS:
+            raise OptionError(f"--alphabet {self.alphabet!r}: choose one of "
+                              f"{', '.join(ALPHABETS)}")
         if not (0.1 <= self.speed <= 10):
             raise OptionError(f"--speed {self.speed:g}: must be between 0.1 and 10")
 
@@ -285,7 +291,7 @@ class Pipeline:
         if self._lexicon is None:
             from .lexicon import Lexicon
 
-            self._lexicon = Lexicon.load(self.lexicon_dir)
+            self._lexicon = Lexicon.load(self.lexicon_dir).with_alphabet(self.options.alphabet)
         return self._lexicon
 
     @property

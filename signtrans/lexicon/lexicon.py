@@ -25,7 +25,12 @@ if TYPE_CHECKING:
 
     from .plan import PlanItem
 
-__all__ = ["Entry", "Problem", "Lexicon", "ENTRY_KINDS", "REPEAT", "check_lexicon"]
+__all__ = ["Entry", "Problem", "Lexicon", "ENTRY_KINDS", "REPEAT", "ALPHABETS", "check_lexicon"]
+
+#: Fingerspelling alphabets: name → the lexicon folder of its letters. The two-handed
+#: alphabet's folder holds only the letters it has; the others (digits, the vowels with
+#: accents, the repeat movements) come from ``letters/``.
+ALPHABETS = {"one-handed": "letters", "two-handed": "letters-two-handed"}
 
 #: ``letter`` and ``number`` entries come from their folders; ``sign`` and ``compound`` from
 #: ``index.txt`` (a ``number`` line also names a file in ``numbers/``).
@@ -255,6 +260,35 @@ class Lexicon:
         self.multiword_starts = frozenset(k[0] for k in self._lemmas_lower if len(k) > 1)
         self.max_words = max((len(k) for k in index.lemmas), default=1)
         self._clips: dict[Path, tuple[tuple[int, int], Clip]] = {}
+        self.alphabet = "one-handed"
+
+    def with_alphabet(self, alphabet: str) -> Lexicon:
+        """This lexicon, fingerspelling with ``alphabet`` (one of :data:`ALPHABETS`): a copy
+        whose letters are that alphabet's files where it has them (the parsed clips are
+        shared).
+
+        Raises:
+            LexiconError: an unknown alphabet, or one the lexicon has no letters for.
+        """
+        import copy
+
+        if alphabet not in ALPHABETS:
+            raise LexiconError(f"unknown alphabet {alphabet!r}: choose one of "
+                               f"{', '.join(ALPHABETS)}")
+        if alphabet == self.alphabet:
+            return self
+        folder = self.directory / ALPHABETS[alphabet]
+        files = _list_folder(folder)
+        if not files:
+            raise LexiconError(f"the lexicon has no {alphabet} alphabet (no letter files)",
+                               path=folder)
+        other = copy.copy(self)
+        other.entries = dict(self.entries)
+        other.letters = dict(self.letters)
+        for gloss, path in files.items():
+            other.entries[gloss] = other.letters[gloss] = Entry(gloss, "letter", path=path)
+        other.alphabet = alphabet
+        return other
 
     # ----------------------------------------------------------------------------- loading
 
@@ -541,6 +575,12 @@ class Lexicon:
                         problems.append(
                             Problem(f"unknown handshape {name!r}", clip.source, k.line, gloss)
                         )
+        # the other alphabets' letters are read too (they are played only on request)
+        for folder in ALPHABETS.values():
+            if folder == "letters":
+                continue
+            for gloss, path in _list_folder(self.directory / folder).items():
+                self._check_file(path, gloss, problems)
         problems += self._cycles()
         for folder, kind in (("signs", "sign"), ("numbers", "number")):
             for gloss, path in _list_folder(self.directory / folder).items():

@@ -271,10 +271,11 @@ class Planner:
                         note="; ".join(notes), sentence=tok.sentence)
 
 
-def format_gloss(items: Iterable[PlanItem]) -> str:
+def format_gloss(items: Iterable[PlanItem], alphabet: str = "one-handed") -> str:
     """The plan as readable glosses, one sentence per line.
 
-    Signs and compounds as their gloss, fingerspelling as ``fs:J-A-N``, numbers as digits,
+    Signs and compounds as their gloss, fingerspelling as ``fs:J-A-N`` (``fs2:J-A-N`` in
+    the two-handed alphabet), numbers as digits,
     dropped words in parentheses ``(do)``, skipped characters in brackets ``[😀]``, pauses as
     their punctuation (quotes and brackets, which do not pause, are left out).
     """
@@ -294,7 +295,7 @@ def format_gloss(items: Iterable[PlanItem]) -> str:
             else:
                 words.append(item.gloss)
         elif item.kind == "fingerspelled":
-            words.append(f"fs:{item.gloss}")
+            words.append(f"{'fs2' if alphabet == 'two-handed' else 'fs'}:{item.gloss}")
         elif item.kind == "dropped":
             words.append(f"({item.surface or item.lemma})")
         elif item.kind == "skipped":
