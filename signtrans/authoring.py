@@ -14,7 +14,7 @@ contact sheet. The library never prints; the CLI (``signtrans pose``, ``signtran
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -523,8 +523,8 @@ def preview_clip(
 #: A close-up of the dominant hand at the fingerspelling place (not a renderer framing).
 HAND_CLOSE_UP = "hand"
 
-SHEET_GROUPS = {"handshapes": HAND_CLOSE_UP, "letters": HAND_CLOSE_UP, "numbers": "signing",
-                "signs": "signing"}
+SHEET_GROUPS = {"handshapes": HAND_CLOSE_UP, "letters": HAND_CLOSE_UP,
+                "letters-two-handed": "signing", "numbers": "signing", "signs": "signing"}
 
 
 _FONTS = ("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
@@ -564,6 +564,12 @@ def sheet_entries(lexicon: Lexicon, only: str | None = None) -> list[tuple[str, 
         elif group == "letters":
             # the generic repeat movement "+" has no shape of its own to show
             names = sorted(g for g in lexicon.letters if g != "+")
+        elif group == "letters-two-handed":
+            # the second alphabet, where the lexicon has one (both hands: the signing framing)
+            from .lexicon.lexicon import ALPHABETS
+
+            folder = lexicon.directory / ALPHABETS["two-handed"]
+            names = sorted(p.stem for p in folder.glob("*.xml")) if folder.is_dir() else []
         elif group == "numbers":
             names = sorted(lexicon.numbers, key=lambda g: (len(g), g))
         else:
@@ -674,7 +680,8 @@ def contact_sheet(
 
     A handshape is shown on the right hand at the fingerspelling place, palm to the viewer;
     the others play their first keyframe through the motion stage (handshapes, IK). With
-    ``only`` one group (``handshapes``, ``letters``, ``numbers``, ``signs``).
+    ``only`` one group (``handshapes``, ``letters``, ``letters-two-handed``, ``numbers``,
+    ``signs``); the two-handed letters show their hold, labelled ``A (2h)``.
     """
     entries = sheet_entries(lexicon, only)
     if not entries:
@@ -683,6 +690,7 @@ def contact_sheet(
     label_h = max(12, h // 8)
     scenes: dict[str, _Scene] = {}
     tiles = []
+    two_handed = None
     try:
         for i, (group, gloss) in enumerate(entries):
             framing = SHEET_GROUPS[group]
@@ -694,10 +702,18 @@ def contact_sheet(
                     {"hand": "P", "location": "fingerspelling", "palm": "forward",
                      "fingers": "up"}])
                 clip = resolve_handshapes(clip, lexicon)
+            elif group == "letters-two-handed":
+                if two_handed is None:
+                    two_handed = lexicon.with_alphabet("two-handed")
+                clip = two_handed.clip(gloss)
+                # a recorded letter's first key is where the hands arrive; show its hold
+                held = max(clip.keyframes, key=lambda k: k.hold)
+                clip = replace(clip, keyframes=(held,))
             else:
                 clip = lexicon.clip(gloss)
             pose = clip_pose(clip, scene.model.skeleton, scene.sites)
-            tiles.append(_label(scene.render(pose)[..., :3], gloss, label_h))
+            label = f"{gloss} (2h)" if group == "letters-two-handed" else gloss
+            tiles.append(_label(scene.render(pose)[..., :3], label, label_h))
             if progress:
                 progress(i + 1, len(entries))
     finally:

@@ -222,7 +222,8 @@ def _lexicon_parser() -> argparse.ArgumentParser:
     sh.add_argument("-o", "--output", required=True, metavar="PNG")
     sh.add_argument("--lexicon", metavar="DIR")
     sh.add_argument("--model", metavar="CFG")
-    sh.add_argument("--only", choices=("handshapes", "letters", "numbers", "signs", "imported"),
+    sh.add_argument("--only", choices=("handshapes", "letters", "letters-two-handed", "numbers",
+                                       "signs", "imported"),
                     help="only one group of entries; 'imported': each sign imported from "
                          "SignWriting as its SignWriting picture beside the avatar's frames")
     sh.add_argument("--gloss", action="append", metavar="GLOSS",

@@ -104,3 +104,22 @@ def test_bundled_letters_are_what_the_recordings_give(tmp_path):
     for letter in TWO_HANDED:
         assert (tmp_path / f"{letter}.xml").read_bytes() == \
             (bundled / f"{letter}.xml").read_bytes(), letter
+
+
+def test_contact_sheet_shows_both_alphabets(lexicon):
+    from signtrans.authoring import sheet_entries
+
+    groups = [g for g, _ in sheet_entries(lexicon)]
+    assert groups.count("letters-two-handed") == len(TWO_HANDED)
+    assert groups.count("letters") > len(TWO_HANDED)  # the one-handed ones, with accents
+    assert [n for g, n in sheet_entries(lexicon, "letters-two-handed")] == sorted(TWO_HANDED)
+
+
+@pytest.mark.gl
+def test_sheet_of_two_handed_letters_renders(tmp_path, lexicon):
+    from signtrans.authoring import contact_sheet
+
+    out = tmp_path / "sheet.png"
+    small = Lexicon.load(paths.default_lexicon_dir())
+    n = contact_sheet(small, out, only="letters-two-handed", tile=(32, 32))
+    assert n == len(TWO_HANDED) and out.stat().st_size > 0
