@@ -204,12 +204,15 @@ def _lexicon_parser() -> argparse.ArgumentParser:
                     help="source format (default: by the file's suffix)")
     im.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
     ip = sub.add_parser(
-        "import-pose", help="import signs from pose-landmark recordings (.pose clips)",
+        "import-pose", help="import signs from recordings (.pose landmark clips, or videos "
+                            "with the capture extra)",
         description="Retarget MediaPipe Holistic recordings (.pose, pose-format) onto the "
                     "avatar and write each as a sign into a lexicon folder "
                     "(docs/pose-import.md). A clip that fails is one line naming it; nothing "
                     "is written for it. Exit 1 if any failed.")
-    ip.add_argument("clips", nargs="+", metavar="CLIP", help=".pose files, one sign each")
+    ip.add_argument("clips", nargs="+", metavar="CLIP",
+                    help=".pose files, or .mp4/.webm/.mov videos (MediaPipe Holistic runs on "
+                         "them first: pip install 'signtrans[capture]'), one sign each")
     ip.add_argument("--gloss", action="append", required=True, metavar="G",
                     help="the sign's gloss, once per clip in order")
     ip.add_argument("-o", "--output", required=True, metavar="LEXDIR",

@@ -173,3 +173,80 @@ def test_touching_hands_are_brought_together(retargeter, monkeypatch, letter):
     monkeypatch.setattr(module, "CONTACT_ROUNDS", 0)
     _, raw = module.retarget_clip(rec, retargeter, letter, {})
     assert raw.gap[0] > 0.015 or raw.gap[1] > 0.005
+
+
+def _has_mediapipe() -> bool:
+    try:
+        import mediapipe
+
+        return hasattr(mediapipe, "solutions")
+    except ImportError:
+        return False
+
+
+@pytest.mark.skipif(_has_mediapipe(), reason="the capture extra is installed")
+def test_video_without_the_capture_extra_says_what_to_install(tmp_path):
+    video = tmp_path / "me.mp4"
+    video.write_bytes(b"\x00" * 64)
+    out = tmp_path / "lex"
+    r = _cli("lexicon", "import-pose", str(video), "--gloss", "AHOJ", "-o", str(out),
+             cwd=tmp_path)
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert r.stderr.startswith("Error: reading a video needs MediaPipe Holistic: pip install "
+                               "'signtrans[capture]'")
+    assert not out.exists()
+
+
+class _FakeLandmark:
+    def __init__(self, x, y, z):
+        self.x, self.y, self.z = x, y, z
+
+
+class _FakeLandmarks:
+    def __init__(self, points):
+        self.landmark = [_FakeLandmark(*p) for p in points]
+
+
+def test_video_frames_go_through_the_tracker_and_hands_follow_their_wrists(tmp_path):
+    """read_video decodes every frame, scales the tracker's normalised landmarks to pixels,
+    and gives each hand to the nearer body wrist (the tracker can swap them)."""
+    import av
+
+    from signtrans.importers.pose import read_video
+
+    video = tmp_path / "clip.mp4"
+    with av.open(str(video), "w") as f:
+        s = f.add_stream("mpeg4", rate=10)
+        s.width, s.height = 64, 48
+        for _ in range(3):
+            f.mux(s.encode(av.VideoFrame.from_ndarray(np.zeros((48, 64, 3), np.uint8),
+                                                      format="rgb24")))
+        f.mux(s.encode())
+    body = np.full((33, 3), 0.5)
+    body[15] = (0.8, 0.5, 0)  # the left wrist, on the image's right
+    body[16] = (0.2, 0.5, 0)
+    near_left = np.tile([0.8, 0.5, 0.0], (21, 1))
+    near_right = np.tile([0.2, 0.5, 0.0], (21, 1))
+    calls = []
+
+    class Tracker:
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            return False
+
+        def process(self, image):
+            calls.append(image.shape)
+            r = type("R", (), {})()
+            r.pose_landmarks = _FakeLandmarks(body)
+            # swapped by the tracker: "left" is the hand at the right wrist
+            r.left_hand_landmarks = _FakeLandmarks(near_right)
+            r.right_hand_landmarks = _FakeLandmarks(near_left)
+            return r
+
+    rec = read_video(video, holistic_factory=Tracker)
+    assert calls == [(48, 64, 3)] * 3 and rec.frames == 3 and rec.fps == 10
+    # avatar axes: x is the image's x in pixels; the avatar's left hand is at x = 0.8 * 64
+    assert rec.hands["L"][0, 0, 0] == pytest.approx(0.8 * 64)
+    assert rec.hands["P"][0, 0, 0] == pytest.approx(0.2 * 64)

@@ -56,6 +56,8 @@ CONTACT_DISTANCE = 0.02
 FINGER_RADIUS = 0.009
 #: Largest landmark error (m) the keyframe reduction leaves between keys.
 KEY_TOLERANCE = 0.015
+#: Fewest frames that must show a hand for the clip to be a sign.
+MIN_FRAMES = 2
 #: Milliseconds the avatar takes into the first key (as the hand-written letters).
 FIRST_KEY_MS = 250.0
 #: How far (m) the hands may sink below the hold and still be signing (not dropping to rest).
@@ -194,6 +196,111 @@ def read_pose(path: str | os.PathLike[str]) -> Recording:
         raise InputFileError("not a MediaPipe Holistic recording: hands need 21 points and "
                              "the body 33", path=p)
     return Recording(os.fspath(p), fps, hands, part(_BODY))
+
+
+#: Video files that ``import-pose`` runs MediaPipe Holistic on first (``signtrans[capture]``).
+VIDEO_SUFFIXES = (".mp4", ".webm", ".mov", ".mkv", ".avi")
+CAPTURE_HINT = ("reading a video needs MediaPipe Holistic: pip install 'signtrans[capture]' "
+                "(mediapipe 0.10.x up to 0.10.14, which ship the Holistic models; Python "
+                "3.9-3.12)")
+#: A bound on the frames of one video (a sign is seconds long; 2 minutes at 30 fps).
+MAX_VIDEO_FRAMES = 3600
+
+
+def _holistic():
+    # MediaPipe's C++ logging writes to stderr at import and on the first frame; only the
+    # CLI talks to the terminal here, so keep it to errors unless the user asked otherwise
+    os.environ.setdefault("GLOG_minloglevel", "2")
+    os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")
+    try:
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            import mediapipe as mp
+
+        return mp.solutions.holistic
+    except (ImportError, AttributeError):
+        # AttributeError: mediapipe 0.10.15 and later dropped the solutions API and its models
+        raise PoseImportError(CAPTURE_HINT) from None
+
+
+def read_video(path: str | os.PathLike[str], *, holistic_factory=None) -> Recording:
+    """Run MediaPipe Holistic on every frame of a video: its landmarks as a
+    :class:`Recording` (pixel units, as the ``.pose`` files have them).
+
+    ``holistic_factory`` makes the tracker (default: ``mediapipe.solutions.holistic.Holistic``
+    with the model complexity whose models the wheel ships); each hand is assigned to the
+    body's wrist it is nearer to, since the tracker can swap them.
+
+    Raises:
+        InputFileError: the file is missing or not a readable video, or has no frame.
+        PoseImportError: MediaPipe is not installed (the message says what to install).
+    """
+    p = Path(path)
+    if holistic_factory is None:
+        holistic = _holistic()
+
+        def holistic_factory():
+            return holistic.Holistic(static_image_mode=False, model_complexity=1,
+                                     refine_face_landmarks=False)
+    if not p.is_file():
+        raise InputFileError("no such file" if not p.exists() else "is not a file", path=p)
+    import av
+
+    body, hands_l, hands_r = [], [], []
+    fps = 25.0
+    try:
+        with av.open(os.fspath(p)) as container, holistic_factory() as tracker:
+            stream = container.streams.video[0]
+            if stream.average_rate:
+                fps = float(stream.average_rate)
+            for frame in container.decode(stream):
+                if len(body) >= MAX_VIDEO_FRAMES:
+                    raise InputFileError(f"more than {MAX_VIDEO_FRAMES} frames; cut the sign "
+                                         "out first", path=p)
+                image = frame.to_ndarray(format="rgb24")
+                h, w = image.shape[:2]
+                res = tracker.process(image)
+                scale = np.array([w, h, w], dtype=np.float64)
+
+                def points(landmarks, count, scale=scale):
+                    if landmarks is None:
+                        return np.full((count, 3), np.nan)
+                    return np.array([[m.x, m.y, m.z] for m in landmarks.landmark]) * scale
+
+                body.append(points(res.pose_landmarks, 33))
+                hands_l.append(points(res.left_hand_landmarks, 21))
+                hands_r.append(points(res.right_hand_landmarks, 21))
+    except InputFileError:
+        raise
+    except (av.error.FFmpegError, IndexError, ValueError, OSError) as e:
+        raise InputFileError(f"not a readable video ({e})", path=p) from None
+    if not body:
+        raise InputFileError("the video has no frame", path=p)
+    b = np.array(body)
+    left, right = np.array(hands_l), np.array(hands_r)
+    for i in range(len(b)):
+        # the tracker's left/right can swap: each hand goes with the nearer wrist
+        d_keep = (np.nansum(np.abs(left[i, 0] - b[i, 15])) + np.nansum(np.abs(right[i, 0] - b[i, 16])))
+        d_swap = (np.nansum(np.abs(left[i, 0] - b[i, 16])) + np.nansum(np.abs(right[i, 0] - b[i, 15])))
+        if np.isfinite(left[i, 0]).all() != np.isfinite(right[i, 0]).all():
+            one = left[i] if np.isfinite(left[i, 0]).all() else right[i]
+            to_left = np.nansum(np.abs(one[0] - b[i, 15])) < np.nansum(np.abs(one[0] - b[i, 16]))
+            left[i], right[i] = (one, np.full((21, 3), np.nan)) if to_left else \
+                (np.full((21, 3), np.nan), one)
+        elif d_swap < d_keep:
+            left[i], right[i] = right[i].copy(), left[i].copy()
+    convert = _TO_AVATAR.T
+    return Recording(os.fspath(p), fps, {"L": left @ convert, "P": right @ convert},
+                     b @ convert)
+
+
+def read_clip(path: str | os.PathLike[str]) -> Recording:
+    """A ``.pose`` file (:func:`read_pose`) or a video (:func:`read_video`), by its suffix."""
+    if Path(path).suffix.lower() in VIDEO_SUFFIXES:
+        return read_video(path)
+    return read_pose(path)
 
 
 def landmark_angles(points: np.ndarray) -> np.ndarray:
@@ -490,12 +597,20 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
     if rec.frames < 1:
         raise PoseImportError("the clip has no frame")
     seen = {h: np.isfinite(v).all(axis=-1).mean(axis=-1) > 0.5 for h, v in rec.hands.items()}
-    share = {h: float(s.mean()) for h, s in seen.items()}
-    hands = tuple(h for h in ("P", "L") if share[h] >= 0.3)
+    any_hand = seen["P"] | seen["L"]
+    if not any_hand.any():
+        raise PoseImportError("no hand detected in any frame")
+    # A hand the sign uses is seen in most of the frames that show a hand at all (a video
+    # starts and ends at rest, where the tracker sees no hands, or a resting one now and
+    # then); the same bound keeps a stray detection out.
+    share = {h: float(seen[h].sum() / any_hand.sum()) for h in seen}
+    hands = tuple(h for h in ("P", "L") if share[h] >= 0.5 and seen[h].sum() >= MIN_FRAMES)
     if not hands:
-        raise PoseImportError("no hand detected in any frame" if max(share.values()) == 0
-                              else "no hand detected in most frames")
+        raise PoseImportError(f"no hand detected in {MIN_FRAMES} frames or more")
     present = np.all([seen[h] for h in hands], axis=0)
+    if not present.any():  # two hands, never seen together: the one seen more is the sign's
+        hands = (max(hands, key=lambda h: seen[h].sum()),)
+        present = seen[hands[0]]
     idx = np.flatnonzero(present)
     first, last = int(idx[0]), int(idx[-1])
     k_side, k_arm = _scale(rec, ret)
@@ -717,13 +832,12 @@ def _retarget_file(path: str, gloss: str, meta: dict[str, str], model_cfg=None,
     if ret is None:
         ret = _WORKER[model_cfg] = Retargeter(model_cfg)
     try:
-        rec = read_pose(path)
+        rec = read_clip(path)
         clip, result = retarget_clip(rec, ret, gloss, meta)
     except InputFileError as e:
         return None, None, Problem.from_error(e)
     except PoseImportError as e:
         return None, None, Problem(str(e), path, None, gloss)
-    result.pose = None  # not needed past here, and large to send between processes
     return clip, result, None
 
 
@@ -759,6 +873,10 @@ def import_pose(
     if len(glosses) != len(clips):
         raise ValueError(f"{len(clips)} clips but {len(glosses)} glosses")
     _pose_format()  # the install hint before any work
+    if any(Path(c).suffix.lower() in VIDEO_SUFFIXES for c in clips):
+        _holistic()  # likewise for a video, before anything is read
+        if workers is None:
+            workers = 1  # the tracker is the cost, and it runs threads of its own
     report = PoseImportReport(clips=len(clips),
                               directory=os.fspath(directory) if directory else "")
     metas = []
