@@ -250,3 +250,30 @@ def test_video_frames_go_through_the_tracker_and_hands_follow_their_wrists(tmp_p
     # avatar axes: x is the image's x in pixels; the avatar's left hand is at x = 0.8 * 64
     assert rec.hands["L"][0, 0, 0] == pytest.approx(0.8 * 64)
     assert rec.hands["P"][0, 0, 0] == pytest.approx(0.2 * 64)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not _has_mediapipe(), reason="needs the capture extra (mediapipe<=0.10.14)")
+def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter):
+    """The letter B rendered by ``signtrans preview``, read back by MediaPipe Holistic and
+    imported: a checked entry whose right hand is the original's (the open hand; fists do
+    not come back, docs/pose-import.md)."""
+    from signtrans import paths
+    from signtrans.authoring import clip_pose
+    from signtrans.character.sites import load_sites
+
+    video = tmp_path / "B.mp4"
+    r = _cli("preview", str(paths.default_lexicon_dir() / "letters" / "B.xml"), "-o",
+             str(video), "--size", "640x480", "-q", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "lex"
+    report = import_pose([video], ["BB"], out, retargeter=retargeter)
+    assert not report.problems and Lexicon.load(out).check() == []
+    res = report.results["BB"]
+    assert res.hands == ("P",)
+    original = Lexicon.load(paths.default_lexicon_dir()).clip("B")
+    pose = clip_pose(original, retargeter.skeleton, load_sites(retargeter.model),
+                     key=len(original.keyframes) - 1)
+    want = landmark_angles(retargeter.landmarks(pose, "P"))
+    got = landmark_angles(retargeter.landmarks(res.pose, "P"))
+    assert np.abs(want - got).mean() <= 10.0
