@@ -277,3 +277,19 @@ def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter):
     want = landmark_angles(retargeter.landmarks(pose, "P"))
     got = landmark_angles(retargeter.landmarks(res.pose, "P"))
     assert np.abs(want - got).mean() <= 10.0
+
+
+def test_clip_without_frames_is_one_line_and_nothing_written(tmp_path):
+    from pose_format import Pose
+
+    pose = Pose.read(CLIP["A"].read_bytes())
+    pose.body.data = pose.body.data[:0]
+    pose.body.confidence = pose.body.confidence[:0]
+    empty = tmp_path / "empty.pose"
+    with empty.open("wb") as f:
+        pose.write(f)
+    out = tmp_path / "lex"
+    r = _cli("lexicon", "import-pose", str(empty), "--gloss", "X", "-o", str(out), "-q",
+             cwd=tmp_path)
+    assert r.returncode == 1 and r.stderr == f"Error: {empty}: the clip has no frame\n"
+    assert not out.exists()
