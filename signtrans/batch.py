@@ -133,6 +133,8 @@ def _settings_document(settings: RenderSettings, options: TranslateOptions, ext:
         "speed": float(options.speed), "left_handed": options.left_handed,
         # named only when off, so that the default key keeps its form
         **({} if options.mouthing else {"mouthing": False}),
+        # only when not the default, so that outputs cached before the option stay valid
+        **({"alphabet": options.alphabet} if options.alphabet != "one-handed" else {}),
     }
 
 

@@ -61,6 +61,7 @@ other commands:
   signtrans lexicon list [--json]     the vocabulary: gloss, lemmas, source, confidence
   signtrans lexicon sheet -o S.png    contact sheet of every handshape, letter and sign
   signtrans lexicon import-fsw SRC -o DIR  SignWriting (SPML, TSV, …) into a lexicon
+  signtrans lexicon import-pose CLIP.pose --gloss G -o DIR  a recording into a lexicon
   signtrans pose ...                  pose the avatar, print keyframe XML, render a still
   signtrans preview FILE.xml -o C.gif play one sign file on its own
 
@@ -84,6 +85,8 @@ def _add_translate_options(p: argparse.ArgumentParser, *, stream: bool = True) -
     g.add_argument("--no-mouthing", dest="mouthing", action="store_false",
                    help="keep the jaw and lips neutral (no mouthed words; eyes, brows, head and "
                         "body still move)")
+    g.add_argument("--alphabet", choices=("one-handed", "two-handed"), default="one-handed",
+                   help="fingerspell with the Czech one-handed (default) or two-handed alphabet")
     g.add_argument("--lexicon", metavar="DIR", help="use this lexicon folder instead of the bundled one")
     g.add_argument("--model", metavar="CFG", help="use this Cal3D avatar (.cfg) instead of the bundled one")
     r = p.add_argument_group("rendering")
@@ -203,11 +206,30 @@ def _lexicon_parser() -> argparse.ArgumentParser:
     im.add_argument("--format", choices=("spml", "tsv", "csv", "jsonl", "json"),
                     help="source format (default: by the file's suffix)")
     im.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
+    ip = sub.add_parser(
+        "import-pose", help="import signs from recordings (.pose landmark clips, or videos "
+                            "with the capture extra)",
+        description="Retarget MediaPipe Holistic recordings (.pose, pose-format) onto the "
+                    "avatar and write each as a sign into a lexicon folder "
+                    "(docs/pose-import.md). A clip that fails is one line naming it; nothing "
+                    "is written for it. Exit 1 if any failed.")
+    ip.add_argument("clips", nargs="+", metavar="CLIP",
+                    help=".pose files, or .mp4/.webm/.mov videos (MediaPipe Holistic runs on "
+                         "them first: pip install 'signtrans[capture]'), one sign each")
+    ip.add_argument("--gloss", action="append", required=True, metavar="G",
+                    help="the sign's gloss, once per clip in order")
+    ip.add_argument("-o", "--output", required=True, metavar="LEXDIR",
+                    help="lexicon folder to write (created if missing; merged into)")
+    ip.add_argument("--source", metavar="TEXT", dest="source_label",
+                    help="where the recordings come from, for each file's source=")
+    ip.add_argument("--license", metavar="TEXT", help="licence of the recordings (license=)")
+    ip.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
     sh = sub.add_parser("sheet", help="contact sheet of every handshape, letter and sign")
     sh.add_argument("-o", "--output", required=True, metavar="PNG")
     sh.add_argument("--lexicon", metavar="DIR")
     sh.add_argument("--model", metavar="CFG")
-    sh.add_argument("--only", choices=("handshapes", "letters", "numbers", "signs", "imported"),
+    sh.add_argument("--only", choices=("handshapes", "letters", "letters-two-handed", "numbers",
+                                       "signs", "imported"),
                     help="only one group of entries; 'imported': each sign imported from "
                          "SignWriting as its SignWriting picture beside the avatar's frames")
     sh.add_argument("--gloss", action="append", metavar="GLOSS",
@@ -291,7 +313,8 @@ def _options(args):
     from .pipeline import TranslateOptions
 
     o = TranslateOptions(mode=args.mode, spell=args.spell, speed=args.speed,
-                         left_handed=args.left_handed, mouthing=args.mouthing)
+                         left_handed=args.left_handed, mouthing=args.mouthing,
+                         alphabet=args.alphabet)
     o.validate()
     return o
 
@@ -344,7 +367,8 @@ def _cmd_translate(argv: list[str]) -> int:
         if not items:  # a plan of skipped items is still worth printing; an empty one is not
             require_signable(items)
         if args.json:
-            doc = {"text": text, "mode": args.mode, "plan": [_item_json(pipe, i) for i in items]}
+            doc = {"text": text, "mode": args.mode, "alphabet": pipe.lexicon.alphabet,
+                   "plan": [_item_json(pipe, i) for i in items]}
             if any(i.kind not in ("dropped", "skipped", "pause") for i in items):
                 # The same clips, checks and errors as a render: a plan that could not be
                 # signed is not printed as if it could.
@@ -431,7 +455,7 @@ def _print_gloss(pipe, text: str) -> int:
                 signable = True
             except TextError:
                 unsigned.extend(sentence[:8 - len(unsigned)])
-        line = format_gloss(sentence)
+        line = format_gloss(sentence, alphabet=pipe.lexicon.alphabet)
         if line:
             print(line)
     if not signable:
@@ -572,6 +596,20 @@ def _cmd_lexicon(argv: list[str]) -> int:
             print(f"{args.output}: imported {report.imported} of {report.signs} signs as "
                   f"{len(report.entries)} entries, {len(report.problems)} problem(s)"
                   f"{replaced}", file=sys.stderr)
+        return EXIT_FAILED if report.problems else EXIT_OK
+    if args.action == "import-pose":
+        from .importers.pose import import_pose
+
+        if len(args.gloss) != len(args.clips):
+            raise UsageError(f"give one --gloss per clip ({len(args.clips)} clips, "
+                             f"{len(args.gloss)} glosses)")
+        report = import_pose(args.clips, args.gloss, args.output,
+                             source_label=args.source_label, license=args.license)
+        for p in report.problems:
+            print(f"Error: {p}", file=sys.stderr)
+        if not args.quiet:
+            print(f"{args.output}: imported {len(report.entries)} of {report.clips} clips, "
+                  f"{len(report.problems)} problem(s)", file=sys.stderr)
         return EXIT_FAILED if report.problems else EXIT_OK
     if args.action == "sheet":
         from .authoring import contact_sheet

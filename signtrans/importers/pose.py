@@ -1,0 +1,935 @@
+"""Import signs from pose-landmark recordings: ``signtrans lexicon import-pose CLIP.pose… -o DIR``.
+
+A clip is MediaPipe Holistic landmarks in the ``.pose`` format of the ``pose-format``
+package (body 33 points, both hands 21 points each). It is retargeted onto the avatar
+(``docs/pose-import.md``):
+
+* **clean-up**: landmarks with zero confidence are missing; gaps are filled by linear
+  interpolation along time, and the tracks are smoothed (a centred 5-frame Savitzky–Golay
+  filter) against the tracker's jitter; frames in which a hand the sign uses is missing at
+  the start or end are dropped;
+* **hold**: the window of lowest landmark speed is the held part; the keyframes cover the
+  clip from there, reduced (Douglas–Peucker on every landmark, :data:`KEY_TOLERANCE`);
+* **fingers**: each finger bone is turned so that it points where the recording's segment
+  points, in the hand's own frame (wrist, index and little-finger knuckles), then clamped to
+  the anatomical limits (:data:`LIMITS`, ``reference/anatomy.md``) with no twist;
+* **wrist**: the palm plane's frame, through the arm IK (:func:`signtrans.motion.ik.solve_arm`);
+* **arm**: the palm centre relative to the shoulders, scaled by the ratio of the avatar's
+  shoulder width to the signer's (sideways) and of the arm lengths (up and forward);
+* **contact**: where a fingertip of one hand is within :data:`CONTACT_DISTANCE` of the other
+  hand in the recording (after scaling), both hands are moved until the avatar's hands touch
+  at the same place (their finger surfaces, :data:`FINGER_RADIUS` round the bones), and
+  apart where a finger would pass into the other hand.
+
+The result is an ordinary keyframe file (``<quat>`` per bone) whose ``source=`` names the
+clip and the frame range it came from, so the entry can be re-derived. ``pose-format`` is
+imported only here.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputFileError, SigntransError
+from ..lexicon.lexicon import Problem
+
+__all__ = [
+    "Recording",
+    "PoseImportError",
+    "read_pose",
+    "landmark_angles",
+    "Retargeter",
+    "import_pose",
+    "FINGER_JOINTS",
+]
+
+INSTALL_HINT = "the pose importer needs the 'pose-format' package: pip install pose-format"
+#: A sanity bound on one clip (a minute of Holistic landmarks at 25 fps is ~30 MB).
+MAX_CLIP_BYTES = 512 * 1024 * 1024
+#: Hand-to-hand distance (m, after scaling) below which the recording's hands touch.
+CONTACT_DISTANCE = 0.02
+#: Half the thickness of a finger (reference/anatomy.md: 18–20 mm at the proximal segment).
+FINGER_RADIUS = 0.009
+#: Largest landmark error (m) the keyframe reduction leaves between keys.
+KEY_TOLERANCE = 0.015
+#: Fewest frames that must show a hand for the clip to be a sign.
+MIN_FRAMES = 2
+#: Milliseconds the avatar takes into the first key (as the hand-written letters).
+FIRST_KEY_MS = 250.0
+#: How far (m) the hands may sink below the hold and still be signing (not dropping to rest).
+SIGN_SPACE_DROP = 0.03
+#: How far (m) a joint or fingertip may pass into the other hand's finger surface.
+MAX_PENETRATION = 0.005
+#: Rounds of IK that bring touching hands together.
+CONTACT_ROUNDS = 20
+
+#: Landmark indices of each finger's chain, from the joint before the A bone to the tip:
+#: the segment ``[k] → [k+1]`` is the direction of bone k (A, B, C).
+FINGER_JOINTS = {
+    "Palec": (0, 1, 2, 3, 4),
+    "UKazovacek": (0, 5, 6, 7, 8),
+    "Prostrednicek": (0, 9, 10, 11, 12),
+    "Prstenicek": (0, 13, 14, 15, 16),
+    "Malicek": (0, 17, 18, 19, 20),
+}
+#: Anatomical limits (degrees): (flex min, flex max, spread min, spread max) per joint
+#: (reference/anatomy.md). The thumb's CMC carries its abduction as spread.
+LIMITS = {
+    "A": (-25.0, 90.0, -20.0, 20.0),
+    "B": (0.0, 110.0, 0.0, 0.0),
+    "C": (-10.0, 90.0, 0.0, 0.0),
+    "PalecA": (-20.0, 45.0, -20.0, 70.0),
+    "PalecB": (-10.0, 60.0, -10.0, 10.0),
+    "PalecC": (-15.0, 80.0, 0.0, 0.0),
+}
+#: Finger segment lengths beyond the last joint (m, the distal phalanx; reference/anatomy.md).
+DISTAL = {"Palec": 0.023, "UKazovacek": 0.016, "Prostrednicek": 0.017, "Prstenicek": 0.017,
+          "Malicek": 0.016}
+
+_HANDS = {"L": "LEFT_HAND_LANDMARKS", "P": "RIGHT_HAND_LANDMARKS"}
+_BODY = "POSE_LANDMARKS"
+_SHOULDER = {"L": 11, "P": 12}
+_ELBOW = {"L": 13, "P": 14}
+_WRIST = {"L": 15, "P": 16}
+# image (x right, y down, z away from the camera) → avatar (x its left, y back, z up): the
+# signer faces the camera, so the image's right is the signer's (and the avatar's) left.
+_TO_AVATAR = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+
+
+class PoseImportError(SigntransError):
+    """A recording cannot be turned into a sign (the message says why)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Recording:
+    """One clip's landmarks, in avatar axes (x the signer's left, y back, z up), the
+    recording's own units.
+
+    Attributes:
+        path: the file.
+        fps: frames per second.
+        hands: ``{"L"|"P": (n, 21, 3) float64}``, NaN where a landmark is missing.
+        body: ``(n, 33, 3) float64``, NaN where missing.
+    """
+
+    path: str
+    fps: float
+    hands: dict[str, np.ndarray]
+    body: np.ndarray
+
+    @property
+    def frames(self) -> int:
+        return len(self.body)
+
+
+def _pose_format():
+    try:
+        from pose_format import Pose
+    except ImportError:
+        raise PoseImportError(INSTALL_HINT) from None
+    return Pose
+
+
+def read_pose(path: str | os.PathLike[str]) -> Recording:
+    """Read a ``.pose`` file (MediaPipe Holistic components).
+
+    Raises:
+        InputFileError: the file is missing, not a readable ``.pose`` file, lacks the hand
+            or body components, or has no frame.
+    """
+    Pose = _pose_format()
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+        if size > MAX_CLIP_BYTES:
+            raise InputFileError(f"file is {size} bytes, more than the limit of "
+                                 f"{MAX_CLIP_BYTES}", path=p)
+        data = p.read_bytes()
+    except FileNotFoundError:
+        raise InputFileError("no such file", path=p) from None
+    except IsADirectoryError:
+        raise InputFileError("is a directory, not a file", path=p) from None
+    except OSError as e:
+        raise InputFileError(f"cannot read: {e.strerror or e}", path=p) from None
+    try:
+        pose = Pose.read(data)
+        header = pose.header
+        names = [c.name for c in header.components]
+        body = pose.body.data
+        conf = pose.body.confidence
+        fps = float(pose.body.fps)
+    except Exception as e:  # pose-format raises struct/index/value errors on bad bytes
+        raise InputFileError(f"not a readable .pose file ({type(e).__name__}"
+                             f"{': ' + str(e) if str(e) else ''})", path=p) from None
+    needed = [_BODY, *_HANDS.values()]
+    missing = [n for n in needed if n not in names]
+    if missing:
+        raise InputFileError(f"not a MediaPipe Holistic recording: no {missing[0]} component "
+                             f"(it has {', '.join(names) or 'none'})", path=p)
+    if body.ndim != 4 or body.shape[0] < 1:
+        raise InputFileError("the clip has no frame", path=p)
+    if not (np.isfinite(fps) and fps > 0):
+        raise InputFileError(f"frame rate {fps} is not a positive number", path=p)
+    starts = {}
+    offset = 0
+    for c in header.components:
+        starts[c.name] = (offset, len(c.points))
+        offset += len(c.points)
+    xyz = np.ma.filled(np.ma.asarray(body[:, 0], dtype=np.float64), np.nan)
+    ok = np.ma.filled(np.asarray(conf[:, 0], dtype=np.float64), 0.0) > 0
+    if xyz.shape[-1] == 2:
+        xyz = np.concatenate([xyz, np.zeros(xyz.shape[:-1] + (1,))], axis=-1)
+    xyz[~ok] = np.nan
+    xyz[~np.isfinite(xyz).all(axis=-1)] = np.nan
+    xyz = xyz @ _TO_AVATAR.T
+
+    def part(name):
+        start, count = starts[name]
+        return xyz[:, start:start + count]
+
+    hands = {h: part(n) for h, n in _HANDS.items()}
+    if any(v.shape[1] != 21 for v in hands.values()) or part(_BODY).shape[1] != 33:
+        raise InputFileError("not a MediaPipe Holistic recording: hands need 21 points and "
+                             "the body 33", path=p)
+    return Recording(os.fspath(p), fps, hands, part(_BODY))
+
+
+#: Video files that ``import-pose`` runs MediaPipe Holistic on first (``signtrans[capture]``).
+VIDEO_SUFFIXES = (".mp4", ".webm", ".mov", ".mkv", ".avi")
+CAPTURE_HINT = ("reading a video needs MediaPipe Holistic: pip install 'signtrans[capture]' "
+                "(mediapipe 0.10.x up to 0.10.14, which ship the Holistic models; Python "
+                "3.9-3.12)")
+#: A bound on the frames of one video (a sign is seconds long; 2 minutes at 30 fps).
+MAX_VIDEO_FRAMES = 3600
+
+
+def _holistic():
+    # MediaPipe's C++ logging writes to stderr at import and on the first frame; only the
+    # CLI talks to the terminal here, so keep it to errors unless the user asked otherwise
+    os.environ.setdefault("GLOG_minloglevel", "2")
+    os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")
+    try:
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            import mediapipe as mp
+
+        return mp.solutions.holistic
+    except (ImportError, AttributeError):
+        # AttributeError: mediapipe 0.10.15 and later dropped the solutions API and its models
+        raise PoseImportError(CAPTURE_HINT) from None
+
+
+def read_video(path: str | os.PathLike[str], *, holistic_factory=None) -> Recording:
+    """Run MediaPipe Holistic on every frame of a video: its landmarks as a
+    :class:`Recording` (pixel units, as the ``.pose`` files have them).
+
+    ``holistic_factory`` makes the tracker (default: ``mediapipe.solutions.holistic.Holistic``
+    with the model complexity whose models the wheel ships); each hand is assigned to the
+    body's wrist it is nearer to, since the tracker can swap them.
+
+    Raises:
+        InputFileError: the file is missing or not a readable video, or has no frame.
+        PoseImportError: MediaPipe is not installed (the message says what to install).
+    """
+    p = Path(path)
+    if holistic_factory is None:
+        holistic = _holistic()
+
+        def holistic_factory():
+            return holistic.Holistic(static_image_mode=False, model_complexity=1,
+                                     refine_face_landmarks=False)
+    if not p.is_file():
+        raise InputFileError("no such file" if not p.exists() else "is not a file", path=p)
+    import av
+
+    body, hands_l, hands_r = [], [], []
+    fps = 25.0
+    try:
+        with av.open(os.fspath(p)) as container, holistic_factory() as tracker:
+            stream = container.streams.video[0]
+            if stream.average_rate:
+                fps = float(stream.average_rate)
+            for frame in container.decode(stream):
+                if len(body) >= MAX_VIDEO_FRAMES:
+                    raise InputFileError(f"more than {MAX_VIDEO_FRAMES} frames; cut the sign "
+                                         "out first", path=p)
+                image = frame.to_ndarray(format="rgb24")
+                h, w = image.shape[:2]
+                res = tracker.process(image)
+                scale = np.array([w, h, w], dtype=np.float64)
+
+                def points(landmarks, count, scale=scale):
+                    if landmarks is None:
+                        return np.full((count, 3), np.nan)
+                    return np.array([[m.x, m.y, m.z] for m in landmarks.landmark]) * scale
+
+                body.append(points(res.pose_landmarks, 33))
+                hands_l.append(points(res.left_hand_landmarks, 21))
+                hands_r.append(points(res.right_hand_landmarks, 21))
+    except InputFileError:
+        raise
+    except (av.error.FFmpegError, IndexError, ValueError, OSError) as e:
+        raise InputFileError(f"not a readable video ({e})", path=p) from None
+    if not body:
+        raise InputFileError("the video has no frame", path=p)
+    b = np.array(body)
+    left, right = np.array(hands_l), np.array(hands_r)
+    for i in range(len(b)):
+        # the tracker's left/right can swap: each hand goes with the nearer wrist
+        d_keep = (np.nansum(np.abs(left[i, 0] - b[i, 15])) + np.nansum(np.abs(right[i, 0] - b[i, 16])))
+        d_swap = (np.nansum(np.abs(left[i, 0] - b[i, 16])) + np.nansum(np.abs(right[i, 0] - b[i, 15])))
+        if np.isfinite(left[i, 0]).all() != np.isfinite(right[i, 0]).all():
+            one = left[i] if np.isfinite(left[i, 0]).all() else right[i]
+            to_left = np.nansum(np.abs(one[0] - b[i, 15])) < np.nansum(np.abs(one[0] - b[i, 16]))
+            left[i], right[i] = (one, np.full((21, 3), np.nan)) if to_left else \
+                (np.full((21, 3), np.nan), one)
+        elif d_swap < d_keep:
+            left[i], right[i] = right[i].copy(), left[i].copy()
+    convert = _TO_AVATAR.T
+    return Recording(os.fspath(p), fps, {"L": left @ convert, "P": right @ convert},
+                     b @ convert)
+
+
+def read_clip(path: str | os.PathLike[str]) -> Recording:
+    """A ``.pose`` file (:func:`read_pose`) or a video (:func:`read_video`), by its suffix."""
+    if Path(path).suffix.lower() in VIDEO_SUFFIXES:
+        return read_video(path)
+    return read_pose(path)
+
+
+def landmark_angles(points: np.ndarray) -> np.ndarray:
+    """``(..., 5, 3)`` joint angles in degrees (A, B, C of thumb, index, middle, ring,
+    little) of ``(..., 21, 3)`` hand landmarks: at each joint, the angle between the segment
+    into it and the segment out of it (0 = straight). The formula the bars compare with."""
+    out = []
+    for chain in FINGER_JOINTS.values():
+        seg = np.diff(points[..., list(chain), :], axis=-2)  # (..., 4, 3)
+        a, b = seg[..., :-1, :], seg[..., 1:, :]
+        cos = np.sum(a * b, -1) / (np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1))
+        out.append(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
+    return np.stack(out, axis=-2)
+
+
+def _fill_and_smooth(track: np.ndarray) -> np.ndarray:
+    """Linear interpolation over missing frames (held at the ends), then the smoothing."""
+    out = track.copy()
+    n = len(out)
+    t = np.arange(n)
+    flat = out.reshape(n, -1)
+    for j in range(flat.shape[1]):
+        good = np.isfinite(flat[:, j])
+        if good.any() and not good.all():
+            flat[:, j] = np.interp(t, t[good], flat[good, j])
+    if n >= 5:
+        # the 5-point quadratic Savitzky–Golay filter, the ends padded with their values
+        # (scipy.signal's import alone costs more than importing a whole alphabet)
+        padded = np.concatenate([flat[:1], flat[:1], flat, flat[-1:], flat[-1:]])
+        flat[:] = sum(c * padded[i:i + n] for i, c in enumerate(_SAVGOL))
+    return flat.reshape(track.shape)
+
+
+_SAVGOL = np.array([-3.0, 12.0, 17.0, 12.0, -3.0]) / 35.0
+
+
+def _hand_basis(points: np.ndarray, hand: str) -> np.ndarray:
+    """``(3, 3)`` columns: radial, distal, palm normal of one hand's 21 landmarks (the same
+    formula for the avatar and for the recording, so mapping between them needs no sign
+    convention)."""
+    wrist, index, middle, little = points[0], points[5], points[9], points[17]
+    distal = middle - wrist
+    distal /= np.linalg.norm(distal)
+    radial = index - little
+    radial -= np.dot(radial, distal) * distal
+    radial /= np.linalg.norm(radial)
+    normal = np.cross(radial, distal)
+    return np.stack([radial, distal, normal], axis=1)
+
+
+def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distances from points ``p (m, 3)`` to segments ``a→b (k, 3)``: ``(m, k)``."""
+    ab = b - a
+    ap = p[:, None, :] - a[None]
+    t = np.clip(np.sum(ap * ab, -1) / np.maximum(np.sum(ab * ab, -1), 1e-12), 0.0, 1.0)
+    return np.linalg.norm(ap - t[..., None] * ab[None], axis=-1)
+
+
+_SEGMENTS = np.array([(c[k], c[k + 1]) for c in FINGER_JOINTS.values() for k in range(4)]
+                     + [(5, 9), (9, 13), (13, 17), (0, 17)])
+_TIPS = np.array([4, 8, 12, 16, 20])
+
+
+def _distances(a: np.ndarray, b: np.ndarray, points=_TIPS) -> np.ndarray:
+    """``(2, len(points), k)``: distances from ``points`` of each hand to the other's bones."""
+    return np.stack([_point_segment(a[points], b[_SEGMENTS[:, 0]], b[_SEGMENTS[:, 1]]),
+                     _point_segment(b[points], a[_SEGMENTS[:, 0]], a[_SEGMENTS[:, 1]])])
+
+
+def hand_gap(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
+    """``(contact, penetration)`` of two hands' ``(21, 3)`` landmarks, in metres.
+
+    ``contact``: the gap between the surfaces of a fingertip of either hand and the other
+    hand's nearest bone (fingers :data:`FINGER_RADIUS` round their bones; 0 when touching).
+    ``penetration``: how far the deepest joint or fingertip of either hand passes into the
+    other hand's bones (0 if none does).
+    """
+    tips = _distances(a, b).min()
+    every = _distances(a, b, np.arange(21)).min()
+    return (float(max(tips - 2 * FINGER_RADIUS, 0.0)),
+            float(max(2 * FINGER_RADIUS - every, 0.0)))
+
+
+def _closest_pair(a: np.ndarray, b: np.ndarray, points=_TIPS):
+    """The point of either hand nearest the other hand's bones: ``(side, landmark, segment,
+    distance)`` with ``side`` 0 for a point of ``a``, 1 for one of ``b``."""
+    d = _distances(a, b, points)
+    side, i, j = np.unravel_index(np.argmin(d), d.shape)
+    return int(side), int(points[i]), int(j), float(d[side, i, j])
+
+
+def _nearest_on(p, a, b):
+    ab = b - a
+    t = np.clip(np.dot(p - a, ab) / max(np.dot(ab, ab), 1e-12), 0.0, 1.0)
+    return a + t * ab
+
+
+class Retargeter:
+    """The avatar side of the import: its rest geometry, and poses for landmark frames."""
+
+    def __init__(self, model_cfg=None) -> None:
+        from .. import paths
+        from ..character.cal3d import load_model
+        from ..character.kinematics import joint_positions
+        from ..motion.ik import palm_centre
+
+        self.model = load_model(model_cfg or paths.default_model_cfg())
+        sk = self.skeleton = self.model.skeleton
+        self.rest = np.tile([1.0, 0.0, 0.0, 0.0], (len(sk.names), 1))
+        joints = joint_positions(sk, self.rest)
+        self.shoulders = {h: joints[sk.index(f"{h}Paze")] for h in "LP"}
+        self.arm_length = {h: float(np.linalg.norm(joints[sk.index(f"{h}Predlokti")]
+                                                   - self.shoulders[h])
+                                    + np.linalg.norm(joints[sk.index(f"{h}Zapesti")]
+                                                     - joints[sk.index(f"{h}Predlokti")]))
+                           for h in "LP"}
+        self.palm_point = {h: palm_centre(sk, h) for h in "LP"}
+        self._rest_angles: dict | None = None
+        self._rest_hand: dict | None = None
+
+    # -- forward kinematics
+
+    def _abs(self, pose):
+        from ..character.kinematics import absolute_transforms, local_rotations
+
+        sk = self.skeleton
+        t, q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, pose))
+        return t, q
+
+    def landmarks(self, pose: np.ndarray, hand: str) -> np.ndarray:
+        """``(21, 3)`` the avatar's hand landmarks in a pose (joint positions; fingertips
+        at the distal phalanx's length along the last bone)."""
+
+        t, q = self._abs(pose)
+        return self._landmarks_from(t, q, hand)
+
+    def _landmarks_from(self, t, q, hand):
+        from .. import rotation
+
+        sk = self.skeleton
+        out = np.zeros((21, 3))
+        out[0] = t[sk.index(f"{hand}Zapesti")]
+        for finger, chain in FINGER_JOINTS.items():
+            for k, bone in enumerate("ABC"):
+                out[chain[k + 1]] = t[sk.index(f"{hand}{finger}{bone}")]
+            c = sk.index(f"{hand}{finger}C")
+            out[chain[4]] = t[c] + rotation.rotate(q[c], np.array([0.0, DISTAL[finger], 0.0]))
+        return out
+
+    def landmarks_both(self, pose: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`landmarks` of both hands from one forward-kinematics pass."""
+        t, q = self._abs(pose)
+        return {h: self._landmarks_from(t, q, h) for h in "LP"}
+
+    # -- one hand's shape
+
+    def hand_rotations(self, points: np.ndarray, hand: str) -> dict[str, np.ndarray]:
+        """Finger bone rotations (keyframe quaternions) from the recording's joint angles.
+
+        Each joint's landmark angle (:func:`landmark_angles`) becomes its anatomical flexion
+        (the thumb's CMC: its abduction), less the avatar's own angle there at rest, clamped
+        to :data:`LIMITS`. Why angles and not segment directions: the recordings' hand depth
+        is nearly flat (MediaPipe's per-hand z barely varies), so a bend toward the camera
+        shows as a bend in the image plane; read as a direction it would turn fingers
+        sideways, which fingers cannot do; read as an angle it is a flexion, which they do.
+        """
+        from ..character.anatomy import axis_signs
+
+        if self._rest_angles is None:
+            self._rest_angles = {h: landmark_angles(self.landmarks(self.rest, h)) for h in "LP"}
+        angles = landmark_angles(points) - self._rest_angles[hand]
+        out: dict[str, np.ndarray] = {}
+        for f, finger in enumerate(FINGER_JOINTS):
+            for k, bone in enumerate("ABC"):
+                value = float(angles[f, k])
+                if not np.isfinite(value):
+                    continue
+                lim = LIMITS.get(f"{finger}{bone}", LIMITS[bone])
+                name = f"{hand}{finger}{bone}"
+                # anatomical_rotation's formula for one angle, without its Euler
+                # conversion (a fifth of the import's time): flexion about X, the thumb's
+                # abduction about Z (signed per bone, mirrored on the left)
+                if finger == "Palec" and bone == "A":
+                    half = np.radians(axis_signs(name)[0] * np.clip(value, *lim[2:])) / 2
+                    q = np.array([np.cos(half), 0.0, 0.0, np.sin(half)])
+                    if hand == "L":
+                        q[3] = -q[3]
+                else:
+                    half = np.radians(np.clip(value, *lim[:2])) / 2
+                    q = np.array([np.cos(half), np.sin(half), 0.0, 0.0])
+                out[name] = q
+        return out
+
+    # -- a whole frame
+
+    def hand_orientation(self, points: np.ndarray, hand: str):
+        """``(palm, fingers, reach)``: world directions for the IK that turn the avatar's hand to
+        the recording's palm frame (wrist, index and little-finger knuckles, which the
+        fingers' own rotations do not move), and the palm centre's offset from the wrist
+        in that orientation."""
+        from .. import rotation
+
+        if self._rest_hand is None:
+            _, q = self._abs(self.rest)
+            self._rest_hand = {}
+            for h in "LP":
+                qh = q[self.skeleton.index(f"{h}Zapesti")]
+                self._rest_hand[h] = (_hand_basis(self.landmarks(self.rest, h), h),
+                                      rotation.rotate(qh, np.array([0.0, 0.0, 1.0])),
+                                      rotation.rotate(qh, np.array([0.0, 1.0, 0.0])),
+                                      rotation.rotate(qh, self.palm_point[h]))
+        basis, palm, fingers, reach = self._rest_hand[hand]
+        turn = _hand_basis(points, hand) @ basis.T  # world rotation, rest → recorded
+        return turn @ palm, turn @ fingers, turn @ reach
+
+    def solve(self, targets: dict[str, np.ndarray], shapes: dict[str, dict],
+              orient: dict[str, tuple]) -> np.ndarray:
+        """The pose with each hand's finger shape, palm frame and palm centre at its target."""
+        from ..motion.ik import solve_arm
+
+        sk = self.skeleton
+        pose = self.rest.copy()
+        for hand in targets:
+            for name, qq in shapes[hand].items():
+                pose[sk.index(name)] = qq
+        for hand, target in targets.items():
+            palm, fingers, reach = orient[hand]
+            # palm and fingers fix the hand's orientation, so the wrist's target is known
+            # without solve_arm's fixed-point steps (a third of the import's time)
+            sol = solve_arm(sk, pose, hand, target - reach, palm=palm, fingers=fingers)
+            for name, qq in sol.rotations.items():
+                pose[sk.index(name)] = qq
+        return pose
+
+
+@dataclass
+class ClipResult:
+    """What one clip became: the entry, and the figures the bars check."""
+
+    entry: object
+    hands: tuple[str, ...]
+    hold: tuple[int, int]
+    keys: list[int]
+    recorded_angles: dict[str, np.ndarray]
+    avatar_angles: dict[str, np.ndarray]
+    contact: bool
+    gap: tuple[float, float] | None
+    pose: np.ndarray = field(repr=False, default=None)
+
+
+def _scale(rec: Recording, ret: Retargeter) -> tuple[float, float]:
+    """``(sideways, up/forward)`` scale factors: shoulder widths, then arm lengths."""
+    b = rec.body
+    sw = np.nanmedian(np.linalg.norm((b[:, 11] - b[:, 12])[:, [0, 2]], axis=-1))
+    arm = []
+    for h in "LP":
+        s, e, w = b[:, _SHOULDER[h]], b[:, _ELBOW[h]], b[:, _WRIST[h]]
+        arm.append(np.linalg.norm((e - s)[:, [0, 2]], axis=-1)
+                   + np.linalg.norm((w - e)[:, [0, 2]], axis=-1))
+    signer_arm = np.nanmax(np.concatenate(arm)) if np.isfinite(np.concatenate(arm)).any() else 0
+    avatar_sw = float(np.linalg.norm(ret.shoulders["L"] - ret.shoulders["P"]))
+    if not np.isfinite(sw) or sw <= 0:
+        raise PoseImportError("no shoulders in the recording (the body landmarks are missing)")
+    k_side = avatar_sw / sw
+    k_arm = (np.mean(list(ret.arm_length.values())) / signer_arm
+             if np.isfinite(signer_arm) and signer_arm > 0 else k_side)
+    return float(k_side), float(k_arm)
+
+
+def _hold(speed: np.ndarray) -> tuple[int, int]:
+    """The held part: the 5-frame window of least landmark speed, grown while the speed
+    stays under 1.5 times that window's mean."""
+    n = len(speed)
+    win = min(5, n)
+    means = np.convolve(speed, np.ones(win) / win, mode="valid")
+    s0 = int(np.argmin(means))
+    limit = max(means[s0] * 1.5, 0.05)
+    h0, h1 = s0, s0 + win - 1
+    while h0 > 0 and speed[h0 - 1] <= limit:
+        h0 -= 1
+    while h1 < n - 1 and speed[h1 + 1] <= limit:
+        h1 += 1
+    return h0, h1
+
+
+def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, str]):
+    """Turn one recording into ``(Clip, ClipResult)``.
+
+    Raises:
+        PoseImportError: no hand is detected, or the clip is shorter than one frame.
+    """
+    from ..lexicon.keyframes import Clip, Keyframe
+
+    if rec.frames < 1:
+        raise PoseImportError("the clip has no frame")
+    seen = {h: np.isfinite(v).all(axis=-1).mean(axis=-1) > 0.5 for h, v in rec.hands.items()}
+    any_hand = seen["P"] | seen["L"]
+    if not any_hand.any():
+        raise PoseImportError("no hand detected in any frame")
+    # A hand the sign uses is seen in most of the frames that show a hand at all (a video
+    # starts and ends at rest, where the tracker sees no hands, or a resting one now and
+    # then); the same bound keeps a stray detection out.
+    share = {h: float(seen[h].sum() / any_hand.sum()) for h in seen}
+    hands = tuple(h for h in ("P", "L") if share[h] >= 0.5 and seen[h].sum() >= MIN_FRAMES)
+    if not hands:
+        raise PoseImportError(f"no hand detected in {MIN_FRAMES} frames or more")
+    present = np.all([seen[h] for h in hands], axis=0)
+    if not present.any():  # two hands, never seen together: the one seen more is the sign's
+        hands = (max(hands, key=lambda h: seen[h].sum()),)
+        present = seen[hands[0]]
+    idx = np.flatnonzero(present)
+    first, last = int(idx[0]), int(idx[-1])
+    k_side, k_arm = _scale(rec, ret)
+    body = _fill_and_smooth(rec.body[first:last + 1])
+    mid = 0.5 * (body[:, 11] + body[:, 12])
+    av_mid = 0.5 * (ret.shoulders["L"] + ret.shoulders["P"])
+    n = last - first + 1
+    pts = {h: _fill_and_smooth(rec.hands[h][first:last + 1]) for h in hands}
+    # Where the hands are, in metres from the avatar's shoulders: the hands' common centre
+    # scaled by the arm lengths (so that the avatar reaches as far, relative to its arms);
+    # each hand's shape and its offset from the other at the shoulder-width scale (so that
+    # hands that touch keep touching). A hand's own depth (z) is relative to its wrist in
+    # MediaPipe; both wrists get the depth of the body landmarks' wrists, on average.
+    centre = {h: 0.5 * (pts[h][:, 0] + pts[h][:, 9]) - mid for h in hands}
+    common = np.mean([centre[h] for h in hands], axis=0)
+    depth = np.mean([body[:, _WRIST[h], 1] - mid[:, 1] for h in hands], axis=0) * k_arm
+    depth = np.minimum(depth, -0.15)
+    world = {}
+    tracks = {}
+    for h in hands:
+        shape = (pts[h] - pts[h][:, :1]) * k_side
+        place = common * k_arm + (centre[h] - common) * k_side
+        place[:, 1] = depth
+        world[h] = shape + (place - 0.5 * shape[:, 9])[:, None, :]
+        tracks[h] = (shape, place)
+    allpts = np.concatenate([world[h] for h in hands], axis=1)
+    speed = np.zeros(n)
+    if n > 1:
+        speed[1:] = np.linalg.norm(np.diff(allpts, axis=0), axis=-1).mean(axis=-1) * rec.fps
+        speed[0] = speed[1]
+    h0, h1 = _hold(speed)
+    # the sign: the frames round the hold while the hands stay in its space (the clips
+    # raise the hands from rest before and drop them after; neither is part of the sign)
+    height = np.mean([tracks[h][1][:, 2] for h in hands], axis=0)
+    floor = height[h0:h1 + 1].min() - SIGN_SPACE_DROP
+    r0, r1 = h0, h1
+    while r0 > 0 and height[r0 - 1] >= floor:
+        r0 -= 1
+    while r1 < n - 1 and height[r1 + 1] >= floor:
+        r1 += 1
+    keys = [r0 + k for k in _reduce(allpts[r0:h0 + 1], KEY_TOLERANCE)]
+    keys += [h1 + k for k in _reduce(allpts[h1:r1 + 1], KEY_TOLERANCE) if k > 0]
+    keyframes = []
+    hold_pose = None
+    gap = None
+    contact = False
+    prev = None
+    # the hold first: where it needed the hands moved for contact, the other keys start
+    # from the same correction (their hands are close to the hold's), so their own contact
+    # rounds are few
+    correction = {h: np.zeros(3) for h in hands}
+    poses = {}
+    for f in sorted(keys, key=lambda k: k != h0):
+        shapes = {h: ret.hand_rotations(tracks[h][0][f], h) for h in hands}
+        targets = {h: av_mid + tracks[h][1][f] for h in hands}
+        orient = {h: ret.hand_orientation(tracks[h][0][f], h) for h in hands}
+        touching = (len(hands) == 2
+                    and hand_gap(world["P"][f], world["L"][f])[0] <= CONTACT_DISTANCE)
+        if touching:
+            start = {h: targets[h] + correction[h] for h in hands}
+            pose, moved = _make_contact(ret, ret.solve(start, shapes, orient), start, shapes,
+                                        orient, world["P"][f], world["L"][f])
+            if f == h0:
+                correction = {h: moved[h] - targets[h] for h in hands}
+        else:
+            pose = ret.solve(targets, shapes, orient)
+        poses[f] = (pose, touching)
+    for f in keys:
+        pose, touching = poses[f]
+        if len(hands) == 2:
+            if f == h0:
+                contact = touching
+                av = ret.landmarks_both(pose)
+                gap = hand_gap(av["P"], av["L"])
+        rotations = {name: pose[ret.skeleton.index(name)] for name in _bones(hands)}
+        if prev is None:
+            ms = FIRST_KEY_MS
+        else:
+            ms = 1000.0 * (f - (h1 if prev == h0 else prev)) / rec.fps
+        hold = (h1 - h0 + 1) / rec.fps if f == h0 else 0.0
+        keyframes.append(Keyframe(time=round(ms) / 1000.0, rotations=rotations,
+                                  hold=round(hold * 1000) / 1000.0))
+        if f == h0:
+            hold_pose = pose
+        prev = f
+    recorded = {h: landmark_angles(tracks[h][0][h0:h1 + 1]).mean(axis=0) for h in hands}
+    av = ret.landmarks_both(hold_pose)
+    avatar = {h: landmark_angles(av[h]) for h in hands}
+    frames = (first + r0, first + r1)
+    metadata = dict(meta)
+    metadata["hands"] = "both" if len(hands) == 2 else "one"
+    metadata["source"] = (f"{meta.get('source', '') + '; ' if meta.get('source') else ''}"
+                          f"clip {Path(rec.path).name} frames {frames[0]}–{frames[1]} at "
+                          f"{rec.fps:g} fps (hold {first + h0}–{first + h1})")
+    metadata.setdefault("confidence", "M")
+    err = np.mean([np.abs(recorded[h] - avatar[h]).mean() for h in hands])
+    metadata["note"] = (f"retargeted from pose landmarks; finger joint angles within "
+                        f"{err:.1f}° of the recording at the hold on average; keys within "
+                        f"{KEY_TOLERANCE * 100:g} cm of the tracked landmarks")
+    clip = Clip(gloss, tuple(keyframes), None, metadata)
+    result = ClipResult(None, hands, (first + h0, first + h1), [first + k for k in keys],
+                        recorded, avatar, contact, gap, hold_pose)
+    return clip, result
+
+
+def _bones(hands):
+    from ..lexicon.keyframes import finger_bones
+
+    out = []
+    for h in hands:
+        out += [f"{h}Paze", f"{h}Predlokti", f"{h}Zapesti", *finger_bones(h)]
+    return out
+
+
+def _reduce(points: np.ndarray, tol: float) -> list[int]:
+    """Douglas–Peucker on a ``(n, m, 3)`` landmark track: indices of keys such that linear
+    interpolation between them stays within ``tol`` of every landmark."""
+    n = len(points)
+    if n <= 2:
+        return list(range(n))
+    keep = {0, n - 1}
+    stack = [(0, n - 1)]
+    while stack:
+        a, b = stack.pop()
+        if b - a < 2:
+            continue
+        t = (np.arange(a + 1, b) - a) / (b - a)
+        lerp = points[a][None] + t[:, None, None] * (points[b] - points[a])[None]
+        err = np.linalg.norm(points[a + 1:b] - lerp, axis=-1).max(axis=-1)
+        i = int(np.argmax(err))
+        if err[i] > tol:
+            keep.add(a + 1 + i)
+            stack += [(a, a + 1 + i), (a + 1 + i, b)]
+    return sorted(keep)
+
+
+def _make_contact(ret: Retargeter, pose, targets, shapes, orient, rec_p, rec_l):
+    """Move both hands, half each, until the fingertip that touches the other hand in the
+    recording touches the same bone on the avatar (surfaces, not bone centres, meet), and
+    apart where a joint or fingertip would pass more than :data:`MAX_PENETRATION` into the
+    other hand."""
+    side, tip, segment, _ = _closest_pair(rec_p, rec_l)
+    targets = dict(targets)
+
+    def shift(side_moved, direction, move):
+        mover, other = ("P", "L") if side_moved == 0 else ("L", "P")
+        targets[mover] = targets[mover] - 0.5 * move * direction
+        targets[other] = targets[other] + 0.5 * move * direction
+        return ret.solve(targets, shapes, orient)
+
+    def gap_vector(a, b, point, seg):
+        v = a[point] - _nearest_on(a[point], b[_SEGMENTS[seg, 0]], b[_SEGMENTS[seg, 1]])
+        d = float(np.linalg.norm(v))
+        return (v / d if d > 1e-9 else np.array([1.0, 0.0, 0.0])), d
+
+    # first together: the recording's touching fingertip onto the same bone
+    for _ in range(CONTACT_ROUNDS):
+        av = ret.landmarks_both(pose)
+        a, b = (av["P"], av["L"]) if side == 0 else (av["L"], av["P"])
+        direction, d = gap_vector(a, b, tip, segment)
+        move = d - 2 * FINGER_RADIUS
+        if abs(move) < 0.002:
+            break
+        pose = shift(side, direction, move)
+    # then apart, where the avatar's other fingers (not the recording's: its fingers are
+    # thicker or longer) pass into the other hand: along the sum of every penetrating
+    # point's way out, since interlaced fingers pushed out one at a time push others in
+    for _ in range(CONTACT_ROUNDS):
+        av = ret.landmarks_both(pose)
+        out, deepest = _way_out(av["P"], av["L"])
+        if deepest <= MAX_PENETRATION - 0.001:
+            break
+        length = float(np.linalg.norm(out))
+        if length < 1e-9:
+            break
+        pose = shift(0, out / length, -1.5 * (deepest - MAX_PENETRATION + 0.002))
+    return pose, targets
+
+
+def _way_out(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, float]:
+    """``(direction, deepest)``: the penetration-weighted sum of the directions that take
+    each point of hand ``p`` out of hand ``q``'s bones (and each of ``q``'s out of ``p``'s,
+    reversed), and the deepest penetration."""
+    total = np.zeros(3)
+    deepest = 0.0
+    for sign, a, b in ((1.0, p, q), (-1.0, q, p)):
+        d = _point_segment(a, b[_SEGMENTS[:, 0]], b[_SEGMENTS[:, 1]])
+        j = np.argmin(d, axis=1)
+        depth = 2 * FINGER_RADIUS - d[np.arange(21), j]
+        for i in np.flatnonzero(depth > 0):
+            v = a[i] - _nearest_on(a[i], b[_SEGMENTS[j[i], 0]], b[_SEGMENTS[j[i], 1]])
+            n = float(np.linalg.norm(v))
+            if n > 1e-9:
+                total += sign * depth[i] * v / n
+        deepest = max(deepest, float(depth.max()))
+    return total, deepest
+
+
+@dataclass
+class PoseImportReport:
+    """What an import did: ``entries`` written, ``results`` per clip (figures), problems."""
+
+    clips: int = 0
+    entries: list = field(default_factory=list)
+    results: dict[str, ClipResult] = field(default_factory=dict)
+    problems: list[Problem] = field(default_factory=list)
+    replaced: list[str] = field(default_factory=list)
+    directory: str = ""
+
+
+_WORKER: dict = {}
+
+
+def _retarget_file(path: str, gloss: str, meta: dict[str, str], model_cfg=None,
+                   retargeter: Retargeter | None = None):
+    """``(clip, result, None)`` or ``(None, None, problem)`` for one clip (also the worker
+    of a process pool: problems come back as data, errors do not cross processes)."""
+    ret = retargeter or _WORKER.get(model_cfg)
+    if ret is None:
+        ret = _WORKER[model_cfg] = Retargeter(model_cfg)
+    try:
+        rec = read_clip(path)
+        clip, result = retarget_clip(rec, ret, gloss, meta)
+    except InputFileError as e:
+        return None, None, Problem.from_error(e)
+    except PoseImportError as e:
+        return None, None, Problem(str(e), path, None, gloss)
+    return clip, result, None
+
+
+#: Below this many clips a process pool costs more than it saves.
+MIN_CLIPS_PER_WORKER = 6
+
+
+def import_pose(
+    clips: list[str | os.PathLike[str]],
+    glosses: list[str],
+    directory: str | os.PathLike[str] | None,
+    *,
+    source_label: str | None = None,
+    license: str | None = None,
+    lemmas: list[list[str]] | None = None,
+    retargeter: Retargeter | None = None,
+    workers: int | None = None,
+) -> PoseImportReport:
+    """Import each clip as the sign ``glosses[i]`` into the lexicon ``directory`` (``None``:
+    retarget only, write nothing). A clip that fails is one problem; nothing is written for
+    it; the others are still imported.
+
+    ``workers``: processes that retarget clips in parallel (default: one per CPU, for
+    at least :data:`MIN_CLIPS_PER_WORKER` clips each; a given ``retargeter`` means one).
+
+    Raises:
+        LexiconError: ``directory`` exists but is not a lexicon that can be written to.
+    """
+    from ..errors import LexiconError
+    from ..lexicon.keyframes import format_keyframes, validate_keyframes
+    from .fsw import ImportedEntry
+
+    if len(glosses) != len(clips):
+        raise ValueError(f"{len(clips)} clips but {len(glosses)} glosses")
+    _pose_format()  # the install hint before any work
+    if any(Path(c).suffix.lower() in VIDEO_SUFFIXES for c in clips):
+        _holistic()  # likewise for a video, before anything is read
+        if workers is None:
+            workers = 1  # the tracker is the cost, and it runs threads of its own
+    report = PoseImportReport(clips=len(clips),
+                              directory=os.fspath(directory) if directory else "")
+    metas = []
+    for gloss in glosses:
+        meta = {"gloss": gloss}
+        if source_label:
+            meta["source"] = source_label
+        if license:
+            meta["license"] = license
+        metas.append(meta)
+    paths = [os.fspath(c) for c in clips]
+    if workers is None:
+        workers = 1 if retargeter is not None else max(
+            1, min(os.cpu_count() or 1, len(paths) // MIN_CLIPS_PER_WORKER))
+    if workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(workers) as pool:
+            done = list(pool.map(_retarget_file, paths, glosses, metas,
+                                 chunksize=max(1, len(paths) // (4 * workers))))
+    else:
+        ret = retargeter or Retargeter()
+        done = [_retarget_file(p, g, m, retargeter=ret)
+                for p, g, m in zip(paths, glosses, metas, strict=True)]
+    entries = []
+    for i, (path, gloss, (clip, result, problem)) in enumerate(zip(paths, glosses, done,
+                                                                     strict=True)):
+        if problem is not None:
+            report.problems.append(problem)
+            continue
+        data = format_keyframes(clip)
+        _, errors = validate_keyframes(data, f"signs/{gloss}.xml", name=gloss)
+        if errors:
+            report.problems.append(Problem(f"cannot write: {errors[0].message}", path, None,
+                                           gloss))
+            continue
+        lem = lemmas[i] if lemmas else [gloss.lower()]
+        entry = ImportedEntry(gloss, "sign", lem, data, [("-", "")], [(path, None)],
+                              confidence=clip.metadata["confidence"])
+        result.entry = entry
+        report.results[gloss] = result
+        entries.append(entry)
+    if directory is None or not entries:
+        # nothing to write: a failed import leaves no folder or index behind
+        report.entries = entries
+        return report
+    from .lexdir import write_entries
+
+    try:
+        written, replaced, refused = write_entries(Path(directory), entries)
+    except OSError as e:
+        raise LexiconError(f"cannot write: {e.strerror or e}", path=directory) from None
+    report.entries = written
+    report.replaced = replaced
+    report.problems += refused
+    return report

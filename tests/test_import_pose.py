@@ -1,0 +1,295 @@
+"""``signtrans lexicon import-pose``: retargeting recorded pose landmarks onto the avatar.
+
+The clips in ``tests/data/czj-two-handed-alphabet/`` are the Czech two-handed alphabet as
+MediaPipe Holistic landmarks (MIT, © ZurichNLP; from the spoken-to-signed 0.4.0 wheel, see
+the LICENSE and index.csv beside them).
+"""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pose_format")
+
+from signtrans.importers.pose import (  # noqa: E402
+    Retargeter,
+    import_pose,
+    landmark_angles,
+    read_pose,
+)
+from signtrans.lexicon.lexicon import Lexicon  # noqa: E402
+
+DATA = Path(__file__).parent / "data" / "czj-two-handed-alphabet"
+ROWS = list(csv.DictReader((DATA / "index.csv").open(encoding="utf-8")))
+CLIP = {r["words"]: DATA / r["path"] for r in ROWS}
+
+
+@pytest.fixture(scope="module")
+def retargeter():
+    return Retargeter()
+
+
+def _cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "signtrans", *args], cwd=cwd,
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_read_pose_converts_to_avatar_axes():
+    rec = read_pose(CLIP["A"])
+    assert rec.fps == 25 and rec.hands["P"].shape[1:] == (21, 3)
+    # the signer's left shoulder is on the avatar's left (+x), the head above the shoulders
+    b = rec.body
+    assert np.nanmean(b[:, 11, 0]) > np.nanmean(b[:, 12, 0])
+    assert np.nanmean(b[:, 0, 2]) > np.nanmean(b[:, 11, 2])
+
+
+def test_one_letter_imports_as_a_checked_lexicon_entry(tmp_path, retargeter):
+    out = tmp_path / "lex"
+    report = import_pose([CLIP["B"]], ["PISMENO-B"], out, license="MIT",
+                         retargeter=retargeter)
+    assert not report.problems
+    lex = Lexicon.load(out)
+    assert "PISMENO-B" in lex.entries
+    text = (out / "signs" / "PISMENO-B.xml").read_text(encoding="utf-8")
+    # the original is kept: the clip's name and the frame range
+    assert CLIP["B"].name in text and "frames" in text and 'license="MIT"' in text
+
+
+@pytest.mark.slow
+def test_finger_flexion_of_all_letters_matches_the_recording(retargeter):
+    """Bar: over all 34 letters and fingers, the avatar's flexion at the hold is within 15°
+    (mean absolute difference) of the recording's, by the same landmark-angle formula."""
+    report = import_pose([CLIP[r["words"]] for r in ROWS], [r["words"].upper() for r in ROWS],
+                         None, retargeter=retargeter)
+    assert not report.problems and len(report.results) == 34
+    diffs = []
+    for res in report.results.values():
+        for h in res.hands:
+            # per finger: the mean of its three joints' angles
+            rec = res.recorded_angles[h].mean(axis=1)
+            av = res.avatar_angles[h].mean(axis=1)
+            diffs += list(np.abs(rec - av))
+    assert np.mean(diffs) <= 15.0
+
+
+def test_hand_shape_follows_the_recording_not_the_rest_pose(retargeter):
+    rec = read_pose(CLIP["A"])
+    pts = rec.hands["P"][15]
+    shape = retargeter.hand_rotations(pts, "P")
+    pose = retargeter.rest.copy()
+    for name, q in shape.items():
+        pose[retargeter.skeleton.index(name)] = q
+    got = landmark_angles(retargeter.landmarks(pose, "P"))
+    want = landmark_angles(pts)
+    rest = landmark_angles(retargeter.landmarks(retargeter.rest, "P"))
+    assert np.abs(got - want).mean() < 0.5 * np.abs(rest - want).mean()
+
+
+@pytest.mark.parametrize("content,why", [
+    (b"", "not a readable .pose file"),
+    (b"<keyframes/>", "not a readable .pose file"),
+    (None, "not a readable .pose file"),  # a real clip cut in half
+])
+def test_bad_clip_is_one_line_exit_1_and_nothing_written(tmp_path, content, why):
+    bad = tmp_path / "bad.pose"
+    bad.write_bytes(content if content is not None else CLIP["A"].read_bytes()[:5000])
+    out = tmp_path / "lex"
+    r = _cli("lexicon", "import-pose", str(bad), "--gloss", "X", "-o", str(out), "-q",
+             cwd=tmp_path)
+    assert r.returncode == 1
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith(f"Error: {bad}: {why}")
+    assert "Traceback" not in r.stderr and not out.exists()
+
+
+def test_clip_without_hands_is_refused(tmp_path, retargeter):
+    from pose_format import Pose
+
+    pose = Pose.read(CLIP["C"].read_bytes())
+    start = sum(len(c.points) for c in pose.header.components[:2])
+    pose.body.confidence[:, :, start:start + 42] = 0
+    bad = tmp_path / "nohands.pose"
+    with bad.open("wb") as f:
+        pose.write(f)
+    report = import_pose([bad], ["X"], tmp_path / "lex", retargeter=retargeter)
+    assert [p.message for p in report.problems] == ["no hand detected in any frame"]
+    assert not (tmp_path / "lex").exists()
+
+
+def test_one_gloss_per_clip_is_a_usage_error(tmp_path):
+    r = _cli("lexicon", "import-pose", str(CLIP["A"]), str(CLIP["B"]), "--gloss", "X",
+             "-o", str(tmp_path / "lex"), cwd=tmp_path)
+    assert r.returncode == 2 and "one --gloss per clip" in r.stderr
+
+
+def test_finger_rotations_are_anatomical_angles(retargeter):
+    """The fast single-angle quaternions are the anatomical convention's (both sides)."""
+    from signtrans.character.anatomy import to_angles
+
+    rec = read_pose(CLIP["Y"])
+    for hand in ("P", "L"):
+        pts = rec.hands[hand][15]
+        angles = landmark_angles(pts) - landmark_angles(retargeter.landmarks(retargeter.rest,
+                                                                             hand))
+        shape = retargeter.hand_rotations(pts, hand)
+        flex, spread, twist = to_angles(f"{hand}UKazovacekB", shape[f"{hand}UKazovacekB"])
+        assert flex == pytest.approx(np.clip(angles[1, 1], 0, 110), abs=1e-6)
+        assert spread == pytest.approx(0, abs=1e-6) and twist == pytest.approx(0, abs=1e-6)
+        flex, spread, twist = to_angles(f"{hand}PalecA", shape[f"{hand}PalecA"])
+        assert spread == pytest.approx(np.clip(angles[0, 0], -20, 70), abs=1e-6)
+        assert flex == pytest.approx(0, abs=1e-6)
+
+
+@pytest.mark.slow
+def test_contact_letters_touch_on_the_avatar(retargeter):
+    """Bar: where the recording's hands touch at the hold (fingertip within 2 cm of the
+    other hand after scaling), the avatar's are within 1.5 cm there, and no finger passes
+    more than 0.5 cm into the other hand."""
+    two = [r for r in ROWS if r["words"] not in ("C", "Č", "I", "J", "L", "O", "V")]
+    report = import_pose([CLIP[r["words"]] for r in two], [r["words"].upper() for r in two],
+                         None, retargeter=retargeter)
+    touching = {g: r for g, r in report.results.items() if r.contact}
+    assert len(touching) >= 23  # measured: all but Ch, U, Z, Ž (docs/pose-import.md)
+    for gloss, res in touching.items():
+        gap, into = res.gap
+        assert gap <= 0.015, gloss
+        assert into <= 0.005, gloss
+
+
+@pytest.mark.parametrize("letter", ["B", "R"])
+def test_touching_hands_are_brought_together(retargeter, monkeypatch, letter):
+    """Without the contact rounds the avatar's hands are apart (B: 7 cm) or one passes into
+    the other (R: 1.4 cm), since its hands are not the signer's; with them they touch."""
+    from signtrans.importers import pose as module
+
+    rec = read_pose(CLIP[letter])
+    _, res = module.retarget_clip(rec, retargeter, letter, {})
+    assert res.contact and res.gap[0] <= 0.015 and res.gap[1] <= 0.005
+    monkeypatch.setattr(module, "CONTACT_ROUNDS", 0)
+    _, raw = module.retarget_clip(rec, retargeter, letter, {})
+    assert raw.gap[0] > 0.015 or raw.gap[1] > 0.005
+
+
+def _has_mediapipe() -> bool:
+    try:
+        import mediapipe
+
+        return hasattr(mediapipe, "solutions")
+    except ImportError:
+        return False
+
+
+@pytest.mark.skipif(_has_mediapipe(), reason="the capture extra is installed")
+def test_video_without_the_capture_extra_says_what_to_install(tmp_path):
+    video = tmp_path / "me.mp4"
+    video.write_bytes(b"\x00" * 64)
+    out = tmp_path / "lex"
+    r = _cli("lexicon", "import-pose", str(video), "--gloss", "AHOJ", "-o", str(out),
+             cwd=tmp_path)
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert r.stderr.startswith("Error: reading a video needs MediaPipe Holistic: pip install "
+                               "'signtrans[capture]'")
+    assert not out.exists()
+
+
+class _FakeLandmark:
+    def __init__(self, x, y, z):
+        self.x, self.y, self.z = x, y, z
+
+
+class _FakeLandmarks:
+    def __init__(self, points):
+        self.landmark = [_FakeLandmark(*p) for p in points]
+
+
+def test_video_frames_go_through_the_tracker_and_hands_follow_their_wrists(tmp_path):
+    """read_video decodes every frame, scales the tracker's normalised landmarks to pixels,
+    and gives each hand to the nearer body wrist (the tracker can swap them)."""
+    import av
+
+    from signtrans.importers.pose import read_video
+
+    video = tmp_path / "clip.mp4"
+    with av.open(str(video), "w") as f:
+        s = f.add_stream("mpeg4", rate=10)
+        s.width, s.height = 64, 48
+        for _ in range(3):
+            f.mux(s.encode(av.VideoFrame.from_ndarray(np.zeros((48, 64, 3), np.uint8),
+                                                      format="rgb24")))
+        f.mux(s.encode())
+    body = np.full((33, 3), 0.5)
+    body[15] = (0.8, 0.5, 0)  # the left wrist, on the image's right
+    body[16] = (0.2, 0.5, 0)
+    near_left = np.tile([0.8, 0.5, 0.0], (21, 1))
+    near_right = np.tile([0.2, 0.5, 0.0], (21, 1))
+    calls = []
+
+    class Tracker:
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            return False
+
+        def process(self, image):
+            calls.append(image.shape)
+            r = type("R", (), {})()
+            r.pose_landmarks = _FakeLandmarks(body)
+            # swapped by the tracker: "left" is the hand at the right wrist
+            r.left_hand_landmarks = _FakeLandmarks(near_right)
+            r.right_hand_landmarks = _FakeLandmarks(near_left)
+            return r
+
+    rec = read_video(video, holistic_factory=Tracker)
+    assert calls == [(48, 64, 3)] * 3 and rec.frames == 3 and rec.fps == 10
+    # avatar axes: x is the image's x in pixels; the avatar's left hand is at x = 0.8 * 64
+    assert rec.hands["L"][0, 0, 0] == pytest.approx(0.8 * 64)
+    assert rec.hands["P"][0, 0, 0] == pytest.approx(0.2 * 64)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not _has_mediapipe(), reason="needs the capture extra (mediapipe<=0.10.14)")
+def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter):
+    """The letter B rendered by ``signtrans preview``, read back by MediaPipe Holistic and
+    imported: a checked entry whose right hand is the original's (the open hand; fists do
+    not come back, docs/pose-import.md)."""
+    from signtrans import paths
+    from signtrans.authoring import clip_pose
+    from signtrans.character.sites import load_sites
+
+    video = tmp_path / "B.mp4"
+    r = _cli("preview", str(paths.default_lexicon_dir() / "letters" / "B.xml"), "-o",
+             str(video), "--size", "640x480", "-q", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "lex"
+    report = import_pose([video], ["BB"], out, retargeter=retargeter)
+    assert not report.problems and Lexicon.load(out).check() == []
+    res = report.results["BB"]
+    assert res.hands == ("P",)
+    original = Lexicon.load(paths.default_lexicon_dir()).clip("B")
+    pose = clip_pose(original, retargeter.skeleton, load_sites(retargeter.model),
+                     key=len(original.keyframes) - 1)
+    want = landmark_angles(retargeter.landmarks(pose, "P"))
+    got = landmark_angles(retargeter.landmarks(res.pose, "P"))
+    assert np.abs(want - got).mean() <= 10.0
+
+
+def test_clip_without_frames_is_one_line_and_nothing_written(tmp_path):
+    from pose_format import Pose
+
+    pose = Pose.read(CLIP["A"].read_bytes())
+    pose.body.data = pose.body.data[:0]
+    pose.body.confidence = pose.body.confidence[:0]
+    empty = tmp_path / "empty.pose"
+    with empty.open("wb") as f:
+        pose.write(f)
+    out = tmp_path / "lex"
+    r = _cli("lexicon", "import-pose", str(empty), "--gloss", "X", "-o", str(out), "-q",
+             cwd=tmp_path)
+    assert r.returncode == 1 and r.stderr == f"Error: {empty}: the clip has no frame\n"
+    assert not out.exists()
