@@ -496,6 +496,7 @@ def _cmd_batch(argv: list[str]) -> int:
     except (KeyboardInterrupt, _Terminated) as e:
         import signal
 
+        _discard_temporaries()
         bar.end()
         for rec in summary.failed:
             print(f"Error: {rec['input']}: {rec['error']}", file=sys.stderr)
@@ -788,6 +789,14 @@ def _flush_stdout() -> None:
         sys.stdout.flush()
 
 
+def _discard_temporaries() -> None:
+    """An interrupt can land between a writer creating its temporary file and the block that
+    aborts it; whatever this process still has open is removed before it exits."""
+    from .fileio import discard_live_temporaries
+
+    discard_live_temporaries()
+
+
 class _Terminated(BaseException):
     """SIGTERM or SIGHUP arrived; raised in the main thread so that open outputs are aborted
     (their temporary files removed) exactly as on Ctrl-C."""
@@ -903,11 +912,13 @@ def _run(argv: list[str], verbose: bool) -> int:
         print("Error: output pipe closed by the reader", file=sys.stderr)
         return EXIT_FAILED
     except KeyboardInterrupt:
+        _discard_temporaries()
         print("Error: interrupted", file=sys.stderr)
         return 130
     except _Terminated as e:
         import signal
 
+        _discard_temporaries()
         print(f"Error: stopped by {signal.Signals(e.signum).name}", file=sys.stderr)
         return 128 + e.signum
     except OSError as e:

@@ -46,6 +46,7 @@ __all__ = [
     "lock_exclusive",
     "remove_stale_temporaries",
     "remove_temporaries_of",
+    "discard_live_temporaries",
     "STALE_AFTER_SECONDS",
 ]
 
@@ -62,6 +63,22 @@ _TOKEN_HEX = 8
 _TEMP_RE = re.compile(
     rf"\..*\.[0-9a-f]{{{_TOKEN_HEX}}}{re.escape(TEMP_MARK)}(\.[A-Za-z0-9]{{1,10}})?", re.DOTALL
 )
+
+# This process's temporaries that are not committed or discarded yet: an interrupt (Ctrl-C,
+# SIGTERM) may arrive between a temporary's creation and the ``with`` block that would abort
+# it, so the command line discards whatever is still here when it stops on one.
+_live: set = set()
+
+
+def discard_live_temporaries() -> int:
+    """Delete every temporary file and folder of this process that is still open (for a
+    process that is stopping on an interrupt). Never raises; returns how many."""
+    count = 0
+    for temp in list(_live):
+        temp.discard()
+        count += 1
+    return count
+
 
 # When this process last searched each directory for leftovers: a batch that writes
 # thousands of files into one folder, or a cache filling up, must not list it every time.
@@ -192,8 +209,13 @@ class TempFile:
                 continue
         else:  # pragma: no cover - 8 collisions of 32 random bits
             raise OSError(errno.EEXIST, "cannot pick a temporary name", os.fspath(self.target))
-        lock_exclusive(self.fd)
-        remove_stale_temporaries(self.path.parent)
+        _live.add(self)
+        try:
+            lock_exclusive(self.fd)
+            remove_stale_temporaries(self.path.parent)
+        except BaseException:  # an interrupt during the search: leave nothing behind
+            self.discard()
+            raise
 
     def write(self, data) -> None:
         write_all(self.fd, data)
@@ -229,6 +251,7 @@ class TempFile:
             except OSError:
                 pass
             self.fd = None
+        _live.discard(self)
 
 
 _CLOEXEC = getattr(os, "O_CLOEXEC", 0)
@@ -257,11 +280,16 @@ class TempDir:
         try:
             self.fd: int | None = os.open(self.path, os.O_RDONLY | _CLOEXEC
                                           | getattr(os, "O_DIRECTORY", 0))
-        except OSError:
+        except BaseException:
             os.rmdir(self.path)
             raise
-        lock_exclusive(self.fd)
-        remove_stale_temporaries(self.path.parent)
+        _live.add(self)
+        try:
+            lock_exclusive(self.fd)
+            remove_stale_temporaries(self.path.parent)
+        except BaseException:  # an interrupt during the search: leave nothing behind
+            self.remove()
+            raise
 
     def write_file(self, name: str, data) -> Path:
         """Write ``data`` as the new file ``name`` in the folder and sync it to the disk."""
@@ -293,6 +321,9 @@ class TempDir:
         except OSError:
             pass
         self.fd = None
+        _live.discard(self)
+
+    discard = remove  # what discard_live_temporaries calls
 
 
 def _fsync(fd: int) -> None:

@@ -161,3 +161,33 @@ def test_a_dead_writers_temporaries_of_one_target_are_removed_at_once(tmp_path):
         assert live.path.exists() and other.exists()
     finally:
         live.discard()
+
+
+def test_an_interrupt_while_a_temporary_is_being_created_leaves_nothing(tmp_path, monkeypatch):
+    """SIGTERM used to land between a writer's temporary file appearing and the block that
+    would abort it (the search for stale leftovers runs there): the file stayed (CI run)."""
+    import signtrans.fileio as fileio
+
+    def interrupted(_directory, **_):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(fileio, "remove_stale_temporaries", interrupted)
+    for make in (fileio.TempFile, fileio.TempDir):
+        with pytest.raises(KeyboardInterrupt):
+            make(tmp_path / "a.mp4")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_command_line_discards_what_an_interrupt_left_open(tmp_path):
+    """Whatever temporaries are still open when the process stops on an interrupt (created,
+    but the ``with`` block that aborts them not entered yet) are removed."""
+    import signtrans.fileio as fileio
+
+    kept = fileio.TempFile(tmp_path / "a.mp4")
+    folder = fileio.TempDir(tmp_path / "f%04d.png")
+    assert fileio.discard_live_temporaries() >= 2
+    assert list(tmp_path.iterdir()) == [] and kept.fd is None and folder.fd is None
+    done = fileio.TempFile(tmp_path / "b.srt")
+    done.commit()
+    assert fileio.discard_live_temporaries() == 0
+    assert [p.name for p in tmp_path.iterdir()] == ["b.srt"]
