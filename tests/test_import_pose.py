@@ -293,3 +293,20 @@ def test_clip_without_frames_is_one_line_and_nothing_written(tmp_path):
              cwd=tmp_path)
     assert r.returncode == 1 and r.stderr == f"Error: {empty}: the clip has no frame\n"
     assert not out.exists()
+
+
+def test_a_fifo_clip_is_refused_not_waited_on(tmp_path):
+    """Clips go through the project's bounded reader: a named pipe blocked the import (stat
+    says 0 bytes, then the read waits for a writer)."""
+    import os
+    import subprocess
+    import sys
+
+    fifo = tmp_path / "a.pose"
+    os.mkfifo(fifo)
+    r = subprocess.run([sys.executable, "-m", "signtrans", "lexicon", "import-pose", str(fifo),
+                        "--gloss", "X", "-o", str(tmp_path / "lex")], capture_output=True,
+                       text=True, timeout=60)
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert f"{fifo}: is a FIFO" in r.stderr
+    assert not (tmp_path / "lex").exists()

@@ -36,6 +36,7 @@ import numpy as np
 
 from ..errors import InputFileError, SigntransError
 from ..lexicon.lexicon import Problem
+from ..xmlsafe import read_bytes
 
 __all__ = [
     "Recording",
@@ -143,18 +144,9 @@ def read_pose(path: str | os.PathLike[str]) -> Recording:
     """
     Pose = _pose_format()
     p = Path(path)
-    try:
-        size = p.stat().st_size
-        if size > MAX_CLIP_BYTES:
-            raise InputFileError(f"file is {size} bytes, more than the limit of "
-                                 f"{MAX_CLIP_BYTES}", path=p)
-        data = p.read_bytes()
-    except FileNotFoundError:
-        raise InputFileError("no such file", path=p) from None
-    except IsADirectoryError:
-        raise InputFileError("is a directory, not a file", path=p) from None
-    except OSError as e:
-        raise InputFileError(f"cannot read: {e.strerror or e}", path=p) from None
+    # The project's one bounded reader: regular files only (a FIFO would block), the size
+    # checked on the open file before reading.
+    data = read_bytes(p, MAX_CLIP_BYTES, too_large=InputFileError)
     try:
         pose = Pose.read(data)
         header = pose.header
