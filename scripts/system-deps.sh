@@ -16,3 +16,26 @@ if [ ${#need[@]} -gt 0 ]; then
   $sudo apt-get update -qq
   $sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
 fi
+
+# glTF export and the web player (issue 17): Node.js + npm run the Khronos glTF-Validator
+# (tests/js/, pinned by its package-lock.json), chromium + chromium-driver run the player's
+# browser tests (driven by Selenium), and Blender 3.4 (Debian bookworm) checks the import.
+# Each is installed only when missing; a machine where apt cannot install them skips those
+# tests with a reason.
+web=()
+command -v node >/dev/null 2>&1 || web+=(nodejs)
+command -v npm >/dev/null 2>&1 || web+=(npm)
+command -v chromium >/dev/null 2>&1 || web+=(chromium)
+command -v chromedriver >/dev/null 2>&1 || web+=(chromium-driver)
+command -v blender >/dev/null 2>&1 || web+=(blender)
+if [ ${#web[@]} -gt 0 ]; then
+  sudo=""; [ "$(id -u)" = 0 ] || sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq || true
+  $sudo apt-get install -y -qq --no-install-recommends "${web[@]}" >/dev/null \
+    || echo "system-deps: could not install ${web[*]}; the tests that need them will skip" >&2
+fi
+if command -v npm >/dev/null 2>&1 && [ ! -d "$(dirname "$0")/../tests/js/node_modules/gltf-validator" ]; then
+  npm ci --silent --no-audit --no-fund --prefix "$(dirname "$0")/../tests/js" \
+    || echo "system-deps: npm ci in tests/js failed; the glTF validator test will skip" >&2
+fi

@@ -129,6 +129,8 @@ def _main_parser() -> argparse.ArgumentParser:
     p.add_argument("--still", type=float, metavar="SECONDS",
                    help="write one image of the signing at this time instead of a video")
     p.add_argument("--export-xaf", metavar="FILE", help="also write the motion as a Cal3D animation (.xaf)")
+    p.add_argument("--export-gltf", metavar="FILE",
+                   help="also write the avatar and the motion as glTF 2.0 (.glb or .gltf)")
     p.add_argument("--version", action="version", version=f"signtrans {__version__}")
     _add_translate_options(p)
     _add_common(p)
@@ -334,6 +336,8 @@ def _log(args, message: str) -> None:
 def _cmd_translate(argv: list[str]) -> int:
     args = _main_parser().parse_args(argv)
     printing = args.gloss or args.json
+    if not printing and _is_gltf_name(args.output):
+        return _translate_to_gltf(args)
     if not printing and not args.output:
         raise UsageError("-o/--output is required (or use --gloss / --json to print the plan)")
     settings = None
@@ -348,9 +352,13 @@ def _cmd_translate(argv: list[str]) -> int:
             check_subtitles_path(args.subtitles)
         if args.export_xaf:
             check_animation_path(args.export_xaf)
-    elif args.still is not None or args.subtitles or args.export_xaf:
-        raise UsageError("--still, --subtitles and --export-xaf need a render (-o), not "
-                         "--gloss / --json")
+        if args.export_gltf:
+            from .output.gltf import check_gltf_path
+
+            check_gltf_path(args.export_gltf)
+    elif args.still is not None or args.subtitles or args.export_xaf or args.export_gltf:
+        raise UsageError("--still, --subtitles, --export-xaf and --export-gltf need a render "
+                         "(-o), not --gloss / --json")
     text = _read_text(args)
     if not text.strip():
         raise TextError("nothing to sign: the text is empty")
@@ -408,11 +416,78 @@ def _cmd_translate(argv: list[str]) -> int:
 
             export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps,
                        model=pipe.model)
+        if args.export_gltf:
+            _write_gltf(pipe, timeline, args.export_gltf, settings)
     if result is None:
         _log(args, f"wrote {args.output}")
     else:
         _log(args, f"wrote {result.output}: {result.frames} frames, {result.duration:.2f} s of "
                    f"signing in {time.monotonic() - t0:.2f} s")
+    return EXIT_OK
+
+
+# -- glTF (output kind .glb/.gltf, --export-gltf) and the web player ----------------------------
+def _is_gltf_name(path) -> bool:
+    from pathlib import Path
+
+    return bool(path) and path != "-" and Path(path).suffix.lower() in (".glb", ".gltf")
+
+
+def _write_gltf(pipe, timeline, path: str, settings) -> None:
+    """The avatar and ``timeline`` as glTF at ``path``, with the camera ``settings`` name."""
+    from .output.gltf import export_gltf
+    from .render.camera import Camera
+
+    aspect = settings.width / settings.height
+    camera = Camera.preset(settings.camera, pipe.model, aspect=aspect, azimuth=settings.azimuth,
+                           elevation=settings.elevation, distance=settings.distance,
+                           framing=settings.framing)
+    export_gltf(timeline, pipe.model, path, camera=camera, aspect=aspect, fps=settings.fps)
+
+
+def _translate_to_gltf(args) -> int:
+    """``-o out.glb`` / ``-o out.gltf``: the avatar and its signing as a glTF asset, no
+    render. The camera options still apply (the asset carries the render's camera)."""
+    from .output.gltf import check_gltf_path
+    from .pipeline import require_signable
+
+    if args.still is not None:
+        raise UsageError(f"--still writes an image; {args.output!r} is a glTF file")
+    if args.transparent:
+        raise UsageError("--transparent is for images and videos; a glTF asset has no "
+                         "background")
+    if args.export_gltf:
+        raise UsageError("--export-gltf goes with a video or images; -o already names a glTF "
+                         "file")
+    settings = _settings(args, "out.png")
+    check_gltf_path(args.output, "-o")
+    if args.subtitles:
+        from .pipeline import check_subtitles_path
+
+        check_subtitles_path(args.subtitles)
+    if args.export_xaf:
+        from .pipeline import check_animation_path
+
+        check_animation_path(args.export_xaf)
+    text = _read_text(args)
+    if not text.strip():
+        raise TextError("nothing to sign: the text is empty")
+    _warn_if_not_czech(text)
+    with _pipeline(args) as pipe:
+        items = pipe.plan(text)
+        require_signable(items)
+        timeline = pipe.timeline(items)
+        _write_gltf(pipe, timeline, args.output, settings)
+        if args.subtitles:
+            from .pipeline import write_subtitles
+
+            write_subtitles(timeline, args.subtitles)
+        if args.export_xaf:
+            from .motion import export_xaf
+
+            export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps,
+                       model=pipe.model)
+    _log(args, f"wrote {args.output}: {timeline.duration:.2f} s of signing")
     return EXIT_OK
 
 
