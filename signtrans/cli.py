@@ -28,7 +28,7 @@ from . import __version__
 from .errors import OptionError, OutputError, SigntransError, TextError
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
-COMMANDS = ("batch", "lexicon", "pose", "preview")
+COMMANDS = ("batch", "lexicon", "player", "pose", "preview")
 
 #: Largest text read from stdin or a batch file line set; bigger input is refused up front.
 MAX_TEXT_BYTES = 64 * 1024 * 1024
@@ -64,9 +64,11 @@ other commands:
   signtrans lexicon import-pose CLIP.pose --gloss G -o DIR  a recording into a lexicon
   signtrans pose ...                  pose the avatar, print keyframe XML, render a still
   signtrans preview FILE.xml -o C.gif play one sign file on its own
+  signtrans player OUT.glb -o DIR/    a web page that plays a glTF export (offline)
 
 output formats by extension: .mp4 .webm .mkv .mov (video), .gif, .png/.jpg/.tif/.exr
-sequences (with %04d or a directory ending in /), '-' for a y4m/matroska stream on stdout.
+sequences (with %04d or a directory ending in /), '-' for a y4m/matroska stream on stdout,
+.glb/.gltf for the avatar and its signing as glTF 2.0 (Blender, three.js, game engines).
 exit codes: 0 success; 1 bad input or a failed item (a text with nothing to sign, also with
 --gloss/--json; a missing file or folder); 2 usage error (unknown option, bad value, an output
 name or option combination that cannot work, e.g. --transparent with .mp4).
@@ -488,6 +490,44 @@ def _translate_to_gltf(args) -> int:
             export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps,
                        model=pipe.model)
     _log(args, f"wrote {args.output}: {timeline.duration:.2f} s of signing")
+    return EXIT_OK
+
+
+def _player_parser() -> argparse.ArgumentParser:
+    p = _Parser(
+        prog="signtrans player",
+        description="Write a self-contained web page that plays a glTF export of signtrans in "
+                    "the browser: play/pause, speed, replay of one sign, an orbiting camera, "
+                    "captions. It works opened from the disk (file://) or from any static host, "
+                    "with no network request.",
+        epilog="examples:\n"
+               "  signtrans \"Jedu do Jihlavy\" -o jedu.glb && signtrans player jedu.glb -o jedu/\n"
+               "  signtrans player jedu.glb -o site/jedu --title \"Jedu do Jihlavy\"",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("asset", metavar="ASSET.glb", help="a .glb (or .gltf) that signtrans wrote")
+    p.add_argument("-o", "--output", metavar="DIR", required=True,
+                   help="the folder to write (created; a player folder written before is "
+                        "replaced)")
+    p.add_argument("--title", help="the page's title (default: the signed words)")
+    p.add_argument("--background", default="#d9dde3", help="background colour, #rrggbb")
+    _add_common(p)
+    return p
+
+
+def _cmd_player(argv: list[str]) -> int:
+    args = _player_parser().parse_args(argv)
+    from .player import write_player
+    from .render.renderer import parse_background
+
+    try:
+        parse_background(args.background)
+    except OptionError:
+        raise OptionError(f"--background {args.background!r}: use a colour like '#d9dde3' "
+                          "(#rrggbb or #rgb)") from None
+    result = write_player(args.asset, args.output, title=args.title, background=args.background)
+    _log(args, f"wrote {result.path}/: {len(result.files)} files, "
+               f"{result.bytes / 1e6:.2f} MB; open {result.path / 'index.html'}")
     return EXIT_OK
 
 
@@ -964,7 +1004,7 @@ def _run(argv: list[str], verbose: bool) -> int:
     try:
         if argv and argv[0] in COMMANDS:
             handler = {"batch": _cmd_batch, "lexicon": _cmd_lexicon, "pose": _cmd_pose,
-                       "preview": _cmd_preview}[argv[0]]
+                       "preview": _cmd_preview, "player": _cmd_player}[argv[0]]
             code = handler(argv[1:])
         else:
             if argv and argv[0] == "--":

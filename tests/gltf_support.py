@@ -41,7 +41,11 @@ class Gltf:
         start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
         assert "byteStride" not in view or view["byteStride"] == dtype.itemsize * width
         arr = np.frombuffer(self.bin, dtype, acc["count"] * width, start)
-        return arr.reshape(acc["count"], width).astype(np.float64)
+        arr = arr.reshape(acc["count"], width).astype(np.float64)
+        if acc.get("normalized"):  # spec §3.11: unsigned c / (2^bits − 1)
+            assert dtype.kind == "u", "signed normalised integers are not used here"
+            arr = arr / float(np.iinfo(dtype).max)
+        return arr
 
     # -- nodes ----------------------------------------------------------------------------
     def local_matrices(self, rotations: dict[int, np.ndarray] | None = None) -> list[np.ndarray]:

@@ -4,7 +4,8 @@ glTF is the format Blender, three.js, Babylon.js, Unity and Unreal import. The a
 
 * **the mesh**, skinned: one primitive per Cal3D submesh (POSITION, NORMAL, JOINTS_0,
   WEIGHTS_0 and the triangle indices), at most four influences per vertex, as the bundled
-  avatar has; weights are renormalised to sum to 1 (glTF requires it, Cal3D does not);
+  avatar has; weights are renormalised to sum to 1 (glTF requires it, Cal3D does not) and
+  stored as normalised bytes;
 * **the materials**, metallic-roughness: the base colour is the renderer's linear diffuse
   colour (the Cal3D sRGB diffuse through the renderer's sRGB-to-linear curve), metallic 0 (skin and cloth are dielectrics), and the roughness that gives the
   renderer's Blinn-Phong shininess ``s`` about the same highlight: ``sqrt(2 / (s + 2))``
@@ -266,14 +267,17 @@ def build_gltf(model, timeline=None, *, camera=None, aspect: float = 16 / 9, fps
                 raise ModelError(f"{where}: {int(np.sum(total <= 0))} vertices have no "
                                  "bone influence; a skinned glTF mesh needs one for each")
             joints = np.zeros((v, 4), np.uint16)
-            weights = np.zeros((v, 4), np.float32)
             joints[:, :ids.shape[1]] = np.where(used, ids, 0)
-            weights[:, :ids.shape[1]] = w / total[:, None]
-            # float32 rounding can leave the sum off 1 by more than the validator allows;
-            # the largest weight absorbs the remainder.
+            # Weights as normalised unsigned bytes (core glTF): a quarter of float32's size,
+            # which keeps the web player small; the rounding (under 1/510 per weight) moves a
+            # vertex by well under 0.1 mm in any pose of the avatar. The largest weight takes
+            # the remainder, so each vertex's weights sum to exactly 255 (= 1).
+            weights = np.zeros((v, 4), np.int64)
+            weights[:, :ids.shape[1]] = np.rint(w / total[:, None] * 255.0)
             big = np.argmax(weights, axis=1)
-            rest = 1.0 - (weights.sum(axis=1) - weights[np.arange(v), big])
-            weights[np.arange(v), big] = rest
+            weights[np.arange(v), big] += 255 - weights.sum(axis=1)
+            weights = weights.astype(np.uint8)
+            joints[weights == 0] = 0  # a weight rounded to nothing names no joint (validator)
             normals = np.asarray(sub.normals, dtype=np.float64).reshape(v, 3)
             length = np.linalg.norm(normals, axis=1, keepdims=True)
             normals = np.where(length > 0, normals / np.where(length > 0, length, 1.0),
@@ -287,7 +291,8 @@ def build_gltf(model, timeline=None, *, camera=None, aspect: float = 16 / 9, fps
                 JOINTS_0=blob.accessor(joints.astype(np.uint8 if joint_type == _UBYTE
                                                      else np.uint16),
                                        joint_type, "VEC4", target=_ARRAY_BUFFER),
-                WEIGHTS_0=blob.accessor(weights, _FLOAT, "VEC4", target=_ARRAY_BUFFER),
+                WEIGHTS_0=blob.accessor(weights, _UBYTE, "VEC4", target=_ARRAY_BUFFER,
+                                        normalized=True),
             )
             index_type, dtype = (_USHORT, np.uint16) if v <= 65535 else (_UINT, np.uint32)
             indices = blob.accessor(faces.reshape(-1).astype(dtype), index_type, "SCALAR",
