@@ -49,15 +49,17 @@
     renderer.setPixelRatio(window.devicePixelRatio || 1);
     scene = new THREE.Scene();
     scene.background = new THREE.Color(data.background || '#d9dde3');
-    // The offline renderer's lights (render/renderer.py Lighting), in camera terms: a key from
-    // above the camera's left, a fill from its right, and a sky/ground ambient. three.js's
-    // lights carry no 1/pi, so the intensities are the renderer's colours times pi.
-    scene.add(new THREE.HemisphereLight(0x8c94a6, 0x4d4540, 0.9 * Math.PI));
+    // The offline renderer's lights (render/renderer.py Lighting, linear RGB), in camera
+    // terms: a key from above the camera's left, a fill from its right and a little below,
+    // and a sky/ground ambient. three.js's Lambert term carries a 1/pi that the offline shader
+    // does not, so the intensities are pi.
+    var linear = function (r, g, b) { return new THREE.Color().setRGB(r, g, b, THREE.LinearSRGBColorSpace); };
+    scene.add(new THREE.HemisphereLight(linear(0.55, 0.58, 0.65), linear(0.30, 0.27, 0.25), Math.PI));
     camera = new THREE.PerspectiveCamera(30, 16 / 9, 0.05, 50);
     scene.add(camera);
-    var key = new THREE.DirectionalLight(0xfff4e8, 0.75 * Math.PI);
+    var key = new THREE.DirectionalLight(linear(1.55, 1.5, 1.4), Math.PI);
     key.position.set(-0.45, 0.55, 0.75);
-    var fill = new THREE.DirectionalLight(0xc8d0e6, 0.25 * Math.PI);
+    var fill = new THREE.DirectionalLight(linear(0.42, 0.45, 0.52), Math.PI);
     fill.position.set(0.7, -0.1, 0.7);
     [key, fill].forEach(function (light) {
       camera.add(light);
@@ -261,6 +263,7 @@
     setSpeed: setSpeed,
     replay: replay,
     glosses: function () { return data.glosses.slice(); },
+    cameraPosition: function () { return camera.position.toArray(); },
     /** The view at the current time as a PNG data URL (rendered now, so it is exact). */
     snapshot: function () { resize(); if (mixer) mixer.setTime(state.time); renderer.render(scene, camera); return canvas.toDataURL('image/png'); }
   };
