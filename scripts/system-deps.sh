@@ -19,7 +19,8 @@ fi
 
 # glTF export and the web player (issue 17): Node.js + npm run the Khronos glTF-Validator
 # (tests/js/, pinned by its package-lock.json), chromium + chromium-driver run the player's
-# browser tests (driven by Selenium), and Blender 3.4 (Debian bookworm) checks the import.
+# browser tests (driven by Selenium), and Blender 3.4 (Debian bookworm, with python3-numpy)
+# checks the import.
 # Each is installed only when missing; a machine where apt cannot install them skips those
 # tests with a reason.
 web=()
@@ -28,6 +29,8 @@ command -v npm >/dev/null 2>&1 || web+=(npm)
 command -v chromium >/dev/null 2>&1 || web+=(chromium)
 command -v chromedriver >/dev/null 2>&1 || web+=(chromium-driver)
 command -v blender >/dev/null 2>&1 || web+=(blender)
+# Blender's glTF importer needs numpy in the system Python that Debian's Blender embeds
+[ -d /usr/lib/python3/dist-packages/numpy ] || web+=(python3-numpy)
 if [ ${#web[@]} -gt 0 ]; then
   sudo=""; [ "$(id -u)" = 0 ] || sudo="sudo"
   export DEBIAN_FRONTEND=noninteractive
