@@ -137,3 +137,21 @@ def test_cli_player(ten_seconds, tmp_path, capsys):
     assert "-o" in capsys.readouterr().err
     assert main(["player", str(glb), "-o", str(tmp_path / "y"), "--background", "red"]) == 2
     assert not (tmp_path / "y").exists()
+
+
+def test_a_gltf_json_asset_plays_and_an_asset_without_animation_is_refused(pipe, ten_seconds,
+                                                                          tmp_path):
+    from signtrans.output.gltf import build_gltf, export_gltf
+    from signtrans.player import write_player
+
+    timeline, _ = ten_seconds
+    export_gltf(timeline, pipe.model, tmp_path / "ten.gltf")
+    write_player(tmp_path / "ten.gltf", tmp_path / "p")
+    glb = (tmp_path / "p" / "ten.glb").read_bytes()
+    assert glb[:4] == b"glTF"
+    assert [w["text"] for w in _data(tmp_path / "p")["words"]] == [w.text for w in timeline.words]
+    still = tmp_path / "still.glb"
+    still.write_bytes(b"".join(build_gltf(pipe.model).save_to_bytes()))
+    with pytest.raises(InputFileError, match="still.glb: has no animation"):
+        write_player(still, tmp_path / "q")
+    assert not (tmp_path / "q").exists()
