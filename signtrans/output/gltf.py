@@ -366,7 +366,6 @@ def _encode(gltf, binary: bool) -> bytes:
     # file (a separate .bin could be left behind or lost on its own).
     data = gltf.binary_blob()
     gltf.buffers[0].uri = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
-    gltf._glb_data = None
     return gltf.to_json(separators=(",", ":")).encode("utf-8")
 
 

@@ -150,6 +150,8 @@ def write_player(glb: str | os.PathLike[str], out_dir: str | os.PathLike[str], *
         name = "signing.glb"
     if title is None:
         title = " ".join(w["text"] for w in timings["words"]).strip() or source.stem
+        if len(title) > 80:  # the words of a long text make a heading, not a title
+            title = title[:80].rsplit(" ", 1)[0] + " …"
     page = _package_file("index.html").decode("utf-8")
     page = page.replace("{title}", html.escape(title)).replace("{glb}", html.escape(name))
     payload = {"glb": base64.b64encode(data).decode("ascii"), "background": background,
