@@ -155,3 +155,30 @@ def test_a_gltf_json_asset_plays_and_an_asset_without_animation_is_refused(pipe,
     with pytest.raises(InputFileError, match="still.glb: has no animation"):
         write_player(still, tmp_path / "q")
     assert not (tmp_path / "q").exists()
+
+
+def test_a_failed_write_keeps_the_previous_player_and_leaves_no_temporary(ten_seconds, tmp_path,
+                                                                          monkeypatch):
+    import errno
+
+    from signtrans import fileio
+    from signtrans.player import write_player
+
+    _, glb = ten_seconds
+    out = tmp_path / "player"
+    write_player(glb, out, title="Old")
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    real = fileio.TempDir.write_file
+    calls = []
+
+    def full_disk(self, name, data):
+        calls.append(name)
+        if len(calls) == 4:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return real(self, name, data)
+
+    monkeypatch.setattr(fileio.TempDir, "write_file", full_disk)
+    with pytest.raises(OutputError, match="player: cannot write the player: No space left"):
+        write_player(glb, out, title="New")
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["player"]
