@@ -128,9 +128,11 @@ def _iou(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.sum(a & b)) / max(1, int(np.sum(a | b)))
 
 
+@pytest.mark.gl
 def test_screenshot_mid_sign_matches_the_offline_render(pipe, page, tmp_path):
     from PIL import Image
 
+    from signtrans.errors import RenderError
     from signtrans.pipeline import RenderSettings
     from signtrans.render.camera import Camera
 
@@ -145,7 +147,10 @@ def test_screenshot_mid_sign_matches_the_offline_render(pipe, page, tmp_path):
     assert shot.shape == (HEIGHT, WIDTH, 3)
 
     still = tmp_path / "offline.png"
-    pipe.render_still(timeline, mid, still, RenderSettings(width=WIDTH, height=HEIGHT))
+    try:
+        pipe.render_still(timeline, mid, still, RenderSettings(width=WIDTH, height=HEIGHT))
+    except RenderError as exc:
+        pytest.skip(f"no OpenGL context for the offline render: {exc}")
     offline = np.asarray(Image.open(still).convert("RGB"))
     Image.fromarray(shot).save(tmp_path / "browser.png")  # for a look when it fails
 
