@@ -24,7 +24,7 @@ export * from 'three';
 export { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 export { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 JS
-banner="/*! three.js r${THREE_VERSION#0.} (npm three@$THREE_VERSION) with GLTFLoader and OrbitControls, bundled by scripts/vendor-three.sh. Copyright 2010-2026 three.js authors. MIT licence: three.LICENSE.txt */"
+banner="/*! three.js r$(echo "$THREE_VERSION" | cut -d. -f2) (npm three@$THREE_VERSION) with GLTFLoader and OrbitControls, bundled by scripts/vendor-three.sh. Copyright 2010-2026 three.js authors. MIT licence: three.LICENSE.txt */"
 npx esbuild entry.js --bundle --minify --format=iife --global-name=THREE \
   --target=es2020 --legal-comments=none "--banner:js=$banner" --outfile="$out/three.bundle.min.js"
 cp node_modules/three/LICENSE "$out/three.LICENSE.txt"
