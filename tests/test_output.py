@@ -303,6 +303,91 @@ def test_gif_frames_rate_and_loop(tmp_path):
     assert info["duration"] == pytest.approx(1.0, abs=0.02)
 
 
+def _gif_colour_tables(data: bytes) -> tuple[bool, int, int]:
+    """(has a global colour table, number of images, number of local colour tables) of a GIF,
+    read by walking its blocks (GIF89a, §18–§23)."""
+    assert data[:6] in (b"GIF87a", b"GIF89a")
+    flags = data[10]
+    pos = 13 + (3 * 2 ** ((flags & 7) + 1) if flags & 0x80 else 0)
+    images = local = 0
+
+    def skip_sub_blocks(p: int) -> int:
+        while data[p]:
+            p += data[p] + 1
+        return p + 1
+
+    while data[pos] != 0x3B:  # trailer
+        if data[pos] == 0x21:  # extension: label, then sub-blocks
+            pos = skip_sub_blocks(pos + 2)
+        elif data[pos] == 0x2C:  # image descriptor
+            images += 1
+            packed = data[pos + 9]
+            pos += 10
+            if packed & 0x80:
+                local += 1
+                pos += 3 * 2 ** ((packed & 7) + 1)
+            pos = skip_sub_blocks(pos + 1)  # LZW minimum code size, then the data
+        else:
+            raise AssertionError(f"unexpected GIF block {data[pos]:#x} at {pos}")
+    return bool(flags & 0x80), images, local
+
+
+def _gif_frames(path: Path, fmt: str = "rgb24") -> np.ndarray:
+    import av
+
+    with av.open(str(path)) as c:
+        return np.stack([f.to_ndarray(format=fmt) for f in c.decode(video=0)])
+
+
+def test_gif_uses_one_palette_for_the_whole_clip(tmp_path):
+    # Colours that only appear late in the clip must be in the one palette: the first frames
+    # are red ramps, the last blue ones.
+    src = []
+    ramp = np.linspace(0, 255, W).astype(np.uint8)
+    for i in range(12):
+        f = np.zeros((H, W, 3), np.uint8)
+        f[..., 0 if i < 6 else 2] = ramp
+        f[:, :, 1] = 40
+        src.append(f)
+    target = tmp_path / "clip.gif"
+    write_all(target, src)
+    has_global, images, local = _gif_colour_tables(target.read_bytes())
+    assert has_global and images == 12
+    assert local == 0, f"{local} frames carry a palette of their own"
+    got = _gif_frames(target)
+    assert got.shape == (12, H, W, 3)
+    err = np.abs(got.astype(int) - np.stack(src))
+    # 64 + 64 ramp colours (and the green) fit a 256-colour palette: nearly exact.
+    assert err.max() <= 4, err.max()
+
+
+def test_gif_transparency_is_one_bit(tmp_path):
+    src = frames(3, alpha=True)  # left half opaque, right half clear
+    target = tmp_path / "clear.gif"
+    write_all(target, src)
+    got = _gif_frames(target, "rgba")
+    assert got.shape == (3, H, W, 4)
+    assert np.all(got[:, :, : W // 2, 3] == 255)
+    assert np.all(got[:, :, W // 2:, 3] == 0)
+    opaque = got[:, :, : W // 2, :3].astype(int) - np.stack(src)[:, :, : W // 2, :3]
+    # Several thousand colours of the 2-D ramps share 255 entries: a few levels off.
+    assert np.abs(opaque).mean() < 6
+
+
+def test_gif_leaves_no_buffer_file_behind(tmp_path):
+    # The frames wait for the palette in an unnamed file beside the target.
+    sink = open_sink(tmp_path / "a.gif", fps=25, width=W, height=H)
+    for f in frames(5):
+        sink.write(f)
+    assert [p.name for p in tmp_path.iterdir() if not p.name.startswith(".")] == []
+    sink.close()
+    assert [p.name for p in tmp_path.iterdir()] == ["a.gif"]
+    sink = open_sink(tmp_path / "b.gif", fps=25, width=W, height=H)
+    sink.write(frames(1)[0])
+    sink.abort()
+    assert [p.name for p in tmp_path.iterdir()] == ["a.gif"]
+
+
 def test_write_still_png_and_jpeg(tmp_path):
     f = frames(1, alpha=True)[0]
     out = write_still(f, tmp_path / "still.png")

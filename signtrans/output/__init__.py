@@ -5,7 +5,7 @@
 ==========================  ============================================================
 ``-``                       a raw stream on stdout: y4m (default) or Matroska
 ``.mp4 .mov .mkv .webm``    video through PyAV (H.264 yuv420p +faststart; VP9 for webm)
-``.gif``                    animated GIF through OpenImageIO
+``.gif``                    animated GIF through PyAV, one palette per clip
 ``%04d.png`` / ``dir/``     image sequences (``.png .jpg/.jpeg .tif/.tiff .exr``)
 ==========================  ============================================================
 
@@ -130,7 +130,7 @@ def open_sink(
         return VideoSink(text, fps=fps, width=width, height=height, alpha=alpha,
                          settings=settings)
     if kind == "gif":
-        from .images import GifSink
+        from .gif import GifSink
 
         return GifSink(text, fps=fps, width=width, height=height, alpha=alpha)
     from .images import ImageSequenceSink

@@ -1,5 +1,5 @@
-"""Image sequences (PNG, JPEG, TIFF, OpenEXR), animated GIF and single stills, through
-OpenImageIO.
+"""Image sequences (PNG, JPEG, TIFF, OpenEXR) and single stills, through OpenImageIO
+(animated GIF is :mod:`signtrans.output.gif`).
 
 A sequence target is either a ``printf`` pattern (``frames/%04d.png``: frame i goes to
 ``frames/0000.png`` …) or a directory (``frames/``: ``frames/frame_0000.png`` …); frame numbers
@@ -29,7 +29,6 @@ from .sink import (
     check_file_target,
     check_frame,
     check_writable_dir,
-    frame_rate,
     is_directory,
     remove_quietly,
     with_channels,
@@ -38,7 +37,6 @@ from .sink import (
 __all__ = [
     "IMAGE_EXTENSIONS",
     "ImageSequenceSink",
-    "GifSink",
     "write_still",
     "write_image",
     "sequence_paths",
@@ -166,8 +164,7 @@ class _Scratch:
         return self.take()
 
     def take(self) -> bytes:
-        """What was written since the last call, freeing its memory (an encoder that appends,
-        as the GIF one does, goes on writing at its own offset into a sparse file)."""
+        """What was written since the last call, freeing its memory."""
         size = os.fstat(self.fd).st_size  # after a take: 0 until the encoder writes again
         if size <= self._taken:
             return b""
@@ -419,87 +416,3 @@ class ImageSequenceSink(BaseSink):
             except OSError:
                 pass
             self._made_dir = False
-
-
-class GifSink(BaseSink):
-    """An animated GIF (looping forever), one subimage per frame.
-
-    GIF stores frame delays in hundredths of a second, so a rate that does not divide 100
-    (e.g. 30 fps) plays at the nearest one; 25 and 50 fps are exact. Transparency is one bit
-    (pixels with alpha < 50 % are clear).
-
-    OpenImageIO encodes into memory; after every frame what it has produced is appended to the
-    locked temporary file beside the target by our own writes (OpenImageIO's GIF writer does
-    not notice a full disk), so memory stays bounded by a frame or two.
-    """
-
-    def __init__(self, target: str, *, fps: float, width: int, height: int, alpha: bool = False):
-        super().__init__(target, width, height, 4 if alpha else 3)
-        self.path = Path(target)
-        check_file_target(self.path, target)
-        self.rate = frame_rate(fps, target)
-        oiio = _oiio()
-        self._oiio = oiio
-        self._out = None
-        self._spec = oiio.ImageSpec(width, height, self.channels, "uint8")
-        self._spec.attribute(
-            "FramesPerSecond",
-            oiio.TypeDesc("rational"),
-            np.array([self.rate.numerator, self.rate.denominator], dtype=np.int32),
-        )
-        self._spec.attribute("oiio:Movie", 1)
-        self._spec.attribute("gif:LoopCount", 0)
-        try:
-            self._tmp = TempFile(self.path)
-        except OSError as e:
-            raise _cannot_write(target, e) from None
-        self._scratch = _Scratch()
-        self._worker = BackgroundWorker(self._encode, name="signtrans-gif", depth=4)
-
-    def _encode(self, frame: np.ndarray) -> None:
-        if self._out is None:
-            self._out = self._oiio.ImageOutput.create("gif")
-            if self._out is None:
-                raise OutputError(f"{self.target}: cannot write GIF ({self._oiio.geterror()})")
-            mode = "create"
-        else:
-            mode = "appendsubimage"
-        if not self._out.open(self._scratch.path, self._spec, mode):
-            raise OutputError(f"{self.target}: {self._out.geterror() or 'cannot open'}")
-        if not self._out.write_image(frame) or self._out.has_error:
-            raise OutputError(f"{self.target}: {self._out.geterror() or 'write failed'}")
-        self._save()
-
-    def _save(self) -> None:
-        """Append what the encoder has produced so far to the temporary file."""
-        try:
-            self._tmp.write(self._scratch.take())
-        except OSError as e:
-            raise _cannot_write(self.target, e) from None
-
-    def _write(self, frame: np.ndarray) -> None:
-        self._worker.put(frame)
-
-    def _finish(self) -> None:
-        self._worker.finish()
-        if self._out is None:
-            raise OutputError(f"{self.target}: no frames were written; a GIF needs at least one")
-        ok = self._out.close()
-        err = self._out.geterror()
-        self._out = None
-        if not ok or err:
-            raise OutputError(f"{self.target}: {err or 'closing the GIF failed'}")
-        self._save()
-        self._scratch.close()
-        self._tmp.commit()
-
-    def _discard(self) -> None:
-        self._worker.cancel()
-        if self._out is not None:
-            try:
-                self._out.close()
-            except Exception:
-                pass
-            self._out = None
-        self._tmp.discard()
-        self._scratch.close()
