@@ -88,7 +88,7 @@ def _solve_tangents(dt: np.ndarray, v: np.ndarray, fixed: np.ndarray, fixed_valu
     ``fixed``: ``(K,)`` bool keys whose velocity is given by ``fixed_values`` ``(K, B, 3)``.
     A free end key gets the natural condition (zero second derivative).
     """
-    from scipy.linalg import solve_banded
+    from ..banded import solve_tridiagonal
 
     k = len(dt) + 1
     shape = v.shape[1:]
@@ -113,7 +113,7 @@ def _solve_tangents(dt: np.ndarray, v: np.ndarray, fixed: np.ndarray, fixed_valu
         ab[2, -2] = 1.0
         rhs[-1] = 3.0 * v[-1]
     rhs[fixed] = fixed_values[fixed]
-    sol = solve_banded((1, 1), ab, rhs.reshape(k, -1), check_finite=False)
+    sol = solve_tridiagonal(ab, rhs.reshape(k, -1))
     return sol.reshape((k,) + shape)
 
 

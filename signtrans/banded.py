@@ -1,0 +1,54 @@
+"""Tridiagonal linear systems in numpy, for the spline's tangent solve.
+
+Importing ``scipy.linalg`` costs 0.5–2.5 s (it pulls in numpy.f2py, numpy.testing, unittest,
+email, socket …), more than the rest of a short video's start-up, and the timeline only needs
+the one tridiagonal solve that the Thomas algorithm does in O(n).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["solve_tridiagonal"]
+
+
+def solve_tridiagonal(ab: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Solve ``A x = b`` for a tridiagonal ``A`` in LAPACK's banded storage.
+
+    The storage is scipy's ``solve_banded((1, 1), ab, b)``: ``ab`` is ``(3, n)``: row 0 the
+    super-diagonal (``ab[0, j] = A[j - 1, j]``, ``ab[0, 0]`` unused), row 1 the diagonal,
+    row 2 the sub-diagonal (``ab[2, j] = A[j + 1, j]``, ``ab[2, -1]`` unused). ``b`` is
+    ``(n,)`` or ``(n, m)``: one or ``m`` right-hand sides; the result has its shape.
+
+    Thomas algorithm without pivoting: exact for the diagonally dominant systems of the
+    spline conditions (every diagonal at least the sum of its row's other entries).
+
+    Raises:
+        ValueError: a zero (or non-finite) pivot: a singular system, which the spline's
+            conditions never give (an internal error, not the user's).
+    """
+    ab = np.asarray(ab, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    n = ab.shape[1]
+    if ab.shape[0] != 3 or b.shape[0] != n:
+        raise ValueError(f"ab must be (3, n) and b (n, ...), not {ab.shape} and {b.shape}")
+    sup, diag, sub = ab[0].tolist(), ab[1].tolist(), ab[2].tolist()
+    # The scalar recurrence in Python floats; only the right-hand sides are arrays.
+    c = [0.0] * n
+    d = np.empty_like(b)
+    pivot = diag[0]
+    if pivot == 0.0 or not np.isfinite(pivot):
+        raise ValueError("the tridiagonal system is singular (zero pivot in row 0)")
+    c[0] = sup[1] / pivot if n > 1 else 0.0
+    d[0] = b[0] / pivot
+    for i in range(1, n):
+        a = sub[i - 1]
+        pivot = diag[i] - a * c[i - 1]
+        if pivot == 0.0 or not np.isfinite(pivot):
+            raise ValueError(f"the tridiagonal system is singular (zero pivot in row {i})")
+        if i + 1 < n:
+            c[i] = sup[i + 1] / pivot
+        d[i] = (b[i] - a * d[i - 1]) / pivot
+    for i in range(n - 2, -1, -1):
+        d[i] -= c[i] * d[i + 1]
+    return d

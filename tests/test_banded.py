@@ -1,0 +1,55 @@
+"""The tridiagonal solver against scipy's banded LAPACK solver (the oracle)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from signtrans.banded import solve_tridiagonal
+
+
+def _system(rng, n: int, m: int):
+    ab = rng.uniform(-1.0, 1.0, (3, n))
+    # diagonally dominant, as the spline conditions are
+    ab[1] = np.abs(ab[0]) + np.abs(np.roll(ab[2], 1)) + rng.uniform(0.1, 2.0, n)
+    return ab, rng.normal(size=(n, m) if m else (n,))
+
+
+@settings(max_examples=40, deadline=None)
+@given(n=st.integers(1, 40), m=st.integers(0, 5), seed=st.integers(0, 2**32 - 1))
+def test_matches_scipy_solve_banded(n, m, seed):
+    from scipy.linalg import solve_banded
+
+    ab, b = _system(np.random.default_rng(seed), n, m)
+    got = solve_tridiagonal(ab, b)
+    assert got.shape == b.shape
+    assert np.allclose(got, solve_banded((1, 1), ab, b), rtol=1e-10, atol=1e-12)
+
+
+def test_residual_of_a_long_system_is_tiny():
+    ab, b = _system(np.random.default_rng(1), 400, 3)
+    x = solve_tridiagonal(ab, b)
+    a = np.diag(ab[1]) + np.diag(ab[0, 1:], 1) + np.diag(ab[2, :-1], -1)
+    assert np.abs(a @ x - b).max() < 1e-10
+
+
+def test_a_zero_pivot_is_refused():
+    with pytest.raises(ValueError, match="singular"):
+        solve_tridiagonal(np.array([[0.0, 1.0], [1.0, 1.0], [1.0, 0.0]]), np.ones(2))
+
+
+@pytest.mark.slow  # a fresh interpreter loads the lexicon and the avatar
+def test_a_timeline_is_built_without_importing_scipy():
+    # scipy.linalg alone cost 0.5-2.5 s of every video's start-up.
+    import subprocess
+    import sys
+
+    code = ("import sys; from signtrans.pipeline import Pipeline; "
+            "p = Pipeline(); tl = p.timeline(p.plan('Jedu do Jihlavy')); "
+            "assert tl.duration > 1.0; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy')[:3])")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == "[]"
