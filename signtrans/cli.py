@@ -90,7 +90,8 @@ def _add_translate_options(p: argparse.ArgumentParser, *, stream: bool = True) -
     g.add_argument("--lexicon", metavar="DIR", help="use this lexicon folder instead of the bundled one")
     g.add_argument("--model", metavar="CFG", help="use this Cal3D avatar (.cfg) instead of the bundled one")
     r = p.add_argument_group("rendering")
-    r.add_argument("--size", default="1280x720", help="WIDTHxHEIGHT (default 1280x720)")
+    r.add_argument("--size", help="WIDTHxHEIGHT (default 1280x720; for '-o -' 640x360, "
+                                  "which keeps up with real time on two CPU cores)")
     r.add_argument("--fps", type=float, default=25.0, help="frames per second (default 25)")
     r.add_argument("--camera", default="front",
                    help="front (default), three-quarter-left, three-quarter-right, side")
@@ -107,6 +108,9 @@ def _add_translate_options(p: argparse.ArgumentParser, *, stream: bool = True) -
         return
     r.add_argument("--stream-format", choices=("y4m", "matroska"),
                    help="format of '-o -' (default y4m; matroska keeps transparency)")
+    r.add_argument("--every-frame", action="store_true",
+                   help="with '-o -': render every frame even when slower than real time "
+                        "(by default a pipe gets the last frame again, so a player never waits)")
 
 
 def _add_common(p: argparse.ArgumentParser) -> None:
@@ -298,15 +302,30 @@ def _settings(args, output: str | None = None):
     if stream_format is not None and output != "-":
         raise OptionError(f"--stream-format {stream_format}: only for '-o -' (stdout); a "
                           "file's format comes from its extension")
-    width, height = parse_size(args.size)
+    every_frame = getattr(args, "every_frame", False)
+    if every_frame and output != "-":
+        raise OptionError("--every-frame: only for '-o -' (stdout); a file always gets "
+                          "every frame")
+    width, height = parse_size(args.size or _default_size(output))
     s = RenderSettings(
         width=width, height=height, fps=args.fps, camera=args.camera, azimuth=args.azimuth,
         elevation=args.elevation, distance=args.distance, framing=args.framing,
         background=args.background, transparent=args.transparent, samples=args.samples,
         shadows=not args.no_shadows, stream_format=stream_format or "y4m",
+        realtime=False if every_frame else None,
     )
     s.validate()
     return s
+
+
+def _default_size(output: str | None) -> str:
+    """A live stream's default is smaller: at 1280x720 a two-core machine without a GPU
+    renders fewer than 25 frames a second and the player would wait (issue 16)."""
+    return STREAM_SIZE if output == "-" else "1280x720"
+
+
+#: The default ``--size`` of ``-o -``.
+STREAM_SIZE = "640x360"
 
 
 def _options(args):
@@ -754,13 +773,17 @@ def _cmd_preview(argv: list[str]) -> int:
     if args.stream_format is not None and args.output != "-":
         raise OptionError(f"--stream-format {args.stream_format}: only for '-o -' (stdout); a "
                           "file's format comes from its extension")
-    w, h = parse_size(args.size)
+    w, h = parse_size(args.size or _default_size(args.output))
     settings = RenderSettings(width=w, height=h, fps=args.fps, camera=args.camera,
                               azimuth=args.azimuth, elevation=args.elevation,
                               distance=args.distance, framing=args.framing,
                               background=args.background, transparent=args.transparent,
                               samples=args.samples, shadows=not args.no_shadows,
-                              stream_format=args.stream_format or "y4m")
+                              stream_format=args.stream_format or "y4m",
+                              realtime=False if args.every_frame else None)
+    if args.every_frame and args.output != "-":
+        raise OptionError("--every-frame: only for '-o -' (stdout); a file always gets "
+                          "every frame")
     settings.validate()
     TranslateOptions(speed=args.speed).validate()
     check_target(args.output, settings)

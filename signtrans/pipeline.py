@@ -8,6 +8,7 @@ context for all its items. The library never prints: progress goes to a callback
 from __future__ import annotations
 
 import os
+import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -63,6 +64,11 @@ class RenderSettings:
     samples: int = 4
     shadows: bool = True
     stream_format: str = "y4m"
+    #: With ``-o -``: keep the stream in real time when rendering is slower than the frame
+    #: rate, by sending the previous frame again instead of rendering a late one (a player
+    #: never waits; the motion is coarser, its timing right). ``None``: when the stream is a
+    #: pipe or socket, not when it is a regular file (``-o - > x.y4m`` gets every frame).
+    realtime: bool | None = None
 
     def validate(self) -> None:
         """Check every setting now, before any work: a bad camera or colour found only when
@@ -126,6 +132,43 @@ def stdout_stream(stdout=None):
         raise OutputError("-: refusing to write video to a terminal; pipe it into a player "
                           "(-o - | mpv -) or give a file name")
     return stream
+
+
+class RealTimePacer:
+    """Says which frames of a live stream are late: frame i is due ``i / fps`` seconds after
+    the first one was sent.
+
+    ``clock``: seconds of a monotonic clock (``time.monotonic``).
+    """
+
+    def __init__(self, fps: float, clock: Callable[[], float]) -> None:
+        self.fps = float(fps)
+        self.clock = clock
+        self.t0: float | None = None
+
+    def start(self) -> None:
+        """The first frame has been sent: the stream's clock starts now."""
+        self.t0 = self.clock()
+
+    def late(self, index: int) -> bool:
+        """Whether frame ``index`` is already overdue (rendering it would stall a player)."""
+        if self.t0 is None:
+            return False
+        return self.clock() - self.t0 > index / self.fps
+
+
+def _wants_realtime(realtime: bool | None, stdout) -> bool:
+    """Pace a stream: as asked, or by default when it goes to a pipe, socket or character
+    device, where a player reads it (a regular file wants every frame)."""
+    if realtime is not None:
+        return bool(realtime)
+    import stat
+
+    try:
+        mode = os.fstat(stdout.fileno()).st_mode
+    except (AttributeError, OSError, ValueError):  # an in-memory stream: no player on it
+        return False
+    return stat.S_ISFIFO(mode) or stat.S_ISSOCK(mode) or stat.S_ISCHR(mode)
 
 
 def check_target(
@@ -253,6 +296,9 @@ class RenderResult:
     duration: float
     fps: float
     plan: list[Any] = field(default_factory=list)
+    #: Frames of a real-time stream sent again because rendering fell behind (see
+    #: :attr:`RenderSettings.realtime`); 0 for files.
+    repeated: int = 0
 
 
 class Pipeline:
@@ -285,6 +331,8 @@ class Pipeline:
         self._model: CoreModel | None = None
         self._sites = None
         self._renderer = None
+        #: Seconds of a monotonic clock, for keeping a stream in real time (tests pass a fake).
+        self.clock = time.monotonic
         self._renderer_key: tuple | None = None
 
     # -- stages, created on first use ------------------------------------------------------
@@ -396,6 +444,9 @@ class Pipeline:
         times = timeline.frame_times(settings.fps)
         n = len(times)
         skeleton = self.model.skeleton
+        pacer = None
+        if os.fspath(target) == "-" and _wants_realtime(settings.realtime, stdout):
+            pacer = RealTimePacer(settings.fps, clock=self.clock)
         sink = open_sink(
             os.fspath(target) if target != "-" else "-",
             fps=settings.fps,
@@ -410,15 +461,24 @@ class Pipeline:
             # any length of text (a whole timeline's poses are ~0.2 GB per hour of signing).
             chunk = 64
             done = 0
+            frame = None
+            repeated = 0
             for start in range(0, n, chunk):
                 poses = timeline.poses_at(times[start:start + chunk])
                 transforms = pose_transforms(skeleton, poses)
-                for frame in renderer.render_many(transforms):
+                for t in transforms:
+                    if pacer is not None and frame is not None and pacer.late(done):
+                        repeated += 1  # behind real time: the player gets the last frame again
+                    else:
+                        frame = renderer.render(t)
                     sink.write(frame)
+                    if pacer is not None and done == 0:
+                        pacer.start()
                     done += 1
                     if progress:
                         progress(done, n)
-        return RenderResult(os.fspath(target), n, timeline.duration, settings.fps)
+        return RenderResult(os.fspath(target), n, timeline.duration, settings.fps,
+                            repeated=repeated)
 
     def render_still(
         self, timeline, t: float, target: str | os.PathLike[str], settings: RenderSettings
