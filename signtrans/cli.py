@@ -432,6 +432,9 @@ def _cmd_translate(argv: list[str]) -> int:
     else:
         _log(args, f"wrote {result.output}: {result.frames} frames, {result.duration:.2f} s of "
                    f"signing in {time.monotonic() - t0:.2f} s")
+        _log(args, f"rendered on {result.device}"
+                   + (f"; {result.repeated} frames repeated to keep real time"
+                      if result.repeated else ""))
     return EXIT_OK
 
 

@@ -299,6 +299,8 @@ class RenderResult:
     #: Frames of a real-time stream sent again because rendering fell behind (see
     #: :attr:`RenderSettings.realtime`); 0 for files.
     repeated: int = 0
+    #: The GL renderer and EGL device that drew the frames, in words (for ``--verbose``).
+    device: str = ""
 
 
 class Pipeline:
@@ -477,8 +479,10 @@ class Pipeline:
                     done += 1
                     if progress:
                         progress(done, n)
+        info = renderer.gl_info
         return RenderResult(os.fspath(target), n, timeline.duration, settings.fps,
-                            repeated=repeated)
+                            repeated=repeated,
+                            device=f"{info['GL_RENDERER']}, {info['device']}")
 
     def render_still(
         self, timeline, t: float, target: str | os.PathLike[str], settings: RenderSettings

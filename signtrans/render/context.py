@@ -16,13 +16,16 @@ switched off (``MESA_SHADER_CACHE_DISABLE``) for the context, and the skip is re
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..cache import free_bytes, report_skipped
 from ..errors import RenderError
 
 __all__ = ["create_context", "mesa_cache_dir", "mesa_cache_problem", "DEFAULT_GL_VERSION",
-           "SYSTEM_PACKAGES", "MESA_INDEX_BYTES", "MESA_MIN_FREE_BYTES"]
+           "SYSTEM_PACKAGES", "MESA_INDEX_BYTES", "MESA_MIN_FREE_BYTES", "EglDevice",
+           "egl_devices", "choose_device", "context_device"]
 
 #: OpenGL core version the shaders are written for (GLSL 330).
 DEFAULT_GL_VERSION = 330
@@ -110,13 +113,107 @@ def _install_hint() -> str:
     )
 
 
-def create_context(*, require: int = DEFAULT_GL_VERSION, device_index: int | None = None):
+@dataclass(frozen=True)
+class EglDevice:
+    """One EGL device, as ``eglQueryDevicesEXT`` lists it (moderngl's ``device_index``).
+
+    Attributes:
+        index: its place in EGL's list.
+        extensions: its device extensions (``EGL_EXT_device_drm``, ``EGL_MESA_device_software``…).
+        drm_file: its DRM device file (``/dev/dri/card0``), or ``""`` for none.
+    """
+
+    index: int
+    extensions: frozenset[str]
+    drm_file: str = ""
+
+    @property
+    def software(self) -> bool:
+        """Mesa's software rasteriser (llvmpipe) rather than a GPU."""
+        return "EGL_MESA_device_software" in self.extensions
+
+    def describe(self) -> str:
+        kind = "software" if self.software else "hardware"
+        return f"EGL device {self.index} ({kind}{', ' + self.drm_file if self.drm_file else ''})"
+
+
+_EGL_EXTENSIONS = 0x3055
+_EGL_DRM_DEVICE_FILE_EXT = 0x3233
+
+
+def egl_devices() -> list[EglDevice]:
+    """The machine's EGL devices, in EGL's order; empty when EGL or its device enumeration
+    (``EGL_EXT_device_enumeration``) is missing. A few milliseconds: no context is made."""
+    import ctypes
+    import ctypes.util
+
+    name = ctypes.util.find_library("EGL") or "libEGL.so.1"
+    try:
+        egl = ctypes.CDLL(name)
+    except OSError:
+        return []
+    get_proc = egl.eglGetProcAddress
+    get_proc.restype = ctypes.c_void_p
+    get_proc.argtypes = [ctypes.c_char_p]
+    query_devices = get_proc(b"eglQueryDevicesEXT")
+    query_string = get_proc(b"eglQueryDeviceStringEXT")
+    if not query_devices or not query_string:
+        return []
+    query_devices = ctypes.CFUNCTYPE(ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_void_p),
+                                     ctypes.POINTER(ctypes.c_int))(query_devices)
+    query_string = ctypes.CFUNCTYPE(ctypes.c_char_p, ctypes.c_void_p, ctypes.c_int)(query_string)
+    count = ctypes.c_int(0)
+    if not query_devices(0, None, ctypes.byref(count)) or count.value <= 0:
+        return []
+    handles = (ctypes.c_void_p * count.value)()
+    if not query_devices(count.value, handles, ctypes.byref(count)):
+        return []
+    out = []
+    for i in range(count.value):
+        ext = (query_string(handles[i], _EGL_EXTENSIONS) or b"").decode("ascii", "replace")
+        drm = b""
+        if "EGL_EXT_device_drm" in ext:
+            drm = query_string(handles[i], _EGL_DRM_DEVICE_FILE_EXT) or b""
+        out.append(EglDevice(i, frozenset(ext.split()), drm.decode("utf-8", "replace")))
+    return out
+
+
+def choose_device(devices: list[EglDevice]) -> EglDevice | None:
+    """The device to render on: the first hardware one (a GPU) if there is one, else the
+    first device; None when there are none (EGL's default display then)."""
+    for d in devices:
+        if not d.software:
+            return d
+    return devices[0] if devices else None
+
+
+def context_device(ctx) -> str:
+    """Which EGL device a context from :func:`create_context` renders on, in words
+    (``"EGL device 1 (hardware, /dev/dri/renderD128)"``; ``"EGL's default device"`` where
+    EGL could not list its devices)."""
+    extra = getattr(ctx, "extra", None)
+    return (extra or {}).get("signtrans_device", "EGL's default device")
+
+
+def _mark(ctx, device: str):
+    # moderngl's Context.extra is the slot for the caller's own data.
+    try:
+        ctx.extra = dict(getattr(ctx, "extra", None) or {}, signtrans_device=device)
+    except AttributeError:  # not a moderngl context (a test's stand-in)
+        pass
+    return ctx
+
+
+def create_context(*, require: int = DEFAULT_GL_VERSION, device_index: int | None = None,
+                   devices: Callable[[], list[EglDevice]] | None = None):
     """A new headless moderngl context (EGL, standalone).
 
     Args:
         require: the minimum OpenGL version as ``major * 100 + minor * 10`` (330 = GL 3.3).
         device_index: the EGL device to use; defaults to ``SIGNTRANS_EGL_DEVICE`` from the
-            environment, else the first device (on a machine with several GPUs).
+            environment, else the first hardware device (a GPU) that gives a context, else
+            the first device (Mesa's llvmpipe on a machine without a GPU).
+        devices: lists the EGL devices (default :func:`egl_devices`; tests pass fakes).
 
     Returns:
         a ``moderngl.Context``; release it with ``ctx.release()`` when done.
@@ -139,8 +236,38 @@ def create_context(*, require: int = DEFAULT_GL_VERSION, device_index: int | Non
                 raise RenderError(
                     f"SIGNTRANS_EGL_DEVICE={env!r} is not a device number"
                 ) from None
-    if device_index is not None:
+    chosen = None
+    if device_index is None:
+        listed = (devices or egl_devices)()
+        chosen = choose_device(listed)
+        if chosen is not None and not chosen.software:
+            ctx = _try_device(moderngl, kwargs, chosen)
+            if ctx is not None:
+                return ctx
+            # A GPU whose driver cannot give a GL 3.3 context: the software device will do.
+            report_skipped(f"{chosen.describe()} gives no OpenGL {require // 100}."
+                           f"{require % 100 // 10} context; rendering on the CPU")
+            chosen = next((d for d in listed if d.software), None)
+        if chosen is not None:
+            kwargs["device_index"] = chosen.index
+    else:
+        chosen = EglDevice(device_index, frozenset())
         kwargs["device_index"] = device_index
+    ctx = _create(moderngl, kwargs, require)
+    return _mark(ctx, f"EGL device {device_index}" if device_index is not None
+                 else chosen.describe() if chosen is not None else "EGL's default device")
+
+
+def _try_device(moderngl, kwargs: dict, device: EglDevice):
+    """A context on ``device``, or None if its driver refuses one."""
+    try:
+        ctx = _create(moderngl, dict(kwargs, device_index=device.index), kwargs["require"])
+    except RenderError:
+        return None
+    return _mark(ctx, device.describe())
+
+
+def _create(moderngl, kwargs: dict, require: int):
     problem = mesa_cache_problem()
     saved = os.environ.get("MESA_SHADER_CACHE_DISABLE")
     if problem is not None:

@@ -848,10 +848,15 @@ class Renderer:
 
     @property
     def gl_info(self) -> dict[str, str]:
-        """The driver's GL_VENDOR / GL_RENDERER / GL_VERSION strings."""
+        """The driver's GL_VENDOR / GL_RENDERER / GL_VERSION strings, and ``device``: the
+        EGL device in words (:func:`~signtrans.render.context.context_device`)."""
+        from .context import context_device
+
         self._check_open()
         info = self._ctx.info
-        return {k: str(info[k]) for k in ("GL_VENDOR", "GL_RENDERER", "GL_VERSION")}
+        out = {k: str(info[k]) for k in ("GL_VENDOR", "GL_RENDERER", "GL_VERSION")}
+        out["device"] = context_device(self._ctx)
+        return out
 
 
 #: The share of the arms' shadow that the head (and every bone under it) receives: a hand
