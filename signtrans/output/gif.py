@@ -3,11 +3,12 @@
 FFmpeg's ``palettegen`` collects the colours of every frame while the clip is rendered; when
 the clip is closed, ``paletteuse`` maps each frame onto that one palette and FFmpeg's GIF
 encoder stores only the rectangle that changed since the previous frame (with transparency for
-unchanged pixels). Measured on the 100 frames of "Jedu do Jihlavy" at 640×360
-(``benchmarks/bench_gif.py``): OpenImageIO's writer, which quantised every frame to its own
-palette, took 239 ms of CPU a frame for 38 dB PSNR; this path takes about 11 ms for 51 dB and
-a file half the size. Error-diffusion dithering (``sierra2_4a``) cost 2.5× as much for a
-lower PSNR on these flat-shaded frames, so colours map to the nearest palette entry.
+unchanged pixels). Measured on the 100 frames of "Jedu do Jihlavy" at 640×360, encoding
+alone: OpenImageIO's writer, which quantised every frame to its own palette, took 239 ms of CPU
+a frame for 38 dB PSNR; this path takes about 16 ms (11 ms of it FFmpeg, the rest the
+buffering) for 51 dB and a file half the size. Error-diffusion dithering (``sierra2_4a``) cost
+2.5× as much for a lower PSNR (50 dB) on these flat-shaded frames, so colours map to the
+nearest palette entry. End to end see ``benchmarks/bench_gif.py``.
 
 The palette needs every frame before the first one can be written, so the frames wait in an
 unnamed temporary file beside the target (zlib level 1: a rendered frame shrinks to about a
