@@ -109,6 +109,8 @@ class BatchSummary:
     interrupted: list[dict] = field(default_factory=list)
     not_started: int = 0
     retried: int = 0
+    video_seconds: float = 0.0  # of the finished and skipped items
+
 
     @property
     def recorded(self) -> int:
@@ -224,9 +226,12 @@ def collect_jobs(
     """One job per distinct non-blank line of each file (or per file with ``per_file``).
 
     Lines are numbered as an editor counts them. Identical lines of one file become one job
-    (the others are its ``duplicates``): they would render the same video.
+    (the others are its ``duplicates``): they would render the same video. ``out_dir`` may
+    be a URL that fsspec opens (``s3://bucket/videos``); ``file://`` means the local folder.
     """
     files = list(files)
+    out_dir = local_target(os.fspath(out_dir))
+    remote = _is_url(out_dir)
     ext = ext.lower().lstrip(".")
     if ext not in FORMATS:
         raise OptionError(f"--format {ext!r}: choose mp4, webm, mkv, mov or gif")
@@ -243,7 +248,8 @@ def collect_jobs(
     by_text: dict[tuple[str, str], int] = {}  # (stem, line): a repeated line costs no hashing
     duplicates: dict[int, list[str]] = {}
 
-    base = str(out)
+    # A URL keeps its "//" (a Path would fold it); a local folder is spelled as Path does.
+    base = out_dir.rstrip("/") if remote else str(out)
 
     def add(source: str, text: str, name_of: Callable[[str], str]) -> int:
         """Add a job, or the source to the job with the same output; its index."""
@@ -289,6 +295,11 @@ def collect_jobs(
         jobs[index] = dataclasses.replace(jobs[index], duplicates=tuple(sources))
     # The folder is made only once every input has been read and named: a typo in a file
     # name or a clash of names must not leave an empty output folder behind.
+    if remote:
+        from .cluster import make_remote_folder
+
+        make_remote_folder(out_dir)
+        return jobs
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out_dir}: is a file; the output (-o) of a batch is a folder")
     try:
@@ -429,18 +440,54 @@ def _regular_size(path: str) -> int | None:
     return st.st_size if stat.S_ISREG(st.st_mode) else None
 
 
+def _is_url(path: str | None) -> bool:
+    """Whether an output is a URL (``s3://…``), written through fsspec (signtrans.cluster)."""
+    return bool(path) and _URL.match(path) is not None
+
+
+_URL = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*://")
+
+
+def local_target(out: str) -> str:
+    """``out`` with a ``file://`` URL turned into the local path it names (which the batch
+    treats as any folder: locked manifest, symbolic links refused); other URLs unchanged.
+
+    Raises:
+        OutputError: a ``file://`` URL naming another host.
+    """
+    if not out.lower().startswith("file://"):
+        return out
+    from urllib.parse import unquote, urlsplit
+
+    parts = urlsplit(out)
+    if parts.netloc not in ("", "localhost"):
+        raise OutputError(f"{out}: a file:// URL of another host ({parts.netloc}); mount it "
+                          "and give the folder")
+    return unquote(parts.path) or "/"
+
+
+def output_size(path: str) -> int | None:
+    """The size of an output: a regular local file's (a symbolic link is not one), or the
+    file's at a URL; ``None`` when there is none."""
+    if _is_url(path):
+        from .cluster import remote_size
+
+        return remote_size(path)
+    return _regular_size(path)
+
+
 def _still_finished(job: Job, rec: dict | None) -> bool:
     """Whether ``rec`` (the manifest's latest for the job's key) proves the output is done."""
     if rec is None or rec.get("status") not in ("finished", "skipped"):
         return False
     size = rec.get("bytes")
-    if not isinstance(size, int) or _regular_size(job.output) != size:
+    if not isinstance(size, int) or output_size(job.output) != size:
         return False
     if job.subtitles:
         sub_size = rec.get("subtitles_bytes")
         recorded = rec.get("subtitles")
         if not isinstance(recorded, str) or Path(recorded).name != Path(job.subtitles).name \
-                or not isinstance(sub_size, int) or _regular_size(job.subtitles) != sub_size:
+                or not isinstance(sub_size, int) or output_size(job.subtitles) != sub_size:
             return False
     return True
 
@@ -541,26 +588,54 @@ def _serve(conn, lexicon_dir, model_cfg, options, settings, parent) -> None:
 
 
 def _run_job(job: Job) -> dict:
-    """Translate one job in this process; returns the record's fields. Never raises for a
-    failed item (a failure is a record); KeyboardInterrupt passes through."""
+    """Translate one job with this worker process's pipeline (see :func:`run_job`)."""
+    assert _worker_pipeline is not None and _worker_settings is not None
+    return run_job(job, _worker_pipeline, _worker_settings)
+
+
+def run_job(job: Job, pipeline: Pipeline, settings: RenderSettings, *,
+            should_stop: Callable[[], None] | None = None) -> dict:
+    """Translate one job with ``pipeline``; returns the record's fields. Never raises for a
+    failed item (a failure is a record); KeyboardInterrupt passes through.
+
+    ``should_stop`` is called as frames are rendered and may raise to abandon the item (its
+    sink then discards what it wrote). An output at a URL is rendered into a local temporary
+    folder and uploaded whole (:func:`signtrans.cluster.upload_atomic`), subtitles after it.
+    """
     t0 = time.monotonic()
     fields: dict = {"status": "failed", "error": None, "duration": None}
+    staging = None
     try:
-        assert _worker_pipeline is not None and _worker_settings is not None
         from .pipeline import require_signable
 
-        items = _worker_pipeline.plan(job.text)
+        output, subtitles = job.output, job.subtitles
+        remote = _is_url(output)
+        if remote:
+            import tempfile
+
+            staging = tempfile.mkdtemp(prefix="signtrans-item-")
+            output = os.path.join(staging, "video" + os.path.splitext(job.output)[1])
+            subtitles = (os.path.join(staging, "subtitles" + os.path.splitext(job.subtitles)[1])
+                         if job.subtitles else None)
+        items = pipeline.plan(job.text)
         require_signable(items)
-        timeline = _worker_pipeline.timeline(items)
-        result = _worker_pipeline.render_timeline(timeline, job.output, _worker_settings)
-        if job.subtitles:  # after the video, so a failed render leaves no orphan subtitles
+        timeline = pipeline.timeline(items)
+        progress = (lambda _done, _n: should_stop()) if should_stop else None
+        result = pipeline.render_timeline(timeline, output, settings, progress=progress)
+        if subtitles:  # after the video, so a failed render leaves no orphan subtitles
             from .pipeline import write_subtitles
 
-            write_subtitles(timeline, job.subtitles)
-        size = _regular_size(job.output)
-        sub_size = _regular_size(job.subtitles) if job.subtitles else None
-        if size is None or (job.subtitles and sub_size is None):
+            write_subtitles(timeline, subtitles)
+        size = _regular_size(output)
+        sub_size = _regular_size(subtitles) if subtitles else None
+        if size is None or (subtitles and sub_size is None):
             raise OutputError(f"{job.output}: the output vanished as soon as it was written")
+        if remote:
+            from .cluster import upload_atomic
+
+            upload_atomic(output, job.output)
+            if subtitles:
+                upload_atomic(subtitles, job.subtitles)
         fields.update(status="finished", duration=round(result.duration, 3),
                       frames=result.frames, bytes=size)
         if job.subtitles:
@@ -569,6 +644,11 @@ def _run_job(job: Job) -> dict:
         fields["error"] = str(e)
     except Exception as e:  # a bug: keep the batch going, say what happened
         fields["error"] = f"internal error ({type(e).__name__}: {e})"
+    finally:
+        if staging is not None:
+            import shutil
+
+            shutil.rmtree(staging, ignore_errors=True)
     fields["seconds"] = round(time.monotonic() - t0, 3)
     return fields
 
@@ -660,15 +740,22 @@ class _Worker:
         self.conn.close()
 
 
+#: ``progress(done, total, video_seconds, eta_seconds)``: items recorded of all, seconds of
+#: video finished or skipped, and the estimated seconds left (``None`` until an item has run).
+BatchProgress = Callable[[int, int, float, "float | None"], None]
+
+
 class _Runner:
     """Runs the items not already finished and records each outcome once."""
 
     def __init__(self, manifest: Manifest, summary: BatchSummary, total: int,
-                 progress: Callable[[int, int], None] | None) -> None:
+                 progress: BatchProgress | None) -> None:
         self.manifest = manifest
         self.summary = summary
         self.total = total
         self.progress = progress
+        self.started = time.monotonic()
+        self.ran = 0  # items that ended in this run (not skipped)
 
     def record(self, rec: dict) -> None:
         self.manifest.append(rec)
@@ -683,8 +770,17 @@ class _Runner:
             self.summary.failed.append(rec)
         if rec.get("attempts", 1) > 1:
             self.summary.retried += 1
+        if status in ("finished", "skipped") and isinstance(rec.get("duration"), (int, float)):
+            self.summary.video_seconds += rec["duration"]
+        if status != "skipped":
+            self.ran += 1
         if self.progress:
-            self.progress(self.summary.recorded, self.total)
+            done = self.summary.recorded
+            # Items so far took this long each, with all the workers together: the rest at
+            # the same pace (skipped items cost nothing and do not count).
+            eta = ((time.monotonic() - self.started) / self.ran * (self.total - done)
+                   if self.ran else None)
+            self.progress(done, self.total, self.summary.video_seconds, eta)
 
     def record_result(self, task, fields: dict, worker: int) -> None:
         job, attempt, note = task
@@ -836,8 +932,11 @@ def run_batch(
     lexicon_dir=None,
     model_cfg=None,
     workers: int = 1,
-    progress: Callable[[int, int], None] | None = None,
+    progress: BatchProgress | None = None,
     summary: BatchSummary | None = None,
+    cluster: str | None = None,
+    on_cluster: Callable | None = None,
+    verbose: bool = False,
 ) -> BatchSummary:
     """Run the jobs, skipping finished outputs; append one manifest line per item.
 
@@ -845,11 +944,33 @@ def run_batch(
     KeyboardInterrupt (or another BaseException) the items in flight are recorded as
     ``interrupted``, ``summary.not_started`` counts the rest, and the exception propagates.
 
+    ``cluster`` (``"local:N"`` or a scheduler's address) runs the items as tasks on a Dask
+    cluster instead of ``workers`` local processes (:mod:`signtrans.cluster`); ``on_cluster``
+    is then given its :class:`~signtrans.cluster.ClusterInfo` (the dashboard's link) once it
+    is connected. ``manifest`` (and the jobs' outputs) may be fsspec URLs.
+
     Raises:
         OutputError: the manifest cannot be used (a symbolic link, not a file, locked).
+        OptionError: ``cluster`` is malformed or Dask is not installed; ``memory://``
+            outputs with worker processes, which cannot share it.
     """
     summary = summary if summary is not None else BatchSummary()
-    mf = Manifest(manifest)
+    if cluster is not None:
+        from .cluster import parse_cluster
+
+        parse_cluster(cluster)  # a malformed address before anything is read or written
+    if (cluster is not None or workers > 1) and jobs and _is_url(jobs[0].output) \
+            and jobs[0].output.lower().startswith("memory://"):
+        raise OptionError(f"{jobs[0].output}: memory:// lives inside one process, which "
+                          "worker processes cannot share; use -j 1 or a URL that every "
+                          "worker reaches")
+    manifest = local_target(os.fspath(manifest))
+    if _is_url(manifest):
+        from .cluster import RemoteManifest
+
+        mf = RemoteManifest(manifest)
+    else:
+        mf = Manifest(manifest)
     try:
         runner = _Runner(mf, summary, len(jobs), progress)
         todo = []
@@ -864,7 +985,12 @@ def run_batch(
         if not todo:
             return summary
         initargs = (lexicon_dir, model_cfg, options, settings)
-        if workers <= 1 or len(todo) == 1:
+        if cluster is not None:
+            from .cluster import run_on_cluster
+
+            run_on_cluster(runner, todo, initargs, cluster, on_cluster=on_cluster,
+                           verbose=verbose)
+        elif workers <= 1 or len(todo) == 1:
             runner.run_here(todo, initargs)
         else:
             runner.run_workers(todo, workers, initargs)

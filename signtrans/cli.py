@@ -160,9 +160,29 @@ items in flight (exit 130). Exit status 1 if any item failed. See docs/batch.md.
     p.add_argument("--format", default="mp4", help="output extension: mp4 (default), webm, mkv, mov, gif")
     p.add_argument("--manifest", metavar="PATH", help="manifest file (default DIR/manifest.jsonl)")
     p.add_argument("--subtitles", choices=("srt", "vtt"), help="also write a subtitle file per item")
+    _add_cluster_option(p)
     _add_translate_options(p, stream=False)
     _add_common(p)
     return p
+
+
+def _add_cluster_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--cluster", metavar="ADDRESS",
+                   help="run the items on a Dask cluster: tcp://SCHEDULER:8786, or local:N "
+                        "for N workers on this machine (pip install 'signtrans[cluster]'; "
+                        "workers need EGL; see docs/batch.md)")
+
+
+def _cluster_message(args):
+    """What to tell about the cluster once connected: its workers and dashboard."""
+    if args.quiet or not args.cluster:
+        return None
+
+    def tell(info) -> None:
+        dashboard = f", dashboard {info.dashboard}" if info.dashboard else ""
+        print(f"cluster {info.address}: {info.workers} workers{dashboard}", file=sys.stderr)
+
+    return tell
 
 
 def _lexicon_parser() -> argparse.ArgumentParser:
@@ -247,7 +267,8 @@ class ProgressBar:
         self._last = 0.0
         self._open = False  # a bar is drawn and not yet ended by a newline
 
-    def __call__(self, done: int, total: int) -> None:
+    def __call__(self, done: int, total: int, video_s: float | None = None,
+                 eta_s: float | None = None) -> None:
         if not self.enabled:
             return
         now = time.monotonic()
@@ -256,7 +277,8 @@ class ProgressBar:
         self._last = now
         width = 30
         filled = int(width * done / max(total, 1))
-        sys.stderr.write(f"\r{self.label} [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
+        sys.stderr.write(f"\r{self.label} [{'#' * filled}{'.' * (width - filled)}] {done}/{total}"
+                         + _progress_extra(video_s, eta_s if done < total else None))
         self._open = done < total
         if done >= total:
             sys.stderr.write("\n")
@@ -268,6 +290,16 @@ class ProgressBar:
             sys.stderr.write("\n")
             sys.stderr.flush()
             self._open = False
+
+
+def _progress_extra(video_s: float | None, eta_s: float | None) -> str:
+    """A batch's seconds of video so far and the time it expects to need for the rest."""
+    out = f", {video_s:.0f} s of video" if video_s is not None else ""
+    if eta_s is not None:
+        m, sec = divmod(int(eta_s + 0.5), 60)
+        out += f", about {m} min {sec:02d} s left" if m else f", about {sec} s left"
+    # Erases what a longer earlier line left at its end.
+    return out + "\x1b[K" if out else out
 
 
 def _read_text(args) -> str:
@@ -468,7 +500,15 @@ def _cmd_batch(argv: list[str]) -> int:
     args = _batch_parser().parse_args(argv)
     if args.jobs < 1 or args.jobs > 64:
         raise OptionError(f"-j {args.jobs}: must be between 1 and 64")
+    if args.cluster is not None and args.jobs != 1:
+        raise UsageError(f"-j {args.jobs} with --cluster: the cluster's workers do the work; "
+                         "give one of them")
     from . import batch
+
+    if args.cluster is not None:
+        from .cluster import check_cluster
+
+        check_cluster(args.cluster)
     from .pipeline import check_target
 
     settings = _settings(args)
@@ -491,7 +531,8 @@ def _cmd_batch(argv: list[str]) -> int:
         batch.run_batch(
             jobs, manifest=manifest, settings=settings, options=options,
             lexicon_dir=args.lexicon, model_cfg=args.model, workers=args.jobs, progress=bar,
-            summary=summary,
+            summary=summary, cluster=args.cluster, on_cluster=_cluster_message(args),
+            verbose=args.verbose,
         )
     except (KeyboardInterrupt, _Terminated) as e:
         import signal
