@@ -4,14 +4,14 @@ PY ?= python3
 
 check:              ## fresh machine: system packages, editable install, every test (CI runs this)
 	bash scripts/system-deps.sh
-	$(PY) -m pip install -q -e '.[test]'
+	$(PY) -m pip install -q -e '.[test,cluster]'
 	$(PY) -m pytest -q -m 'slow or not slow'
 
 install:            ## install signtrans (non-editable) with its runtime dependencies
 	$(PY) -m pip install .
 
-dev:                ## editable install with the test tools
-	$(PY) -m pip install -e '.[test]'
+dev:                ## editable install with the test tools (and Dask, for the cluster tests)
+	$(PY) -m pip install -e '.[test,cluster]'
 
 test:               ## the fast suite (a few minutes on 2 cores)
 	$(PY) -m pytest -q

@@ -24,6 +24,9 @@ out of memory, a crash in a driver) costs only the item it had; that item is ret
 a fresh worker. On Ctrl-C or SIGTERM nothing new is started, the items in flight are
 interrupted and discarded (their outputs never appear), and the batch stops within about two
 seconds.
+
+**Elsewhere.** With ``cluster=`` the same jobs, records and resume rule run as tasks on a Dask
+cluster (:mod:`signtrans.cluster`), and outputs (and the manifest) may be fsspec URLs.
 """
 
 from __future__ import annotations

@@ -343,6 +343,12 @@ def _sigint_blocked() -> Iterator[None]:
     """Start local workers with SIGINT blocked (they inherit the mask): a Ctrl-C at the
     terminal reaches the whole process group, and the client alone decides what stops; the
     workers are closed by it."""
+    # Multiprocessing's resource tracker, on its first start, unblocks SIGINT in the thread
+    # that started it instead of restoring the mask: started first, outside the block.
+    with contextlib.suppress(Exception):
+        from multiprocessing import resource_tracker
+
+        resource_tracker.ensure_running()
     try:
         old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     except (AttributeError, ValueError, OSError):
@@ -356,8 +362,9 @@ def _sigint_blocked() -> Iterator[None]:
 
 @contextlib.contextmanager
 def open_client(spec: str, *, verbose: bool = False) -> Iterator[tuple]:
-    """A connected :class:`distributed.Client` and its :class:`ClusterInfo`; a local cluster
-    is started for ``local:N`` and closed at the end.
+    """``(client, info, close)``: a connected :class:`distributed.Client`, its
+    :class:`ClusterInfo`, and a function that ends both early; a local cluster is started
+    for ``local:N`` and shut down at the end.
 
     Raises:
         OptionError: dask is not installed, or the spec is malformed.
@@ -398,18 +405,22 @@ def open_client(spec: str, *, verbose: bool = False) -> Iterator[tuple]:
             with contextlib.suppress(Exception):
                 cluster.close()
         raise
-    try:
-        info = client.scheduler_info()
-        dashboard = (client.dashboard_link
-                     if "dashboard" in info.get("services", {}) and _has_bokeh(client) else None)
-        yield client, ClusterInfo(client.scheduler.address, len(info.get("workers", {})),
-                                  dashboard)
-    finally:
+    def close() -> None:
+        """Disconnect, and shut a local cluster's workers down (idempotent)."""
         with contextlib.suppress(Exception):
             client.close()
         if cluster is not None:
             with contextlib.suppress(Exception):
                 cluster.close()
+
+    try:
+        info = client.scheduler_info()
+        dashboard = (client.dashboard_link
+                     if "dashboard" in info.get("services", {}) and _has_bokeh(client) else None)
+        yield client, ClusterInfo(client.scheduler.address, len(info.get("workers", {})),
+                                  dashboard), close
+    finally:
+        close()
 
 
 def _bokeh_importable() -> bool:
@@ -437,7 +448,7 @@ def run_on_cluster(runner, todo: list, initargs: tuple, spec: str, *,
 
     lexicon_dir, model_cfg, options, settings = initargs
     config = (lexicon_dir, model_cfg, options, settings, data_fingerprint(lexicon_dir, model_cfg))
-    with open_client(spec, verbose=verbose) as (client, info):
+    with open_client(spec, verbose=verbose) as (client, info, close):
         if on_cluster:
             on_cluster(info)
         from distributed import as_completed
@@ -457,36 +468,59 @@ def run_on_cluster(runner, todo: list, initargs: tuple, spec: str, *,
         n = len(order)
         pending = as_completed([submit(job, 1, None, n - i) for i, job in enumerate(order)],
                                loop=client.loop)
+        def end(future) -> None:
+            """Record the item of a task that ended (or resubmit it once its worker died)."""
+            job, attempt, note = tasks[future]
+            try:
+                fields = future.result()
+            except KilledWorker as e:
+                worker = getattr(getattr(e, "last_worker", None), "address", "a worker")
+                why = f"worker {worker} died"
+                _remove_partials(job)
+                if attempt == 1:
+                    pending.add(submit(job, 2, why, n + 1))
+                    return
+                runner.record(_record(job, "failed", attempts=attempt, worker=worker,
+                                      retried_after=note,
+                                      error=f"the worker died twice ({note}; then {why})"))
+                return
+            except Exception as e:  # the task could not run there (unpicklable, import)
+                runner.record(_record(job, "failed", attempts=attempt, worker=None,
+                                      error=f"the cluster could not run it "
+                                            f"({type(e).__name__}: {e})"))
+                return
+            if fields.get("status") == "finished":
+                _check_visible(job, fields)
+            extra = {"retried_after": note} if note else {}
+            runner.record(_record(job, attempts=attempt, **extra, **fields))
+
         try:
             for future in pending:
-                job, attempt, note = tasks.pop(future)
-                try:
-                    fields = future.result()
-                except KilledWorker as e:
-                    worker = getattr(getattr(e, "last_worker", None), "address", "a worker")
-                    why = f"worker {worker} died"
-                    _remove_partials(job)
-                    if attempt == 1:
-                        pending.add(submit(job, 2, why, n + 1))
-                        continue
-                    runner.record(_record(job, "failed", attempts=attempt, worker=worker,
-                                          retried_after=note,
-                                          error=f"the worker died twice ({note}; then {why})"))
-                    continue
-                except Exception as e:  # the task could not run there (unpicklable, import)
-                    runner.record(_record(job, "failed", attempts=attempt, worker=None,
-                                          error=f"the cluster could not run it "
-                                                f"({type(e).__name__}: {e})"))
-                    continue
-                if fields.get("status") == "finished":
-                    _check_visible(job, fields)
-                extra = {"retried_after": note} if note else {}
-                runner.record(_record(job, attempts=attempt, **extra, **fields))
+                end(future)
+                # only now: an interrupt while it was being recorded finds it still in flight
+                del tasks[future]
         except BaseException:
             from .batch import _signals_ignored
 
             with _signals_ignored():
-                _cancel(client, tasks, runner)
+                in_flight = _cancel(client, tasks)
+                ended = []  # items that finished just before the signal reached them
+                for future in list(in_flight):
+                    with contextlib.suppress(Exception):
+                        if future.status == "finished":
+                            ended.append((tasks[future], future.result(timeout=1)))
+                            in_flight.remove(future)
+                close()  # a local cluster's workers end here: their temporaries are unlocked
+                for (job, attempt, note), fields in ended:
+                    extra = {"retried_after": note} if note else {}
+                    with contextlib.suppress(OutputError):
+                        runner.record(_record(job, attempts=attempt, **extra, **fields))
+                for job, attempt, note in (tasks[f] for f in in_flight):
+                    _remove_partials(job)
+                    extra = {"retried_after": note} if note else {}
+                    with contextlib.suppress(OutputError):
+                        runner.record(_record(job, "interrupted", attempts=attempt,
+                                              worker=None, **extra))
             raise
 
 
@@ -504,30 +538,25 @@ def _check_visible(job, fields: dict) -> None:
             return
 
 
-def _cancel(client, tasks: dict, runner) -> None:
-    """Ctrl-C: cancel every task not finished, give the items in flight a moment to discard
-    their outputs, and record them ``interrupted``."""
-    from .batch import _record, _remove_partials
-
+def _cancel(client, tasks: dict) -> list:
+    """Ctrl-C: cancel every task not finished and give the items in flight a moment to
+    discard their outputs; returns the futures of those items."""
     futures = list(tasks)
     try:
         processing = {k for keys in client.processing().values() for k in keys}
     except Exception:
         processing = set()
     with contextlib.suppress(Exception):
-        client.cancel(futures, force=True)
-    in_flight = [(f, tasks[f]) for f in futures if f.key in processing]
+        # not the finished ones: their results (items just done) are still to be recorded
+        client.cancel([f for f in futures if not f.done()], force=True)
+    in_flight = [f for f in futures if f.key in processing]
     deadline = time.monotonic() + CANCEL_GRACE_S
     while in_flight and time.monotonic() < deadline:
         try:
             still = {k for keys in client.processing().values() for k in keys}
         except Exception:
             break
-        if not any(f.key in still for f, _ in in_flight):
+        if not any(f.key in still for f in in_flight):
             break
         time.sleep(0.1)
-    for _future, (job, attempt, note) in in_flight:
-        _remove_partials(job)
-        extra = {"retried_after": note} if note else {}
-        with contextlib.suppress(OutputError):
-            runner.record(_record(job, "interrupted", attempts=attempt, worker=None, **extra))
+    return in_flight

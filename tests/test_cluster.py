@@ -74,6 +74,7 @@ def test_jobs_and_cluster_together_are_refused(tmp_path, capsys):
 
 
 def test_memory_urls_are_refused_for_worker_processes(tmp_path):
+    pytest.importorskip("fsspec")
     from signtrans.batch import collect_jobs, run_batch
     from signtrans.errors import OptionError
     from signtrans.pipeline import RenderSettings, TranslateOptions
@@ -175,7 +176,7 @@ def test_a_batch_on_a_scheduler_writes_a_file_url_resumes_there_and_records_fail
 
 @pytest.mark.gl
 def test_a_batch_writes_a_memory_url_atomically_and_resumes_there(tmp_path):
-    import fsspec
+    fsspec = pytest.importorskip("fsspec")
 
     from signtrans.batch import BatchSummary, collect_jobs, run_batch
     from signtrans.pipeline import RenderSettings, TranslateOptions
@@ -228,6 +229,7 @@ def _frame_hashes(path: str) -> list[str]:
 @pytest.mark.slow
 @pytest.mark.gl
 def test_local_cluster_outputs_are_those_of_the_local_batch(signtrans_exe, tmp_path):
+    pytest.importorskip("distributed")
     texts = tmp_path / "t.txt"
     lines = ["Ahoj", "Dobrý den", "Jedu do Jihlavy", "Praha", "Brno", "Hlava", "Dům",
              "Na shledanou", "Děkuji", "Voda"]
@@ -268,13 +270,10 @@ def _descendants(pid: int) -> list[int]:
 
 
 def _dask_workers(pid: int) -> list[int]:
-    """The worker processes of a local cluster (not their nannies): the processes whose
-    parent is also a spawned process."""
-    spawned = [c for c in _descendants(pid)
-               if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
-    parents = {c: int(Path(f"/proc/{c}/stat").read_text().rsplit(")", 1)[1].split()[1])
-               for c in spawned if Path(f"/proc/{c}").exists()}
-    return [c for c, parent in parents.items() if parent in parents]
+    """The worker processes of a local cluster: its nannies run inside the batch process and
+    spawn one process each."""
+    return [c for c in _descendants(pid)
+            if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
 
 
 @pytest.mark.slow
@@ -282,16 +281,19 @@ def _dask_workers(pid: int) -> list[int]:
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
 def test_a_killed_cluster_worker_costs_one_retry_and_the_batch_completes(
         signtrans_exe, tmp_path):
+    pytest.importorskip("distributed")
     texts = tmp_path / "t.txt"
-    texts.write_text("".join(f"Jedu do Jihlavy {i}.\n" for i in range(6)), encoding="utf-8")
+    # Items of a second or two each, so that the victim is caught with one in hand.
+    texts.write_text("".join(f"Jedu do Jihlavy a pak domů {i}.\n" for i in range(6)),
+                     encoding="utf-8")
     out = tmp_path / "out"
     manifest = out / "manifest.jsonl"
     cmd = signtrans_exe + ["batch", str(texts), "-o", str(out), "--cluster", "local:2",
-                           "--size", "64x36", "--fps", "10", "--samples", "0", "--no-shadows"]
+                           "--size", "96x54", "--fps", "25", "--samples", "0", "--no-shadows"]
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                          start_new_session=True)
     try:
-        deadline = time.monotonic() + 120
+        deadline = time.monotonic() + 300  # two workers loading their pipelines, on a busy machine
         # Once an item is recorded, both workers are up and each has an item in hand.
         while not (manifest.exists() and manifest.stat().st_size > 0):
             if p.poll() is not None or time.monotonic() > deadline:
@@ -322,3 +324,50 @@ def test_a_killed_cluster_worker_costs_one_retry_and_the_batch_completes(
         assert probe.returncode == 0 and int(probe.stdout) == r["frames"], (r, probe.stderr)
     assert sorted(str(v) for v in out.glob("*.mp4")) == sorted(r["output"] for r in recs)
     assert not [v for v in out.iterdir() if v.name.startswith(".")], "temporary files left"
+
+
+@pytest.mark.slow
+@pytest.mark.gl
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+def test_ctrl_c_cancels_the_cluster_batch_and_leaves_no_partial_output(signtrans_exe, tmp_path):
+    pytest.importorskip("distributed")
+    texts = tmp_path / "t.txt"
+    texts.write_text("".join(f"Jedu do Jihlavy a pak domů {i}.\n" for i in range(12)),
+                     encoding="utf-8")
+    out = tmp_path / "out"
+    manifest = out / "manifest.jsonl"
+    cmd = signtrans_exe + ["batch", str(texts), "-o", str(out), "--cluster", "local:2",
+                           "--size", "96x54", "--fps", "25", "--samples", "0", "--no-shadows",
+                           "-q"]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True)
+    try:
+        deadline = time.monotonic() + 300
+        while not (manifest.exists() and manifest.stat().st_size > 0):
+            if p.poll() is not None or time.monotonic() > deadline:
+                pytest.fail(f"no item finished: {p.communicate()[1]}")
+            time.sleep(0.02)
+        workers = _dask_workers(p.pid)
+        os.killpg(p.pid, signal.SIGINT)  # what Ctrl-C at a terminal does
+        err = p.communicate(timeout=60)[1]
+    finally:
+        try:
+            os.killpg(p.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    assert p.returncode == 130, err
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1 and "Traceback" not in err, err
+    assert lines[0].startswith("Error: interrupted: ") and "not started" in lines[0]
+    recs = _manifest(manifest)
+    finished = [r for r in recs if r["status"] == "finished"]
+    assert len(recs) < 12 and all(r["status"] in ("finished", "interrupted") for r in recs)
+    assert all(r["input"] in lines[0] for r in recs if r["status"] == "interrupted")
+    # No partial file, and no item started after the stop. (An item whose last frame was
+    # written as the signal came may be whole on disk and still recorded interrupted.)
+    assert {r["output"] for r in finished} <= {str(v) for v in out.glob("*.mp4")} \
+        <= {r["output"] for r in recs}
+    assert not [v for v in out.iterdir() if v.name.startswith(".")], "temporary files left"
+    time.sleep(1)
+    assert not [w for w in workers if Path(f"/proc/{w}").exists()
+                and Path(f"/proc/{w}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"]
