@@ -39,6 +39,7 @@ import signal
 import tempfile
 import threading
 import time
+from collections import deque
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -384,11 +385,9 @@ def open_client(spec: str, *, verbose: bool = False) -> Iterator[tuple]:
     cluster = None
     try:
         if n is not None:
-            # One slot per worker (no task queued behind the one it renders), so that a dead
-            # worker takes only its own item and the longest-first order is kept; no silent
-            # reruns on the scheduler, so that the client's one retry is what the manifest says.
-            with dask.config.set({"distributed.scheduler.worker-saturation": 1.0,
-                                  "distributed.scheduler.allowed-failures": 0}), \
+            # No silent reruns on the scheduler: the client's one retry after a worker died
+            # is what the manifest records (as with -j).
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
                     _sigint_blocked():
                 cluster = distributed.LocalCluster(
                     n_workers=n, threads_per_worker=1, processes=True,
@@ -405,8 +404,15 @@ def open_client(spec: str, *, verbose: bool = False) -> Iterator[tuple]:
             with contextlib.suppress(Exception):
                 cluster.close()
         raise
-    def close() -> None:
-        """Disconnect, and shut a local cluster's workers down (idempotent)."""
+    def close(now: bool = False) -> None:
+        """Disconnect, and shut a local cluster's workers down (idempotent); ``now`` kills
+        them first (after Ctrl-C: a cancelled item may still be in a step that does not
+        look at its task's state, and a graceful close would wait 4 s for it)."""
+        if now and cluster is not None:
+            for nanny in list(getattr(cluster, "workers", {}).values()):
+                with contextlib.suppress(Exception):
+                    nanny.auto_restart = False
+                    os.kill(nanny.process.process.pid, signal.SIGKILL)
         with contextlib.suppress(Exception):
             client.close()
         if cluster is not None:
@@ -455,19 +461,30 @@ def run_on_cluster(runner, todo: list, initargs: tuple, spec: str, *,
         from distributed.scheduler import KilledWorker
 
         # Longest text first: a long item started last would finish alone, long after the rest.
-        order = sorted(todo, key=lambda j: len(j.text), reverse=True)
-        tasks: dict = {}  # future → (job, attempt, note)
+        waiting = deque(sorted(todo, key=lambda j: len(j.text), reverse=True))
+        tasks: dict = {}  # the futures in flight → (job, attempt, note)
         batch_id = secrets.token_hex(4)
 
-        def submit(job, attempt: int, note: str | None, priority: int):
-            future = client.submit(render_item, job, config, pure=False, priority=priority,
+        def submit(job, attempt: int, note: str | None):
+            future = client.submit(render_item, job, config, pure=False,
                                    key=f"signtrans-{batch_id}-{job.key[:12]}-{attempt}")
             tasks[future] = (job, attempt, note)
-            return future
+            pending.add(future)
 
-        n = len(order)
-        pending = as_completed([submit(job, 1, None, n - i) for i, job in enumerate(order)],
-                               loop=client.loop)
+        def top_up() -> None:
+            """As many items in flight as the cluster has threads now (workers may come and
+            go), and no more: the scheduler would hand a worker a second item to hold
+            behind the one it renders, and a worker that dies would take both with it."""
+            try:
+                slots = sum(client.nthreads().values())
+            except Exception:
+                slots = 0
+            while waiting and len(tasks) < max(slots, 1):
+                submit(waiting.popleft(), 1, None)
+
+        pending = as_completed([], loop=client.loop)
+        top_up()
+
         def end(future) -> None:
             """Record the item of a task that ended (or resubmit it once its worker died)."""
             job, attempt, note = tasks[future]
@@ -478,7 +495,7 @@ def run_on_cluster(runner, todo: list, initargs: tuple, spec: str, *,
                 why = f"worker {worker} died"
                 _remove_partials(job)
                 if attempt == 1:
-                    pending.add(submit(job, 2, why, n + 1))
+                    submit(job, 2, why)
                     return
                 runner.record(_record(job, "failed", attempts=attempt, worker=worker,
                                       retried_after=note,
@@ -499,18 +516,20 @@ def run_on_cluster(runner, todo: list, initargs: tuple, spec: str, *,
                 end(future)
                 # only now: an interrupt while it was being recorded finds it still in flight
                 del tasks[future]
+                top_up()
         except BaseException:
             from .batch import _signals_ignored
 
             with _signals_ignored():
                 in_flight = _cancel(client, tasks)
-                ended = []  # items that finished just before the signal reached them
-                for future in list(in_flight):
+                ended = []  # items that finished before the signal, not yet recorded
+                for future in list(tasks):
                     with contextlib.suppress(Exception):
                         if future.status == "finished":
                             ended.append((tasks[future], future.result(timeout=1)))
-                            in_flight.remove(future)
-                close()  # a local cluster's workers end here: their temporaries are unlocked
+                            if future in in_flight:
+                                in_flight.remove(future)
+                close(now=True)  # a local cluster's workers end: their temporaries unlocked
                 for (job, attempt, note), fields in ended:
                     extra = {"retried_after": note} if note else {}
                     with contextlib.suppress(OutputError):

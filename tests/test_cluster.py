@@ -43,7 +43,8 @@ def test_a_malformed_cluster_is_one_usage_error_and_writes_nothing(spec, tmp_pat
     code = cli.main(["batch", str(texts), "-o", str(tmp_path / "out"), "--cluster", spec, *SMALL])
     err = capsys.readouterr().err
     assert code == 2, err
-    assert err.count("Error:") == 1 and "--cluster" in err and "Traceback" not in err
+    assert err.count("Error:") == 1 and "Traceback" not in err
+    assert f"--cluster {spec!r}: give local:N" in err or "local:N needs N between 1 and 64" in err
     assert not (tmp_path / "out").exists()
 
 
@@ -214,7 +215,8 @@ def test_a_batch_writes_a_memory_url_atomically_and_resumes_there(tmp_path):
         assert {r["input"]: r["status"] for r in tail} == {
             recs[0]["input"]: "skipped", recs[1]["input"]: "finished"}
     finally:
-        fs.rm(base.split("/videos")[0], recursive=True)
+        if fs.exists(base):
+            fs.rm(base.split("/videos")[0], recursive=True)
 
 
 # -- a local cluster of worker processes ---------------------------------------------------
