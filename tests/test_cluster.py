@@ -143,6 +143,35 @@ def scheduler():
         cluster.close()
 
 
+def _fake_render(job, config) -> dict:
+    """A stand-in for the worker's render (no GL): writes a small file, says when it ran."""
+    Path(job.output).write_bytes(b"x" * len(job.text))
+    time.sleep(0.02)
+    return {"status": "finished", "error": None, "duration": float(len(job.text)),
+            "frames": 1, "bytes": len(job.text), "ran_at": time.monotonic()}
+
+
+def test_items_start_longest_text_first_one_per_worker_thread(scheduler, tmp_path, monkeypatch):
+    from signtrans import cluster
+    from signtrans.batch import collect_jobs, run_batch
+    from signtrans.pipeline import RenderSettings, TranslateOptions
+
+    # The worker is a thread of this process: the task unpickles to the patched function.
+    monkeypatch.setattr(cluster, "render_item", _fake_render)
+    lines = ["Ahoj", "Jedu do Jihlavy a pak domů", "Praha", "Dobrý den, jak se máš?", "Brno je",
+             "Na shledanou"]
+    texts = tmp_path / "t.txt"
+    texts.write_text("".join(f"{line}\n" for line in lines), encoding="utf-8")
+    jobs = collect_jobs([str(texts)], str(tmp_path / "out"))
+    summary = run_batch(jobs, manifest=str(tmp_path / "out" / "manifest.jsonl"),
+                        settings=RenderSettings(), options=TranslateOptions(), cluster=scheduler)
+    assert summary.finished == 6 and summary.video_seconds == sum(map(len, lines))
+    recs = _manifest(tmp_path / "out" / "manifest.jsonl")
+    ran = [r["input"] for r in sorted(recs, key=lambda r: r["ran_at"])]
+    by_length = sorted(jobs, key=lambda j: len(j.text), reverse=True)
+    assert ran == [j.input for j in by_length]
+
+
 @pytest.mark.gl
 def test_a_batch_on_a_scheduler_writes_a_file_url_resumes_there_and_records_failures(
         scheduler, tmp_path, capsys):
