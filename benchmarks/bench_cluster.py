@@ -27,7 +27,9 @@ sys.path.insert(0, str(HERE))
 
 from bench_cli import _sentences, _signtrans  # noqa: E402
 
-N = 40
+#: Sentences per run; ``SIGNTRANS_BENCH_CLUSTER_N`` makes it smaller on a machine too busy
+#: for two runs of 40 (each item is a few seconds of 640×360 video).
+N = int(os.environ.get("SIGNTRANS_BENCH_CLUSTER_N", "40"))
 SIZE = "640x360"
 TARGET = 0.90
 
