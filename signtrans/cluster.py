@@ -386,8 +386,13 @@ def open_client(spec: str, *, verbose: bool = False) -> Iterator[tuple]:
     try:
         if n is not None:
             # No silent reruns on the scheduler: the client's one retry after a worker died
-            # is what the manifest records (as with -j).
-            with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
+            # is what the manifest records (as with -j). Workers get this process's own
+            # environment, as -j workers do: Dask's default MALLOC_TRIM_THRESHOLD_=65536
+            # hands freed frame buffers back to the kernel at once, measured at +1 to 1.7 s
+            # of system CPU per 640x360 sentence (0.4 s without), and its OMP/MKL limits
+            # would make its renders differ from -j in speed.
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                                  "distributed.nanny.pre-spawn-environ": {}}), \
                     _sigint_blocked():
                 cluster = distributed.LocalCluster(
                     n_workers=n, threads_per_worker=1, processes=True,

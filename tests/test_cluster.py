@@ -332,6 +332,9 @@ def test_a_killed_cluster_worker_costs_one_retry_and_the_batch_completes(
             time.sleep(0.02)
         workers = _dask_workers(p.pid)
         assert len(workers) == 2, workers
+        # the workers render with the batch's environment, not Dask's malloc settings
+        if "MALLOC_TRIM_THRESHOLD_" not in os.environ:
+            assert b"MALLOC_TRIM_THRESHOLD_" not in Path(f"/proc/{workers[1]}/environ").read_bytes()
         os.kill(workers[0], signal.SIGKILL)
         err = p.communicate(timeout=300)[1]
     finally:
