@@ -252,6 +252,46 @@ def test_video_frames_go_through_the_tracker_and_hands_follow_their_wrists(tmp_p
     assert rec.hands["P"][0, 0, 0] == pytest.approx(0.2 * 64)
 
 
+def test_one_hand_goes_to_the_wrist_it_is_at_in_the_picture_whatever_the_depth(tmp_path):
+    """A raised hand is well in front of the body (the body's z is the depth from the hips)
+    while a hand's own z is 0 at its wrist: compared in 3-D, a rendered letter's right hand
+    went to the resting left wrist in most frames of its approach."""
+    import av
+
+    from signtrans.importers.pose import read_video
+
+    video = tmp_path / "clip.mp4"
+    with av.open(str(video), "w") as f:
+        s = f.add_stream("mpeg4", rate=10)
+        s.width, s.height = 64, 48
+        for _ in range(2):
+            f.mux(s.encode(av.VideoFrame.from_ndarray(np.zeros((48, 64, 3), np.uint8),
+                                                      format="rgb24")))
+        f.mux(s.encode())
+    body = np.full((33, 3), 0.5)
+    body[15] = (0.6, 0.6, 0.0)  # the left wrist, resting lower on the image's right
+    body[16] = (0.3, 0.3, -0.8)  # the right wrist, raised and in front of the body
+    hand = np.tile([0.3, 0.3, 0.0], (21, 1))  # at the right wrist in the picture
+
+    class Tracker:
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            return False
+
+        def process(self, image):
+            r = type("R", (), {})()
+            r.pose_landmarks = _FakeLandmarks(body)
+            r.left_hand_landmarks = None
+            r.right_hand_landmarks = _FakeLandmarks(hand)
+            return r
+
+    rec = read_video(video, holistic_factory=Tracker)
+    assert np.isfinite(rec.hands["P"][:, 0]).all()
+    assert not np.isfinite(rec.hands["L"]).any()
+
+
 @pytest.mark.slow
 @pytest.mark.skipif(not _has_mediapipe(), reason="needs the capture extra (mediapipe<=0.10.14)")
 def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter):

@@ -271,21 +271,44 @@ def read_video(path: str | os.PathLike[str], *, holistic_factory=None) -> Record
     if not body:
         raise InputFileError("the video has no frame", path=p)
     b = np.array(body)
-    left, right = np.array(hands_l), np.array(hands_r)
-    for i in range(len(b)):
-        # the tracker's left/right can swap: each hand goes with the nearer wrist
-        d_keep = (np.nansum(np.abs(left[i, 0] - b[i, 15])) + np.nansum(np.abs(right[i, 0] - b[i, 16])))
-        d_swap = (np.nansum(np.abs(left[i, 0] - b[i, 16])) + np.nansum(np.abs(right[i, 0] - b[i, 15])))
-        if np.isfinite(left[i, 0]).all() != np.isfinite(right[i, 0]).all():
-            one = left[i] if np.isfinite(left[i, 0]).all() else right[i]
-            to_left = np.nansum(np.abs(one[0] - b[i, 15])) < np.nansum(np.abs(one[0] - b[i, 16]))
-            left[i], right[i] = (one, np.full((21, 3), np.nan)) if to_left else \
-                (np.full((21, 3), np.nan), one)
-        elif d_swap < d_keep:
-            left[i], right[i] = right[i].copy(), left[i].copy()
+    left, right = _assign_hands(b, np.array(hands_l), np.array(hands_r))
     convert = _TO_AVATAR.T
     return Recording(os.fspath(p), fps, {"L": left @ convert, "P": right @ convert},
                      b @ convert)
+
+
+def _assign_hands(body: np.ndarray, left: np.ndarray, right: np.ndarray):
+    """``(left, right)``: the tracker's ``(n, 21, 3)`` hands (image pixels, NaN where not
+    seen), each frame's hands given to the body wrist ``body (n, 33, 3)`` each is nearer to,
+    since the tracker can swap them.
+
+    Nearer in the image (x, y) only: a hand's z is relative to its own wrist (0 there),
+    while the body's z is the depth from the hips, so a raised wrist, well in front of the
+    body, looked farther from its own hand than the resting one did (the right hand of
+    a rendered letter went to the left in most frames of its approach).
+    """
+    left, right = left.copy(), right.copy()
+    wrists = body[:, [15, 16], :2]  # (n, 2, 2): the left and right wrist in the image
+
+    def dist(hand, w):
+        return float(np.linalg.norm(hand[:2] - w)) if np.isfinite(w).all() else np.inf
+
+    for i in range(len(body)):
+        seen_l, seen_r = np.isfinite(left[i, 0]).all(), np.isfinite(right[i, 0]).all()
+        if seen_l and seen_r:
+            keep = dist(left[i, 0], wrists[i, 0]) + dist(right[i, 0], wrists[i, 1])
+            swap = dist(left[i, 0], wrists[i, 1]) + dist(right[i, 0], wrists[i, 0])
+            if swap < keep:
+                left[i], right[i] = right[i].copy(), left[i].copy()
+        elif seen_l or seen_r:
+            one = left[i] if seen_l else right[i]
+            missing = np.full((21, 3), np.nan)
+            if dist(one[0], wrists[i, 0]) < dist(one[0], wrists[i, 1]):
+                left[i], right[i] = one, missing
+            elif dist(one[0], wrists[i, 1]) < dist(one[0], wrists[i, 0]):
+                left[i], right[i] = missing, one
+            # equally near (no body seen): the tracker's own label stands
+    return left, right
 
 
 def read_clip(path: str | os.PathLike[str]) -> Recording:
