@@ -252,7 +252,9 @@ def test_video_frames_go_through_the_tracker_and_hands_follow_their_wrists(tmp_p
     assert rec.hands["P"][0, 0, 0] == pytest.approx(0.2 * 64)
 
 
-def test_one_hand_goes_to_the_wrist_it_is_at_in_the_picture_whatever_the_depth(tmp_path):
+@pytest.mark.parametrize("label", ["right", "left"])
+def test_one_hand_goes_to_the_wrist_it_is_at_in_the_picture_whatever_the_depth(tmp_path,
+                                                                                label):
     """A raised hand is well in front of the body (the body's z is the depth from the hips)
     while a hand's own z is 0 at its wrist: compared in 3-D, a rendered letter's right hand
     went to the resting left wrist in most frames of its approach."""
@@ -283,8 +285,9 @@ def test_one_hand_goes_to_the_wrist_it_is_at_in_the_picture_whatever_the_depth(t
         def process(self, image):
             r = type("R", (), {})()
             r.pose_landmarks = _FakeLandmarks(body)
-            r.left_hand_landmarks = None
-            r.right_hand_landmarks = _FakeLandmarks(hand)
+            # whichever hand the tracker calls it
+            r.left_hand_landmarks = _FakeLandmarks(hand) if label == "left" else None
+            r.right_hand_landmarks = _FakeLandmarks(hand) if label == "right" else None
             return r
 
     rec = read_video(video, holistic_factory=Tracker)

@@ -301,7 +301,7 @@ def _assign_hands(body: np.ndarray, left: np.ndarray, right: np.ndarray):
             if swap < keep:
                 left[i], right[i] = right[i].copy(), left[i].copy()
         elif seen_l or seen_r:
-            one = left[i] if seen_l else right[i]
+            one = (left[i] if seen_l else right[i]).copy()
             missing = np.full((21, 3), np.nan)
             if dist(one[0], wrists[i, 0]) < dist(one[0], wrists[i, 1]):
                 left[i], right[i] = one, missing
