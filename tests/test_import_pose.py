@@ -78,17 +78,64 @@ def test_finger_flexion_of_all_letters_matches_the_recording(retargeter):
     assert np.mean(diffs) <= 15.0
 
 
-def test_hand_shape_follows_the_recording_not_the_rest_pose(retargeter):
-    rec = read_pose(CLIP["A"])
-    pts = rec.hands["P"][15]
-    shape = retargeter.hand_rotations(pts, "P")
+def _posed_hand(retargeter, hand, values):
+    """The avatar's pose with finger ``values`` ``{finger: (A, B, C)}`` degrees of flexion
+    (the thumb's A: ``(flexion, abduction)``), and its hand landmarks."""
+    from signtrans.character.anatomy import anatomical_rotation
+
     pose = retargeter.rest.copy()
+    for finger, (a, b, c) in values.items():
+        for bone, v in (("B", b), ("C", c)):
+            name = f"{hand}{finger}{bone}"
+            pose[retargeter.skeleton.index(name)] = anatomical_rotation(name, flex=v)
+        name = f"{hand}{finger}A"
+        flex, spread = a if finger == "Palec" else (a, 0.0)
+        pose[retargeter.skeleton.index(name)] = anatomical_rotation(name, flex=flex,
+                                                                    spread=spread)
+    return pose, retargeter.landmarks(pose, hand)
+
+
+FIST = {"Palec": ((30.0, 10.0), 10.0, 10.0), "UKazovacek": (88.0, 105.0, 65.0),
+        "Prostrednicek": (88.0, 105.0, 65.0), "Prstenicek": (85.0, 100.0, 60.0),
+        "Malicek": (85.0, 100.0, 60.0)}
+
+
+@pytest.mark.parametrize("hand", ["P", "L"])
+def test_a_fist_seen_from_the_front_is_a_fist_though_the_depth_is_flat(retargeter, hand):
+    """The tracker's image positions are good, its depth of fingers curled toward the
+    camera is a fraction of the true one. Read as angles of the landmarks, a fist seen from
+    the front came back with its knuckles bent 30-40° (want 88°); fitted with the avatar's
+    own finger lengths, the foreshortening gives the bend back."""
+    pose, true = _posed_hand(retargeter, hand, FIST)
+    seen = true.copy()
+    seen[:, 1] = true[0, 1] + 0.3 * (true[:, 1] - true[0, 1])  # a third of the depth
+    seen = 500.0 * seen  # in the recording's own units (pixels)
+    shape = retargeter.hand_rotations(seen, hand)
+    back = retargeter.rest.copy()
     for name, q in shape.items():
-        pose[retargeter.skeleton.index(name)] = q
-    got = landmark_angles(retargeter.landmarks(pose, "P"))
-    want = landmark_angles(pts)
-    rest = landmark_angles(retargeter.landmarks(retargeter.rest, "P"))
-    assert np.abs(got - want).mean() < 0.5 * np.abs(rest - want).mean()
+        back[retargeter.skeleton.index(name)] = q
+    want = landmark_angles(true)
+    got = landmark_angles(retargeter.landmarks(back, hand))
+    assert np.abs(got - want).max() <= 10.0
+
+
+def test_finger_rotations_are_anatomical_angles(retargeter):
+    """The fast single-angle quaternions are the anatomical convention's (both sides): a
+    pose of known flexions (the thumb's CMC also abducted) comes back as those angles."""
+    from signtrans.character.anatomy import to_angles
+
+    values = {"Palec": ((20.0, 40.0), 30.0, 20.0), "UKazovacek": (10.0, 20.0, 10.0),
+              "Prostrednicek": (40.0, 60.0, 30.0), "Prstenicek": (60.0, 80.0, 50.0),
+              "Malicek": (0.0, 10.0, 0.0)}
+    for hand in ("P", "L"):
+        _, pts = _posed_hand(retargeter, hand, values)
+        shape = retargeter.hand_rotations(pts, hand)
+        flex, spread, twist = to_angles(f"{hand}ProstrednicekB", shape[f"{hand}ProstrednicekB"])
+        assert flex == pytest.approx(60.0, abs=3.0)
+        assert spread == pytest.approx(0, abs=1e-6) and twist == pytest.approx(0, abs=1e-6)
+        flex, spread, twist = to_angles(f"{hand}PalecA", shape[f"{hand}PalecA"])
+        assert (flex, spread) == pytest.approx((20.0, 40.0), abs=3.0)
+        assert twist == pytest.approx(0, abs=1e-6)
 
 
 @pytest.mark.parametrize("content,why", [
@@ -127,24 +174,6 @@ def test_one_gloss_per_clip_is_a_usage_error(tmp_path):
     assert r.returncode == 2 and "one --gloss per clip" in r.stderr
 
 
-def test_finger_rotations_are_anatomical_angles(retargeter):
-    """The fast single-angle quaternions are the anatomical convention's (both sides)."""
-    from signtrans.character.anatomy import to_angles
-
-    rec = read_pose(CLIP["Y"])
-    for hand in ("P", "L"):
-        pts = rec.hands[hand][15]
-        angles = landmark_angles(pts) - landmark_angles(retargeter.landmarks(retargeter.rest,
-                                                                             hand))
-        shape = retargeter.hand_rotations(pts, hand)
-        flex, spread, twist = to_angles(f"{hand}UKazovacekB", shape[f"{hand}UKazovacekB"])
-        assert flex == pytest.approx(np.clip(angles[1, 1], 0, 110), abs=1e-6)
-        assert spread == pytest.approx(0, abs=1e-6) and twist == pytest.approx(0, abs=1e-6)
-        flex, spread, twist = to_angles(f"{hand}PalecA", shape[f"{hand}PalecA"])
-        assert spread == pytest.approx(np.clip(angles[0, 0], -20, 70), abs=1e-6)
-        assert flex == pytest.approx(0, abs=1e-6)
-
-
 @pytest.mark.slow
 def test_contact_letters_touch_on_the_avatar(retargeter):
     """Bar: where the recording's hands touch at the hold (fingertip within 2 cm of the
@@ -161,10 +190,10 @@ def test_contact_letters_touch_on_the_avatar(retargeter):
         assert into <= 0.005, gloss
 
 
-@pytest.mark.parametrize("letter", ["B", "R"])
+@pytest.mark.parametrize("letter", ["G", "R"])
 def test_touching_hands_are_brought_together(retargeter, monkeypatch, letter):
-    """Without the contact rounds the avatar's hands are apart (B: 7 cm) or one passes into
-    the other (R: 1.4 cm), since its hands are not the signer's; with them they touch."""
+    """Without the contact rounds the avatar's hands are apart (G: 4.5 cm) or one passes into
+    the other (R: 1.2 cm), since its hands are not the signer's; with them they touch."""
     from signtrans.importers import pose as module
 
     rec = read_pose(CLIP[letter])
@@ -296,30 +325,35 @@ def test_one_hand_goes_to_the_wrist_it_is_at_in_the_picture_whatever_the_depth(t
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not _has_mediapipe(), reason="needs the capture extra (mediapipe<=0.10.14)")
-def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter):
-    """The letter B rendered by ``signtrans preview``, read back by MediaPipe Holistic and
-    imported: a checked entry whose right hand is the original's (the open hand; fists do
-    not come back, docs/pose-import.md)."""
+@pytest.mark.skipif(not _has_mediapipe(), reason="needs the capture extra (mediapipe<=0.10.14); "
+                    "CI runs it in a venv of its own (scripts/ci-capture.sh)")
+@pytest.mark.parametrize("letter,mean", [("B", 8.0), ("A", 20.0)])
+def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter, letter, mean):
+    """A letter rendered by ``signtrans preview``, read back by MediaPipe Holistic and
+    imported: a checked entry whose right hand is the original's. The open hand B comes
+    back closely; the fist A came back at 32.6° on average (knuckles bent 30-40° instead
+    of 88°) before the fingers were fitted to the foreshortening, 14.7° since
+    (docs/pose-import.md: the tracker's landmarks of the avatar's curled fingers are
+    themselves 2 cm off, so the bar of 20° at every joint is not met)."""
     from signtrans import paths
     from signtrans.authoring import clip_pose
     from signtrans.character.sites import load_sites
 
-    video = tmp_path / "B.mp4"
-    r = _cli("preview", str(paths.default_lexicon_dir() / "letters" / "B.xml"), "-o",
+    video = tmp_path / f"{letter}.mp4"
+    r = _cli("preview", str(paths.default_lexicon_dir() / "letters" / f"{letter}.xml"), "-o",
              str(video), "--size", "640x480", "-q", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     out = tmp_path / "lex"
-    report = import_pose([video], ["BB"], out, retargeter=retargeter)
+    report = import_pose([video], ["XX"], out, retargeter=retargeter)
     assert not report.problems and Lexicon.load(out).check() == []
-    res = report.results["BB"]
+    res = report.results["XX"]
     assert res.hands == ("P",)
-    original = Lexicon.load(paths.default_lexicon_dir()).clip("B")
+    original = Lexicon.load(paths.default_lexicon_dir()).clip(letter)
     pose = clip_pose(original, retargeter.skeleton, load_sites(retargeter.model),
                      key=len(original.keyframes) - 1)
     want = landmark_angles(retargeter.landmarks(pose, "P"))
     got = landmark_angles(retargeter.landmarks(res.pose, "P"))
-    assert np.abs(want - got).mean() <= 10.0
+    assert np.abs(want - got).mean() <= mean
 
 
 def test_clip_without_frames_is_one_line_and_nothing_written(tmp_path):

@@ -91,6 +91,16 @@ LIMITS = {
 DISTAL = {"Palec": 0.023, "UKazovacek": 0.016, "Prostrednicek": 0.017, "Prstenicek": 0.017,
           "Malicek": 0.016}
 
+#: Landmarks of the palm, which the fingers' joints do not move: the wrist and the knuckles.
+_PALM = (0, 5, 9, 13, 17)
+#: Weight of the tracker's depth against its image positions when fitting a finger: it
+#: breaks ties between bends that look alike from the front, no more (its depth of curled
+#: fingers is a fraction of the true one).
+DEPTH_WEIGHT = 0.1
+#: Steps (degrees) of the finger fit: a grid over each joint's range, then finer ones
+#: round the best value (one step either side).
+FIT_STEPS = (10.0, 5.0, 2.5)
+
 _HANDS = {"L": "LEFT_HAND_LANDMARKS", "P": "RIGHT_HAND_LANDMARKS"}
 _BODY = "POSE_LANDMARKS"
 _SHOULDER = {"L": 11, "P": 12}
@@ -177,6 +187,17 @@ def read_pose(path: str | os.PathLike[str]) -> Recording:
         xyz = np.concatenate([xyz, np.zeros(xyz.shape[:-1] + (1,))], axis=-1)
     xyz[~ok] = np.nan
     xyz[~np.isfinite(xyz).all(axis=-1)] = np.nan
+    # pose-format stores MediaPipe's x and y in pixels but its z as the tracker gives it,
+    # in units of the image width (the hands' depth looked flat, hundredths of a "pixel");
+    # in pixels, the hands' segment lengths vary least as they turn (measured over the
+    # 34 clips: 19.4 % flat, 16.6 % at the width). The body's z is left alone: its scale
+    # is not MediaPipe's (wrists 1.5 widths in front of the shoulders), and only its
+    # sign-less depth of the wrists is used, bounded.
+    width = float(getattr(header.dimensions, "width", 0) or 0)
+    if width > 0:
+        for name in _HANDS.values():
+            start, count = starts[name]
+            xyz[:, start:start + count, 2] *= width
     xyz = xyz @ _TO_AVATAR.T
 
     def part(name):
@@ -366,6 +387,56 @@ def _hand_basis(points: np.ndarray, hand: str) -> np.ndarray:
     return np.stack([radial, distal, normal], axis=1)
 
 
+def _knuckle(name: str, flex: float, spread: float) -> np.ndarray:
+    """The keyframe quaternion of a finger's first joint (a knuckle, or the thumb's CMC
+    with its abduction as spread): its flexion and spread in the anatomical convention
+    (:func:`signtrans.character.anatomy.anatomical_rotation`)."""
+    from ..character.anatomy import anatomical_rotation
+
+    return anatomical_rotation(name, flex=flex, spread=spread)
+
+
+def _chain_points(joints: np.ndarray, dofs: tuple, values: list[np.ndarray]) -> np.ndarray:
+    """The B and C joints and the tip of a finger (``joints (4, 3)`` at rest: A, B, C, tip),
+    from the A joint, for every combination of ``values`` (one array of degrees per degree
+    of freedom in ``dofs``: ``(bone k, rest world axis, low, high)``, distal first):
+    ``(n_last, …, n_first, 3, 3)``. Each turn about a rest axis carries the bones beyond
+    it: applied distal bone first (and within a bone, in the reverse of its Euler order),
+    that is the chain's composition."""
+    pts = joints[1:]
+    for (k, axis, _, _), vals in zip(dofs, values, strict=True):
+        # Rodrigues' formula, the parts that do not depend on the angle computed once
+        v = pts[..., k:, :] - joints[k]
+        along = (v @ axis)[..., None] * axis
+        across = np.cross(axis, v)
+        t = np.radians(vals).reshape((len(vals),) + (1,) * v.ndim)
+        moved = (v - along) * np.cos(t) + across * np.sin(t) + (along + joints[k])
+        kept = np.broadcast_to(pts[..., :k, :], (len(vals),) + pts[..., :k, :].shape)
+        pts = np.concatenate([kept, moved], axis=-2)
+    return pts - joints[0]
+
+
+def _fit_chain(joints: np.ndarray, dofs: tuple, turn: np.ndarray,
+               target: np.ndarray) -> np.ndarray:
+    """``(len(dofs),)`` degrees: the values within the ranges of ``dofs`` whose finger,
+    turned by the palm's rotation ``turn (3, 3)``, best matches ``target (3, 3)`` (the
+    recording's B, C and tip from A, avatar metres) in the image plane (avatar x and z),
+    the depth (avatar y) weighted :data:`DEPTH_WEIGHT`."""
+    weight = np.array([1.0, DEPTH_WEIGHT, 1.0])
+    centre = None
+    for step in FIT_STEPS:
+        if centre is None:
+            values = [np.arange(lo, hi + 1e-9, step) for _, _, lo, hi in dofs]
+        else:
+            values = [np.unique(np.clip([c - step, c, c + step], lo, hi))
+                      for c, (_, _, lo, hi) in zip(centre, dofs, strict=True)]
+        model = _chain_points(joints, dofs, values) @ turn.T
+        cost = (((model - target) ** 2) * weight).sum(axis=(-2, -1))
+        best = np.unravel_index(int(np.argmin(cost)), cost.shape)[::-1]  # first dof first
+        centre = np.array([v[i] for v, i in zip(values, best, strict=True)])
+    return centre
+
+
 def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Distances from points ``p (m, 3)`` to segments ``a→b (k, 3)``: ``(m, k)``."""
     ab = b - a
@@ -433,7 +504,6 @@ class Retargeter:
                                                      - joints[sk.index(f"{h}Predlokti")]))
                            for h in "LP"}
         self.palm_point = {h: palm_centre(sk, h) for h in "LP"}
-        self._rest_angles: dict | None = None
         self._rest_hand: dict | None = None
 
     # -- forward kinematics
@@ -472,50 +542,106 @@ class Retargeter:
 
     # -- one hand's shape
 
-    def hand_rotations(self, points: np.ndarray, hand: str) -> dict[str, np.ndarray]:
-        """Finger bone rotations (keyframe quaternions) from the recording's joint angles.
-
-        Each joint's landmark angle (:func:`landmark_angles`) becomes its anatomical flexion
-        (the thumb's CMC: its abduction), less the avatar's own angle there at rest, clamped
-        to :data:`LIMITS`. Why angles and not segment directions: the recordings' hand depth
-        is nearly flat (MediaPipe's per-hand z barely varies), so a bend toward the camera
-        shows as a bend in the image plane; read as a direction it would turn fingers
-        sideways, which fingers cannot do; read as an angle it is a flexion, which they do.
-        """
+    def _joint_rotation(self, hand: str, finger: str, bone: str, value: float) -> np.ndarray:
+        """The keyframe quaternion of one finger joint turned by ``value`` degrees (clamped
+        to :data:`LIMITS`): flexion about the bone's X, the thumb's CMC abduction about Z
+        (signed per bone, mirrored on the left); ``anatomical_rotation``'s formula for one
+        angle, without its Euler conversion (a fifth of the import's time)."""
         from ..character.anatomy import axis_signs
 
-        if self._rest_angles is None:
-            self._rest_angles = {h: landmark_angles(self.landmarks(self.rest, h)) for h in "LP"}
-        angles = landmark_angles(points) - self._rest_angles[hand]
-        out: dict[str, np.ndarray] = {}
-        for f, finger in enumerate(FINGER_JOINTS):
-            for k, bone in enumerate("ABC"):
-                value = float(angles[f, k])
-                if not np.isfinite(value):
-                    continue
+        lim = LIMITS.get(f"{finger}{bone}", LIMITS[bone])
+        name = f"{hand}{finger}{bone}"
+        if finger == "Palec" and bone == "A":
+            half = np.radians(axis_signs(name)[0] * np.clip(value, *lim[2:])) / 2
+            q = np.array([np.cos(half), 0.0, 0.0, np.sin(half)])
+            if hand == "L":
+                q[3] = -q[3]
+        else:
+            half = np.radians(np.clip(value, *lim[:2])) / 2
+            q = np.array([np.cos(half), np.sin(half), 0.0, 0.0])
+        return q
+
+    def _finger_models(self, hand: str) -> dict:
+        """Per finger, the avatar's rest geometry the fit poses: ``joints (4, 3)`` (the A
+        joint, B, C and the fingertip, world) and its degrees of freedom, distal first:
+        ``(bone k, world axis of a positive value, low, high)`` within :data:`LIMITS`
+        (flexion at every joint; the knuckles also spread, and the thumb's CMC abducts). Under ``"palm"``: the palm's rest points in their own plane."""
+        from .. import rotation
+
+        cache = self.__dict__.setdefault("_fingers", {})
+        if hand in cache:
+            return cache[hand]
+        sk = self.skeleton
+        t, q = self._abs(self.rest)
+        rest = self._landmarks_from(t, q, hand)
+
+        def axis(name, local_turn):
+            local = local_turn[1:] / np.linalg.norm(local_turn[1:])
+            return rotation.rotate(q[sk.index(name)], local)
+
+        models = {}
+        for finger, chain in FINGER_JOINTS.items():
+            dofs = []
+            for k, bone in ((2, "C"), (1, "B"), (0, "A")):
                 lim = LIMITS.get(f"{finger}{bone}", LIMITS[bone])
                 name = f"{hand}{finger}{bone}"
-                # anatomical_rotation's formula for one angle, without its Euler
-                # conversion (a fifth of the import's time): flexion about X, the thumb's
-                # abduction about Z (signed per bone, mirrored on the left)
-                if finger == "Palec" and bone == "A":
-                    half = np.radians(axis_signs(name)[0] * np.clip(value, *lim[2:])) / 2
-                    q = np.array([np.cos(half), 0.0, 0.0, np.sin(half)])
-                    if hand == "L":
-                        q[3] = -q[3]
-                else:
-                    half = np.radians(np.clip(value, *lim[:2])) / 2
-                    q = np.array([np.cos(half), np.sin(half), 0.0, 0.0])
-                out[name] = q
+                if bone != "A":
+                    dofs.append((k, axis(name, self._joint_rotation(hand, finger, bone, 90.0)),
+                                 lim[0], lim[1]))
+                    continue
+                # the knuckle (and the thumb's CMC) flexes and spreads; the Euler order
+                # is spread (Z) after flexion (X), so spread is applied last
+                dofs.append((k, axis(name, _knuckle(name, 90.0, 0.0)), lim[0], lim[1]))
+                dofs.append((k, axis(name, _knuckle(name, 0.0, 90.0)), lim[2], lim[3]))
+            models[finger] = (rest[list(chain[1:])], tuple(dofs))
+        palm = rest[list(_PALM)] - rest[list(_PALM)].mean(axis=0)
+        plane = np.linalg.svd(palm)[2][:2]
+        models["palm"] = palm @ plane.T
+        cache[hand] = models
+        return models
+
+    def hand_rotations(self, points: np.ndarray, hand: str) -> dict[str, np.ndarray]:
+        """Finger bone rotations (keyframe quaternions) that reproduce the recording's hand.
+
+        The tracker's image positions are good, its depth is not: for fingers curled toward
+        the camera it reads a fraction of the true depth (a rendered fist came back with its
+        knuckles bent 30-40° instead of 88°). So each finger's three joint values are found
+        by fitting the avatar's own finger (its bone lengths, its joint axes, within
+        :data:`LIMITS`) in the recording's palm frame to the image positions of its joints
+        and tip, at the hand's size in the picture (the palm's, which is rigid); a finger
+        foreshortened toward the camera is then bent as far as its known length needs. Only
+        flexion toward the palm is possible, which decides which way out of the picture a
+        segment points; the tracker's depth, weighted :data:`DEPTH_WEIGHT`, breaks the
+        remaining ties.
+        """
+        points = np.asarray(points, dtype=np.float64)
+        out: dict[str, np.ndarray] = {}
+        if not np.isfinite(points).all():
+            return out
+        models = self._finger_models(hand)
+        basis = self._rest_frames()[hand][0]
+        turn = _hand_basis(points, hand) @ basis.T  # world rotation, rest → recorded
+        # the hand's size in the picture: the palm's largest stretch in the image plane
+        # (a rigid shape tilted out of the picture shrinks across, never along, its tilt)
+        seen = points[list(_PALM)][:, [0, 2]]
+        fit = np.linalg.lstsq(models["palm"], seen - seen.mean(axis=0), rcond=None)[0]
+        scale = float(np.linalg.svd(fit, compute_uv=False)[0])
+        if not scale > 0:
+            return out
+        for finger, chain in FINGER_JOINTS.items():
+            joints, dofs = models[finger]
+            # the recording's B, C joints and tip from its A joint, in avatar metres
+            target = (points[list(chain[2:])] - points[chain[1]]) / scale
+            values = [float(v) for v in _fit_chain(joints, dofs, turn, target)]
+            for bone, value in (("C", values[0]), ("B", values[1])):
+                out[f"{hand}{finger}{bone}"] = self._joint_rotation(hand, finger, bone, value)
+            name = f"{hand}{finger}A"
+            out[name] = _knuckle(name, values[2], values[3])
         return out
 
-    # -- a whole frame
-
-    def hand_orientation(self, points: np.ndarray, hand: str):
-        """``(palm, fingers, reach)``: world directions for the IK that turn the avatar's hand to
-        the recording's palm frame (wrist, index and little-finger knuckles, which the
-        fingers' own rotations do not move), and the palm centre's offset from the wrist
-        in that orientation."""
+    def _rest_frames(self) -> dict:
+        """Per hand ``(palm basis, palm direction, finger direction, palm-centre offset)`` at
+        rest, world (:func:`_hand_basis`; the wrist's Z and Y axes)."""
         from .. import rotation
 
         if self._rest_hand is None:
@@ -527,7 +653,16 @@ class Retargeter:
                                       rotation.rotate(qh, np.array([0.0, 0.0, 1.0])),
                                       rotation.rotate(qh, np.array([0.0, 1.0, 0.0])),
                                       rotation.rotate(qh, self.palm_point[h]))
-        basis, palm, fingers, reach = self._rest_hand[hand]
+        return self._rest_hand
+
+    # -- a whole frame
+
+    def hand_orientation(self, points: np.ndarray, hand: str):
+        """``(palm, fingers, reach)``: world directions for the IK that turn the avatar's hand to
+        the recording's palm frame (wrist, index and little-finger knuckles, which the
+        fingers' own rotations do not move), and the palm centre's offset from the wrist
+        in that orientation."""
+        basis, palm, fingers, reach = self._rest_frames()[hand]
         turn = _hand_basis(points, hand) @ basis.T  # world rotation, rest → recorded
         return turn @ palm, turn @ fingers, turn @ reach
 
@@ -652,6 +787,13 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
         world[h] = shape + (place - 0.5 * shape[:, 9])[:, None, :]
         tracks[h] = (shape, place)
     allpts = np.concatenate([world[h] for h in hands], axis=1)
+    # Whether and where the hands touch is read in the picture: each hand's depth is the
+    # tracker's relative to its own wrist, so how far one hand is in front of the other
+    # is not recorded (both wrists got the same depth above); seen flat, hands that
+    # touch in the picture touch (and the contact rounds make them touch in 3-D).
+    seen = {h: world[h].copy() for h in hands}
+    for h in hands:
+        seen[h][:, :, 1] = depth[:, None]
     speed = np.zeros(n)
     if n > 1:
         speed[1:] = np.linalg.norm(np.diff(allpts, axis=0), axis=-1).mean(axis=-1) * rec.fps
@@ -683,11 +825,11 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
         targets = {h: av_mid + tracks[h][1][f] for h in hands}
         orient = {h: ret.hand_orientation(tracks[h][0][f], h) for h in hands}
         touching = (len(hands) == 2
-                    and hand_gap(world["P"][f], world["L"][f])[0] <= CONTACT_DISTANCE)
+                    and hand_gap(seen["P"][f], seen["L"][f])[0] <= CONTACT_DISTANCE)
         if touching:
             start = {h: targets[h] + correction[h] for h in hands}
             pose, moved = _make_contact(ret, ret.solve(start, shapes, orient), start, shapes,
-                                        orient, world["P"][f], world["L"][f])
+                                        orient, seen["P"][f], seen["L"][f])
             if f == h0:
                 correction = {h: moved[h] - targets[h] for h in hands}
         else:
