@@ -168,6 +168,26 @@ def test_clip_without_hands_is_refused(tmp_path, retargeter):
     assert not (tmp_path / "lex").exists()
 
 
+def test_a_hold_the_tracker_did_not_see_is_refused(tmp_path, retargeter):
+    """Gaps are filled by straight lines, which are slow, so the hold was found in a gap:
+    a palm-down letter seen only on its way up and down became a sign made of the
+    tracker's silence. Now it is one problem naming the frames."""
+    from pose_format import Pose
+
+    pose = Pose.read(CLIP["C"].read_bytes())
+    start = sum(len(c.points) for c in pose.header.components[:2])
+    n = pose.body.data.shape[0]
+    # only the first and last few frames show the hands
+    pose.body.confidence[4:n - 4, :, start:start + 42] = 0
+    bad = tmp_path / "gap.pose"
+    with bad.open("wb") as f:
+        pose.write(f)
+    report = import_pose([bad], ["X"], tmp_path / "lex", retargeter=retargeter)
+    assert len(report.problems) == 1
+    assert report.problems[0].message.startswith("the hand is not tracked while held (frames ")
+    assert not (tmp_path / "lex").exists()
+
+
 def test_one_gloss_per_clip_is_a_usage_error(tmp_path):
     r = _cli("lexicon", "import-pose", str(CLIP["A"]), str(CLIP["B"]), "--gloss", "X",
              "-o", str(tmp_path / "lex"), cwd=tmp_path)

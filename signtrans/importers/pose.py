@@ -799,6 +799,14 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
         speed[1:] = np.linalg.norm(np.diff(allpts, axis=0), axis=-1).mean(axis=-1) * rec.fps
         speed[0] = speed[1]
     h0, h1 = _hold(speed)
+    # The gaps were filled by straight lines, which are slow: a hold found in a gap is
+    # the tracker's silence, not the signer's (a palm-down letter rendered for the round
+    # trip was seen only on its way up and down)
+    tracked = present[first:last + 1]
+    if not tracked[h0:h1 + 1].any():
+        raise PoseImportError(f"the hand{'s are' if len(hands) == 2 else ' is'} not tracked "
+                              f"while held (frames {first + h0}–{first + h1}; tracked in "
+                              f"{int(tracked.sum())} of {n} frames)")
     # the sign: the frames round the hold while the hands stay in its space (the clips
     # raise the hands from rest before and drop them after; neither is part of the sign)
     height = np.mean([tracks[h][1][:, 2] for h in hands], axis=0)
