@@ -430,7 +430,10 @@ def _fit_chain(joints: np.ndarray, dofs: tuple, turn: np.ndarray,
         else:
             values = [np.unique(np.clip([c - step, c, c + step], lo, hi))
                       for c, (_, _, lo, hi) in zip(centre, dofs, strict=True)]
-        model = _chain_points(joints, dofs, values) @ turn.T
+        model = _chain_points(joints, dofs, values)
+        # one 2-D product, not one per grid point (numpy's stacked 3×3 products were
+        # most of the import's time)
+        model = (model.reshape(-1, 3) @ turn.T).reshape(model.shape)
         cost = (((model - target) ** 2) * weight).sum(axis=(-2, -1))
         best = np.unravel_index(int(np.argmin(cost)), cost.shape)[::-1]  # first dof first
         centre = np.array([v[i] for v, i in zip(values, best, strict=True)])
