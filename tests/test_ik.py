@@ -71,7 +71,7 @@ def test_elbow_below_the_shoulder_wrist_line_in_front_of_the_chest(point, hand):
         outward = np.array([-1.0 if hand == "P" else 1.0, 0, 0])
         if np.linalg.norm(side) > 0.1:
             side *= np.sign(side @ outward)
-            assert np.dot(elbow - shoulder, side) > 0.0
+            assert np.dot(elbow - shoulder, side) > -1e-9
 
 
 @pytest.mark.parametrize("hand", "PL")
@@ -84,16 +84,19 @@ def test_unreachable_targets_get_as_close_as_the_arm_allows(hand):
         target = shoulder + 1.5 * reach * d
         sol = solve_arm(SK, rotation.identity(N), hand, target)
         assert not sol.reachable
-        _, _, wrist = _arm(_apply(sol), hand)
-        assert np.linalg.norm(wrist - shoulder) == pytest.approx(reach, abs=1e-9)
-        assert sol.error == pytest.approx(0.5 * reach, abs=1e-9)  # on the line to the target
+        # the girdle moves the shoulder joint with the arm: measure from where it went
+        posed, _, wrist = _arm(_apply(sol), hand)
+        assert np.linalg.norm(wrist - posed) == pytest.approx(reach, abs=1e-9)
+        # on the line to the target
+        assert sol.error == pytest.approx(np.linalg.norm(target - posed) - reach, abs=1e-9)
     # too close to the shoulder: the elbow bends as far as it can
     target = shoulder + np.array([0.0, -0.01, -0.01])
     sol = solve_arm(SK, rotation.identity(N), hand, target)
     _, angle = rotation.to_axis_angle(sol.rotations[f"{hand}Predlokti"])
     assert angle == pytest.approx(ELBOW_MAX_FLEX)
     closest = np.sqrt(0.30**2 + 0.26**2 + 2 * 0.30 * 0.26 * np.cos(ELBOW_MAX_FLEX))
-    assert sol.error == pytest.approx(closest - np.sqrt(2) * 0.01, abs=1e-9)
+    posed = _arm(_apply(sol), hand)[0]
+    assert sol.error == pytest.approx(closest - np.linalg.norm(target - posed), abs=1e-9)
 
 
 def _hand_axes(pose, hand):
@@ -105,20 +108,48 @@ def _hand_axes(pose, hand):
 @pytest.mark.parametrize("hand", "PL")
 @pytest.mark.parametrize("palm,fingers", [((0, -1, 0), (0, 0, 1)), ((1, 0, 0), (0, -1, 0)),
                                           ((0, 0, -1), (0, -1, 0)), ((0, 1, 0), None),
-                                          (None, (0, 0, 1))])
-def test_palm_and_fingers_face_where_asked(hand, palm, fingers):
-    target = np.array([0.0, -0.3, 1.25])
+                                          (None, (0, 0, 1)), ((0, 0.3, 1), (0, -1, 0.2))])
+def test_palm_and_fingers_face_where_asked_within_the_wrist_limits(hand, palm, fingers):
+    """The hand faces exactly where asked when the wrist can; otherwise as near as its limits
+    allow, and says so (``limited``)."""
+    from signtrans.motion.posture import WRIST_EXTEND, WRIST_FLEX, anatomical_angles
+
+    target = np.array([0.0, -0.3, 1.25]) * [1 if hand == "P" else -1, 1, 1] + [
+        -0.12 if hand == "P" else 0.12, 0, 0]
     sol = solve_arm(SK, rotation.identity(N), hand, target,
                     palm=None if palm is None else np.array(palm, float),
                     fingers=None if fingers is None else np.array(fingers, float))
     pose = _apply(sol)
     f, p = _hand_axes(pose, hand)
-    if fingers is not None:
-        assert np.allclose(f, fingers, atol=1e-9)
-    if palm is not None:
-        assert np.allclose(p, palm, atol=1e-9)
+    flex, dev, _ = anatomical_angles(f"{hand}Zapesti", sol.rotations[f"{hand}Zapesti"])
+    assert -WRIST_EXTEND - 1e-6 <= flex <= WRIST_FLEX + 1e-6 and -30 - 1e-6 <= dev <= 20 + 1e-6
+    want = [np.array(v, float) / np.linalg.norm(v) for v in (fingers, palm) if v is not None]
+    got = [v for v, w in ((f, fingers), (p, palm)) if w is not None]
+    if sol.limited:
+        assert min(float(g @ w) for g, w in zip(got, want, strict=True)) > np.cos(np.radians(60))
+    else:
+        for g, w in zip(got, want, strict=True):
+            assert np.allclose(g, w, atol=1e-9)
     _, _, wrist = _arm(pose, hand)
     assert np.linalg.norm(wrist - target) < 1e-9  # the forearm twist leaves the wrist in place
+
+
+@pytest.mark.parametrize("hand", "PL")
+def test_hand_orientations_in_front_of_the_body(hand):
+    """Orientations the wrist can give are met exactly; the others (a palm turned out with
+    the fingers up needs more than the 80° of pronation) come as near as the limits allow."""
+    sx = -1.0 if hand == "P" else 1.0
+    cases = [((-sx, 0, 0), (0, -1, 0), True), ((0, 0, -1), (0, -1, 0), True),
+             ((0, -1, 0), (0, 0, 1), False), ((0, 1, 0), (0, 0, 1), False)]
+    for palm, fingers, exact in cases:
+        target = np.array([sx * 0.15, -0.32, 1.2])
+        sol = solve_arm(SK, rotation.identity(N), hand, target, palm=np.array(palm, float),
+                        fingers=np.array(fingers, float))
+        f, p = _hand_axes(_apply(sol), hand)
+        assert sol.limited != exact
+        miss = max(np.degrees(np.arccos(np.clip(f @ fingers, -1, 1))),
+                   np.degrees(np.arccos(np.clip(p @ palm, -1, 1))))
+        assert miss < (1e-4 if exact else 45.0), (palm, fingers, miss)
 
 
 def test_swivel_turns_the_elbow_outward():

@@ -263,7 +263,7 @@ def _expected_keyframe_poses(items):
                 for b, q in kf.rotations.items():
                     pose[IDX[b]] = q
                 for p in kf.placements:  # solved by IK: unknown here, compared elsewhere
-                    for b in ("Paze", "Predlokti", "Zapesti"):
+                    for b in ("Rameno", "Paze", "Predlokti", "Zapesti"):  # the girdle too
                         pose[IDX[f"{p.hand}{b}"]] = np.nan
                 out[(ii, ci, ki)] = pose.copy()
     return out

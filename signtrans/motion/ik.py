@@ -1,34 +1,48 @@
-"""Hand placement: two-bone inverse kinematics for the arm, then the hand's orientation.
+"""Hand placement: closed-form arm IK with a natural posture, vectorised over many targets.
 
-The chain of one side ``s`` (``P`` right, ``L`` left) is ``sPaze`` (shoulder joint, upper arm),
-``sPredlokti`` (elbow, forearm) and ``sZapesti`` (wrist, hand). Given a target point for the
-wrist joint in model space (or for a point of the hand, ``hand_point``: the timeline places the
-centre of the palm, :func:`palm_centre`), :func:`solve_arm` returns the three bones'
-keyframe-relative rotations (design §2: a bone's local rotation is ``rest_local ⊗ q``):
+The chain of one side ``s`` (``P`` right, ``L`` left) is ``sRameno`` (shoulder girdle, if the
+skeleton has it), ``sPaze`` (shoulder joint, upper arm), ``sPredlokti`` (elbow, forearm) and
+``sZapesti`` (wrist, hand). Given a target point for the wrist joint in model space (or for a
+point of the hand, ``hand_point``: the timeline places the centre of the palm,
+:func:`palm_centre`), :func:`solve_arms` (arrays of targets, either arm) and :func:`solve_arm`
+(one target) return the bones' keyframe-relative rotations (design §2: a bone's local rotation
+is ``rest_local ⊗ q``). The solve is analytic (Tolani, Goswami & Badler 2000: the elbow's
+flexion from the shoulder–wrist distance, then one free *swivel angle* of the elbow about the
+shoulder–wrist line), with the posture rules of :mod:`signtrans.motion.posture`:
 
-* **elbow** (``Predlokti``): a pure flexion about the joint's X axis (anatomical rule,
-  ``signtrans.character.anatomy``), within 0…145°, chosen in closed form so that the
-  shoulder–wrist distance is the target's; a target out of reach gets the nearest distance the
-  elbow allows (straight arm, or fully bent), so the wrist lands on the shoulder–target line as
-  close as the arm allows;
-* **shoulder** (``Paze``): the rotation that points the shoulder–wrist line at the target with
-  the elbow at a natural **swivel**: the elbow hangs below the shoulder–wrist line (swivel 0 is
-  straight down, in the plane through that line and the vertical), turned ``swivel`` radians
-  outward (away from the body; 20° by default);
+* **girdle** (``Rameno``): elevates and protracts with the arm's elevation toward the target
+  (:func:`~signtrans.motion.posture.girdle_rotation`, about 1° per 2°), which moves the
+  shoulder joint before the arm is solved;
+* **elbow** (``Predlokti``): a pure flexion about the joint's X axis within 0…145°, in closed
+  form, so that the shoulder–wrist distance is the target's; out of reach, the nearest
+  distance the elbow allows (straight arm, or fully bent), on the shoulder–target line;
+* **swivel**: 0 is the elbow straight below the shoulder–wrist line (in the plane through that
+  line and the trunk's vertical), positive turns it outward. People hold the elbow low and a
+  little out (Soechting & Flanders 1989; Kondo 1991), and turn it further only where the hand's
+  orientation would otherwise bend the wrist past its range. Each target's swivel minimises a
+  posture cost over a fixed grid of angles (vectorised, no iterative search) refined by a
+  parabola through the best three: distance from the preferred swivel (``swivel``, 20° out by
+  default), the wrist's distance from neutral, and large penalties for any joint beyond its
+  limit and for an elbow above the shoulder (unless the target is above the head);
 * **hand** (``Zapesti``): if a palm and/or finger direction is asked for, the hand is turned to
-  it (by the hand's rest frame: fingers along +Y, palm normal along +Z). The part of that turn
-  about the forearm's own axis is pronation/supination and goes to the forearm (a twist of
-  ``Predlokti`` about the elbow–wrist line, which leaves the wrist where it is), up to ±90°; the
-  rest stays in the wrist.
+  it (the hand's rest frame: fingers along +Y, palm normal along +Z). Pronation/supination,
+  the part of that turn about the forearm's own axis, is shared by the forearm and the wrist as
+  the radius and ulna share it (:data:`~signtrans.motion.posture.FOREARM_TWIST_SHARE`), within
+  ±80° together; what would still bend the wrist past its limits is clamped
+  (:func:`~signtrans.motion.posture.limit_wrist`), so the hand faces as near as it can
+  (:attr:`ArmSolution.limited`). A wrist rotation kept from the pose is clamped the same way.
 
-Nothing here looks at joint limits beyond the elbow's; the lexicon's authors place hands where
-hands can go.
+A placed point of the hand (``hand_point``) depends on the hand's orientation, which depends on
+the arm unless both ``palm`` and ``fingers`` fix it (and no limit clamps it): a few fixed-point
+passes with the swivel fixed settle it (to 1e-9 m within reach).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+import weakref
+from collections import OrderedDict
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,10 +50,13 @@ import numpy as np
 from .. import rotation
 from ..character.model import Skeleton
 from ..errors import ModelError
+from . import posture
 
 __all__ = [
     "ArmSolution",
+    "ArmSolutions",
     "solve_arm",
+    "solve_arms",
     "palm_centre",
     "DEFAULT_SWIVEL",
     "ELBOW_MAX_FLEX",
@@ -48,17 +65,27 @@ __all__ = [
     "resolve_site",
 ]
 
-#: Outward turn of the elbow from straight below the shoulder–wrist line (radians).
+#: Preferred outward turn of the elbow from straight below the shoulder–wrist line (radians).
 DEFAULT_SWIVEL = math.radians(20.0)
 #: Elbow flexion range (reference/anatomy.md: 0–145°).
-ELBOW_MAX_FLEX = math.radians(145.0)
-#: Forearm pronation/supination taken over from the wrist, each way.
-FOREARM_MAX_TWIST = math.radians(90.0)
+ELBOW_MAX_FLEX = math.radians(posture.ELBOW_FLEX)
+#: The forearm bone's pronation/supination, each way (its share of the ±80° of the forearm
+#: and wrist together).
+FOREARM_MAX_TWIST = math.radians(posture.FOREARM_TWIST_SHARE
+                                  * (posture.PRONATION - posture.SOLVE_MARGIN))
+
+#: The swivel angles tried for each target (radians): from straight below to nearly
+#: horizontal-out; past 85° the elbow would rise above the shoulder–wrist line.
+_SWIVELS = np.radians(np.arange(0.0, 80.1, 10.0))
+_SWIVEL_STEP = math.radians(10.0)
+#: Posture cost weights: per (30°)² of swivel away from the preferred one; per unit of the
+#: wrist's normalised distance from neutral; per degree² beyond a limit; per (1 cm)² of elbow
+#: above the shoulder (the elbow rule outweighs the wrist: a clamped wrist is the lesser fault).
+_W_SWIVEL, _W_COMFORT, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0, 1000.0
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
 _Z = np.array([0.0, 0.0, 1.0])
-_DOWN = np.array([0.0, 0.0, -1.0])
 
 #: ``(location, hand, joint_positions (n, 3), absolute_rotations (n, 4)) -> (3,)`` model-space
 #: point of a named body site for that hand in the current pose.
@@ -70,11 +97,14 @@ class ArmSolution:
     """The result of :func:`solve_arm`.
 
     Attributes:
-        rotations: ``{"sPaze", "sPredlokti", "sZapesti"} -> (4,) float64`` keyframe-relative
-            rotations, ``w x y z``.
+        rotations: ``{"sRameno", "sPaze", "sPredlokti", "sZapesti"} -> (4,) float64``
+            keyframe-relative rotations, ``w x y z`` (no girdle bone if the skeleton has none).
         wrist: ``(3,) float64`` where the wrist joint ends up (model space).
         target: ``(3,) float64`` the point asked for.
-        reachable: whether the target is within the arm's reach (then ``wrist == target``).
+        reachable: whether the target is within the arm's reach (then the placed point is
+            on it).
+        placed: ``(3,) float64`` where ``hand_point`` ended up, or ``None``.
+        limited: whether a joint limit kept the hand from the asked orientation.
     """
 
     rotations: dict[str, np.ndarray]
@@ -82,6 +112,7 @@ class ArmSolution:
     target: np.ndarray
     reachable: bool
     placed: np.ndarray | None = None
+    limited: bool = False
 
     @property
     def point(self) -> np.ndarray:
@@ -94,57 +125,155 @@ class ArmSolution:
         return float(np.linalg.norm(self.point - self.target))
 
 
+@dataclass(frozen=True, eq=False)
+class ArmSolutions:
+    """The result of :func:`solve_arms` for ``N`` targets.
+
+    Attributes:
+        hands: ``N`` ``"P"``/``"L"``.
+        bones: ``(N, 4) intp`` skeleton indices of the girdle (``-1`` if none), upper arm,
+            forearm and hand bone of each row.
+        rotations: ``(N, 4, 4) float64`` their keyframe-relative rotations, ``w x y z``.
+        wrist: ``(N, 3)`` where each wrist joint ends up.
+        point: ``(N, 3)`` where each placed point ends up (the wrist without a hand point).
+        target: ``(N, 3)`` the points asked for.
+        reachable: ``(N,) bool``.
+        limited: ``(N,) bool`` a joint limit kept the hand from the asked orientation.
+        swivel: ``(N,)`` the chosen swivel angles (radians).
+    """
+
+    hands: tuple[str, ...]
+    bones: np.ndarray
+    rotations: np.ndarray
+    wrist: np.ndarray
+    point: np.ndarray
+    target: np.ndarray
+    reachable: np.ndarray
+    limited: np.ndarray
+    swivel: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.hands)
+
+    def apply(self, poses: np.ndarray) -> np.ndarray:
+        """``(N, n_bones, 4)``: a copy of ``poses`` (``(n_bones, 4)`` or ``(N, n_bones, 4)``)
+        with each row's arm bones set."""
+        out = np.array(np.broadcast_to(poses, (len(self),) + np.shape(poses)[-2:]))
+        rows = np.arange(len(self))
+        for j in range(4):
+            ok = self.bones[:, j] >= 0
+            out[rows[ok], self.bones[ok, j]] = self.rotations[ok, j]
+        return out
+
+    def solution(self, i: int, skeleton: Skeleton, with_point: bool = True) -> ArmSolution:
+        """Row ``i`` as an :class:`ArmSolution`."""
+        rot = {skeleton.names[b]: self.rotations[i, j].copy()
+               for j, b in enumerate(self.bones[i]) if b >= 0}
+        return ArmSolution(rot, self.wrist[i].copy(), self.target[i].copy(),
+                           bool(self.reachable[i]), self.point[i].copy() if with_point else None,
+                           bool(self.limited[i]))
+
+
+# ---------------------------------------------------------------------------------- vectors
+
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.sum(a * b, axis=-1)
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.linalg.norm(v)
+    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-300)
 
 
 def _perp(v: np.ndarray, axis: np.ndarray) -> np.ndarray:
-    """The part of ``v`` perpendicular to the unit ``axis``."""
-    return v - np.dot(v, axis) * axis
+    """The part of ``v`` perpendicular to the unit ``axis`` (broadcasting)."""
+    return v - _dot(v, axis)[..., None] * axis
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
+    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = ay * bz - az * by
+    out[..., 1] = az * bx - ax * bz
+    out[..., 2] = ax * by - ay * bx
+    return out
+
+def _qmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Hamilton product of ``(..., 4)`` arrays (broadcasting), written into one output array:
+    the IK multiplies small arrays thousands of times, where ``np.stack`` costs more than the
+    arithmetic."""
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    aw, ax, ay, az = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    bw, bx, by, bz = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = aw * bw - ax * bx - ay * by - az * bz
+    out[..., 1] = aw * bx + ax * bw + ay * bz - az * by
+    out[..., 2] = aw * by - ax * bz + ay * bw + az * bx
+    out[..., 3] = aw * bz + ax * by - ay * bx + az * bw
+    return out
+
+
+def _qrot(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Rotate ``(..., 3)`` vectors by ``(..., 4)`` unit quaternions (broadcasting)."""
+    q = np.asarray(q, dtype=np.float64)
+    v = np.asarray(v, dtype=np.float64)
+    w = q[..., :1]
+    u = q[..., 1:]
+    t = 2.0 * _cross(u, v)
+    return v + w * t + _cross(u, t)
+
+
+def _conj(q: np.ndarray) -> np.ndarray:
+    return q * np.array([1.0, -1.0, -1.0, -1.0])
+
+
+def _axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """``(..., 4)`` rotations by ``angle`` about unit ``axis`` (broadcasting)."""
+    half = 0.5 * np.asarray(angle, dtype=np.float64)[..., None]
+    axis, half = np.broadcast_arrays(axis, half)
+    return np.concatenate([np.cos(half[..., :1]), np.sin(half) * axis], axis=-1)
 
 
 def _min_rotation(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The smallest rotation taking unit vector a to unit vector b (``w x y z``)."""
-    c = float(np.dot(a, b))
-    if c < -1.0 + 1e-12:
+    """``(..., 4)`` the smallest rotations taking unit vectors a to unit vectors b."""
+    a, b = np.broadcast_arrays(a, b)
+    c = _dot(a, b)
+    q = np.concatenate([(1.0 + c)[..., None], _cross(a, b)], axis=-1)
+    opposite = c < -1.0 + 1e-12
+    if np.any(opposite):
         # opposite vectors: half a turn about any axis perpendicular to a
-        other = _X if abs(a[0]) < 0.9 else _Y
-        return np.concatenate([[0.0], _unit(np.cross(a, other))])
-    q = np.concatenate([[1.0 + c], np.cross(a, b)])
-    return q / np.linalg.norm(q)
+        other = np.where((np.abs(a[..., 0]) < 0.9)[..., None], _X, _Y)
+        half = np.concatenate([np.zeros(c.shape + (1,)), _unit(_cross(a, other))], axis=-1)
+        q = np.where(opposite[..., None], half, q)
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 
-def _frame_rotation(src: tuple[np.ndarray, np.ndarray], dst: tuple[np.ndarray, np.ndarray]):
-    """The rotation taking the orthonormal frame built from ``src`` (primary, secondary) onto
-    the one built from ``dst``."""
+def _frame_rotation(src_p, src_s, dst_p, dst_s) -> np.ndarray:
+    """``(..., 4)`` the rotation taking ``src_p`` onto the direction of ``dst_p`` and the
+    plane of (``src_p``, ``src_s``) onto that of (``dst_p``, ``dst_s``)."""
+    p = _unit(dst_p)
+    q1 = _min_rotation(_unit(src_p), p)
+    s1 = _perp(_qrot(q1, src_s), p)
+    ds = _perp(dst_s, p)
+    theta = np.arctan2(_dot(p, _cross(s1, ds)), _dot(s1, ds))
+    return _qmul(_axis_angle(p, theta), q1)
 
-    def frame(primary, secondary):
-        x = _unit(primary)
-        y = _unit(_perp(secondary, x))
-        return np.stack([x, y, np.cross(x, y)], axis=1)
 
-    return _matrix_quat(frame(*dst) @ frame(*src).T)
+def _hand_frame(palm: np.ndarray, fingers: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+    """``(..., 4)`` absolute hand rotations with +Y along ``fingers`` and +Z toward ``palm``
+    (``fallback`` palm directions where the palm is along the fingers)."""
+    f = _unit(fingers)
+    pm = _perp(palm, f)
+    bad = np.linalg.norm(pm, axis=-1) < 1e-9
+    if np.any(bad):
+        pm = np.where(bad[..., None], _perp(fallback, f), pm)
+    return _frame_rotation(_Y, _Z, f, pm)
 
 
-def _matrix_quat(m: np.ndarray) -> np.ndarray:
-    """The unit quaternion (``w x y z``) of one 3×3 rotation matrix (Shepperd's method; scipy's
-    batch converter costs more than the whole IK step for a single matrix)."""
-    tr = m[0, 0] + m[1, 1] + m[2, 2]
-    if tr > 0.0:
-        r = math.sqrt(1.0 + tr) * 2.0
-        q = [0.25 * r, (m[2, 1] - m[1, 2]) / r, (m[0, 2] - m[2, 0]) / r, (m[1, 0] - m[0, 1]) / r]
-    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-        r = math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2]) * 2.0
-        q = [(m[2, 1] - m[1, 2]) / r, 0.25 * r, (m[0, 1] + m[1, 0]) / r, (m[0, 2] + m[2, 0]) / r]
-    elif m[1, 1] > m[2, 2]:
-        r = math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2]) * 2.0
-        q = [(m[0, 2] - m[2, 0]) / r, (m[0, 1] + m[1, 0]) / r, 0.25 * r, (m[1, 2] + m[2, 1]) / r]
-    else:
-        r = math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1]) * 2.0
-        q = [(m[1, 0] - m[0, 1]) / r, (m[0, 2] + m[2, 0]) / r, (m[1, 2] + m[2, 1]) / r, 0.25 * r]
-    q = np.array(q)
-    return rotation.canonical(q / np.linalg.norm(q))
-
+# ---------------------------------------------------------------------------------- chains
 
 def _chain(skeleton: Skeleton, hand: str) -> tuple[int, int, int]:
     if hand not in ("P", "L"):
@@ -163,6 +292,468 @@ def _chain(skeleton: Skeleton, hand: str) -> tuple[int, int, int]:
     return s, e, w
 
 
+@dataclass(frozen=True, eq=False)
+class _Arm:
+    """One arm's constant geometry (see :func:`_arm`)."""
+
+    hand: str
+    girdle: int  # the Rameno bone, or -1
+    s: int
+    e: int
+    w: int
+    path: tuple[int, ...]  # root … the trunk bone (the girdle's parent, or the arm's)
+    trunk_rest: np.ndarray  # (4,) the trunk bone's absolute rotation at rest
+    t_e: np.ndarray
+    t_w: np.ndarray
+    m_e: np.ndarray
+    m_w: np.ndarray
+    l1: float
+    l2: float
+    coef: tuple[float, float, float]  # |shoulder→wrist|² = c + a cos φ + b sin φ
+    fore_axis: np.ndarray  # the forearm's axis in its frame
+    a_w: np.ndarray  # the same axis in the hand's rest frame
+    outward: float  # −1 for P (the avatar's right is −x), +1 for L
+    min_reach: float  # the shoulder–wrist distance with the elbow fully bent
+
+
+_ARMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _arm(skeleton: Skeleton, hand: str, girdle: bool = True) -> _Arm:
+    cache = _ARMS.setdefault(skeleton, {})
+    key = (hand, girdle)
+    if key in cache:
+        return cache[key]
+    s, e, w = _chain(skeleton, hand)
+    parents = skeleton.parents
+    g = int(parents[s])
+    if not (g >= 0 and skeleton.names[g] == f"{hand}Rameno" and girdle):
+        g = -1
+    top = int(parents[g]) if g >= 0 else int(parents[s])
+    path: list[int] = []
+    b = top
+    while b >= 0:
+        if len(path) == len(parents):  # a hand-built skeleton with a parent loop
+            raise ModelError("the bone's parents form a loop: it has no root",
+                             item=skeleton.names[w])
+        path.append(b)
+        b = int(parents[b])
+    path.reverse()
+    trunk_rest = rotation.IDENTITY
+    for b in path:
+        trunk_rest = _qmul(trunk_rest, skeleton.rotation[b])
+    t_e = np.asarray(skeleton.translation[e], dtype=np.float64)
+    t_w = np.asarray(skeleton.translation[w], dtype=np.float64)
+    m_e = np.asarray(skeleton.rotation[e], dtype=np.float64)
+    m_w = np.asarray(skeleton.rotation[w], dtype=np.float64)
+    l1, l2 = float(np.linalg.norm(t_e)), float(np.linalg.norm(t_w))
+    if l1 < 1e-9 or l2 < 1e-9:
+        raise ModelError("the upper arm or forearm has zero length", item=skeleton.names[e])
+    p = _qrot(_conj(m_e), t_e)
+    r = t_w
+    coef = (l1 * l1 + l2 * l2 + 2.0 * p[0] * r[0], 2.0 * (p[1] * r[1] + p[2] * r[2]),
+            2.0 * (p[2] * r[1] - p[1] * r[2]))
+    fore_axis = t_w / l2
+    min_reach = math.sqrt(max(coef[0] + coef[1] * math.cos(ELBOW_MAX_FLEX)
+                              + coef[2] * math.sin(ELBOW_MAX_FLEX), 0.0))
+    arm = _Arm(hand, g, s, e, w, tuple(path), trunk_rest, t_e, t_w, m_e, m_w, l1, l2, coef,
+               fore_axis, _qrot(_conj(m_w), fore_axis),
+               -1.0 if hand == "P" else 1.0, min_reach)
+    cache[key] = arm
+    return arm
+
+
+# ---------------------------------------------------------------------------------- solving
+
+@dataclass
+class _Base:
+    """Per-row state of one arm before the swivel is chosen (all ``(N, …)``)."""
+
+    shoulder: np.ndarray
+    w_s: np.ndarray  # the upper arm's rest orientation in the current pose
+    q_r: np.ndarray | None
+    q_e: np.ndarray
+    wia: np.ndarray  # the wrist in the upper arm's (posed) frame
+    axis: np.ndarray
+    down: np.ndarray
+    side: np.ndarray
+    up: np.ndarray
+    along: np.ndarray
+    radius: np.ndarray
+    reach_ok: np.ndarray
+    above_head: np.ndarray
+    pref: np.ndarray  # the preferred swivel
+    outward: np.ndarray  # +1 where a positive turn about ``axis`` takes the elbow outward
+    upper0: np.ndarray | None = None  # the upper arm's absolute rotation at swivel 0
+    hand0: np.ndarray | None = None  # the hand's rest frame then
+
+
+def _trunk(arm: _Arm, poses: np.ndarray, skeleton: Skeleton):
+    """``(t, q)`` the trunk bone's absolute translation ``(N, 3)`` and rotation ``(N, 4)``."""
+    n = len(poses)
+    t = np.zeros((n, 3))
+    q = rotation.identity(n)
+    for b in arm.path:
+        local = _qmul(skeleton.rotation[b], poses[:, b])
+        t = t + _qrot(q, np.broadcast_to(skeleton.translation[b], (n, 3)))
+        q = _qmul(q, local)
+    return t, q
+
+
+def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _Base:
+    n = len(wt)
+    delta = _qmul(q_top, _conj(arm.trunk_rest))
+    down_t = _qrot(delta, np.broadcast_to([0.0, 0.0, -1.0], (n, 3)))
+    fwd_t = _qrot(delta, np.broadcast_to([0.0, -1.0, 0.0], (n, 3)))
+    out_t = _qrot(delta, np.broadcast_to([arm.outward, 0.0, 0.0], (n, 3)))
+    q_r = None
+    if arm.girdle >= 0:
+        g = arm.girdle
+        p_r = t_top + _qrot(q_top, np.broadcast_to(skeleton.translation[g], (n, 3)))
+        w_r = _qmul(q_top, skeleton.rotation[g])
+        t_s = np.broadcast_to(skeleton.translation[arm.s], (n, 3))
+        shoulder0 = p_r + _qrot(w_r, t_s)
+        # the girdle follows the arm's elevation toward the wrist's target
+        d = _unit(wt - shoulder0)
+        elevation = np.degrees(np.arccos(np.clip(_dot(d, down_t), -1.0, 1.0)))
+        horizontal = _perp(d, down_t)
+        forward = np.maximum(_dot(horizontal, fwd_t), 0.0) / np.maximum(
+            np.linalg.norm(horizontal, axis=-1), 1e-9)
+        # ... but never so far that the hand's target comes nearer than the bent elbow allows
+        # (the cheek, the chin): then as much of the rhythm as leaves it within reach
+        q_r = posture.girdle_rotation(arm.hand, elevation, forward)
+        posed_r = _qmul(w_r, q_r)
+        shoulder = p_r + _qrot(posed_r, t_s)
+        near = np.linalg.norm(wt - shoulder, axis=-1) < arm.min_reach - 1e-12
+        if np.any(near):
+            fractions = np.array([1.0, 0.75, 0.5, 0.25, 0.0])
+            q_f = posture.girdle_rotation(arm.hand, elevation[:, None], forward[:, None],
+                                          fractions)
+            posed_f = _qmul(w_r[:, None], q_f)
+            shoulder_f = p_r[:, None] + _qrot(posed_f, t_s[:, None])
+            far = np.linalg.norm(wt[:, None] - shoulder_f, axis=-1) >= arm.min_reach - 1e-12
+            far[:, -1] = True
+            pick = np.argmax(far, axis=1)
+            rows = np.arange(n)
+            q_r = np.where(near[:, None], q_f[rows, pick], q_r)
+            shoulder = np.where(near[:, None], shoulder_f[rows, pick], shoulder)
+            posed_r = np.where(near[:, None], posed_f[rows, pick], posed_r)
+        w_s = _qmul(posed_r, skeleton.rotation[arm.s])
+    else:
+        shoulder = t_top + _qrot(q_top, np.broadcast_to(skeleton.translation[arm.s],
+                                                                 (n, 3)))
+        w_s = _qmul(q_top, skeleton.rotation[arm.s])
+
+    # elbow flexion in closed form: the φ in [0, max] whose reach is nearest the distance
+    c0, a0, b0 = arm.coef
+    to_target = wt - shoulder
+    dist = np.linalg.norm(to_target, axis=-1)
+    amp = math.hypot(a0, b0)
+    cands = [np.zeros(n), np.full(n, ELBOW_MAX_FLEX)]
+    if amp > 1e-15:
+        acos = np.arccos(np.clip((dist * dist - c0) / amp, -1.0, 1.0))
+        phase = math.atan2(b0, a0)
+        for sign in (1.0, -1.0):
+            cands.append(np.remainder(phase + sign * acos + math.pi, 2.0 * math.pi) - math.pi)
+    phis = np.stack(cands, axis=-1)  # (N, 4)
+    valid = (phis >= 0.0) & (phis <= ELBOW_MAX_FLEX)
+    reach = np.sqrt(np.maximum(c0 + a0 * np.cos(phis) + b0 * np.sin(phis), 0.0))
+    err = np.where(valid, np.round(np.abs(reach - dist[:, None]), 12), np.inf)
+    best = err.min(axis=-1, keepdims=True)
+    # ties: the least bent
+    phi = np.min(np.where(err == best, phis, np.inf), axis=-1)
+    q_e = _axis_angle(_X, phi)
+    wia = arm.t_e + _qrot(_qmul(arm.m_e, q_e), arm.t_w)
+    d = np.linalg.norm(wia, axis=-1)
+    reach_ok = np.abs(d - dist) <= 1e-9 * np.maximum(1.0, dist)
+
+    # the shoulder–wrist line; at the shoulder itself, straight down
+    near = dist <= 1e-9
+    axis = np.where(near[:, None], down_t, to_target / np.maximum(dist, 1e-300)[:, None])
+    down = _perp(down_t, axis)
+    flat = np.linalg.norm(down, axis=-1) < 1e-6
+    down = _unit(np.where(flat[:, None], _perp(out_t, axis), down))
+    side = _cross(axis, down)
+    flip = _dot(side, out_t) < 0.0
+    side = np.where(flip[:, None], -side, side)
+    along = _dot(wia, arm.t_e) / d
+    radius = np.sqrt(np.maximum(arm.l1 * arm.l1 - along * along, 0.0))
+    above = wt[:, 2] > head_top if head_top is not None else np.zeros(n, bool)
+    return _Base(shoulder, w_s, q_r, q_e, wia, axis, down, side, -down_t, along, radius,
+                 reach_ok, above, pref, np.where(flip, -1.0, 1.0))
+
+
+def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode: np.ndarray,
+              want: np.ndarray, pose_w: np.ndarray):
+    """Every row at the swivels ``psi`` ``(N, K)``: ``(cost (N, K), q_s, q_e, q_w, hand
+    (N, K, 4))``, before the wrist's clamp. ``mode`` ``(N,)``: 0 keep the wrist, 1 palm only,
+    2 fingers only, 3 both (``want`` ``(N, 4)`` the hand's absolute rotation), with ``want``
+    ``(N, 3)`` the palm or finger direction for 1 and 2 in its first three columns."""
+    b = base
+    if b.upper0 is None:
+        # the arm at swivel 0 (elbow straight below the shoulder–wrist line), once per base
+        inv_ws = _conj(b.w_s)
+        axis_local = _qrot(inv_ws, b.axis)
+        elbow_local = _qrot(inv_ws, b.along[:, None] * b.axis + b.radius[:, None] * b.down)
+        straight = (b.radius <= 1e-6 * arm.l1)[:, None]
+        # A straight arm is oriented by the way the elbow would go when it starts to bend
+        # (behind the shoulder–wrist line, opposite to the forearm's flexion direction, its
+        # rest +Z).
+        src_sec = np.where(straight, -_qrot(arm.m_e, _Z), arm.t_e)
+        dst_sec = np.where(straight, _qrot(inv_ws, b.down), elbow_local)
+        b.upper0 = _qmul(b.w_s, _frame_rotation(b.wia, src_sec, axis_local, dst_sec))
+        b.hand0 = _qmul(_qmul(b.upper0, _qmul(arm.m_e, b.q_e)), arm.m_w)
+    # Tolani's swivel: turning the elbow by ψ about the shoulder–wrist line turns the whole
+    # arm about that line, so every candidate is the swivel-0 arm behind one rotation
+    turn = _axis_angle(b.axis[:, None], b.outward[:, None] * psi)  # (N, K, 4)
+    upper = _qmul(turn, b.upper0[:, None])
+    q_s = _qmul(_conj(b.w_s)[:, None], upper)
+    hand_rest = _qmul(turn, b.hand0[:, None])
+
+    current = _qmul(hand_rest, pose_w[:, None])
+    hand = current
+    m = mode[:, None, None]
+    if np.any(mode == 3):
+        hand = np.where(m == 3, want[:, None], hand)
+    if np.any(mode == 1):
+        # a palm alone: the fingers continue the forearm as far as the palm lets them (a
+        # straight wrist; the forearm's twist turns the palm)
+        along = _qrot(hand_rest, np.broadcast_to(_Y, hand_rest.shape[:-1] + (3,)))
+        palm_dir = np.broadcast_to(want[:, None, :3], along.shape)
+        current_palm = _qrot(current, np.broadcast_to(_Z, along.shape))
+        hand = np.where(m == 1, _hand_frame(palm_dir, _perp(along, _unit(palm_dir)) + 1e-9
+                                            * current_palm, current_palm), hand)
+    if np.any(mode == 2):
+        # fingers alone: the least turn of the hand that points them
+        cur = _qrot(current, np.broadcast_to(_Y, current.shape[:-1] + (3,)))
+        turn = _min_rotation(cur, np.broadcast_to(_unit(want[:, None, :3]), cur.shape))
+        hand = np.where(m == 2, _qmul(turn, current), hand)
+    q_w = rotation.canonical(_qmul(_conj(hand_rest), hand))
+    # pronation/supination: the twist about the forearm's axis, shared with the forearm
+    tau = 2.0 * np.arctan2(_dot(q_w[..., 1:], arm.a_w), q_w[..., 0])
+    tau = np.remainder(tau + math.pi, 2.0 * math.pi) - math.pi
+    tau_f = np.clip(posture.FOREARM_TWIST_SHARE * tau, -FOREARM_MAX_TWIST, FOREARM_MAX_TWIST)
+    tau_f = np.where(mode[:, None] == 0, 0.0, tau_f)
+    q_e = _qmul(np.broadcast_to(b.q_e[:, None], q_s.shape),
+                            _axis_angle(arm.fore_axis, tau_f))
+    q_w = _qmul(_axis_angle(arm.a_w, -tau_f), q_w)
+
+    flex, dev, twist = posture.anatomical_angles(f"{arm.hand}Zapesti", q_w)
+    m = posture.SOLVE_MARGIN
+    twist_max = (1.0 - posture.FOREARM_TWIST_SHARE) * (posture.PRONATION - m)
+    excess = (np.maximum(flex - (posture.WRIST_FLEX - m), 0.0)
+              + np.maximum(-flex - (posture.WRIST_EXTEND - m), 0.0)
+              + np.maximum(dev - (posture.WRIST_RADIAL - m), 0.0)
+              + np.maximum(-dev - (posture.WRIST_ULNAR - m), 0.0)
+              + np.maximum(np.abs(twist) - twist_max, 0.0))
+    # the upper arm's twist about its own axis (internal + / external −)
+    q_sm = q_s if arm.hand == "P" else q_s * np.array([1.0, 1.0, -1.0, -1.0])
+    q_sm = rotation.canonical(q_sm)
+    rot = -np.degrees(2.0 * np.arctan2(q_sm[..., 2], q_sm[..., 0]))
+    excess = excess + np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
+        -rot - posture.SHOULDER_EXTERNAL, 0.0)
+    # the elbow's height above the shoulder, on its circle about the shoulder–wrist line
+    rise = (b.along * _dot(b.axis, b.up))[:, None] + b.radius[:, None] * (
+        np.cos(psi) * _dot(b.down, b.up)[:, None] + np.sin(psi) * _dot(b.side, b.up)[:, None])
+    height = np.where(b.above_head[:, None], 0.0, np.maximum(rise, 0.0))
+    comfort = (flex / posture.WRIST_FLEX) ** 2 + (dev / 25.0) ** 2
+    cost = (_W_SWIVEL * ((psi - b.pref[:, None]) / math.radians(30.0)) ** 2
+            + _W_COMFORT * comfort + _W_LIMIT * excess ** 2 + _W_ELBOW * (height / 0.01) ** 2)
+    return cost, q_s, q_e, q_w
+
+
+def _choose(arm, skeleton, base, mode, want, pose_w):
+    """``(psi (N,), q_s, q_e, q_w (N, 4))``: the swivel of least posture cost, the best of
+    the grid refined by the parabola through it and its neighbours where that is better
+    still, and the arm's rotations there."""
+    n = len(mode)
+    last = len(_SWIVELS) - 1
+    grid = np.broadcast_to(_SWIVELS, (n, len(_SWIVELS)))
+    cost, g_s, g_e, g_w = _evaluate(arm, skeleton, base, grid, mode, want, pose_w)
+    k = np.argmin(cost, axis=1)
+    rows = np.arange(n)
+    km, kp = np.maximum(k - 1, 0), np.minimum(k + 1, last)
+    c0, cm, cp = cost[rows, k], cost[rows, km], cost[rows, kp]
+    curv = cm - 2.0 * c0 + cp
+    inner = (k > 0) & (k < last) & (curv > 1e-12)
+    shift = np.where(inner, 0.5 * (cm - cp) / np.where(inner, curv, 1.0), 0.0)
+    psi = _SWIVELS[k] + np.clip(shift, -1.0, 1.0) * _SWIVEL_STEP
+    r_cost, r_s, r_e, r_w = _evaluate(arm, skeleton, base, psi[:, None], mode, want, pose_w)
+    better = (r_cost[:, 0] <= c0)[:, None]
+    return (np.where(better[:, 0], psi, _SWIVELS[k]), np.where(better, r_s[:, 0], g_s[rows, k]),
+            np.where(better, r_e[:, 0], g_e[rows, k]), np.where(better, r_w[:, 0], g_w[rows, k]))
+
+
+def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
+                 palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
+                 hand_point: np.ndarray | None):
+    n = len(targets)
+    t_top, q_top = _trunk(arm, poses, skeleton)
+    head_top = None
+    if "Hlava" in skeleton.names:
+        head_top = _head_top(skeleton, poses, skeleton.index("Hlava"))
+    has_palm = np.all(np.isfinite(palm), axis=-1)
+    has_fingers = np.all(np.isfinite(fingers), axis=-1)
+    mode = np.where(has_palm & has_fingers, 3, np.where(has_palm, 1, np.where(has_fingers, 2, 0)))
+    want = np.zeros((n, 4))
+    pose_w = poses[:, arm.w]
+    if np.any(mode == 3):
+        fallback = np.broadcast_to(_Z, (n, 3))
+        both = _hand_frame(np.nan_to_num(palm), np.where(has_fingers[:, None], fingers, _Y),
+                           fallback)
+        want = np.where((mode == 3)[:, None], both, want)
+    want[mode == 1, :3] = palm[mode == 1]
+    want[mode == 2, :3] = fingers[mode == 2]
+
+    offset = None if hand_point is None else np.asarray(hand_point, dtype=np.float64)
+    wt = targets.copy()
+    if offset is not None and np.any(mode == 3):
+        wt = np.where((mode == 3)[:, None], targets - _qrot(want, offset), wt)
+    psi = None
+    passes = 0
+    last_miss = np.full(n, np.inf)
+    while True:
+        base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref)
+        # the swivel is chosen at the first pass, and once more where the first wrist target
+        # ignored the hand point (the hand's orientation was not known yet); the later passes
+        # hold it, so that they settle smoothly
+        if psi is None:
+            psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
+        else:
+            if passes == 1 and offset is not None and np.any(mode != 3):
+                psi = np.where(mode == 3, psi, _choose(arm, skeleton, base, mode, want, pose_w)[0])
+            _, q_s, q_e, q_w = _evaluate(arm, skeleton, base, psi[:, None], mode, want, pose_w)
+            q_s, q_e, q_w = q_s[:, 0], q_e[:, 0], q_w[:, 0]
+        q_w, limited = posture.limit_wrist(arm.hand, q_w, posture.SOLVE_MARGIN)
+        upper = _qmul(base.w_s, q_s)
+        fore = _qmul(upper, _qmul(arm.m_e, q_e))
+        wrist = base.shoulder + _qrot(upper, base.wia)
+        hand = _qmul(fore, _qmul(arm.m_w, q_w))
+        passes += 1
+        if offset is None:
+            point = wrist
+            break
+        point = wrist + _qrot(hand, offset)
+        step = targets - _qrot(hand, offset)
+        miss = np.linalg.norm(point - targets, axis=-1)
+        # done: on the target; or the wrist's target stays put (out of reach); or the passes
+        # stopped gaining (they shrink the miss about tenfold each, down to rounding)
+        done = (miss < 1e-9) | (np.linalg.norm(step - wt, axis=-1) < 1e-12) | (
+            (miss > 0.5 * last_miss) & (miss < 1e-6))
+        if np.all(done) or passes >= 25:
+            break
+        # the hand's orientation depends (mildly) on where the wrist goes: fixed-point passes
+        # with the swivel held, until the wrist's target stays put; where a clamped wrist
+        # makes them swing back and forth, half steps
+        gain = np.where(miss < last_miss, 1.0, 0.5)[:, None]
+        last_miss = miss
+        wt = np.where(done[:, None], wt, wt + gain * (step - wt))
+    reachable = base.reach_ok & (np.linalg.norm(point - targets, axis=-1) < 1e-6)
+    rots = np.stack([base.q_r if base.q_r is not None else rotation.identity(n),
+                     q_s, q_e, q_w], axis=1)
+    return rotation.canonical(rots), wrist, point, reachable, limited & (mode > 0), psi
+
+
+def _head_top(skeleton: Skeleton, poses: np.ndarray, h: int) -> np.ndarray:
+    """``(N,)`` the height of the top of the head in each pose."""
+    path = []
+    b = h
+    while b >= 0 and len(path) <= len(skeleton.parents):
+        path.append(b)
+        b = int(skeleton.parents[b])
+    n = len(poses)
+    t = np.zeros((n, 3))
+    q = rotation.identity(n)
+    for b in reversed(path):
+        t = t + _qrot(q, np.broadcast_to(skeleton.translation[b], (n, 3)))
+        q = _qmul(q, _qmul(skeleton.rotation[b], poses[:, b]))
+    top = t + _qrot(q, np.broadcast_to([0.0, posture.HEAD_HEIGHT, 0.0], (n, 3)))
+    return top[:, 2]
+
+
+def _rows(v, n: int, what: str) -> np.ndarray:
+    """``(n, 3)`` directions with NaN rows for "not given"."""
+    if v is None:
+        return np.full((n, 3), np.nan)
+    a = np.array(v, dtype=np.float64)
+    if a.shape == (3,):
+        a = np.broadcast_to(a, (n, 3)).copy()
+    if a.shape != (n, 3):
+        raise ModelError(f"{what} must be (3,) or ({n}, 3), not {a.shape}")
+    return a
+
+
+def solve_arms(
+    skeleton: Skeleton,
+    poses: np.ndarray,
+    hands: str | Sequence[str],
+    targets: np.ndarray,
+    *,
+    palm: np.ndarray | None = None,
+    fingers: np.ndarray | None = None,
+    swivel: float | np.ndarray = DEFAULT_SWIVEL,
+    hand_point: np.ndarray | None = None,
+    girdle: bool = True,
+) -> ArmSolutions:
+    """Place the wrist joints (or a point of each hand) at ``N`` targets at once.
+
+    Args:
+        skeleton: the avatar's skeleton.
+        poses: ``(n_bones, 4)`` or ``(N, n_bones, 4)`` keyframe-relative rotations: the trunk
+            decides where each shoulder is; the wrist keeps its rotation where neither palm
+            nor fingers is given (clamped to its limits).
+        hands: ``"P"``, ``"L"``, or ``N`` of them (both arms in one call).
+        targets: ``(N, 3)`` model-space points.
+        palm, fingers: ``(3,)`` or ``(N, 3)`` directions for the palm and the fingers; rows of
+            NaN (or ``None``) ask for none.
+        swivel: the preferred outward turn of the elbow (radians), scalar or ``(N,)``.
+        hand_point: ``(3,)`` a point in the hand's bone frame (e.g. :func:`palm_centre`) to
+            place at each target instead of the wrist joint (both hands' frames agree by
+            mirror symmetry for the bundled avatar; pass the side's own point).
+        girdle: move the shoulder girdle with the arm (``Rameno``, when the skeleton has it).
+
+    Raises:
+        ModelError: the skeleton lacks an arm chain, or an array has the wrong shape.
+    """
+    targets = np.asarray(targets, dtype=np.float64)
+    if targets.ndim != 2 or targets.shape[1] != 3:
+        raise ModelError(f"targets must be (N, 3), not {targets.shape}")
+    n = len(targets)
+    hand_list = (hands,) * n if isinstance(hands, str) else tuple(hands)
+    if len(hand_list) != n:
+        raise ModelError(f"{len(hand_list)} hands for {n} targets")
+    poses = np.asarray(poses, dtype=np.float64)
+    if poses.ndim == 2:
+        poses = np.broadcast_to(poses, (n,) + poses.shape)
+    if poses.shape != (n, len(skeleton), 4):
+        raise ModelError(f"poses must be ({len(skeleton)}, 4) or ({n}, {len(skeleton)}, 4), "
+                         f"not {poses.shape}")
+    palm_a, fingers_a = _rows(palm, n, "palm"), _rows(fingers, n, "fingers")
+    pref = np.broadcast_to(np.asarray(swivel, dtype=np.float64), (n,))
+    bones = np.full((n, 4), -1, np.intp)
+    rots = np.zeros((n, 4, 4))
+    wrist, point = np.zeros((n, 3)), np.zeros((n, 3))
+    reachable, limited, psi = np.zeros(n, bool), np.zeros(n, bool), np.zeros(n)
+    hand_arr = np.array(hand_list, dtype=object)
+    for hand in dict.fromkeys(hand_list):
+        arm = _arm(skeleton, hand, girdle)
+        rows = np.nonzero(hand_arr == hand)[0]
+        r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
+                                              palm_a[rows], fingers_a[rows], pref[rows],
+                                              hand_point)
+        bones[rows] = (arm.girdle, arm.s, arm.e, arm.w)
+        rots[rows], wrist[rows], point[rows] = r, wr, pt
+        reachable[rows], limited[rows], psi[rows] = ok, lim, sw
+    return ArmSolutions(hand_list, bones, rots, wrist, point, targets.copy(), reachable,
+                        limited, psi)
+
+
+#: Recent :func:`solve_arm` results by their inputs: a sign's placements solve to the same
+#: arm every time the sign occurs from the same trunk pose.
+_CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+_CACHE_SIZE = 4096
+
+
 def solve_arm(
     skeleton: Skeleton,
     pose: np.ndarray,
@@ -173,48 +764,57 @@ def solve_arm(
     fingers: np.ndarray | None = None,
     swivel: float = DEFAULT_SWIVEL,
     hand_point: np.ndarray | None = None,
+    girdle: bool = True,
 ) -> ArmSolution:
     """Place the wrist joint of ``hand`` (or a point of the hand) at ``target``.
 
+    :func:`solve_arms` for one target (see there and the module docstring).
+
     Args:
         skeleton: the avatar's skeleton.
-        pose: ``(n, 4)`` keyframe-relative rotations of the current pose (its trunk, head and
-            shoulder-girdle bones decide where the shoulder is; the arm's own three bones are
-            replaced, except that the wrist keeps its rotation when neither ``palm`` nor
-            ``fingers`` is given).
+        pose: ``(n, 4)`` keyframe-relative rotations of the current pose (its trunk and head
+            decide where the shoulder is; the arm's own bones, and its girdle, are replaced,
+            except that the wrist keeps its rotation, within its limits, when neither
+            ``palm`` nor ``fingers`` is given).
         hand: ``"P"`` or ``"L"``.
         target: ``(3,)`` model-space point.
         palm: ``(3,)`` direction the palm should face, or ``None``.
         fingers: ``(3,)`` direction the fingers should point, or ``None``.
-        swivel: outward turn of the elbow (radians) from straight below the shoulder–wrist line.
+        swivel: preferred outward turn of the elbow (radians) from straight below the
+            shoulder–wrist line.
         hand_point: ``(3,)`` a point in the hand's bone frame (``Zapesti``, e.g.
-            :func:`palm_centre`) to place at ``target`` instead of the wrist joint. The wrist's
-            target is then ``target`` minus that point turned by the hand's orientation, which
-            depends on the arm unless both ``palm`` and ``fingers`` fix it: a few fixed-point
-            steps settle it (to 1e-9 m within reach).
+            :func:`palm_centre`) to place at ``target`` instead of the wrist joint.
+        girdle: move the shoulder girdle with the arm.
 
     Raises:
         ModelError: the skeleton lacks the arm chain.
     """
+    arm = _arm(skeleton, hand, girdle)
+    pose = np.asarray(pose, dtype=np.float64)
     target = np.asarray(target, dtype=np.float64).reshape(3)
-    base = _arm_base(skeleton, pose, hand)
-    if hand_point is None:
-        return _solve_wrist(skeleton, pose, base, target, palm, fingers, swivel)[0]
-    offset = np.asarray(hand_point, dtype=np.float64).reshape(3)
-    wrist_target = target
-    placed = None
-    for _ in range(25):
-        sol, hand_q = _solve_wrist(skeleton, pose, base, wrist_target, palm, fingers, swivel)
-        reach = rotation.rotate(hand_q, offset)
-        placed = sol.wrist + reach
-        # the hand's orientation depends (mildly) on where the wrist goes: fixed-point steps,
-        # until the wrist's target stays put (out of reach the placed point never gets there)
-        step = target - reach
-        if np.linalg.norm(placed - target) < 1e-11 or np.linalg.norm(step - wrist_target) < 1e-12:
-            break
-        wrist_target = step
-    reachable = bool(sol.reachable and np.linalg.norm(placed - target) < 1e-6)
-    return ArmSolution(sol.rotations, sol.wrist, target, reachable, placed)
+    parts = [pose[list(arm.path)], target, np.float64(swivel)]
+    for v in (palm, fingers, hand_point):
+        parts.append(np.full(3, np.nan) if v is None else np.asarray(v, np.float64).reshape(3))
+    if palm is None and fingers is None:
+        parts.append(pose[arm.w])
+    if "Hlava" in skeleton.names:
+        parts.append(pose[skeleton.index("Hlava")])
+    key = (hand, girdle, b"".join(np.ascontiguousarray(p, np.float64).tobytes() for p in parts))
+    cache = _CACHE.setdefault(skeleton, OrderedDict())
+    hit = cache.get(key)
+    if hit is None:
+        sols = solve_arms(skeleton, pose[None], hand, target[None], palm=palm, fingers=fingers,
+                          swivel=swivel, hand_point=hand_point, girdle=girdle)
+        hit = sols.solution(0, skeleton, with_point=hand_point is not None)
+        cache[key] = hit
+        if len(cache) > _CACHE_SIZE:
+            cache.popitem(last=False)
+    else:
+        cache.move_to_end(key)
+    # a fresh result each call: callers may keep and change the rotations they get
+    return ArmSolution({k: v.copy() for k, v in hit.rotations.items()}, hit.wrist.copy(),
+                       target, hit.reachable, None if hit.placed is None else hit.placed.copy(),
+                       hit.limited)
 
 
 def palm_centre(skeleton: Skeleton, hand: str) -> np.ndarray | None:
@@ -227,164 +827,6 @@ def palm_centre(skeleton: Skeleton, hand: str) -> np.ndarray | None:
     if skeleton.names[skeleton.parents[knuckle]] != f"{hand}Zapesti":
         return None
     return 0.5 * np.asarray(skeleton.translation[knuckle], dtype=np.float64)
-
-
-def _arm_base(skeleton: Skeleton, pose: np.ndarray, hand: str):
-    """What the arm IK needs from the rest of the pose: the chain's bone ids, the shoulder
-    joint, the upper arm's rest orientation in the current pose, the wrist's current place."""
-    s, e, w = _chain(skeleton, hand)
-    abs_t, abs_q = _path_forward(skeleton, np.asarray(pose, dtype=np.float64), w)
-    parent = skeleton.parents[s]
-    parent_q = abs_q[parent] if parent >= 0 else rotation.IDENTITY
-    w_s = rotation.multiply(parent_q, skeleton.rotation[s])  # Paze's rest orientation, now
-    return s, e, w, abs_t[s], w_s, abs_t[w], hand
-
-
-def _path_forward(skeleton: Skeleton, pose: np.ndarray, bone: int):
-    """Absolute positions and rotations of ``bone`` and its ancestors only (a dict each):
-    the arm needs the path from the root to the wrist, not the fingers or the other side."""
-    path = []
-    b = bone
-    while b >= 0:
-        if len(path) == len(skeleton.parents):  # a hand-built skeleton with a parent loop
-            raise ModelError("the bone's parents form a loop: it has no root",
-                             item=skeleton.names[bone])
-        path.append(b)
-        b = int(skeleton.parents[b])
-    abs_t: dict[int, np.ndarray] = {}
-    abs_q: dict[int, np.ndarray] = {}
-    for b in reversed(path):
-        local = rotation.multiply(skeleton.rotation[b], pose[b])
-        p = int(skeleton.parents[b])
-        if p < 0:
-            abs_t[b], abs_q[b] = np.array(skeleton.translation[b], dtype=np.float64), local
-        else:
-            abs_t[b] = abs_t[p] + rotation.rotate(abs_q[p], skeleton.translation[b])
-            abs_q[b] = rotation.multiply(abs_q[p], local)
-    return abs_t, abs_q
-
-
-def _solve_wrist(skeleton, pose, base, target, palm, fingers, swivel):
-    """The wrist joint at ``target``: ``(ArmSolution, absolute hand rotation)``."""
-    s, e, w, shoulder, w_s, wrist_now, hand = base
-    pose = np.asarray(pose, dtype=np.float64)
-    target = np.asarray(target, dtype=np.float64).reshape(3)
-
-    t_e = skeleton.translation[e]  # elbow in the upper arm's frame
-    t_w = skeleton.translation[w]  # wrist in the forearm's frame
-    m_e = skeleton.rotation[e]
-    l1, l2 = float(np.linalg.norm(t_e)), float(np.linalg.norm(t_w))
-    if l1 < 1e-9 or l2 < 1e-9:
-        raise ModelError("the upper arm or forearm has zero length", item=skeleton.names[e])
-
-    # |shoulder→wrist|² = c + a cos φ + b sin φ for an elbow flexion φ about the joint's X.
-    p = rotation.rotate(rotation.conjugate(m_e), t_e)
-    r = t_w
-    c0 = l1 * l1 + l2 * l2 + 2.0 * p[0] * r[0]
-    a0 = 2.0 * (p[1] * r[1] + p[2] * r[2])
-    b0 = 2.0 * (p[2] * r[1] - p[1] * r[2])
-
-    def reach(phi: float) -> float:
-        return math.sqrt(max(c0 + a0 * math.cos(phi) + b0 * math.sin(phi), 0.0))
-
-    to_target = target - shoulder
-    dist = float(np.linalg.norm(to_target))
-    amp = math.hypot(a0, b0)
-    phase = math.atan2(b0, a0)
-    candidates = [0.0, ELBOW_MAX_FLEX]
-    if amp > 1e-15:
-        cos_val = max(-1.0, min(1.0, (dist * dist - c0) / amp))
-        for sign in (1.0, -1.0):
-            phi = phase + sign * math.acos(cos_val)
-            phi = math.remainder(phi, 2.0 * math.pi)
-            if 0.0 <= phi <= ELBOW_MAX_FLEX:
-                candidates.append(phi)
-    # the flexion whose reach is closest to the target distance (ties: the least bent)
-    phi = min(candidates, key=lambda f: (round(abs(reach(f) - dist), 12), f))
-    q_e = rotation.from_axis_angle(_X, np.float64(phi))
-    wrist_in_arm = t_e + rotation.rotate(rotation.multiply(m_e, q_e), t_w)
-    d = float(np.linalg.norm(wrist_in_arm))
-    reachable = abs(d - dist) <= 1e-9 * max(1.0, dist)
-
-    # Direction to the target; at the shoulder itself, keep the arm where it points now.
-    if dist > 1e-9:
-        axis = to_target / dist
-    else:
-        axis = _unit(wrist_now - shoulder)
-    outward = np.array([-1.0, 0.0, 0.0]) if hand == "P" else np.array([1.0, 0.0, 0.0])
-    down = _perp(_DOWN, axis)
-    if np.linalg.norm(down) < 1e-6:
-        down = _perp(outward, axis)
-    down = _unit(down)
-    side = np.cross(axis, down)
-    if np.dot(side, outward) < 0.0:
-        side = -side
-    elbow_dir = math.cos(swivel) * down + math.sin(swivel) * side
-
-    along = float(np.dot(t_e, wrist_in_arm)) / d
-    radius = math.sqrt(max(l1 * l1 - along * along, 0.0))
-    inv_ws = rotation.conjugate(w_s)
-    axis_local = rotation.rotate(inv_ws, axis)
-    elbow_local = rotation.rotate(inv_ws, along * axis + radius * elbow_dir)
-    if radius > 1e-6 * l1:
-        src_secondary = t_e
-        dst_secondary = elbow_local
-    else:
-        # Straight arm: orient by the way the elbow would go when it starts to bend (behind the
-        # shoulder–wrist line, opposite to the forearm's flexion direction, its rest +Z).
-        src_secondary = -rotation.rotate(m_e, _Z)
-        dst_secondary = rotation.rotate(inv_ws, elbow_dir)
-    q_s = _frame_rotation((wrist_in_arm, src_secondary), (axis_local, dst_secondary))
-
-    q_w = pose[w]
-    if palm is not None or fingers is not None:
-        forearm = rotation.multiply(rotation.multiply(w_s, q_s), rotation.multiply(m_e, q_e))
-        hand_rest = rotation.multiply(forearm, skeleton.rotation[w])
-        want = _hand_orientation(rotation.multiply(hand_rest, q_w), palm, fingers)
-        q_w = rotation.multiply(rotation.conjugate(hand_rest), want)
-        # Split off the twist about the forearm's axis (elbow → wrist), pronation/supination,
-        # and give it to the forearm, where it leaves the wrist joint in place.
-        fore_axis = _unit(t_w)
-        a_w = rotation.rotate(rotation.conjugate(skeleton.rotation[w]), fore_axis)
-        q_w = rotation.canonical(q_w)
-        proj = float(np.dot(q_w[1:], a_w))
-        tau = 2.0 * math.atan2(proj, q_w[0])
-        tau = math.remainder(tau, 2.0 * math.pi)
-        tau = max(-FOREARM_MAX_TWIST, min(FOREARM_MAX_TWIST, tau))
-        q_e = rotation.multiply(q_e, rotation.from_axis_angle(fore_axis, np.float64(tau)))
-        q_w = rotation.multiply(rotation.from_axis_angle(a_w, np.float64(-tau)), q_w)
-
-    q_w = rotation.canonical(rotation.normalize(q_w))
-    rotations = {
-        skeleton.names[s]: rotation.canonical(q_s),
-        skeleton.names[e]: rotation.canonical(q_e),
-        skeleton.names[w]: q_w,
-    }
-    # forward kinematics of the three bones, from the shoulder's state computed once
-    upper = rotation.multiply(w_s, q_s)
-    fore = rotation.multiply(upper, rotation.multiply(m_e, q_e))
-    wrist = shoulder + rotation.rotate(upper, t_e + rotation.rotate(rotation.multiply(m_e, q_e), t_w))
-    hand_q = rotation.multiply(fore, rotation.multiply(skeleton.rotation[w], q_w))
-    return ArmSolution(rotations, wrist, target, bool(reachable)), hand_q
-
-
-def _hand_orientation(current: np.ndarray, palm, fingers) -> np.ndarray:
-    """Absolute hand rotation with its +Z (palm) and/or +Y (fingers) turned as asked, changing
-    ``current`` as little as possible for what is not asked."""
-    if fingers is not None and palm is not None:
-        f = _unit(np.asarray(fingers, dtype=np.float64))
-        pm = _perp(np.asarray(palm, dtype=np.float64), f)
-        if np.linalg.norm(pm) < 1e-9:
-            # palm along the fingers is impossible: keep the current palm as close as possible
-            pm = _perp(rotation.rotate(current, _Z), f)
-        z = _unit(pm)
-        m = np.stack([np.cross(f, z), f, z], axis=1)
-        return _matrix_quat(m)
-    if fingers is not None:
-        cur, want = rotation.rotate(current, _Y), _unit(np.asarray(fingers, dtype=np.float64))
-    else:
-        cur, want = rotation.rotate(current, _Z), _unit(np.asarray(palm, dtype=np.float64))
-    return rotation.multiply(_min_rotation(cur, want), current)
 
 
 def resolve_site(

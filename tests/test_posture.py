@@ -1,0 +1,203 @@
+"""Arm posture: joint angles, the shoulder girdle, the batch IK, and the anatomical bars.
+
+The bars (issue 15, item 1): at every frame of every lexicon entry, letter and sentence no arm
+joint is outside its limit in reference/anatomy.md (wrist flexion/extension 75/70, deviation
++20/-30, pronation 80 each way, elbow 0-145), and the elbow is never above the shoulder unless
+the hand is above the head (:func:`signtrans.motion.posture.violations`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from motion_support import synthetic_skeleton
+
+from signtrans import rotation
+from signtrans.character.anatomy import anatomical_rotation, to_angles
+from signtrans.character.kinematics import joint_positions
+from signtrans.motion import posture
+from signtrans.motion.ik import palm_centre, solve_arm, solve_arms
+
+ROOT = Path(__file__).resolve().parents[1]
+SK = synthetic_skeleton()
+N = len(SK)
+IDX = {name: i for i, name in enumerate(SK.names)}
+FPS = 25
+
+
+def _apply(solution, pose=None):
+    pose = rotation.identity(N) if pose is None else pose.copy()
+    for bone, q in solution.rotations.items():
+        pose[IDX[bone]] = q
+    return pose
+
+
+@pytest.mark.parametrize("bone", ["PZapesti", "LZapesti", "PPredlokti", "LPaze"])
+def test_angles_round_trip_and_agree_with_the_euler_angles_for_moderate_bends(bone):
+    rng = np.random.default_rng(1)
+    for flex, spread, twist in rng.uniform([-60, -25, -40], [60, 25, 40], (40, 3)):
+        q = posture._from_angles(bone, flex, spread, twist)
+        got = posture.anatomical_angles(bone, q)
+        assert np.allclose(got, (flex, spread, twist), atol=1e-9)
+        # the anatomical senses are those of character.anatomy (scipy's Euler angles): a pure
+        # flexion, a pure spread and a pure twist agree exactly
+    for angles in ((40.0, 0, 0), (0, 15.0, 0), (0, 0, 50.0), (130.0, 0, 0)):
+        q = anatomical_rotation(bone, *angles)
+        assert np.allclose(posture.anatomical_angles(bone, q), angles, atol=1e-9)
+        if angles[0] < 90:
+            assert np.allclose(to_angles(bone, q), angles, atol=1e-9)
+
+
+def test_a_wrist_bent_past_90_degrees_measures_as_bent_not_wrapped():
+    q = anatomical_rotation("PZapesti", 156.0)
+    flex, spread, _ = posture.anatomical_angles("PZapesti", q)
+    assert flex == pytest.approx(156.0) and abs(spread) < 1e-9
+    clamped, changed = posture.limit_wrist("P", q)
+    assert changed
+    assert posture.anatomical_angles("PZapesti", clamped)[0] == pytest.approx(posture.WRIST_FLEX)
+
+
+def test_the_girdle_rises_about_one_degree_for_two_of_the_arm(anna):
+    sk = anna
+    rest = rotation.identity(len(sk))
+    shoulder = joint_positions(sk, rest)[sk.index("PPaze")]
+    low = solve_arm(sk, rest, "P", shoulder + [0.0, -0.15, -0.4])
+    _, elevation_low, _ = posture.anatomical_angles("PRameno", low.rotations["PRameno"])
+    assert abs(elevation_low) < 1e-6  # below 30° of arm elevation the girdle stays
+    mid = solve_arm(sk, rest, "P", shoulder + [-0.2, 0.0, -0.2])  # 45° up, sideways
+    _, elevation_mid, _ = posture.anatomical_angles("PRameno", mid.rotations["PRameno"])
+    assert elevation_mid == pytest.approx(0.5 * (45.0 - posture.GIRDLE_ONSET), abs=1.5)
+    high = solve_arm(sk, rest, "P", shoulder + [0.0, -0.3, 0.3])
+    protraction, elevation, _ = posture.anatomical_angles("PRameno", high.rotations["PRameno"])
+    # the wrist's target is 135° up from hanging: 0.5 × (135 − 30), capped at 25°
+    assert elevation == pytest.approx(posture.GIRDLE_MAX, abs=0.5)
+    assert protraction > 10.0  # forward: it protracts too
+    pose = rest.copy()
+    for bone, q in high.rotations.items():
+        pose[sk.index(bone)] = q
+    raised = joint_positions(sk, pose)[sk.index("PPaze")]
+    assert raised[2] > shoulder[2] + 0.03 and raised[1] < shoulder[1] - 0.03  # up, forward
+
+
+def test_solve_arms_is_solve_arm_for_each_row_and_both_arms():
+    rng = np.random.default_rng(3)
+    n = 24
+    hands = ["P", "L"] * (n // 2)
+    targets = rng.uniform([-0.3, -0.45, 1.0], [0.3, -0.2, 1.5], (n, 3))
+    palm = np.tile([0.0, -1.0, 0.0], (n, 1))
+    palm[::3] = np.nan  # rows without a palm direction
+    fingers = np.tile([0.0, 0.0, 1.0], (n, 1))
+    fingers[1::3] = np.nan
+    centre = palm_centre(SK, "P")
+    batch = solve_arms(SK, rotation.identity(N), hands, targets, palm=palm, fingers=fingers,
+                       hand_point=centre)
+    poses = batch.apply(rotation.identity(N))
+    for i in range(n):
+        one = solve_arm(SK, rotation.identity(N), hands[i], targets[i],
+                        palm=None if np.isnan(palm[i, 0]) else palm[i],
+                        fingers=None if np.isnan(fingers[i, 0]) else fingers[i],
+                        hand_point=centre)
+        assert one.reachable == batch.reachable[i]
+        assert np.allclose(_apply(one), poses[i], atol=1e-9)
+        assert np.allclose(one.point, batch.point[i], atol=1e-9)
+
+
+def test_a_wrist_kept_from_the_pose_is_brought_within_its_limits():
+    pose = rotation.identity(N)
+    pose[IDX["PZapesti"]] = posture._from_angles("PZapesti", -150.0, 40.0, 0.0)
+    sol = solve_arm(SK, pose, "P", np.array([-0.15, -0.3, 1.2]))
+    flex, spread, _ = posture.anatomical_angles("PZapesti", sol.rotations["PZapesti"])
+    limit = posture.WRIST_EXTEND - posture.SOLVE_MARGIN
+    assert flex == pytest.approx(-limit) and spread == pytest.approx(20.0 - posture.SOLVE_MARGIN)
+
+
+def test_the_elbow_stays_below_the_shoulder_for_a_hand_at_the_temple():
+    # a hand just above and in front of its own shoulder, at eye height: with the elbow out
+    # (the old fixed swivel) it rose above the shoulder; the posture cost keeps it low
+    shoulder = joint_positions(SK, rotation.identity(N))[IDX["PPaze"]]
+    target = shoulder + [0.02, -0.2, 0.2]
+    sol = solve_arm(SK, rotation.identity(N), "P", target, palm=np.array([0.0, 1.0, 0.0]),
+                    fingers=np.array([1.0, 0.0, 0.0]), hand_point=palm_centre(SK, "P"))
+    j = joint_positions(SK, _apply(sol))
+    assert sol.reachable
+    assert j[IDX["PPredlokti"], 2] <= j[IDX["PPaze"], 2] + 1e-3
+
+
+# ------------------------------------------------------------------ the bundled lexicon
+
+
+@pytest.fixture(scope="module")
+def anna():
+    cfg = ROOT / "models" / "anna" / "anna.cfg"
+    if not cfg.exists():
+        pytest.skip("the bundled avatar models/anna is not there")
+    from signtrans.character.cal3d import load_model
+
+    return load_model(cfg).skeleton
+
+
+@pytest.fixture(scope="module")
+def pipeline():
+    if not (ROOT / "models" / "anna" / "anna.cfg").exists():
+        pytest.skip("the bundled avatar models/anna is not there")
+    from signtrans.pipeline import Pipeline
+
+    return Pipeline()
+
+
+def _violations(pipeline, items) -> list[str]:
+    tl = pipeline.timeline(items)
+    poses = tl.sample(FPS)
+    sk = pipeline.model.skeleton
+    return [str(v) for hand in "PL" for v in posture.violations(posture.arm_angles(sk, poses,
+                                                                                   hand))]
+
+
+def _entry_items(pipeline, gloss: str):
+    from signtrans.lexicon.plan import PlanItem
+
+    entry = pipeline.lexicon.entries[gloss]
+    kind = {"letter": "fingerspelled", "compound": "compound"}.get(entry.kind, "sign")
+    return [PlanItem(gloss=gloss, kind=kind, span=(0, 1), surface=gloss.lower(),
+                     lemma=gloss.lower(), clips=(gloss,))]
+
+
+@pytest.mark.parametrize("gloss", ["Ř", "Č", "Š", "Ž", "HLAVA", "JIHLAVA"])
+def test_the_issues_signs_and_letters_stay_within_the_joint_limits(pipeline, gloss):
+    # before: Ř bent the hand ~156° against the forearm, HLAVA raised the elbow above the
+    # shoulder for 1.2 s
+    assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+
+
+@pytest.mark.slow
+def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
+    from signtrans.lexicon import Lexicon
+    from signtrans.lexicon.lexicon import ALPHABETS
+
+    bad = {}
+    for gloss in pipeline.lexicon.entries:
+        found = _violations(pipeline, _entry_items(pipeline, gloss))
+        if found:
+            bad[gloss] = found
+    two = Lexicon.load(pipeline.lexicon_dir).with_alphabet("two-handed")
+    assert "two-handed" in ALPHABETS
+    original = pipeline._lexicon
+    pipeline._lexicon = two
+    try:
+        for gloss, entry in two.entries.items():
+            if entry.kind == "letter":
+                found = _violations(pipeline, _entry_items(pipeline, gloss))
+                if found:
+                    bad[f"two-handed {gloss}"] = found
+    finally:
+        pipeline._lexicon = original
+    corpus = ROOT / "tests" / "data" / "corpus" / "cs_pud-ud-test.conllu"
+    texts = [line[len("# text = "):] for line in corpus.read_text(encoding="utf-8").splitlines()
+             if line.startswith("# text = ")][:50]
+    for text in texts:
+        found = _violations(pipeline, pipeline.plan(text))
+        if found:
+            bad[text[:40]] = found
+    assert not bad, "\n".join(f"{k}: {v}" for k, v in list(bad.items())[:20])
