@@ -3,12 +3,12 @@
 <keyframes gloss="HLAVA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="forehead" offset="-0.05 -0.17 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="forehead" offset="-0.165 -0.055 -0.027" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.05 -0.13 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="forehead" offset="-0.165 -0.015 -0.027" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="forehead" offset="-0.05 -0.165 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="forehead" offset="-0.165 -0.05 -0.027" palm="back" fingers="left"/>
   </keyframe>
 </keyframes>
