@@ -101,9 +101,11 @@ def _sandwich(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """
     w = q[..., :1]
     u = q[..., 1:]
+    # rotation._cross, not np.cross: its axis handling cost most of the forward kinematics that
+    # the sequencer runs for every hand placement
     return ((w * w - np.sum(u * u, axis=-1, keepdims=True)) * v
             + 2.0 * np.sum(u * v, axis=-1, keepdims=True) * u
-            + 2.0 * w * np.cross(u, v))
+            + 2.0 * w * rotation._cross(u, v))
 
 
 def local_rotations(skeleton: Skeleton, pose) -> np.ndarray:

@@ -78,10 +78,11 @@ FOREARM_MAX_TWIST = math.radians(posture.FOREARM_TWIST_SHARE
 #: horizontal-out; past 85° the elbow would rise above the shoulder–wrist line.
 _SWIVELS = np.radians(np.arange(0.0, 80.1, 10.0))
 _SWIVEL_STEP = math.radians(10.0)
-#: Posture cost weights: per (30°)² of swivel away from the preferred one; per unit of the
-#: wrist's normalised distance from neutral; per degree² beyond a limit; per (1 cm)² of elbow
-#: above the shoulder (the elbow rule outweighs the wrist: a clamped wrist is the lesser fault).
-_W_SWIVEL, _W_COMFORT, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0, 1000.0
+#: Posture cost weights: per (30°)² of swivel away from the preferred one; per degree² beyond
+#: a limit; per (1 cm)² of elbow above the shoulder (the elbow rule outweighs the wrist: a
+#: clamped wrist is the lesser fault). Where the preferred swivel breaks nothing its cost is
+#: 0, the least there is: most targets need no search.
+_W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1000.0
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
@@ -556,32 +557,58 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     rise = (b.along * _dot(b.axis, b.up))[:, None] + b.radius[:, None] * (
         np.cos(psi) * _dot(b.down, b.up)[:, None] + np.sin(psi) * _dot(b.side, b.up)[:, None])
     height = np.where(b.above_head[:, None], 0.0, np.maximum(rise, 0.0))
-    comfort = (flex / posture.WRIST_FLEX) ** 2 + (dev / 25.0) ** 2
     cost = (_W_SWIVEL * ((psi - b.pref[:, None]) / math.radians(30.0)) ** 2
-            + _W_COMFORT * comfort + _W_LIMIT * excess ** 2 + _W_ELBOW * (height / 0.01) ** 2)
+            + _W_LIMIT * excess ** 2 + _W_ELBOW * (height / 0.01) ** 2)
     return cost, q_s, q_e, q_w
 
 
 def _choose(arm, skeleton, base, mode, want, pose_w):
-    """``(psi (N,), q_s, q_e, q_w (N, 4))``: the swivel of least posture cost, the best of
-    the grid refined by the parabola through it and its neighbours where that is better
-    still, and the arm's rotations there."""
-    n = len(mode)
+    """``(psi (N,), q_s, q_e, q_w (N, 4))``: the swivel of least posture cost and the arm's
+    rotations there. The preferred swivel where it breaks no limit (its cost is 0); elsewhere
+    the best of the grid, refined by the parabola through it and its neighbours where that is
+    better still."""
+    psi = base.pref.copy()
+    cost, q_s, q_e, q_w = (a[:, 0] for a in _evaluate(arm, skeleton, base, psi[:, None], mode,
+                                                      want, pose_w))
+    need = np.nonzero(cost > 1e-9)[0]
+    if len(need) == 0:
+        return psi, q_s, q_e, q_w
+    sub = _subset(base, need)
+    m_need, w_need, p_need = mode[need], want[need], pose_w[need]
+    n = len(need)
     last = len(_SWIVELS) - 1
     grid = np.broadcast_to(_SWIVELS, (n, len(_SWIVELS)))
-    cost, g_s, g_e, g_w = _evaluate(arm, skeleton, base, grid, mode, want, pose_w)
-    k = np.argmin(cost, axis=1)
+    g_cost, g_s, g_e, g_w = _evaluate(arm, skeleton, sub, grid, m_need, w_need, p_need)
+    k = np.argmin(g_cost, axis=1)
     rows = np.arange(n)
     km, kp = np.maximum(k - 1, 0), np.minimum(k + 1, last)
-    c0, cm, cp = cost[rows, k], cost[rows, km], cost[rows, kp]
+    c0, cm, cp = g_cost[rows, k], g_cost[rows, km], g_cost[rows, kp]
     curv = cm - 2.0 * c0 + cp
     inner = (k > 0) & (k < last) & (curv > 1e-12)
     shift = np.where(inner, 0.5 * (cm - cp) / np.where(inner, curv, 1.0), 0.0)
-    psi = _SWIVELS[k] + np.clip(shift, -1.0, 1.0) * _SWIVEL_STEP
-    r_cost, r_s, r_e, r_w = _evaluate(arm, skeleton, base, psi[:, None], mode, want, pose_w)
-    better = (r_cost[:, 0] <= c0)[:, None]
-    return (np.where(better[:, 0], psi, _SWIVELS[k]), np.where(better, r_s[:, 0], g_s[rows, k]),
-            np.where(better, r_e[:, 0], g_e[rows, k]), np.where(better, r_w[:, 0], g_w[rows, k]))
+    fine = _SWIVELS[k] + np.clip(shift, -1.0, 1.0) * _SWIVEL_STEP
+    r_cost, r_s, r_e, r_w = (a[:, 0] for a in _evaluate(arm, skeleton, sub, fine[:, None],
+                                                        m_need, w_need, p_need))
+    better = r_cost <= c0
+    best_cost = np.where(better, r_cost, c0)
+    # the grid only where it beats the preferred swivel
+    take = best_cost < cost[need]
+    rows_t = need[take]
+    b1 = better[take][:, None]
+    kt = k[take]
+    psi[rows_t] = np.where(better[take], fine[take], _SWIVELS[kt])
+    q_s[rows_t] = np.where(b1, r_s[take], g_s[rows[take], kt])
+    q_e[rows_t] = np.where(b1, r_e[take], g_e[rows[take], kt])
+    q_w[rows_t] = np.where(b1, r_w[take], g_w[rows[take], kt])
+    return psi, q_s, q_e, q_w
+
+
+def _subset(base: _Base, rows: np.ndarray) -> _Base:
+    """The rows ``rows`` of ``base`` (its swivel-0 arm computed first)."""
+    from dataclasses import fields
+
+    return _Base(**{f.name: (None if getattr(base, f.name) is None
+                             else getattr(base, f.name)[rows]) for f in fields(_Base)})
 
 
 def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
@@ -590,7 +617,9 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
     n = len(targets)
     t_top, q_top = _trunk(arm, poses, skeleton)
     head_top = None
-    if "Hlava" in skeleton.names:
+    # the head's top only matters for a target above the shoulders (a quick bound: above the
+    # trunk bone's joint by its distance to the shoulder plus a head)
+    if "Hlava" in skeleton.names and np.any(targets[:, 2] > t_top[:, 2] + 0.25):
         head_top = _head_top(skeleton, poses, skeleton.index("Hlava"))
     has_palm = np.all(np.isfinite(palm), axis=-1)
     has_fingers = np.all(np.isfinite(fingers), axis=-1)
@@ -643,8 +672,8 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
         if np.all(done) or passes >= 25:
             break
         # the hand's orientation depends (mildly) on where the wrist goes: fixed-point passes
-        # with the swivel held, until the wrist's target stays put; where a clamped wrist
-        # makes them swing back and forth, half steps
+        # with the swivel held, until the wrist's target stays put (each shrinks the miss
+        # about fivefold); where a clamped wrist makes them swing back and forth, half steps
         gain = np.where(miss < last_miss, 1.0, 0.5)[:, None]
         last_miss = miss
         wt = np.where(done[:, None], wt, wt + gain * (step - wt))

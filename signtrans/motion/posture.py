@@ -300,8 +300,9 @@ class Violation:
     limit: float
 
     def __str__(self) -> str:
-        return (f"{self.hand} {self.what} {self.value:.1f} beyond {self.limit:.1f} at pose "
-                f"{self.frame}")
+        digits = 3 if "(m)" in self.what else 1
+        return (f"{self.hand} {self.what} {self.value:.{digits}f} beyond {self.limit:.{digits}f} "
+                f"at pose {self.frame}")
 
 
 def violations(angles: ArmAngles) -> list[Violation]:
