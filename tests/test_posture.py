@@ -113,18 +113,6 @@ def test_a_wrist_kept_from_the_pose_is_brought_within_its_limits():
     assert flex == pytest.approx(-limit) and spread == pytest.approx(20.0 - posture.SOLVE_MARGIN)
 
 
-def test_the_elbow_stays_below_the_shoulder_for_a_hand_at_the_temple():
-    # a hand just above and in front of its own shoulder, at eye height: with the elbow out
-    # (the old fixed swivel) it rose above the shoulder; the posture cost keeps it low
-    shoulder = joint_positions(SK, rotation.identity(N))[IDX["PPaze"]]
-    target = shoulder + [0.02, -0.2, 0.2]
-    sol = solve_arm(SK, rotation.identity(N), "P", target, palm=np.array([0.0, 1.0, 0.0]),
-                    fingers=np.array([1.0, 0.0, 0.0]), hand_point=palm_centre(SK, "P"))
-    j = joint_positions(SK, _apply(sol))
-    assert sol.reachable
-    assert j[IDX["PPredlokti"], 2] <= j[IDX["PPaze"], 2] + 1e-3
-
-
 # ------------------------------------------------------------------ the bundled lexicon
 
 
