@@ -79,10 +79,10 @@ FOREARM_MAX_TWIST = math.radians(posture.FOREARM_TWIST_SHARE
 _SWIVELS = np.radians(np.arange(0.0, 80.1, 10.0))
 _SWIVEL_STEP = math.radians(10.0)
 #: Posture cost weights: per (30°)² of swivel away from the preferred one; per degree² beyond
-#: a limit; per (1 cm)² of elbow above the shoulder (the elbow rule outweighs the wrist: a
+#: a limit; per (1 cm)² of elbow above the shoulder (the elbow rule outweighs the wrist by far: a
 #: clamped wrist is the lesser fault). Where the preferred swivel breaks nothing its cost is
 #: 0, the least there is: most targets need no search.
-_W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1000.0
+_W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
