@@ -15,7 +15,14 @@ from ..bones import mirror_name
 from .geometry import Joint, Part, chain_weights, rigid, smoothstep, tube
 from .skeleton import HAND, MIRROR, BoneSpec
 
-__all__ = ["build_parts"]
+__all__ = ["build_parts", "CUFF_ABOVE_WRIST", "CUFF_TAPER", "CUFF_EASE"]
+
+#: Where the sleeve ends: metres above the wrist joint, along the forearm.
+CUFF_ABOVE_WRIST = 0.03
+#: Length over which the sleeve narrows from its loose cut to the fitted cuff (m).
+CUFF_TAPER = 0.06
+#: Room between the fitted cuff and the skin under it (m).
+CUFF_EASE = 0.003
 
 
 def _straight_frames(axis: np.ndarray, a_hint: np.ndarray, m: int) -> np.ndarray:
@@ -59,7 +66,10 @@ class _Builder:
         hand = self.spec["PZapesti"].frame
         hx, hy, hz = hand[:, 0], hand[:, 1], hand[:, 2]
         n_around = 32
-        t = np.concatenate([np.linspace(0.0, 1.0, 22), [1.04, 1.075, 1.10]])
+        # t < 0: the forearm's skin runs on under the sleeve (its cuff ends CUFF_ABOVE_WRIST
+        # above the wrist) far enough that the open end of the skin never shows
+        t = np.concatenate([[-0.25, -0.14, -0.06], np.linspace(0.0, 1.0, 22),
+                            [1.04, 1.075, 1.10]])
         # palm half-width (toward the thumb / little finger), dorsal and palmar depth
         st = np.array([0.0, 0.20, 0.32, 0.45, 0.70, 1.0])
         half_w = np.array([0.0240, 0.0262, 0.0320, 0.0395, 0.0420, 0.0420])
@@ -75,7 +85,7 @@ class _Builder:
         knuckle_x = np.array([-0.045, -0.0265, -0.0095, 0.0085, 0.0265, 0.045])
         knuckle_y = np.array([0.0700, 0.0835, 0.0955, 0.1000, 0.0955, 0.0860]) - 0.008
         for i, ti in enumerate(t):
-            tt = min(ti, 1.0)
+            tt = min(max(ti, 0.0), 1.0)
             scale = 1.0 if ti <= 1.0 else close[min(int(round((ti - 1.0) / 0.035)), 3)]
             w = np.interp(tt, st, half_w) * (1.0 if ti <= 1.0 else 0.85 + 0.15 * scale)
             d = np.interp(tt, st, dorsal) * scale
@@ -83,7 +93,7 @@ class _Builder:
             x = w * cx
             z = np.where(sz > 0, pl * sz, d * sz)
             y_end = np.interp(x, knuckle_x, knuckle_y)
-            y = hy0 + tt * (y_end - hy0) + (ti - tt) * 0.05
+            y = hy0 + tt * (y_end - hy0) + (ti - tt) * (0.05 if ti > 1.0 else 0.13)
             # the palm's pads: the thenar (thumb side, toward the wrist), the hypothenar
             # (little-finger side) and a hollow between them
             u = x / w
@@ -98,6 +108,8 @@ class _Builder:
         # built point inward; reverse them
         part.faces = part.faces[:, [0, 2, 1]]
         part = _drop_degenerate(part)
+        # what the sleeve's cuff must hold (``sleeve`` fits the cuff around it)
+        self.forearm_skin = part.positions.copy()
         self.add(chain_weights(part, "PPredlokti", [self.joint("PZapesti", 0.022)]))
 
     def finger(self, finger: str) -> None:
@@ -224,15 +236,18 @@ class _Builder:
         down = sh.frame[:, 1]
         upper, fore = sh.length, el.length
         total = upper + fore
-        cuff = total - 0.004
+        # The cuff ends above the wrist, not at it: a hand bent to its limits (flexion 75°,
+        # deviation 30°) swings the skin beside the joint up to about 2 cm back along the
+        # forearm, and a cuff nearer the joint would close over it (issue 15).
+        cuff = total - CUFF_ABOVE_WRIST
         prof_s = [0.0, 0.05, 0.12, 0.22, upper - 0.02, upper, upper + 0.04, upper + 0.10,
                   upper + 0.18, cuff]
-        # a (across the body) and b (front to back) half-extents; toward the wrist the
-        # forearm flattens into the wrist, which is wider in the plane of the hanging palm
+        # a (across the body) and b (front to back) half-extents of the loose sleeve
         prof_a = [0.046, 0.044, 0.040, 0.038, 0.037, 0.037, 0.038, 0.036, 0.031, 0.0285]
         prof_b = [0.047, 0.046, 0.043, 0.041, 0.040, 0.040, 0.039, 0.038, 0.035, 0.0345]
         stations = list(np.linspace(0.0, upper - 0.06, 9)) + list(
-            np.linspace(upper + 0.06, cuff, 9))
+            np.linspace(upper + 0.06, cuff - CUFF_TAPER, 7))
+        stations += [cuff - d for d in (0.06, 0.045, 0.032, 0.022, 0.014, 0.008, 0.004, 0.0)]
         for j in (0.0, upper):
             stations += [j + d for d in (-0.04, -0.02, -0.005, 0.005, 0.02, 0.04)]
         stations = np.array(sorted(set(np.round(stations, 6))))
@@ -242,13 +257,20 @@ class _Builder:
         top_scale = cap_scale[::-1]
         s_all = np.concatenate([top_s, stations, [cuff + 0.0005, cuff + 0.001]])
         scale = np.concatenate([top_scale, np.ones(len(stations)), [0.7, 0.0]])
-        ra = np.interp(np.clip(s_all, 0, cuff), prof_s, prof_a) * scale
-        rb = np.interp(np.clip(s_all, 0, cuff), prof_s, prof_b) * scale
-        centres = sh.joint + s_all[:, None] * down
-        # elbow points back (+y): the forearm sits a little in front of the upper arm's axis
-        centres = centres + (np.clip((s_all - upper) / 0.1, 0, 1) * -0.004)[:, None] * \
-            np.array([0.0, 1.0, 0.0])
+        ra = np.interp(np.clip(s_all, 0, cuff), prof_s, prof_a)
+        rb = np.interp(np.clip(s_all, 0, cuff), prof_s, prof_b)
         frames = _straight_frames(down, np.array([1.0, 0.0, 0.0]), len(s_all))
+        axis_a, axis_b = frames[0, :, 0], frames[0, :, 1]
+        # elbow points back (+y): the forearm sits a little in front of the upper arm's axis
+        off = np.clip((s_all - upper) / 0.1, 0, 1)[:, None] * (-0.004 * np.array([0., 1., 0.]))
+        # The fitted cuff: over its last CUFF_TAPER the sleeve closes in to the skin it covers,
+        # an ellipse around the forearm's skin there (centred on it) plus CUFF_EASE of cloth.
+        fa, fb, fc = self._cuff_fit(sh.joint, down, axis_a, axis_b, cuff)
+        k = smoothstep((s_all - (cuff - CUFF_TAPER)) / CUFF_TAPER)
+        ra = ((1.0 - k) * ra + k * fa) * scale
+        rb = ((1.0 - k) * rb + k * fb) * scale
+        off = (1.0 - k)[:, None] * off + k[:, None] * fc
+        centres = sh.joint + s_all[:, None] * down + off
         part = tube("top", centres, frames, np.stack([ra, rb], -1), 28)
         joints = [Joint(sh.joint, down, 0.03, "PRameno", "PPaze"),
                   Joint(el.joint, down, 0.04, "PPaze", "PPredlokti")]
@@ -265,6 +287,19 @@ class _Builder:
         part.weights[moved, 1] *= keep[moved]
         part.weights[moved, 0] = 1.0 - part.weights[moved, 1]
         self.add(part)
+
+    def _cuff_fit(self, origin, down, axis_a, axis_b, cuff):
+        """Half-extents ``(a, b)`` and centre offset ``(3,)`` of an ellipse that holds the
+        forearm's skin over the last CUFF_TAPER of the sleeve with CUFF_EASE to spare."""
+        p = self.forearm_skin - origin
+        s = p @ down
+        near = p[(s >= cuff - CUFF_TAPER) & (s <= cuff + 0.002)]
+        pa, pb = near @ axis_a, near @ axis_b
+        ca, cb = 0.5 * (pa.max() + pa.min()), 0.5 * (pb.max() + pb.min())
+        ha, hb = 0.5 * (pa.max() - pa.min()), 0.5 * (pb.max() - pb.min())
+        # the skin's section is boxier than an ellipse: grow the ellipse until it holds it
+        grow = float(np.sqrt(np.max(((pa - ca) / ha) ** 2 + ((pb - cb) / hb) ** 2)))
+        return grow * ha + CUFF_EASE, grow * hb + CUFF_EASE, ca * axis_a + cb * axis_b
 
     def torso(self) -> None:
         # the top rings rise from the shoulder caps to the neck: the trapezius slope

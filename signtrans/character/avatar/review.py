@@ -18,7 +18,7 @@ import numpy as np
 
 from ..anatomy import anatomical_rotation as ar
 
-__all__ = ["HANDSHAPES", "ARM_UP", "handshape_pose", "render_review"]
+__all__ = ["HANDSHAPES", "ARM_UP", "CUFF_POSES", "handshape_pose", "render_cuff", "render_review"]
 
 FOUR = ("UKazovacek", "Prostrednicek", "Prstenicek", "Malicek")
 
@@ -128,15 +128,72 @@ def render_review(out_dir: str | Path = "docs/images") -> list[Path]:
     return written
 
 
+#: The wrist cases of docs/images/cuff-*.png: the sentence frame where the issue saw the
+#: sleeve poke through the flexed hand, and the wrist at its limits (elbow bent 90°).
+CUFF_SENTENCE = ("Jmenuji se Kateřina Dvořáková.", 4.5)
+CUFF_POSES = {
+    "flexed 75°, radial 20°": {"PPredlokti": (90, 0, 0), "PZapesti": (75, 20, 0)},
+    "flexed 75°, pronated 80°": {"PPredlokti": (90, 0, 0), "PZapesti": (75, 0, -80)},
+    "extended 75°, ulnar 30°": {"PPredlokti": (90, 0, 0), "PZapesti": (-75, -30, 0)},
+}
+
+
+def render_cuff(out_path: str | Path, model_cfg: str | Path | None = None) -> Path:
+    """One picture of the right wrist close up in the :data:`CUFF_POSES` and at the
+    :data:`CUFF_SENTENCE` frame, side by side, seen from the back of the hand and the thumb's
+    side; ``model_cfg`` another avatar's files (the previous commit's, for a "before")."""
+    from ... import rotation
+    from ...errors import RenderError
+    from ...pipeline import Pipeline
+    from ...render.camera import Camera
+    from ...render.renderer import Renderer
+    from ..kinematics import absolute_transforms, local_rotations, pose_transforms
+
+    pipeline = Pipeline(model_cfg=model_cfg)
+    model = pipeline.model
+    sk = model.skeleton
+    text, t = CUFF_SENTENCE
+    poses = [pipeline.timeline(pipeline.plan(text)).pose_at(t)]
+    for angles in CUFF_POSES.values():
+        poses.append({b: ar(b, *a) for b, a in angles.items()})
+    wrist = sk.index("PZapesti")
+    panels = []
+    with Renderer(model, 480, 400) as r:
+        for pose in poses:
+            _, q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, pose))
+            j, _, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, pose))
+            hand = rotation.rotate(q[wrist], np.eye(3))  # rows: the hand's X, Y, Z in world
+            # from the back of the hand (−Z), a little from the thumb's side (+X) and up
+            v = -hand[2] + 0.5 * hand[0] + np.array([0.0, -0.3, 0.3])
+            v /= np.linalg.norm(v)
+            az = float(np.degrees(np.arctan2(v[0], -v[1])))
+            el = float(np.clip(np.degrees(np.arcsin(v[2])), -80.0, 80.0))
+            r.camera = Camera.orbit(j[wrist] + 0.03 * hand[1], 0.30, az, el, fov=30.0)
+            image = r.render(pose_transforms(sk, pose))
+            if float(np.std(image)) < 1.0:
+                raise RenderError("the renderer drew an empty picture of the cuff")
+            panels.append(image)
+    path = Path(out_path)
+    _write_png(path, np.ascontiguousarray(np.concatenate(panels, axis=1)))
+    return path
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m signtrans.character.avatar.review",
                                      description="Render the avatar's review pictures.")
     parser.add_argument("--out", default="docs/images", help="folder (default: docs/images)")
+    parser.add_argument("--cuff", metavar="PNG",
+                        help="render only the wrist close-ups (docs/images/cuff-after.png)")
+    parser.add_argument("--model", help="the avatar's .cfg for --cuff (default: the bundled)")
     args = parser.parse_args(argv)
     from ...errors import SigntransError
 
     try:
-        render_review(args.out)
+        if args.cuff:
+            render_cuff(args.cuff, args.model)
+        else:
+            render_review(args.out)
+            render_cuff(Path(args.out) / "cuff-after.png")
     except (SigntransError, OSError) as e:
         sys.stderr.write(f"Error: {e}\n")
         return 1
