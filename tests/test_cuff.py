@@ -150,7 +150,8 @@ def _lexicon_key_poses():
     """``(k, n_bones, 4)`` every key of every lexicon entry and letter of both alphabets, as
     the timeline places it (IK included), one item at a time."""
     from signtrans.character.sites import load_sites
-    from signtrans.lexicon import ALPHABETS, Lexicon
+    from signtrans.lexicon import Lexicon
+    from signtrans.lexicon.lexicon import ALPHABETS
     from signtrans.lexicon.plan import PlanItem
     from signtrans.motion import Timeline
     from signtrans.paths import default_lexicon_dir

@@ -123,6 +123,63 @@ def _triangle_distance(points: np.ndarray, tri: np.ndarray) -> np.ndarray:
     return out
 
 
+def _concat(parts: list[Submesh]) -> Submesh:
+    """The vertices of several submeshes as one (no faces), influence slots padded."""
+    width = max(p.influence_bones.shape[1] for p in parts)
+
+    def pad(a, fill):
+        return np.pad(a, ((0, 0), (0, width - a.shape[1])), constant_values=fill)
+
+    return dataclasses.replace(
+        parts[0], positions=np.concatenate([p.positions for p in parts]),
+        normals=np.concatenate([p.normals for p in parts]),
+        texcoords=np.concatenate([p.texcoords for p in parts]),
+        influence_bones=np.concatenate([pad(p.influence_bones, -1) for p in parts]),
+        influence_weights=np.concatenate([pad(p.influence_weights, 0.0) for p in parts]),
+        collapse_ids=np.concatenate([p.collapse_ids for p in parts]),
+        collapse_counts=np.concatenate([p.collapse_counts for p in parts]))
+
+
+class _HandPieces:
+    """The hand's vertices in small pieces (same influences, one 2 cm cell at rest), each with
+    a bound that holds in any pose: a piece of rest radius r about its centre c, skinned by
+    bones M_i with weights summing to one, lies within r of the convex hull of the points
+    M_i c. Only the pieces whose bound meets the sleeve's box are skinned."""
+
+    def __init__(self, sub: Submesh) -> None:
+        self.sub = sub
+        bones = np.where(sub.influence_bones >= 0, sub.influence_bones, -1)
+        cell = np.floor(sub.positions / 0.02).astype(np.int64)
+        key = np.concatenate([np.sort(bones, axis=1), cell], axis=1)
+        _, label = np.unique(key, axis=0, return_inverse=True)
+        label = label.ravel()
+        n = int(label.max()) + 1
+        self.rows = [np.nonzero(label == g)[0] for g in range(n)]
+        self.centre = np.stack([sub.positions[r].mean(axis=0) for r in self.rows])
+        self.radius = np.array([np.linalg.norm(sub.positions[r] - c, axis=1).max()
+                                for r, c in zip(self.rows, self.centre, strict=True)])
+        first = np.array([r[0] for r in self.rows])
+        self.bones = bones[first]  # (g, k) the piece's influences, −1 where unused
+
+    def near(self, m, rot, trans, lo, hi) -> np.ndarray:
+        """``(p, 3)`` the skinned vertices of the pieces that may lie in the box ``lo``–``hi``
+        of the frame ``(rot, trans)`` (a rigid transform of the forearm)."""
+        from ..skinning import skin
+
+        used = self.bones >= 0
+        c = (np.einsum("gkij,gj->gki", m[np.maximum(self.bones, 0), :, :3], self.centre)
+             + m[np.maximum(self.bones, 0), :, 3])  # (g, k, 3) M_i c
+        c0 = c[:, 0]
+        spread = np.where(used, np.linalg.norm(c - c0[:, None], axis=2), 0.0).max(axis=1)
+        local = (c0 - trans) @ rot
+        gap = np.linalg.norm(local - np.clip(local, lo, hi), axis=1)
+        pick = np.nonzero(gap <= self.radius + spread)[0]
+        if len(pick) == 0:
+            return np.zeros((0, 3))
+        rows = np.concatenate([self.rows[g] for g in pick])
+        return skin(_subset(self.sub, rows), m)[0]
+
+
 class CuffGauge:
     """Measures depth into the sleeve and wrist compression on one model (see the module).
 
@@ -164,6 +221,7 @@ class CuffGauge:
                 if name in subs:
                     rows = np.nonzero(np.isin(_main_bone(subs[name]), list(hand)))[0]
                     hand_parts.append(_subset(subs[name], rows))
+            hand_parts = _HandPieces(_concat(hand_parts))
             skin = subs["skin"]
             sm = _main_bone(skin)
             along = np.einsum("vk,k->v", skin.positions - rest_t[wrist], axis[fore])
@@ -202,7 +260,7 @@ class CuffGauge:
                 rot, trans = m[i, fore, :, :3], m[i, fore, :, 3]
                 local = (sp - trans) @ rot
                 lo, hi = local.min(axis=0), local.max(axis=0)
-                pts = np.concatenate([skin(h, m[i])[0] for h in hand_parts])
+                pts = hand_parts.near(m[i], rot, trans, lo, hi)
                 near = pts[np.all((((pts - trans) @ rot) >= lo) & (((pts - trans) @ rot) <= hi),
                                   axis=1)]
                 if len(near):
