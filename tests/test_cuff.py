@@ -211,3 +211,37 @@ def test_every_lexicon_key_within_the_wrist_limits():
     f = gauge().measure(pose_transforms(sk, poses))
     assert f.depth.max() <= DEPTH_BAR, float(f.depth.max())
     assert f.compression.min() >= COMPRESSION_BAR, float(f.compression.min())
+
+
+def test_the_hand_pieces_skipped_could_not_have_reached_the_box():
+    """The gauge skins only the hand pieces whose bound meets the sleeve's box: in wild poses
+    (joints far past their limits), every hand vertex that is in the box is among them."""
+    from signtrans.character.skinning import skin
+
+    sk = model().skeleton
+    rng = np.random.default_rng(3)
+    pieces = gauge(("P",))._sides[0][4]
+    fore = sk.index("PPredlokti")
+    from signtrans.character.bones import ARM_BONES as ARM
+
+    reached = 0
+    for _ in range(4):
+        # the hand folded back over its forearm, the fingers anyhow
+        pose = {b: anatomical_rotation(b, *rng.uniform(-90, 120, 3))
+                for b in sk.names if b.startswith("P") and b[1:] not in ARM}
+        pose["PZapesti"] = anatomical_rotation("PZapesti", rng.choice([-1, 1]) * 160,
+                                               rng.uniform(-40, 40), rng.uniform(-90, 90))
+        m = pose_transforms(sk, pose)
+        rot, trans = m[fore, :, :3], m[fore, :, 3]
+        # the forearm's box, in the rest pose's space (where the skinning transform of the
+        # forearm takes it from)
+        lo, hi = np.array([-0.23, -0.05, 0.84]), np.array([-0.13, 0.05, 1.08])
+        every = skin(pieces.sub, m)[0]
+        local = (every - trans) @ rot
+        want = every[np.all((local >= lo) & (local <= hi), axis=1)]
+        got = pieces.near(m, rot, trans, lo, hi)
+        assert len(got) < len(every)
+        got_set = {tuple(p) for p in np.round(got, 9)}
+        assert all(tuple(p) in got_set for p in np.round(want, 9))
+        reached += len(want)
+    assert reached > 0

@@ -255,8 +255,9 @@ class CuffGauge:
                 closed = np.concatenate(
                     [tri, np.concatenate([sp[fan], np.broadcast_to(
                         sp[np.unique(fan)].mean(axis=0), (len(fan), 1, 3))], axis=1)])
-                # only hand vertices in the sleeve's box, taken in the forearm's frame where
-                # the box is tight, can be inside it
+                # only hand vertices in the sleeve's box can be inside it; the box is taken
+                # after undoing the forearm's motion (back in the rest pose's space), where
+                # it fits the sleeve tightly
                 rot, trans = m[i, fore, :, :3], m[i, fore, :, 3]
                 local = (sp - trans) @ rot
                 lo, hi = local.min(axis=0), local.max(axis=0)
