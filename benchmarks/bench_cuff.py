@@ -70,6 +70,8 @@ def main(argv: list[str] | None = None) -> None:
     for name, texts in (("issue sentences", ISSUE_SENTENCES),
                         (f"{args.sentences} PUD sentences",
                          [t for t, _ in read_conllu(CORPUS)][:args.sentences])):
+        if not texts:
+            continue
         t = time.process_time()
         depth, squeeze = _figures(gauge, pipeline, texts)
         _line(name, depth, squeeze, time.process_time() - t)
