@@ -245,3 +245,32 @@ def test_the_hand_pieces_skipped_could_not_have_reached_the_box():
         assert all(tuple(p) in got_set for p in np.round(want, 9))
         reached += len(want)
     assert reached > 0
+
+
+def test_the_fitted_cuff_covers_the_forearm_skin_under_it():
+    """The cuff is fitted, not tight: the forearm's skin that runs on under the sleeve stays
+    inside it, at least 2 mm from the cloth, at rest and at the wrist's limits."""
+    from signtrans.character.avatar.body import CUFF_ABOVE_WRIST
+    from signtrans.character.kinematics import joint_positions
+    from signtrans.character.skinning import skin
+
+    m = model()
+    sk = m.skeleton
+    sub = {m.materials[s.material].name: s for s in m.meshes[0].submeshes}["skin"]
+    wrist = joint_positions(sk, {})[sk.index("PZapesti")]
+    main = cuff._main_bone(sub)
+    p = sub.positions
+    under = (main == sk.index("PPredlokti")) & (p[:, 2] > wrist[2] + CUFF_ABOVE_WRIST + 0.005)
+    under &= p[:, 2] < wrist[2] + 0.15
+    covered = cuff._subset(sub, np.nonzero(under)[0])
+    assert len(covered.positions) > 100
+    _, sleeve, faces, fan, *_ = gauge(("P",))._sides[0]
+    poses = [{}, *list(cuff.wrist_limit_poses("P").values())[::4]]
+    for pose in poses:
+        t = pose_transforms(sk, pose)
+        sp = skin(sleeve, t)[0]
+        closed = np.concatenate([sp[faces], np.concatenate(
+            [sp[fan], np.broadcast_to(sp[np.unique(fan)].mean(axis=0), (len(fan), 1, 3))], 1)])
+        pts = skin(covered, t)[0]
+        assert np.all(cuff._winding(pts, closed) > 0.5)
+        assert cuff._triangle_distance(pts, sp[faces]).min() >= 0.002
