@@ -593,11 +593,51 @@ def _keyframe(time_ms: int, body: list[str], hold_ms: int = 0) -> str:
     return "\n".join([f"  <keyframe{attrs}>"] + [f"    {b}" for b in body] + ["  </keyframe>"])
 
 
-def _place(hand: str, site: str, rel: tuple[float, float, float], palm: str, fingers: str) -> str:
+def _place(hand: str, site: str, rel: tuple[float, float, float], palm: str, fingers: str,
+           contact: str | None = None) -> str:
     x, y, z = _to_avatar(hand, rel)
     offset = None if (x, y, z) == (0, 0, 0) else f"{_fmt(x)} {_fmt(y)} {_fmt(z)}"
     return (f"<place{_attrs([('hand', hand), ('location', site), ('offset', offset)])}"
-            f" palm=\"{_direction(hand, palm)}\" fingers=\"{_direction(hand, fingers)}\"/>")
+            f" palm=\"{_direction(hand, palm)}\" fingers=\"{_direction(hand, fingers)}\""
+            f"{_attrs([('contact', contact)])}/>")
+
+
+#: Hand-relative ``(out, fwd, up)`` direction in which a hand moves onto each site (the
+#: importer's ``mapping._APPROACH``): toward the body from the front, from the side for the
+#: cheek and ear, from above for the shoulders.
+CONTACT_APPROACH = {"cheek": (-0.7, -0.7, 0.0), "ear": (-1.0, 0.0, 0.0),
+                    "shoulder": (0.0, -0.6, -0.8), "shoulder-other": (0.0, -0.6, -0.8)}
+
+
+def contact_part(shape: str, palm: str, fingers: str, site: str) -> str:
+    """The part of the hand (``<place contact=…>``) that touches ``site`` with this
+    handshape and these hand-relative directions: the side of the hand that faces the way
+    it moves onto the site (:data:`CONTACT_APPROACH`), as the SignWriting importer reads a
+    contact: the palm (the fingers' pads on the face, the front of a closed fist) or the
+    back when the palm faces the site or away from it, else the fingertip (or fist) when
+    the fingers point at it, else the thumb or the little-finger edge, whichever faces it."""
+    import numpy as np
+
+    approach = np.array(CONTACT_APPROACH.get(site, (0.0, -1.0, 0.0)))
+    approach /= np.linalg.norm(approach)
+    z, y = np.array(_DIR_VECTORS[palm]), np.array(_DIR_VECTORS[fingers])
+    closed = shape in CONTACT_POINTS and CONTACT_POINTS[shape][2] > 0.0
+    if np.dot(z, approach) >= 0.5:
+        return "fist" if closed else ("pad" if site in FACE_SITES else "palm")
+    if np.dot(z, approach) <= -0.5:
+        return "back"
+    if np.dot(y, approach) >= 0.3:
+        return "fist" if closed else "fingertip"
+    # the hand's frame: x toward the thumb (x = y × z, hand-relative axes are a proper
+    # frame for the right hand and the left mirrors both)
+    return "thumb" if np.dot(np.cross(y, z), approach) > 0.0 else "edge"
+
+
+def _touches(row) -> bool:
+    """Whether a table row is a contact sign: every sign at a body site touches it, except
+    two-handed signs at the chest or stomach, which are made in front of it."""
+    return row.site in CONTACT_SITES and not (row.hands == 2 and row.site in ("chest",
+                                                                               "stomach"))
 
 
 def _handshape_file(name: str, spec: HandshapeSpec) -> str:
@@ -673,22 +713,28 @@ def _sign_file(row: SignRow) -> str:
         palm = row.palm[1] if end else row.palm[0]
         fingers = row.fingers[1] if end else row.fingers[0]
         rel = [b + o + p for b, o, p in zip(base, row.offset, point, strict=True)]
-        if row.site in CONTACT_SITES:
+        contact = None
+        if _touches(row) and point[1] == 0.0:
+            # a key on the surface: the touching part goes there and slides by the offset
+            # (the motion stage drops what is along the surface normal)
+            contact = contact_part(shape, palm, fingers, row.site)
+            rel = [o + p for o, p in zip(row.offset, point, strict=True)]
+        elif row.site in CONTACT_SITES:
             c = _contact_shift(shape, palm, fingers, row.site)
             rel = [r - d for r, d in zip(rel, c, strict=True)]
-        frames.append((ms, shape, palm, fingers, rel, first, last))
+        frames.append((ms, shape, palm, fingers, rel, first, last, contact))
     if row.hands == 2 and row.site in ("neutral", "chest", "stomach"):
         # Both hands mirror about the midline: keep the wrists apart through the movement.
         shift = max(0.0, MIN_HALF_GAP - min(f[4][0] for f in frames))
         for f in frames:
             f[4][0] += shift
     keys = []
-    for ms, shape, palm, fingers, rel, first, last in frames:
+    for ms, shape, palm, fingers, rel, first, last, contact in frames:
         body = []
         for hand in hands:
             if first or (last and row.shape[1] != row.shape[0]):
                 body.append(f'<handshape hand="{hand}" name="{shape}"/>')
-            body.append(_place(hand, row.site, tuple(rel), palm, fingers))
+            body.append(_place(hand, row.site, tuple(rel), palm, fingers, contact))
         keys.append(_keyframe(ms, body, 200 if last else 0))
     meta = [("gloss", row.gloss), ("hands", "one" if row.hands == 1 else "both"),
             ("source", row.source), ("confidence", row.confidence),

@@ -52,7 +52,7 @@ def test_face_sites_lie_in_front_of_the_face_in_order():
     for n in ("forehead", "eyes", "nose", "mouth", "chin"):
         p = pos(n)
         assert p[0] == pytest.approx(0.0, abs=1e-9)
-        assert -0.14 < p[1] < -0.08  # just in front of the face
+        assert -0.14 < p[1] < -0.06  # on the front of the face
         assert np.allclose(pos(n, "L"), p, atol=1e-12)  # midline: the same for both hands
     assert 1.55 < z["eyes"] < 1.61
 

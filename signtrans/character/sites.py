@@ -17,6 +17,26 @@ metres in the bone's rest frame (``signtrans.character.anatomy``); a left-side o
 right one with x negated, which is the mirror image because left frames are mirrored with X
 negated. ``palm`` (optional) is the direction the palm faces at that site for the right hand,
 in avatar space at rest (mirrored for the left).
+
+A site that the hands touch is a point **on the skinned surface** at rest, with the surface's
+outward ``normal`` (optional ``normal=x,y,z``, in the bone's rest frame like the offset): a
+contact puts the touching part of the hand there (``<place contact=…>``,
+:mod:`signtrans.motion.contact`). ``neutral`` and ``fingerspelling`` are places in the air in
+front of the body and have none.
+
+Lines with side ``hand`` are the **parts of the hand** that touch (the right hand's, on its
+own bones; the left mirrors them), points on the hand's skin with their normal::
+
+    fingertip-UKazovacek  hand  PUKazovacekC  0.0  0.021  0.0  normal=0,1,0
+    palm                  hand  PZapesti      0.0  0.05   0.012 normal=0,0,1
+
+``fingertip-FINGER`` and ``pad-FINGER`` exist for the index, middle, ring and little finger
+(:data:`signtrans.motion.contact.FINGER_TIPS`); ``thumb``, ``palm``, ``back``, ``edge`` and
+``fist`` once. They are kept apart from the body sites (:attr:`SiteTable.parts`), so a
+``location`` can never name one. :func:`fit_to_surface` computes both from an avatar's mesh:
+:func:`load_sites` does so for a file that gives neither normals nor hand parts (the
+bundled avatar's, whose generator places the sites by hand), so every avatar's sites lie
+on its own skin.
 """
 
 from __future__ import annotations
@@ -31,8 +51,9 @@ from ..errors import ModelError
 from ..xmlsafe import parse_float, read_bytes
 from .bones import mirror_name, side_of
 
-__all__ = ["BodySite", "SITE_NAMES", "SITES_FILE", "load_sites", "read_sites", "site_position",
-           "site_palm", "format_sites"]
+__all__ = ["BodySite", "SiteTable", "SITE_NAMES", "SURFACE_SITES", "HAND_PARTS", "SITES_FILE",
+           "load_sites", "read_sites", "site_position", "site_palm", "site_normal",
+           "format_sites", "fit_to_surface"]
 
 SITES_FILE = "sites.txt"
 #: A sites file is a few dozen lines; anything bigger is not one.
@@ -42,7 +63,14 @@ MAX_SITES_BYTES = 1024 * 1024
 SITE_NAMES = ("forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear", "neck", "chest",
               "stomach", "shoulder", "shoulder-other", "neutral", "fingerspelling")
 
-_SIDES = ("mid", "same", "other")
+#: The sites on the body's surface (the rest are places in the air in front of it).
+SURFACE_SITES = tuple(s for s in SITE_NAMES if s not in ("neutral", "fingerspelling"))
+#: The hand-part lines every sites file with parts defines (``signtrans.motion.contact``).
+HAND_PARTS = tuple(f"{kind}-{finger}" for kind in ("fingertip", "pad")
+                   for finger in ("UKazovacek", "Prostrednicek", "Prstenicek", "Malicek")) + (
+    "thumb", "palm", "back", "edge", "fist")
+
+_SIDES = ("mid", "same", "other", "hand")
 _MIRROR = np.array([-1.0, 1.0, 1.0])
 
 
@@ -56,6 +84,8 @@ class BodySite:
         bone: the bone as written in the file (the right-side bone for sided sites).
         offset: ``(3,) float64`` metres in the bone's rest frame (right side).
         palm: ``(3,) float64`` unit palm direction for the right hand at rest, or ``None``.
+        normal: ``(3,) float64`` unit outward normal of the surface at the site, in the
+            bone's rest frame (right side), or ``None`` for a site in the air.
     """
 
     name: str
@@ -63,6 +93,7 @@ class BodySite:
     bone: str
     offset: np.ndarray
     palm: np.ndarray | None = None
+    normal: np.ndarray | None = None
 
     def bone_for(self, hand: str) -> str:
         """The bone that carries this site for ``hand`` (``"P"`` or ``"L"``)."""
@@ -70,17 +101,34 @@ class BodySite:
             # a midline bone carries both sides; only the offset is mirrored
             return self.bone
         own = self.bone if hand == "P" else mirror_name(self.bone)
-        return own if self.side == "same" else mirror_name(own)
+        return own if self.side in ("same", "hand") else mirror_name(own)
+
+    def _mirrored(self, hand: str) -> bool:
+        return self.side != "mid" and (hand == "L") != (self.side == "other")
 
     def offset_for(self, hand: str) -> np.ndarray:
         """``(3,)`` offset in the rest frame of :meth:`bone_for` ``(hand)``."""
-        if self.side == "mid":
-            return self.offset.copy()
-        mirrored = (hand == "L") != (self.side == "other")
-        return self.offset * _MIRROR if mirrored else self.offset.copy()
+        return self.offset * _MIRROR if self._mirrored(hand) else self.offset.copy()
+
+    def normal_for(self, hand: str) -> np.ndarray | None:
+        """``(3,)`` outward normal in the rest frame of :meth:`bone_for` ``(hand)``, or
+        ``None``."""
+        if self.normal is None:
+            return None
+        return self.normal * _MIRROR if self._mirrored(hand) else self.normal.copy()
 
 
-def read_sites(path: str | os.PathLike[str]) -> dict[str, BodySite]:
+class SiteTable(dict):
+    """The body sites of an avatar, ``name -> BodySite`` (what :func:`read_sites` returns),
+    with the parts of the hand that touch in :attr:`parts` (``name -> BodySite``, side
+    ``hand``; empty for a file without them)."""
+
+    def __init__(self, sites=(), parts=None) -> None:
+        super().__init__(sites)
+        self.parts: dict[str, BodySite] = dict(parts or {})
+
+
+def read_sites(path: str | os.PathLike[str]) -> SiteTable:
     """Parse a sites file. Raises :class:`ModelError` naming the file and line."""
     path = Path(path)
     if not path.exists() and not path.is_symlink():
@@ -91,22 +139,27 @@ def read_sites(path: str | os.PathLike[str]) -> dict[str, BodySite]:
     except UnicodeDecodeError as e:
         raise ModelError(f"not UTF-8 text (byte {e.start})", path) from None
     sites: dict[str, BodySite] = {}
+    parts: dict[str, BodySite] = {}
     for n, raw in enumerate(text.splitlines(), start=1):
         line = raw.split("#", 1)[0].strip()
         if not line:
             continue
         words = line.split()
-        palm = None
-        if words[-1].startswith("palm="):
-            palm = _numbers(words.pop()[5:].split(","), 3, path, n, "palm")
-            length = float(np.linalg.norm(palm))
+        extra: dict[str, np.ndarray] = {}
+        while words and words[-1].split("=", 1)[0] in ("palm", "normal") and "=" in words[-1]:
+            key, value = words.pop().split("=", 1)
+            item = words[0] if words else None
+            if key in extra:
+                raise ModelError(f"{key}= given twice", path, n, item)
+            v = _numbers(value.split(","), 3, path, n, item)
+            length = float(np.linalg.norm(v))
             if length == 0.0:
-                raise ModelError("palm direction must not be zero", path, n,
-                                 words[0] if words else None)
-            palm = palm / length
+                raise ModelError(f"{key} direction must not be zero", path, n, item)
+            extra[key] = v / length
+        palm, normal = extra.get("palm"), extra.get("normal")
         if len(words) != 6:
-            raise ModelError("expected: name side bone x y z [palm=x,y,z]", path, n,
-                             words[0] if words else None)
+            raise ModelError("expected: name side bone x y z [palm=x,y,z] [normal=x,y,z]",
+                             path, n, words[0] if words else None)
         name, side, bone = words[:3]
         if side not in _SIDES:
             raise ModelError(f"side must be one of {', '.join(_SIDES)}, not {side!r}", path, n,
@@ -116,13 +169,21 @@ def read_sites(path: str | os.PathLike[str]) -> dict[str, BodySite]:
         if side != "mid" and side_of(bone) == "L":
             raise ModelError(f"a sided site names the right-side bone (P…), not {bone!r}", path,
                              n, name)
-        if name in sites:
+        if name in sites or name in parts:
             raise ModelError("site defined twice", path, n, name)
-        sites[name] = BodySite(name, side, bone, _numbers(words[3:], 3, path, n, name), palm)
+        if side == "hand" and name not in HAND_PARTS:
+            raise ModelError(f"a hand part is one of {', '.join(HAND_PARTS)}", path, n, name)
+        if side != "hand" and name in HAND_PARTS:
+            raise ModelError("a hand part needs side 'hand'", path, n, name)
+        site = BodySite(name, side, bone, _numbers(words[3:], 3, path, n, name), palm, normal)
+        (parts if side == "hand" else sites)[name] = site
     missing = [s for s in SITE_NAMES if s not in sites]
     if missing:
         raise ModelError(f"missing sites: {', '.join(missing)}", path)
-    return sites
+    if parts and len(parts) != len(HAND_PARTS):
+        lacking = [p for p in HAND_PARTS if p not in parts]
+        raise ModelError(f"missing hand parts: {', '.join(lacking)}", path)
+    return SiteTable(sites, parts)
 
 
 def _numbers(words, count, path, line, item) -> np.ndarray:
@@ -140,15 +201,18 @@ def _numbers(words, count, path, line, item) -> np.ndarray:
 def format_sites(sites: dict[str, BodySite], header: str = "") -> str:
     """The text of a sites file (what :func:`read_sites` reads back)."""
     lines = [f"# {h}" if h else "#" for h in header.splitlines()]
-    lines.append("# name           side   bone        x          y          z   [palm=x,y,z]")
-    for s in sites.values():
+    lines.append("# name           side   bone        x          y          z   [palm=x,y,z] "
+                 "[normal=x,y,z]")
+    for s in list(sites.values()) + list(getattr(sites, "parts", {}).values()):
         nums = " ".join(f"{v:10.4f}" for v in s.offset)
         extra = "" if s.palm is None else "  palm=" + ",".join(f"{v:g}" for v in s.palm)
+        if s.normal is not None:
+            extra += "  normal=" + ",".join(f"{v:.3f}" for v in s.normal)
         lines.append(f"{s.name:<16} {s.side:<6} {s.bone:<10} {nums}{extra}")
     return "\n".join(lines) + "\n"
 
 
-def load_sites(model_or_cfg) -> dict[str, BodySite]:
+def load_sites(model_or_cfg) -> SiteTable:
     """The sites of an avatar: a :class:`CoreModel` (loaded from a cfg) or a ``.cfg`` path.
 
     The file is ``sites.txt`` in the cfg's folder. Sites whose bone the model's skeleton lacks
@@ -167,9 +231,13 @@ def load_sites(model_or_cfg) -> dict[str, BodySite]:
         cfg = Path(model_or_cfg)
     path = cfg.parent / SITES_FILE
     sites = read_sites(path)
+    if not sites.parts and all(s.normal is None for s in sites.values()):
+        # a file of points only (as the avatar generator writes them): put them on the
+        # avatar's skinned surface, and find the hand's parts, from its mesh
+        sites = _fitted(path, sites, model_or_cfg if skeleton is not None else None, cfg)
     if skeleton is not None:
         names = set(skeleton.names)
-        for s in sites.values():
+        for s in list(sites.values()) + list(sites.parts.values()):
             for hand in ("P", "L"):
                 if s.bone_for(hand) not in names:
                     raise ModelError(f"bone {s.bone_for(hand)!r} is not in the skeleton", path,
@@ -207,3 +275,162 @@ def site_palm(site: BodySite, side: str) -> np.ndarray | None:
     if site.palm is None:
         return None
     return site.palm * _MIRROR if side == "L" else site.palm.copy()
+
+
+_FITTED: dict[tuple, SiteTable] = {}
+
+
+def _fitted(path: Path, sites: SiteTable, model, cfg: Path) -> SiteTable:
+    """:func:`fit_to_surface` of a sites file, cached per file, model and their change
+    times (a fit skins the rest mesh once: a tenth of a second)."""
+    try:
+        key = (os.fspath(path.resolve()), path.stat().st_mtime_ns, os.fspath(cfg.resolve()),
+               cfg.stat().st_mtime_ns if cfg.exists() else 0)
+    except OSError:
+        key = None
+    if key is not None and key in _FITTED:
+        return _FITTED[key]
+    if model is None:
+        from .cal3d import load_model
+
+        model = load_model(cfg)
+    fitted = fit_to_surface(model, sites)
+    if key is not None:
+        if len(_FITTED) > 8:
+            _FITTED.clear()
+        _FITTED[key] = fitted
+    return fitted
+
+
+def site_normal(site: BodySite, side: str, skeleton, pose=None) -> np.ndarray | None:
+    """``(3,)`` avatar-space outward surface normal at ``site`` for the hand on ``side`` in
+    ``pose`` (as :func:`site_position`), or ``None`` for a site in the air."""
+    normal = site.normal_for(side)
+    if normal is None:
+        return None
+    _, q, rotation = _bone_state(skeleton, pose, site.bone_for(side))
+    return rotation.rotate(q, normal)
+
+
+#: How each surface site is found on the mesh: the materials whose skin it lies on.
+_SITE_MATERIALS = {"chest": ("top",), "stomach": ("top",), "shoulder": ("top",),
+                   "shoulder-other": ("top",), "neck": ("skin",)}
+_FACE_MATERIALS = ("skin", "lips")
+#: Vertices whose normals and positions make a site's local surface.
+_SURFACE_K = 8
+
+
+def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
+    """The sites moved onto the avatar's skinned rest surface, with normals, and the parts
+    of the right hand that touch (side ``hand``), computed from the mesh.
+
+    A surface site (:data:`SURFACE_SITES`) goes to the nearest point of the surface of its
+    materials (the top for the chest, stomach and shoulders, the skin elsewhere) that is not
+    on an arm or a hand: the plane through the mean of its :data:`_SURFACE_K` nearest
+    vertices, along their mean normal. Sites in the air keep their place.
+
+    The hand parts are read from the right hand's vertices in their bones' rest frames
+    (``Y`` along the bone, ``+Z`` out of the palm, ``+X`` toward the thumb): a fingertip is
+    the finger's farthest vertex along its last bone, a pad the most palmar vertex of the
+    last bone's outer half, ``thumb`` the thumb's tip; ``palm`` and ``back`` the palm and
+    back surfaces over the palm centre, ``edge`` the little-finger side there, and ``fist``
+    the back of the middle finger's middle bone (what a closed fist presents).
+    """
+    from .. import rotation
+    from .kinematics import pose_transforms
+    from .skinning import skin
+
+    sk = model.skeleton
+    rest = pose_transforms(sk, rotation.identity(len(sk)))
+    rest_t, rest_q, _ = _rest_state(sk)
+    pos, nrm, dom, mat = [], [], [], []
+    for mesh in model.meshes:
+        for sub in mesh.submeshes:
+            name = model.materials[sub.material].name if sub.material < len(
+                model.materials) else ""
+            p, n = skin(sub, rest)
+            b = np.asarray(sub.influence_bones)
+            w = np.where(b >= 0, np.asarray(sub.influence_weights), -1.0)
+            d = b[np.arange(len(b)), np.argmax(w, axis=1)]
+            pos.append(p)
+            nrm.append(n)
+            dom += [sk.names[i] if i >= 0 else "" for i in d]
+            mat += [name] * len(p)
+    pos, nrm = np.concatenate(pos), np.concatenate(nrm)
+    dom, mat = np.array(dom), np.array(mat)
+    limb = np.array([n[1:].startswith(("Paze", "Predlokti", "Zapesti", "Palec", "UKazovacek",
+                                       "Prostrednicek", "Prstenicek", "Malicek"))
+                     for n in dom])
+    out = SiteTable()
+    for s in sites.values():
+        if s.name not in SURFACE_SITES:
+            out[s.name] = s
+            continue
+        b = sk.index(s.bone)
+        point = rest_t[b] + rotation.rotate(rest_q[b], s.offset)
+        pick = np.isin(mat, _SITE_MATERIALS.get(s.name, _FACE_MATERIALS)) & ~limb
+        cand, cn = pos[pick], nrm[pick]
+        near = np.argsort(np.linalg.norm(cand - point, axis=1))[:_SURFACE_K]
+        normal = cn[near].mean(axis=0)
+        normal /= np.linalg.norm(normal)
+        centre = cand[near].mean(axis=0)
+        if s.side == "mid":  # a midline site stays on the midline (x = 0)
+            normal[0] = 0.0
+            normal /= np.linalg.norm(normal)
+        # the site's projection onto the local tangent plane of the surface
+        on = point - np.dot(point - centre, normal) * normal
+        if s.side == "mid":
+            on[0] = 0.0
+        inv = rotation.conjugate(rest_q[b])
+        out[s.name] = BodySite(s.name, s.side, s.bone,
+                               np.round(rotation.rotate(inv, on - rest_t[b]), 4) + 0.0, s.palm,
+                               np.round(rotation.rotate(inv, normal), 3) + 0.0)
+    hand_mats = np.isin(mat, ("skin", "nail"))
+
+    def part(name, bone, choose):
+        b = sk.index(bone)
+        sel = np.nonzero(hand_mats & (dom == bone))[0]
+        inv = rotation.conjugate(rest_q[b])
+        local = rotation.rotate(inv, pos[sel] - rest_t[b])
+        local_n = rotation.rotate(inv, nrm[sel])
+        i = choose(local)
+        n = local_n[i] / np.linalg.norm(local_n[i])
+        out.parts[name] = BodySite(name, "hand", bone, np.round(local[i], 4) + 0.0, None,
+                                   np.round(n, 3) + 0.0)
+
+    for finger in ("UKazovacek", "Prostrednicek", "Prstenicek", "Malicek"):
+        bone = f"P{finger}C"
+        part(f"fingertip-{finger}", bone, lambda v: int(np.argmax(v[:, 1])))
+
+        def pad(v):
+            outer = v[:, 1] > 0.5 * v[:, 1].max()
+            idx = np.nonzero(outer)[0]
+            return int(idx[np.argmax(v[idx, 2])])
+        part(f"pad-{finger}", bone, pad)
+    part("thumb", "PPalecC", lambda v: int(np.argmax(v[:, 1])))
+    centre_y = 0.5 * float(np.linalg.norm(sk.translation[sk.index("PProstrednicekA")]))
+
+    def over_centre(v, key):
+        near = np.abs(v[:, 1] - centre_y) < 0.012
+        idx = np.nonzero(near & (np.abs(v[:, 0]) < 0.006))[0] if key != "edge" else \
+            np.nonzero(near)[0]
+        values = {"palm": v[idx, 2], "back": -v[idx, 2], "edge": -v[idx, 0]}[key]
+        return int(idx[np.argmax(values)])
+    for key in ("palm", "back", "edge"):
+        part(key, "PZapesti", lambda v, key=key: over_centre(v, key))
+
+    def fist(v):
+        mid = np.abs(v[:, 1] - 0.5 * v[:, 1].max()) < 0.006
+        idx = np.nonzero(mid)[0]
+        return int(idx[np.argmin(v[idx, 2])])
+    part("fist", "PProstrednicekB", fist)
+    return out
+
+
+def _rest_state(skeleton):
+    from .. import rotation
+    from .kinematics import absolute_transforms, local_rotations
+
+    q = local_rotations(skeleton, rotation.identity(len(skeleton)))
+    abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation, q)
+    return abs_t, abs_q, None

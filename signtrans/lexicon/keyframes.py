@@ -69,6 +69,11 @@ SITES = (
     "forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear", "neck", "chest", "stomach",
     "shoulder", "shoulder-other", "neutral", "fingerspelling",
 )
+#: Parts of the hand a ``<place contact=…>`` touches the site's surface with (the motion
+#: stage's :data:`signtrans.motion.contact.CONTACT_PARTS`).
+CONTACT_PARTS = ("fingertip", "pad", "thumb", "palm", "back", "edge", "fist")
+#: Sites in the air in front of the body: nothing there to touch.
+AIR_SITES = ("neutral", "fingerspelling")
 #: Named directions for ``palm``/``fingers``, in avatar space (+x the avatar's left, +y behind
 #: it, +z up; the avatar faces −y).
 DIRECTIONS: dict[str, tuple[float, float, float]] = {
@@ -142,6 +147,11 @@ class HandPlacement:
         palm: ``(3,) float64`` unit direction the palm faces, or ``None`` to keep the wrist.
         fingers: ``(3,) float64`` unit direction the fingers point, or ``None``.
         line: source line, for error messages.
+        contact: the part of the hand that touches the site's surface at this key
+            (:data:`CONTACT_PARTS`), or ``None``: then the palm centre goes to the site plus
+            the offset and the hand keeps clear of the body. With a contact, ``offset``
+            slides the touching point over the surface (its part along the surface normal
+            is dropped).
     """
 
     hand: str
@@ -150,6 +160,7 @@ class HandPlacement:
     palm: np.ndarray | None = None
     fingers: np.ndarray | None = None
     line: int | None = None
+    contact: str | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -417,9 +428,17 @@ def _place(el: etree._Element, out: _Collector) -> HandPlacement | None:
         if el.get("fingers") is not None
         else None
     )
+    contact = el.get("contact")
+    if contact is not None:
+        if contact not in CONTACT_PARTS:
+            out.add(f"<place>: contact={contact!r} is not one of {', '.join(CONTACT_PARTS)}",
+                    line)
+        elif location is None or location in AIR_SITES:
+            out.add(f"<place>: contact={contact!r} needs a location on the body, not "
+                    f"{location or 'an absolute point'}", line)
     if len(out.errors) > before:
         return None
-    return HandPlacement(hand, location, offset, palm, fingers, line)
+    return HandPlacement(hand, location, offset, palm, fingers, line, contact)
 
 
 def _keyframe(el: etree._Element, out: _Collector) -> Keyframe | None:
@@ -460,7 +479,8 @@ def _keyframe(el: etree._Element, out: _Collector) -> Keyframe | None:
         elif tag == "handshape":
             _check_attrs(child, ("hand", "name"), out)
         elif tag == "place":
-            _check_attrs(child, ("hand", "location", "offset", "palm", "fingers"), out)
+            _check_attrs(child, ("hand", "location", "offset", "palm", "fingers", "contact"),
+                         out)
         else:
             out.add(f"unknown element <{tag}> in <keyframe>", child.sourceline)
             continue
@@ -711,6 +731,8 @@ def format_keyframes(clip: Clip) -> bytes:
                 pairs.append(("palm", _direction_text(p.palm)))
             if p.fingers is not None:
                 pairs.append(("fingers", _direction_text(p.fingers)))
+            if p.contact is not None:
+                pairs.append(("contact", p.contact))
             lines.append(f"    <place{attrs(pairs)}/>")
         lines.append("  </keyframe>")
     lines.append("</keyframes>")

@@ -523,8 +523,18 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
             target = site + offset
             if palm is None and fingers is None:
                 palm = site_palm
+        hand_point = palm_centre(skeleton, placement.hand)
+        contact = getattr(placement, "contact", None)
+        if contact is not None and placement.location is not None:
+            # the touching part of the hand goes onto the site's surface (motion/contact.py)
+            from .contact import contact_touch
+
+            touch = contact_touch(sites, placement.location, placement.hand, contact,
+                                  offset, skeleton, abs_t, abs_q)
+            if touch is not None:
+                target, hand_point = touch
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
-                             fingers=fingers, hand_point=palm_centre(skeleton, placement.hand))
+                             fingers=fingers, hand_point=hand_point)
     except ModelError as exc:
         raise KeyframeError(f"cannot place the hand: {exc}", clip.source, line,
                             clip.name) from None
