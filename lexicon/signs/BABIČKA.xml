@@ -3,7 +3,7 @@
 <keyframes gloss="BABIČKA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="chin" offset="0 -0.045 -0.13" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.02 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="180">
     <place hand="P" location="chin" offset="0 -0.115 -0.08" palm="left" fingers="up"/>

@@ -6,12 +6,12 @@
     <place hand="P" location="shoulder-other" offset="-0.01 -0.087 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder-other" offset="-0.01 -0.057 0" palm="back" fingers="left"/>
+    <place hand="P" location="shoulder-other" offset="0 -0.03 0" palm="back" fingers="left" contact="palm"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="shoulder-other" offset="-0.01 -0.087 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="shoulder-other" offset="-0.01 -0.057 0" palm="back" fingers="left"/>
+    <place hand="P" location="shoulder-other" offset="0 -0.03 0" palm="back" fingers="left" contact="palm"/>
   </keyframe>
 </keyframes>

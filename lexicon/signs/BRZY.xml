@@ -6,7 +6,7 @@
     <place hand="P" location="chin" offset="0 -0.112 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chin" offset="0 -0.072 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 -0.03 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="chin" offset="0 -0.107 -0.115" palm="left" fingers="up"/>

@@ -6,7 +6,7 @@
     <place hand="P" location="shoulder" offset="0 -0.065 0" palm="back" fingers="back"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="shoulder" offset="0 -0.025 0" palm="back" fingers="back"/>
+    <place hand="P" location="shoulder" palm="back" fingers="back" contact="palm"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="shoulder" offset="0 -0.06 0" palm="back" fingers="back"/>

@@ -6,12 +6,12 @@
     <place hand="P" location="forehead" offset="-0.08 -0.125 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.08 -0.095 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.03 0" palm="down" fingers="forward" contact="edge"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="forehead" offset="-0.08 -0.125 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="forehead" offset="-0.08 -0.095 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.03 0" palm="down" fingers="forward" contact="edge"/>
   </keyframe>
 </keyframes>

@@ -3,7 +3,7 @@
 <keyframes gloss="DCERA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="cheek" offset="0 -0.055 -0.08" palm="left" fingers="up"/>
+    <place hand="P" location="cheek" offset="0 -0.03 0.05" palm="left" fingers="up" contact="pad"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="cheek" offset="0 -0.105 -0.17" palm="left" fingers="up"/>

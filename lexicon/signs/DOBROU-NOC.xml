@@ -3,7 +3,7 @@
 <keyframes gloss="DOBROU-NOC" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="cheek" offset="0 -0.025 -0.13" palm="left" fingers="up"/>
+    <place hand="P" location="cheek" palm="left" fingers="up" contact="pad"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <handshape hand="P" name="flat-O"/>

@@ -3,7 +3,7 @@
 <keyframes gloss="DOBRÉ-RÁNO" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="chin" offset="0.01 -0.015 -0.13" palm="back" fingers="up"/>
+    <place hand="P" location="chin" palm="back" fingers="up" contact="pad"/>
   </keyframe>
   <keyframe time="180">
     <place hand="P" location="chin" offset="0.01 -0.085 -0.08" palm="back" fingers="up"/>

@@ -3,7 +3,7 @@
 <keyframes gloss="DOBRÝ-DEN" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="chin" offset="0.01 -0.015 -0.13" palm="back" fingers="up"/>
+    <place hand="P" location="chin" palm="back" fingers="up" contact="pad"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="chin" offset="0.01 -0.135 -0.13" palm="back" fingers="up"/>

@@ -3,7 +3,7 @@
 <keyframes gloss="DOBRÝ-VEČER" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="chin" offset="0.01 -0.015 -0.08" palm="back" fingers="up"/>
+    <place hand="P" location="chin" offset="0 0 0.05" palm="back" fingers="up" contact="pad"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="chin" offset="0 -0.115 -0.04" palm="down" fingers="forward"/>

@@ -3,7 +3,7 @@
 <keyframes gloss="DÍVAT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="V"/>
-    <place hand="P" location="eyes" offset="-0.08 -0.095 0" palm="down" fingers="forward"/>
+    <place hand="P" location="eyes" offset="-0.08 -0.03 0" palm="down" fingers="forward" contact="edge"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="eyes" offset="-0.08 -0.215 0" palm="down" fingers="forward"/>

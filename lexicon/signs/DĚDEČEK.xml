@@ -3,7 +3,7 @@
 <keyframes gloss="DĚDEČEK" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="forehead" offset="-0.13 -0.035 -0.01" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="0 -0.02 0" palm="back" fingers="left" contact="pad"/>
   </keyframe>
   <keyframe time="180">
     <place hand="P" location="forehead" offset="-0.13 -0.105 0.04" palm="back" fingers="left"/>

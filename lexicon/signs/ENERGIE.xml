@@ -3,20 +3,20 @@
 <keyframes gloss="ENERGIE" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="S"/>
-    <place hand="P" location="shoulder" offset="0.02 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder" offset="0.02 0 0" palm="back" fingers="up" contact="fist"/>
     <handshape hand="L" name="S"/>
-    <place hand="L" location="shoulder" offset="-0.02 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="L" location="shoulder" offset="-0.02 0 0" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder" offset="-0.02 -0.05 -0.035" palm="back" fingers="up"/>
-    <place hand="L" location="shoulder" offset="0.02 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder" offset="-0.02 0 0" palm="back" fingers="up" contact="fist"/>
+    <place hand="L" location="shoulder" offset="0.02 0 0" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder" offset="0.02 -0.05 -0.035" palm="back" fingers="up"/>
-    <place hand="L" location="shoulder" offset="-0.02 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder" offset="0.02 0 0" palm="back" fingers="up" contact="fist"/>
+    <place hand="L" location="shoulder" offset="-0.02 0 0" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="shoulder" offset="-0.02 -0.05 -0.035" palm="back" fingers="up"/>
-    <place hand="L" location="shoulder" offset="0.02 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder" offset="-0.02 0 0" palm="back" fingers="up" contact="fist"/>
+    <place hand="L" location="shoulder" offset="0.02 0 0" palm="back" fingers="up" contact="fist"/>
   </keyframe>
 </keyframes>

@@ -3,15 +3,15 @@
 <keyframes gloss="EVROPSKÝ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="forehead" offset="-0.13 -0.045 0.025" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="0 -0.03 0.035" palm="back" fingers="left" contact="pad"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.165 -0.045 -0.01" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="-0.035 -0.03 0" palm="back" fingers="left" contact="pad"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.13 -0.045 -0.045" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="0 -0.03 -0.035" palm="back" fingers="left" contact="pad"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="forehead" offset="-0.095 -0.045 -0.01" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="0.035 -0.03 0" palm="back" fingers="left" contact="pad"/>
   </keyframe>
 </keyframes>

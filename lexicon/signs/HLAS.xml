@@ -3,7 +3,7 @@
 <keyframes gloss="HLAS" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="neck" offset="0 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="neck" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="neck" offset="0 -0.17 -0.035" palm="back" fingers="up"/>

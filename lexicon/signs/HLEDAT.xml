@@ -3,15 +3,15 @@
 <keyframes gloss="HLEDAT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="eyes" offset="-0.035 -0.09 0.035" palm="back" fingers="left"/>
+    <place hand="P" location="eyes" offset="0 -0.04 0.035" palm="back" fingers="left" contact="fist"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="eyes" offset="-0.07 -0.09 0" palm="back" fingers="left"/>
+    <place hand="P" location="eyes" offset="-0.035 -0.04 0" palm="back" fingers="left" contact="fist"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="eyes" offset="-0.035 -0.09 -0.035" palm="back" fingers="left"/>
+    <place hand="P" location="eyes" offset="0 -0.04 -0.035" palm="back" fingers="left" contact="fist"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="eyes" offset="0 -0.09 0" palm="back" fingers="left"/>
+    <place hand="P" location="eyes" offset="0.035 -0.04 0" palm="back" fingers="left" contact="fist"/>
   </keyframe>
 </keyframes>

@@ -3,7 +3,7 @@
 <keyframes gloss="INFORMACE" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="forehead" offset="-0.065 -0.08 0" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="-0.03 -0.03 0" palm="back" fingers="left" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <handshape hand="P" name="5"/>

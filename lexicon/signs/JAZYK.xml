@@ -6,12 +6,12 @@
     <place hand="P" location="mouth" offset="0 -0.092 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="mouth" offset="0 -0.062 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="mouth" offset="0 -0.02 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="mouth" offset="0 -0.092 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="mouth" offset="0 -0.062 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="mouth" offset="0 -0.02 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>

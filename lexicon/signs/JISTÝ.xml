@@ -3,7 +3,7 @@
 <keyframes gloss="JISTÝ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="chin" offset="0 -0.042 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="chin" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="chin" offset="0 -0.162 -0.115" palm="left" fingers="up"/>

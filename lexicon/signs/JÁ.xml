@@ -6,7 +6,7 @@
     <place hand="P" location="chest" offset="-0.04 -0.175 0.027" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chest" offset="-0.04 -0.135 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="chest" palm="left" fingers="back" contact="fingertip"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="chest" offset="-0.04 -0.17 0.027" palm="left" fingers="back"/>

@@ -6,7 +6,7 @@
     <place hand="P" location="mouth" offset="-0.035 -0.11 0" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="mouth" offset="-0.035 -0.07 0" palm="left" fingers="back"/>
+    <place hand="P" location="mouth" offset="0 -0.02 0" palm="left" fingers="back" contact="fist"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="mouth" offset="-0.035 -0.105 0" palm="left" fingers="back"/>

@@ -6,12 +6,12 @@
     <place hand="P" location="mouth" offset="-0.035 -0.08 0" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="mouth" offset="-0.035 -0.05 0" palm="left" fingers="back"/>
+    <place hand="P" location="mouth" palm="left" fingers="back" contact="fist"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="mouth" offset="-0.035 -0.08 0" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="mouth" offset="-0.035 -0.05 0" palm="left" fingers="back"/>
+    <place hand="P" location="mouth" palm="left" fingers="back" contact="fist"/>
   </keyframe>
 </keyframes>

@@ -6,12 +6,12 @@
     <place hand="P" location="chin" offset="0 -0.055 -0.13" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chin" offset="0 -0.025 -0.13" palm="left" fingers="up"/>
+    <place hand="P" location="chin" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="chin" offset="0 -0.055 -0.13" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chin" offset="0 -0.025 -0.13" palm="left" fingers="up"/>
+    <place hand="P" location="chin" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>

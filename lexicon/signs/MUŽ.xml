@@ -6,7 +6,7 @@
     <place hand="P" location="forehead" offset="-0.08 -0.105 0" palm="down" fingers="forward"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.08 -0.065 0" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 0 0" palm="down" fingers="forward" contact="edge"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="forehead" offset="-0.08 -0.1 0" palm="down" fingers="forward"/>

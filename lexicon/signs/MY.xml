@@ -3,9 +3,9 @@
 <keyframes gloss="MY" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="chest" offset="-0.11 -0.135 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="chest" offset="-0.07 0 0" palm="left" fingers="back" contact="fingertip"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chest" offset="-0.03 -0.135 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="chest" offset="0.01 0 0" palm="left" fingers="back" contact="fingertip"/>
   </keyframe>
 </keyframes>

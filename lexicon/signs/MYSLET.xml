@@ -3,15 +3,15 @@
 <keyframes gloss="MYSLET" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="forehead" offset="-0.03 -0.042 -0.08" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 0 0.035" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.065 -0.042 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.065 0 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.03 -0.042 -0.15" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 0 -0.035" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="forehead" offset="0.005 -0.042 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="0.005 0 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>

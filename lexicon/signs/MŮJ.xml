@@ -6,7 +6,7 @@
     <place hand="P" location="chest" offset="-0.05 -0.072 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chest" offset="-0.05 -0.032 0" palm="back" fingers="left"/>
+    <place hand="P" location="chest" palm="back" fingers="left" contact="palm"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="chest" offset="-0.05 -0.067 0" palm="back" fingers="left"/>

@@ -3,9 +3,9 @@
 <keyframes gloss="NÁŠ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="chest" offset="-0.09 -0.032 0" palm="back" fingers="left"/>
+    <place hand="P" location="chest" offset="-0.04 0 0" palm="back" fingers="left" contact="palm"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chest" offset="-0.01 -0.032 0" palm="back" fingers="left"/>
+    <place hand="P" location="chest" offset="0.04 0 0" palm="back" fingers="left" contact="palm"/>
   </keyframe>
 </keyframes>

@@ -6,12 +6,12 @@
     <place hand="P" location="forehead" offset="-0.065 -0.045 -0.035" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.065 -0.015 -0.035" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 0 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="forehead" offset="-0.065 -0.045 -0.035" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="forehead" offset="-0.065 -0.015 -0.035" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 0 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>

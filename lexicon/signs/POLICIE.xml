@@ -6,12 +6,12 @@
     <place hand="P" location="shoulder-other" offset="0 -0.08 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder-other" offset="0 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder-other" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="shoulder-other" offset="0 -0.08 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="shoulder-other" offset="0 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder-other" palm="back" fingers="up" contact="fist"/>
   </keyframe>
 </keyframes>

@@ -3,7 +3,7 @@
 <keyframes gloss="POLITIKA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="forehead" offset="-0.075 -0.05 0" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="-0.04 0 0" palm="back" fingers="left" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="forehead" offset="-0.075 -0.17 0" palm="back" fingers="left"/>

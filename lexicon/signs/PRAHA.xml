@@ -3,9 +3,9 @@
 <keyframes gloss="PRAHA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="chest" offset="-0.075 -0.02 0.01" palm="left" fingers="up"/>
+    <place hand="P" location="chest" offset="0 0 0.045" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chest" offset="-0.075 -0.02 -0.08" palm="left" fingers="up"/>
+    <place hand="P" location="chest" offset="0 0 -0.045" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>

@@ -3,15 +3,15 @@
 <keyframes gloss="PROMINOUT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="A"/>
-    <place hand="P" location="chest" offset="-0.04 -0.055 0" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="0 0 0.035" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chest" offset="-0.075 -0.055 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="-0.035 0 0" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chest" offset="-0.04 -0.055 -0.07" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="0 0 -0.035" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="chest" offset="-0.005 -0.055 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="chest" offset="0.035 0 0" palm="back" fingers="up" contact="fist"/>
   </keyframe>
 </keyframes>

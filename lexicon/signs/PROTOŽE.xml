@@ -3,7 +3,7 @@
 <keyframes gloss="PROTOŽE" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="forehead" offset="-0.03 -0.062 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 -0.02 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="forehead" offset="-0.13 -0.112 -0.115" palm="left" fingers="up"/>

@@ -6,6 +6,6 @@
     <place hand="P" location="shoulder" offset="0 -0.153 -0.01" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="shoulder" offset="0 -0.033 -0.01" palm="forward" fingers="up"/>
+    <place hand="P" location="shoulder" offset="0 -0.03 0" palm="forward" fingers="up" contact="back"/>
   </keyframe>
 </keyframes>

@@ -6,7 +6,7 @@
     <place hand="P" location="shoulder" offset="0 -0.17 0.027" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="shoulder" offset="0 -0.13 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="shoulder" palm="left" fingers="back" contact="fingertip"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="shoulder" offset="0 -0.165 0.027" palm="left" fingers="back"/>

@@ -3,9 +3,9 @@
 <keyframes gloss="RODIČ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="5"/>
-    <place hand="P" location="chin" offset="0 -0.025 -0.175" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 0 -0.045" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chin" offset="0 -0.025 -0.08" palm="left" fingers="up"/>
+    <place hand="P" location="chin" offset="0 0 0.05" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>

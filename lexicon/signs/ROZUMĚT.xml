@@ -3,7 +3,7 @@
 <keyframes gloss="ROZUMĚT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="S"/>
-    <place hand="P" location="forehead" offset="-0.075 -0.035 -0.035" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.04 -0.02 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <handshape hand="P" name="1"/>

@@ -6,12 +6,12 @@
     <place hand="P" location="chest" offset="-0.04 -0.165 0.027" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.04 -0.135 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="chest" palm="left" fingers="back" contact="fingertip"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="chest" offset="-0.04 -0.165 0.027" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chest" offset="-0.04 -0.135 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="chest" palm="left" fingers="back" contact="fingertip"/>
   </keyframe>
 </keyframes>

@@ -6,12 +6,12 @@
     <place hand="P" location="chest" offset="-0.04 -0.085 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.04 -0.055 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="chest" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="chest" offset="-0.04 -0.085 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chest" offset="-0.04 -0.055 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="chest" palm="back" fingers="up" contact="fist"/>
   </keyframe>
 </keyframes>

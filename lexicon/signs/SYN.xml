@@ -3,7 +3,7 @@
 <keyframes gloss="SYN" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="forehead" offset="-0.08 -0.095 0.05" palm="down" fingers="forward"/>
+    <place hand="P" location="forehead" offset="-0.08 -0.03 0.05" palm="down" fingers="forward" contact="edge"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="forehead" offset="-0.08 -0.145 -0.04" palm="down" fingers="forward"/>

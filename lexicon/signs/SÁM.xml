@@ -6,12 +6,12 @@
     <place hand="P" location="chest" offset="-0.04 -0.077 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.04 -0.047 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="chest" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="chest" offset="-0.04 -0.077 -0.115" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chest" offset="-0.04 -0.047 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="chest" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>

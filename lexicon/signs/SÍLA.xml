@@ -8,8 +8,8 @@
     <place hand="L" location="shoulder" offset="0 -0.09 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="shoulder" offset="0 -0.05 -0.035" palm="back" fingers="up"/>
-    <place hand="L" location="shoulder" offset="0 -0.05 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder" palm="back" fingers="up" contact="fist"/>
+    <place hand="L" location="shoulder" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="shoulder" offset="0 -0.085 -0.035" palm="back" fingers="up"/>

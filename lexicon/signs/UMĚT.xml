@@ -3,7 +3,7 @@
 <keyframes gloss="UMĚT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="A"/>
-    <place hand="P" location="forehead" offset="-0.065 -0.015 -0.035" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.03 0 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="forehead" offset="-0.065 -0.135 -0.035" palm="left" fingers="up"/>

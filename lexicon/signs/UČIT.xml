@@ -8,15 +8,15 @@
     <place hand="L" location="forehead" offset="0.085 -0.12 0" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.085 -0.09 0" palm="back" fingers="left"/>
-    <place hand="L" location="forehead" offset="0.085 -0.09 0" palm="back" fingers="right"/>
+    <place hand="P" location="forehead" offset="-0.05 -0.04 0" palm="back" fingers="left" contact="fist"/>
+    <place hand="L" location="forehead" offset="0.05 -0.04 0" palm="back" fingers="right" contact="fist"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="forehead" offset="-0.085 -0.12 0" palm="back" fingers="left"/>
     <place hand="L" location="forehead" offset="0.085 -0.12 0" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="forehead" offset="-0.085 -0.09 0" palm="back" fingers="left"/>
-    <place hand="L" location="forehead" offset="0.085 -0.09 0" palm="back" fingers="right"/>
+    <place hand="P" location="forehead" offset="-0.05 -0.04 0" palm="back" fingers="left" contact="fist"/>
+    <place hand="L" location="forehead" offset="0.05 -0.04 0" palm="back" fingers="right" contact="fist"/>
   </keyframe>
 </keyframes>

@@ -3,9 +3,9 @@
 <keyframes gloss="UČITEL" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="forehead" offset="-0.085 -0.09 0" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="-0.05 -0.04 0" palm="back" fingers="left" contact="fist"/>
     <handshape hand="L" name="flat-O"/>
-    <place hand="L" location="forehead" offset="0.085 -0.09 0" palm="back" fingers="right"/>
+    <place hand="L" location="forehead" offset="0.05 -0.04 0" palm="back" fingers="right" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="forehead" offset="-0.085 -0.21 0" palm="back" fingers="left"/>

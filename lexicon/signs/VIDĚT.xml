@@ -3,7 +3,7 @@
 <keyframes gloss="VIDĚT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="V"/>
-    <place hand="P" location="eyes" offset="0.018 -0.015 -0.12" palm="back" fingers="up"/>
+    <place hand="P" location="eyes" palm="back" fingers="up" contact="pad"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="eyes" offset="0.018 -0.135 -0.12" palm="back" fingers="up"/>

@@ -6,7 +6,7 @@
     <place hand="P" location="chest" offset="-0.04 -0.095 -0.035" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="chest" offset="-0.04 -0.055 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="chest" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="chest" offset="-0.04 -0.09 -0.035" palm="back" fingers="up"/>

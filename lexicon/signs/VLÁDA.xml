@@ -3,9 +3,9 @@
 <keyframes gloss="VLÁDA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="forehead" offset="-0.05 -0.042 -0.07" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.05 0 0.045" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="forehead" offset="-0.05 -0.042 -0.16" palm="left" fingers="up"/>
+    <place hand="P" location="forehead" offset="-0.05 0 -0.045" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>

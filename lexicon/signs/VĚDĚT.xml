@@ -6,7 +6,7 @@
     <place hand="P" location="forehead" offset="-0.16 -0.055 -0.01" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="forehead" offset="-0.16 -0.015 -0.01" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="-0.03 0 0" palm="back" fingers="left" contact="pad"/>
   </keyframe>
   <keyframe time="150" hold="200">
     <place hand="P" location="forehead" offset="-0.16 -0.05 -0.01" palm="back" fingers="left"/>

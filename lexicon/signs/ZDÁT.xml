@@ -3,7 +3,7 @@
 <keyframes gloss="ZDÁT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="cheek" offset="0.01 -0.045 -0.13" palm="back" fingers="up"/>
+    <place hand="P" location="cheek" offset="0 -0.03 0" palm="back" fingers="up" contact="pad"/>
   </keyframe>
   <keyframe time="300" hold="200">
     <place hand="P" location="cheek" offset="0.01 -0.065 -0.13" palm="back" fingers="up"/>

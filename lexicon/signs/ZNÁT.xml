@@ -6,12 +6,12 @@
     <place hand="P" location="forehead" offset="-0.16 -0.045 -0.01" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="forehead" offset="-0.16 -0.015 -0.01" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="-0.03 0 0" palm="back" fingers="left" contact="pad"/>
   </keyframe>
   <keyframe time="120">
     <place hand="P" location="forehead" offset="-0.16 -0.045 -0.01" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="forehead" offset="-0.16 -0.015 -0.01" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="-0.03 0 0" palm="back" fingers="left" contact="pad"/>
   </keyframe>
 </keyframes>

@@ -3,7 +3,7 @@
 <keyframes gloss="ZPRÁVA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="flat-O"/>
-    <place hand="P" location="forehead" offset="-0.065 -0.07 0" palm="back" fingers="left"/>
+    <place hand="P" location="forehead" offset="-0.03 -0.02 0" palm="back" fingers="left" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="forehead" offset="-0.065 -0.19 0" palm="back" fingers="left"/>

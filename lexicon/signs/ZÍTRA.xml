@@ -3,7 +3,7 @@
 <keyframes gloss="ZÍTRA" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="A"/>
-    <place hand="P" location="cheek" offset="-0.035 -0.015 -0.035" palm="left" fingers="up"/>
+    <place hand="P" location="cheek" palm="left" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <place hand="P" location="cheek" offset="-0.035 -0.135 -0.035" palm="left" fingers="up"/>

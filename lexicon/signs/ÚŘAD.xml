@@ -3,9 +3,9 @@
 <keyframes gloss="ÚŘAD" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="shoulder-other" offset="-0.04 -0.08 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder-other" offset="-0.04 -0.03 0" palm="back" fingers="up" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="shoulder-other" offset="0.04 -0.08 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder-other" offset="0.04 -0.03 0" palm="back" fingers="up" contact="fist"/>
   </keyframe>
 </keyframes>

@@ -3,9 +3,9 @@
 <keyframes gloss="ČÍNSKÝ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="eyes" offset="-0.02 -0.042 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="eyes" offset="-0.02 0 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="eyes" offset="-0.14 -0.042 -0.115" palm="left" fingers="up"/>
+    <place hand="P" location="eyes" offset="-0.14 0 0" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
 </keyframes>
