@@ -51,7 +51,7 @@ from ..errors import ModelError
 from ..xmlsafe import parse_float, read_bytes
 from .bones import mirror_name, side_of
 
-__all__ = ["BodySite", "SiteTable", "SITE_NAMES", "SURFACE_SITES", "HAND_PARTS", "SITES_FILE",
+__all__ = ["BodySite", "SiteTable", "BodySurface", "SITE_NAMES", "SURFACE_SITES", "HAND_PARTS", "SITES_FILE",
            "load_sites", "read_sites", "site_position", "site_palm", "site_normal",
            "format_sites", "fit_to_surface"]
 
@@ -121,11 +121,113 @@ class BodySite:
 class SiteTable(dict):
     """The body sites of an avatar, ``name -> BodySite`` (what :func:`read_sites` returns),
     with the parts of the hand that touch in :attr:`parts` (``name -> BodySite``, side
-    ``hand``; empty for a file without them)."""
+    ``hand``; empty for a file without them) and, once fitted to a mesh
+    (:func:`fit_to_surface`), the body's skin in :attr:`surface` (:class:`BodySurface`).
+    """
 
-    def __init__(self, sites=(), parts=None) -> None:
+    def __init__(self, sites=(), parts=None, surface=None) -> None:
         super().__init__(sites)
         self.parts: dict[str, BodySite] = dict(parts or {})
+        self.surface: BodySurface | None = surface
+
+
+#: Rigid regions of the body's surface: the region's frame bone and the bones whose
+#: vertices it holds (by each vertex's strongest influence). The hair is soft and not a
+#: surface a hand keeps out of; the eyes sit behind the lids.
+SURFACE_REGIONS = (
+    ("head", "Hlava", ("Hlava", "PVicko", "LVicko", "PKoutek", "LKoutek", "HorniRet",
+                       "POboci", "LOboci")),
+    ("jaw", "Celist", ("Celist", "DolniRet")),
+    ("neck", "Krk", ("Krk",)),
+    ("torso", "Zada", ("Zada", "Panev")),
+    ("shoulderP", "PRameno", ("PRameno",)),
+    ("shoulderL", "LRameno", ("LRameno",)),
+)
+SURFACE_MATERIALS = ("skin", "top", "lips")
+#: Nearest vertices whose tangent planes decide a point's side: the most outside of them
+#: counts, so that a crease (under the chin) does not read as inside.
+_SIDE_K = 3
+
+
+class BodySurface:
+    """The skin (and clothing) of the head, jaw, neck, torso and shoulders, each region in
+    its frame bone's rest frame, so that it follows the pose without skinning: signed
+    distances of points from the body and their nearest surface points.
+
+    Attributes:
+        regions: ``(name, bone, points (v, 3), normals (v, 3))`` per region, points and
+            unit normals in the bone's rest frame (metres).
+    """
+
+    def __init__(self, regions) -> None:
+        from scipy.spatial import cKDTree
+
+        self.regions = tuple(regions)
+        self._trees = [cKDTree(r[2]) for r in self.regions]
+
+    @classmethod
+    def from_model(cls, model) -> BodySurface:
+        """The surface of an avatar's rest mesh (CPU-skinned at rest)."""
+        from .. import rotation
+
+        sk = model.skeleton
+        pos, nrm, dom, mat = _rest_vertices(model)
+        rest_t, rest_q, _ = _rest_state(sk)
+        regions = []
+        for name, bone, members in SURFACE_REGIONS:
+            if bone not in sk.names:
+                continue
+            sel = np.isin(mat, SURFACE_MATERIALS) & np.isin(dom, members)
+            if not sel.any():
+                continue
+            b = sk.index(bone)
+            inv = rotation.conjugate(rest_q[b])
+            regions.append((name, bone, rotation.rotate(inv, pos[sel] - rest_t[b]),
+                            rotation.rotate(inv, nrm[sel])))
+        return cls(regions)
+
+    def nearest(self, points: np.ndarray, skeleton, abs_t: np.ndarray, abs_q: np.ndarray):
+        """``(distance (v,), side (v,), point (v, 3), normal (v, 3))`` for model-space
+        points ``(v, 3)`` in the pose of absolute joint positions ``(n, 3)`` and rotations
+        ``(n, 4)``: the nearest surface vertex's distance, the side test (negative: under
+        the tangent planes of all the nearest vertices), and the nearest vertex's point and
+        normal in model space."""
+        from .. import rotation
+
+        points = np.atleast_2d(np.asarray(points, dtype=np.float64))
+        v = len(points)
+        best = np.full(v, np.inf)
+        side = np.zeros(v)
+        near_p = np.zeros((v, 3))
+        near_n = np.zeros((v, 3))
+        for (_name, bone, rpos, rnrm), tree in zip(self.regions, self._trees, strict=True):
+            b = skeleton.index(bone)
+            local = rotation.rotate(rotation.conjugate(abs_q[b]), points - abs_t[b])
+            d, idx = tree.query(local, k=_SIDE_K)
+            s = np.einsum("vkc,vkc->vk", local[:, None, :] - rpos[idx], rnrm[idx]).max(axis=1)
+            closer = d[:, 0] < best
+            if not closer.any():
+                continue
+            best = np.where(closer, d[:, 0], best)
+            side = np.where(closer, s, side)
+            i0 = idx[closer, 0]
+            near_p[closer] = abs_t[b] + rotation.rotate(abs_q[b], rpos[i0])
+            near_n[closer] = rotation.rotate(abs_q[b], rnrm[i0])
+        return best, side, near_p, near_n
+
+    def signed_distance(self, points: np.ndarray, skeleton, abs_t: np.ndarray,
+                        abs_q: np.ndarray) -> np.ndarray:
+        """``(v,)`` signed distance of points from the body (metres; negative inside): the
+        nearest vertex's distance outside, minus the depth under its tangent planes inside."""
+        d, side, _, _ = self.nearest(points, skeleton, abs_t, abs_q)
+        return np.where(side >= 0.0, d, side)
+
+    def project(self, point: np.ndarray, skeleton, abs_t, abs_q) -> np.ndarray:
+        """``(3,)`` the point moved onto the body's surface (the tangent plane of its
+        nearest vertex)."""
+        _, _, p, n = self.nearest(point, skeleton, abs_t, abs_q)
+        point = np.asarray(point, dtype=np.float64)
+        return point - np.dot(point - p[0], n[0]) * n[0]
 
 
 def read_sites(path: str | os.PathLike[str]) -> SiteTable:
@@ -337,27 +439,10 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
     the back of the middle finger's middle bone (what a closed fist presents).
     """
     from .. import rotation
-    from .kinematics import pose_transforms
-    from .skinning import skin
 
     sk = model.skeleton
-    rest = pose_transforms(sk, rotation.identity(len(sk)))
     rest_t, rest_q, _ = _rest_state(sk)
-    pos, nrm, dom, mat = [], [], [], []
-    for mesh in model.meshes:
-        for sub in mesh.submeshes:
-            name = model.materials[sub.material].name if sub.material < len(
-                model.materials) else ""
-            p, n = skin(sub, rest)
-            b = np.asarray(sub.influence_bones)
-            w = np.where(b >= 0, np.asarray(sub.influence_weights), -1.0)
-            d = b[np.arange(len(b)), np.argmax(w, axis=1)]
-            pos.append(p)
-            nrm.append(n)
-            dom += [sk.names[i] if i >= 0 else "" for i in d]
-            mat += [name] * len(p)
-    pos, nrm = np.concatenate(pos), np.concatenate(nrm)
-    dom, mat = np.array(dom), np.array(mat)
+    pos, nrm, dom, mat = _rest_vertices(model)
     limb = np.array([n[1:].startswith(("Paze", "Predlokti", "Zapesti", "Palec", "UKazovacek",
                                        "Prostrednicek", "Prstenicek", "Malicek"))
                      for n in dom])
@@ -424,7 +509,33 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
         idx = np.nonzero(mid)[0]
         return int(idx[np.argmin(v[idx, 2])])
     part("fist", "PProstrednicekB", fist)
+    out.surface = BodySurface.from_model(model)
     return out
+
+
+def _rest_vertices(model):
+    """Every vertex of the model skinned at rest: positions ``(v, 3)``, normals ``(v, 3)``,
+    its strongest bone's name ``(v,)`` and its material's name ``(v,)``."""
+    from .. import rotation
+    from .kinematics import pose_transforms
+    from .skinning import skin
+
+    sk = model.skeleton
+    rest = pose_transforms(sk, rotation.identity(len(sk)))
+    pos, nrm, dom, mat = [], [], [], []
+    for mesh in model.meshes:
+        for sub in mesh.submeshes:
+            name = model.materials[sub.material].name if sub.material < len(
+                model.materials) else ""
+            p, n = skin(sub, rest)
+            b = np.asarray(sub.influence_bones)
+            w = np.where(b >= 0, np.asarray(sub.influence_weights), -1.0)
+            d = b[np.arange(len(b)), np.argmax(w, axis=1)]
+            pos.append(p)
+            nrm.append(n)
+            dom += [sk.names[i] if i >= 0 else "" for i in d]
+            mat += [name] * len(p)
+    return np.concatenate(pos), np.concatenate(nrm), np.array(dom), np.array(mat)
 
 
 def _rest_state(skeleton):

@@ -87,15 +87,15 @@ def part_in_hand(parts, part: str, skeleton, abs_t: np.ndarray, abs_q: np.ndarra
 
 
 def contact_target(site_point: np.ndarray, site_normal: np.ndarray | None,
-                   offset: np.ndarray, height=None) -> np.ndarray:
+                   offset: np.ndarray, project=None) -> np.ndarray:
     """``(3,)`` where a contacting part goes: the site moved by ``offset`` over its surface.
 
     The part of ``offset`` along the site's normal is dropped (a contact is *on* the
-    surface); what is left slides the point along the surface. ``height(point) -> float``,
-    if given, is a signed distance to a smooth model of the body (the capsules of
-    :mod:`signtrans.motion.clearance`): the moved point is put back at the site's own height
-    over it, so that a brush across a curved forehead follows the curve instead of the
-    tangent plane.
+    surface); what is left slides the point along the surface. ``project(point) -> (3,)``,
+    if given, puts the slid point back onto the body's surface
+    (:meth:`signtrans.character.sites.BodySurface.project`), so that a brush across a curved
+    forehead follows the curve instead of the tangent plane (5 cm across the forehead
+    leaves the plane 1.8 cm away from the skin).
     """
     site_point = np.asarray(site_point, dtype=np.float64)
     offset = np.asarray(offset, dtype=np.float64)
@@ -105,30 +105,15 @@ def contact_target(site_point: np.ndarray, site_normal: np.ndarray | None,
     n = n / np.linalg.norm(n)
     slide = offset - np.dot(offset, n) * n
     point = site_point + slide
-    if height is not None and np.dot(slide, slide) > 1e-10:
-        point = point - n * (height(point) - height(site_point))
+    if project is not None and np.dot(slide, slide) > 1e-10:
+        point = project(point)
     return point
 
 
 # ------------------------------------------------------------------------------ measuring
 
-#: Rigid regions of the body: the group's frame bone and the bones whose vertices it holds
-#: (by each vertex's strongest influence). Sided ``{s}`` groups exist for ``P`` and ``L``.
-_REGIONS = (
-    ("head", "Hlava", ("Hlava", "PVicko", "LVicko", "PKoutek", "LKoutek", "HorniRet",
-                       "POboci", "LOboci")),
-    ("jaw", "Celist", ("Celist", "DolniRet")),
-    ("neck", "Krk", ("Krk",)),
-    ("torso", "Zada", ("Zada", "Panev")),
-    ("shoulderP", "PRameno", ("PRameno",)),
-    ("shoulderL", "LRameno", ("LRameno",)),
-)
-#: Materials whose vertices are the body's surface (the hair is soft and not a surface a
-#: hand keeps out of; the eyes sit behind the lids).
-_SURFACE_MATERIALS = ("skin", "top", "lips")
 _HAND_MATERIALS = ("skin", "nail")
-#: Nearest vertices whose normals decide a point's side: the most outside of them counts,
-#: so that a crease (under the chin) does not read as inside.
+#: Nearest vertices of the other hand whose normals decide a point's side.
 _K = 3
 
 
@@ -162,75 +147,45 @@ class SkinProbe:
     docstring). ``model``: a :class:`~signtrans.character.model.CoreModel`."""
 
     def __init__(self, model) -> None:
-        from scipy.spatial import cKDTree
-
-        from ..character.kinematics import pose_transforms
+        from ..character.sites import BodySurface, _rest_vertices
 
         self.model = model
         sk = self.skeleton = model.skeleton
-        names = sk.names
-        rest = pose_transforms(sk, rotation.identity(len(sk)))
-        pos_all, nrm_all, dom_all, bones_all, weights_all, mats = [], [], [], [], [], []
+        self.surface = BodySurface.from_model(model)
+        pos, nrm, dom, mat = _rest_vertices(model)
+        bones, weights = [], []
         for mesh in model.meshes:
             for sub in mesh.submeshes:
-                mat = model.materials[sub.material].name if sub.material < len(
-                    model.materials) else ""
-                if mat not in _SURFACE_MATERIALS + _HAND_MATERIALS:
-                    continue
-                from ..character.skinning import skin
-
-                p, n = skin(sub, rest)
-                w = np.asarray(sub.influence_weights)
-                b = np.asarray(sub.influence_bones)
-                dom = b[np.arange(len(b)), np.argmax(np.where(b >= 0, w, -1.0), axis=1)]
-                pos_all.append(p)
-                nrm_all.append(n)
-                dom_all.append(dom)
-                bones_all.append(b)
-                weights_all.append(w)
-                mats += [mat] * len(p)
-        width = max(b.shape[1] for b in bones_all)
-
-        def pad(a, fill):
-            return np.concatenate([np.pad(x, ((0, 0), (0, width - x.shape[1])),
-                                          constant_values=fill) for x in a])
-
-        pos, nrm, dom = np.concatenate(pos_all), np.concatenate(nrm_all), np.concatenate(dom_all)
-        bones, weights = pad(bones_all, -1), pad(weights_all, 0.0)
-        mats = np.array(mats)
-        dom_names = np.array([names[d] if d >= 0 else "" for d in dom])
-        self.rest_positions = pos
-        self.rest_normals = nrm
-        self.dominant = dom_names
-        # hands: the wrist and finger bones of each side
+                bones.append(np.asarray(sub.influence_bones))
+                weights.append(np.asarray(sub.influence_weights, dtype=np.float64))
+        width = max(b.shape[1] for b in bones)
+        bones = np.concatenate([np.pad(b, ((0, 0), (0, width - b.shape[1])),
+                                       constant_values=-1) for b in bones])
+        weights = np.concatenate([np.pad(w, ((0, 0), (0, width - w.shape[1]))) for w in weights])
         self.hand_index: dict[str, np.ndarray] = {}
         self._hands: dict[str, _Verts] = {}
         for hand in ("P", "L"):
-            own = np.array([n.startswith(hand) and (n[1:] == "Zapesti" or any(
-                n[1:].startswith(f) for f in ("Palec",) + FINGER_TIPS)) for n in dom_names])
-            sel = np.nonzero(own & np.isin(mats, _HAND_MATERIALS))[0]
+            own = np.array([n.startswith(hand) and (n[1:] == "Zapesti" or n[1:].startswith(
+                ("Palec",) + FINGER_TIPS)) for n in dom])
+            sel = np.nonzero(own & np.isin(mat, _HAND_MATERIALS))[0]
             self.hand_index[hand] = sel
             self._hands[hand] = _Verts(pos[sel], nrm[sel], bones[sel], weights[sel])
-        # rigid body regions, each in its frame bone's rest frame
-        self._regions = []
-        surface = np.isin(mats, _SURFACE_MATERIALS)
-        for name, frame_bone, members in _REGIONS:
-            if frame_bone not in names:
-                continue
-            sel = np.nonzero(surface & np.isin(dom_names, members))[0]
-            if len(sel) == 0:
-                continue
-            # at rest every skinning transform is the identity: the region's vertices stay
-            # in rest model space, and each frame maps the hands back by the inverse of
-            # the frame bone's transform
-            fb = sk.index(frame_bone)
-            self._regions.append((name, fb, pos[sel], nrm[sel], cKDTree(pos[sel]), sel))
+        del sk
 
-    # -- skinning -------------------------------------------------------------------------
-    def _transforms(self, poses: np.ndarray) -> np.ndarray:
-        from ..character.kinematics import pose_transforms
+    def _state(self, pose: np.ndarray):
+        from ..character.kinematics import (
+            absolute_transforms,
+            local_rotations,
+            skinning_transforms,
+        )
 
-        return pose_transforms(self.skeleton, poses)
+        sk = self.skeleton
+        abs_t, abs_q, reached = absolute_transforms(sk, sk.translation,
+                                                    local_rotations(sk, pose))
+        return abs_t, abs_q, skinning_transforms(sk, abs_t, abs_q, reached)
+
+    def _transforms(self, pose: np.ndarray) -> np.ndarray:
+        return self._state(pose)[2]
 
     def hand_vertices(self, transforms: np.ndarray, hand: str) -> tuple[np.ndarray, np.ndarray]:
         """``(..., v, 3)`` skinned positions and normals of ``hand``'s vertices for skinning
@@ -239,35 +194,17 @@ class SkinProbe:
 
         return skin(self._hands[hand], transforms)
 
-    # -- measuring ------------------------------------------------------------------------
-    def _region_nearest(self, points: np.ndarray, transforms: np.ndarray, region):
-        """Nearest-vertex distance ``(v,)`` of model-space points from one region and the
-        side test ``(v,)`` against its nearest vertices' tangent planes (the most outside of
-        :data:`_K`; negative: under every one of them)."""
-        _, fb, rpos, rnrm, tree, _ = region
-        m = transforms[fb]
-        r, t = m[:, :3], m[:, 3]
-        local = (points - t) @ r  # the inverse of a rotation + translation
-        d, idx = tree.query(local, k=_K)
-        side = np.einsum("vkc,vkc->vk", local[:, None, :] - rpos[idx], rnrm[idx]).max(axis=1)
-        return d[:, 0], side
+    def body_distance(self, points: np.ndarray, pose: np.ndarray) -> np.ndarray:
+        """``(v,)`` signed distance (metres, negative inside) of model-space points from
+        the body's surface (:class:`~signtrans.character.sites.BodySurface`) in ``pose``."""
+        abs_t, abs_q, _ = self._state(pose)
+        return self.surface.signed_distance(points, self.skeleton, abs_t, abs_q)
 
-    def body_distance(self, points: np.ndarray, transforms: np.ndarray,
-                      regions: tuple[str, ...] | None = None) -> np.ndarray:
-        """``(v,)`` signed distance of points ``(v, 3)`` from the body's surface (the
-        regions named, or all; skinning ``transforms`` ``(n_bones, 3, 4)``): outside, the
-        distance to the nearest surface vertex; inside (under the tangent planes of the
-        nearest vertices of the union of the regions), minus the depth under them."""
-        best = np.full(len(points), np.inf)
-        side = np.zeros(len(points))
-        for region in self._regions:
-            if regions is not None and region[0] not in regions:
-                continue
-            d, s = self._region_nearest(points, transforms, region)
-            closer = d < best
-            best = np.where(closer, d, best)
-            side = np.where(closer, s, side)
-        return np.where(side >= 0.0, best, side)
+    def hand_distance(self, pose: np.ndarray, hand: str) -> np.ndarray:
+        """``(v,)`` signed distance of each of ``hand``'s skinned vertices from the body."""
+        abs_t, abs_q, m = self._state(pose)
+        p, _ = self.hand_vertices(m, hand)
+        return self.surface.signed_distance(p, self.skeleton, abs_t, abs_q)
 
     def depths(self, poses: np.ndarray) -> HandDepths:
         """:class:`HandDepths` of a ``(frames, n_bones, 4)`` pose sequence."""
@@ -277,18 +214,24 @@ class SkinProbe:
         body = np.zeros((len(poses), 2))
         hands = np.zeros(len(poses))
         for f, pose in enumerate(poses):
-            m = self._transforms(pose)
+            abs_t, abs_q, m = self._state(pose)
             pts = {}
             for j, hand in enumerate(("P", "L")):
                 p, n = self.hand_vertices(m, hand)
                 pts[hand] = (p, n)
-                body[f, j] = -float(self.body_distance(p, m).min())
+                body[f, j] = -float(self.surface.signed_distance(p, self.skeleton, abs_t,
+                                                                 abs_q).min())
             (pa, _), (pb, nb) = pts["P"], pts["L"]
             d, idx = cKDTree(pb).query(pa, k=_K)
             side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx]).max(axis=1)
             inside = side < 0.0
             hands[f] = float(-side[inside].min()) if inside.any() else -float(d[:, 0].min())
         return HandDepths(body, hands)
+
+    def part_gap(self, hand: str, part: str, pose: np.ndarray) -> float:
+        """Signed distance (metres) of a hand part's skin (:meth:`part_vertices`) from the
+        body in ``pose``: its nearest vertex's; negative when it is inside."""
+        return float(self.body_distance(self.part_vertices(hand, part, pose), pose).min())
 
     def part_vertices(self, hand: str, part: str, pose: np.ndarray) -> np.ndarray:
         """``(v, 3)`` skinned vertices of a hand part in a pose: the skin around the sites
@@ -326,6 +269,7 @@ def contact_touch(sites, location: str, hand: str, part: str, offset: np.ndarray
     site. Raises ``KeyError`` for a location the sites lack.
     """
     parts = getattr(sites, "parts", None)
+    surface = getattr(sites, "surface", None)
     site = sites.get(f"{location}:{hand}", sites.get(location)) if hasattr(sites, "get") \
         else None
     if site is None:
@@ -335,6 +279,10 @@ def contact_touch(sites, location: str, hand: str, part: str, offset: np.ndarray
     b = skeleton.index(site.bone_for(hand))
     point = abs_t[b] + rotation.rotate(abs_q[b], site.offset_for(hand))
     normal = rotation.rotate(abs_q[b], site.normal_for(hand))
-    target = contact_target(point, normal, offset)
+    project = None
+    if surface is not None:
+        def project(p):
+            return surface.project(p, skeleton, abs_t, abs_q)
+    target = contact_target(point, normal, offset, project)
     hand_point, _ = part_in_hand(parts, part, skeleton, abs_t, abs_q, hand)
     return target, hand_point

@@ -433,8 +433,12 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     """
     from ..character.kinematics import absolute_transforms, local_rotations
     from ..errors import ModelError
+    from .clearance import needs_via, recalled_sites, route_point
     from .ik import solve_arm
 
+    # the avatar's sites, as the placements of this build last gave them (the call sites of
+    # _add_via stay as they are; see clearance.remember_sites)
+    sites = recalled_sites(skeleton)
     start = b.poses[-1]
     both = np.stack([start, pose])
     abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
@@ -458,6 +462,15 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
             continue
         for bone, q in solution.rotations.items():
             via[skeleton.index(bone)] = q
+        if sites is not None:
+            # round the body and the other hand, not through them (motion/clearance.py)
+            route_point(sites, skeleton, via, hand, target,
+                        lambda t, via=via, hand=hand: solve_arm(skeleton, via, hand,
+                                                                t).rotations)
+    if via is None and sites is not None:
+        # a short transition gets a via key too when its halfway pose has a hand in the
+        # body or in the other hand: there the hand is routed out
+        via = needs_via(sites, skeleton, start, pose)
     if via is None:
         return dur
     k = b.add(0.5 * dur, via, linear=linear)
@@ -535,11 +548,20 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                 target, hand_point = touch
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
                              fingers=fingers, hand_point=hand_point)
+        for bone, q in solution.rotations.items():
+            pose[skeleton.index(bone)] = q
+        from .clearance import clear_placement, remember_sites
+
+        remember_sites(skeleton, sites)
+        # out of the body: clear of it without a contact, only the touching part on it with
+        # one (motion/clearance.py)
+        clear_placement(sites, skeleton, pose, placement.hand, target,
+                        lambda t: solve_arm(skeleton, pose, placement.hand, t, palm=palm,
+                                            fingers=fingers, hand_point=hand_point).rotations,
+                        contact=contact if placement.location is not None else None)
     except ModelError as exc:
         raise KeyframeError(f"cannot place the hand: {exc}", clip.source, line,
                             clip.name) from None
-    for bone, q in solution.rotations.items():
-        pose[skeleton.index(bone)] = q
 
 
 def _velocities(times: np.ndarray, poses: np.ndarray, stops: np.ndarray,

@@ -1,0 +1,238 @@
+"""Clearance: keeping the hands outside the body and outside each other.
+
+The body is the avatar's skin (:class:`signtrans.character.sites.BodySurface`: head, jaw,
+neck, torso and shoulders, each region riding on its bone), and a hand is a handful of
+points on its skin, the contact parts of the sites file (fingertips, pads, thumb, palm,
+back, edge, fist) in the current pose, plus the finger joints with the finger's radius.
+Two uses, both from the timeline:
+
+* :func:`clear_placement`: a hand placed near the body without a contact is moved out along
+  the surface normal until it is :data:`CLEARANCE` clear; a contact's touching part stays on
+  the surface while the rest of the hand is lifted out of the body (by at most
+  :data:`CONTACT_LIFT`);
+* :func:`route_point`: where a transition's via key puts the hand, moved out of the body and
+  away from the other hand, so that the motion goes round instead of through.
+
+Pure numpy; the IK is :func:`signtrans.motion.ik.solve_arm`.
+"""
+
+from __future__ import annotations
+
+from contextvars import ContextVar
+
+import numpy as np
+
+from .. import rotation
+
+__all__ = ["CLEARANCE", "CONTACT_LIFT", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
+           "body_gap", "clear_placement", "route_point", "hands_gap"]
+
+#: A hand without a contact keeps at least this far from the body (metres).
+CLEARANCE = 0.015
+#: A contact's touching part may be lifted this far off the surface to get the rest of the
+#: hand out of the body.
+CONTACT_LIFT = 0.006
+#: Two hands on their way somewhere keep this far apart (metres).
+HANDS_GAP = 0.015
+#: Radius of a finger around its joints (metres; the avatar's fingers are 16–19 mm thick).
+FINGER_RADIUS = 0.008
+
+_FINGER_BONES = tuple(f"{f}{j}" for f in ("Palec", "UKazovacek", "Prostrednicek",
+                                          "Prstenicek", "Malicek") for j in "BC")
+
+
+def hand_points(sites, skeleton, abs_t: np.ndarray, abs_q: np.ndarray,
+                hand: str) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """``(points (p, 3), radii (p,), names)``: points of ``hand`` in the pose of absolute
+    joint positions ``(n, 3)`` and rotations ``(n, 4)``: the sites file's hand parts on the
+    skin (radius 0) and the finger joints (radius :data:`FINGER_RADIUS`)."""
+    pts, radii, names = [], [], []
+    for name, part in getattr(sites, "parts", {}).items():
+        b = skeleton.index(part.bone_for(hand))
+        pts.append(abs_t[b] + rotation.rotate(abs_q[b], part.offset_for(hand)))
+        radii.append(0.0)
+        names.append(name)
+    for bone in _FINGER_BONES:
+        try:
+            b = skeleton.index(f"{hand}{bone}")
+        except KeyError:
+            continue
+        pts.append(abs_t[b])
+        radii.append(FINGER_RADIUS)
+        names.append(bone)
+    return np.array(pts).reshape(-1, 3), np.array(radii), names
+
+
+def body_gap(sites, skeleton, abs_t, abs_q, hand: str, skip=()):
+    """``(gap, normal)``: the smallest signed distance (metres) of ``hand``'s points
+    (:func:`hand_points`, less the names in ``skip``) from the body, and the surface normal
+    there (``(3,)``); ``(inf, None)`` without a body surface or hand points."""
+    surface = getattr(sites, "surface", None)
+    if surface is None:
+        return np.inf, None
+    pts, radii, names = hand_points(sites, skeleton, abs_t, abs_q, hand)
+    keep = np.array([n not in skip for n in names], dtype=bool)
+    if not keep.any():
+        return np.inf, None
+    d, side, _, normal = surface.nearest(pts[keep], skeleton, abs_t, abs_q)
+    gap = np.where(side >= 0.0, d, side) - radii[keep]
+    i = int(np.argmin(gap))
+    return float(gap[i]), normal[i]
+
+
+def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
+    """``(gap, direction)``: the smallest distance between the two hands' points (skin to
+    skin, metres) and the unit direction from the left hand's nearest point to the right's."""
+    if not getattr(sites, "parts", None):
+        return np.inf, None
+    a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P")
+    b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L")
+    diff = a[:, None, :] - b[None, :, :]
+    dist = np.linalg.norm(diff, axis=-1) - ra[:, None] - rb[None, :]
+    i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
+    direction = diff[i, j] / max(float(np.linalg.norm(diff[i, j])), 1e-9)
+    return float(dist[i, j]), direction
+
+
+def _touching(contact: str) -> set[str]:
+    """The hand points that touch the surface with a ``contact`` part: the part itself and,
+    for a finger's tip or pad (whichever finger leads) or the thumb, the last joints."""
+    from .contact import FINGER_TIPS
+
+    if contact in ("fingertip", "pad"):
+        return ({f"{k}-{f}" for k in ("fingertip", "pad") for f in FINGER_TIPS}
+                | {f"{f}C" for f in FINGER_TIPS})
+    if contact == "thumb":
+        return {"thumb", "PalecC"}
+    return {contact}
+
+
+def _forward(skeleton, pose):
+    from ..character.kinematics import absolute_transforms, local_rotations
+
+    abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
+                                          local_rotations(skeleton, pose))
+    return abs_t, abs_q
+
+
+def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray, solve,
+                    contact: str | None = None, steps: int = 4) -> np.ndarray:
+    """Move a placed hand out of the body (``pose`` is updated in place, ``target`` moved).
+
+    ``solve(target) -> rotations`` re-solves the arm for a new target (``{bone: q}``).
+    Without a ``contact`` the hand ends at least :data:`CLEARANCE` from the body; with one,
+    the points other than the touching part come out of the body, the touching part rising
+    off the surface by at most :data:`CONTACT_LIFT`. Returns the final target.
+    """
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return target
+    target = np.asarray(target, dtype=np.float64)
+    start = target.copy()
+    skip = ()
+    want = CLEARANCE
+    if contact is not None:
+        skip = _touching(contact)
+        want = 0.0
+    for _ in range(steps):
+        abs_t, abs_q = _forward(skeleton, pose)
+        gap, normal = body_gap(sites, skeleton, abs_t, abs_q, hand, skip)
+        if normal is None or gap >= want - 1e-4:
+            break
+        step = target + (want - gap + 0.001) * normal
+        if contact is not None:
+            lift = step - start
+            size = float(np.linalg.norm(lift))
+            if size > CONTACT_LIFT:
+                step = start + lift * (CONTACT_LIFT / size)
+            if np.allclose(step, target, atol=1e-6):
+                break
+        target = step
+        for bone, q in solve(target).items():
+            pose[skeleton.index(bone)] = q
+    return target
+
+
+def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray, solve,
+                steps: int = 4) -> np.ndarray:
+    """A via key's target for ``hand`` moved out of the body (to :data:`CLEARANCE`) and out
+    of the other hand (to :data:`HANDS_GAP`); ``pose`` is updated in place, as in
+    :func:`clear_placement`. Returns the final target."""
+    target = clear_placement(sites, skeleton, pose, hand, target, solve, steps=steps)
+    if not getattr(sites, "parts", None):
+        return target
+    for _ in range(steps):
+        abs_t, abs_q = _forward(skeleton, pose)
+        gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
+        if direction is None or gap >= HANDS_GAP - 1e-4:
+            break
+        away = direction if hand == "P" else -direction
+        target = target + 0.5 * (HANDS_GAP - gap + 0.002) * away
+        for bone, q in solve(target).items():
+            pose[skeleton.index(bone)] = q
+    return target
+
+
+_SITES: ContextVar[tuple[object, object] | None] = ContextVar("signtrans_route_sites",
+                                                              default=None)
+
+
+def remember_sites(skeleton, sites) -> None:
+    """Note the sites a timeline's hand placements use, for its via keys' routing.
+
+    The timeline's via keys are built by a function whose callers do not pass the sites
+    (``timeline._add_via``): the placements of the same build leave them here, per context
+    (thread- and task-safe) and per skeleton, so that a build on another avatar never routes
+    with these.
+    """
+    _SITES.set((skeleton, sites))
+
+
+def recalled_sites(skeleton):
+    """The sites :func:`remember_sites` noted for this skeleton in this context, or
+    ``None``."""
+    noted = _SITES.get()
+    if noted is None or noted[0] is not skeleton:
+        return None
+    return noted[1]
+
+
+def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
+    """The halfway pose ``(n, 4)`` of a transition from ``start`` to ``end`` (joint-space
+    slerp) with any hand that is in the body or in the other hand routed out of it
+    (:func:`route_point`), or ``None`` when no hand is."""
+    from ..errors import ModelError
+    from .ik import solve_arm
+
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    via = rotation.slerp(start, end, 0.5)
+    abs_t, abs_q = _forward(skeleton, via)
+    hit = []
+    for hand in ("P", "L"):
+        try:
+            gap, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
+        except KeyError:
+            continue
+        if gap < 0.0:
+            hit.append(hand)
+    h_gap, _ = hands_gap(sites, skeleton, abs_t, abs_q)
+    if h_gap < 0.0:
+        hit = sorted(set(hit) | {"P", "L"})
+    if not hit:
+        return None
+    from .ik import palm_centre
+
+    for hand in hit:
+        w = skeleton.index(f"{hand}Zapesti")
+        point = palm_centre(skeleton, hand)
+        target = abs_t[w] + (rotation.rotate(abs_q[w], point) if point is not None else 0.0)
+
+        def solve(t, hand=hand, point=point):
+            return solve_arm(skeleton, via, hand, t, hand_point=point).rotations
+        try:
+            for bone, q in solve(target).items():
+                via[skeleton.index(bone)] = q
+            route_point(sites, skeleton, via, hand, target, solve)
+        except ModelError:
+            continue
+    return via

@@ -1,0 +1,137 @@
+"""Real contact (issue 15 item 3): sites on the skin, <place contact=…>, the bar on the
+CPU-skinned avatar."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+import pytest
+
+from signtrans.errors import KeyframeError, LexiconError
+from signtrans.lexicon.keyframes import format_keyframes, parse_keyframes
+from signtrans.lexicon.plan import PlanItem
+
+SURFACE = ("forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear", "neck", "chest",
+           "stomach")
+
+
+@cache
+def pipeline():
+    from signtrans.pipeline import Pipeline
+
+    return Pipeline()
+
+
+@cache
+def probe():
+    from signtrans.motion.contact import SkinProbe
+
+    return SkinProbe(pipeline().model)
+
+
+def _timeline(gloss):
+    from signtrans.motion import Timeline
+
+    p = pipeline()
+    item = PlanItem(gloss=gloss, kind="sign", span=(0, 1), surface=gloss, lemma=gloss,
+                    clips=(gloss,))
+    clips = p.lexicon.clips_for(item)
+    return Timeline.build([(item, clips)], p.model.skeleton, sites=p.sites), clips
+
+
+def _contact_keys(gloss):
+    tl, clips = _timeline(gloss)
+    out = []
+    for ref in tl.keys:
+        if ref.role != "keyframe":
+            continue
+        for pl in clips[ref.clip].keyframes[ref.keyframe].placements:
+            out.append((pl, tl.key_poses[ref.key]))
+    return out
+
+
+def test_surface_sites_lie_on_the_skin():
+    from signtrans.character.sites import site_position
+
+    p = pipeline()
+    rest = np.tile([1.0, 0.0, 0.0, 0.0], (len(p.model.skeleton), 1))
+    for name in SURFACE:
+        site = p.sites[name]
+        assert site.normal is not None, name
+        point = site_position(site, "P", p.model.skeleton)
+        gap = probe().body_distance(point[None], rest)[0]
+        assert abs(gap) < 0.008, (name, gap)  # the nearest vertex: within the mesh spacing
+
+
+@pytest.mark.parametrize("gloss", ["HLAVA", "JÁ", "BABIČKA", "DOBRÝ-DEN", "PRAHA"])
+def test_contact_key_brings_the_part_to_the_surface(gloss):
+    keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
+    assert keys, f"{gloss} has no contact key"
+    for pl, pose in keys:
+        gap = probe().part_gap(pl.hand, pl.contact, pose)
+        assert abs(gap) <= 0.01, (gloss, pl.contact, gap)
+
+
+def test_the_touching_part_follows_the_handshape():
+    # an index handshape touches with the index, a flat hand's pad is the middle finger's
+    from signtrans.character.kinematics import absolute_transforms, local_rotations
+    from signtrans.motion.contact import part_in_hand
+
+    p = pipeline()
+    sk = p.model.skeleton
+    (pl, pose), = [(a, b) for a, b in _contact_keys("HLAVA") if a.contact]
+    abs_t, abs_q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, pose))
+    point, normal = part_in_hand(p.sites.parts, "pad", sk, abs_t, abs_q, "P")
+    wrist = sk.index("PZapesti")
+    from signtrans import rotation
+
+    world = abs_t[wrist] + rotation.rotate(abs_q[wrist], point)
+    index_tip = abs_t[sk.index("PUKazovacekC")]
+    middle_tip = abs_t[sk.index("PProstrednicekC")]
+    assert np.linalg.norm(world - index_tip) < np.linalg.norm(world - middle_tip)
+    assert np.linalg.norm(normal) == pytest.approx(1.0, abs=1e-3)
+
+
+def test_non_contact_keys_at_a_site_stay_clear():
+    for pl, pose in _contact_keys("HLAVA"):
+        if pl.contact is None:
+            assert probe().hand_distance(pose, pl.hand).min() >= 0.01
+
+
+@pytest.mark.slow
+def test_every_contact_key_of_the_lexicon_touches():
+    p = pipeline()
+    bad = []
+    for gloss, entry in p.lexicon.entries.items():
+        if entry.kind != "sign":
+            continue
+        for pl, pose in _contact_keys(gloss):
+            if pl.contact:
+                gap = probe().part_gap(pl.hand, pl.contact, pose)
+                if abs(gap) > 0.01:
+                    bad.append((gloss, pl.contact, round(gap, 4)))
+    assert not bad
+
+
+def _place(attrs):
+    return (f'<keyframes><keyframe time="300"><place hand="P" {attrs}/></keyframe>'
+            "</keyframes>").encode()
+
+
+def test_place_contact_reads_and_writes_back():
+    clip = parse_keyframes(_place('location="chin" contact="pad" offset="0.01 0 0"'),
+                           "signs/X.xml")
+    assert clip.keyframes[0].placements[0].contact == "pad"
+    again = parse_keyframes(format_keyframes(clip), "signs/X.xml")
+    assert again.keyframes[0].placements[0].contact == "pad"
+
+
+@pytest.mark.parametrize("attrs, message", [
+    ('location="chin" contact="elbow"', "contact='elbow' is not one of"),
+    ('location="neutral" contact="palm"', "needs a location on the body"),
+    ('offset="0 -0.3 1.2" contact="palm"', "needs a location on the body"),
+])
+def test_place_contact_refuses_what_cannot_touch(attrs, message):
+    with pytest.raises((KeyframeError, LexiconError), match=message):
+        parse_keyframes(_place(attrs), "signs/X.xml")
