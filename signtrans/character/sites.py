@@ -51,7 +51,7 @@ from ..errors import ModelError
 from ..xmlsafe import parse_float, read_bytes
 from .bones import mirror_name, side_of
 
-__all__ = ["BodySite", "SiteTable", "BodySurface", "SITE_NAMES", "SURFACE_SITES", "HAND_PARTS", "SITES_FILE",
+__all__ = ["BodySite", "SiteTable", "BodySurface", "HandSkin", "SITE_NAMES", "SURFACE_SITES", "HAND_PARTS", "SITES_FILE",
            "load_sites", "read_sites", "site_position", "site_palm", "site_normal",
            "format_sites", "fit_to_surface"]
 
@@ -129,6 +129,39 @@ class SiteTable(dict):
         super().__init__(sites)
         self.parts: dict[str, BodySite] = dict(parts or {})
         self.surface: BodySurface | None = surface
+        #: ``"P"``/``"L"`` -> :class:`HandSkin`, once fitted: a sample of each hand's skin
+        #: that the clearance checks skin in the current pose.
+        self.hands: dict[str, HandSkin] = {}
+
+
+@dataclass(frozen=True, eq=False)
+class HandSkin:
+    """A sample of one hand's skin vertices at rest, with their influences (the
+    ``Submesh`` fields that :func:`signtrans.character.skinning.skin` reads).
+
+    Attributes:
+        positions, normals: ``(v, 3) float64`` at rest, model space.
+        influence_bones: ``(v, k) int32`` bone ids (``-1`` unused).
+        influence_weights: ``(v, k) float64``.
+    """
+
+    positions: np.ndarray
+    normals: np.ndarray
+    influence_bones: np.ndarray
+    influence_weights: np.ndarray
+
+    def skinned(self, skeleton, abs_t: np.ndarray, abs_q: np.ndarray) -> np.ndarray:
+        """``(v, 3)`` the sample's positions in the pose of absolute joint positions
+        ``(n, 3)`` and rotations ``(n, 4)``."""
+        from .kinematics import skinning_transforms
+        from .skinning import skin
+
+        return skin(self, skinning_transforms(skeleton, abs_t, abs_q))[0]
+
+
+#: Every how many of a hand's skin vertices the clearance sample keeps (the avatar's hand
+#: has 3,300; a quarter of them are 5 mm apart).
+HAND_SAMPLE_STEP = 4
 
 
 #: Rigid regions of the body's surface: the region's frame bone and the bones whose
@@ -147,6 +180,11 @@ SURFACE_MATERIALS = ("skin", "top", "lips")
 #: Nearest vertices whose tangent planes decide a point's side: the most outside of them
 #: counts, so that a crease (under the chin) does not read as inside.
 _SIDE_K = 3
+#: How much farther than its depth a point's nearest vertex may be for the point to be
+#: inside (metres; about twice the mesh's spacing).
+INSIDE_SLACK = 0.015
+#: Distances are measured up to this far from the body (metres); beyond, a point is far.
+REACH = 0.08
 
 
 class BodySurface:
@@ -197,14 +235,19 @@ class BodySurface:
         points = np.atleast_2d(np.asarray(points, dtype=np.float64))
         v = len(points)
         best = np.full(v, np.inf)
-        side = np.zeros(v)
+        side = np.full(v, np.inf)
         near_p = np.zeros((v, 3))
         near_n = np.zeros((v, 3))
         for (_name, bone, rpos, rnrm), tree in zip(self.regions, self._trees, strict=True):
             b = skeleton.index(bone)
             local = rotation.rotate(rotation.conjugate(abs_q[b]), points - abs_t[b])
-            d, idx = tree.query(local, k=_SIDE_K)
-            s = np.einsum("vkc,vkc->vk", local[:, None, :] - rpos[idx], rnrm[idx]).max(axis=1)
+            # points farther than REACH from a region are nowhere near it (and a bounded
+            # query skips them fast): their distance stays infinite
+            d, idx = tree.query(local, k=_SIDE_K, distance_upper_bound=REACH)
+            found = np.isfinite(d)
+            idx = np.where(found, idx, 0)
+            s = np.einsum("vkc,vkc->vk", local[:, None, :] - rpos[idx], rnrm[idx])
+            s = np.where(found, s, -np.inf).max(axis=1)
             closer = d[:, 0] < best
             if not closer.any():
                 continue
@@ -218,9 +261,15 @@ class BodySurface:
     def signed_distance(self, points: np.ndarray, skeleton, abs_t: np.ndarray,
                         abs_q: np.ndarray) -> np.ndarray:
         """``(v,)`` signed distance of points from the body (metres; negative inside): the
-        nearest vertex's distance outside, minus the depth under its tangent planes inside."""
+        nearest vertex's distance outside, minus the depth under its tangent planes inside.
+
+        A point counts as inside only where the nearest vertex is about as far as the depth
+        (within :data:`INSIDE_SLACK`): under an open edge of the surface, such as the hem
+        of the top beside a hanging hand, the planes say "behind" but the vertex is far.
+        """
         d, side, _, _ = self.nearest(points, skeleton, abs_t, abs_q)
-        return np.where(side >= 0.0, d, side)
+        inside = (side < 0.0) & (d < -side + INSIDE_SLACK)
+        return np.where(inside, side, d)
 
     def project(self, point: np.ndarray, skeleton, abs_t, abs_q) -> np.ndarray:
         """``(3,)`` the point moved onto the body's surface (the tangent plane of its
@@ -303,9 +352,10 @@ def _numbers(words, count, path, line, item) -> np.ndarray:
 def format_sites(sites: dict[str, BodySite], header: str = "") -> str:
     """The text of a sites file (what :func:`read_sites` reads back)."""
     lines = [f"# {h}" if h else "#" for h in header.splitlines()]
-    lines.append("# name           side   bone        x          y          z   [palm=x,y,z] "
-                 "[normal=x,y,z]")
-    for s in list(sites.values()) + list(getattr(sites, "parts", {}).values()):
+    every = list(sites.values()) + list(getattr(sites, "parts", {}).values())
+    lines.append("# name           side   bone        x          y          z   [palm=x,y,z]"
+                 + (" [normal=x,y,z]" if any(s.normal is not None for s in every) else ""))
+    for s in every:
         nums = " ".join(f"{v:10.4f}" for v in s.offset)
         extra = "" if s.palm is None else "  palm=" + ",".join(f"{v:g}" for v in s.palm)
         if s.normal is not None:
@@ -333,18 +383,22 @@ def load_sites(model_or_cfg) -> SiteTable:
         cfg = Path(model_or_cfg)
     path = cfg.parent / SITES_FILE
     sites = read_sites(path)
+    if skeleton is not None:
+        _check_bones(sites, skeleton, path)
     if not sites.parts and all(s.normal is None for s in sites.values()):
         # a file of points only (as the avatar generator writes them): put them on the
         # avatar's skinned surface, and find the hand's parts, from its mesh
         sites = _fitted(path, sites, model_or_cfg if skeleton is not None else None, cfg)
-    if skeleton is not None:
-        names = set(skeleton.names)
-        for s in list(sites.values()) + list(sites.parts.values()):
-            for hand in ("P", "L"):
-                if s.bone_for(hand) not in names:
-                    raise ModelError(f"bone {s.bone_for(hand)!r} is not in the skeleton", path,
-                                     item=s.name)
     return sites
+
+
+def _check_bones(sites: SiteTable, skeleton, path) -> None:
+    names = set(skeleton.names)
+    for s in list(sites.values()) + list(sites.parts.values()):
+        for hand in ("P", "L"):
+            if s.bone_for(hand) not in names:
+                raise ModelError(f"bone {s.bone_for(hand)!r} is not in the skeleton", path,
+                                 item=s.name)
 
 
 def _bone_state(skeleton, pose, bone: str):
@@ -396,6 +450,7 @@ def _fitted(path: Path, sites: SiteTable, model, cfg: Path) -> SiteTable:
         from .cal3d import load_model
 
         model = load_model(cfg)
+        _check_bones(sites, model.skeleton, path)
     fitted = fit_to_surface(model, sites)
     if key is not None:
         if len(_FITTED) > 8:
@@ -455,6 +510,9 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
         point = rest_t[b] + rotation.rotate(rest_q[b], s.offset)
         pick = np.isin(mat, _SITE_MATERIALS.get(s.name, _FACE_MATERIALS)) & ~limb
         cand, cn = pos[pick], nrm[pick]
+        if len(cand) < _SURFACE_K:  # no such surface on this avatar: the site stays
+            out[s.name] = s
+            continue
         near = np.argsort(np.linalg.norm(cand - point, axis=1))[:_SURFACE_K]
         normal = cn[near].mean(axis=0)
         normal /= np.linalg.norm(normal)
@@ -473,8 +531,12 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
     hand_mats = np.isin(mat, ("skin", "nail"))
 
     def part(name, bone, choose):
+        if bone not in sk.names:
+            return
         b = sk.index(bone)
         sel = np.nonzero(hand_mats & (dom == bone))[0]
+        if len(sel) == 0:
+            return
         inv = rotation.conjugate(rest_q[b])
         local = rotation.rotate(inv, pos[sel] - rest_t[b])
         local_n = rotation.rotate(inv, nrm[sel])
@@ -493,6 +555,10 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
             return int(idx[np.argmax(v[idx, 2])])
         part(f"pad-{finger}", bone, pad)
     part("thumb", "PPalecC", lambda v: int(np.argmax(v[:, 1])))
+    if "PProstrednicekA" not in sk.names:
+        out.parts = {}
+        out.surface = BodySurface.from_model(model)
+        return out
     centre_y = 0.5 * float(np.linalg.norm(sk.translation[sk.index("PProstrednicekA")]))
 
     def over_centre(v, key):
@@ -509,7 +575,35 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
         idx = np.nonzero(mid)[0]
         return int(idx[np.argmin(v[idx, 2])])
     part("fist", "PProstrednicekB", fist)
+    if len(out.parts) != len(HAND_PARTS):  # a hand without all its parts has none
+        out.parts = {}
     out.surface = BodySurface.from_model(model)
+    out.hands = _hand_skins(model)
+    return out
+
+
+def _hand_skins(model) -> dict[str, HandSkin]:
+    """Every :data:`HAND_SAMPLE_STEP`-th skin and nail vertex of each hand (by its
+    strongest bone: the wrist or a finger of that side)."""
+    pos, nrm, dom, mat = _rest_vertices(model)
+    bones, weights = [], []
+    for mesh in model.meshes:
+        for sub in mesh.submeshes:
+            bones.append(np.asarray(sub.influence_bones))
+            weights.append(np.asarray(sub.influence_weights, dtype=np.float64))
+    width = max((b.shape[1] for b in bones), default=0)
+    if width == 0:
+        return {}
+    bones = np.concatenate([np.pad(b, ((0, 0), (0, width - b.shape[1])), constant_values=-1)
+                            for b in bones])
+    weights = np.concatenate([np.pad(w, ((0, 0), (0, width - w.shape[1]))) for w in weights])
+    out = {}
+    fingers = ("Zapesti", "Palec", "UKazovacek", "Prostrednicek", "Prstenicek", "Malicek")
+    for hand in ("P", "L"):
+        own = np.array([d[:1] == hand and d[1:].startswith(fingers) for d in dom], dtype=bool)
+        sel = np.nonzero(own & np.isin(mat, ("skin", "nail")))[0][::HAND_SAMPLE_STEP]
+        if len(sel):
+            out[hand] = HandSkin(pos[sel], nrm[sel], bones[sel], weights[sel])
     return out
 
 

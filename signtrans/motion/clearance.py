@@ -18,27 +18,34 @@ Pure numpy; the IK is :func:`signtrans.motion.ik.solve_arm`.
 
 from __future__ import annotations
 
+import math
 from contextvars import ContextVar
 
 import numpy as np
 
 from .. import rotation
 
-__all__ = ["CLEARANCE", "CONTACT_LIFT", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
+__all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
            "body_gap", "clear_placement", "route_point", "hands_gap"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
 #: A contact's touching part may be lifted this far off the surface to get the rest of the
 #: hand out of the body.
-CONTACT_LIFT = 0.006
+CONTACT_LIFT = 0.008
+#: How far the skin of a touching hand may press into the body's skin (metres).
+CONTACT_PRESS = 0.002
+#: ... and then the hand turned this far about the touching part (radians).
+CONTACT_TILT = math.radians(40.0)
 #: Two hands on their way somewhere keep this far apart (metres).
 HANDS_GAP = 0.015
+#: The skin this close to a contact's touching point (metres) touches with it.
+TOUCH_RADIUS = 0.015
 #: Radius of a finger around its joints (metres; the avatar's fingers are 16–19 mm thick).
 FINGER_RADIUS = 0.008
 
 _FINGER_BONES = tuple(f"{f}{j}" for f in ("Palec", "UKazovacek", "Prostrednicek",
-                                          "Prstenicek", "Malicek") for j in "BC")
+                                          "Prstenicek", "Malicek") for j in "ABC")
 
 
 def hand_points(sites, skeleton, abs_t: np.ndarray, abs_q: np.ndarray,
@@ -47,12 +54,19 @@ def hand_points(sites, skeleton, abs_t: np.ndarray, abs_q: np.ndarray,
     joint positions ``(n, 3)`` and rotations ``(n, 4)``: the sites file's hand parts on the
     skin (radius 0) and the finger joints (radius :data:`FINGER_RADIUS`)."""
     pts, radii, names = [], [], []
+    skin = getattr(sites, "hands", {}).get(hand)
+    if skin is not None:
+        # the hand's own skin (a sample of it), as the measurement sees it
+        sample = skin.skinned(skeleton, abs_t, abs_q)
+        pts += list(sample)
+        radii += [0.0] * len(sample)
+        names += [""] * len(sample)
     for name, part in getattr(sites, "parts", {}).items():
         b = skeleton.index(part.bone_for(hand))
         pts.append(abs_t[b] + rotation.rotate(abs_q[b], part.offset_for(hand)))
         radii.append(0.0)
         names.append(name)
-    for bone in _FINGER_BONES:
+    for bone in () if skin is not None else _FINGER_BONES:
         try:
             b = skeleton.index(f"{hand}{bone}")
         except KeyError:
@@ -63,21 +77,28 @@ def hand_points(sites, skeleton, abs_t: np.ndarray, abs_q: np.ndarray,
     return np.array(pts).reshape(-1, 3), np.array(radii), names
 
 
-def body_gap(sites, skeleton, abs_t, abs_q, hand: str, skip=()):
-    """``(gap, normal)``: the smallest signed distance (metres) of ``hand``'s points
-    (:func:`hand_points`, less the names in ``skip``) from the body, and the surface normal
-    there (``(3,)``); ``(inf, None)`` without a body surface or hand points."""
+def body_gap(sites, skeleton, abs_t, abs_q, hand: str, skip=(), spare=None):
+    """``(gap, normal, point)``: the smallest signed distance (metres) of ``hand``'s points
+    (:func:`hand_points`, less the names in ``skip``) from the body, the surface normal
+    there (``(3,)``) and that hand point; ``(inf, None, None)`` without a body surface or
+    hand points."""
     surface = getattr(sites, "surface", None)
     if surface is None:
-        return np.inf, None
+        return np.inf, None, None
     pts, radii, names = hand_points(sites, skeleton, abs_t, abs_q, hand)
     keep = np.array([n not in skip for n in names], dtype=bool)
+    if spare is not None and len(pts):
+        # the skin around a touching point is on the surface, not in the body
+        keep &= np.linalg.norm(pts - spare, axis=1) > TOUCH_RADIUS
     if not keep.any():
-        return np.inf, None
+        return np.inf, None, None
+    from ..character.sites import INSIDE_SLACK
+
     d, side, _, normal = surface.nearest(pts[keep], skeleton, abs_t, abs_q)
-    gap = np.where(side >= 0.0, d, side) - radii[keep]
+    inside = (side < 0.0) & (d < -side + INSIDE_SLACK)
+    gap = np.where(inside, side, d) - radii[keep]
     i = int(np.argmin(gap))
-    return float(gap[i]), normal[i]
+    return float(gap[i]), normal[i], pts[keep][i]
 
 
 def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
@@ -116,13 +137,19 @@ def _forward(skeleton, pose):
 
 
 def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray, solve,
-                    contact: str | None = None, steps: int = 4) -> np.ndarray:
+                    contact: str | None = None, steps: int = 6) -> np.ndarray:
     """Move a placed hand out of the body (``pose`` is updated in place, ``target`` moved).
 
-    ``solve(target) -> rotations`` re-solves the arm for a new target (``{bone: q}``).
-    Without a ``contact`` the hand ends at least :data:`CLEARANCE` from the body; with one,
-    the points other than the touching part come out of the body, the touching part rising
-    off the surface by at most :data:`CONTACT_LIFT`. Returns the final target.
+    ``solve(target, turn=None) -> rotations`` re-solves the arm (``{bone: q}``) for a new
+    target, with the asked palm and finger directions turned by the rotation ``turn``
+    (``w x y z``) when given.
+
+    Without a ``contact`` the hand ends at least :data:`CLEARANCE` from the body. With one,
+    the touching part stays on the surface and the rest of the hand comes out of the body:
+    first lifted along the normal (by at most :data:`CONTACT_LIFT`), then tilted about the
+    touching part, away from the body, by at most :data:`CONTACT_TILT`: the way a signer's
+    hand meets a chin or a cheek at an angle rather than through it. Returns the final
+    target.
     """
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return target
@@ -131,11 +158,15 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
     skip = ()
     want = CLEARANCE
     if contact is not None:
+        # the touching part itself is the point on the surface; the skin around it must
+        # not sink into the body either (a thumb lying on the chest), so it is not spared
         skip = _touching(contact)
-        want = 0.0
+        want = -CONTACT_PRESS
+    turn = None
+    tilted = 0.0
     for _ in range(steps):
         abs_t, abs_q = _forward(skeleton, pose)
-        gap, normal = body_gap(sites, skeleton, abs_t, abs_q, hand, skip)
+        gap, normal, point = body_gap(sites, skeleton, abs_t, abs_q, hand, skip)
         if normal is None or gap >= want - 1e-4:
             break
         step = target + (want - gap + 0.001) * normal
@@ -145,11 +176,56 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
             if size > CONTACT_LIFT:
                 step = start + lift * (CONTACT_LIFT / size)
             if np.allclose(step, target, atol=1e-6):
-                break
+                # lifted as far as a contact may be: turn the hand about the touching part
+                arm = point - target
+                axis = np.cross(arm, normal)
+                length = float(np.linalg.norm(arm))
+                if np.linalg.norm(axis) < 1e-9 or tilted >= CONTACT_TILT - 1e-6:
+                    break
+                angle = min(math.atan2(-gap + 0.002, length), CONTACT_TILT - tilted)
+                tilted += angle
+                q = rotation.from_axis_angle(axis / np.linalg.norm(axis), np.float64(angle))
+                turn = q if turn is None else rotation.multiply(q, turn)
         target = step
-        for bone, q in solve(target).items():
+        for bone, q in solve(target, turn).items():
             pose[skeleton.index(bone)] = q
     return target
+
+
+def turned(direction, turn):
+    """``direction`` ``(3,)`` (or ``None``) turned by the rotation ``turn`` (or not)."""
+    if direction is None or turn is None:
+        return direction
+    return rotation.rotate(turn, np.asarray(direction, dtype=np.float64))
+
+
+def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
+    """Move the two hands of ``pose`` apart (in place) until they are :data:`HANDS_GAP`
+    apart, each by half: for a sign whose hands are placed near each other without
+    touching (they may only meet where a sign puts them together, with a contact).
+    ``solve_hand(hand, target) -> rotations`` places a hand's palm centre at ``target``."""
+    if not getattr(sites, "parts", None):
+        return
+    from .ik import palm_centre
+
+    for _ in range(4):
+        abs_t, abs_q = _forward(skeleton, pose)
+        gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
+        if direction is None or gap >= HANDS_GAP - 1e-4:
+            return
+        # apart side to side and up and down, not toward the body or away from it (the
+        # placement has just cleared the body)
+        flat = np.array([direction[0], 0.0, direction[2]])
+        if np.linalg.norm(flat) < 1e-6:
+            flat = np.array([-1.0, 0.0, 0.0])
+        flat /= np.linalg.norm(flat)
+        for hand, away in (("P", flat), ("L", -flat)):
+            w = skeleton.index(f"{hand}Zapesti")
+            c = palm_centre(skeleton, hand)
+            here = abs_t[w] + (rotation.rotate(abs_q[w], c) if c is not None else 0.0)
+            for bone, q in solve_hand(hand, here + 0.5 * (HANDS_GAP - gap + 0.002) * away
+                                      ).items():
+                pose[skeleton.index(bone)] = q
 
 
 def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray, solve,
@@ -167,7 +243,7 @@ def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray
             break
         away = direction if hand == "P" else -direction
         target = target + 0.5 * (HANDS_GAP - gap + 0.002) * away
-        for bone, q in solve(target).items():
+        for bone, q in solve(target, None).items():
             pose[skeleton.index(bone)] = q
     return target
 
@@ -210,7 +286,7 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
     hit = []
     for hand in ("P", "L"):
         try:
-            gap, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
+            gap, _, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
         except KeyError:
             continue
         if gap < 0.0:
@@ -227,7 +303,7 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
         point = palm_centre(skeleton, hand)
         target = abs_t[w] + (rotation.rotate(abs_q[w], point) if point is not None else 0.0)
 
-        def solve(t, hand=hand, point=point):
+        def solve(t, turn=None, hand=hand, point=point):
             return solve_arm(skeleton, via, hand, t, hand_point=point).rotations
         try:
             for bone, q in solve(target).items():

@@ -115,6 +115,11 @@ def contact_target(site_point: np.ndarray, site_normal: np.ndarray | None,
 _HAND_MATERIALS = ("skin", "nail")
 #: Nearest vertices of the other hand whose normals decide a point's side.
 _K = 3
+#: Hands farther apart than this (metres) are simply apart.
+_HANDS_REACH = 0.05
+#: No vertex of a hand is farther than this from its wrist joint (metres; the avatar's
+#: hand is 19 cm from the wrist to the middle fingertip).
+_HAND_SPAN = 0.22
 
 
 class _Verts:
@@ -134,7 +139,7 @@ class HandDepths:
     Attributes:
         body: ``(frames, 2) float64`` for hands ``P``, ``L``: the deepest hand vertex inside
             the head, jaw, neck, torso or shoulders (metres; ``<= 0`` when outside: then
-            minus the clearance).
+            minus the clearance, ``-inf`` or ``-REACH`` when far).
         hands: ``(frames,) float64`` the deepest vertex of either hand inside the other.
     """
 
@@ -210,22 +215,41 @@ class SkinProbe:
         """:class:`HandDepths` of a ``(frames, n_bones, 4)`` pose sequence."""
         from scipy.spatial import cKDTree
 
+        from ..character.sites import INSIDE_SLACK, REACH
+
         poses = np.asarray(poses, dtype=np.float64)
         body = np.zeros((len(poses), 2))
         hands = np.zeros(len(poses))
+        sk = self.skeleton
+        wrists = [sk.index(f"{h}Zapesti") for h in ("P", "L")]
         for f, pose in enumerate(poses):
             abs_t, abs_q, m = self._state(pose)
+            # a hand whose wrist is farther from the body than the hand is long cannot be
+            # in it: most frames of a sentence skip the per-vertex work
+            far = self.surface.signed_distance(abs_t[wrists], sk, abs_t, abs_q) > _HAND_SPAN
             pts = {}
             for j, hand in enumerate(("P", "L")):
                 p, n = self.hand_vertices(m, hand)
                 pts[hand] = (p, n)
-                body[f, j] = -float(self.surface.signed_distance(p, self.skeleton, abs_t,
-                                                                 abs_q).min())
+                body[f, j] = -REACH if far[j] else -float(
+                    self.surface.signed_distance(p, sk, abs_t, abs_q).min())
+            if np.linalg.norm(abs_t[wrists[0]] - abs_t[wrists[1]]) > 2 * _HAND_SPAN + \
+                    _HANDS_REACH:
+                hands[f] = -_HANDS_REACH
+                continue
             (pa, _), (pb, nb) = pts["P"], pts["L"]
-            d, idx = cKDTree(pb).query(pa, k=_K)
-            side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx]).max(axis=1)
-            inside = side < 0.0
-            hands[f] = float(-side[inside].min()) if inside.any() else -float(d[:, 0].min())
+            d, idx = cKDTree(pb).query(pa, k=_K, distance_upper_bound=_HANDS_REACH)
+            found = np.isfinite(d)
+            idx = np.where(found, idx, 0)
+            side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx])
+            side = np.where(found, side, np.inf).max(axis=1)
+            # inside the other hand: under its nearest vertices' planes, and about as far
+            # from its nearest vertex as that depth (as BodySurface.signed_distance)
+            inside = (side < 0.0) & (d[:, 0] < -side + INSIDE_SLACK)
+            if inside.any():
+                hands[f] = float(-side[inside].min())
+            else:
+                hands[f] = -min(float(d[:, 0].min()), _HANDS_REACH)
         return HandDepths(body, hands)
 
     def part_gap(self, hand: str, part: str, pose: np.ndarray) -> float:

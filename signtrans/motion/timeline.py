@@ -465,8 +465,8 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
         if sites is not None:
             # round the body and the other hand, not through them (motion/clearance.py)
             route_point(sites, skeleton, via, hand, target,
-                        lambda t, via=via, hand=hand: solve_arm(skeleton, via, hand,
-                                                                t).rotations)
+                        lambda t, turn=None, via=via, hand=hand: solve_arm(skeleton, via, hand,
+                                                                           t).rotations)
     if via is None and sites is not None:
         # a short transition gets a via key too when its halfway pose has a hand in the
         # body or in the other hand: there the hand is routed out
@@ -550,15 +550,19 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                              fingers=fingers, hand_point=hand_point)
         for bone, q in solution.rotations.items():
             pose[skeleton.index(bone)] = q
-        from .clearance import clear_placement, remember_sites
+        from .clearance import clear_placement, remember_sites, separate_hands, turned
 
         remember_sites(skeleton, sites)
         # out of the body: clear of it without a contact, only the touching part on it with
-        # one (motion/clearance.py)
+        # one, and apart from the other hand (motion/clearance.py)
         clear_placement(sites, skeleton, pose, placement.hand, target,
-                        lambda t: solve_arm(skeleton, pose, placement.hand, t, palm=palm,
-                                            fingers=fingers, hand_point=hand_point).rotations,
+                        lambda t, turn=None: solve_arm(
+                            skeleton, pose, placement.hand, t, palm=turned(palm, turn),
+                            fingers=turned(fingers, turn), hand_point=hand_point).rotations,
                         contact=contact if placement.location is not None else None)
+        if contact is None:
+            separate_hands(sites, skeleton, pose, lambda h, t: solve_arm(
+                skeleton, pose, h, t, hand_point=palm_centre(skeleton, h)).rotations)
     except ModelError as exc:
         raise KeyframeError(f"cannot place the hand: {exc}", clip.source, line,
                             clip.name) from None
