@@ -224,7 +224,8 @@ class BodySurface:
                             rotation.rotate(inv, nrm[sel])))
         return cls(regions)
 
-    def nearest(self, points: np.ndarray, skeleton, abs_t: np.ndarray, abs_q: np.ndarray):
+    def nearest(self, points: np.ndarray, skeleton, abs_t: np.ndarray, abs_q: np.ndarray,
+                reach: float | None = None):
         """``(distance (v,), side (v,), point (v, 3), normal (v, 3))`` for model-space
         points ``(v, 3)`` in the pose of absolute joint positions ``(n, 3)`` and rotations
         ``(n, 4)``: the nearest surface vertex's distance, the side test (negative: under
@@ -243,7 +244,8 @@ class BodySurface:
             local = rotation.rotate(rotation.conjugate(abs_q[b]), points - abs_t[b])
             # points farther than REACH from a region are nowhere near it (and a bounded
             # query skips them fast): their distance stays infinite
-            d, idx = tree.query(local, k=_SIDE_K, distance_upper_bound=REACH)
+            d, idx = tree.query(local, k=_SIDE_K,
+                                distance_upper_bound=REACH if reach is None else reach)
             found = np.isfinite(d)
             idx = np.where(found, idx, 0)
             s = np.einsum("vkc,vkc->vk", local[:, None, :] - rpos[idx], rnrm[idx])
@@ -259,7 +261,7 @@ class BodySurface:
         return best, side, near_p, near_n
 
     def signed_distance(self, points: np.ndarray, skeleton, abs_t: np.ndarray,
-                        abs_q: np.ndarray) -> np.ndarray:
+                        abs_q: np.ndarray, reach: float | None = None) -> np.ndarray:
         """``(v,)`` signed distance of points from the body (metres; negative inside): the
         nearest vertex's distance outside, minus the depth under its tangent planes inside.
 
@@ -267,7 +269,7 @@ class BodySurface:
         (within :data:`INSIDE_SLACK`): under an open edge of the surface, such as the hem
         of the top beside a hanging hand, the planes say "behind" but the vertex is far.
         """
-        d, side, _, _ = self.nearest(points, skeleton, abs_t, abs_q)
+        d, side, _, _ = self.nearest(points, skeleton, abs_t, abs_q, reach)
         inside = (side < 0.0) & (d < -side + INSIDE_SLACK)
         return np.where(inside, side, d)
 

@@ -38,7 +38,7 @@ CONTACT_PRESS = 0.002
 #: ... and then the hand turned this far about the touching part (radians).
 CONTACT_TILT = math.radians(40.0)
 #: Two hands on their way somewhere keep this far apart (metres).
-HANDS_GAP = 0.015
+HANDS_GAP = 0.02
 #: The skin this close to a contact's touching point (metres) touches with it.
 TOUCH_RADIUS = 0.015
 #: Radius of a finger around its joints (metres; the avatar's fingers are 16–19 mm thick).
@@ -213,8 +213,17 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
         if direction is None or gap >= HANDS_GAP - 1e-4:
             return
-        # apart side to side and up and down, not toward the body or away from it (the
-        # placement has just cleared the body)
+        # apart along the line between the palms (the nearest points of two interlocked
+        # fists point any way), side to side and up and down, not toward the body or away
+        # from it (the placement has just cleared the body)
+        centres = []
+        for hand in ("P", "L"):
+            w = skeleton.index(f"{hand}Zapesti")
+            c = palm_centre(skeleton, hand)
+            centres.append(abs_t[w] + (rotation.rotate(abs_q[w], c) if c is not None else 0.0))
+        between = centres[0] - centres[1]
+        if np.linalg.norm(between) > 1e-6:
+            direction = between / np.linalg.norm(between)
         flat = np.array([direction[0], 0.0, direction[2]])
         if np.linalg.norm(flat) < 1e-6:
             flat = np.array([-1.0, 0.0, 0.0])

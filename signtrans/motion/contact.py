@@ -226,7 +226,8 @@ class SkinProbe:
             abs_t, abs_q, m = self._state(pose)
             # a hand whose wrist is farther from the body than the hand is long cannot be
             # in it: most frames of a sentence skip the per-vertex work
-            far = self.surface.signed_distance(abs_t[wrists], sk, abs_t, abs_q) > _HAND_SPAN
+            far = self.surface.signed_distance(abs_t[wrists], sk, abs_t, abs_q,
+                                               reach=_HAND_SPAN) > _HAND_SPAN
             pts = {}
             for j, hand in enumerate(("P", "L")):
                 p, n = self.hand_vertices(m, hand)

@@ -1,0 +1,94 @@
+"""No passing through (issue 15 item 4): hands outside the head, neck, torso and each other,
+measured on the CPU-skinned avatar."""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+FPS = 25.0
+CORPUS = Path(__file__).parent / "data" / "corpus" / "cs_pud-ud-test.conllu"
+
+
+@cache
+def pipeline():
+    from signtrans.pipeline import Pipeline
+
+    return Pipeline()
+
+
+@cache
+def probe():
+    from signtrans.motion.contact import SkinProbe
+
+    return SkinProbe(pipeline().model)
+
+
+def _depths(text):
+    p = pipeline()
+    poses = p.timeline(p.plan(text)).sample(FPS)
+    d = probe().depths(poses)
+    return np.maximum(d.body.max(axis=1), d.hands)
+
+
+def test_rising_from_rest_into_a_chin_sign_stays_out_of_the_body():
+    # was 3.0 cm into the chin and chest at 0.6 s
+    worst = _depths("Dobrý den, jmenuji se Kateřina.")
+    assert worst.max() <= 0.01
+
+
+def test_two_fists_of_zima_do_not_pass_into_each_other():
+    # ZIMA's fists were placed 1.3 cm into each other at their keys
+    from signtrans.lexicon.plan import PlanItem
+    from signtrans.motion import Timeline
+
+    p = pipeline()
+    item = PlanItem(gloss="ZIMA", kind="sign", span=(0, 1), surface="zima", lemma="zima",
+                    clips=("ZIMA",))
+    tl = Timeline.build([(item, p.lexicon.clips_for(item))], p.model.skeleton, sites=p.sites)
+    keys = [tl.key_poses[r.key] for r in tl.keys if r.role == "keyframe"]
+    d = probe().depths(np.stack(keys))
+    assert d.hands.max() < 0.0  # apart at every key
+    assert d.body.max() < -0.005  # and clear of the chest
+
+
+def test_hand_points_come_from_the_skin_in_the_pose():
+    from signtrans import rotation
+    from signtrans.character.kinematics import absolute_transforms, local_rotations
+    from signtrans.motion.clearance import body_gap
+
+    p = pipeline()
+    sk = p.model.skeleton
+    rest = rotation.identity(len(sk))
+    abs_t, abs_q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, rest))
+    gap, normal, point = body_gap(p.sites, sk, abs_t, abs_q, "P")
+    # the hanging hand is beside the thigh, below the torso: clear, and the probe agrees
+    assert gap > 0.0
+    assert probe().hand_distance(rest, "P").min() > 0.0
+    assert normal is not None and point is not None
+
+
+def _pud(n):
+    out = []
+    for line in CORPUS.read_text(encoding="utf-8").splitlines():
+        if line.startswith("# text = "):
+            out.append(line[9:])
+            if len(out) == n:
+                break
+    return out
+
+
+@pytest.mark.slow
+def test_penetration_bar_over_fifty_pud_sentences():
+    frames = over = 0
+    deepest = 0.0
+    for text in _pud(50):
+        worst = _depths(text)
+        frames += len(worst)
+        over += int((worst > 0.005).sum())
+        deepest = max(deepest, float(worst.max()))
+    assert over <= 0.005 * frames, (over, frames)
+    assert deepest <= 0.01, deepest
