@@ -633,11 +633,19 @@ def contact_part(shape: str, palm: str, fingers: str, site: str) -> str:
     return "thumb" if np.dot(np.cross(y, z), approach) > 0.0 else "edge"
 
 
+#: A row whose offset takes the hand this far (metres) off the site, toward the viewer or
+#: up, is made in the air near the site, not on it.
+OFF_SITE = 0.05
+
+
 def _touches(row) -> bool:
     """Whether a table row is a contact sign: every sign at a body site touches it, except
-    two-handed signs at the chest or stomach, which are made in front of it."""
-    return row.site in CONTACT_SITES and not (row.hands == 2 and row.site in ("chest",
-                                                                               "stomach"))
+    two-handed signs at the chest or stomach, which are made in front of it, and signs whose
+    offset puts them :data:`OFF_SITE` or more in front of or above the site (a wave beside
+    the shoulder)."""
+    if row.site not in CONTACT_SITES or (row.hands == 2 and row.site in ("chest", "stomach")):
+        return False
+    return row.offset[1] < OFF_SITE and row.offset[2] < OFF_SITE
 
 
 def _handshape_file(name: str, spec: HandshapeSpec) -> str:

@@ -3,12 +3,12 @@
 <keyframes gloss="AHOJ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="shoulder" offset="0.04 -0.06 0.24" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="shoulder" offset="0.04 -0.063 0.23" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="180">
-    <place hand="P" location="shoulder" offset="-0.04 -0.06 0.24" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="shoulder" offset="-0.04 -0.063 0.23" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="180" hold="200">
-    <place hand="P" location="shoulder" offset="0.04 -0.06 0.24" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="shoulder" offset="0.04 -0.063 0.23" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,7 +3,7 @@
 <keyframes gloss="MÍT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="chest" offset="0 -0.05 0" palm="back" fingers="left" contact="fist"/>
+    <place hand="P" location="chest" offset="-0.075 -0.105 0" palm="back" fingers="left"/>
   </keyframe>
   <keyframe time="250" hold="200">
     <handshape hand="P" name="S"/>

@@ -3,15 +3,15 @@
 <keyframes gloss="NA-SHLEDANOU" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="shoulder" offset="0 -0.1 0.125" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.103 0.115" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder" offset="0 -0.1 0.085" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.103 0.075" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="shoulder" offset="0 -0.1 0.125" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.103 0.115" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="shoulder" offset="0 -0.1 0.085" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.103 0.075" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -6,6 +6,6 @@
     <place hand="P" location="cheek" offset="-0.035 -0.185 -0.035" palm="left" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="cheek" offset="0 -0.05 0" palm="left" fingers="up" contact="fist"/>
+    <place hand="P" location="cheek" offset="-0.035 -0.065 -0.035" palm="left" fingers="up"/>
   </keyframe>
 </keyframes>
