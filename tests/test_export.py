@@ -26,7 +26,7 @@ from signtrans.character.kinematics import (
 )
 from signtrans.character.skinning import skin
 from signtrans.errors import ModelError
-from signtrans.motion import Timeline, export_xaf
+from signtrans.motion import Timeline, TransitionPolicy, export_xaf
 
 ANNA = Path(__file__).resolve().parents[1] / "models" / "anna" / "anna.cfg"
 
@@ -63,7 +63,8 @@ def _check(skeleton, submesh, timeline, path, fps=25):
 
 def test_export_reproduces_the_timeline_synthetic(tmp_path):
     sk = synthetic_skeleton()
-    tl = Timeline.build(_items(), sk)
+    # from and to the hanging rest pose, so that some bones stay at rest all along
+    tl = Timeline.build(_items(), sk, policy=TransitionPolicy(ready_pose=False))
     _check(sk, synthetic_submesh(sk), tl, tmp_path / "mavat.xaf")
     # bones that never move get no track; the root always has one
     anim = read_animation(tmp_path / "mavat.xaf")

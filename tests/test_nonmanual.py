@@ -133,7 +133,7 @@ def test_blinks_are_regular_short_and_at_boundaries(timed):
     lid = _channel(tl, angles, "PVicko")
     closed = lid > 0.5 * 58.0
     starts = times[1:][closed[1:] & ~closed[:-1]]
-    assert len(starts) >= 3
+    assert len(starts) >= 2  # the text takes about 10.6 s at the fluent tempo
     gaps = np.diff(np.concatenate([[0.0], starts, [tl.duration]]))
     assert gaps.max() < 6.0  # at least one blink every 6 s
     rate = len(starts) / tl.duration * 60.0

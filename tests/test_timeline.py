@@ -24,11 +24,16 @@ from signtrans.errors import KeyframeError, OptionError
 from signtrans.lexicon.plan import PlanItem
 from signtrans.motion import DEFAULT_POLICY, Timeline, TransitionPolicy, frame_count
 from signtrans.motion.interpolate import angular_speed, quat_log
+from signtrans.motion.timeline import ready_pose
 
 SK = synthetic_skeleton()
 N = len(SK)
 IDX = {name: i for i, name in enumerate(SK.names)}
 P = DEFAULT_POLICY
+#: the pose a timeline starts and ends in, and that unused bones relax to
+READY = ready_pose(SK)
+#: a keyframe's own time (ms) as the sequencer plays it at speed 1
+MS = P.movement_scale / 1000.0
 
 
 def _small(name="A", bone="PUKazovacekA", deg=20.0, time_ms=300, hold_ms=0):
@@ -42,14 +47,14 @@ def _same(a, b, atol=1e-12):
 
 def test_rest_at_both_ends_and_the_policy_durations():
     tl = Timeline.build([(sign("A", "a"), [_small()])], SK)
-    expected = P.lead_in + P.from_rest + 0.3 + P.sign_hold + P.to_rest + P.lead_out
+    expected = P.lead_in + P.from_rest + 300 * MS + P.sign_hold + P.to_rest + P.lead_out
     assert tl.duration == pytest.approx(expected)
-    assert _same(tl.pose_at(0.0), rotation.identity(N))
-    assert _same(tl.pose_at(tl.duration), rotation.identity(N))
-    assert _same(tl.pose_at(P.lead_in), rotation.identity(N))
+    assert _same(tl.pose_at(0.0), READY)
+    assert _same(tl.pose_at(tl.duration), READY)
+    assert _same(tl.pose_at(P.lead_in), READY)
     first = P.lead_in + P.from_rest
     assert _same(tl.pose_at(first)[IDX["PUKazovacekA"]], flex("PUKazovacekA", 20))
-    assert _same(tl.pose_at(first + 0.3)[IDX["PUKazovacekA"]], flex("PUKazovacekA", 30))
+    assert _same(tl.pose_at(first + 300 * MS)[IDX["PUKazovacekA"]], flex("PUKazovacekA", 30))
 
 
 def test_transitions_between_signs_letters_and_after_pauses():
@@ -57,8 +62,8 @@ def test_transitions_between_signs_letters_and_after_pauses():
     items = [(sign("A", "a"), [_small()]), (word, [_small("J"), _small("A")]),
              (pause(","), []), (sign("B", "b", 2), [_small("B")])]
     tl = Timeline.build(items, SK)
-    one = 0.3 + P.sign_hold
-    letter = 0.3 + P.letter_hold
+    one = 300 * MS + P.sign_hold
+    letter = 300 * MS + P.letter_hold
     expected = (P.lead_in + P.from_rest + one + P.between_signs + letter + P.between_letters
                 + letter + TEST_PAUSES[","] + P.after_pause + one + P.to_rest + P.lead_out)
     assert tl.duration == pytest.approx(expected)
@@ -111,7 +116,8 @@ def test_the_other_hand_drops_when_the_next_sign_does_not_use_it():
     tl = Timeline.build(items, SK)
     k = [r.key for r in tl.keys if r.role == "keyframe" and r.item == 1][0]
     at = tl.pose_at(tl.times[k])
-    assert _same(at[IDX["LPaze"]], rotation.IDENTITY) and _same(at[IDX["Hlava"]], rotation.IDENTITY)
+    # back to the ready pose, not hanging
+    assert _same(at[IDX["LPaze"]], READY[IDX["LPaze"]]) and _same(at[IDX["Hlava"]], READY[IDX["Hlava"]])
     assert _same(at[IDX["PPaze"]], flex("PPaze", 30))
     held = Timeline.build(items, SK, policy=TransitionPolicy(relax_unused=False))
     at = held.pose_at(held.times[k])
@@ -128,7 +134,7 @@ def test_holds_and_zero_time_keyframes():
     # keyframe 2 changes the pose at "time 0": it gets the policy's minimum segment, or more
     assert refs[0].key == refs[1].key
     hold = [k for k in refs if k.role == "hold" and k.keyframe == 1][0]
-    assert tl.times[hold.key] - tl.times[refs[0].key] == pytest.approx(0.25)
+    assert tl.times[hold.key] - tl.times[refs[0].key] == pytest.approx(0.25 * P.hold_scale)
     step = tl.times[refs[-2].key] - tl.times[hold.key]
     assert step >= P.min_segment - 1e-12
     speed = angular_speed(tl.sample(500), 1 / 500).max()
@@ -151,7 +157,7 @@ def test_frame_count_and_sample_grid():
 def test_empty_plan_is_rest():
     tl = Timeline.build([], SK)
     assert tl.duration == pytest.approx(P.lead_in + P.lead_out)
-    assert _same(tl.sample(25), rotation.identity(N)[None])
+    assert _same(tl.sample(25), READY[None])
     assert tl.words == [] and tl.glosses == []
     only_pause = Timeline.build([(pause("."), [])], SK)
     assert only_pause.duration == pytest.approx(P.lead_in + TEST_PAUSES["."] + P.lead_out)
@@ -248,7 +254,7 @@ def plans(draw):
 def _expected_keyframe_poses(items):
     """Every keyframe's full pose, walked independently: omitted bones hold within an item,
     bones an item never sets go back to rest when it starts."""
-    pose = rotation.identity(N)
+    pose = READY.copy()
     out = {}
     for ii, (_, clips) in enumerate(items):
         used = {b for c in clips for kf in c.keyframes for b in kf.rotations}
@@ -257,7 +263,7 @@ def _expected_keyframe_poses(items):
         if clips:
             for b in SK.names:
                 if b not in used:
-                    pose[IDX[b]] = rotation.IDENTITY
+                    pose[IDX[b]] = READY[IDX[b]]
         for ci, c in enumerate(clips):
             for ki, kf in enumerate(c.keyframes):
                 for b, q in kf.rotations.items():
@@ -307,7 +313,7 @@ def test_timeline_properties(items, speed, left_handed):
         left, right = l1 + 1.5 * (l1 - l2), r1 - 1.5 * (r2 - r1)
         assert np.allclose(left, right, atol=0.01 + 0.01 * np.abs(left).max())
     # 5. rest at both ends
-    assert _same(poses[0], rotation.identity(N)) and _same(poses[-1], rotation.identity(N))
+    assert _same(poses[0], READY) and _same(poses[-1], READY)
 
 
 def test_left_handed_mirrors_every_pose():
@@ -382,7 +388,9 @@ def test_via_keys_keep_the_hand_from_sweeping_out_on_long_transitions():
                                                  fingers=(0, 0, 1))]))
 
     def sideways(via):
-        tl = Timeline.build([(sign("F", "f"), [c])], SK, policy=TransitionPolicy(via_keys=via))
+        # from the hanging rest pose, the longest transition there is
+        tl = Timeline.build([(sign("F", "f"), [c])], SK,
+                            policy=TransitionPolicy(via_keys=via, ready_pose=False))
         t = np.linspace(0, tl.duration, 800)
         wrist = joint_positions(SK, tl.poses_at(t))[:, IDX["PZapesti"]]
         return -wrist[:, 0].min(), tl  # how far to the avatar's right the wrist gets

@@ -46,6 +46,9 @@ __all__ = [
     "quat_log",
     "chord_velocities",
     "key_velocities",
+    "run_tangents",
+    "acceleration_residuals",
+    "stroke_pace",
     "QuaternionSpline",
     "angular_speed",
 ]
@@ -123,12 +126,15 @@ def _backward_free(m: np.ndarray, unit: np.ndarray) -> np.ndarray:
     return m - np.minimum(p, 0.0) * unit
 
 
-def _limit_tangents(g: np.ndarray, v: np.ndarray, moving: np.ndarray):
+def _limit_tangents(g: np.ndarray, v: np.ndarray, moving: np.ndarray,
+                    sides: tuple[np.ndarray, np.ndarray] | None = None):
     """Overshoot-free segment-end tangents from key tangents.
 
     Args:
         g: ``(K, B, 3)`` key tangents (rad/s); v: ``(K - 1, B, 3)`` chord velocities;
         moving: ``(K,)`` bool, keys passed through at speed (the others are stops).
+        sides: ``(start, end)`` tangents ``(K - 1, B, 3)`` of each segment's two ends where
+            they differ at stops (:func:`run_tangents`); ``g`` is then used at moving keys.
 
     Returns:
         ``(start, end)``, each ``(K - 1, B, 3)``: the tangent at the start and at the end of
@@ -156,8 +162,9 @@ def _limit_tangents(g: np.ndarray, v: np.ndarray, moving: np.ndarray):
     )
     both = np.where(bad, 0.0, both)
     # Stops: each side by itself.
-    own_start = _backward_free(np.where(flat, 0.0, g[:-1]), unit)
-    own_end = _backward_free(np.where(flat, 0.0, g[1:]), unit)
+    g_start, g_end = (g[:-1], g[1:]) if sides is None else sides
+    own_start = _backward_free(np.where(flat, 0.0, g_start), unit)
+    own_end = _backward_free(np.where(flat, 0.0, g_end), unit)
     mv = moving[:, None, None]
     start = np.where(mv[:-1], both[:-1], own_start)
     end = np.where(mv[1:], both[1:], own_end)
@@ -223,11 +230,162 @@ def key_velocities(
 
 
 def _warp(tau: np.ndarray, s0: np.ndarray, s1: np.ndarray) -> np.ndarray:
-    """Monotone time warp of a segment: ``u(0) = 0``, ``u(1) = 1``, ``u'(0) = s0``,
-    ``u'(1) = s1`` (each 0 or 1), a cubic Hermite."""
+    """Time warp of a segment: the quintic Hermite with ``u(0) = 0``, ``u(1) = 1``,
+    ``u'(0) = s0``, ``u'(1) = s1`` and ``u'' = 0`` at both ends.
+
+    ``s`` is a key's *pace*: 0 at a stop, 1 at a key passed at the spline's own speed, more at
+    the middle of a stroke (:func:`stroke_pace`). With ``u'' = 0`` at the ends the acceleration
+    is continuous across every key, a stop included (it is 0 there on both sides): a stop to
+    stop segment is the minimum-jerk profile ``10τ³ − 15τ⁴ + 6τ⁵``. Monotone for paces in
+    ``[0, 1.875]``."""
     t2 = tau * tau
     t3 = t2 * tau
-    return (3.0 * t2 - 2.0 * t3) + s0 * (t3 - 2.0 * t2 + tau) + s1 * (t3 - t2)
+    t4 = t3 * tau
+    t5 = t4 * tau
+    return ((10.0 * t3 - 15.0 * t4 + 6.0 * t5)
+            + s0 * (tau - 6.0 * t3 + 8.0 * t4 - 3.0 * t5)
+            + s1 * (-4.0 * t3 + 7.0 * t4 - 3.0 * t5))
+
+
+#: The pace at the middle of a minimum-jerk stroke from stop to stop: ``2 · 15/16``.
+STROKE_MIDDLE_PACE = 1.875
+
+
+def stroke_pace(before: np.ndarray, after: np.ndarray) -> np.ndarray:
+    """The pace of a key halfway through a stroke (a via key) between keys of pace ``before``
+    and ``after``: the speed of the one quintic warp over the whole stroke at its middle,
+    ``1.875 − 0.4375 (before + after)``. So a stop → via → stop transition is a single
+    minimum-jerk stroke with one speed peak, not two strokes with a dip at the via."""
+    return STROKE_MIDDLE_PACE - 0.4375 * (np.asarray(before, float) + np.asarray(after, float))
+
+
+def run_tangents(times: np.ndarray, keys: np.ndarray, stops: np.ndarray,
+                 fixed: np.ndarray | None = None, fixed_values: np.ndarray | None = None,
+                 correction: np.ndarray | None = None):
+    """Segment-end tangents ``(start, end)``, each ``(K - 1, B, 3)``, from the C² condition
+    over each run of keys between stops, every run of every bone in one banded solve.
+
+    A stop ends the run before it and starts the one after it, each with the natural
+    condition, so the path's shape on one side of a hold does not depend on the other (the
+    warp brings the speed to zero there anyway). ``fixed`` ``(K,)`` or ``(K, B)`` bool: keys
+    (of all bones, or of single bones) whose tangent is ``fixed_values`` ``(K, B, 3)`` on
+    both sides (e.g. the periodic condition of a closed loop, or a tangent the overshoot
+    limiter had to change); the other tangents are solved around them. ``correction``
+    ``(K, B, 3)`` is added to the right-hand side of the moving keys' rows: the residual of
+    the C² condition measured on a fitted curve (:func:`acceleration_residuals`), which
+    corrects for the rotations being about several axes (the condition is exact for one).
+    """
+    from scipy.linalg import solve_banded
+
+    times = np.asarray(times, dtype=np.float64)
+    keys = np.asarray(keys, dtype=np.float64)
+    k = len(times)
+    n_bones = keys.shape[1]
+    if k < 2:
+        z = np.zeros((0, n_bones, 3))
+        return z, z
+    stops = np.asarray(stops, bool).copy()
+    stops[[0, -1]] = True
+    dt = np.diff(times)
+    v = chord_velocities(times, keys)  # (K-1, B, 3)
+    # Unknowns: one per moving key, two per inner stop (its left and right tangent), one at
+    # each end. Slot of the tangent at the end of segment i and at the start of segment i:
+    dup = stops.copy()
+    dup[[0, -1]] = False
+    width = 1 + dup.astype(int)
+    first_slot = np.concatenate([[0], np.cumsum(width)[:-1]])
+    end_slot = first_slot[1:]  # the key's first (left) slot
+    start_slot = first_slot[:-1] + (width[:-1] - 1)  # the key's last (right) slot
+    n = int(width.sum())
+    # banded storage, per bone: row 0 super-diagonal, row 1 diagonal, row 2 sub-diagonal
+    ab = np.zeros((3, n))
+    ab[1] = 1.0
+    rhs = np.zeros((n, n_bones, 3))
+    # a moving inner key: d1 m[k-1] + 2 (d0 + d1) m[k] + d0 m[k+1] = 3 (d1 v0 + d0 v1)
+    inner = np.arange(1, k - 1)
+    mv = inner[~stops[inner]]
+    d0, d1 = dt[mv - 1], dt[mv]
+    row = first_slot[mv]
+    ab[1, row] = 2.0 * (d0 + d1)
+    ab[0, row + 1] = d0
+    ab[2, row - 1] = d1
+    rhs[row] = 3.0 * (d1[:, None, None] * v[mv - 1] + d0[:, None, None] * v[mv])
+    if correction is not None:
+        rhs[row] += np.asarray(correction, dtype=np.float64)[mv]
+    # natural end of the segment before a stop (the stop's left slot): m[k-1] + 2 m[k] = 3 v
+    st = np.nonzero(stops)[0]
+    left = st[st > 0]
+    row = end_slot[left - 1]
+    ab[1, row] = 2.0
+    ab[2, row - 1] = 1.0
+    rhs[row] = 3.0 * v[left - 1]
+    # natural start of the segment after a stop (its right slot): 2 m[k] + m[k+1] = 3 v
+    right = st[st < k - 1]
+    row = start_slot[right]
+    ab[1, row] = 2.0
+    ab[0, row + 1] = 1.0
+    rhs[row] = 3.0 * v[right]
+    ab = np.repeat(ab[:, None, :], n_bones, axis=1)  # (3, B, n)
+    if fixed is not None:
+        fixed = np.asarray(fixed, bool)
+        if fixed.ndim == 1:
+            fixed = np.repeat(fixed[:, None], n_bones, axis=1)
+        values = np.asarray(fixed_values, dtype=np.float64)
+        # a fixed key takes its value on both sides (a fixed stop too: a closed loop that
+        # ends in a hold keeps its periodic tangent into the hold)
+        fk, fb = np.nonzero(fixed)
+        on_right = fk < k - 1
+        for rows, kk, bb in ((first_slot[fk], fk, fb),
+                             (start_slot[fk[on_right]], fk[on_right], fb[on_right])):
+            ab[1, bb, rows] = 1.0
+            inside = rows > 0
+            ab[2, bb[inside], rows[inside] - 1] = 0.0
+            inside = rows < n - 1
+            ab[0, bb[inside], rows[inside] + 1] = 0.0
+            rhs[rows, bb] = values[kk, bb]
+    # the bones' systems one after another: still tridiagonal (each bone's first row has no
+    # sub-diagonal entry and its last row no super-diagonal one), solved at once
+    sol = solve_banded((1, 1), ab.reshape(3, n_bones * n),
+                       rhs.transpose(1, 0, 2).reshape(n_bones * n, 3), check_finite=False)
+    sol = sol.reshape(n_bones, n, 3).transpose(1, 0, 2)
+    return sol[start_slot], sol[end_slot]
+
+
+def acceleration_residuals(spline: QuaternionSpline) -> np.ndarray:
+    """``(K, B, 3)`` at each moving key, the C² condition's residual on the fitted curve:
+    ``Δ0 Δ1 / 2`` times the jump of the angular acceleration (in the spline's own time,
+    i.e. divided by the key's pace squared), measured by one-sided second differences on
+    each side in the key's frame; 0 at stops and ends. Added to :func:`run_tangents`'s
+    right-hand side it removes most of the jump that rotations about several axes leave."""
+    times = spline.times
+    k = len(times)
+    n_bones = spline.keys.shape[1]
+    out = np.zeros((k, n_bones, 3))
+    if k < 3:
+        return out
+    inner = np.arange(1, k - 1)
+    d0, d1 = np.diff(times)[:-1], np.diff(times)[1:]
+    h = np.minimum(d0, d1) / 64.0
+    steps = np.arange(4)[None, :] * h[:, None]  # (I, 4)
+    seg_l = np.repeat(inner - 1, 4)
+    tau_l = (1.0 - steps / d0[:, None]).reshape(-1)
+    seg_r = np.repeat(inner, 4)
+    tau_r = (steps / d1[:, None]).reshape(-1)
+    ql = spline.evaluate_segments(seg_l, tau_l).reshape(len(inner), 4, n_bones, 4)
+    qr = spline.evaluate_segments(seg_r, tau_r).reshape(len(inner), 4, n_bones, 4)
+    ql[:, 0] = spline.keys[inner]
+    qr[:, 0] = spline.keys[inner]
+    ref = rotation.conjugate(spline.keys[inner])[:, None]
+    coef = np.array([2.0, -5.0, 4.0, -1.0])[None, :, None, None]
+    hh = (h * h)[:, None, None]
+    acc_l = np.sum(coef * 2.0 * quat_log(rotation.multiply(ref, ql)), axis=1) / hh
+    acc_r = np.sum(coef * 2.0 * quat_log(rotation.multiply(ref, qr)), axis=1) / hh
+    pace = spline.pace[inner]  # (I, B)
+    ok = pace > 1e-9
+    jump = np.where(ok[..., None], (acc_r - acc_l) / np.where(ok, pace * pace, 1.0)[..., None],
+                    0.0)
+    out[inner] = 0.5 * (d0 * d1)[:, None, None] * jump
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -244,6 +402,9 @@ class QuaternionSpline:
         keys: ``(K, B, 4) float64`` unit key rotations ``w x y z``, sign-aligned along time.
         moving: ``(K,) bool`` keys passed through at speed (the others are stops).
         velocities: ``(K, B, 3) float64`` angular velocity at each key (rad/s, bone frame).
+        pace: ``(K, B) float64`` the time warp's speed factor at each key and bone (0 at
+            stops, 1 at a key passed at the spline's own speed, up to 1.875 halfway through
+            a stroke; 0 for a single bone that turns back at a key while the others go on).
         a, b, c: ``(K - 1, B, 3) float64`` the segments' half-angle Bézier increments.
     """
 
@@ -254,6 +415,12 @@ class QuaternionSpline:
     a: np.ndarray
     b: np.ndarray
     c: np.ndarray
+    pace: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.pace is None:
+            object.__setattr__(self, "pace", np.repeat(
+                np.asarray(self.moving, np.float64)[:, None], self.keys.shape[1], axis=1))
 
     @classmethod
     def fit(
@@ -264,6 +431,8 @@ class QuaternionSpline:
         stops: np.ndarray | None = None,
         linear: np.ndarray | None = None,
         velocities: np.ndarray | None = None,
+        tangents: tuple[np.ndarray, np.ndarray] | None = None,
+        pace: np.ndarray | None = None,
         limit: bool = True,
     ) -> QuaternionSpline:
         """Fit the curve.
@@ -279,6 +448,12 @@ class QuaternionSpline:
                 segments gets the mean).
             velocities: ``(K, B, 3)`` key tangents (rad/s, bone frame) to use instead of the C²
                 solution over all keys (e.g. from :func:`key_velocities` per clip).
+            tangents: ``(start, end)``, each ``(K - 1, B, 3)``: the tangents at each
+                segment's two ends (:func:`run_tangents`), where a stop's two sides differ;
+                at moving keys the two sides must agree. Overrides ``velocities``.
+            pace: ``(K,)`` or ``(K, B)`` the time warp's speed factor at each key (or key
+                and bone; default 1 at moving keys); stops are 0 whatever it says. A key's
+                angular velocity is its tangent times its pace, on both sides.
             limit: apply the overshoot limiter (on by default).
 
         Raises:
@@ -311,13 +486,25 @@ class QuaternionSpline:
         if stops.shape != (n_keys,):
             raise ValueError(f"stops must have shape ({n_keys},)")
         moving = ~stops
+        pace = moving.astype(np.float64) if pace is None else np.asarray(pace, np.float64)
+        if pace.ndim == 1:
+            pace = np.repeat(pace[:, None], n_bones, axis=1)
+        if pace.shape != (n_keys, n_bones):
+            raise ValueError(f"pace must have shape ({n_keys},) or ({n_keys}, {n_bones})")
+        pace = np.where(moving[:, None], pace, 0.0)
         if n_keys == 1:
             empty = np.zeros((0, n_bones, 3))
-            return cls(times, keys, moving, np.zeros((1, n_bones, 3)), empty, empty, empty)
+            return cls(times, keys, moving, np.zeros((1, n_bones, 3)), empty, empty, empty,
+                       pace)
 
         rel = rotation.multiply(rotation.conjugate(keys[:-1]), keys[1:])
         v = 2.0 * quat_log(rel) / dt[:, None, None]
-        if velocities is None:
+        sides = None
+        if tangents is not None:
+            sides = tuple(np.asarray(x, dtype=np.float64).reshape(n_keys - 1, n_bones, 3)
+                          for x in tangents)
+            g = np.concatenate([sides[0], sides[1][-1:]])
+        elif velocities is None:
             g = _solve_tangents(dt, v, np.zeros(n_keys, bool), np.zeros((n_keys, n_bones, 3)))
         else:
             g = np.asarray(velocities, dtype=np.float64).reshape(n_keys, n_bones, 3).copy()
@@ -325,7 +512,9 @@ class QuaternionSpline:
         if lin.shape != (n_keys - 1,):
             raise ValueError(f"linear must have shape ({n_keys - 1},)")
         if limit:
-            start, end = _limit_tangents(g, v, moving)
+            start, end = _limit_tangents(g, v, moving, sides)
+        elif sides is not None:
+            start, end = sides[0].copy(), sides[1].copy()
         else:
             start, end = g[:-1].copy(), g[1:].copy()
         if lin.any():
@@ -355,8 +544,8 @@ class QuaternionSpline:
         vel = np.zeros((n_keys, n_bones, 3))
         vel[:-1] = start
         vel[-1] = end[-1]
-        vel[~moving] = 0.0
-        return cls(times, keys, moving, vel, a, b, c)
+        vel *= pace[:, :, None]
+        return cls(times, keys, moving, vel, a, b, c, pace)
 
     @property
     def duration(self) -> float:
@@ -413,7 +602,8 @@ class QuaternionSpline:
         dt = np.diff(self.times)
         for lo in range(0, len(seg), chunk):
             s_, b_ = seg[lo : lo + chunk], bone[lo : lo + chunk]
-            u = _warp(tau[None, :], self.moving[s_, None], self.moving[s_ + 1, None])[..., None]
+            u = _warp(tau[None, :], self.pace[s_, b_, None],
+                      self.pace[s_ + 1, b_, None])[..., None]
             om = 1.0 - u
             q = rotation.multiply(
                 self.keys[s_, b_][:, None], quat_exp((1.0 - om * om * om) * self.a[s_, b_][:, None])
@@ -430,7 +620,7 @@ class QuaternionSpline:
         """``(..., B, 4)`` rotations at time fraction ``tau`` ``(...)`` of segments ``seg``."""
         seg = np.asarray(seg)
         tau = np.asarray(tau, dtype=np.float64)
-        u = _warp(tau, self.moving[seg], self.moving[seg + 1])[..., None, None]
+        u = _warp(tau[..., None], self.pace[seg], self.pace[seg + 1])[..., None]
         om = 1.0 - u
         b1 = 1.0 - om * om * om
         b2 = u * u * (3.0 - 2.0 * u)

@@ -339,7 +339,11 @@ class NonManualTrack:
         glances = [t for t in timings if items[t.index].kind == "fingerspelled"
                    or attrs[t.index].get("gaze") == "hands"]
         _gaze(ch, glances, attrs, sample)
-        blinks = _blinks(ch, timings, pauses, duration)
+        blinks = _blinks(ch, timings, pauses, duration,
+                         [(t.sign_start - 0.08,
+                           t.sign_start + min(0.55, max(0.3, t.end - t.sign_start)) + 0.15)
+                          for t in glances]
+                         if sample.ok else [])
         _body(ch, sample, duration)
         written = [n for n in ch.bones() if n in names]
         for key in [k for k in ch.curves if k[0] not in names]:
@@ -529,7 +533,9 @@ class _HandSampler:
                                          local_rotations(skeleton, rotation.identity(
                                              len(skeleton))))
         self.wrists = {s: abs_t[:, skeleton.index(f"{s}Zapesti")] for s in ("L", "P")}
-        self.rest = {s: rest[skeleton.index(f"{s}Zapesti")] for s in ("L", "P")}
+        # a hand at rest is where the timeline starts (the ready pose, hands in front), not
+        # the skeleton's rest pose with the arms hanging
+        self.rest = {s: abs_t[0, skeleton.index(f"{s}Zapesti")] for s in ("L", "P")}
         self.shoulders = {s: rest[skeleton.index(f"{s}Paze")] if f"{s}Paze" in skeleton.names
                           else rest[skeleton.index("Hlava")] for s in ("L", "P")}
         self.eye = rest[skeleton.index("Hlava")] + np.array([0.0, -0.07, 0.032])
@@ -565,11 +571,16 @@ def _gaze(ch: _Channels, glances: Sequence[ItemTiming], attrs, sample: _HandSamp
                                       [0.0, value, value, 0.0]))
 
 
-def _blinks(ch: _Channels, timings, pauses, duration: float) -> list[float]:
-    """Blinks at sign boundaries and pauses, one every 2–5.5 s (about 15 a minute)."""
+def _blinks(ch: _Channels, timings, pauses, duration: float,
+            avoid: Sequence[tuple[float, float]] = ()) -> list[float]:
+    """Blinks at sign boundaries and pauses, one every 2–5.5 s (about 15 a minute), not
+    during a glance at the hands (``avoid``: (start, end) windows), whose lowered lids would
+    run into the blink."""
     candidates = sorted({round(t.end + 0.02, 3) for t in timings}
                         | {round(a + 0.05, 3) for a, z in pauses if z - a > 0.25}
                         | {round(t.start, 3) for t in timings[:1]})
+    candidates = [c for c in candidates
+                  if not any(a - BLINK_LENGTH < c < z for a, z in avoid)]
     last = -1.5  # the first blink comes 1–4 s in
     blinks: list[float] = []
     end = duration - BLINK_LENGTH - 0.05

@@ -25,6 +25,10 @@ class TransitionPolicy:
         after_pause: from the pose held during a pause to the next sign.
         to_rest: from the last sign back to the rest pose.
         lead_out: the rest pose shown at the end.
+        movement_scale: a clip's keyframe times (after its first keyframe) are multiplied by
+            this: the lexicon's times are a careful citation pace, fluent signing is faster.
+        hold_scale: a keyframe's own ``hold`` is multiplied by this (short holds), before
+            ``sign_hold``/``letter_hold`` apply.
         sign_hold: minimum hold of a sign's last keyframe (a sign's final pose is readable).
         letter_hold: minimum hold of a letter's last keyframe.
         pauses: overrides of the plan's pause lengths, by punctuation (the pause item's
@@ -34,6 +38,9 @@ class TransitionPolicy:
         max_speed: the fastest any joint may turn relative to its parent (rad/s, at speed 1).
             Segments whose motion would be faster are lengthened until it is not (no
             teleports). 12 rad/s ≈ 690°/s: brisk fingerspelling, not a jump.
+        max_wrist_speed: the fastest either wrist joint may move (m/s in model space, at
+            speed 1); segments whose motion would be faster are lengthened like those over
+            ``max_speed``.
         min_segment: the shortest time between two different poses (a keyframe ``time="0"``
             that changes the pose is given at least this long before the speed limit applies).
         relax_unused: bones that a signed item never sets (directly or through a hand
@@ -44,27 +51,45 @@ class TransitionPolicy:
         via_keys: a transition in which a wrist travels far (12 cm or more) gets a via key
             halfway, with the arm placed by IK on the hand's straight path, so that the hand
             does not sweep out to the side (``signtrans.motion.timeline._add_via``).
+        ready_pose: the rest keys (start, end, and bones an item does not use) are the
+            relaxed ready pose, hands in front of the body
+            (:func:`signtrans.motion.timeline.ready_pose`); ``False``: the skeleton's rest
+            pose, arms hanging at the sides.
+        pause_settle: in a pause after a sign, the hands drift this fraction of the way
+            toward the ready pose (on the shortest arc of every joint) instead of freezing,
+            and the next sign starts from there: the sentences of a text flow into each
+            other. 0 holds the pose as it was.
     """
 
-    lead_in: float = 0.2
-    from_rest: float = 0.45
-    between_signs: float = 0.25
-    between_letters: float = 0.15
-    after_pause: float = 0.3
-    to_rest: float = 0.5
-    lead_out: float = 0.3
-    sign_hold: float = 0.1
-    letter_hold: float = 0.12
+    lead_in: float = 0.1
+    from_rest: float = 0.35
+    between_signs: float = 0.15
+    between_letters: float = 0.1
+    after_pause: float = 0.2
+    to_rest: float = 0.35
+    lead_out: float = 0.1
+    sign_hold: float = 0.05
+    letter_hold: float = 0.05
+    movement_scale: float = 0.7
+    hold_scale: float = 0.4
     pauses: dict[str, float] = field(default_factory=dict)
-    max_speed: float = 12.0
+    max_speed: float = 24.0
+    max_wrist_speed: float = 2.5
     min_segment: float = 0.02
     relax_unused: bool = True
     via_keys: bool = True
+    ready_pose: bool = True
+    pause_settle: float = 0.25
 
     def __post_init__(self) -> None:
         for f in fields(self):
             value = getattr(self, f.name)
-            if f.name in ("relax_unused", "via_keys"):
+            if f.name in ("relax_unused", "via_keys", "ready_pose"):
+                continue
+            if f.name == "pause_settle":
+                if not 0.0 <= float(value) <= 1.0:
+                    raise OptionError("transition policy: pause_settle must be between 0 and "
+                                      f"1, got {value!r}")
                 continue
             if f.name == "pauses":
                 for key, seconds in value.items():
@@ -74,6 +99,10 @@ class TransitionPolicy:
         if self.max_speed <= 0.0:
             raise OptionError(
                 f"transition policy: max_speed must be positive, got {self.max_speed}"
+            )
+        if self.max_wrist_speed <= 0.0:
+            raise OptionError(
+                f"transition policy: max_wrist_speed must be positive, got {self.max_wrist_speed}"
             )
         if self.min_segment <= 0.0:
             raise OptionError(

@@ -47,7 +47,13 @@ import numpy as np
 
 from .. import rotation
 from ..errors import KeyframeError, OptionError
-from .interpolate import QuaternionSpline, chord_velocities, key_velocities
+from .interpolate import (
+    QuaternionSpline,
+    acceleration_residuals,
+    key_velocities,
+    run_tangents,
+    stroke_pace,
+)
 from .policy import DEFAULT_POLICY, TransitionPolicy
 
 if TYPE_CHECKING:
@@ -55,7 +61,7 @@ if TYPE_CHECKING:
     from ..lexicon.keyframes import Clip
     from ..lexicon.plan import PlanItem
 
-__all__ = ["Cue", "KeyRef", "Timeline", "frame_count"]
+__all__ = ["Cue", "KeyRef", "Timeline", "frame_count", "ready_pose"]
 
 _TIMED_KINDS_EXCLUDED = ("pause", "dropped", "skipped")
 _EASINGS = (None, "smooth", "linear", "in", "out")
@@ -111,12 +117,68 @@ def frame_count(duration: float, fps: float) -> int:
     return int(math.floor(duration * fps + 1e-9)) + 1
 
 
+#: The ready pose's palm centres (right hand; the left is its mirror image), as fractions of
+#: the skeleton's measures: across from the midline (× shoulder width), in front of the
+#: shoulders (× arm length) and up from the hips (× hip-to-shoulder height).
+_READY_ACROSS = 0.5
+_READY_FORWARD = 0.5
+_READY_UP = 0.3
+#: The ready pose's finger flexion (degrees) at the knuckle, middle and end joints: relaxed.
+_READY_CURL = {"A": 12.0, "B": 18.0, "C": 10.0}
+
+
+def ready_pose(skeleton: Skeleton) -> np.ndarray:
+    """``(n_bones, 4)`` the relaxed ready pose a sentence starts and ends in: both hands in
+    front of the body just above the hips, palms turned up and in, fingers loosely curled,
+    upper arms hanging almost straight down. Placed by the arm IK from the skeleton's own
+    measures, so it fits any avatar; a skeleton without the arm chains gets the rest pose.
+    """
+    from ..character.anatomy import anatomical_rotation
+    from ..character.kinematics import joint_positions
+    from ..errors import ModelError
+    from .ik import palm_centre, solve_arm
+
+    n = len(skeleton)
+    pose = rotation.identity(n)
+    names = skeleton.names
+    try:
+        joints = joint_positions(skeleton, pose)
+        shoulder = {h: joints[skeleton.index(f"{h}Paze")] for h in "PL"}
+        wrist = {h: joints[skeleton.index(f"{h}Zapesti")] for h in "PL"}
+    except (KeyError, ModelError):
+        return pose
+    hips_z = float(joints[:, 2].min()) if "Panev" not in names else float(
+        joints[skeleton.index("Panev")][2])
+    mid_x = 0.5 * float(shoulder["P"][0] + shoulder["L"][0])
+    arm = float(np.linalg.norm(shoulder["P"] - wrist["P"]))
+    height = float(shoulder["P"][2]) - hips_z
+    for hand in ("P", "L"):
+        side = float(np.sign(shoulder[hand][0] - mid_x)) or (-1.0 if hand == "P" else 1.0)
+        across = abs(float(shoulder[hand][0]) - mid_x) * _READY_ACROSS
+        target = np.array([mid_x + side * across, float(shoulder[hand][1]) - _READY_FORWARD * arm,
+                           hips_z + _READY_UP * height])
+        palm = np.array([-side * 0.8, 0.0, 0.6])
+        fingers = np.array([-side * 0.35, -1.0, 0.0])
+        try:
+            solution = solve_arm(skeleton, pose, hand, target, palm=palm, fingers=fingers,
+                                 hand_point=palm_centre(skeleton, hand))
+        except ModelError:
+            continue
+        for bone, q in solution.rotations.items():
+            pose[skeleton.index(bone)] = q
+        for i, name in enumerate(names):
+            if (name.startswith(hand) and name[-1] in _READY_CURL
+                    and name[1:-1] in ("UKazovacek", "Prostrednicek", "Prstenicek", "Malicek")):
+                pose[i] = anatomical_rotation(name, _READY_CURL[name[-1]])
+    return pose
+
+
 class _Builder:
     """Key table under construction."""
 
-    def __init__(self, n_bones: int) -> None:
+    def __init__(self, start: np.ndarray) -> None:
         self.durations: list[float] = [0.0]
-        self.poses: list[np.ndarray] = [rotation.identity(n_bones)]
+        self.poses: list[np.ndarray] = [start]
         self.stops: list[bool] = [True]
         self.linear: list[bool] = []  # per segment (into key i + 1)
         self.refs: list[KeyRef] = [KeyRef(0, "rest")]
@@ -133,12 +195,17 @@ class _Builder:
         self.linear.append(linear)
         return self.last
 
-    def hold(self, duration: float, role: str, **where) -> None:
-        """Keep the current pose for ``duration`` seconds (both ends at rest)."""
+    def hold(self, duration: float, role: str, toward: np.ndarray | None = None,
+             fraction: float = 0.0, **where) -> None:
+        """Keep the current pose for ``duration`` seconds (both ends at rest), or, with
+        ``toward``, drift that ``fraction`` of the way to that pose meanwhile."""
         if duration <= 0.0:
             return
         self.stops[-1] = True
-        k = self.add(duration, self.poses[-1], stop=True)
+        pose = self.poses[-1]
+        if toward is not None and fraction > 0.0:
+            pose = rotation.slerp(pose, toward, fraction)
+        k = self.add(duration, pose, stop=True)
         self.refs.append(KeyRef(k, role, **where))
 
 
@@ -283,7 +350,8 @@ class Timeline:
             raise OptionError(f"speed must be a positive number, not {speed!r}")
         n = len(skeleton)
         index = {name: i for i, name in enumerate(skeleton.names)}
-        b = _Builder(n)
+        rest = ready_pose(skeleton) if policy.ready_pose else rotation.identity(n)
+        b = _Builder(rest)
         b.hold(policy.lead_in / speed, "rest")
 
         state = "rest"  # what the next transition starts from: rest | pause | sign
@@ -292,11 +360,20 @@ class Timeline:
         clip_spans: list[tuple[str, int, int]] = []
         pauses: list[tuple[int, int, int]] = []
         item_keys: list[tuple[int, int, int, int]] = []  # (item, before, first keyframe, last)
+        signed = [i for i, (item, clips) in enumerate(items)
+                  if item.kind not in _TIMED_KINDS_EXCLUDED and any(c.keyframes for c in clips or ())]
+        last_signed = signed[-1] if signed else -1
         for item_index, (item, clips) in enumerate(items):
             if item.kind == "pause":
                 before = b.last
-                b.hold(policy.pause_length(item.gloss, item.pause) / speed, "pause",
-                       item=item_index)
+                # the pause after the last sign is the way back to the ready pose: standing
+                # still first would only freeze the end
+                if last_signed < 0 or item_index < last_signed:
+                    # the hands settle a little toward the ready pose instead of freezing,
+                    # so sentences flow into each other
+                    b.hold(policy.pause_length(item.gloss, item.pause) / speed, "pause",
+                           toward=rest if state == "sign" else None,
+                           fraction=policy.pause_settle, item=item_index)
                 pauses.append((item_index, before, b.last))
                 if state == "sign":
                     state = "pause"
@@ -324,11 +401,11 @@ class Timeline:
                         else:
                             dur = policy.between_signs
                     else:
-                        dur = kf.time
+                        dur = kf.time * policy.movement_scale
                     dur /= speed
                     pose = b.poses[-1].copy()
                     if ki == 0 and ci == played[0][0]:
-                        pose[list(relax)] = rotation.IDENTITY
+                        pose[list(relax)] = rest[list(relax)]
                     for bone, q in kf.rotations.items():
                         line = kf.lines.get(bone, kf.line)
                         if bone not in index:
@@ -364,7 +441,7 @@ class Timeline:
                         if ci == played[0][0]:
                             item_first = b.last
                     last_key = b.last
-                    hold = kf.hold
+                    hold = kf.hold * policy.hold_scale
                     if ki == len(clip.keyframes) - 1:
                         hold = max(hold, policy.letter_hold if letter else policy.sign_hold)
                     b.hold(hold / speed, "hold", **ref)
@@ -377,8 +454,8 @@ class Timeline:
         if state != "rest":
             dur = max(policy.to_rest, policy.min_segment) / speed
             if policy.via_keys:
-                dur = _add_via(b, skeleton, rotation.identity(n), dur, False)
-            k = b.add(dur, rotation.identity(n), stop=True)
+                dur = _add_via(b, skeleton, rest, dur, False)
+            k = b.add(dur, rest, stop=True)
             b.refs.append(KeyRef(k, "rest"))
         b.hold(policy.lead_out / speed, "rest")
         if b.last == 0:
@@ -391,8 +468,11 @@ class Timeline:
 
             poses = mirror_poses(poses, skeleton)
         durations = np.array(b.durations[1:])
+        vias = np.zeros(len(b.poses), bool)
+        vias[[r.key for r in b.refs if r.role == "via"]] = True
         spline = _fit_limited(durations, poses, np.array(b.stops), np.array(b.linear),
-                              clip_runs, policy.max_speed * speed)
+                              clip_runs, policy.max_speed * speed, vias, skeleton,
+                              policy.max_wrist_speed * speed)
         times = spline.times
 
         words, glosses = _item_cues([it for it, _ in items], item_spans, pauses, times)
@@ -532,58 +612,169 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
         pose[skeleton.index(bone)] = q
 
 
-def _velocities(times: np.ndarray, poses: np.ndarray, stops: np.ndarray,
-                clip_runs: list[tuple[int, int]]) -> np.ndarray:
-    """Key velocities ``(K, B, 3)``: C² within each clip, mean of the chords elsewhere."""
-    k, n = poses.shape[:2]
-    chords = chord_velocities(times, poses)  # (K-1, B, 3)
-    dt = np.diff(times)
-    m = np.zeros((k, n, 3))
-    # Keys outside a clip's interior (single-key clips, transitions' ends): the time-weighted
-    # mean of the neighbouring chords, the derivative of the parabola through three keys.
-    inner = np.arange(1, k - 1)
-    if len(inner):
-        d0, d1 = dt[inner - 1], dt[inner]
-        m[inner] = (d1[:, None, None] * chords[inner - 1] + d0[:, None, None] * chords[inner]) / (
-            d0 + d1)[:, None, None]
+def _tangents(times: np.ndarray, poses: np.ndarray, stops: np.ndarray,
+              clip_runs: list[tuple[int, int]], vias: np.ndarray,
+              correction: np.ndarray | None = None):
+    """Segment-end tangents ``(start, end)``, each ``(K-1, B, 3)``, and ``(K, B)`` bool the
+    keys at which single bones come to rest.
+
+    The tangents follow the C² condition over each run of keys between stops, across clips
+    and transitions alike (so the acceleration does not jump where a transition meets a
+    sign), in one banded solve. A closed clip (its last key repeats its first, no stop
+    inside) keeps the periodic condition of its own loop. Where the overshoot limiter has to
+    change a bone's tangent at a keyframe (the joint turns back there, or would bulge past
+    its keys), that bone comes to rest at that key (its pace there is 0, so its
+    acceleration is 0 on both sides) with the limited tangent, and the other tangents are
+    solved again around it: the motion of the other bones goes on with its acceleration
+    continuous. Via keys are left to the C² solution (they guide the path; nothing authored
+    there can overshoot)."""
+    from .interpolate import _limit_tangents, chord_velocities
+
+    k, n_bones = poses.shape[:2]
+    fixed = np.zeros((k, n_bones), bool)
+    values = np.zeros((k, n_bones, 3))
     for first, last in clip_runs:
-        if last - first < 1:
+        if last - first < 3 or stops[first + 1:last].any():
             continue
         run_q = poses[first:last + 1]
-        inner_stops = stops[first + 1:last]
-        closed = (last - first >= 3 and not inner_stops.any()
-                  and np.allclose(np.abs(np.sum(run_q[0] * run_q[-1], axis=-1)), 1.0,
-                                  rtol=0, atol=1e-12))
-        if closed:
-            m[first:last + 1] = key_velocities(times[first:last + 1], run_q, periodic=True)
+        if not np.allclose(np.abs(np.sum(run_q[0] * run_q[-1], axis=-1)), 1.0, rtol=0,
+                           atol=1e-12):
             continue
-        # held keys split the clip into pieces, each its own C² run
-        cuts = [first] + [first + 1 + i for i in np.nonzero(inner_stops)[0]] + [last]
-        for a, z in zip(cuts[:-1], cuts[1:], strict=True):
-            if z - a < 1 or np.allclose(poses[a], poses[z], rtol=0, atol=1e-12):
-                continue
-            m[a:z + 1] = key_velocities(times[a:z + 1], poses[a:z + 1])
-    return m
+        values[first:last + 1] = key_velocities(times[first:last + 1], run_q, periodic=True)
+        fixed[first:last + 1] = True
+    start, end = run_tangents(times, poses, stops, fixed, values, correction)
+    resting = np.zeros((k, n_bones), bool)
+    if k < 3:
+        return start, end, resting
+    moving = ~np.asarray(stops, bool)
+    moving[[0, -1]] = False
+    chords = chord_velocities(times, poses)
+    free = (moving & ~vias)[:, None] & ~fixed
+    held = np.zeros((k, n_bones), bool)  # tangents the limiter scaled down, kept as scaled
+    for _ in range(4):
+        g = np.concatenate([start, end[-1:]])
+        limited, _ = _limit_tangents(g, chords, moving, (start, end))
+        change = np.zeros((k, n_bones), bool)
+        change[:-1] = np.abs(limited - start).max(axis=-1) > 1e-9
+        change &= free & ~resting & ~held
+        if not change.any():
+            break
+        # a tangent turned or cut to nothing is a turning point: the bone rests there; one
+        # only shortened (the Fritsch–Carlson bound) keeps moving through the key
+        size = np.linalg.norm(start, axis=-1)
+        along = np.sum(limited * start, axis=-1)
+        scaled = np.zeros((k, n_bones), bool)
+        scaled[:-1] = (np.linalg.norm(limited, axis=-1) > 1e-9 * np.maximum(size, 1.0)) & (
+            np.abs(along - np.linalg.norm(limited, axis=-1) * size) <= 1e-9 * np.maximum(
+                size * size, 1.0))
+        values[:-1][change[:-1]] = limited[change[:-1]]
+        held |= change & scaled
+        resting |= change & ~scaled
+        start, end = run_tangents(times, poses, stops, fixed | resting | held, values,
+                                  correction)
+    g = np.concatenate([start, end[-1:]])
+    limited_start, limited_end = _limit_tangents(g, chords, moving, (start, end))
+    # the limiter's last word only at stops (each side by its own chord) and where a bone
+    # rests; elsewhere the solved tangents pass the limiter unchanged or were fixed above
+    keep = np.zeros((k, n_bones), bool)
+    keep[:] = moving[:, None] & ~resting
+    limited_start[keep[:-1]] = start[keep[:-1]]
+    limited_end[keep[1:]] = end[keep[1:]]
+    return limited_start, limited_end, resting
+
+
+def _stroke_pace(stops: np.ndarray, vias: np.ndarray) -> np.ndarray:
+    """``(K,)`` each key's pace: 0 at stops, 1 at moving keys, and at a via key the middle
+    of one stroke from the key before it to the key after it (:func:`stroke_pace`)."""
+    pace = (~stops).astype(np.float64)
+    k = np.nonzero(vias & ~stops)[0]
+    k = k[(k > 0) & (k < len(stops) - 1)]
+    pace[k] = stroke_pace(pace[k - 1], pace[k + 1])
+    return pace
+
+
+def _wrist_peaks(spline: QuaternionSpline, skeleton: Skeleton | None, probes: int,
+                 nonmanual_free: bool = True) -> np.ndarray:
+    """``(K-1,)`` the fastest either wrist joint moves (m/s, model space) on each segment."""
+    n_seg = len(spline.times) - 1
+    if skeleton is None or n_seg <= 0:
+        return np.zeros(max(n_seg, 0))
+    from ..character.kinematics import joint_positions
+
+    wrists = [i for i, name in enumerate(skeleton.names) if name in ("PZapesti", "LZapesti")]
+    if not wrists:
+        return np.zeros(n_seg)
+    # only the segments in which some bone moves; the others have no speed at all
+    moves = np.nonzero((np.abs(spline.b).max(axis=(1, 2)) > 0)
+                       | (np.abs(spline.a).max(axis=(1, 2)) > 0))[0]
+    peak = np.zeros(n_seg)
+    if len(moves) == 0:
+        return peak
+    tau = np.linspace(0.0, 1.0, probes)
+    seg = np.repeat(moves, probes)
+    q = spline.evaluate_segments(seg, np.tile(tau, len(moves)))
+    p = joint_positions(skeleton, q)[:, wrists].reshape(len(moves), probes, len(wrists), 3)
+    step = np.linalg.norm(np.diff(p, axis=1), axis=-1).max(axis=(1, 2))
+    peak[moves] = step / (np.diff(spline.times)[moves] * (tau[1] - tau[0]))
+    return peak
+
+
+#: Rounds of correcting the C² condition for rotations about several axes.
+_C2_ROUNDS = 2
+
+
+def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace) -> QuaternionSpline:
+    """The spline with the run tangents (:func:`_tangents`), corrected :data:`_C2_ROUNDS`
+    times by the acceleration residuals measured on the fitted curve."""
+    correction = None
+    for round_ in range(_C2_ROUNDS + 1):
+        start, end, resting = _tangents(times, poses, stops, clip_runs, vias, correction)
+        # a linear segment keeps its constant speed: its ends are not slowed for one bone
+        lin = np.nonzero(linear)[0]
+        resting[lin] = resting[lin + 1] = False
+        spline = QuaternionSpline.fit(times, poses, stops=stops,
+                                      linear=linear if linear.any() else None,
+                                      tangents=(start, end),
+                                      pace=np.where(resting, 0.0, pace[:, None]), limit=False)
+        if round_ == _C2_ROUNDS or len(times) < 3:
+            return spline
+        residual = acceleration_residuals(spline)
+        correction = residual if correction is None else correction + residual
+    return spline
 
 
 def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
-                 linear: np.ndarray, clip_runs, max_speed: float) -> QuaternionSpline:
-    """Fit the spline, lengthening segments until no joint turns faster than ``max_speed``."""
+                 linear: np.ndarray, clip_runs, max_speed: float, vias: np.ndarray,
+                 skeleton: Skeleton | None = None,
+                 max_wrist_speed: float = math.inf) -> QuaternionSpline:
+    """Fit the spline, lengthening segments until no joint turns faster than ``max_speed``
+    (rad/s) and no wrist moves faster than ``max_wrist_speed`` (m/s).
+
+    The two halves of a stroke through a via key are lengthened together, so that the via
+    stays at the stroke's middle and the stroke keeps its single speed peak."""
     durations = durations.copy()
-    probe = np.linspace(0.0, 1.0, 17)  # samples per segment for the speed check
+    probe = 17  # samples per segment for the speed check
+    pace = _stroke_pace(stops, vias)
+    # segments that belong together: a via key joins the segments on its two sides
+    group = np.arange(len(durations))
+    via_k = np.nonzero(vias[1:-1])[0] + 1
+    group[via_k] = group[via_k - 1]
+    check_wrists = skeleton is not None and math.isfinite(max_wrist_speed)
     for _ in range(12):
         times = np.concatenate([[0.0], np.cumsum(durations)])
-        spline = QuaternionSpline.fit(times, poses, stops=stops,
-                                      linear=linear if linear.any() else None,
-                                      velocities=_velocities(times, poses, stops, clip_runs))
+        spline = _fit_c2(times, poses, stops, linear, clip_runs, vias, pace)
         if len(durations) == 0:
             return spline
-        peak = spline.peak_speeds(len(probe))
         # a little margin: sampled speeds slightly underestimate the true peak
-        over = peak > max_speed * 0.98
-        if not over.any():
+        ratio = spline.peak_speeds(probe) / (max_speed * 0.97)
+        if check_wrists:
+            ratio = np.maximum(ratio, _wrist_peaks(spline, skeleton, probe)
+                               / (max_wrist_speed * 0.97))
+        if not (ratio > 0.98 / 0.97).any():
             return spline
-        durations[over] *= peak[over] / (max_speed * 0.97)
+        scale = np.ones(len(durations))
+        np.maximum.at(scale, group, ratio)
+        durations *= np.maximum(scale[group], 1.0)
     return spline
 
 
