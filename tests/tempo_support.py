@@ -222,3 +222,37 @@ def figure_width(timeline, model, camera, width: int = 1280, height: int = 720,
         widest = max(widest, float((np.clip(x, 0, width).max() - np.clip(x, 0, width).min())
                                    / width))
     return widest
+
+
+def pud_sentences(n: int = 50) -> list[str]:
+    """The first ``n`` sentences of the Czech PUD test corpus shipped in ``tests/data``."""
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent / "data" / "corpus" / "cs_pud-ud-test.conllu"
+    out = []
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            if line.startswith("# text = "):
+                out.append(line[len("# text = "):].strip())
+                if len(out) == n:
+                    break
+    return out
+
+
+def fingertip_extent(timeline, model, fps: float = 25.0) -> tuple[np.ndarray, np.ndarray]:
+    """``(lo, hi)`` model-space corners of every fingertip vertex at every frame."""
+    from signtrans.character.kinematics import pose_transforms
+    from signtrans.character.skinning import skin
+
+    picks = fingertip_vertices(model)
+    subs = [s for m in model.meshes for s in m.submeshes]
+    times = timeline.frame_times(fps)
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    for start in range(0, len(times), 32):
+        tr = pose_transforms(model.skeleton, timeline.poses_at(times[start:start + 32]))
+        for sub, pick in zip(subs, picks, strict=True):
+            if len(pick):
+                pos, _ = skin(_subset(sub, pick), tr)
+                lo = np.minimum(lo, pos.reshape(-1, 3).min(axis=0))
+                hi = np.maximum(hi, pos.reshape(-1, 3).max(axis=0))
+    return lo, hi

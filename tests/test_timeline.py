@@ -253,10 +253,20 @@ def plans(draw):
 
 def _expected_keyframe_poses(items):
     """Every keyframe's full pose, walked independently: omitted bones hold within an item,
-    bones an item never sets go back to rest when it starts."""
+    bones an item never sets go back to rest when it starts, and in a pause after a sign
+    the pose settles part of the way toward the ready pose."""
     pose = READY.copy()
     out = {}
-    for ii, (_, clips) in enumerate(items):
+    after_sign = False
+    for ii, (item, clips) in enumerate(items):
+        if item.kind == "pause":
+            if after_sign:
+                known = ~np.isnan(pose[:, 0])
+                pose[known] = rotation.slerp(pose[known], READY[known], P.pause_settle)
+            after_sign = False
+            continue
+        if any(c.keyframes for c in clips) and item.kind not in ("dropped", "skipped"):
+            after_sign = True
         used = {b for c in clips for kf in c.keyframes for b in kf.rotations}
         used |= {f"{p.hand}{b}" for c in clips for kf in c.keyframes for p in kf.placements
                  for b in ("Paze", "Predlokti", "Zapesti")}

@@ -650,7 +650,7 @@ def _tangents(times: np.ndarray, poses: np.ndarray, stops: np.ndarray,
     moving[[0, -1]] = False
     chords = chord_velocities(times, poses)
     free = (moving & ~vias)[:, None] & ~fixed
-    held = np.zeros((k, n_bones), bool)  # tangents the limiter scaled down, kept as scaled
+    held = np.zeros((k, n_bones), bool)  # tangents the limiter would only shorten
     for _ in range(4):
         g = np.concatenate([start, end[-1:]])
         limited, _ = _limit_tangents(g, chords, moving, (start, end))
@@ -659,19 +659,23 @@ def _tangents(times: np.ndarray, poses: np.ndarray, stops: np.ndarray,
         change &= free & ~resting & ~held
         if not change.any():
             break
-        # a tangent turned or cut to nothing is a turning point: the bone rests there; one
-        # only shortened (the Fritsch–Carlson bound) keeps moving through the key
+        # a tangent turned or cut to nothing is a turning point: the bone rests there. One
+        # only shortened (the Fritsch–Carlson bound on a stretch that slows down) keeps its
+        # C² tangent: shortening it would break the acceleration at the key, and its bulge
+        # is a slight follow-through along its own direction, not a swing back
         size = np.linalg.norm(start, axis=-1)
         along = np.sum(limited * start, axis=-1)
         scaled = np.zeros((k, n_bones), bool)
         scaled[:-1] = (np.linalg.norm(limited, axis=-1) > 1e-9 * np.maximum(size, 1.0)) & (
             np.abs(along - np.linalg.norm(limited, axis=-1) * size) <= 1e-9 * np.maximum(
                 size * size, 1.0))
-        values[:-1][change[:-1]] = limited[change[:-1]]
         held |= change & scaled
-        resting |= change & ~scaled
-        start, end = run_tangents(times, poses, stops, fixed | resting | held, values,
-                                  correction)
+        turned = change & ~scaled
+        if not turned.any():
+            break
+        values[:-1][turned[:-1]] = limited[turned[:-1]]
+        resting |= turned
+        start, end = run_tangents(times, poses, stops, fixed | resting, values, correction)
     g = np.concatenate([start, end[-1:]])
     limited_start, limited_end = _limit_tangents(g, chords, moving, (start, end))
     # the limiter's last word only at stops (each side by its own chord) and where a bone
