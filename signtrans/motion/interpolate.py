@@ -616,21 +616,26 @@ class QuaternionSpline:
             np.maximum.at(peak, s_, speed)
         return peak
 
-    def evaluate_segments(self, seg: np.ndarray, tau: np.ndarray) -> np.ndarray:
-        """``(..., B, 4)`` rotations at time fraction ``tau`` ``(...)`` of segments ``seg``."""
+    def evaluate_segments(self, seg: np.ndarray, tau: np.ndarray,
+                          bones: np.ndarray | None = None) -> np.ndarray:
+        """``(..., B, 4)`` rotations at time fraction ``tau`` ``(...)`` of segments ``seg``
+        (of the ``bones`` listed only, when given: ``(..., len(bones), 4)``)."""
         seg = np.asarray(seg)
         tau = np.asarray(tau, dtype=np.float64)
-        u = _warp(tau[..., None], self.pace[seg], self.pace[seg + 1])[..., None]
+        sel = slice(None) if bones is None else np.asarray(bones)
+        u = _warp(tau[..., None], self.pace[seg][..., sel], self.pace[seg + 1][..., sel])[
+            ..., None]
         om = 1.0 - u
         b1 = 1.0 - om * om * om
         b2 = u * u * (3.0 - 2.0 * u)
         b3 = u * u * u
-        q = rotation.multiply(self.keys[seg], quat_exp(b1 * self.a[seg]))
-        q = rotation.multiply(q, quat_exp(b2 * self.b[seg]))
-        q = rotation.multiply(q, quat_exp(b3 * self.c[seg]))
+        keys = self.keys[seg][..., sel, :]
+        q = rotation.multiply(keys, quat_exp(b1 * self.a[seg][..., sel, :]))
+        q = rotation.multiply(q, quat_exp(b2 * self.b[seg][..., sel, :]))
+        q = rotation.multiply(q, quat_exp(b3 * self.c[seg][..., sel, :]))
         q /= np.linalg.norm(q, axis=-1, keepdims=True)
         # at τ = 0 give the key itself, bit for bit (the product may be an ulp off)
         at_key = tau == 0.0
         if np.any(at_key):
-            q[at_key] = self.keys[seg[at_key]]
+            q[at_key] = keys[at_key]
         return q

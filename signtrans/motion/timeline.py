@@ -697,41 +697,68 @@ def _stroke_pace(stops: np.ndarray, vias: np.ndarray) -> np.ndarray:
     return pace
 
 
-def _wrist_peaks(spline: QuaternionSpline, skeleton: Skeleton | None, probes: int,
-                 nonmanual_free: bool = True) -> np.ndarray:
+def _wrist_peaks(spline: QuaternionSpline, skeleton: Skeleton | None, probes: int) -> np.ndarray:
     """``(K-1,)`` the fastest either wrist joint moves (m/s, model space) on each segment."""
     n_seg = len(spline.times) - 1
     if skeleton is None or n_seg <= 0:
         return np.zeros(max(n_seg, 0))
-    from ..character.kinematics import joint_positions
-
     wrists = [i for i, name in enumerate(skeleton.names) if name in ("PZapesti", "LZapesti")]
     if not wrists:
         return np.zeros(n_seg)
-    # only the segments in which some bone moves; the others have no speed at all
-    moves = np.nonzero((np.abs(spline.b).max(axis=(1, 2)) > 0)
-                       | (np.abs(spline.a).max(axis=(1, 2)) > 0))[0]
+    # a wrist's place depends on its ancestors only: evaluate and move just those
+    parents = np.asarray(skeleton.parents)
+    chain: set[int] = set()
+    for w in wrists:
+        b = int(parents[w])
+        while b >= 0 and b not in chain:
+            chain.add(b)
+            b = int(parents[b])
+    bones = np.array(sorted(chain), dtype=int)
+    moves = np.nonzero((np.abs(spline.b[:, bones]).max(axis=(1, 2)) > 0)
+                       | (np.abs(spline.a[:, bones]).max(axis=(1, 2)) > 0))[0]
     peak = np.zeros(n_seg)
-    if len(moves) == 0:
+    if len(moves) == 0 or len(bones) == 0:
         return peak
     tau = np.linspace(0.0, 1.0, probes)
     seg = np.repeat(moves, probes)
-    q = spline.evaluate_segments(seg, np.tile(tau, len(moves)))
-    p = joint_positions(skeleton, q)[:, wrists].reshape(len(moves), probes, len(wrists), 3)
+    q = dict(zip(bones.tolist(), np.moveaxis(
+        spline.evaluate_segments(seg, np.tile(tau, len(moves)), bones), -2, 0), strict=True))
+    p = np.stack([_chain_point(skeleton, parents, w, q) for w in wrists], axis=1)
+    p = p.reshape(len(moves), probes, len(wrists), 3)
     step = np.linalg.norm(np.diff(p, axis=1), axis=-1).max(axis=(1, 2))
     peak[moves] = step / (np.diff(spline.times)[moves] * (tau[1] - tau[0]))
     return peak
+
+
+def _chain_point(skeleton: Skeleton, parents: np.ndarray, bone: int, q: dict) -> np.ndarray:
+    """``(n, 3)`` model-space joint of ``bone`` from the keyframe rotations ``q`` (bone →
+    ``(n, 4)``) of its ancestors: forward kinematics along one chain only."""
+    path = []
+    b = int(parents[bone])
+    while b >= 0:
+        path.append(b)
+        b = int(parents[b])
+    path.reverse()
+    n = len(next(iter(q.values())))
+    abs_q = np.broadcast_to(rotation.IDENTITY, (n, 4))
+    abs_t = np.zeros((n, 3))
+    for b in path + [bone]:
+        abs_t = abs_t + rotation.rotate(abs_q, np.broadcast_to(skeleton.translation[b], (n, 3)))
+        if b != bone:
+            abs_q = rotation.multiply(abs_q, rotation.multiply(skeleton.rotation[b], q[b]))
+    return abs_t
 
 
 #: Rounds of correcting the C² condition for rotations about several axes.
 _C2_ROUNDS = 2
 
 
-def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace) -> QuaternionSpline:
-    """The spline with the run tangents (:func:`_tangents`), corrected :data:`_C2_ROUNDS`
-    times by the acceleration residuals measured on the fitted curve."""
+def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace,
+            rounds: int = _C2_ROUNDS) -> QuaternionSpline:
+    """The spline with the run tangents (:func:`_tangents`), corrected ``rounds`` times by
+    the acceleration residuals measured on the fitted curve."""
     correction = None
-    for round_ in range(_C2_ROUNDS + 1):
+    for round_ in range(rounds + 1):
         start, end, resting = _tangents(times, poses, stops, clip_runs, vias, correction)
         # a linear segment keeps its constant speed: its ends are not slowed for one bone
         lin = np.nonzero(linear)[0]
@@ -740,7 +767,7 @@ def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace) -> QuaternionSpl
                                       linear=linear if linear.any() else None,
                                       tangents=(start, end),
                                       pace=np.where(resting, 0.0, pace[:, None]), limit=False)
-        if round_ == _C2_ROUNDS or len(times) < 3:
+        if round_ == rounds or len(times) < 3:
             return spline
         residual = acceleration_residuals(spline)
         correction = residual if correction is None else correction + residual
@@ -764,9 +791,11 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
     via_k = np.nonzero(vias[1:-1])[0] + 1
     group[via_k] = group[via_k - 1]
     check_wrists = skeleton is not None and math.isfinite(max_wrist_speed)
-    for _ in range(12):
+    for attempt in range(13):
         times = np.concatenate([[0.0], np.cumsum(durations)])
-        spline = _fit_c2(times, poses, stops, linear, clip_runs, vias, pace)
+        # the speed checks need the timing, not the last fraction of C² accuracy: correct
+        # the multi-axis residuals once the durations are settled
+        spline = _fit_c2(times, poses, stops, linear, clip_runs, vias, pace, rounds=0)
         if len(durations) == 0:
             return spline
         # a little margin: sampled speeds slightly underestimate the true peak
@@ -774,12 +803,12 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
         if check_wrists:
             ratio = np.maximum(ratio, _wrist_peaks(spline, skeleton, probe)
                                / (max_wrist_speed * 0.97))
-        if not (ratio > 0.98 / 0.97).any():
-            return spline
+        if not (ratio > 0.98 / 0.97).any() or attempt == 12:
+            break
         scale = np.ones(len(durations))
         np.maximum.at(scale, group, ratio)
         durations *= np.maximum(scale[group], 1.0)
-    return spline
+    return _fit_c2(times, poses, stops, linear, clip_runs, vias, pace)
 
 
 def _item_cues(items: list[PlanItem], spans, pauses, times: np.ndarray):
