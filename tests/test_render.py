@@ -77,13 +77,14 @@ def test_signing_framing_shows_head_to_hips_and_elbow_reach(model):
     px, _ = cam.project(pts, 1280, 720)
     head_top = pts[:, 2].max()
     top_row = px[np.argmax(pts[:, 2]), 1]
-    assert 5 < top_row < 720 * 0.1  # the top of the head just inside the picture
+    assert 720 * 0.05 < top_row < 720 * 0.15  # the top of the head inside the picture
     box = framing_box(model, "signing")
-    assert box.hi[2] == pytest.approx(head_top)
-    assert box.lo[2] == pytest.approx(1.0)  # the pelvis joint
-    # Hips at the bottom edge: the pelvis joint projects near the last row.
+    # broadcast framing: room for a hand over the head, the bottom at the waist
+    assert head_top + 0.05 < box.hi[2] < head_top + 0.1
+    assert 1.0 < box.lo[2] < 1.05  # a little above the pelvis joint
+    # The waist at the bottom edge: the pelvis joint just below the last row.
     hips, _ = cam.project(np.array([[0.0, 0.0, 1.0]]), 1280, 720)
-    assert 720 * 0.9 < hips[0, 1] <= 720
+    assert 720 * 0.95 < hips[0, 1] <= 720 * 1.05
     # The elbows' reach (shoulder + upper arm, sideways) fits across.
     reach, _ = cam.project(np.array([[box.lo[0], 0, 1.4], [box.hi[0], 0, 1.4]]), 1280, 720)
     assert reach[0, 0] > 0 and reach[1, 0] < 1280

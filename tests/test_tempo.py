@@ -127,3 +127,49 @@ def test_pauses_between_sentences_settle_instead_of_freezing():
     frozen = np.linalg.norm(np.diff(wrist_positions(still, sk, np.array([mid, mid + 0.01])),
                                     axis=0))
     assert frozen < 1e-9 < moving
+
+
+# ------------------------------------------------------------------------------- framing
+def test_no_fingertip_leaves_the_default_frame(pipe, built):
+    """Issue 15 item 6: in "Ahoj" the fingertips left the top in 17 of 53 frames."""
+    from tempo_support import fingertips_outside
+
+    from signtrans.render.camera import Camera
+
+    cam = Camera.preset("front", pipe.model, aspect=16 / 9)
+    texts = dict(built)
+    texts["Ahoj"] = (None, pipe.timeline(pipe.plan("Ahoj")))
+    for text, (_, tl) in texts.items():
+        out, frames, worst = fingertips_outside(tl, pipe.model, cam, 1280, 720, fps=25)
+        assert out == 0, (text, out, frames, worst)
+
+
+def test_framing_fitted_to_the_hands_reach_shows_a_larger_signer(pipe, built):
+    from tempo_support import figure_width, fingertips_outside
+
+    from signtrans.render.camera import Camera, hand_reach
+
+    _, tl = built["Jedu do Jihlavy."]
+    default = Camera.preset("front", pipe.model, aspect=16 / 9)
+    fitted = Camera.preset("front", pipe.model, aspect=16 / 9,
+                           hand_reach=hand_reach(pipe.model, tl.sample(25)))
+    assert fitted.distance < default.distance
+    assert fingertips_outside(tl, pipe.model, fitted)[0] == 0
+    assert figure_width(tl, pipe.model, fitted) > figure_width(tl, pipe.model, default) + 0.02
+
+
+# ------------------------------------------------------------------------- 50 PUD sentences
+@pytest.mark.slow
+def test_pud_sentences_meet_the_speed_tempo_and_framing_bars(pipe):
+    from tempo_support import fingertips_outside, pud_sentences
+
+    from signtrans.render.camera import Camera
+
+    sk = pipe.model.skeleton
+    cam = Camera.preset("front", pipe.model, aspect=16 / 9)
+    for text in pud_sentences(50):
+        tl = pipe.timeline(pipe.plan(text))
+        assert peak_wrist_speed(tl, sk) <= 3.0, text
+        assert acceleration_jumps(tl, sk).max() <= 10.0, text
+        assert end_still(tl, sk) <= 0.3, text
+        assert fingertips_outside(tl, pipe.model, cam)[0] == 0, text

@@ -27,6 +27,7 @@ __all__ = [
     "DEFAULT_FOV",
     "FramingBox",
     "framing_box",
+    "hand_reach",
     "look_at",
     "perspective",
 ]
@@ -50,6 +51,14 @@ DEFAULT_FOV = 30.0
 
 #: Fraction of the picture's half-extent left free around the framed box.
 _MARGIN = 0.06
+
+# The signing framing (broadcast interpreter framing: head to waist, the whole reach of the
+# hands), as fractions of the pelvis-to-shoulder height: room above the top of the head for
+# a hand raised over it (a wave, AHOJ: fingertips up to about 6 cm above the head on the
+# bundled avatar), and the waist above the pelvis joint (the ready pose's fingertips and
+# the lowest signs stay above it).
+_RAISED_HAND = 0.17
+_WAIST = 0.08
 
 # A head reaches about 0.3 of the hip-to-skull-base height above its pivot joint (the bundled
 # avatar: 0.30; adult proportions: 0.28-0.32); used
@@ -230,6 +239,7 @@ class Camera:
         distance: float | None = None,
         framing: str | None = None,
         fov: float | None = None,
+        hand_reach=None,
     ) -> Camera:
         """The camera of a preset, framed for ``model``.
 
@@ -242,8 +252,10 @@ class Camera:
             aspect: picture width / height the framing must fit.
             azimuth, elevation: degrees; override the preset's angles.
             distance: metres from the target; overrides the framing's distance.
-            framing: one of :data:`FRAMINGS`; ``signing`` (default) shows the top of the head to
-                the hips and the reach of the elbows.
+            framing: one of :data:`FRAMINGS`; ``signing`` (default) is broadcast interpreter
+                framing: the waist to a hand raised over the head, the elbows' reach across.
+            hand_reach: ``(lo, hi)`` corners of the hands' reach in the signing to be shown
+                (:func:`hand_reach`): the ``signing`` framing fits it instead.
             fov: vertical field of view in degrees.
 
         Raises:
@@ -267,7 +279,7 @@ class Camera:
         el = el0 if elevation is None else float(elevation)
         if model is None:
             raise OptionError("a camera preset needs the avatar (model or skeleton) to frame")
-        box = framing_box(model, framing)
+        box = framing_box(model, framing, hand_reach)
         half = box.half_extent
         # The box is fitted as seen from the front; other azimuths orbit at the same distance
         # so that switching presets keeps the avatar's size on screen.
@@ -334,12 +346,17 @@ def _mesh_points(model, bones: np.ndarray | None = None) -> np.ndarray:
     return np.concatenate(chunks) if chunks else np.zeros((0, 3))
 
 
-def framing_box(model, framing: str = "signing") -> FramingBox:
+def framing_box(model, framing: str = "signing", hand_reach=None) -> FramingBox:
     """The world-space box a framing shows, from the rest joints (and mesh) of ``model``.
 
+    ``hand_reach``: ``(lo, hi)`` world-space corners of everywhere the hands go in the
+    signing to be shown (:func:`hand_reach`); with it the ``signing`` framing is fitted to
+    that signing (head, waist and hands) instead of leaving room for a hand raised over the
+    head, so the signer is larger when the hands stay low.
+
     ``model`` is a CoreModel (its mesh locates the top of the head and the full body; its
-    ``scale`` applies) or a Skeleton. Framings: ``signing`` (top of the head to the hips, the
-    elbows' reach sideways), ``face`` (head and shoulders), ``hands`` (chest and belly, where
+    ``scale`` applies) or a Skeleton. Framings: ``signing`` (broadcast interpreter framing:
+    the waist to a hand raised over the head, the hands' reach sideways), ``face`` (head and shoulders), ``hands`` (chest and belly, where
     the hands sign), ``full`` (the whole avatar).
     """
     if framing not in FRAMINGS:
@@ -385,8 +402,20 @@ def framing_box(model, framing: str = "signing") -> FramingBox:
         depth = np.array([mesh_all[:, 1].min(), mesh_all[:, 1].max()])
 
     if framing == "signing":
-        lo = np.array([mid_x - reach, depth[0], hips[2]])
-        hi = np.array([mid_x + reach, depth[1], head_top])
+        torso = shoulder_z - float(hips[2])
+        waist = float(hips[2]) + _WAIST * torso
+        if hand_reach is None:
+            # any signing: room for a hand raised over the head
+            lo = np.array([mid_x - reach, depth[0], waist])
+            hi = np.array([mid_x + reach, depth[1], head_top + _RAISED_HAND * torso])
+        else:
+            # this signing: the head, the waist and wherever the hands go
+            h_lo, h_hi = (np.asarray(c, dtype=np.float64) / scale for c in hand_reach)
+            side = max(reach, abs(float(h_lo[0]) - mid_x), abs(float(h_hi[0]) - mid_x))
+            # (the depth stays the body's: hands in front of it are nearer the camera, which
+            # the margin absorbs, and fitting their depth would move the camera back)
+            lo = np.array([mid_x - side, depth[0], min(waist, h_lo[2])])
+            hi = np.array([mid_x + side, depth[1], max(head_top, h_hi[2])])
     elif framing == "face":
         neck_z = shoulder_z - 0.1 * (head_top - shoulder_z)
         half_w = max(shoulder_half, 0.5 * (head_hi[0] - head_lo[0]))
@@ -397,6 +426,56 @@ def framing_box(model, framing: str = "signing") -> FramingBox:
         lo = np.array([mid_x - reach * 0.8, depth[0], hips[2]])
         hi = np.array([mid_x + reach * 0.8, depth[1], chin_z])
     return _scaled(lo, hi, scale)
+
+
+def hand_reach(model, poses: np.ndarray, step: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """``(lo, hi)``: world-space corners of every vertex of the hands (the wrists and
+    fingers) over ``poses`` ``(n, n_bones, 4)`` (keyframe-relative, e.g.
+    ``timeline.sample(fps)``), by CPU skinning; every ``step``-th pose is used.
+
+    For :meth:`Camera.preset`'s ``hand_reach``: a framing that shows every fingertip of
+    that signing."""
+    from ..character.kinematics import pose_transforms
+    from ..character.skinning import skin
+
+    skeleton = model.skeleton
+    hands = np.zeros(len(skeleton), dtype=bool)
+    for side in ("L", "P"):
+        if f"{side}Zapesti" in skeleton.names:
+            hands |= _subtree(skeleton, skeleton.index(f"{side}Zapesti"))
+    scale = float(getattr(model, "scale", 1.0) or 1.0)
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    parts = []
+    for mesh in model.meshes:
+        for sub in mesh.submeshes:
+            ids = np.asarray(sub.influence_bones)
+            if ids.shape[1] == 0:
+                continue
+            w = np.where(ids >= 0, np.asarray(sub.influence_weights, dtype=np.float64), -1.0)
+            top = ids[np.arange(len(ids)), np.argmax(w, axis=1)]
+            keep = np.nonzero((top >= 0) & hands[np.maximum(top, 0)])[0]
+            if len(keep):
+                parts.append(_vertex_subset(sub, keep))
+    poses = np.asarray(poses, dtype=np.float64)[::max(1, int(step))]
+    for start in range(0, len(poses), 64):
+        transforms = pose_transforms(skeleton, poses[start:start + 64])
+        for part in parts:
+            pos, _ = skin(part, transforms)
+            flat = pos.reshape(-1, 3)
+            lo, hi = np.minimum(lo, flat.min(axis=0)), np.maximum(hi, flat.max(axis=0))
+    if not np.all(np.isfinite(lo)):
+        raise OptionError("hand reach: the model has no hand vertices, or no poses were given")
+    return lo * scale, hi * scale
+
+
+def _vertex_subset(sub, keep: np.ndarray):
+    """The submesh reduced to the vertices ``keep`` (their influences only; no faces)."""
+    import dataclasses
+
+    return dataclasses.replace(
+        sub, positions=np.asarray(sub.positions)[keep], normals=np.asarray(sub.normals)[keep],
+        influence_bones=np.asarray(sub.influence_bones)[keep],
+        influence_weights=np.asarray(sub.influence_weights)[keep])
 
 
 def _scaled(lo: np.ndarray, hi: np.ndarray, scale: float) -> FramingBox:
