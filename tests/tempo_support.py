@@ -39,18 +39,32 @@ def peak_wrist_speed(timeline, skeleton, rate: float = 500.0) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=-1).max() * rate)
 
 
-def end_still(timeline, skeleton, threshold: float = 0.01, rate: float = 200.0) -> float:
-    """Seconds at the end during which neither wrist moves faster than ``threshold`` (m/s)
-    in the manual channel: the frozen end hold as a viewer sees it (the slow tail of the
-    last movement counts too)."""
+def end_still(timeline, skeleton, threshold: float = 0.01, angular_threshold: float = 0.1,
+              rate: float = 200.0) -> float:
+    """The frozen end hold as a viewer sees it (s): the longest stretch, from the start of
+    the last sign to the end, in which neither wrist moves faster than ``threshold`` (m/s)
+    and no joint turns faster than ``angular_threshold`` (rad/s) in the manual channel. It
+    counts a held last pose, a pause before the way back to rest and the rest pose at the end
+    alike (the old timelines: 0.8 s, the last hold and the sentence's closing pause)."""
     from signtrans.character.kinematics import joint_positions
+    from signtrans.motion.interpolate import angular_speed
 
-    t = np.arange(0.0, timeline.duration + 0.5 / rate, 1.0 / rate)
+    signs = [c for c in timeline.glosses if c.kind != "pause"]
+    start = signs[-1].start if signs else 0.0
+    t = np.arange(start, timeline.duration + 0.5 / rate, 1.0 / rate)
+    if len(t) < 2:
+        return 0.0
     idx = [skeleton.index(w) for w in _WRISTS]
-    p = joint_positions(skeleton, timeline.spline.evaluate(t))[:, idx]
-    speed = np.linalg.norm(np.diff(p, axis=0), axis=-1).max(axis=-1) * rate
-    fast = np.nonzero(speed > threshold)[0]
-    return float(timeline.duration - t[fast[-1] + 1]) if len(fast) else timeline.duration
+    poses = timeline.spline.evaluate(t)
+    p = joint_positions(skeleton, poses)[:, idx]
+    turning = angular_speed(poses, 1.0 / rate).max(axis=-1)  # the fastest bone, rad/s
+    still = ((np.linalg.norm(np.diff(p, axis=0), axis=-1).max(axis=-1) * rate <= threshold)
+             & (turning <= angular_threshold))
+    longest = run = 0
+    for s in still:
+        run = run + 1 if s else 0
+        longest = max(longest, run)
+    return longest / rate
 
 
 def acceleration_jumps(timeline, skeleton, h: float = 1e-3) -> np.ndarray:
