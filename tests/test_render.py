@@ -81,10 +81,10 @@ def test_signing_framing_shows_head_to_hips_and_elbow_reach(model):
     box = framing_box(model, "signing")
     # broadcast framing: room for a hand over the head, the bottom at the waist
     assert head_top + 0.05 < box.hi[2] < head_top + 0.1
-    assert 1.0 < box.lo[2] < 1.05  # a little above the pelvis joint
-    # The waist at the bottom edge: the pelvis joint just below the last row.
+    assert 0.9 < box.lo[2] < 1.0  # a little below the pelvis joint (hands in front of it)
+    # The hips at the bottom edge: the pelvis joint just above the last row.
     hips, _ = cam.project(np.array([[0.0, 0.0, 1.0]]), 1280, 720)
-    assert 720 * 0.95 < hips[0, 1] <= 720 * 1.05
+    assert 720 * 0.85 < hips[0, 1] <= 720
     # The elbows' reach (shoulder + upper arm, sideways) fits across.
     reach, _ = cam.project(np.array([[box.lo[0], 0, 1.4], [box.hi[0], 0, 1.4]]), 1280, 720)
     assert reach[0, 0] > 0 and reach[1, 0] < 1280

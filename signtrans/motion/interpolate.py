@@ -23,8 +23,10 @@ The key velocities come from a C² cubic-spline condition (solved as one banded 
 shared by all bones; exact in the one-axis case, a close approximation otherwise), which makes a
 few keys on a circle come out round (:func:`key_velocities`, also periodic for closed loops).
 Keys marked as *stops* (the rest pose, both ends of a hold) come to rest without changing the
-path's shape: the segment's time is warped by a monotone cubic ``u(τ)`` with ``u' = 0`` at the
-stop. Then a monotonicity limiter in the style of Fritsch & Carlson removes overshoot: next to
+path's shape: the segment's time is warped by a monotone quintic ``u(τ)`` with ``u' = 0`` and
+``u'' = 0`` at the stop (minimum jerk between two stops; :func:`_warp`, and a key's *pace* for
+the middle of a stroke). :func:`run_tangents` solves the C² condition over the runs between
+stops, every bone at once, for the sequencer. Then a monotonicity limiter in the style of Fritsch & Carlson removes overshoot: next to
 a hold the velocity is zero; at a key where the motion reverses, the velocity component that
 would carry the joint past the key is removed; and velocities are scaled down where the
 segment would otherwise bulge beyond its keys along its own direction (``α² + β² ≤ 9``). A joint

@@ -3,7 +3,8 @@
 :meth:`Timeline.build` walks the plan and lays down **keys** (a full pose per key, one rotation
 per skeleton bone):
 
-1. the rest pose at ``t = 0``, held for ``policy.lead_in``;
+1. the ready pose (:func:`ready_pose`, hands in front) at ``t = 0``, held for
+   ``policy.lead_in``;
 2. for each item: a ``pause`` holds the current pose for the policy's length of its
    punctuation; ``dropped`` and ``skipped`` items take no time; any other item plays its clips
    in order. A clip's first keyframe is reached from wherever the previous one ended, over a
@@ -14,7 +15,8 @@ per skeleton bone):
    (``policy.relax_unused``: the other hand drops after a two-handed sign). A keyframe's
    ``hold`` (and the policy's ``sign_hold``/``letter_hold`` at a clip's last keyframe) adds a
    second key with the same pose;
-3. back to the rest pose over ``policy.to_rest``, held for ``policy.lead_out``.
+3. back to the ready pose over ``policy.to_rest``, held for ``policy.lead_out`` (a pause
+   after the last sign is not played; other pauses settle toward the ready pose).
 
 Everything is divided by ``speed``. Hand placements are solved by arm IK when their keyframe
 is laid down (:mod:`signtrans.motion.ik`; the palm centre goes to the target), so later
@@ -23,11 +25,12 @@ gets a *via* key halfway, with the arm placed by IK on the hand's straight path,
 hand does not sweep out sideways (``policy.via_keys``). A left-handed timeline mirrors every
 key pose (:mod:`signtrans.motion.mirror`).
 
-The keys are joined by the rotation spline of :mod:`signtrans.motion.interpolate`. Inside a
-clip its key velocities follow the C² condition of the clip's own keys (a clip whose last key
-repeats its first is a closed loop, such as a circle, and gets the periodic condition); at a
-clip's ends, the transitions take over the clip's velocities, so the motion flows through a
-sign without a stop at each key. Keys that are held (rest, holds, pauses) have zero velocity.
+The keys are joined by the rotation spline of :mod:`signtrans.motion.interpolate`. Between
+two stops (rest, holds, pauses) the key velocities follow the C² condition over all the keys
+of the run, clips and transitions alike (a clip whose last key repeats its first is a closed
+loop, such as a circle, and gets the periodic condition), so the acceleration is continuous
+and the motion flows through a sign without a stop at each key; each stop-to-stop movement
+is a minimum-jerk stroke, a via key its middle (:func:`_fit_c2`).
 Easing (a keyframe's ``ease``): ``smooth`` (default) as above; ``linear``: the way into the key
 at constant speed; ``in``: start from rest at the previous key; ``out``: come to rest at this
 key.
@@ -750,7 +753,7 @@ def _chain_point(skeleton: Skeleton, parents: np.ndarray, bone: int, q: dict) ->
 
 
 #: Rounds of correcting the C² condition for rotations about several axes.
-_C2_ROUNDS = 2
+_C2_ROUNDS = 1
 
 
 def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace,
