@@ -243,7 +243,9 @@ def pud_sentences(n: int = 50) -> list[str]:
     from pathlib import Path
 
     path = Path(__file__).resolve().parent / "data" / "corpus" / "cs_pud-ud-test.conllu"
-    out = []
+    out: list[str] = []
+    if n <= 0:
+        return out
     with open(path, encoding="utf-8") as f:
         for line in f:
             if line.startswith("# text = "):
