@@ -95,11 +95,14 @@ def test_sestra_teta_radost_are_signed_with_the_imported_signs():
 def test_site_points_are_the_bundled_avatars():
     from signtrans import paths
     from signtrans.character.cal3d import load_model
-    from signtrans.character.sites import load_sites, site_position
+    from signtrans.character.sites import load_sites, read_sites, site_position
     from signtrans.importers.mapping import SITE_POINTS
 
+    # SITE_POINTS are the points of sites.txt, which the SignWriting mapping reads symbols by;
+    # load_sites then moves them onto the skinned surface for contact (motion/contact.py)
     model = load_model(paths.default_model_cfg())
-    sites = load_sites(model)
+    sites = read_sites(Path(paths.default_model_cfg()).parent / "sites.txt")
+    load_sites(model)  # the file is still one the avatar loads
     for name, point in SITE_POINTS.items():
         np.testing.assert_allclose(site_position(sites[name], "P", model.skeleton), point,
                                    atol=1e-3, err_msg=name)

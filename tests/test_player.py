@@ -13,8 +13,9 @@ import pytest
 from signtrans.cli import main
 from signtrans.errors import InputFileError, OutputError
 
-#: a text of about ten seconds of signing (10.5 s with the bundled lexicon)
-TEN_SECONDS = "Dobrý den, jedu vlakem do Jihlavy a potom do Prahy. Jak se máš?"
+#: a text of about ten seconds of signing (10.1 s with the bundled lexicon at the fluent tempo)
+TEN_SECONDS = ("Dobrý den, jedu vlakem do Jihlavy a potom do Prahy. Jak se máš? "
+               "Zítra bude pršet a v Praze bude zima.")
 
 
 @pytest.fixture(scope="module")

@@ -502,7 +502,7 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
     pos, nrm, dom, mat = _rest_vertices(model)
     limb = np.array([n[1:].startswith(("Paze", "Predlokti", "Zapesti", "Palec", "UKazovacek",
                                        "Prostrednicek", "Prstenicek", "Malicek"))
-                     for n in dom])
+                     for n in dom], dtype=bool)
     out = SiteTable()
     for s in sites.values():
         if s.name not in SURFACE_SITES:
@@ -624,6 +624,8 @@ def _rest_vertices(model):
             name = model.materials[sub.material].name if sub.material < len(
                 model.materials) else ""
             p, n = skin(sub, rest)
+            if len(p) == 0:  # an empty submesh (valid Cal3D) has no surface to offer
+                continue
             b = np.asarray(sub.influence_bones)
             w = np.where(b >= 0, np.asarray(sub.influence_weights), -1.0)
             d = b[np.arange(len(b)), np.argmax(w, axis=1)]
@@ -631,6 +633,8 @@ def _rest_vertices(model):
             nrm.append(n)
             dom += [sk.names[i] if i >= 0 else "" for i in d]
             mat += [name] * len(p)
+    if not pos:
+        return np.zeros((0, 3)), np.zeros((0, 3)), np.array([], dtype=str), np.array([], dtype=str)
     return np.concatenate(pos), np.concatenate(nrm), np.array(dom), np.array(mat)
 
 

@@ -54,12 +54,12 @@ _MARGIN = 0.06
 
 # The signing framing (broadcast interpreter framing: head to waist, the whole reach of the
 # hands), as fractions of the pelvis-to-shoulder height: room above the top of the head for
-# a hand raised over it (a wave, AHOJ: fingertips up to about 6 cm above the head on the
-# bundled avatar), and the bottom edge below the pelvis joint: hands low in front of the
+# a hand raised over it (a wave, AHOJ: fingertips up to about 8 cm above the head on the
+# bundled avatar with the shoulder girdle raised), and the bottom edge below the pelvis joint: hands low in front of the
 # body (the ready pose, signs at the waist) are half a metre nearer the camera than the
 # body and so appear lower in the picture (in the first PUD sentence up to 60 px below a
 # box ending at the waist).
-_RAISED_HAND = 0.17
+_RAISED_HAND = 0.21
 _WAIST = -0.1
 
 # A head reaches about 0.3 of the hip-to-skull-base height above its pivot joint (the bundled
