@@ -40,15 +40,22 @@ def test_a_zero_pivot_is_refused():
         solve_tridiagonal(np.array([[0.0, 1.0], [1.0, 1.0], [1.0, 0.0]]), np.ones(2))
 
 
-@pytest.mark.slow  # a fresh interpreter loads the lexicon and the avatar
-def test_a_timeline_is_built_without_importing_scipy():
+@pytest.mark.slow  # a fresh interpreter
+def test_the_spline_fit_does_not_import_scipy():
     # scipy.linalg alone cost 0.5-2.5 s of every video's start-up.
     import subprocess
     import sys
 
-    code = ("import sys; from signtrans.pipeline import Pipeline; "
-            "p = Pipeline(); tl = p.timeline(p.plan('Jedu do Jihlavy')); "
-            "assert tl.duration > 1.0; "
+    # The clearance stage (motion/clearance.py) queries the body's surface with
+    # scipy.spatial's k-d tree, which does import scipy.linalg; the spline fit itself must not.
+    code = ("import sys; import numpy as np; "
+            "from signtrans.motion.interpolate import QuaternionSpline; "
+            "from signtrans import rotation; "
+            "keys = np.stack([rotation.identity(3)] * 4); "
+            "keys[1:3, 1] = rotation.from_axis_angle(np.array([1.0, 0, 0]), 0.5); "
+            "s = QuaternionSpline.fit(np.array([0.0, 0.3, 0.6, 1.0]), keys, "
+            "stops=np.array([True, False, False, True])); "
+            "assert s.duration > 0.9; "
             "print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy')[:3])")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout

@@ -277,7 +277,7 @@ def run_tangents(times: np.ndarray, keys: np.ndarray, stops: np.ndarray,
     the C² condition measured on a fitted curve (:func:`acceleration_residuals`), which
     corrects for the rotations being about several axes (the condition is exact for one).
     """
-    from scipy.linalg import solve_banded
+    from ..banded import solve_tridiagonal
 
     times = np.asarray(times, dtype=np.float64)
     keys = np.asarray(keys, dtype=np.float64)
@@ -347,8 +347,8 @@ def run_tangents(times: np.ndarray, keys: np.ndarray, stops: np.ndarray,
             rhs[rows, bb] = values[kk, bb]
     # the bones' systems one after another: still tridiagonal (each bone's first row has no
     # sub-diagonal entry and its last row no super-diagonal one), solved at once
-    sol = solve_banded((1, 1), ab.reshape(3, n_bones * n),
-                       rhs.transpose(1, 0, 2).reshape(n_bones * n, 3), check_finite=False)
+    sol = solve_tridiagonal(ab.reshape(3, n_bones * n),
+                            rhs.transpose(1, 0, 2).reshape(n_bones * n, 3))
     sol = sol.reshape(n_bones, n, 3).transpose(1, 0, 2)
     return sol[start_slot], sol[end_slot]
 
