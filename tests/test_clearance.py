@@ -83,8 +83,10 @@ def _pud(n):
     return out
 
 
+# Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
+# (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="issue 15 bar not yet met: the spline between two "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: the spline between two "
                    "contact keys (PRAHA's brush on the chest) bows into the torso, and the hands "
                    "touch on the way back to the ready pose")
 def test_penetration_bar_over_fifty_pud_sentences():

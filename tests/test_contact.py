@@ -101,8 +101,10 @@ def test_non_contact_keys_at_a_site_stay_clear():
             assert probe().hand_distance(pose, pl.hand).min() >= 0.01
 
 
+# Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
+# (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="issue 15 bar not yet met: 19 of 170 contact keys "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 19 of 170 contact keys "
                    "(shoulder sites the arm cannot reach as written, ČÍNSKÝ at the eyes) stay more "
                    "than 1 cm from the skin (docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():

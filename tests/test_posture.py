@@ -176,8 +176,10 @@ def test_hlava_keeps_its_elbow_near_the_shoulder(pipeline, gloss):
         assert value <= limit + (0.05 if v.startswith("P elbow above") else 3.5), v
 
 
+# Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
+# (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="issue 15 bar not yet met: the spline between two "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: the spline between two "
                    "in-limit keys passes a few degrees beyond the wrist's ulnar/pronation limits, "
                    "the elbow leaves its hinge between keys, and HLAVA's form puts the wrist above "
                    "the shoulder (docs/motion.md, Arm posture)")
