@@ -201,32 +201,6 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     out[..., 2] = ax * by - ay * bx
     return out
 
-def _qmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Hamilton product of ``(..., 4)`` arrays (broadcasting), written into one output array:
-    the IK multiplies small arrays thousands of times, where ``np.stack`` costs more than the
-    arithmetic."""
-    a = np.asarray(a, dtype=np.float64)
-    b = np.asarray(b, dtype=np.float64)
-    aw, ax, ay, az = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-    bw, bx, by, bz = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = aw * bw - ax * bx - ay * by - az * bz
-    out[..., 1] = aw * bx + ax * bw + ay * bz - az * by
-    out[..., 2] = aw * by - ax * bz + ay * bw + az * bx
-    out[..., 3] = aw * bz + ax * by - ay * bx + az * bw
-    return out
-
-
-def _qrot(q: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Rotate ``(..., 3)`` vectors by ``(..., 4)`` unit quaternions (broadcasting)."""
-    q = np.asarray(q, dtype=np.float64)
-    v = np.asarray(v, dtype=np.float64)
-    w = q[..., :1]
-    u = q[..., 1:]
-    t = 2.0 * _cross(u, v)
-    return v + w * t + _cross(u, t)
-
-
 def _conj(q: np.ndarray) -> np.ndarray:
     return q * np.array([1.0, -1.0, -1.0, -1.0])
 
@@ -257,10 +231,10 @@ def _frame_rotation(src_p, src_s, dst_p, dst_s) -> np.ndarray:
     plane of (``src_p``, ``src_s``) onto that of (``dst_p``, ``dst_s``)."""
     p = _unit(dst_p)
     q1 = _min_rotation(_unit(src_p), p)
-    s1 = _perp(_qrot(q1, src_s), p)
+    s1 = _perp(rotation.rotate(q1, src_s), p)
     ds = _perp(dst_s, p)
     theta = np.arctan2(_dot(p, _cross(s1, ds)), _dot(s1, ds))
-    return _qmul(_axis_angle(p, theta), q1)
+    return rotation.multiply(_axis_angle(p, theta), q1)
 
 
 def _hand_frame(palm: np.ndarray, fingers: np.ndarray, fallback: np.ndarray) -> np.ndarray:
@@ -342,7 +316,7 @@ def _arm(skeleton: Skeleton, hand: str, girdle: bool = True) -> _Arm:
     path.reverse()
     trunk_rest = rotation.IDENTITY
     for b in path:
-        trunk_rest = _qmul(trunk_rest, skeleton.rotation[b])
+        trunk_rest = rotation.multiply(trunk_rest, skeleton.rotation[b])
     t_e = np.asarray(skeleton.translation[e], dtype=np.float64)
     t_w = np.asarray(skeleton.translation[w], dtype=np.float64)
     m_e = np.asarray(skeleton.rotation[e], dtype=np.float64)
@@ -350,7 +324,7 @@ def _arm(skeleton: Skeleton, hand: str, girdle: bool = True) -> _Arm:
     l1, l2 = float(np.linalg.norm(t_e)), float(np.linalg.norm(t_w))
     if l1 < 1e-9 or l2 < 1e-9:
         raise ModelError("the upper arm or forearm has zero length", item=skeleton.names[e])
-    p = _qrot(_conj(m_e), t_e)
+    p = rotation.rotate(_conj(m_e), t_e)
     r = t_w
     coef = (l1 * l1 + l2 * l2 + 2.0 * p[0] * r[0], 2.0 * (p[1] * r[1] + p[2] * r[2]),
             2.0 * (p[2] * r[1] - p[1] * r[2]))
@@ -358,7 +332,7 @@ def _arm(skeleton: Skeleton, hand: str, girdle: bool = True) -> _Arm:
     min_reach = math.sqrt(max(coef[0] + coef[1] * math.cos(ELBOW_MAX_FLEX)
                               + coef[2] * math.sin(ELBOW_MAX_FLEX), 0.0))
     arm = _Arm(hand, g, s, e, w, tuple(path), trunk_rest, t_e, t_w, m_e, m_w, l1, l2, coef,
-               fore_axis, _qrot(_conj(m_w), fore_axis),
+               fore_axis, rotation.rotate(_conj(m_w), fore_axis),
                -1.0 if hand == "P" else 1.0, min_reach)
     cache[key] = arm
     return arm
@@ -395,25 +369,25 @@ def _trunk(arm: _Arm, poses: np.ndarray, skeleton: Skeleton):
     t = np.zeros((n, 3))
     q = rotation.identity(n)
     for b in arm.path:
-        local = _qmul(skeleton.rotation[b], poses[:, b])
-        t = t + _qrot(q, np.broadcast_to(skeleton.translation[b], (n, 3)))
-        q = _qmul(q, local)
+        local = rotation.multiply(skeleton.rotation[b], poses[:, b])
+        t = t + rotation.rotate(q, np.broadcast_to(skeleton.translation[b], (n, 3)))
+        q = rotation.multiply(q, local)
     return t, q
 
 
 def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _Base:
     n = len(wt)
-    delta = _qmul(q_top, _conj(arm.trunk_rest))
-    down_t = _qrot(delta, np.broadcast_to([0.0, 0.0, -1.0], (n, 3)))
-    fwd_t = _qrot(delta, np.broadcast_to([0.0, -1.0, 0.0], (n, 3)))
-    out_t = _qrot(delta, np.broadcast_to([arm.outward, 0.0, 0.0], (n, 3)))
+    delta = rotation.multiply(q_top, _conj(arm.trunk_rest))
+    down_t = rotation.rotate(delta, np.broadcast_to([0.0, 0.0, -1.0], (n, 3)))
+    fwd_t = rotation.rotate(delta, np.broadcast_to([0.0, -1.0, 0.0], (n, 3)))
+    out_t = rotation.rotate(delta, np.broadcast_to([arm.outward, 0.0, 0.0], (n, 3)))
     q_r = None
     if arm.girdle >= 0:
         g = arm.girdle
-        p_r = t_top + _qrot(q_top, np.broadcast_to(skeleton.translation[g], (n, 3)))
-        w_r = _qmul(q_top, skeleton.rotation[g])
+        p_r = t_top + rotation.rotate(q_top, np.broadcast_to(skeleton.translation[g], (n, 3)))
+        w_r = rotation.multiply(q_top, skeleton.rotation[g])
         t_s = np.broadcast_to(skeleton.translation[arm.s], (n, 3))
-        shoulder0 = p_r + _qrot(w_r, t_s)
+        shoulder0 = p_r + rotation.rotate(w_r, t_s)
         # the girdle follows the arm's elevation toward the wrist's target
         d = _unit(wt - shoulder0)
         elevation = np.degrees(np.arccos(np.clip(_dot(d, down_t), -1.0, 1.0)))
@@ -423,15 +397,15 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
         # ... but never so far that the hand's target comes nearer than the bent elbow allows
         # (the cheek, the chin): then as much of the rhythm as leaves it within reach
         q_r = posture.girdle_rotation(arm.hand, elevation, forward)
-        posed_r = _qmul(w_r, q_r)
-        shoulder = p_r + _qrot(posed_r, t_s)
+        posed_r = rotation.multiply(w_r, q_r)
+        shoulder = p_r + rotation.rotate(posed_r, t_s)
         near = np.linalg.norm(wt - shoulder, axis=-1) < arm.min_reach - 1e-12
         if np.any(near):
             fractions = np.array([1.0, 0.75, 0.5, 0.25, 0.0])
             q_f = posture.girdle_rotation(arm.hand, elevation[:, None], forward[:, None],
                                           fractions)
-            posed_f = _qmul(w_r[:, None], q_f)
-            shoulder_f = p_r[:, None] + _qrot(posed_f, t_s[:, None])
+            posed_f = rotation.multiply(w_r[:, None], q_f)
+            shoulder_f = p_r[:, None] + rotation.rotate(posed_f, t_s[:, None])
             far = np.linalg.norm(wt[:, None] - shoulder_f, axis=-1) >= arm.min_reach - 1e-12
             far[:, -1] = True
             pick = np.argmax(far, axis=1)
@@ -439,11 +413,11 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
             q_r = np.where(near[:, None], q_f[rows, pick], q_r)
             shoulder = np.where(near[:, None], shoulder_f[rows, pick], shoulder)
             posed_r = np.where(near[:, None], posed_f[rows, pick], posed_r)
-        w_s = _qmul(posed_r, skeleton.rotation[arm.s])
+        w_s = rotation.multiply(posed_r, skeleton.rotation[arm.s])
     else:
-        shoulder = t_top + _qrot(q_top, np.broadcast_to(skeleton.translation[arm.s],
+        shoulder = t_top + rotation.rotate(q_top, np.broadcast_to(skeleton.translation[arm.s],
                                                                  (n, 3)))
-        w_s = _qmul(q_top, skeleton.rotation[arm.s])
+        w_s = rotation.multiply(q_top, skeleton.rotation[arm.s])
 
     # elbow flexion in closed form: the φ in [0, max] whose reach is nearest the distance
     c0, a0, b0 = arm.coef
@@ -464,7 +438,7 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
     # ties: the least bent
     phi = np.min(np.where(err == best, phis, np.inf), axis=-1)
     q_e = _axis_angle(_X, phi)
-    wia = arm.t_e + _qrot(_qmul(arm.m_e, q_e), arm.t_w)
+    wia = arm.t_e + rotation.rotate(rotation.multiply(arm.m_e, q_e), arm.t_w)
     d = np.linalg.norm(wia, axis=-1)
     reach_ok = np.abs(d - dist) <= 1e-9 * np.maximum(1.0, dist)
 
@@ -494,24 +468,24 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     if b.upper0 is None:
         # the arm at swivel 0 (elbow straight below the shoulder–wrist line), once per base
         inv_ws = _conj(b.w_s)
-        axis_local = _qrot(inv_ws, b.axis)
-        elbow_local = _qrot(inv_ws, b.along[:, None] * b.axis + b.radius[:, None] * b.down)
+        axis_local = rotation.rotate(inv_ws, b.axis)
+        elbow_local = rotation.rotate(inv_ws, b.along[:, None] * b.axis + b.radius[:, None] * b.down)
         straight = (b.radius <= 1e-6 * arm.l1)[:, None]
         # A straight arm is oriented by the way the elbow would go when it starts to bend
         # (behind the shoulder–wrist line, opposite to the forearm's flexion direction, its
         # rest +Z).
-        src_sec = np.where(straight, -_qrot(arm.m_e, _Z), arm.t_e)
-        dst_sec = np.where(straight, _qrot(inv_ws, b.down), elbow_local)
-        b.upper0 = _qmul(b.w_s, _frame_rotation(b.wia, src_sec, axis_local, dst_sec))
-        b.hand0 = _qmul(_qmul(b.upper0, _qmul(arm.m_e, b.q_e)), arm.m_w)
+        src_sec = np.where(straight, -rotation.rotate(arm.m_e, _Z), arm.t_e)
+        dst_sec = np.where(straight, rotation.rotate(inv_ws, b.down), elbow_local)
+        b.upper0 = rotation.multiply(b.w_s, _frame_rotation(b.wia, src_sec, axis_local, dst_sec))
+        b.hand0 = rotation.multiply(rotation.multiply(b.upper0, rotation.multiply(arm.m_e, b.q_e)), arm.m_w)
     # Tolani's swivel: turning the elbow by ψ about the shoulder–wrist line turns the whole
     # arm about that line, so every candidate is the swivel-0 arm behind one rotation
     turn = _axis_angle(b.axis[:, None], b.outward[:, None] * psi)  # (N, K, 4)
-    upper = _qmul(turn, b.upper0[:, None])
-    q_s = _qmul(_conj(b.w_s)[:, None], upper)
-    hand_rest = _qmul(turn, b.hand0[:, None])
+    upper = rotation.multiply(turn, b.upper0[:, None])
+    q_s = rotation.multiply(_conj(b.w_s)[:, None], upper)
+    hand_rest = rotation.multiply(turn, b.hand0[:, None])
 
-    current = _qmul(hand_rest, pose_w[:, None])
+    current = rotation.multiply(hand_rest, pose_w[:, None])
     hand = current
     m = mode[:, None, None]
     if np.any(mode == 3):
@@ -519,25 +493,25 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     if np.any(mode == 1):
         # a palm alone: the fingers continue the forearm as far as the palm lets them (a
         # straight wrist; the forearm's twist turns the palm)
-        along = _qrot(hand_rest, np.broadcast_to(_Y, hand_rest.shape[:-1] + (3,)))
+        along = rotation.rotate(hand_rest, np.broadcast_to(_Y, hand_rest.shape[:-1] + (3,)))
         palm_dir = np.broadcast_to(want[:, None, :3], along.shape)
-        current_palm = _qrot(current, np.broadcast_to(_Z, along.shape))
+        current_palm = rotation.rotate(current, np.broadcast_to(_Z, along.shape))
         hand = np.where(m == 1, _hand_frame(palm_dir, _perp(along, _unit(palm_dir)) + 1e-9
                                             * current_palm, current_palm), hand)
     if np.any(mode == 2):
         # fingers alone: the least turn of the hand that points them
-        cur = _qrot(current, np.broadcast_to(_Y, current.shape[:-1] + (3,)))
+        cur = rotation.rotate(current, np.broadcast_to(_Y, current.shape[:-1] + (3,)))
         turn = _min_rotation(cur, np.broadcast_to(_unit(want[:, None, :3]), cur.shape))
-        hand = np.where(m == 2, _qmul(turn, current), hand)
-    q_w = rotation.canonical(_qmul(_conj(hand_rest), hand))
+        hand = np.where(m == 2, rotation.multiply(turn, current), hand)
+    q_w = rotation.canonical(rotation.multiply(_conj(hand_rest), hand))
     # pronation/supination: the twist about the forearm's axis, shared with the forearm
     tau = 2.0 * np.arctan2(_dot(q_w[..., 1:], arm.a_w), q_w[..., 0])
     tau = np.remainder(tau + math.pi, 2.0 * math.pi) - math.pi
     tau_f = np.clip(posture.FOREARM_TWIST_SHARE * tau, -FOREARM_MAX_TWIST, FOREARM_MAX_TWIST)
     tau_f = np.where(mode[:, None] == 0, 0.0, tau_f)
-    q_e = _qmul(np.broadcast_to(b.q_e[:, None], q_s.shape),
+    q_e = rotation.multiply(np.broadcast_to(b.q_e[:, None], q_s.shape),
                             _axis_angle(arm.fore_axis, tau_f))
-    q_w = _qmul(_axis_angle(arm.a_w, -tau_f), q_w)
+    q_w = rotation.multiply(_axis_angle(arm.a_w, -tau_f), q_w)
 
     flex, dev, twist = posture.anatomical_angles(f"{arm.hand}Zapesti", q_w)
     m = posture.SOLVE_MARGIN
@@ -637,7 +611,7 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
     offset = None if hand_point is None else np.asarray(hand_point, dtype=np.float64)
     wt = targets.copy()
     if offset is not None and np.any(mode == 3):
-        wt = np.where((mode == 3)[:, None], targets - _qrot(want, offset), wt)
+        wt = np.where((mode == 3)[:, None], targets - rotation.rotate(want, offset), wt)
     psi = None
     passes = 0
     last_miss = np.full(n, np.inf)
@@ -654,16 +628,16 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
             _, q_s, q_e, q_w = _evaluate(arm, skeleton, base, psi[:, None], mode, want, pose_w)
             q_s, q_e, q_w = q_s[:, 0], q_e[:, 0], q_w[:, 0]
         q_w, limited = posture.limit_wrist(arm.hand, q_w, posture.SOLVE_MARGIN)
-        upper = _qmul(base.w_s, q_s)
-        fore = _qmul(upper, _qmul(arm.m_e, q_e))
-        wrist = base.shoulder + _qrot(upper, base.wia)
-        hand = _qmul(fore, _qmul(arm.m_w, q_w))
+        upper = rotation.multiply(base.w_s, q_s)
+        fore = rotation.multiply(upper, rotation.multiply(arm.m_e, q_e))
+        wrist = base.shoulder + rotation.rotate(upper, base.wia)
+        hand = rotation.multiply(fore, rotation.multiply(arm.m_w, q_w))
         passes += 1
         if offset is None:
             point = wrist
             break
-        point = wrist + _qrot(hand, offset)
-        step = targets - _qrot(hand, offset)
+        point = wrist + rotation.rotate(hand, offset)
+        step = targets - rotation.rotate(hand, offset)
         miss = np.linalg.norm(point - targets, axis=-1)
         # done: on the target; or the wrist's target stays put (out of reach); or the passes
         # stopped gaining (they shrink the miss about tenfold each, down to rounding)
@@ -694,9 +668,9 @@ def _head_top(skeleton: Skeleton, poses: np.ndarray, h: int) -> np.ndarray:
     t = np.zeros((n, 3))
     q = rotation.identity(n)
     for b in reversed(path):
-        t = t + _qrot(q, np.broadcast_to(skeleton.translation[b], (n, 3)))
-        q = _qmul(q, _qmul(skeleton.rotation[b], poses[:, b]))
-    top = t + _qrot(q, np.broadcast_to([0.0, posture.HEAD_HEIGHT, 0.0], (n, 3)))
+        t = t + rotation.rotate(q, np.broadcast_to(skeleton.translation[b], (n, 3)))
+        q = rotation.multiply(q, rotation.multiply(skeleton.rotation[b], poses[:, b]))
+    top = t + rotation.rotate(q, np.broadcast_to([0.0, posture.HEAD_HEIGHT, 0.0], (n, 3)))
     return top[:, 2]
 
 
