@@ -79,8 +79,9 @@ def test_signing_framing_shows_head_to_hips_and_elbow_reach(model):
     top_row = px[np.argmax(pts[:, 2]), 1]
     assert 720 * 0.05 < top_row < 720 * 0.15  # the top of the head inside the picture
     box = framing_box(model, "signing")
-    # broadcast framing: room for a hand over the head, the bottom at the waist
-    assert head_top + 0.05 < box.hi[2] < head_top + 0.1
+    # broadcast framing: room for a hand over the head (a raised hand with the shoulder
+    # girdle lifted: about 10 cm on this avatar), the bottom at the waist
+    assert head_top + 0.05 < box.hi[2] < head_top + 0.12
     assert 0.9 < box.lo[2] < 1.0  # a little below the pelvis joint (hands in front of it)
     # The hips at the bottom edge: the pelvis joint just above the last row.
     hips, _ = cam.project(np.array([[0.0, 0.0, 1.0]]), 1280, 720)

@@ -181,8 +181,6 @@ def test_pud_sentences_meet_the_speed_tempo_and_framing_bars(pipe, pud):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="a closed loop's periodic tangents break C² where a "
-                   "transition enters the loop: e.g. 42.9 m/s² in one PUD sentence (open)")
 def test_pud_sentences_have_no_acceleration_jump_at_keys(pipe, pud):
     sk = pipe.model.skeleton
     worst = max((float(acceleration_jumps(tl, sk).max()), text) for text, tl in pud)
