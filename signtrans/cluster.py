@@ -64,6 +64,17 @@ CANCEL_GRACE_S = 2.0
 #: How often a running item checks whether its task was cancelled.
 CANCEL_POLL_S = 0.25
 
+#: Dask settings for the workers of ``--cluster local:N`` (and the ones docs/batch.md
+#: recommends for a cluster's own workers): no statistical profiler, no GIL sampling, the
+#: system monitor every few seconds instead of twice a second; the memory monitor, which
+#: pauses a worker before it runs out of memory, keeps a short interval.
+WORKER_QUIET = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.system-monitor.gil.enabled": False,
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
 _URL = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*://")
 
 
@@ -390,9 +401,13 @@ def open_client(spec: str, *, verbose: bool = False) -> Iterator[tuple]:
             # environment, as -j workers do: Dask's default MALLOC_TRIM_THRESHOLD_=65536
             # hands freed frame buffers back to the kernel at once, measured at +1 to 1.7 s
             # of system CPU per 640x360 sentence (0.4 s without), and its OMP/MKL limits
-            # would make its renders differ from -j in speed.
+            # would make its renders differ from -j in speed. The workers' statistical
+            # profiler (every thread's stack sampled each 10 ms) and the system monitors
+            # (twice a second) cost 14 % more CPU per second of video than -j in the
+            # 40-sentence benchmark; the batch keeps its own per-item timings instead.
             with dask.config.set({"distributed.scheduler.allowed-failures": 0,
-                                  "distributed.nanny.pre-spawn-environ": {}}), \
+                                  "distributed.nanny.pre-spawn-environ": {},
+                                  **WORKER_QUIET}), \
                     _sigint_blocked():
                 cluster = distributed.LocalCluster(
                     n_workers=n, threads_per_worker=1, processes=True,

@@ -249,6 +249,28 @@ def test_a_batch_writes_a_memory_url_atomically_and_resumes_there(tmp_path):
 
 
 # -- a local cluster of worker processes ---------------------------------------------------
+def _worker_settings() -> tuple:
+    import dask
+
+    return (dask.config.get("distributed.worker.profile.enabled"),
+            dask.config.get("distributed.admin.system-monitor.interval"))
+
+
+@pytest.mark.slow
+def test_local_cluster_workers_run_without_the_profiler():
+    """The profiler's sampling and the monitors cost local:N workers 14 % more CPU per second
+    of video than -j workers (benchmarks/bench_cluster.py): the workers the batch starts run
+    without them (a worker process of its own, as the batch's are)."""
+    pytest.importorskip("distributed")
+    from signtrans.cluster import WORKER_QUIET, open_client
+
+    with open_client("local:1") as (client, info, close):
+        (settings,) = client.run(_worker_settings).values()
+        close()
+    assert info.workers == 1
+    assert settings == (False, WORKER_QUIET["distributed.admin.system-monitor.interval"])
+
+
 def _frame_hashes(path: str) -> list[str]:
     import av
 

@@ -210,6 +210,30 @@ def test_two_flat_hands_touching_beside_the_head():
     assert p.poses[0][3] == (1.0, 0.0, 0.0) and q.poses[0][3] == (-1.0, 0.0, 0.0)
 
 
+def test_a_contact_is_written_as_the_touching_part_on_the_site():
+    """The motion stage puts the named part on the site's skin (``<place contact=…>``), so
+    the contact key's offset is no palm-centre guess but only the slide over the surface; a
+    repeated touch comes back to touch, the tap's way out does not."""
+    from signtrans.lexicon.keyframes import CONTACT_PARTS
+
+    # asie: the fingers of a flat hand rub the forehead (a head, no arrow)
+    clip, _ = fswmod.sign_clip(parse_signs("M525x518S2ff00482x483S21100495x482S1c501500x456"),
+                               "ASIE", {})
+    (place,) = clip.keyframes[0].placements
+    assert place.location == "forehead" and place.contact in CONTACT_PARTS
+    np.testing.assert_array_equal(place.offset, 0.0)
+    # sestra: both flat hands tap the side of the head twice
+    clip, _ = fswmod.sign_clip(parse_signs(SESTRA), "SESTRA", {})
+    touching = [[p.contact for p in k.placements] for k in clip.keyframes]
+    assert touching[0] == touching[2] == ["palm", "palm"] and touching[1] == [None, None]
+    for k in (0, 2):
+        for p in clip.keyframes[k].placements:
+            np.testing.assert_array_equal(p.offset, 0.0)
+    # without a head nothing is touched
+    clip, _ = fswmod.sign_clip(parse_signs("M507x526S15a50494x499S26500493x475"), "JET", {})
+    assert all(p.contact is None for k in clip.keyframes for p in k.placements)
+
+
 def test_no_head_means_neutral_space_and_arrows_move_the_hand():
     from signtrans.importers.mapping import map_sign
 

@@ -3,7 +3,7 @@
   <keyframe time="350">
     <handshape hand="P" name="B-thumb"/>
     <handshape hand="L" name="B-thumb"/>
-    <place hand="P" location="cheek" offset="-0.0071 -0.012 -0.0071" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="cheek" palm="back" fingers="0.707106781187 0.0 0.707106781187" contact="palm"/>
     <place hand="L" location="neutral" offset="-0.0261 0.0 -0.1692" palm="up" fingers="-0.707106781187 -0.707106781187 0.0"/>
   </keyframe>
   <keyframe time="313" hold="200">

@@ -3,7 +3,7 @@
   <keyframe time="350">
     <handshape hand="P" name="S"/>
     <handshape hand="L" name="S"/>
-    <place hand="P" location="shoulder-other" offset="0.0 -0.035 0.035" palm="back" fingers="down"/>
+    <place hand="P" location="shoulder-other" palm="back" fingers="down" contact="fist"/>
     <place hand="L" location="neutral" offset="0.184 0.0 -0.0133" palm="up" fingers="left"/>
   </keyframe>
   <keyframe time="255">

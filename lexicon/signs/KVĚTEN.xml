@@ -3,7 +3,7 @@
   <keyframe time="350">
     <handshape hand="P" name="U"/>
     <handshape hand="L" name="U"/>
-    <place hand="P" location="chest" offset="-0.0071 -0.012 -0.0071" palm="back" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="chest" palm="back" fingers="0.707106781187 0.0 0.707106781187" contact="palm"/>
     <place hand="L" location="neutral" offset="-0.0295 0.0 -0.0811" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
   </keyframe>
   <keyframe time="255">

@@ -3,17 +3,17 @@
   <keyframe time="350">
     <handshape hand="P" name="U"/>
     <handshape hand="L" name="C"/>
-    <place hand="P" location="neck" offset="0.0 -0.045 0.0" palm="left" fingers="up"/>
+    <place hand="P" location="neck" palm="left" fingers="up" contact="thumb"/>
     <place hand="L" location="neutral" offset="0.0316 0.0 -0.1779" palm="back" fingers="right"/>
   </keyframe>
   <keyframe time="195">
-    <place hand="P" location="neck" offset="0.0175 -0.045 0.025" palm="left" fingers="up"/>
+    <place hand="P" location="neck" offset="0.0175 0.0 0.025" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="195">
-    <place hand="P" location="neck" offset="0.0 -0.045 0.05" palm="left" fingers="up"/>
+    <place hand="P" location="neck" offset="0.0 0.0 0.05" palm="left" fingers="up" contact="thumb"/>
   </keyframe>
   <keyframe time="230" hold="200">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="neck" offset="0.0 -0.045 0.0" palm="back" fingers="left"/>
+    <place hand="P" location="neck" palm="back" fingers="left" contact="thumb"/>
   </keyframe>
 </keyframes>

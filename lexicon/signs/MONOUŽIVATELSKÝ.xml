@@ -3,7 +3,7 @@
   <keyframe time="350">
     <handshape hand="P" name="thumb"/>
     <handshape hand="L" name="L"/>
-    <place hand="P" location="chin" offset="-0.035 -0.035 0.0" palm="back" fingers="left"/>
+    <place hand="P" location="chin" palm="back" fingers="left" contact="fist"/>
     <place hand="L" location="neutral" offset="0.0567 0.0 -0.254" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="302">

@@ -2,7 +2,7 @@
 <keyframes gloss="REGISTR" source="SignPuddle Online, puddle 52 Slovník CZ (via J22Melody/signwriting-translation); entry source IMoTeSP" confidence="L" note="SignWriting 'registr'" hands="one" license="CC BY-SA 3.0" fsw="M542x606S30007482x482S20500512x474S18517523x483S1f026518x555S22a04520x591">
   <keyframe time="350">
     <handshape hand="P" name="bent-B"/>
-    <place hand="P" location="ear" offset="-0.0014 0.0 -0.0156" palm="0.707106781187 0.0 0.707106781187" fingers="-0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="ear" palm="0.707106781187 0.0 0.707106781187" fingers="-0.707106781187 0.0 0.707106781187" contact="palm"/>
   </keyframe>
   <keyframe time="230" hold="200">
     <handshape hand="P" name="G"/>

@@ -3,15 +3,15 @@
   <keyframe time="350">
     <handshape hand="P" name="B"/>
     <handshape hand="L" name="B"/>
-    <place hand="P" location="cheek" offset="-0.012 0.0 -0.01" palm="left" fingers="up"/>
-    <place hand="L" location="cheek" offset="0.012 0.0 -0.01" palm="right" fingers="up"/>
+    <place hand="P" location="cheek" palm="left" fingers="up" contact="palm"/>
+    <place hand="L" location="cheek" palm="right" fingers="up" contact="palm"/>
   </keyframe>
   <keyframe time="194">
     <place hand="P" location="cheek" offset="0.018 0.0 -0.01" palm="left" fingers="up"/>
     <place hand="L" location="cheek" offset="-0.018 0.0 -0.01" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="194" hold="200">
-    <place hand="P" location="cheek" offset="-0.012 0.0 -0.01" palm="left" fingers="up"/>
-    <place hand="L" location="cheek" offset="0.012 0.0 -0.01" palm="right" fingers="up"/>
+    <place hand="P" location="cheek" palm="left" fingers="up" contact="palm"/>
+    <place hand="L" location="cheek" palm="right" fingers="up" contact="palm"/>
   </keyframe>
 </keyframes>

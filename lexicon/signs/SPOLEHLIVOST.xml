@@ -3,7 +3,7 @@
   <keyframe time="350">
     <handshape hand="P" name="B-thumb"/>
     <handshape hand="L" name="B-thumb"/>
-    <place hand="P" location="stomach" offset="-0.0071 -0.015 -0.0071" palm="forward" fingers="0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="stomach" palm="forward" fingers="0.707106781187 0.0 0.707106781187" contact="back"/>
     <place hand="L" location="neutral" offset="-0.0193 0.0 -0.0913" palm="up" fingers="-0.707106781187 -0.707106781187 0.0"/>
   </keyframe>
   <keyframe time="230" hold="200">

@@ -3,7 +3,7 @@
   <keyframe time="490">
     <handshape hand="P" name="5"/>
     <handshape hand="L" name="5"/>
-    <place hand="P" location="stomach" offset="0.0 0.0 0.045" palm="left" fingers="forward"/>
+    <place hand="P" location="stomach" palm="left" fingers="forward" contact="edge"/>
     <place hand="L" location="neutral" offset="0.2247 0.0 -0.0777" palm="right" fingers="forward"/>
   </keyframe>
   <keyframe time="322" hold="200">

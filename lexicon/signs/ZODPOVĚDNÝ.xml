@@ -3,8 +3,8 @@
   <keyframe time="350">
     <handshape hand="P" name="U"/>
     <handshape hand="L" name="U"/>
-    <place hand="P" location="neck" offset="0.0 -0.012 -0.01" palm="back" fingers="up"/>
-    <place hand="L" location="stomach" offset="0.0071 -0.012 -0.0071" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
+    <place hand="P" location="neck" palm="back" fingers="up" contact="palm"/>
+    <place hand="L" location="stomach" palm="back" fingers="-0.707106781187 0.0 0.707106781187" contact="palm"/>
   </keyframe>
   <keyframe time="230">
     <place hand="P" location="neck" offset="0.0 -0.0474 -0.0454" palm="back" fingers="up"/>
@@ -13,7 +13,7 @@
   <keyframe time="230">
     <handshape hand="P" name="5"/>
     <place hand="P" location="neck" offset="-0.05 -0.0474 -0.0454" palm="down" fingers="forward"/>
-    <place hand="L" location="stomach" offset="0.0071 -0.012 -0.0071" palm="back" fingers="-0.707106781187 0.0 0.707106781187"/>
+    <place hand="L" location="stomach" palm="back" fingers="-0.707106781187 0.0 0.707106781187" contact="palm"/>
   </keyframe>
   <keyframe time="230" hold="200">
     <handshape hand="L" name="5"/>

@@ -641,9 +641,16 @@ def sign_clip(signs, gloss: str, meta: dict[str, str], reach=None):
                 ms = max(ms, t_ms)
                 if shape is not None:
                     handshapes[t.hand] = shape
+                part = t.touching.get(i)
+                if part is not None:
+                    # The motion stage puts the touching part on the site's skin: the offset
+                    # is only the slide over the surface from where the hand first touched.
+                    offset = tuple(round(a - b, 4) + 0.0 for a, b in
+                                   zip(offset, t.touch_offset, strict=True))
                 placements.append(HandPlacement(
                     t.hand, location, np.array(offset, dtype=np.float64),
-                    np.array(palm, dtype=np.float64), np.array(fingers, dtype=np.float64)))
+                    np.array(palm, dtype=np.float64), np.array(fingers, dtype=np.float64),
+                    contact=part))
             keyframes.append(Keyframe(time=round(ms) / 1000.0, rotations={},
                                       hold=(HOLD_MS / 1000.0 if i == count - 1 else 0.0),
                                       handshapes=handshapes, placements=tuple(placements)))

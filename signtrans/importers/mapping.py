@@ -117,11 +117,19 @@ class HandTrack:
     """One hand through the sign: a list of poses, each with the time to reach it.
 
     Each pose is ``(ms, shape, fingers, palm, location, offset)``; ``shape`` is ``None``
-    where it does not change, ``location`` a site name, ``offset`` metres in avatar space.
+    where it does not change, ``location`` a site name, ``offset`` metres in avatar space
+    from the site to the palm centre.
+
+    ``touching`` maps the index of a pose at which the hand touches its site to the part of
+    the hand that touches (:data:`signtrans.lexicon.keyframes.CONTACT_PARTS`); ``touch_offset``
+    is the palm-centre offset that puts that part on the site (the contact key's offset), so
+    the writer can give the motion stage the part and the slide over the surface instead.
     """
 
     hand: str
     poses: list[tuple[float, str | None, tuple, tuple, str, tuple]] = field(default_factory=list)
+    touching: dict[int, str] = field(default_factory=dict)
+    touch_offset: tuple | None = None
 
 
 @dataclass
@@ -230,7 +238,8 @@ _APPROACH = {"cheek": (0.7, 0.7, 0.0), "ear": (1.0, 0.0, 0.0), "shoulder": (0.0,
 
 def _contact_offset(shape: str, fingers, palm, site: str, hand: str):
     """Avatar-space offset from a site to the palm centre that puts the part of the hand
-    that touches (palm, back, fingertips, thumb or little-finger edge) on the site.
+    that touches (palm, back, fingertips, thumb or little-finger edge) on the site, and the
+    name of that part as the motion stage knows it (a ``<place contact=…>`` value).
 
     Which part depends on how the hand, as oriented, faces the direction in which it moves
     onto the site (:data:`_APPROACH`; from the front for the sites not listed).
@@ -246,9 +255,11 @@ def _contact_offset(shape: str, fingers, palm, site: str, hand: str):
     y = _unit(fingers)
     z = tuple(p - y[i] * sum(a * b for a, b in zip(palm, y, strict=True))
               for i, p in enumerate(palm))
+    closed = shape in CONTACT_POINTS and CONTACT_POINTS[shape][2] > 0.0
     if _norm(z) < 1e-9:  # palm along the fingers: no roll, the fingertips lead
         tip = CONTACT_POINTS.get(shape, FINGERTIP_CONTACT)
-        return _round(_scale(y, -(tip[1] - PLACED_POINT[1])))
+        return (_round(_scale(y, -(tip[1] - PLACED_POINT[1]))),
+                "fist" if closed else "fingertip")
     z = _unit(z)
     # The hand frame: y toward the fingers, z out of the palm, x toward the thumb; the
     # right hand's is right-handed (x = y × z), the left hand's is its mirror image.
@@ -258,7 +269,6 @@ def _contact_offset(shape: str, fingers, palm, site: str, hand: str):
     approach = _APPROACH.get(site, (0.0, 1.0, 0.0))
     if hand == "L":
         approach = (-approach[0], approach[1], approach[2])
-    closed = shape in CONTACT_POINTS and CONTACT_POINTS[shape][2] > 0.0
     # a closed hand's CONTACT_POINTS entry is the front of the fist; its far end is the
     # curled fingers' knuckles
     tip = _FIST_END if closed else CONTACT_POINTS.get(shape, FINGERTIP_CONTACT)
@@ -268,18 +278,21 @@ def _contact_offset(shape: str, fingers, palm, site: str, hand: str):
 
     # The hand touches with the side of it that faces the site: the palm (or the front of a
     # fist) or the back when the palm faces the site or away from it, else the fingertips
-    # when they point at it, else the leading edge of the hand.
+    # when they point at it, else the leading edge of the hand. (The motion stage has no
+    # thumb-side edge: the thumb tip, which lies along that edge, stands for it.)
     if dot(z, approach) >= 0.5:
-        point = CONTACT_POINTS[shape] if closed else PALM_CONTACT
+        point, part = (CONTACT_POINTS[shape], "fist") if closed else (PALM_CONTACT, "palm")
     elif dot(z, approach) <= -0.5:
-        point = _BACK_OF_HAND
+        point, part = _BACK_OF_HAND, "back"
     elif dot(y, approach) >= 0.3 or (not closed and site in FACE_SITES):
-        point = tip
+        point, part = tip, "fist" if closed else "fingertip"
+    elif dot(x, approach) > 0:
+        point, part = _THUMB_EDGE, "thumb"
     else:
-        point = _THUMB_EDGE if dot(x, approach) > 0 else _LITTLE_EDGE
+        point, part = _LITTLE_EDGE, "edge"
     hx, hy, hz = (a - b for a, b in zip(point, PLACED_POINT, strict=True))
     best = _add(_add(_scale(x, hx), _scale(y, hy)), _scale(z, hz))
-    return _round(_scale(best, -1.0))
+    return _round(_scale(best, -1.0)), part
 
 
 def _step_ms(distance: float, factor: float) -> float:
@@ -333,9 +346,10 @@ _FALLBACK_ORIENTATIONS = (((0.0, 0.0, 1.0), (0.0, 1.0, 0.0)),
 
 
 def _reachable_contact(contact: Contact, shape, fingers, palm, hand, reach):
-    """``(site, offset, fingers, palm)``: the first candidate site that the arm reaches with
-    the hand as written, else with a :data:`_FALLBACK_ORIENTATIONS` one; the nearest site
-    as written when none is reachable (or when there is no ``reach`` test)."""
+    """``(site, offset, part, fingers, palm)``: the first candidate site that the arm
+    reaches with the hand as written, else with a :data:`_FALLBACK_ORIENTATIONS` one; the
+    nearest site as written when none is reachable (or when there is no ``reach`` test).
+    ``offset`` and ``part`` are :func:`_contact_offset`'s."""
     options = [(fingers, palm)]
     for f, p in _FALLBACK_ORIENTATIONS:
         if hand == "L":
@@ -344,13 +358,14 @@ def _reachable_contact(contact: Contact, shape, fingers, palm, hand, reach):
     if reach is not None:
         for f, p in options:
             for site in contact.candidates:
-                offset = _contact_offset(shape, f, p, site, hand)
+                offset, part = _contact_offset(shape, f, p, site, hand)
                 if reach(hand, site, offset, p, f):
                     contact.site = site
-                    return site, offset, f, p
+                    return site, offset, part, f, p
     site = contact.candidates[0]
     contact.site = site
-    return site, _contact_offset(shape, fingers, palm, site, hand), fingers, palm
+    offset, part = _contact_offset(shape, fingers, palm, site, hand)
+    return site, offset, part, fingers, palm
 
 
 def map_sign(symbols: list[Symbol], reach=None) -> SignForm:
@@ -465,8 +480,10 @@ def map_sign(symbols: list[Symbol], reach=None) -> SignForm:
         end = absolute(hand, last)
         contact = next((c for c in read_contacts if c.hand == hand), None)
         track = HandTrack(hand)
+        part = None
         if contact is not None and contact.site is not None:
-            location, offset, f, p = _reachable_contact(contact, shape0, f0, p0, hand, reach)
+            location, offset, part, f, p = _reachable_contact(contact, shape0, f0, p0, hand,
+                                                              reach)
             if (f, p) != (f0, p0):
                 approximate = True
                 notes.append(f"{contact.kind}: the hand turned to reach the {location}")
@@ -478,6 +495,11 @@ def map_sign(symbols: list[Symbol], reach=None) -> SignForm:
             location = "neutral"
             offset = _round(_add(start, _scale(_site_point("neutral", hand), -1.0)))
         track.poses.append((REACH_MS * factor, shape0, f0, p0, location, offset))
+        if part is not None:
+            track.touching[0] = part
+            track.touch_offset = offset
+        # a brush or rub moves over the surface: the path's poses touch it too
+        sliding = part is not None and contact.kind in ("brush", "rub")
         # the path: the arrows of this hand, in FSW order
         mine = [a for a in (arrow_of(s) for s in arrows)
                 if a.hands == hand or a.hands == "both" or a.hands not in by_hand]
@@ -498,6 +520,8 @@ def map_sign(symbols: list[Symbol], reach=None) -> SignForm:
                 if turns is not None and i % 2 == 0:
                     f, p = turns
                 track.poses.append((ms, shape, f, p, location, point))
+                if sliding:
+                    track.touching[len(track.poses) - 1] = part
                 previous = point
             position = previous
         if not mine and last is not first:
@@ -532,6 +556,9 @@ def map_sign(symbols: list[Symbol], reach=None) -> SignForm:
             away = _round(_add(point, _scale(p, 0.03)))
             track.poses[1:1] = [(_step_ms(0.03, factor), None, f, p, loc, away),
                                 (_step_ms(0.03, factor), None, f, p, loc, point)]
+            # the poses after the tap moved two on; the tap comes back to touch
+            track.touching = {0: track.touching[0], 2: track.touching[0],
+                              **{i + 2: t for i, t in track.touching.items() if i > 0}}
         if contact is not None:
             contact.key = 0
         tracks.append(track)
