@@ -658,12 +658,12 @@ def run_job(job: Job, pipeline: Pipeline, settings: RenderSettings, *,
 
 # -- the parent side ------------------------------------------------------------------------
 @contextlib.contextmanager
-def _signals_blocked() -> Iterator[None]:
+def _signals_blocked(signals=_STOP_SIGNALS) -> Iterator[None]:
     """Hold the stop signals while a worker is spawned: the child inherits the mask, so a
     Ctrl-C during its start-up waits for _worker_main instead of printing a traceback from
     the middle of an import; here the signal is delivered as soon as the block ends."""
     try:
-        old = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, signals)
     except (AttributeError, ValueError, OSError):
         yield
         return
