@@ -11,6 +11,7 @@ Sentences come from the PUD corpus (``../shared/corpus``, else ``tests/data/corp
 from __future__ import annotations
 
 import json
+import resource
 import shutil
 import statistics
 import subprocess
@@ -30,6 +31,12 @@ if not CORPUS.exists():
 def _signtrans() -> list[str]:
     exe = shutil.which("signtrans")
     return [exe] if exe else [sys.executable, "-m", "signtrans"]
+
+
+def _children_cpu() -> float:
+    """CPU seconds (user + system) of this process's finished children so far."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def _time(cmd: list[str], runs: int = 3, **kw) -> float:

@@ -11,8 +11,6 @@ Target: the GIF costs at most 1.5× the CPU time of the mp4.
 
 from __future__ import annotations
 
-import resource
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -20,18 +18,11 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_cli import _children_cpu, _signtrans  # noqa: E402
+
 TEXT = "Jedu do Jihlavy"
 SIZE = "640x360"
-
-
-def _signtrans() -> list[str]:
-    exe = shutil.which("signtrans")
-    return [exe] if exe else [sys.executable, "-m", "signtrans"]
-
-
-def _children_cpu() -> float:
-    r = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return r.ru_utime + r.ru_stime
 
 
 def _cpu_of(target: Path, runs: int = 2) -> float:

@@ -12,24 +12,16 @@ Targets: ≥ 30 frames/s sustained (real time is 25); first frame < 0.3 s after 
 from __future__ import annotations
 
 import os
-import resource
-import shutil
 import subprocess
 import sys
 import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_cli import _children_cpu, _signtrans  # noqa: E402
 
 TEXT = "Dobrý den. Jmenuji se Jan Novák a jedu do Jihlavy."
 WIDTH, HEIGHT = 640, 360
-
-
-def _signtrans() -> list[str]:
-    exe = shutil.which("signtrans")
-    return [exe] if exe else [sys.executable, "-m", "signtrans"]
-
-
-def _children_cpu() -> float:
-    r = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return r.ru_utime + r.ru_stime
 
 
 def main() -> None:
