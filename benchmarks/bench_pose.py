@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import csv
 import os
+import resource
 import sys
 import tempfile
 import time
@@ -34,12 +35,16 @@ def main() -> None:
     for workers in (1, None):
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
+            c0 = _cpu()
             report = import_pose(clips, glosses, Path(tmp) / "lex", license="MIT",
                                  workers=workers)
             seconds = time.perf_counter() - t0
+            cpu = _cpu() - c0
         label = "1 process" if workers == 1 else f"default pool ({os.cpu_count()} CPUs)"
-        print(f"{len(report.entries)} of {len(clips)} clips imported in {seconds:.1f} s, "
-              f"{label}; load average {os.getloadavg()[0]:.1f}")
+        # CPU seconds (this process and the pool's, once they have ended) mean something
+        # on a shared machine, where the wall time depends on the others' load
+        print(f"{len(report.entries)} of {len(clips)} clips imported in {seconds:.1f} s "
+              f"({cpu:.1f} s of CPU), {label}; load average {os.getloadavg()[0]:.1f}")
     diffs = []
     for gloss, res in report.results.items():
         d = [np.abs(res.recorded_angles[h].mean(1) - res.avatar_angles[h].mean(1))
@@ -56,6 +61,13 @@ def main() -> None:
     print(f"contact letters: {len(touching)}; largest gap "
           f"{100 * max(r.gap[0] for r in touching):.2f} cm, deepest "
           f"{100 * max(r.gap[1] for r in touching):.2f} cm")
+
+
+def _cpu() -> float:
+    """CPU seconds of this process and its ended children (the pool's workers)."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 
 
 if __name__ == "__main__":

@@ -194,6 +194,109 @@ def test_one_gloss_per_clip_is_a_usage_error(tmp_path):
     assert r.returncode == 2 and "one --gloss per clip" in r.stderr
 
 
+def _direct_fit(joints, dofs, turn, target):
+    """The finger fit as first written: every grid pose posed, turned and scored, then the
+    finer steps round the best (``FIT_STEPS``), one frame at a time."""
+    from signtrans.importers.pose import DEPTH_WEIGHT, FIT_STEPS, _chain_points
+
+    weight = np.array([1.0, DEPTH_WEIGHT, 1.0])
+    centre = None
+    for step in FIT_STEPS:
+        if centre is None:
+            values = [np.arange(lo, hi + 1e-9, step) for _, _, lo, hi in dofs]
+        else:
+            values = [np.unique(np.clip([c - step, c, c + step], lo, hi))
+                      for c, (_, _, lo, hi) in zip(centre, dofs, strict=True)]
+        model = _chain_points(joints, dofs, values) @ turn.T
+        cost = (((model - target) ** 2) * weight).sum(axis=(-2, -1))
+        best = np.unravel_index(int(np.argmin(cost)), cost.shape)[::-1]
+        centre = np.array([v[i] for v, i in zip(values, best, strict=True)])
+    return centre
+
+
+@pytest.mark.parametrize("finger", ["Palec", "UKazovacek", "Malicek"])
+def test_the_batched_finger_fit_finds_what_the_direct_search_finds(retargeter, finger):
+    """The fit scores its coarse grid by features computed once per finger and all frames'
+    finer steps together (two thirds of the import's time before); per frame, it must find
+    the pose that posing and scoring every candidate finds."""
+    from signtrans.importers.pose import _chain_points, _fit_chain
+
+    rng = np.random.default_rng(7)
+    joints, dofs, grid = retargeter._finger_models("P")[finger]
+    frames = []
+    for _ in range(8):
+        # a random palm turn and a posed finger (random values in range) seen with noise
+        q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+        turn = q * np.sign(np.linalg.det(q))
+        values = [np.array([rng.uniform(lo, hi)]) for _, _, lo, hi in dofs]
+        pts = _chain_points(joints, dofs, values).reshape(3, 3) @ turn.T
+        frames.append((turn, pts + rng.normal(scale=0.003, size=(3, 3))))
+    turns = np.array([t for t, _ in frames])
+    targets = np.array([p for _, p in frames])
+    got = _fit_chain(joints, dofs, turns, targets, grid)
+    want = np.array([_direct_fit(joints, dofs, t, p) for t, p in frames])
+    np.testing.assert_allclose(got, want)
+
+
+def test_the_frames_of_a_clip_are_posed_together_as_one_by_one(retargeter):
+    """``hand_shapes`` (all keys' fingers in one fit) and ``solve_many`` (all keys' arms in
+    one batched IK) give each frame what :meth:`hand_rotations` and per-arm ``solve_arm``
+    give it alone."""
+    from signtrans.motion.ik import solve_arm
+
+    rec = read_pose(CLIP["B"])
+    frames = [f for f in range(rec.frames) if np.isfinite(rec.hands["P"][f]).all()][::4][:4]
+    pts = rec.hands["P"][frames] * 0.001
+    shapes = retargeter.hand_shapes(pts, "P")
+    targets, orients = [], []
+    for k in range(len(frames)):
+        alone = retargeter.hand_rotations(pts[k], "P")
+        assert alone.keys() == shapes[k].keys()
+        for name, q in alone.items():
+            np.testing.assert_allclose(shapes[k][name], q, atol=1e-12)
+        targets.append({"P": retargeter.shoulders["P"] + [0.05 * k, -0.3, -0.1],
+                        "L": retargeter.shoulders["L"] + [0.0, -0.25, -0.2 + 0.03 * k]})
+        orients.append({h: retargeter.hand_orientation(pts[k], "P") for h in "PL"})
+    both = [{"P": s, "L": {}} for s in shapes]
+    poses = retargeter.solve_many(targets, both, orients)
+    sk = retargeter.skeleton
+    for pose, tgt, shp, ori in zip(poses, targets, both, orients, strict=True):
+        one = retargeter.rest.copy()
+        for name, q in shp["P"].items():
+            one[sk.index(name)] = q
+        for hand in ("P", "L"):
+            palm, fingers, reach = ori[hand]
+            sol = solve_arm(sk, one, hand, tgt[hand] - reach, palm=palm, fingers=fingers)
+            for name, q in sol.rotations.items():
+                one[sk.index(name)] = q
+        np.testing.assert_allclose(pose, one, atol=1e-9)
+
+
+def test_contact_rounds_of_many_frames_are_each_frame_alone(retargeter):
+    """The contact rounds run side by side for a clip's keys (one batched IK a round); a
+    frame that has touched stops moving while the others go on."""
+    from signtrans.importers import pose as module
+
+    rec = read_pose(CLIP["G"])
+    _, res = module.retarget_clip(rec, retargeter, "G", {})
+    # two of the clip's touching frames, their hands seen as the importer sees them
+    av = retargeter.landmarks_both(res.pose)
+    shapes = {h: retargeter.hand_rotations(av[h], h) for h in "PL"}
+    orient = {h: retargeter.hand_orientation(av[h], h) for h in "PL"}
+    centre = {h: 0.5 * (av[h][0] + av[h][9]) for h in "PL"}
+    starts = [{"P": centre["P"] + [0.02, 0, 0], "L": centre["L"] - [0.02, 0, 0]},
+              {"P": centre["P"] + [0.0, 0, 0.01], "L": centre["L"]}]
+    recorded = [(av["P"], av["L"])] * 2
+    together = module._make_contacts(retargeter, starts, [shapes] * 2, [orient] * 2,
+                                     recorded)
+    for i in range(2):
+        (alone,) = module._make_contacts(retargeter, [starts[i]], [shapes], [orient],
+                                         [recorded[i]])
+        np.testing.assert_allclose(together[i][0], alone[0], atol=1e-12)
+        gap, into = module.hand_gap(*retargeter.landmarks_both(alone[0]).values())
+        assert gap <= 0.015 and into <= 0.005
+
+
 @pytest.mark.slow
 def test_contact_letters_touch_on_the_avatar(retargeter):
     """Bar: where the recording's hands touch at the hold (fingertip within 2 cm of the

@@ -387,13 +387,19 @@ def _hand_basis(points: np.ndarray, hand: str) -> np.ndarray:
     return np.stack([radial, distal, normal], axis=1)
 
 
-def _knuckle(name: str, flex: float, spread: float) -> np.ndarray:
+def _knuckle(name: str, flex, spread) -> np.ndarray:
     """The keyframe quaternion of a finger's first joint (a knuckle, or the thumb's CMC
     with its abduction as spread): its flexion and spread in the anatomical convention
-    (:func:`signtrans.character.anatomy.anatomical_rotation`)."""
-    from ..character.anatomy import anatomical_rotation
+    (:func:`signtrans.character.anatomy.anatomical_rotation`'s formula, for scalars or
+    arrays of degrees: ``(..., 4)``)."""
+    from .. import rotation
+    from ..character.anatomy import axis_signs, mirror_rotation, side_of
 
-    return anatomical_rotation(name, flex=flex, spread=spread)
+    flex, spread = np.broadcast_arrays(np.asarray(flex, np.float64),
+                                       np.asarray(spread, np.float64))
+    angles = np.stack([axis_signs(name)[0] * spread, flex, np.zeros_like(flex)], axis=-1)
+    q = rotation.from_euler("ZXY", angles)
+    return mirror_rotation(q) if side_of(name) == "L" else q
 
 
 def _chain_points(joints: np.ndarray, dofs: tuple, values: list[np.ndarray]) -> np.ndarray:
@@ -416,28 +422,88 @@ def _chain_points(joints: np.ndarray, dofs: tuple, values: list[np.ndarray]) -> 
     return pts - joints[0]
 
 
-def _fit_chain(joints: np.ndarray, dofs: tuple, turn: np.ndarray,
-               target: np.ndarray) -> np.ndarray:
-    """``(len(dofs),)`` degrees: the values within the ranges of ``dofs`` whose finger,
-    turned by the palm's rotation ``turn (3, 3)``, best matches ``target (3, 3)`` (the
-    recording's B, C and tip from A, avatar metres) in the image plane (avatar x and z),
-    the depth (avatar y) weighted :data:`DEPTH_WEIGHT`."""
+def _grid_features(model: np.ndarray) -> np.ndarray:
+    """``(G, 18)``: what the fit's cost needs of each of ``G`` posed fingers ``model (G, 3,
+    3)`` (B, C and tip from A): the sum of its points' outer products (9) and its points (9).
+
+    The cost of a pose against a recorded finger is ``Σ_j |W^½ (turn m_j − t_j)|²``, which
+    is ``<turnᵀ W turn, Σ_j m_j m_jᵀ> − 2 Σ_j <turnᵀ W t_j, m_j> + const``: linear in these
+    features, so the coarse grid's poses are computed once per finger and each recorded
+    frame costs one matrix product (posing and turning every grid point per frame was two
+    thirds of the import)."""
+    outer = np.einsum("gja,gjb->gab", model, model).reshape(len(model), 9)
+    return np.concatenate([outer, model.reshape(len(model), 9)], axis=1)
+
+
+def _cost_weights(turn: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """``(18, K)``: the coefficients of :func:`_grid_features` for ``K`` frames' palm turns
+    ``turn (K, 3, 3)`` and targets ``target (K, 3, 3)``, the depth weighted
+    :data:`DEPTH_WEIGHT`."""
     weight = np.array([1.0, DEPTH_WEIGHT, 1.0])
-    centre = None
-    for step in FIT_STEPS:
-        if centre is None:
-            values = [np.arange(lo, hi + 1e-9, step) for _, _, lo, hi in dofs]
-        else:
-            values = [np.unique(np.clip([c - step, c, c + step], lo, hi))
-                      for c, (_, _, lo, hi) in zip(centre, dofs, strict=True)]
-        model = _chain_points(joints, dofs, values)
-        # one 2-D product, not one per grid point (numpy's stacked 3×3 products were
-        # most of the import's time)
-        model = (model.reshape(-1, 3) @ turn.T).reshape(model.shape)
-        cost = (((model - target) ** 2) * weight).sum(axis=(-2, -1))
-        best = np.unravel_index(int(np.argmin(cost)), cost.shape)[::-1]  # first dof first
-        centre = np.array([v[i] for v, i in zip(values, best, strict=True)])
-    return centre
+    quad = np.einsum("kia,i,kib->kab", turn, weight, turn).reshape(len(turn), 9)
+    lin = -2.0 * np.einsum("kia,i,kji->kja", turn, weight, target).reshape(len(turn), 9)
+    # C order: a transposed (Fortran-order) right operand made the grid's product 20 times
+    # slower
+    return np.ascontiguousarray(np.concatenate([quad, lin], axis=1).T)
+
+
+def _fit_chain(joints: np.ndarray, dofs: tuple, turn: np.ndarray, target: np.ndarray,
+               grid: tuple | None = None) -> np.ndarray:
+    """``(K, len(dofs))`` degrees: per frame, the values within the ranges of ``dofs`` whose
+    finger, turned by the palm's rotation ``turn (K, 3, 3)``, best matches ``target (K, 3,
+    3)`` (the recording's B, C and tip from A, avatar metres) in the image plane (avatar x
+    and z), the depth (avatar y) weighted :data:`DEPTH_WEIGHT`: the best of a grid of
+    :data:`FIT_STEPS` ``[0]`` over the ranges (``grid``: its ``(values, features)`` from
+    :func:`_finger_grid`, else computed), then finer steps round it."""
+    if grid is None:
+        grid = _finger_grid(joints, dofs)
+    values, features = grid
+    coeffs = _cost_weights(turn, target)
+    best = np.argmin(features @ coeffs, axis=0)  # (K,) flat grid indices
+    shape = tuple(len(v) for v in values)[::-1]  # the grid's axes: last dof first
+    index = np.unravel_index(best, shape)[::-1]  # first dof first
+    centres = np.stack([v[i] for v, i in zip(values, index, strict=True)], axis=1)
+    weight = np.array([1.0, DEPTH_WEIGHT, 1.0])
+    low = np.array([lo for _, _, lo, _ in dofs])
+    high = np.array([hi for _, _, _, hi in dofs])
+    # every combination of one step down, none and one up at each degree of freedom
+    offsets = np.stack(np.meshgrid(*[[-1.0, 0.0, 1.0]] * len(dofs), indexing="ij"),
+                       axis=-1).reshape(-1, len(dofs))
+    for step in FIT_STEPS[1:]:
+        # all frames at once: (K, 3**dofs) candidates round each frame's best
+        cand = np.clip(centres[:, None, :] + step * offsets[None], low, high)
+        model = _chain_points_at(joints, dofs, cand.reshape(-1, len(dofs)))
+        # turned by each frame's palm rotation: one stacked product per frame
+        model = (model.reshape(len(turn), -1, 3) @ turn.transpose(0, 2, 1)).reshape(
+            len(turn), -1, 3, 3)
+        cost = (((model - target[:, None]) ** 2) * weight).sum(axis=(-2, -1))
+        centres = cand[np.arange(len(turn)), np.argmin(cost, axis=1)]
+    return centres
+
+
+def _chain_points_at(joints: np.ndarray, dofs: tuple, angles: np.ndarray) -> np.ndarray:
+    """:func:`_chain_points` for ``N`` given poses ``angles (N, len(dofs))`` (degrees, in the
+    order of ``dofs``) rather than a grid: ``(N, 3, 3)``, the B and C joints and the tip
+    from the A joint."""
+    pts = np.broadcast_to(joints[1:], (len(angles), 3, 3)).copy()
+    for (k, axis, _, _), col in zip(dofs, angles.T, strict=True):
+        # Rodrigues' formula about the rest axis through the rest joint (distal first, so
+        # neither has moved yet); the cross product with the axis as a matrix product
+        skew = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]],
+                         [-axis[1], axis[0], 0.0]])
+        v = pts[:, k:] - joints[k]
+        along = (v @ axis)[..., None] * axis
+        t = np.radians(col)[:, None, None]
+        pts[:, k:] = (v - along) * np.cos(t) + (v @ skew.T) * np.sin(t) + along + joints[k]
+    return pts - joints[0]
+
+
+def _finger_grid(joints: np.ndarray, dofs: tuple) -> tuple:
+    """``(values, features)``: the coarse grid of one finger (one array of degrees per
+    degree of freedom, :data:`FIT_STEPS` ``[0]`` apart) and its :func:`_grid_features`."""
+    values = [np.arange(lo, hi + 1e-9, FIT_STEPS[0]) for _, _, lo, hi in dofs]
+    model = _chain_points(joints, dofs, values)
+    return values, _grid_features(model.reshape(-1, 3, 3))
 
 
 def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -554,14 +620,14 @@ class Retargeter:
 
         lim = LIMITS.get(f"{finger}{bone}", LIMITS[bone])
         name = f"{hand}{finger}{bone}"
+        value = np.asarray(value, dtype=np.float64)
+        q = np.zeros(value.shape + (4,))
         if finger == "Palec" and bone == "A":
             half = np.radians(axis_signs(name)[0] * np.clip(value, *lim[2:])) / 2
-            q = np.array([np.cos(half), 0.0, 0.0, np.sin(half)])
-            if hand == "L":
-                q[3] = -q[3]
+            q[..., 0], q[..., 3] = np.cos(half), np.sin(half) * (-1.0 if hand == "L" else 1.0)
         else:
             half = np.radians(np.clip(value, *lim[:2])) / 2
-            q = np.array([np.cos(half), np.sin(half), 0.0, 0.0])
+            q[..., 0], q[..., 1] = np.cos(half), np.sin(half)
         return q
 
     def _finger_models(self, hand: str) -> dict:
@@ -596,7 +662,8 @@ class Retargeter:
                 # is spread (Z) after flexion (X), so spread is applied last
                 dofs.append((k, axis(name, _knuckle(name, 90.0, 0.0)), lim[0], lim[1]))
                 dofs.append((k, axis(name, _knuckle(name, 0.0, 90.0)), lim[2], lim[3]))
-            models[finger] = (rest[list(chain[1:])], tuple(dofs))
+            joints = rest[list(chain[1:])]
+            models[finger] = (joints, tuple(dofs), _finger_grid(joints, tuple(dofs)))
         palm = rest[list(_PALM)] - rest[list(_PALM)].mean(axis=0)
         plane = np.linalg.svd(palm)[2][:2]
         models["palm"] = palm @ plane.T
@@ -617,29 +684,46 @@ class Retargeter:
         segment points; the tracker's depth, weighted :data:`DEPTH_WEIGHT`, breaks the
         remaining ties.
         """
+        return self.hand_shapes(np.asarray(points, dtype=np.float64)[None], hand)[0]
+
+    def hand_shapes(self, points: np.ndarray, hand: str) -> list[dict[str, np.ndarray]]:
+        """:meth:`hand_rotations` of ``K`` frames ``points (K, 21, 3)`` at once (each
+        finger's coarse grid is scored for all frames in one product): one dict per frame,
+        empty where a landmark is missing or the palm has no size."""
         points = np.asarray(points, dtype=np.float64)
-        out: dict[str, np.ndarray] = {}
-        if not np.isfinite(points).all():
-            return out
+        out: list[dict[str, np.ndarray]] = [{} for _ in points]
         models = self._finger_models(hand)
         basis = self._rest_frames()[hand][0]
-        turn = _hand_basis(points, hand) @ basis.T  # world rotation, rest → recorded
-        # the hand's size in the picture: the palm's largest stretch in the image plane
-        # (a rigid shape tilted out of the picture shrinks across, never along, its tilt)
-        seen = points[list(_PALM)][:, [0, 2]]
-        fit = np.linalg.lstsq(models["palm"], seen - seen.mean(axis=0), rcond=None)[0]
-        scale = float(np.linalg.svd(fit, compute_uv=False)[0])
-        if not scale > 0:
+        turns, scales, rows = [], [], []
+        for k, frame in enumerate(points):
+            if not np.isfinite(frame).all():
+                continue
+            # the hand's size in the picture: the palm's largest stretch in the image plane
+            # (a rigid shape tilted out of the picture shrinks across, never along, its tilt)
+            seen = frame[list(_PALM)][:, [0, 2]]
+            fit = np.linalg.lstsq(models["palm"], seen - seen.mean(axis=0), rcond=None)[0]
+            scale = float(np.linalg.svd(fit, compute_uv=False)[0])
+            if not scale > 0:
+                continue
+            turns.append(_hand_basis(frame, hand) @ basis.T)  # world rotation, rest → recorded
+            scales.append(scale)
+            rows.append(k)
+        if not rows:
             return out
+        turn = np.array(turns)
+        scale = np.array(scales)[:, None, None]
         for finger, chain in FINGER_JOINTS.items():
-            joints, dofs = models[finger]
+            joints, dofs, grid = models[finger]
             # the recording's B, C joints and tip from its A joint, in avatar metres
-            target = (points[list(chain[2:])] - points[chain[1]]) / scale
-            values = [float(v) for v in _fit_chain(joints, dofs, turn, target)]
-            for bone, value in (("C", values[0]), ("B", values[1])):
-                out[f"{hand}{finger}{bone}"] = self._joint_rotation(hand, finger, bone, value)
-            name = f"{hand}{finger}A"
-            out[name] = _knuckle(name, values[2], values[3])
+            target = (points[rows][:, list(chain[2:])] - points[rows][:, chain[1:2]]) / scale
+            fitted = _fit_chain(joints, dofs, turn, target, grid)
+            quats = {f"{hand}{finger}C": self._joint_rotation(hand, finger, "C", fitted[:, 0]),
+                     f"{hand}{finger}B": self._joint_rotation(hand, finger, "B", fitted[:, 1]),
+                     f"{hand}{finger}A": _knuckle(f"{hand}{finger}A", fitted[:, 2],
+                                                  fitted[:, 3])}
+            for i, k in enumerate(rows):
+                for name, q in quats.items():
+                    out[k][name] = q[i]
         return out
 
     def _rest_frames(self) -> dict:
@@ -672,21 +756,43 @@ class Retargeter:
     def solve(self, targets: dict[str, np.ndarray], shapes: dict[str, dict],
               orient: dict[str, tuple]) -> np.ndarray:
         """The pose with each hand's finger shape, palm frame and palm centre at its target."""
-        from ..motion.ik import solve_arm
+        return self.solve_many([targets], [shapes], [orient])[0]
+
+    def solve_many(self, targets: list[dict], shapes: list[dict],
+                   orient: list[dict]) -> list[np.ndarray]:
+        """:meth:`solve` for many frames: every frame's arms in one batched IK call
+        (:func:`signtrans.motion.ik.solve_arms`; one call per arm per frame was most of the
+        import's time after the finger fit). The arms do not move each other: each has
+        its own girdle, and the trunk stays at rest."""
+        from ..motion.ik import solve_arms
 
         sk = self.skeleton
-        pose = self.rest.copy()
-        for hand in targets:
-            for name, qq in shapes[hand].items():
-                pose[sk.index(name)] = qq
-        for hand, target in targets.items():
-            palm, fingers, reach = orient[hand]
-            # palm and fingers fix the hand's orientation, so the wrist's target is known
-            # without solve_arm's fixed-point steps (a third of the import's time)
-            sol = solve_arm(sk, pose, hand, target - reach, palm=palm, fingers=fingers)
-            for name, qq in sol.rotations.items():
-                pose[sk.index(name)] = qq
-        return pose
+        poses = []
+        rows, hands, goals, palms, fingers = [], [], [], [], []
+        for i, (tgt, shp, ori) in enumerate(zip(targets, shapes, orient, strict=True)):
+            pose = self.rest.copy()
+            for hand in tgt:
+                for name, qq in shp[hand].items():
+                    pose[sk.index(name)] = qq
+            poses.append(pose)
+            for hand, target in tgt.items():
+                palm, finger, reach = ori[hand]
+                # palm and fingers fix the hand's orientation, so the wrist's target is
+                # known without solve_arm's fixed-point steps
+                rows.append(i)
+                hands.append(hand)
+                goals.append(target - reach)
+                palms.append(palm)
+                fingers.append(finger)
+        if not rows:
+            return poses
+        sols = solve_arms(sk, np.array([poses[i] for i in rows]), hands, np.array(goals),
+                          palm=np.array(palms), fingers=np.array(fingers))
+        for r, i in enumerate(rows):
+            for j in range(sols.bones.shape[1]):
+                if sols.bones[r, j] >= 0:
+                    poses[i][sols.bones[r, j]] = sols.rotations[r, j]
+        return poses
 
 
 @dataclass
@@ -831,21 +937,33 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
     # rounds are few
     correction = {h: np.zeros(3) for h in hands}
     poses = {}
-    for f in sorted(keys, key=lambda k: k != h0):
-        shapes = {h: ret.hand_rotations(tracks[h][0][f], h) for h in hands}
-        targets = {h: av_mid + tracks[h][1][f] for h in hands}
-        orient = {h: ret.hand_orientation(tracks[h][0][f], h) for h in hands}
+    # every key's finger shapes in one fit per hand
+    shape_of = {h: dict(zip(keys, ret.hand_shapes(tracks[h][0][keys], h), strict=True))
+                for h in hands}
+    frame = {}
+    for f in keys:
         touching = (len(hands) == 2
                     and hand_gap(seen["P"][f], seen["L"][f])[0] <= CONTACT_DISTANCE)
-        if touching:
-            start = {h: targets[h] + correction[h] for h in hands}
-            pose, moved = _make_contact(ret, ret.solve(start, shapes, orient), start, shapes,
-                                        orient, seen["P"][f], seen["L"][f])
+        frame[f] = ({h: av_mid + tracks[h][1][f] for h in hands},
+                    {h: shape_of[h][f] for h in hands},
+                    {h: ret.hand_orientation(tracks[h][0][f], h) for h in hands}, touching)
+    # the hold alone, then the other keys together (one batched IK per contact round)
+    for group in ([h0], [f for f in keys if f != h0]):
+        free = [f for f in group if not frame[f][3]]
+        for f, pose in zip(free, ret.solve_many(*[[frame[f][i] for f in free]
+                                                  for i in range(3)]), strict=True):
+            poses[f] = (pose, False)
+        touch = [f for f in group if frame[f][3]]
+        if not touch:
+            continue
+        starts = [{h: frame[f][0][h] + correction[h] for h in hands} for f in touch]
+        done = _make_contacts(ret, starts, [frame[f][1] for f in touch],
+                              [frame[f][2] for f in touch],
+                              [(seen["P"][f], seen["L"][f]) for f in touch])
+        for f, (pose, moved) in zip(touch, done, strict=True):
+            poses[f] = (pose, True)
             if f == h0:
-                correction = {h: moved[h] - targets[h] for h in hands}
-        else:
-            pose = ret.solve(targets, shapes, orient)
-        poses[f] = (pose, touching)
+                correction = {h: moved[h] - frame[f][0][h] for h in hands}
     for f in keys:
         pose, touching = poses[f]
         if len(hands) == 2:
@@ -915,47 +1033,67 @@ def _reduce(points: np.ndarray, tol: float) -> list[int]:
     return sorted(keep)
 
 
-def _make_contact(ret: Retargeter, pose, targets, shapes, orient, rec_p, rec_l):
-    """Move both hands, half each, until the fingertip that touches the other hand in the
-    recording touches the same bone on the avatar (surfaces, not bone centres, meet), and
-    apart where a joint or fingertip would pass more than :data:`MAX_PENETRATION` into the
-    other hand."""
-    side, tip, segment, _ = _closest_pair(rec_p, rec_l)
-    targets = dict(targets)
-
-    def shift(side_moved, direction, move):
-        mover, other = ("P", "L") if side_moved == 0 else ("L", "P")
-        targets[mover] = targets[mover] - 0.5 * move * direction
-        targets[other] = targets[other] + 0.5 * move * direction
-        return ret.solve(targets, shapes, orient)
+def _make_contacts(ret: Retargeter, targets: list[dict], shapes: list[dict],
+                   orient: list[dict], recorded: list[tuple]) -> list[tuple]:
+    """``[(pose, targets)]`` per frame: both hands moved, half each, until the fingertip
+    that touches the other hand in the recording (``recorded[i]``: its right and left
+    hands' landmarks) touches the same bone on the avatar (surfaces, not bone centres,
+    meet), then apart where a joint or fingertip would pass more than
+    :data:`MAX_PENETRATION` into the other hand. The frames' rounds run side by side, each
+    round one batched IK of the frames still moving."""
+    n = len(targets)
+    targets = [dict(t) for t in targets]
+    poses = ret.solve_many(targets, shapes, orient)
+    pairs = [_closest_pair(rp, rl) for rp, rl in recorded]
 
     def gap_vector(a, b, point, seg):
         v = a[point] - _nearest_on(a[point], b[_SEGMENTS[seg, 0]], b[_SEGMENTS[seg, 1]])
         d = float(np.linalg.norm(v))
         return (v / d if d > 1e-9 else np.array([1.0, 0.0, 0.0])), d
 
-    # first together: the recording's touching fingertip onto the same bone
-    for _ in range(CONTACT_ROUNDS):
-        av = ret.landmarks_both(pose)
+    def rounds(step):
+        active = list(range(n))
+        for _ in range(CONTACT_ROUNDS):
+            moving = []
+            for i in active:
+                m = step(i, ret.landmarks_both(poses[i]))
+                if m is None:
+                    continue
+                side, direction, move = m
+                mover, other = ("P", "L") if side == 0 else ("L", "P")
+                targets[i][mover] = targets[i][mover] - 0.5 * move * direction
+                targets[i][other] = targets[i][other] + 0.5 * move * direction
+                moving.append(i)
+            if not moving:
+                return
+            for i, pose in zip(moving, ret.solve_many([targets[i] for i in moving],
+                                                      [shapes[i] for i in moving],
+                                                      [orient[i] for i in moving]),
+                               strict=True):
+                poses[i] = pose
+            active = moving
+
+    def together(i, av):
+        # the recording's touching fingertip onto the same bone
+        side, tip, segment, _ = pairs[i]
         a, b = (av["P"], av["L"]) if side == 0 else (av["L"], av["P"])
         direction, d = gap_vector(a, b, tip, segment)
         move = d - 2 * FINGER_RADIUS
-        if abs(move) < 0.002:
-            break
-        pose = shift(side, direction, move)
-    # then apart, where the avatar's other fingers (not the recording's: its fingers are
-    # thicker or longer) pass into the other hand: along the sum of every penetrating
-    # point's way out, since interlaced fingers pushed out one at a time push others in
-    for _ in range(CONTACT_ROUNDS):
-        av = ret.landmarks_both(pose)
+        return None if abs(move) < 0.002 else (side, direction, move)
+
+    def apart(i, av):
+        # where the avatar's other fingers (not the recording's: its fingers are thicker
+        # or longer) pass into the other hand: along the sum of every penetrating point's
+        # way out, since interlaced fingers pushed out one at a time push others in
         out, deepest = _way_out(av["P"], av["L"])
-        if deepest <= MAX_PENETRATION - 0.001:
-            break
         length = float(np.linalg.norm(out))
-        if length < 1e-9:
-            break
-        pose = shift(0, out / length, -1.5 * (deepest - MAX_PENETRATION + 0.002))
-    return pose, targets
+        if deepest <= MAX_PENETRATION - 0.001 or length < 1e-9:
+            return None
+        return 0, out / length, -1.5 * (deepest - MAX_PENETRATION + 0.002)
+
+    rounds(together)
+    rounds(apart)
+    return list(zip(poses, targets, strict=True))
 
 
 def _way_out(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, float]:
