@@ -510,3 +510,35 @@ def test_a_fifo_clip_is_refused_not_waited_on(tmp_path):
     assert r.returncode == 1 and "Traceback" not in r.stderr
     assert f"{fifo}: is a FIFO" in r.stderr
     assert not (tmp_path / "lex").exists()
+
+
+def test_the_hand_at_rest_is_not_the_hold(retargeter):
+    """A clip that starts and ends with the hand still by the hip, where the tracker sees it
+    (a letter that signtrans renders): the rest is the stillest part, and was imported as
+    the sign (the round trip's letters came back as the resting hand, 31.5° off on
+    average). The hold is the raised hand's."""
+    from dataclasses import replace
+
+    from signtrans.importers import pose as module
+
+    rec = read_pose(CLIP["C"])
+    _, plain = module.retarget_clip(rec, retargeter, "C", {})
+    assert plain.hands == ("P",)
+    body, hand = rec.body.copy(), rec.hands["P"].copy()
+    first = int(np.flatnonzero(np.isfinite(hand).all(axis=(1, 2)))[0])
+    s, e, w = body[:, 12], body[:, 14], body[:, 16]
+    upper = np.nanmedian(np.linalg.norm(e - s, axis=-1))
+    fore = np.nanmedian(np.linalg.norm(w - e, axis=-1))
+    # the arm hanging, the elbow a little forward; the hand where the wrist is
+    rest_body = body[first].copy()
+    rest_body[14] = rest_body[12] + [0.0, -0.1 * upper, -upper]
+    rest_body[16] = rest_body[14] + [0.0, -0.6 * fore, -0.5 * fore]
+    rest_hand = hand[first] - hand[first, 0] + rest_body[16]
+    pad = 10
+    rested = replace(rec, body=np.concatenate([[rest_body] * pad, body, [rest_body] * pad]),
+                     hands={"P": np.concatenate([[rest_hand] * pad, hand, [rest_hand] * pad]),
+                            "L": np.concatenate([[rec.hands["L"][0]] * pad, rec.hands["L"],
+                                                 [rec.hands["L"][0]] * pad])})
+    _, res = module.retarget_clip(rested, retargeter, "C", {})
+    assert res.hold == (plain.hold[0] + pad, plain.hold[1] + pad)
+    np.testing.assert_allclose(res.avatar_angles["P"], plain.avatar_angles["P"], atol=1.0)

@@ -845,6 +845,27 @@ def _hold(speed: np.ndarray) -> tuple[int, int]:
     return h0, h1
 
 
+#: A hand is at rest (the arm hanging) when its upper arm points down at least this much
+#: (the sine of its angle below the horizontal, in the picture) and its wrist is below the
+#: elbow at least :data:`HANGING_FOREARM` (the same for the forearm): by the hip, as a
+#: rendered letter starts and ends; signing raises the wrist above the elbow.
+HANGING_UPPER_ARM = 0.8
+HANGING_FOREARM = 0.2
+
+
+def _hanging(body: np.ndarray, hands) -> np.ndarray:
+    """``(n,) bool``: frames of ``body (n, 33, 3)`` (avatar axes, z up) in which every hand
+    of ``hands`` is at rest (:data:`HANGING_UPPER_ARM`); False where the body is not seen."""
+    out = np.ones(len(body), dtype=bool)
+    for h in hands:
+        s, e, w = body[:, _SHOULDER[h]], body[:, _ELBOW[h]], body[:, _WRIST[h]]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            upper = (s[:, 2] - e[:, 2]) / np.linalg.norm((e - s)[:, [0, 2]], axis=-1)
+            fore = (e[:, 2] - w[:, 2]) / np.linalg.norm((w - e)[:, [0, 2]], axis=-1)
+            out &= (upper >= HANGING_UPPER_ARM) & (fore >= HANGING_FOREARM)
+    return out
+
+
 def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, str]):
     """Turn one recording into ``(Clip, ClipResult)``.
 
@@ -907,7 +928,12 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
     if n > 1:
         speed[1:] = np.linalg.norm(np.diff(allpts, axis=0), axis=-1).mean(axis=-1) * rec.fps
         speed[0] = speed[1]
-    h0, h1 = _hold(speed)
+    # The hands at rest (arms hanging) are the stillest part of a clip that starts and ends
+    # there, but not the sign: a rendered letter, whose resting hand the tracker sees too,
+    # was imported as its first frames, the hand by the hip (the hold is looked for
+    # elsewhere when there is an elsewhere)
+    resting = _hanging(body, hands)
+    h0, h1 = _hold(np.where(resting, np.inf, speed) if not resting.all() else speed)
     # The gaps were filled by straight lines, which are slow: a hold found in a gap is
     # the tracker's silence, not the signer's (a palm-down letter rendered for the round
     # trip was seen only on its way up and down)
