@@ -542,3 +542,27 @@ def test_the_hand_at_rest_is_not_the_hold(retargeter):
     _, res = module.retarget_clip(rested, retargeter, "C", {})
     assert res.hold == (plain.hold[0] + pad, plain.hold[1] + pad)
     np.testing.assert_allclose(res.avatar_angles["P"], plain.avatar_angles["P"], atol=1.0)
+
+
+def test_a_hand_resting_throughout_is_not_one_the_sign_uses(retargeter):
+    """A one-handed letter that signtrans renders: the other hand rests by the hip all the
+    time, where the tracker sees it; it made the letter two-handed (the round trip's
+    ``res.hands == ("P",)`` failed). Only the signing hand is imported."""
+    from dataclasses import replace
+
+    from signtrans.importers import pose as module
+
+    rec = read_pose(CLIP["C"])
+    body = rec.body.copy()
+    s = body[:, 11]
+    upper = np.nanmedian(np.linalg.norm(body[:, 13] - s, axis=-1))
+    fore = np.nanmedian(np.linalg.norm(body[:, 15] - body[:, 13], axis=-1))
+    body[:, 13] = s + [0.0, -0.1 * upper, -upper]
+    body[:, 15] = body[:, 13] + [0.0, -0.6 * fore, -0.5 * fore]
+    shape = rec.hands["P"][np.isfinite(rec.hands["P"]).all(axis=(1, 2))][0]
+    shape = (shape - shape[0]) * [-1.0, 1.0, 1.0]  # a left hand, mirrored
+    left = shape[None] + body[:, 15, None, :]
+    _, res = module.retarget_clip(replace(rec, body=body, hands={"P": rec.hands["P"],
+                                                                  "L": left}),
+                                  retargeter, "C", {})
+    assert res.hands == ("P",)

@@ -851,6 +851,8 @@ def _hold(speed: np.ndarray) -> tuple[int, int]:
 #: rendered letter starts and ends; signing raises the wrist above the elbow.
 HANGING_UPPER_ARM = 0.8
 HANGING_FOREARM = 0.2
+#: A hand at rest in this share of the frames that show it is not one the sign uses.
+RESTING_SHARE = 0.9
 
 
 def _hanging(body: np.ndarray, hands) -> np.ndarray:
@@ -887,6 +889,12 @@ def retarget_clip(rec: Recording, ret: Retargeter, gloss: str, meta: dict[str, s
     hands = tuple(h for h in ("P", "L") if share[h] >= 0.5 and seen[h].sum() >= MIN_FRAMES)
     if not hands:
         raise PoseImportError(f"no hand detected in {MIN_FRAMES} frames or more")
+    # A hand that hangs at rest (nearly) whenever it is seen takes no part in the sign: the
+    # resting hand of a rendered one-handed letter, which the tracker sees throughout,
+    # made the letter two-handed
+    still = [h for h in hands if _hanging(rec.body[seen[h]], (h,)).mean() >= RESTING_SHARE]
+    if len(still) < len(hands):
+        hands = tuple(h for h in hands if h not in still)
     present = np.all([seen[h] for h in hands], axis=0)
     if not present.any():  # two hands, never seen together: the one seen more is the sign's
         hands = (max(hands, key=lambda h: seen[h].sum()),)
