@@ -517,6 +517,8 @@ def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
 _SEGMENTS = np.array([(c[k], c[k + 1]) for c in FINGER_JOINTS.values() for k in range(4)]
                      + [(5, 9), (9, 13), (13, 17), (0, 17)])
 _TIPS = np.array([4, 8, 12, 16, 20])
+#: The landmarks at joints (not fingertips): the wrist, then each finger's A, B and C.
+_JOINT_LANDMARKS = np.array([0] + [c[k] for c in FINGER_JOINTS.values() for k in (1, 2, 3)])
 
 
 def _distances(a: np.ndarray, b: np.ndarray, points=_TIPS) -> np.ndarray:
@@ -594,15 +596,26 @@ class Retargeter:
     def _landmarks_from(self, t, q, hand):
         from .. import rotation
 
-        sk = self.skeleton
-        out = np.zeros((21, 3))
-        out[0] = t[sk.index(f"{hand}Zapesti")]
-        for finger, chain in FINGER_JOINTS.items():
-            for k, bone in enumerate("ABC"):
-                out[chain[k + 1]] = t[sk.index(f"{hand}{finger}{bone}")]
-            c = sk.index(f"{hand}{finger}C")
-            out[chain[4]] = t[c] + rotation.rotate(q[c], np.array([0.0, DISTAL[finger], 0.0]))
+        joints, last, distal = self._landmark_bones(hand)
+        out = np.empty((21, 3))
+        out[_JOINT_LANDMARKS] = t[joints]
+        # the fingertips: the distal phalanx's length along each last bone, in one rotation
+        out[_TIPS] = t[last] + rotation.rotate(q[last], distal)
         return out
+
+    def _landmark_bones(self, hand):
+        """``(joints, last, distal)``: the bones at landmarks :data:`_JOINT_LANDMARKS`, each
+        finger's last bone, and ``(5, 3)`` its distal phalanx (bone axes), cached: looking
+        bones up by name on every frame was a tenth of the contact rounds."""
+        cache = self.__dict__.setdefault("_lm_bones", {})
+        if hand not in cache:
+            sk = self.skeleton
+            names = [f"{hand}Zapesti"] + [f"{hand}{finger}{bone}" for finger in FINGER_JOINTS
+                                         for bone in "ABC"]
+            last = [sk.index(f"{hand}{finger}C") for finger in FINGER_JOINTS]
+            distal = np.array([[0.0, DISTAL[finger], 0.0] for finger in FINGER_JOINTS])
+            cache[hand] = (np.array([sk.index(n) for n in names]), np.array(last), distal)
+        return cache[hand]
 
     def landmarks_both(self, pose: np.ndarray) -> dict[str, np.ndarray]:
         """:meth:`landmarks` of both hands from one forward-kinematics pass."""
