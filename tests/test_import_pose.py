@@ -194,6 +194,109 @@ def test_one_gloss_per_clip_is_a_usage_error(tmp_path):
     assert r.returncode == 2 and "one --gloss per clip" in r.stderr
 
 
+def _direct_fit(joints, dofs, turn, target):
+    """The finger fit as first written: every grid pose posed, turned and scored, then the
+    finer steps round the best (``FIT_STEPS``), one frame at a time."""
+    from signtrans.importers.pose import DEPTH_WEIGHT, FIT_STEPS, _chain_points
+
+    weight = np.array([1.0, DEPTH_WEIGHT, 1.0])
+    centre = None
+    for step in FIT_STEPS:
+        if centre is None:
+            values = [np.arange(lo, hi + 1e-9, step) for _, _, lo, hi in dofs]
+        else:
+            values = [np.unique(np.clip([c - step, c, c + step], lo, hi))
+                      for c, (_, _, lo, hi) in zip(centre, dofs, strict=True)]
+        model = _chain_points(joints, dofs, values) @ turn.T
+        cost = (((model - target) ** 2) * weight).sum(axis=(-2, -1))
+        best = np.unravel_index(int(np.argmin(cost)), cost.shape)[::-1]
+        centre = np.array([v[i] for v, i in zip(values, best, strict=True)])
+    return centre
+
+
+@pytest.mark.parametrize("finger", ["Palec", "UKazovacek", "Malicek"])
+def test_the_batched_finger_fit_finds_what_the_direct_search_finds(retargeter, finger):
+    """The fit scores its coarse grid by features computed once per finger and all frames'
+    finer steps together (two thirds of the import's time before); per frame, it must find
+    the pose that posing and scoring every candidate finds."""
+    from signtrans.importers.pose import _chain_points, _fit_chain
+
+    rng = np.random.default_rng(7)
+    joints, dofs, grid = retargeter._finger_models("P")[finger]
+    frames = []
+    for _ in range(8):
+        # a random palm turn and a posed finger (random values in range) seen with noise
+        q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+        turn = q * np.sign(np.linalg.det(q))
+        values = [np.array([rng.uniform(lo, hi)]) for _, _, lo, hi in dofs]
+        pts = _chain_points(joints, dofs, values).reshape(3, 3) @ turn.T
+        frames.append((turn, pts + rng.normal(scale=0.003, size=(3, 3))))
+    turns = np.array([t for t, _ in frames])
+    targets = np.array([p for _, p in frames])
+    got = _fit_chain(joints, dofs, turns, targets, grid)
+    want = np.array([_direct_fit(joints, dofs, t, p) for t, p in frames])
+    np.testing.assert_allclose(got, want)
+
+
+def test_the_frames_of_a_clip_are_posed_together_as_one_by_one(retargeter):
+    """``hand_shapes`` (all keys' fingers in one fit) and ``solve_many`` (all keys' arms in
+    one batched IK) give each frame what :meth:`hand_rotations` and per-arm ``solve_arm``
+    give it alone."""
+    from signtrans.motion.ik import solve_arm
+
+    rec = read_pose(CLIP["B"])
+    frames = [f for f in range(rec.frames) if np.isfinite(rec.hands["P"][f]).all()][::4][:4]
+    pts = rec.hands["P"][frames] * 0.001
+    shapes = retargeter.hand_shapes(pts, "P")
+    targets, orients = [], []
+    for k in range(len(frames)):
+        alone = retargeter.hand_rotations(pts[k], "P")
+        assert alone.keys() == shapes[k].keys()
+        for name, q in alone.items():
+            np.testing.assert_allclose(shapes[k][name], q, atol=1e-12)
+        targets.append({"P": retargeter.shoulders["P"] + [0.05 * k, -0.3, -0.1],
+                        "L": retargeter.shoulders["L"] + [0.0, -0.25, -0.2 + 0.03 * k]})
+        orients.append({h: retargeter.hand_orientation(pts[k], "P") for h in "PL"})
+    both = [{"P": s, "L": {}} for s in shapes]
+    poses = retargeter.solve_many(targets, both, orients)
+    sk = retargeter.skeleton
+    for pose, tgt, shp, ori in zip(poses, targets, both, orients, strict=True):
+        one = retargeter.rest.copy()
+        for name, q in shp["P"].items():
+            one[sk.index(name)] = q
+        for hand in ("P", "L"):
+            palm, fingers, reach = ori[hand]
+            sol = solve_arm(sk, one, hand, tgt[hand] - reach, palm=palm, fingers=fingers)
+            for name, q in sol.rotations.items():
+                one[sk.index(name)] = q
+        np.testing.assert_allclose(pose, one, atol=1e-9)
+
+
+def test_contact_rounds_of_many_frames_are_each_frame_alone(retargeter):
+    """The contact rounds run side by side for a clip's keys (one batched IK a round); a
+    frame that has touched stops moving while the others go on."""
+    from signtrans.importers import pose as module
+
+    rec = read_pose(CLIP["G"])
+    _, res = module.retarget_clip(rec, retargeter, "G", {})
+    # two of the clip's touching frames, their hands seen as the importer sees them
+    av = retargeter.landmarks_both(res.pose)
+    shapes = {h: retargeter.hand_rotations(av[h], h) for h in "PL"}
+    orient = {h: retargeter.hand_orientation(av[h], h) for h in "PL"}
+    centre = {h: 0.5 * (av[h][0] + av[h][9]) for h in "PL"}
+    starts = [{"P": centre["P"] + [0.02, 0, 0], "L": centre["L"] - [0.02, 0, 0]},
+              {"P": centre["P"] + [0.0, 0, 0.01], "L": centre["L"]}]
+    recorded = [(av["P"], av["L"])] * 2
+    together = module._make_contacts(retargeter, starts, [shapes] * 2, [orient] * 2,
+                                     recorded)
+    for i in range(2):
+        (alone,) = module._make_contacts(retargeter, [starts[i]], [shapes], [orient],
+                                         [recorded[i]])
+        np.testing.assert_allclose(together[i][0], alone[0], atol=1e-12)
+        gap, into = module.hand_gap(*retargeter.landmarks_both(alone[0]).values())
+        assert gap <= 0.015 and into <= 0.005
+
+
 @pytest.mark.slow
 def test_contact_letters_touch_on_the_avatar(retargeter):
     """Bar: where the recording's hands touch at the hold (fingertip within 2 cm of the
@@ -407,3 +510,59 @@ def test_a_fifo_clip_is_refused_not_waited_on(tmp_path):
     assert r.returncode == 1 and "Traceback" not in r.stderr
     assert f"{fifo}: is a FIFO" in r.stderr
     assert not (tmp_path / "lex").exists()
+
+
+def test_the_hand_at_rest_is_not_the_hold(retargeter):
+    """A clip that starts and ends with the hand still by the hip, where the tracker sees it
+    (a letter that signtrans renders): the rest is the stillest part, and was imported as
+    the sign (the round trip's letters came back as the resting hand, 31.5° off on
+    average). The hold is the raised hand's."""
+    from dataclasses import replace
+
+    from signtrans.importers import pose as module
+
+    rec = read_pose(CLIP["C"])
+    _, plain = module.retarget_clip(rec, retargeter, "C", {})
+    assert plain.hands == ("P",)
+    body, hand = rec.body.copy(), rec.hands["P"].copy()
+    first = int(np.flatnonzero(np.isfinite(hand).all(axis=(1, 2)))[0])
+    s, e, w = body[:, 12], body[:, 14], body[:, 16]
+    upper = np.nanmedian(np.linalg.norm(e - s, axis=-1))
+    fore = np.nanmedian(np.linalg.norm(w - e, axis=-1))
+    # the arm hanging, the elbow a little forward; the hand where the wrist is
+    rest_body = body[first].copy()
+    rest_body[14] = rest_body[12] + [0.0, -0.1 * upper, -upper]
+    rest_body[16] = rest_body[14] + [0.0, -0.6 * fore, -0.5 * fore]
+    rest_hand = hand[first] - hand[first, 0] + rest_body[16]
+    pad = 10
+    rested = replace(rec, body=np.concatenate([[rest_body] * pad, body, [rest_body] * pad]),
+                     hands={"P": np.concatenate([[rest_hand] * pad, hand, [rest_hand] * pad]),
+                            "L": np.concatenate([[rec.hands["L"][0]] * pad, rec.hands["L"],
+                                                 [rec.hands["L"][0]] * pad])})
+    _, res = module.retarget_clip(rested, retargeter, "C", {})
+    assert res.hold == (plain.hold[0] + pad, plain.hold[1] + pad)
+    np.testing.assert_allclose(res.avatar_angles["P"], plain.avatar_angles["P"], atol=1.0)
+
+
+def test_a_hand_resting_throughout_is_not_one_the_sign_uses(retargeter):
+    """A one-handed letter that signtrans renders: the other hand rests by the hip all the
+    time, where the tracker sees it; it made the letter two-handed (the round trip's
+    ``res.hands == ("P",)`` failed). Only the signing hand is imported."""
+    from dataclasses import replace
+
+    from signtrans.importers import pose as module
+
+    rec = read_pose(CLIP["C"])
+    body = rec.body.copy()
+    s = body[:, 11]
+    upper = np.nanmedian(np.linalg.norm(body[:, 13] - s, axis=-1))
+    fore = np.nanmedian(np.linalg.norm(body[:, 15] - body[:, 13], axis=-1))
+    body[:, 13] = s + [0.0, -0.1 * upper, -upper]
+    body[:, 15] = body[:, 13] + [0.0, -0.6 * fore, -0.5 * fore]
+    shape = rec.hands["P"][np.isfinite(rec.hands["P"]).all(axis=(1, 2))][0]
+    shape = (shape - shape[0]) * [-1.0, 1.0, 1.0]  # a left hand, mirrored
+    left = shape[None] + body[:, 15, None, :]
+    _, res = module.retarget_clip(replace(rec, body=body, hands={"P": rec.hands["P"],
+                                                                  "L": left}),
+                                  retargeter, "C", {})
+    assert res.hands == ("P",)
