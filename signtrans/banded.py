@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["solve_tridiagonal"]
+__all__ = ["solve_tridiagonal", "solve_tridiagonal_batch"]
 
 
 def solve_tridiagonal(ab: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -52,3 +52,53 @@ def solve_tridiagonal(ab: np.ndarray, b: np.ndarray) -> np.ndarray:
     for i in range(n - 2, -1, -1):
         d[i] -= c[i] * d[i + 1]
     return d
+
+
+def solve_tridiagonal_batch(ab: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Solve ``B`` independent tridiagonal systems of the same size at once.
+
+    ``ab`` is ``(3, B, n)``: system ``j``'s banded storage as for :func:`solve_tridiagonal`
+    in ``ab[:, j]``; ``b`` is ``(B, n, m)``: its ``m`` right-hand sides. Returns ``(B, n, m)``.
+
+    The same Thomas recurrence as :func:`solve_tridiagonal`, stepped over the ``n`` rows with
+    every system's row in one array operation: the spline solves one system per bone (about
+    100) of a few hundred rows, and the Python loop over rows then runs ``n`` times instead
+    of ``B × n`` (one sentence's timeline spent most of its tangent solve in that loop). The
+    arithmetic of each element is the one :func:`solve_tridiagonal` does, so the results are
+    the same to the last bit.
+
+    Raises:
+        ValueError: a zero (or non-finite) pivot in any of the systems.
+    """
+    ab = np.asarray(ab, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    if ab.ndim != 3 or ab.shape[0] != 3 or b.ndim != 3 or b.shape[:2] != ab.shape[1:]:
+        raise ValueError(f"ab must be (3, B, n) and b (B, n, m), not {ab.shape} and {b.shape}")
+    n = ab.shape[2]
+    # rows first, so that each step reads and writes contiguous (B, m) slices
+    sup = np.ascontiguousarray(ab[0].T)  # (n, B)
+    diag = np.ascontiguousarray(ab[1].T)
+    sub = np.ascontiguousarray(ab[2].T)
+    rhs = np.ascontiguousarray(b.transpose(1, 0, 2))  # (n, B, m)
+    c = np.zeros_like(diag)
+    d = np.empty_like(rhs)
+
+    def check(pivot: np.ndarray, i: int) -> None:
+        if not np.all(np.isfinite(pivot) & (pivot != 0.0)):
+            raise ValueError(f"the tridiagonal system is singular (zero pivot in row {i})")
+
+    pivot = diag[0]
+    check(pivot, 0)
+    if n > 1:
+        c[0] = sup[1] / pivot
+    d[0] = rhs[0] / pivot[:, None]
+    for i in range(1, n):
+        a = sub[i - 1]
+        pivot = diag[i] - a * c[i - 1]
+        check(pivot, i)
+        if i + 1 < n:
+            c[i] = sup[i + 1] / pivot
+        d[i] = (rhs[i] - a[:, None] * d[i - 1]) / pivot[:, None]
+    for i in range(n - 2, -1, -1):
+        d[i] -= c[i][:, None] * d[i + 1]
+    return d.transpose(1, 0, 2)

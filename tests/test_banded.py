@@ -60,3 +60,30 @@ def test_the_spline_fit_does_not_import_scipy():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
     assert out.strip() == "[]"
+
+
+@settings(max_examples=30, deadline=None)
+@given(n=st.integers(1, 30), systems=st.integers(1, 6), m=st.integers(1, 4),
+       seed=st.integers(0, 2**32 - 1))
+def test_a_batch_solves_each_system_as_the_single_solver_does(n, systems, m, seed):
+    # the spline's tangent solve runs one system per bone through the batch solver: each
+    # system's solution must be the single solver's, to the bit (the timeline stays the same)
+    from signtrans.banded import solve_tridiagonal_batch
+
+    rng = np.random.default_rng(seed)
+    pairs = [_system(rng, n, m) for _ in range(systems)]
+    ab = np.stack([a for a, _ in pairs], axis=1)
+    b = np.stack([r for _, r in pairs])
+    got = solve_tridiagonal_batch(ab, b)
+    assert got.shape == (systems, n, m)
+    for j, (a, r) in enumerate(pairs):
+        assert np.array_equal(got[j], solve_tridiagonal(a, r))
+
+
+def test_a_zero_pivot_in_one_system_of_a_batch_is_refused():
+    from signtrans.banded import solve_tridiagonal_batch
+
+    good = np.array([[0.0, 1.0], [2.0, 2.0], [1.0, 0.0]])
+    bad = np.array([[0.0, 1.0], [1.0, 1.0], [1.0, 0.0]])
+    with pytest.raises(ValueError, match="singular"):
+        solve_tridiagonal_batch(np.stack([good, bad], axis=1), np.ones((2, 2, 1)))

@@ -160,3 +160,35 @@ def test_bad_input():
         QuaternionSpline.fit(np.array([0.0, 1.0]), rotation.identity((3, 1)))
     one = QuaternionSpline.fit(np.array([0.0]), rotation.identity((1, 2)))
     assert one.evaluate(np.array([0.0, 5.0])).shape == (2, 2, 4)
+
+
+def test_the_tangent_solve_leaves_out_bones_that_never_move(monkeypatch):
+    # a sentence's timeline has ~50 bones of which a few move; solving the still ones was most
+    # of the tangent solve's time. Their tangents are zero, and the moving bones' are the
+    # ones a solve of every bone gives.
+    from signtrans import banded
+    from signtrans.motion.interpolate import run_tangents
+
+    rng = np.random.default_rng(3)
+    k, n_bones = 7, 5
+    keys = np.tile(rotation.identity(n_bones), (k, 1, 1))
+    moving = [1, 3]
+    for b in moving:
+        v = rng.normal(size=(k, 4))
+        keys[:, b] = v / np.linalg.norm(v, axis=1, keepdims=True)
+    times = np.cumsum(rng.uniform(0.1, 0.5, k)) - 0.1
+    stops = np.zeros(k, bool)
+    stops[3] = True
+    solved = []
+    real = banded.solve_tridiagonal_batch
+    monkeypatch.setattr(banded, "solve_tridiagonal_batch",
+                        lambda ab, b: solved.append(ab.shape[1]) or real(ab, b))
+    start, end = run_tangents(times, keys, stops)
+    assert solved == [len(moving)]
+    still = [b for b in range(n_bones) if b not in moving]
+    assert not start[:, still].any() and not end[:, still].any()
+    monkeypatch.undo()
+    for b in moving:
+        s1, e1 = run_tangents(times, keys[:, [b]], stops)
+        assert np.allclose(s1[:, 0], start[:, b], rtol=0, atol=1e-12)
+        assert np.allclose(e1[:, 0], end[:, b], rtol=0, atol=1e-12)

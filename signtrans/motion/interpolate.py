@@ -277,7 +277,7 @@ def run_tangents(times: np.ndarray, keys: np.ndarray, stops: np.ndarray,
     the C² condition measured on a fitted curve (:func:`acceleration_residuals`), which
     corrects for the rotations being about several axes (the condition is exact for one).
     """
-    from ..banded import solve_tridiagonal
+    from ..banded import solve_tridiagonal_batch
 
     times = np.asarray(times, dtype=np.float64)
     keys = np.asarray(keys, dtype=np.float64)
@@ -345,11 +345,14 @@ def run_tangents(times: np.ndarray, keys: np.ndarray, stops: np.ndarray,
             inside = rows < n - 1
             ab[0, bb[inside], rows[inside] + 1] = 0.0
             rhs[rows, bb] = values[kk, bb]
-    # the bones' systems one after another: still tridiagonal (each bone's first row has no
-    # sub-diagonal entry and its last row no super-diagonal one), solved at once
-    sol = solve_tridiagonal(ab.reshape(3, n_bones * n),
-                            rhs.transpose(1, 0, 2).reshape(n_bones * n, 3))
-    sol = sol.reshape(n_bones, n, 3).transpose(1, 0, 2)
+    # one system per bone, all of them stepped together row by row; a bone whose right-hand
+    # side is zero throughout (it never moves, nothing fixed or corrected) has zero tangents,
+    # and most of a sentence's bones (the face, the idle hand's fingers) are such bones
+    sol = np.zeros((n_bones, n, 3))
+    live = np.nonzero(np.abs(rhs).max(axis=(0, 2)) > 0.0)[0] if n else np.arange(0)
+    if len(live):
+        sol[live] = solve_tridiagonal_batch(ab[:, live], rhs[:, live].transpose(1, 0, 2))
+    sol = sol.transpose(1, 0, 2)
     return sol[start_slot], sol[end_slot]
 
 
