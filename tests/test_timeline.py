@@ -418,3 +418,33 @@ def test_repeated_letters_in_a_compound_count_as_letters():
 
     item = PlanItem("ANNA", "compound", (0, 1), "Anna", "Anna", ("A", "N", "N+", "CH+", "HLAVA"))
     assert [_is_letter(item, i, None) for i in range(5)] == [True, True, True, True, False]
+
+
+def _repeated_placements():
+    """A X A X A: the placed sign A three times, each time from the same pose (X uses the
+    other hand, and each sign relaxes the bones it does not use)."""
+    a = clip("A", keyframe(0, placements=[place("P", (-0.1, -0.3, 1.2), palm=(0, -1, 0))],
+                           PUKazovacekA=flex("PUKazovacekA", 30)),
+             keyframe(300, placements=[place("P", (-0.05, -0.3, 1.25))]))
+    x = clip("X", keyframe(0, LUKazovacekA=flex("LUKazovacekA", 40)),
+             keyframe(300, LUKazovacekA=flex("LUKazovacekA", 10)))
+    return [(sign("A", "a", 0), [a]), (sign("X", "x", 1), [x]), (sign("A", "a", 2), [a]),
+            (sign("X", "x", 3), [x]), (sign("A", "a", 4), [a])]
+
+
+def test_a_repeated_placement_from_the_same_pose_is_solved_once(monkeypatch):
+    # the placement solve (IK, clearance, contact) was most of a long sentence's build and
+    # was repeated for every occurrence of a sign; the same inputs give the same pose
+    import signtrans.motion.timeline as timeline
+
+    items = _repeated_placements()
+    calls = []
+    real = timeline._place
+    monkeypatch.setattr(timeline, "_place", lambda *a: calls.append(a[2]) or real(*a))
+    cached = Timeline.build(items, SK)
+    assert len(calls) == 2  # A's two placements, once each
+    # the same timeline as solving every occurrence anew
+    monkeypatch.setattr(timeline, "_place_once", lambda placed, *a: real(*a))
+    fresh = Timeline.build(items, SK)
+    assert np.array_equal(cached.key_poses, fresh.key_poses)
+    assert np.array_equal(cached.times, fresh.times)

@@ -356,6 +356,7 @@ class Timeline:
         rest = ready_pose(skeleton) if policy.ready_pose else rotation.identity(n)
         b = _Builder(rest)
         b.hold(policy.lead_in / speed, "rest")
+        placed: dict = {}  # solved placements of this build (_place_once)
 
         state = "rest"  # what the next transition starts from: rest | pause | sign
         clip_runs: list[tuple[int, int]] = []  # first and last key of each clip
@@ -422,7 +423,7 @@ class Timeline:
                                                 line, bone)
                         pose[index[bone]] = q / size
                     for placement in kf.placements:
-                        _place(skeleton, pose, placement, sites, clip, kf)
+                        _place_once(placed, skeleton, pose, placement, sites, clip, kf)
                     ease = kf.ease
                     if ease not in _EASINGS:
                         raise KeyframeError(f"unknown easing {ease!r} (known: linear, smooth, "
@@ -577,6 +578,29 @@ def _check_fps(fps: float) -> None:
     if not (isinstance(fps, (int, float, np.floating, np.integer)) and fps > 0
             and math.isfinite(fps)):
         raise OptionError(f"fps must be a positive number, not {fps!r}")
+
+
+def _place_once(placed: dict, skeleton: Skeleton, pose: np.ndarray, placement, sites,
+                clip: Clip, kf) -> None:
+    """:func:`_place`, solved once per build for each placement and pose it starts from.
+
+    A repeated letter or sign meets the same placement in the same pose again (the pose
+    before a placement is the keyframe's rotations over the held bones), and the placement
+    depends on nothing else: its IK, clearance and contact solve gives the same pose every
+    time, so the first result is reused (in a long sentence most placements are repeats,
+    and the solve is most of the build). ``placed`` maps the inputs to the solved pose."""
+    def vector(v):
+        return None if v is None else np.asarray(v, dtype=np.float64).tobytes()
+
+    key = (pose.tobytes(), placement.hand, placement.location, vector(placement.offset),
+           vector(placement.palm), vector(placement.fingers),
+           getattr(placement, "contact", None))
+    solved = placed.get(key)
+    if solved is None:
+        _place(skeleton, pose, placement, sites, clip, kf)
+        placed[key] = pose.copy()
+    else:
+        pose[...] = solved
 
 
 def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, kf) -> None:
