@@ -1,0 +1,151 @@
+"""Timeline build figures (issue 16): the longest PUD sentence, and ``--json`` on 5,000 words.
+
+* CPU time (``time.process_time``) of building the timeline of the longest PUD sentence (by
+  characters), the best and the median of ``--runs`` builds after a warm-up build, and the
+  share of it spent in the clearance and contact stages (motion/clearance.py, contact.py;
+  with the arm IK solves those stages ask for).
+  Target: at most 0.2 s.
+* ``signtrans --json`` on a 5,000-word text (PUD sentences in corpus order until the words
+  add up), in a child process: its CPU time (user + system) and peak RSS from ``wait4``, and
+  its wall time. Target: at most 10 s and 300 MB.
+
+CPU time is given because the 2 cores are shared and wall time is unreliable there. Nothing is
+asserted. ``--words N`` measures a shorter text (the long one can take very long while the
+timeline is slow), ``--words 0`` skips it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+#: The PUD corpus: the workspace's shared copy where there is one, else the copy shipped with
+#: the tests (tests/data/corpus/README.md: source and CC BY-SA 4.0 licence).
+CORPUS = ROOT.parent / "shared" / "corpus" / "cs_pud-ud-test.conllu"
+if not CORPUS.exists():
+    CORPUS = ROOT / "tests" / "data" / "corpus" / "cs_pud-ud-test.conllu"
+
+
+def _texts() -> list[str]:
+    return [line[9:].strip() for line in CORPUS.read_text(encoding="utf-8").splitlines()
+            if line.startswith("# text = ")]
+
+
+def long_text(words: int) -> str:
+    """PUD sentences in corpus order, one a line, until they hold ``words`` words."""
+    out, count = [], 0
+    texts = _texts()
+    i = 0
+    while count < words:
+        text = texts[i % len(texts)]
+        out.append(text)
+        count += len(text.split())
+        i += 1
+    return "\n".join(out) + "\n"
+
+
+def _staged(stages: dict[str, float]):
+    """Wrap the clearance and contact entry points so that their CPU time adds up in
+    ``stages``; returns a function that undoes it."""
+    from signtrans.motion import clearance, contact
+
+    # the entry points call each other (route_point → clear_placement): only the outermost
+    # call of a stage is counted
+    depth = {"clearance": 0, "contact": 0}
+    undo = []
+    for module, names, stage in ((clearance, ("clear_placement", "separate_hands",
+                                              "route_point", "needs_via"), "clearance"),
+                                 (contact, ("contact_touch",), "contact")):
+        for name in names:
+            real = getattr(module, name, None)
+            if real is None:
+                continue
+
+            def timed(*a, _real=real, _stage=stage, **k):
+                depth[_stage] += 1
+                t0 = time.process_time()
+                try:
+                    return _real(*a, **k)
+                finally:
+                    depth[_stage] -= 1
+                    if depth[_stage] == 0:
+                        stages[_stage] = stages.get(_stage, 0.0) + time.process_time() - t0
+
+            setattr(module, name, timed)
+            undo.append((module, name, real))
+
+    def restore() -> None:
+        for module, name, real in undo:
+            setattr(module, name, real)
+    return restore
+
+
+def longest_sentence(runs: int) -> None:
+    from signtrans.pipeline import Pipeline
+
+    text = max(_texts(), key=len)
+    pipe = Pipeline()
+    plan = pipe.plan(text)
+    tl = pipe.timeline(plan)  # the lexicon, avatar and sites load here, not in the figure
+    builds, shares = [], []
+    for _ in range(runs):
+        stages: dict[str, float] = {}
+        restore = _staged(stages)
+        try:
+            t0 = time.process_time()
+            tl = pipe.timeline(plan)
+            builds.append(time.process_time() - t0)
+        finally:
+            restore()
+        shares.append(stages)
+    best = min(range(runs), key=lambda i: builds[i])
+    split = ", ".join(f"{name} {sec:.2f} s ({sec / builds[best]:.0%})"
+                      for name, sec in sorted(shares[best].items()))
+    print(f"longest PUD sentence ({len(text)} characters, {len(tl.times)} keys, "
+          f"{tl.duration:.1f} s of signing): timeline built in {builds[best]:.2f} s CPU best, "
+          f"{statistics.median(builds):.2f} s median of {runs} (target <= 0.2 s); "
+          f"of the best: {split or 'no clearance/contact stage'}")
+
+
+def json_text(words: int) -> None:
+    exe = shutil.which("signtrans")
+    cmd = [exe] if exe else [sys.executable, "-m", "signtrans"]
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "text.txt"
+        path.write_text(long_text(words), encoding="utf-8")
+        with open(path, "rb") as stdin:
+            t0 = time.perf_counter()
+            child = subprocess.Popen(cmd + ["--json"], stdin=stdin, stdout=subprocess.DEVNULL,
+                                     stderr=subprocess.PIPE)
+            _, status, usage = os.wait4(child.pid, 0)
+            wall = time.perf_counter() - t0
+            err = child.stderr.read().decode("utf-8", "replace").strip()
+            child.stderr.close()
+    code = os.waitstatus_to_exitcode(status)
+    cpu = usage.ru_utime + usage.ru_stime
+    print(f"--json on {words} words: {cpu:.1f} s CPU, {wall:.1f} s wall, peak RSS "
+          f"{usage.ru_maxrss / 1024:.0f} MB (targets <= 10 s, <= 300 MB), exit {code}"
+          + (f": {err.splitlines()[-1]}" if code and err else ""))
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=3, help="timeline builds to time (default 3)")
+    ap.add_argument("--words", type=int, default=5000,
+                    help="words of the --json text (default 5000; 0: skip)")
+    args = ap.parse_args(argv if argv is not None else [])
+    longest_sentence(max(args.runs, 1))
+    if args.words > 0:
+        json_text(args.words)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
