@@ -423,9 +423,10 @@ def test_repeated_letters_in_a_compound_count_as_letters():
 def _repeated_placements():
     """A X A X A: the placed sign A three times, each time from the same pose (X uses the
     other hand, and each sign relaxes the bones it does not use)."""
-    a = clip("A", keyframe(0, placements=[place("P", (-0.1, -0.3, 1.2), palm=(0, -1, 0))],
+    # far enough from the ready pose (0.3 m) that the transitions into A get via keys
+    a = clip("A", keyframe(0, placements=[place("P", (-0.25, -0.35, 1.35), palm=(0, -1, 0))],
                            PUKazovacekA=flex("PUKazovacekA", 30)),
-             keyframe(300, placements=[place("P", (-0.05, -0.3, 1.25))]))
+             keyframe(300, placements=[place("P", (-0.2, -0.35, 1.4))]))
     x = clip("X", keyframe(0, LUKazovacekA=flex("LUKazovacekA", 40)),
              keyframe(300, LUKazovacekA=flex("LUKazovacekA", 10)))
     return [(sign("A", "a", 0), [a]), (sign("X", "x", 1), [x]), (sign("A", "a", 2), [a]),
@@ -446,5 +447,25 @@ def test_a_repeated_placement_from_the_same_pose_is_solved_once(monkeypatch):
     # the same timeline as solving every occurrence anew
     monkeypatch.setattr(timeline, "_place_once", lambda placed, *a: real(*a))
     fresh = Timeline.build(items, SK)
+    assert np.array_equal(cached.key_poses, fresh.key_poses)
+    assert np.array_equal(cached.times, fresh.times)
+
+
+def test_a_repeated_transition_gets_its_via_key_worked_out_once(monkeypatch):
+    # the via key of a long transition (IK, routing round the body) was worked out anew for
+    # each repeat of the same transition; the same start, end and time give the same key
+    import signtrans.motion.timeline as timeline
+
+    items = _repeated_placements()
+    calls = []
+    real = timeline._add_via
+    monkeypatch.setattr(timeline, "_add_via", lambda *a: calls.append(1) or real(*a))
+    cached = Timeline.build(items, SK)
+    # rest→A, A→X, X→A, A→rest; the second A→X and X→A are repeats
+    assert len(calls) == 4
+    assert any(r.role == "via" for r in cached.keys)
+    monkeypatch.setattr(timeline, "_via_once", lambda routed, b, *a: real(b, *a))
+    fresh = Timeline.build(items, SK)
+    assert cached.keys == fresh.keys
     assert np.array_equal(cached.key_poses, fresh.key_poses)
     assert np.array_equal(cached.times, fresh.times)

@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -357,6 +357,7 @@ class Timeline:
         b = _Builder(rest)
         b.hold(policy.lead_in / speed, "rest")
         placed: dict = {}  # solved placements of this build (_place_once)
+        routed: dict = {}  # via keys of this build's transitions (_via_once)
 
         state = "rest"  # what the next transition starts from: rest | pause | sign
         clip_runs: list[tuple[int, int]] = []  # first and last key of each clip
@@ -437,7 +438,7 @@ class Timeline:
                         if ease == "in":
                             b.stops[-1] = True
                         if ki == 0 and policy.via_keys:
-                            dur = _add_via(b, skeleton, pose, dur, ease == "linear")
+                            dur = _via_once(routed, b, skeleton, pose, dur, ease == "linear")
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -458,7 +459,7 @@ class Timeline:
         if state != "rest":
             dur = max(policy.to_rest, policy.min_segment) / speed
             if policy.via_keys:
-                dur = _add_via(b, skeleton, rest, dur, False)
+                dur = _via_once(routed, b, skeleton, rest, dur, False)
             k = b.add(dur, rest, stop=True)
             b.refs.append(KeyRef(k, "rest"))
         b.hold(policy.lead_out / speed, "rest")
@@ -560,6 +561,38 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     k = b.add(0.5 * dur, via, linear=linear)
     b.refs.append(KeyRef(k, "via"))
     return 0.5 * dur
+
+
+def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
+              linear: bool) -> float:
+    """:func:`_add_via`, worked out once per build for each transition.
+
+    A transition from the same pose to the same pose in the same time gets the same via key
+    (or none): its IK and routing round the body depend on nothing else but the sites the
+    build's placements noted (part of the key). So the keys :func:`_add_via` adds are
+    recorded on a scratch builder the first time and appended again for a repeat (the
+    transitions of repeated letters and signs). ``routed`` maps the inputs to the record."""
+    from .clearance import recalled_sites
+
+    sites = recalled_sites(skeleton)
+    start = b.poses[-1]
+    key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), id(sites))
+    record = routed.get(key)
+    if record is None:
+        scratch = _Builder(start)
+        scratch.stops[0] = b.stops[-1]
+        rest_of = _add_via(scratch, skeleton, pose, dur, linear)
+        # the sites stay referenced by the key's owner, so that id() is not reused meanwhile
+        record = routed[key] = (rest_of, scratch, sites)
+    rest_of, scratch, _ = record
+    b.stops[-1] = scratch.stops[0]
+    offset = b.last
+    for i in range(1, len(scratch.poses)):
+        b.add(scratch.durations[i], scratch.poses[i].copy(), stop=scratch.stops[i],
+              linear=scratch.linear[i - 1])
+    for ref in scratch.refs[1:]:
+        b.refs.append(replace(ref, key=ref.key + offset))
+    return rest_of
 
 
 def _unused_bones(played, index: dict[str, int]) -> tuple[int, ...]:
