@@ -99,6 +99,8 @@ def longest_sentence(runs: int) -> None:
     for _ in range(runs):
         stages: dict[str, float] = {}
         restore = _staged(stages)
+        # a cold build: nothing remembered from the warm-up build of the same sentence
+        getattr(pipe, "_motion_memo", {}).clear()
         try:
             t0 = time.process_time()
             tl = pipe.timeline(plan)

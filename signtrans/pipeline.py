@@ -332,6 +332,9 @@ class Pipeline:
         self._planner = None
         self._model: CoreModel | None = None
         self._sites = None
+        #: Solved placements and via keys remembered from one timeline to the next
+        #: (``Timeline.build``'s ``memo``): a text's sentences repeat letters and signs.
+        self._motion_memo: dict = {}
         self._renderer = None
         #: Seconds of a monotonic clock, for keeping a stream in real time (tests pass a fake).
         self.clock = time.monotonic
@@ -389,6 +392,7 @@ class Pipeline:
             left_handed=self.options.left_handed,
             nonmanual=True,
             mouthing=self.options.mouthing,
+            memo=self._motion_memo,
         )
 
     # -- timeline → frames → sink ------------------------------------------------------------

@@ -469,3 +469,38 @@ def test_a_repeated_transition_gets_its_via_key_worked_out_once(monkeypatch):
     assert cached.keys == fresh.keys
     assert np.array_equal(cached.key_poses, fresh.key_poses)
     assert np.array_equal(cached.times, fresh.times)
+
+
+def test_a_memo_carries_solved_placements_and_vias_to_the_next_build(monkeypatch):
+    # the pipeline keeps one memo for all its timelines: the next sentence's repeated letters
+    # and signs are not solved again, and the timeline is the one a fresh build gives
+    import signtrans.motion.timeline as timeline
+
+    items = _repeated_placements()
+    fresh = Timeline.build(items, SK)
+    memo: dict = {}
+    Timeline.build(items, SK, memo=memo)
+    places, vias = [], []
+    real_place, real_via = timeline._place, timeline._add_via
+    monkeypatch.setattr(timeline, "_place", lambda *a: places.append(1) or real_place(*a))
+    monkeypatch.setattr(timeline, "_add_via", lambda *a: vias.append(1) or real_via(*a))
+    again = Timeline.build(items, SK, memo=memo)
+    assert places == [] and vias == []
+    assert again.keys == fresh.keys
+    assert np.array_equal(again.key_poses, fresh.key_poses)
+    assert np.array_equal(again.times, fresh.times)
+    # other sites: nothing remembered for the old ones is used
+    Timeline.build(items, SK, memo=memo, sites={"chest": np.zeros(3)})
+    assert len(places) == 2
+
+
+def test_a_memo_stays_bounded(monkeypatch):
+    import signtrans.motion.timeline as timeline
+
+    monkeypatch.setattr(timeline, "_MEMO_SIZE", 1)
+    memo: dict = {}
+    items = _repeated_placements()
+    Timeline.build(items, SK, memo=memo)
+    assert len(memo["placed"]) == 2  # one build's entries
+    Timeline.build(items, SK, memo=memo)
+    assert len(memo["placed"]) <= 2

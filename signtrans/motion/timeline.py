@@ -314,6 +314,7 @@ class Timeline:
         left_handed: bool = False,
         nonmanual: bool = False,
         mouthing: bool = True,
+        memo: dict | None = None,
     ) -> Timeline:
         """The timeline of a resolved plan.
 
@@ -331,6 +332,11 @@ class Timeline:
                 pipeline does; off here so that a bare timeline is the manual channel).
             mouthing: with ``nonmanual``, play the mouthing (``False``: the jaw and lips
                 stay neutral; every other bone is as with it).
+            memo: a dict kept between builds (the pipeline keeps one) in which the solved
+                placements and via keys of repeated letters and signs are remembered, so that
+                the next sentence does not solve them again (:func:`_place_once`,
+                :func:`_via_once`); at most :data:`_MEMO_SIZE` of each. ``None``: within this
+                build only.
 
         The :attr:`words` cues: one per signed item, from the start of the transition into it
         to the end of its last keyframe (with its hold). Words of dropped and skipped items are
@@ -356,8 +362,7 @@ class Timeline:
         rest = ready_pose(skeleton) if policy.ready_pose else rotation.identity(n)
         b = _Builder(rest)
         b.hold(policy.lead_in / speed, "rest")
-        placed: dict = {}  # solved placements of this build (_place_once)
-        routed: dict = {}  # via keys of this build's transitions (_via_once)
+        placed, routed = _memo(memo, skeleton, sites)
 
         state = "rest"  # what the next transition starts from: rest | pause | sign
         clip_runs: list[tuple[int, int]] = []  # first and last key of each clip
@@ -611,6 +616,27 @@ def _check_fps(fps: float) -> None:
     if not (isinstance(fps, (int, float, np.floating, np.integer)) and fps > 0
             and math.isfinite(fps)):
         raise OptionError(f"fps must be a positive number, not {fps!r}")
+
+
+#: Entries of each kind a build memo keeps (a placement's entry is about 4 KB with the bundled
+#: avatar); a full memo starts afresh, so a book-length text's memo stays a few MB.
+_MEMO_SIZE = 2048
+
+
+def _memo(memo: dict | None, skeleton: Skeleton, sites) -> tuple[dict, dict]:
+    """The placement and via dicts of a build: fresh ones, or those of ``memo`` for this
+    skeleton and these sites (another avatar's or sites' results are not reused)."""
+    if memo is None:
+        return {}, {}
+    if memo.get("for") != (id(skeleton), id(sites)):
+        memo.clear()
+        # the objects stay referenced, so that their ids are not reused while remembered
+        memo.update({"for": (id(skeleton), id(sites)), "objects": (skeleton, sites),
+                     "placed": {}, "routed": {}})
+    for kind in ("placed", "routed"):
+        if len(memo[kind]) > _MEMO_SIZE:
+            memo[kind].clear()
+    return memo["placed"], memo["routed"]
 
 
 def _place_once(placed: dict, skeleton: Skeleton, pose: np.ndarray, placement, sites,
