@@ -418,3 +418,89 @@ def test_repeated_letters_in_a_compound_count_as_letters():
 
     item = PlanItem("ANNA", "compound", (0, 1), "Anna", "Anna", ("A", "N", "N+", "CH+", "HLAVA"))
     assert [_is_letter(item, i, None) for i in range(5)] == [True, True, True, True, False]
+
+
+def _repeated_placements():
+    """A X A X A: the placed sign A three times, each time from the same pose (X uses the
+    other hand, and each sign relaxes the bones it does not use)."""
+    # far enough from the ready pose (0.3 m) that the transitions into A get via keys
+    a = clip("A", keyframe(0, placements=[place("P", (-0.25, -0.35, 1.35), palm=(0, -1, 0))],
+                           PUKazovacekA=flex("PUKazovacekA", 30)),
+             keyframe(300, placements=[place("P", (-0.2, -0.35, 1.4))]))
+    x = clip("X", keyframe(0, LUKazovacekA=flex("LUKazovacekA", 40)),
+             keyframe(300, LUKazovacekA=flex("LUKazovacekA", 10)))
+    return [(sign("A", "a", 0), [a]), (sign("X", "x", 1), [x]), (sign("A", "a", 2), [a]),
+            (sign("X", "x", 3), [x]), (sign("A", "a", 4), [a])]
+
+
+def test_a_repeated_placement_from_the_same_pose_is_solved_once(monkeypatch):
+    # the placement solve (IK, clearance, contact) was most of a long sentence's build and
+    # was repeated for every occurrence of a sign; the same inputs give the same pose
+    import signtrans.motion.timeline as timeline
+
+    items = _repeated_placements()
+    calls = []
+    real = timeline._place
+    monkeypatch.setattr(timeline, "_place", lambda *a: calls.append(a[2]) or real(*a))
+    cached = Timeline.build(items, SK)
+    assert len(calls) == 2  # A's two placements, once each
+    # the same timeline as solving every occurrence anew
+    monkeypatch.setattr(timeline, "_place_once", lambda placed, *a: real(*a))
+    fresh = Timeline.build(items, SK)
+    assert np.array_equal(cached.key_poses, fresh.key_poses)
+    assert np.array_equal(cached.times, fresh.times)
+
+
+def test_a_repeated_transition_gets_its_via_key_worked_out_once(monkeypatch):
+    # the via key of a long transition (IK, routing round the body) was worked out anew for
+    # each repeat of the same transition; the same start, end and time give the same key
+    import signtrans.motion.timeline as timeline
+
+    items = _repeated_placements()
+    calls = []
+    real = timeline._add_via
+    monkeypatch.setattr(timeline, "_add_via", lambda *a: calls.append(1) or real(*a))
+    cached = Timeline.build(items, SK)
+    # rest→A, A→X, X→A, A→rest; the second A→X and X→A are repeats
+    assert len(calls) == 4
+    assert any(r.role == "via" for r in cached.keys)
+    monkeypatch.setattr(timeline, "_via_once", lambda routed, b, *a: real(b, *a))
+    fresh = Timeline.build(items, SK)
+    assert cached.keys == fresh.keys
+    assert np.array_equal(cached.key_poses, fresh.key_poses)
+    assert np.array_equal(cached.times, fresh.times)
+
+
+def test_a_memo_carries_solved_placements_and_vias_to_the_next_build(monkeypatch):
+    # the pipeline keeps one memo for all its timelines: the next sentence's repeated letters
+    # and signs are not solved again, and the timeline is the one a fresh build gives
+    import signtrans.motion.timeline as timeline
+
+    items = _repeated_placements()
+    fresh = Timeline.build(items, SK)
+    memo: dict = {}
+    Timeline.build(items, SK, memo=memo)
+    places, vias = [], []
+    real_place, real_via = timeline._place, timeline._add_via
+    monkeypatch.setattr(timeline, "_place", lambda *a: places.append(1) or real_place(*a))
+    monkeypatch.setattr(timeline, "_add_via", lambda *a: vias.append(1) or real_via(*a))
+    again = Timeline.build(items, SK, memo=memo)
+    assert places == [] and vias == []
+    assert again.keys == fresh.keys
+    assert np.array_equal(again.key_poses, fresh.key_poses)
+    assert np.array_equal(again.times, fresh.times)
+    # other sites: nothing remembered for the old ones is used
+    Timeline.build(items, SK, memo=memo, sites={"chest": np.zeros(3)})
+    assert len(places) == 2
+
+
+def test_a_memo_stays_bounded(monkeypatch):
+    import signtrans.motion.timeline as timeline
+
+    monkeypatch.setattr(timeline, "_MEMO_SIZE", 1)
+    memo: dict = {}
+    items = _repeated_placements()
+    Timeline.build(items, SK, memo=memo)
+    assert len(memo["placed"]) == 2  # one build's entries
+    Timeline.build(items, SK, memo=memo)
+    assert len(memo["placed"]) <= 2

@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -314,6 +314,7 @@ class Timeline:
         left_handed: bool = False,
         nonmanual: bool = False,
         mouthing: bool = True,
+        memo: dict | None = None,
     ) -> Timeline:
         """The timeline of a resolved plan.
 
@@ -331,6 +332,11 @@ class Timeline:
                 pipeline does; off here so that a bare timeline is the manual channel).
             mouthing: with ``nonmanual``, play the mouthing (``False``: the jaw and lips
                 stay neutral; every other bone is as with it).
+            memo: a dict kept between builds (the pipeline keeps one) in which the solved
+                placements and via keys of repeated letters and signs are remembered, so that
+                the next sentence does not solve them again (:func:`_place_once`,
+                :func:`_via_once`); at most :data:`_MEMO_SIZE` of each. ``None``: within this
+                build only.
 
         The :attr:`words` cues: one per signed item, from the start of the transition into it
         to the end of its last keyframe (with its hold). Words of dropped and skipped items are
@@ -356,6 +362,7 @@ class Timeline:
         rest = ready_pose(skeleton) if policy.ready_pose else rotation.identity(n)
         b = _Builder(rest)
         b.hold(policy.lead_in / speed, "rest")
+        placed, routed = _memo(memo, skeleton, sites)
 
         state = "rest"  # what the next transition starts from: rest | pause | sign
         clip_runs: list[tuple[int, int]] = []  # first and last key of each clip
@@ -422,7 +429,7 @@ class Timeline:
                                                 line, bone)
                         pose[index[bone]] = q / size
                     for placement in kf.placements:
-                        _place(skeleton, pose, placement, sites, clip, kf)
+                        _place_once(placed, skeleton, pose, placement, sites, clip, kf)
                     ease = kf.ease
                     if ease not in _EASINGS:
                         raise KeyframeError(f"unknown easing {ease!r} (known: linear, smooth, "
@@ -436,7 +443,7 @@ class Timeline:
                         if ease == "in":
                             b.stops[-1] = True
                         if ki == 0 and policy.via_keys:
-                            dur = _add_via(b, skeleton, pose, dur, ease == "linear")
+                            dur = _via_once(routed, b, skeleton, pose, dur, ease == "linear")
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -457,7 +464,7 @@ class Timeline:
         if state != "rest":
             dur = max(policy.to_rest, policy.min_segment) / speed
             if policy.via_keys:
-                dur = _add_via(b, skeleton, rest, dur, False)
+                dur = _via_once(routed, b, skeleton, rest, dur, False)
             k = b.add(dur, rest, stop=True)
             b.refs.append(KeyRef(k, "rest"))
         b.hold(policy.lead_out / speed, "rest")
@@ -561,6 +568,38 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     return 0.5 * dur
 
 
+def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
+              linear: bool) -> float:
+    """:func:`_add_via`, worked out once per build for each transition.
+
+    A transition from the same pose to the same pose in the same time gets the same via key
+    (or none): its IK and routing round the body depend on nothing else but the sites the
+    build's placements noted (part of the key). So the keys :func:`_add_via` adds are
+    recorded on a scratch builder the first time and appended again for a repeat (the
+    transitions of repeated letters and signs). ``routed`` maps the inputs to the record."""
+    from .clearance import recalled_sites
+
+    sites = recalled_sites(skeleton)
+    start = b.poses[-1]
+    key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), id(sites))
+    record = routed.get(key)
+    if record is None:
+        scratch = _Builder(start)
+        scratch.stops[0] = b.stops[-1]
+        rest_of = _add_via(scratch, skeleton, pose, dur, linear)
+        # the sites stay referenced by the key's owner, so that id() is not reused meanwhile
+        record = routed[key] = (rest_of, scratch, sites)
+    rest_of, scratch, _ = record
+    b.stops[-1] = scratch.stops[0]
+    offset = b.last
+    for i in range(1, len(scratch.poses)):
+        b.add(scratch.durations[i], scratch.poses[i].copy(), stop=scratch.stops[i],
+              linear=scratch.linear[i - 1])
+    for ref in scratch.refs[1:]:
+        b.refs.append(replace(ref, key=ref.key + offset))
+    return rest_of
+
+
 def _unused_bones(played, index: dict[str, int]) -> tuple[int, ...]:
     """Indices of the skeleton bones that no keyframe of these clips sets (directly, or
     through a hand placement's arm chain)."""
@@ -577,6 +616,50 @@ def _check_fps(fps: float) -> None:
     if not (isinstance(fps, (int, float, np.floating, np.integer)) and fps > 0
             and math.isfinite(fps)):
         raise OptionError(f"fps must be a positive number, not {fps!r}")
+
+
+#: Entries of each kind a build memo keeps (a placement's entry is about 4 KB with the bundled
+#: avatar); a full memo starts afresh, so a book-length text's memo stays a few MB.
+_MEMO_SIZE = 2048
+
+
+def _memo(memo: dict | None, skeleton: Skeleton, sites) -> tuple[dict, dict]:
+    """The placement and via dicts of a build: fresh ones, or those of ``memo`` for this
+    skeleton and these sites (another avatar's or sites' results are not reused)."""
+    if memo is None:
+        return {}, {}
+    if memo.get("for") != (id(skeleton), id(sites)):
+        memo.clear()
+        # the objects stay referenced, so that their ids are not reused while remembered
+        memo.update({"for": (id(skeleton), id(sites)), "objects": (skeleton, sites),
+                     "placed": {}, "routed": {}})
+    for kind in ("placed", "routed"):
+        if len(memo[kind]) > _MEMO_SIZE:
+            memo[kind].clear()
+    return memo["placed"], memo["routed"]
+
+
+def _place_once(placed: dict, skeleton: Skeleton, pose: np.ndarray, placement, sites,
+                clip: Clip, kf) -> None:
+    """:func:`_place`, solved once per build for each placement and pose it starts from.
+
+    A repeated letter or sign meets the same placement in the same pose again (the pose
+    before a placement is the keyframe's rotations over the held bones), and the placement
+    depends on nothing else: its IK, clearance and contact solve gives the same pose every
+    time, so the first result is reused (in a long sentence most placements are repeats,
+    and the solve is most of the build). ``placed`` maps the inputs to the solved pose."""
+    def vector(v):
+        return None if v is None else np.asarray(v, dtype=np.float64).tobytes()
+
+    key = (pose.tobytes(), placement.hand, placement.location, vector(placement.offset),
+           vector(placement.palm), vector(placement.fingers),
+           getattr(placement, "contact", None))
+    solved = placed.get(key)
+    if solved is None:
+        _place(skeleton, pose, placement, sites, clip, kf)
+        placed[key] = pose.copy()
+    else:
+        pose[...] = solved
 
 
 def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, kf) -> None:
