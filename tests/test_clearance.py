@@ -99,3 +99,42 @@ def test_penetration_bar_over_fifty_pud_sentences():
         deepest = max(deepest, float(worst.max()))
     assert over <= 0.005 * frames, (over, frames)
     assert deepest <= 0.01, deepest
+
+
+def _key_poses(gloss):
+    from signtrans.lexicon.plan import PlanItem
+    from signtrans.motion import Timeline
+
+    p = pipeline()
+    item = PlanItem(gloss=gloss, kind="sign", span=(0, 1), surface=gloss, lemma=gloss,
+                    clips=(gloss,))
+    tl = Timeline.build([(item, p.lexicon.clips_for(item))], p.model.skeleton, sites=p.sites)
+    return [tl.key_poses[r.key] for r in tl.keys if r.role == "keyframe"]
+
+
+def test_via_keys_route_with_the_sites_the_build_was_given():
+    # the via keys once took the sites from a context variable that the hand placements
+    # set: a build without sites (and so without placements) routed its via keys round the
+    # body surface of an earlier build on the same avatar
+    import contextvars
+
+    from signtrans.lexicon.keyframes import Clip, Keyframe
+    from signtrans.lexicon.plan import PlanItem
+    from signtrans.motion import Timeline
+
+    p = pipeline()
+    sk = p.model.skeleton
+    # two solved key poses as plain rotations, no placements
+    poses = [_key_poses(g)[0] for g in ("AUTO", "BRIGÁDA")]
+    clip = Clip("X", tuple(Keyframe(0.4, dict(zip(sk.names, pose, strict=True))) for pose in poses),
+                resolved=True)
+    item = PlanItem(gloss="X", kind="sign", span=(0, 1), surface="x", lemma="x", clips=("X",))
+
+    def build(sites):
+        return Timeline.build([(item, [clip])], sk, sites=sites).key_poses
+
+    fresh = contextvars.Context().run(build, None)
+    routed = build(p.sites)
+    after = build(None)
+    assert routed.shape != fresh.shape or not np.allclose(routed, fresh)
+    assert after.shape == fresh.shape and np.allclose(after, fresh)

@@ -19,7 +19,6 @@ Pure numpy; the IK is :func:`signtrans.motion.ik.solve_arm`.
 from __future__ import annotations
 
 import math
-from contextvars import ContextVar
 
 import numpy as np
 
@@ -255,30 +254,6 @@ def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray
         for bone, q in solve(target, None).items():
             pose[skeleton.index(bone)] = q
     return target
-
-
-_SITES: ContextVar[tuple[object, object] | None] = ContextVar("signtrans_route_sites",
-                                                              default=None)
-
-
-def remember_sites(skeleton, sites) -> None:
-    """Note the sites a timeline's hand placements use, for its via keys' routing.
-
-    The timeline's via keys are built by a function whose callers do not pass the sites
-    (``timeline._add_via``): the placements of the same build leave them here, per context
-    (thread- and task-safe) and per skeleton, so that a build on another avatar never routes
-    with these.
-    """
-    _SITES.set((skeleton, sites))
-
-
-def recalled_sites(skeleton):
-    """The sites :func:`remember_sites` noted for this skeleton in this context, or
-    ``None``."""
-    noted = _SITES.get()
-    if noted is None or noted[0] is not skeleton:
-        return None
-    return noted[1]
 
 
 def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):

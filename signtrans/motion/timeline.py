@@ -436,7 +436,8 @@ class Timeline:
                         if ease == "in":
                             b.stops[-1] = True
                         if ki == 0 and policy.via_keys:
-                            dur = _add_via(b, skeleton, pose, dur, ease == "linear")
+                            dur = _add_via(b, skeleton, pose, dur, ease == "linear",
+                                           sites)
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -457,7 +458,7 @@ class Timeline:
         if state != "rest":
             dur = max(policy.to_rest, policy.min_segment) / speed
             if policy.via_keys:
-                dur = _add_via(b, skeleton, rest, dur, False)
+                dur = _add_via(b, skeleton, rest, dur, False, sites)
             k = b.add(dur, rest, stop=True)
             b.refs.append(KeyRef(k, "rest"))
         b.hold(policy.lead_out / speed, "rest")
@@ -503,7 +504,7 @@ _VIA_TRAVEL = 0.12
 
 
 def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-             linear: bool) -> float:
+             linear: bool, sites=None) -> float:
     """Add a via key halfway through a long transition; returns the rest of the duration.
 
     Joint-space interpolation between two distant arm poses lets the elbow straighten before
@@ -513,15 +514,16 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     (midway between its two places, a little in front of that line so that it passes in front
     of the body) with the natural elbow; every other bone, the wrist included, is at the
     halfway rotation of its own shortest arc.
+
+    ``sites``: the avatar's body sites (the build's ``sites``): with a body surface the via
+    is routed round the body and the other hand (:mod:`signtrans.motion.clearance`);
+    ``None`` routes nothing.
     """
     from ..character.kinematics import absolute_transforms, local_rotations
     from ..errors import ModelError
-    from .clearance import needs_via, recalled_sites, route_point
+    from .clearance import needs_via, route_point
     from .ik import solve_arm
 
-    # the avatar's sites, as the placements of this build last gave them (the call sites of
-    # _add_via stay as they are; see clearance.remember_sites)
-    sites = recalled_sites(skeleton)
     start = b.poses[-1]
     both = np.stack([start, pose])
     abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
@@ -633,9 +635,8 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                              fingers=fingers, hand_point=hand_point)
         for bone, q in solution.rotations.items():
             pose[skeleton.index(bone)] = q
-        from .clearance import clear_placement, remember_sites, separate_hands, turned
+        from .clearance import clear_placement, separate_hands, turned
 
-        remember_sites(skeleton, sites)
         # out of the body: clear of it without a contact, only the touching part on it with
         # one, and apart from the other hand (motion/clearance.py)
         clear_placement(sites, skeleton, pose, placement.hand, target,
