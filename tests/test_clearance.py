@@ -34,10 +34,9 @@ def _depths(text):
     return np.maximum(d.body.max(axis=1), d.hands)
 
 
-@pytest.mark.xfail(strict=False, reason="after the tempo merge a hand is 1.6 cm inside the body for "
-                   "3 frames of the sentence (the C² spline between two placed keys): issue 15, open")
 def test_rising_from_rest_into_a_chin_sign_stays_out_of_the_body():
-    # was 3.0 cm into the chin and chest at 0.6 s
+    # was 3.0 cm into the chin and chest at 0.6 s, then 1.6 cm while DOBRÝ-DEN's pad could
+    # not reach the chin (the hand hung 3.6 cm short, its fingers in the chin)
     worst = _depths("Dobrý den, jmenuji se Kateřina.")
     assert worst.max() <= 0.01
 

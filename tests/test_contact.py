@@ -64,9 +64,9 @@ def test_surface_sites_lie_on_the_skin():
         assert abs(gap) < 0.008, (name, gap)  # the nearest vertex: within the mesh spacing
 
 
-@pytest.mark.parametrize("gloss", ["HLAVA", "JÁ", "BABIČKA", pytest.param("DOBRÝ-DEN", marks=
-    pytest.mark.xfail(strict=False, reason="with the posture IK's wrist clamp the pad stops 3.6 cm short "
-                                  "of the chin: issue 15, open")), "PRAHA"])
+# DOBRÝ-DEN: the written palm-back, fingers-up hand cannot put its pad on the chin (the
+# wrist would be in the chest, the wrist clamp kept the IK 3.6 cm short): the hand tilts
+@pytest.mark.parametrize("gloss", ["HLAVA", "JÁ", "BABIČKA", "DOBRÝ-DEN", "PRAHA"])
 def test_contact_key_brings_the_part_to_the_surface(gloss):
     keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
     assert keys, f"{gloss} has no contact key"

@@ -27,8 +27,8 @@ import numpy as np
 
 from .. import rotation
 
-__all__ = ["CONTACT_PARTS", "FINGER_TIPS", "part_in_hand", "contact_target", "SkinProbe",
-           "HandDepths"]
+__all__ = ["CONTACT_PARTS", "FINGER_TIPS", "part_in_hand", "contact_target", "contact_touch",
+           "tilt_to_reach", "SkinProbe", "HandDepths"]
 
 #: The parts of a hand that can touch (the ``contact`` attribute of ``<place>``):
 #: ``fingertip`` the tip of the leading finger (the one reaching farthest from the palm in
@@ -284,10 +284,11 @@ class SkinProbe:
 
 def contact_touch(sites, location: str, hand: str, part: str, offset: np.ndarray, skeleton,
                   abs_t: np.ndarray, abs_q: np.ndarray):
-    """``(target (3,), hand_point (3,))`` for a contact: the point on the site's surface
-    and the touching part in the wrist's frame (:func:`signtrans.motion.ik.solve_arm`'s
-    ``target`` and ``hand_point``), in the pose given by absolute joint positions ``(n, 3)``
-    and rotations ``(n, 4)``.
+    """``(target (3,), hand_point (3,), normal (3,))`` for a contact: the point on the
+    site's surface, the touching part in the wrist's frame
+    (:func:`signtrans.motion.ik.solve_arm`'s ``target`` and ``hand_point``) and the site's
+    outward unit normal, in the pose given by absolute joint positions ``(n, 3)`` and
+    rotations ``(n, 4)``.
 
     ``None`` when the avatar's sites carry no surface for it (sites given as plain points,
     a file without hand parts): the placement then falls back to the palm centre at the
@@ -310,4 +311,75 @@ def contact_touch(sites, location: str, hand: str, part: str, offset: np.ndarray
             return surface.project(p, skeleton, abs_t, abs_q)
     target = contact_target(point, normal, offset, project)
     hand_point, _ = part_in_hand(parts, part, skeleton, abs_t, abs_q, hand)
-    return target, hand_point
+    return target, hand_point, normal / np.linalg.norm(normal)
+
+
+#: How close (metres) a solved touching part must come to its target to count as touching.
+REACH_TOLERANCE = 1e-3
+#: The tilts of the hand about its touching point that :func:`tilt_to_reach` tries, smallest
+#: first (radians), ...
+TILT_ANGLES = np.radians(np.arange(10.0, 61.0, 10.0))
+#: ... about these axes: the one that swings the wrist straight out along the site's normal,
+#: and that one turned about the normal (radians).
+TILT_SPREAD = np.radians((0.0, 30.0, -30.0, 60.0, -60.0))
+
+
+def tilt_to_reach(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
+                  hand_point: np.ndarray, normal: np.ndarray, palm, fingers,
+                  solution) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """``(palm, fingers)``: the hand's asked directions (``(3,)`` or ``None``) turned about
+    the touching point just far enough that the arm brings that point onto ``target``.
+
+    A keyframe's palm and finger directions are written for the sign, not for this avatar's
+    body: with the fingers straight up and the palm flat toward the signer, a flat hand's
+    pad on the chin puts the wrist inside the chest, and the wrist's limits then keep the
+    IK's hand point from settling (it ends centimetres short: ``solution`` is the arm's
+    solve for the directions as asked, :class:`~signtrans.motion.ik.ArmSolution`). A signer
+    keeps the touch and gives up a little of the orientation, tilting the hand so that the
+    wrist comes away from the body: the smallest of :data:`TILT_ANGLES` (about the axes of
+    :data:`TILT_SPREAD`, all solved in one vectorised IK call) whose solve reaches the
+    target within :data:`REACH_TOLERANCE`; one that keeps the wrist within its limits wins a
+    tie. Returns the directions unchanged when none reaches (the nearest the arm gets).
+    ``normal``: ``(3,)`` the site's outward normal at ``target``; ``pose``: ``(n, 4)`` with
+    the hand's finger bones in place.
+    """
+    from ..character.kinematics import absolute_transforms, local_rotations
+    from .ik import solve_arms
+
+    target = np.asarray(target, dtype=np.float64)
+    normal = np.asarray(normal, dtype=np.float64)
+    placed = pose.copy()
+    for bone, q in solution.rotations.items():
+        placed[skeleton.index(bone)] = q
+    _, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
+                                      local_rotations(skeleton, placed))
+    held = abs_q[skeleton.index(f"{hand}Zapesti")]
+    # the directions not asked for are the ones the solve gave (the IK's hand frame: fingers
+    # along +Y, palm toward +Z)
+    base_palm = rotation.rotate(held, np.array([0.0, 0.0, 1.0])) if palm is None \
+        else np.asarray(palm, dtype=np.float64)
+    base_fingers = rotation.rotate(held, np.array([0.0, 1.0, 0.0])) if fingers is None \
+        else np.asarray(fingers, dtype=np.float64)
+    # turning about (wrist - target) x normal swings the wrist toward the normal, out of the body
+    axis = np.cross(np.asarray(solution.wrist) - target, normal)
+    if np.linalg.norm(axis) < 1e-9:
+        axis = np.cross(normal, [1.0, 0.0, 0.0] if abs(normal[0]) < 0.9 else [0.0, 1.0, 0.0])
+    axes = rotation.rotate(rotation.from_axis_angle(np.broadcast_to(normal, (len(TILT_SPREAD), 3)),
+                                                    TILT_SPREAD), axis / np.linalg.norm(axis))
+    rows_axis = np.tile(axes, (len(TILT_ANGLES), 1))
+    rows_angle = np.repeat(TILT_ANGLES, len(TILT_SPREAD))
+    turns = rotation.from_axis_angle(rows_axis, rows_angle)
+    n = len(turns)
+    palms = rotation.rotate(turns, np.broadcast_to(base_palm, (n, 3)))
+    fingers_t = rotation.rotate(turns, np.broadcast_to(base_fingers, (n, 3)))
+    sols = solve_arms(skeleton, pose, hand, np.broadcast_to(target, (n, 3)), palm=palms,
+                      fingers=fingers_t, hand_point=hand_point)
+    touches = np.linalg.norm(sols.point - target, axis=-1) < REACH_TOLERANCE
+    if not touches.any():
+        return palm, fingers
+    # the smallest angle that touches; within it, a hand within its limits, then the axis order
+    first = rows_angle[touches].min()
+    chosen = np.nonzero(touches & (rows_angle == first))[0]
+    free = chosen[~sols.limited[chosen]]
+    i = int(free[0] if len(free) else chosen[0])
+    return palms[i], fingers_t[i]

@@ -623,6 +623,7 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                 palm = site_palm
         hand_point = palm_centre(skeleton, placement.hand)
         contact = getattr(placement, "contact", None)
+        touch = None
         if contact is not None and placement.location is not None:
             # the touching part of the hand goes onto the site's surface (motion/contact.py)
             from .contact import contact_touch
@@ -630,9 +631,17 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
             touch = contact_touch(sites, placement.location, placement.hand, contact,
                                   offset, skeleton, abs_t, abs_q)
             if touch is not None:
-                target, hand_point = touch
+                target, hand_point, _ = touch
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
                              fingers=fingers, hand_point=hand_point)
+        if touch is not None and np.linalg.norm(solution.point - target) > 1e-3:
+            # the touch wins over the written orientation: tilt the hand until it reaches
+            from .contact import tilt_to_reach
+
+            palm, fingers = tilt_to_reach(skeleton, pose, placement.hand, target, hand_point,
+                                          touch[2], palm, fingers, solution)
+            solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
+                                 fingers=fingers, hand_point=hand_point)
         for bone, q in solution.rotations.items():
             pose[skeleton.index(bone)] = q
         from .clearance import clear_placement, separate_hands, turned
