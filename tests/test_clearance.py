@@ -137,3 +137,45 @@ def test_via_keys_route_with_the_sites_the_build_was_given():
     after = build(None)
     assert routed.shape != fresh.shape or not np.allclose(routed, fresh)
     assert after.shape == fresh.shape and np.allclose(after, fresh)
+
+
+def _sign_timeline(gloss):
+    from signtrans.lexicon.plan import PlanItem
+    from signtrans.motion import Timeline
+
+    p = pipeline()
+    item = PlanItem(gloss=gloss, kind="sign", span=(0, 1), surface=gloss, lemma=gloss,
+                    clips=(gloss,))
+    return Timeline.build([(item, p.lexicon.clips_for(item))], p.model.skeleton,
+                          sites=p.sites)
+
+
+def test_a_thumb_on_the_chest_keeps_the_rest_of_the_hand_out():
+    # PRAHA's C hand touched the chest with its thumb tip while the thumb's base sank
+    # 1.7 cm into it: the hand now tilts about the tip until the rest is out
+    tl = _sign_timeline("PRAHA")
+    keys = np.stack([tl.key_poses[r.key] for r in tl.keys if r.role == "keyframe"])
+    assert probe().depths(keys).body[:, 0].max() <= 0.005
+
+
+def test_a_brush_between_two_contact_keys_stays_on_the_skin():
+    # PRAHA brushes the thumb 9 cm down the chest: the spline through the two keys alone
+    # cut 3.1 cm under the skin; via keys on the skin keep it there
+    tl = _sign_timeline("PRAHA")
+    first, last = (float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe")
+    roles = [r.role for r in tl.keys if first < tl.times[r.key] < last]
+    assert roles and set(roles) == {"via"}
+    d = probe().depths(tl.poses_at(np.linspace(first, last, 30)))
+    assert d.body[:, 0].max() <= 0.006
+
+
+def test_batched_body_gaps_agree_with_one_pose_at_a_time():
+    from signtrans.motion.clearance import _forward, body_gap, body_gaps
+
+    p = pipeline()
+    sk = p.model.skeleton
+    poses = np.stack(_key_poses("PRAHA") + _key_poses("DOBRÝ-DEN"))
+    skip = {"thumb", "PalecC"}
+    batched = body_gaps(p.sites, sk, poses, "P", skip=skip)
+    one = [body_gap(p.sites, sk, *_forward(sk, pose), "P", skip)[0] for pose in poses]
+    assert np.allclose(batched, one, atol=1e-9)

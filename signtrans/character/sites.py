@@ -230,34 +230,47 @@ class BodySurface:
         points ``(v, 3)`` in the pose of absolute joint positions ``(n, 3)`` and rotations
         ``(n, 4)``: the nearest surface vertex's distance, the side test (negative: under
         the tangent planes of all the nearest vertices), and the nearest vertex's point and
-        normal in model space."""
+        normal in model space.
+
+        Batched: points ``(N, v, 3)`` in ``N`` poses ``(N, n, 3)``, ``(N, n, 4)`` give
+        ``(N, v)`` and ``(N, v, 3)`` results, with one tree query per region for all.
+        """
         from .. import rotation
 
-        points = np.atleast_2d(np.asarray(points, dtype=np.float64))
-        v = len(points)
-        best = np.full(v, np.inf)
-        side = np.full(v, np.inf)
-        near_p = np.zeros((v, 3))
-        near_n = np.zeros((v, 3))
+        points = np.asarray(points, dtype=np.float64)
+        abs_t = np.asarray(abs_t, dtype=np.float64)
+        batched = abs_t.ndim == 3
+        if not batched:
+            points = np.atleast_2d(points)[None]
+            abs_t, abs_q = abs_t[None], np.asarray(abs_q)[None]
+        n_poses, v = points.shape[:2]
+        best = np.full((n_poses, v), np.inf)
+        side = np.full((n_poses, v), np.inf)
+        near_p = np.zeros((n_poses, v, 3))
+        near_n = np.zeros((n_poses, v, 3))
         for (_name, bone, rpos, rnrm), tree in zip(self.regions, self._trees, strict=True):
             b = skeleton.index(bone)
-            local = rotation.rotate(rotation.conjugate(abs_q[b]), points - abs_t[b])
+            q_b, t_b = abs_q[:, b][:, None], abs_t[:, b][:, None]
+            local = rotation.rotate(rotation.conjugate(q_b), points - t_b)
             # points farther than REACH from a region are nowhere near it (and a bounded
             # query skips them fast): their distance stays infinite
-            d, idx = tree.query(local, k=_SIDE_K,
+            d, idx = tree.query(local.reshape(-1, 3), k=_SIDE_K,
                                 distance_upper_bound=REACH if reach is None else reach)
+            d, idx = d.reshape(n_poses, v, _SIDE_K), idx.reshape(n_poses, v, _SIDE_K)
             found = np.isfinite(d)
             idx = np.where(found, idx, 0)
-            s = np.einsum("vkc,vkc->vk", local[:, None, :] - rpos[idx], rnrm[idx])
-            s = np.where(found, s, -np.inf).max(axis=1)
-            closer = d[:, 0] < best
+            s = np.einsum("fvkc,fvkc->fvk", local[:, :, None, :] - rpos[idx], rnrm[idx])
+            s = np.where(found, s, -np.inf).max(axis=-1)
+            closer = d[..., 0] < best
             if not closer.any():
                 continue
-            best = np.where(closer, d[:, 0], best)
+            best = np.where(closer, d[..., 0], best)
             side = np.where(closer, s, side)
-            i0 = idx[closer, 0]
-            near_p[closer] = abs_t[b] + rotation.rotate(abs_q[b], rpos[i0])
-            near_n[closer] = rotation.rotate(abs_q[b], rnrm[i0])
+            i0 = idx[..., 0]
+            near_p = np.where(closer[..., None], t_b + rotation.rotate(q_b, rpos[i0]), near_p)
+            near_n = np.where(closer[..., None], rotation.rotate(q_b, rnrm[i0]), near_n)
+        if not batched:
+            return best[0], side[0], near_p[0], near_n[0]
         return best, side, near_p, near_n
 
     def signed_distance(self, points: np.ndarray, skeleton, abs_t: np.ndarray,

@@ -25,7 +25,7 @@ import numpy as np
 from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
-           "body_gap", "clear_placement", "route_point", "hands_gap"]
+           "body_gap", "body_gaps", "clear_placement", "surface_via", "route_point", "hands_gap"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -98,6 +98,45 @@ def body_gap(sites, skeleton, abs_t, abs_q, hand: str, skip=(), spare=None):
     gap = np.where(inside, side, d) - radii[keep]
     i = int(np.argmin(gap))
     return float(gap[i]), normal[i], pts[keep][i]
+
+
+def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=()) -> np.ndarray:
+    """``(N,)``: :func:`body_gap`'s gap for each of ``N`` poses ``(N, n, 4)`` at once (one
+    forward pass, one skinning of the hand sample per pose, one surface query per region);
+    ``inf`` without a body surface."""
+    from ..character.kinematics import absolute_transforms, local_rotations
+    from ..character.sites import INSIDE_SLACK
+
+    surface = getattr(sites, "surface", None)
+    poses = np.asarray(poses, dtype=np.float64)
+    if surface is None or not len(poses):
+        return np.full(len(poses), np.inf)
+    abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
+                                          local_rotations(skeleton, poses))
+    groups = []
+    skin = getattr(sites, "hands", {}).get(hand)
+    if skin is not None:
+        groups.append((np.stack([skin.skinned(skeleton, t, q) for t, q in zip(abs_t, abs_q,
+                                                                              strict=True)]),
+                       0.0))
+    parts = [p for name, p in getattr(sites, "parts", {}).items() if name not in skip]
+    if parts:
+        bones = np.array([skeleton.index(p.bone_for(hand)) for p in parts])
+        offsets = np.stack([p.offset_for(hand) for p in parts])
+        groups.append((abs_t[:, bones] + rotation.rotate(abs_q[:, bones], offsets), 0.0))
+    if skin is None:
+        joints = [skeleton.index(f"{hand}{b}") for b in _FINGER_BONES
+                  if f"{hand}{b}" in skeleton.names and b not in skip]
+        if joints:
+            groups.append((abs_t[:, joints], FINGER_RADIUS))
+    if not groups:
+        return np.full(len(poses), np.inf)
+    gaps = np.full(len(poses), np.inf)
+    for pts, radius in groups:
+        d, side, _, _ = surface.nearest(pts, skeleton, abs_t, abs_q)
+        inside = (side < 0.0) & (d < -side + INSIDE_SLACK)
+        gaps = np.minimum(gaps, (np.where(inside, side, d) - radius).min(axis=1))
+    return gaps
 
 
 def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
@@ -296,3 +335,50 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
         except ModelError:
             continue
     return via
+
+
+def surface_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
+                contacts, fraction: float = 0.5) -> np.ndarray | None:
+    """The halfway pose ``(n, 4)`` of a sign's movement between two keys that touch the
+    body, with each touching part kept on the skin, or ``None`` (no body surface).
+
+    ``contacts``: ``(hand, part)`` pairs, the hands whose part touches at both keys
+    (``start`` and ``end``, ``(n, 4)``). Between two points of a convex surface (a brush
+    down the chest) the spline through the keys alone cuts a chord under the skin; this via
+    puts the part where the joint-space halfway pose has it, moved onto the surface (its
+    nearest vertex's tangent plane), with the hand turned as halfway, and then keeps the rest
+    of the hand out (:func:`clear_placement`, as at the keys).
+    """
+    from .contact import needs_tilt, part_in_hand, tilt_to_touch
+    from .ik import solve_arm
+
+    surface = getattr(sites, "surface", None)
+    parts = getattr(sites, "parts", None)
+    if surface is None or not parts or not contacts:
+        return None
+    via = rotation.slerp(start, end, fraction)
+    for hand, part in contacts:
+        abs_t, abs_q = _forward(skeleton, via)
+        w = skeleton.index(f"{hand}Zapesti")
+        hand_point, _ = part_in_hand(parts, part, skeleton, abs_t, abs_q, hand)
+        point = abs_t[w] + rotation.rotate(abs_q[w], hand_point)
+        _, _, near, normal = surface.nearest(point, skeleton, abs_t, abs_q)
+        target = point - np.dot(point - near[0], normal[0]) * normal[0]
+        palm = rotation.rotate(abs_q[w], np.array([0.0, 0.0, 1.0]))
+        fingers = rotation.rotate(abs_q[w], np.array([0.0, 1.0, 0.0]))
+        solution = solve_arm(skeleton, via, hand, target, palm=palm, fingers=fingers,
+                             hand_point=hand_point)
+        if needs_tilt(sites, skeleton, via, hand, target, part, solution):
+            palm, fingers = tilt_to_touch(skeleton, via, hand, target, hand_point, normal[0],
+                                          palm, fingers, solution, sites, part)
+            solution = solve_arm(skeleton, via, hand, target, palm=palm, fingers=fingers,
+                                 hand_point=hand_point)
+        for bone, q in solution.rotations.items():
+            via[skeleton.index(bone)] = q
+
+        def solve(t, turn=None, hand=hand, palm=palm, fingers=fingers, hand_point=hand_point):
+            return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
+                             fingers=turned(fingers, turn), hand_point=hand_point).rotations
+        clear_placement(sites, skeleton, via, hand, target, solve, contact=part)
+    return via
+

@@ -28,7 +28,7 @@ import numpy as np
 from .. import rotation
 
 __all__ = ["CONTACT_PARTS", "FINGER_TIPS", "part_in_hand", "contact_target", "contact_touch",
-           "tilt_to_reach", "SkinProbe", "HandDepths"]
+           "needs_tilt", "tilt_to_touch", "SkinProbe", "HandDepths"]
 
 #: The parts of a hand that can touch (the ``contact`` attribute of ``<place>``):
 #: ``fingertip`` the tip of the leading finger (the one reaching farthest from the palm in
@@ -316,34 +316,61 @@ def contact_touch(sites, location: str, hand: str, part: str, offset: np.ndarray
 
 #: How close (metres) a solved touching part must come to its target to count as touching.
 REACH_TOLERANCE = 1e-3
-#: The tilts of the hand about its touching point that :func:`tilt_to_reach` tries, smallest
+#: The tilts of the hand about its touching point that :func:`tilt_to_touch` tries, smallest
 #: first (radians), ...
 TILT_ANGLES = np.radians(np.arange(10.0, 61.0, 10.0))
 #: ... about these axes: the one that swings the wrist straight out along the site's normal,
 #: and that one turned about the normal (radians).
-TILT_SPREAD = np.radians((0.0, 30.0, -30.0, 60.0, -60.0))
+TILT_SPREAD = np.radians((0.0, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0))
 
 
-def tilt_to_reach(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
-                  hand_point: np.ndarray, normal: np.ndarray, palm, fingers,
-                  solution) -> tuple[np.ndarray | None, np.ndarray | None]:
+def needs_tilt(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
+               contact: str, solution) -> bool:
+    """Whether a contact's arm ``solution`` (for the directions as written) misses the
+    target by more than :data:`REACH_TOLERANCE`, or sinks the rest of the hand deeper than
+    :data:`~signtrans.motion.clearance.CONTACT_PRESS` into the body by more than the
+    tolerance: then :func:`tilt_to_touch` tilts the hand. ``pose``: ``(n, 4)``."""
+    from .clearance import CONTACT_PRESS, _touching, body_gaps
+
+    if np.linalg.norm(np.asarray(solution.point) - target) > REACH_TOLERANCE:
+        return True
+    if getattr(sites, "surface", None) is None:
+        return False
+    placed = pose.copy()
+    for bone, q in solution.rotations.items():
+        placed[skeleton.index(bone)] = q
+    gap = body_gaps(sites, skeleton, placed[None], hand, skip=_touching(contact))[0]
+    return bool(gap < -CONTACT_PRESS - REACH_TOLERANCE)
+
+
+def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
+                  hand_point: np.ndarray, normal: np.ndarray, palm, fingers, solution,
+                  sites=None, contact: str | None = None
+                  ) -> tuple[np.ndarray | None, np.ndarray | None]:
     """``(palm, fingers)``: the hand's asked directions (``(3,)`` or ``None``) turned about
-    the touching point just far enough that the arm brings that point onto ``target``.
+    the touching point just far enough that the arm brings that point onto ``target`` with
+    the rest of the hand out of the body.
 
     A keyframe's palm and finger directions are written for the sign, not for this avatar's
     body: with the fingers straight up and the palm flat toward the signer, a flat hand's
     pad on the chin puts the wrist inside the chest, and the wrist's limits then keep the
-    IK's hand point from settling (it ends centimetres short: ``solution`` is the arm's
-    solve for the directions as asked, :class:`~signtrans.motion.ik.ArmSolution`). A signer
-    keeps the touch and gives up a little of the orientation, tilting the hand so that the
-    wrist comes away from the body: the smallest of :data:`TILT_ANGLES` (about the axes of
-    :data:`TILT_SPREAD`, all solved in one vectorised IK call) whose solve reaches the
-    target within :data:`REACH_TOLERANCE`; one that keeps the wrist within its limits wins a
-    tie. Returns the directions unchanged when none reaches (the nearest the arm gets).
-    ``normal``: ``(3,)`` the site's outward normal at ``target``; ``pose``: ``(n, 4)`` with
-    the hand's finger bones in place.
+    IK's hand point from settling (it ends centimetres short); a C hand's thumb on the chest
+    with the palm sideways sinks the thumb's base into it. A signer keeps the touch and
+    gives up a little of the orientation, tilting the hand: the smallest of
+    :data:`TILT_ANGLES` (about the axes of :data:`TILT_SPREAD`, all solved in one
+    vectorised IK call and measured in one batched surface query) whose solve reaches the
+    target within :data:`REACH_TOLERANCE` and, with ``sites`` that have a body surface,
+    keeps the hand's skin (less the ``contact`` part, :func:`clearance._touching`) within
+    :data:`~signtrans.motion.clearance.CONTACT_PRESS` of it; a hand within its wrist limits
+    wins a tie. Where no tilt keeps the hand out, the touching tilt with the hand least deep;
+    where none touches, the directions unchanged (the nearest the arm gets).
+
+    ``solution``: the arm's solve for the directions as asked
+    (:class:`~signtrans.motion.ik.ArmSolution`); ``normal``: ``(3,)`` the site's outward
+    normal at ``target``; ``pose``: ``(n, 4)`` with the hand's finger bones in place.
     """
     from ..character.kinematics import absolute_transforms, local_rotations
+    from .clearance import CONTACT_PRESS, _touching, body_gaps
     from .ik import solve_arms
 
     target = np.asarray(target, dtype=np.float64)
@@ -364,8 +391,8 @@ def tilt_to_reach(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     axis = np.cross(np.asarray(solution.wrist) - target, normal)
     if np.linalg.norm(axis) < 1e-9:
         axis = np.cross(normal, [1.0, 0.0, 0.0] if abs(normal[0]) < 0.9 else [0.0, 1.0, 0.0])
-    axes = rotation.rotate(rotation.from_axis_angle(np.broadcast_to(normal, (len(TILT_SPREAD), 3)),
-                                                    TILT_SPREAD), axis / np.linalg.norm(axis))
+    axes = rotation.rotate(rotation.from_axis_angle(
+        np.broadcast_to(normal, (len(TILT_SPREAD), 3)), TILT_SPREAD), axis / np.linalg.norm(axis))
     rows_axis = np.tile(axes, (len(TILT_ANGLES), 1))
     rows_angle = np.repeat(TILT_ANGLES, len(TILT_SPREAD))
     turns = rotation.from_axis_angle(rows_axis, rows_angle)
@@ -377,9 +404,18 @@ def tilt_to_reach(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     touches = np.linalg.norm(sols.point - target, axis=-1) < REACH_TOLERANCE
     if not touches.any():
         return palm, fingers
-    # the smallest angle that touches; within it, a hand within its limits, then the axis order
-    first = rows_angle[touches].min()
-    chosen = np.nonzero(touches & (rows_angle == first))[0]
+    gaps = np.zeros(n)
+    if getattr(sites, "surface", None) is not None and contact is not None:
+        rows = np.nonzero(touches)[0]
+        gaps[rows] = body_gaps(sites, skeleton, sols.apply(pose)[rows], hand,
+                               skip=_touching(contact))
+    good = touches & (gaps >= -CONTACT_PRESS - REACH_TOLERANCE)
+    if not good.any():
+        i = int(np.argmax(np.where(touches, gaps, -np.inf)))
+        return palms[i], fingers_t[i]
+    # the smallest angle that does; within it, a hand within its limits, then the axis order
+    first = rows_angle[good].min()
+    chosen = np.nonzero(good & (rows_angle == first))[0]
     free = chosen[~sols.limited[chosen]]
     i = int(free[0] if len(free) else chosen[0])
     return palms[i], fingers_t[i]

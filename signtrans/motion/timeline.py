@@ -438,6 +438,9 @@ class Timeline:
                         if ki == 0 and policy.via_keys:
                             dur = _add_via(b, skeleton, pose, dur, ease == "linear",
                                            sites)
+                        elif policy.via_keys and sites is not None:
+                            dur = _add_surface_via(b, skeleton, pose, dur, ease == "linear",
+                                                   sites, clip.keyframes[ki - 1], kf)
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -563,6 +566,34 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     return 0.5 * dur
 
 
+#: Via keys on the skin in a sign's movement between two touching keys.
+_SURFACE_VIAS = 3
+
+
+def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
+                     linear: bool, sites, before, key) -> float:
+    """Add a via key halfway through a sign's movement from keyframe ``before`` to ``key``
+    where a hand touches the body at both (:func:`signtrans.motion.clearance.surface_via`:
+    the touching part stays on the skin instead of cutting under it); returns the rest of
+    the duration."""
+    from .clearance import surface_via
+
+    ends = {p.hand: p.contact for p in before.placements if p.contact and p.location}
+    contacts = [(p.hand, p.contact) for p in key.placements
+                if p.contact and p.location and ends.get(p.hand) == p.contact]
+    if not contacts:
+        return dur
+    start = b.poses[-1]
+    n = _SURFACE_VIAS + 1
+    for i in range(1, n):
+        via = surface_via(sites, skeleton, start, pose, contacts, i / n)
+        if via is None:
+            return dur if i == 1 else dur / n
+        k = b.add(dur / n, via, linear=linear)
+        b.refs.append(KeyRef(k, "via"))
+    return dur / n
+
+
 def _unused_bones(played, index: dict[str, int]) -> tuple[int, ...]:
     """Indices of the skeleton bones that no keyframe of these clips sets (directly, or
     through a hand placement's arm chain)."""
@@ -634,14 +665,17 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                 target, hand_point, _ = touch
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
                              fingers=fingers, hand_point=hand_point)
-        if touch is not None and np.linalg.norm(solution.point - target) > 1e-3:
-            # the touch wins over the written orientation: tilt the hand until it reaches
-            from .contact import tilt_to_reach
+        if touch is not None:
+            from .contact import needs_tilt, tilt_to_touch
 
-            palm, fingers = tilt_to_reach(skeleton, pose, placement.hand, target, hand_point,
-                                          touch[2], palm, fingers, solution)
-            solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
-                                 fingers=fingers, hand_point=hand_point)
+            if needs_tilt(sites, skeleton, pose, placement.hand, target, contact, solution):
+                # the touch wins over the written orientation: the hand tilts about the
+                # touching part until it reaches, the rest of it out of the body
+                palm, fingers = tilt_to_touch(skeleton, pose, placement.hand, target,
+                                              hand_point, touch[2], palm, fingers, solution,
+                                              sites, contact)
+                solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
+                                     fingers=fingers, hand_point=hand_point)
         for bone, q in solution.rotations.items():
             pose[skeleton.index(bone)] = q
         from .clearance import clear_placement, separate_hands, turned
