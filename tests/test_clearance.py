@@ -179,3 +179,12 @@ def test_batched_body_gaps_agree_with_one_pose_at_a_time():
     batched = body_gaps(p.sites, sk, poses, "P", skip=skip)
     one = [body_gap(p.sites, sk, *_forward(sk, pose), "P", skip)[0] for pose in poses]
     assert np.allclose(batched, one, atol=1e-9)
+
+
+@pytest.mark.slow
+def test_fists_shaking_in_front_of_the_chest_stay_out_of_it():
+    # ZIMA after PRAHA: the keys are clear of the chest and so is the joint-space path, but
+    # the spline arriving with the transition's speed went 1.4 cm into it before a via key
+    # in the middle of each movement held it out
+    worst = _depths("Zítra bude pršet a v Praze bude zima.")
+    assert worst.max() <= 0.01

@@ -25,7 +25,7 @@ import numpy as np
 from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
-           "body_gap", "body_gaps", "clear_placement", "surface_via", "route_point", "hands_gap"]
+           "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -146,6 +146,16 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
         return np.inf, None
     a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P")
     b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L")
+    if not (ra.any() or rb.any()):
+        # points on the skin, no radii: the nearest pair from a k-d tree of one hand (the
+        # all-pairs distances of two 800-point skin samples cost 0.2 s a call)
+        from scipy.spatial import cKDTree
+
+        dist, idx = cKDTree(b).query(a)
+        i = int(np.argmin(dist))
+        j = int(idx[i])
+        diff = a[i] - b[j]
+        return float(dist[i]), diff / max(float(np.linalg.norm(diff)), 1e-9)
     diff = a[:, None, :] - b[None, :, :]
     dist = np.linalg.norm(diff, axis=-1) - ra[:, None] - rb[None, :]
     i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
@@ -299,9 +309,6 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
     """The halfway pose ``(n, 4)`` of a transition from ``start`` to ``end`` (joint-space
     slerp) with any hand that is in the body or in the other hand routed out of it
     (:func:`route_point`), or ``None`` when no hand is."""
-    from ..errors import ModelError
-    from .ik import solve_arm
-
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return None
     via = rotation.slerp(start, end, 0.5)
@@ -319,9 +326,33 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
         hit = sorted(set(hit) | {"P", "L"})
     if not hit:
         return None
-    from .ik import palm_centre
+    return _routed(sites, skeleton, via, hit)
 
-    for hand in hit:
+
+def near_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
+             hands) -> np.ndarray | None:
+    """The halfway pose ``(n, 4)`` of a sign's movement between two keys that place
+    ``hands`` near the body without touching it (ZIMA's fists shaking in front of the chest),
+    each hand routed out of the body and the other hand (:func:`route_point`), or ``None``
+    without a body surface.
+
+    The keys are clear of the body, and so is the joint-space path between them; the spline
+    through them is not: arriving with the transition's speed toward the chest it overshoots
+    the first key 1.5 cm into it. A key in the middle, clear of the body, holds it out.
+    """
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None) \
+            or not hands:
+        return None
+    return _routed(sites, skeleton, rotation.slerp(start, end, 0.5), sorted(set(hands)))
+
+
+def _routed(sites, skeleton, via: np.ndarray, hands) -> np.ndarray:
+    """``via`` (updated in place) with each of ``hands`` routed out (:func:`route_point`)."""
+    from ..errors import ModelError
+    from .ik import palm_centre, solve_arm
+
+    abs_t, abs_q = _forward(skeleton, via)
+    for hand in hands:
         w = skeleton.index(f"{hand}Zapesti")
         point = palm_centre(skeleton, hand)
         target = abs_t[w] + (rotation.rotate(abs_q[w], point) if point is not None else 0.0)

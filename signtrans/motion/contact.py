@@ -357,8 +357,8 @@ def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     IK's hand point from settling (it ends centimetres short); a C hand's thumb on the chest
     with the palm sideways sinks the thumb's base into it. A signer keeps the touch and
     gives up a little of the orientation, tilting the hand: the smallest of
-    :data:`TILT_ANGLES` (about the axes of :data:`TILT_SPREAD`, all solved in one
-    vectorised IK call and measured in one batched surface query) whose solve reaches the
+    :data:`TILT_ANGLES` (about the axes of :data:`TILT_SPREAD`, two angles at a time solved
+    in one vectorised IK call and measured in one batched surface query) whose solve reaches the
     target within :data:`REACH_TOLERANCE` and, with ``sites`` that have a body surface,
     keeps the hand's skin (less the ``contact`` part, :func:`clearance._touching`) within
     :data:`~signtrans.motion.clearance.CONTACT_PRESS` of it; a hand within its wrist limits
@@ -393,26 +393,42 @@ def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
         axis = np.cross(normal, [1.0, 0.0, 0.0] if abs(normal[0]) < 0.9 else [0.0, 1.0, 0.0])
     axes = rotation.rotate(rotation.from_axis_angle(
         np.broadcast_to(normal, (len(TILT_SPREAD), 3)), TILT_SPREAD), axis / np.linalg.norm(axis))
-    rows_axis = np.tile(axes, (len(TILT_ANGLES), 1))
-    rows_angle = np.repeat(TILT_ANGLES, len(TILT_SPREAD))
-    turns = rotation.from_axis_angle(rows_axis, rows_angle)
-    n = len(turns)
-    palms = rotation.rotate(turns, np.broadcast_to(base_palm, (n, 3)))
-    fingers_t = rotation.rotate(turns, np.broadcast_to(base_fingers, (n, 3)))
-    sols = solve_arms(skeleton, pose, hand, np.broadcast_to(target, (n, 3)), palm=palms,
-                      fingers=fingers_t, hand_point=hand_point)
-    touches = np.linalg.norm(sols.point - target, axis=-1) < REACH_TOLERANCE
-    if not touches.any():
-        return palm, fingers
-    gaps = np.zeros(n)
-    if getattr(sites, "surface", None) is not None and contact is not None:
-        rows = np.nonzero(touches)[0]
-        gaps[rows] = body_gaps(sites, skeleton, sols.apply(pose)[rows], hand,
-                               skip=_touching(contact))
-    good = touches & (gaps >= -CONTACT_PRESS - REACH_TOLERANCE)
-    if not good.any():
+    touching = _touching(contact) if contact is not None else ()
+    measure = getattr(sites, "surface", None) is not None and contact is not None
+    best = None  # (gap, palm, fingers) of the touching tilt with the hand least deep
+    # two angles at a time, smallest first: most contacts need the first or second
+    for angles in np.split(TILT_ANGLES, np.arange(2, len(TILT_ANGLES), 2)):
+        rows_axis = np.tile(axes, (len(angles), 1))
+        rows_angle = np.repeat(angles, len(TILT_SPREAD))
+        turns = rotation.from_axis_angle(rows_axis, rows_angle)
+        n = len(turns)
+        palms = rotation.rotate(turns, np.broadcast_to(base_palm, (n, 3)))
+        fingers_t = rotation.rotate(turns, np.broadcast_to(base_fingers, (n, 3)))
+        sols = solve_arms(skeleton, pose, hand, np.broadcast_to(target, (n, 3)), palm=palms,
+                          fingers=fingers_t, hand_point=hand_point)
+        touches = np.linalg.norm(sols.point - target, axis=-1) < REACH_TOLERANCE
+        if not touches.any():
+            continue
+        gaps = np.zeros(n)
+        if measure:
+            rows = np.nonzero(touches)[0]
+            gaps[rows] = body_gaps(sites, skeleton, sols.apply(pose)[rows], hand,
+                                   skip=touching)
+        good = touches & (gaps >= -CONTACT_PRESS - REACH_TOLERANCE)
+        if good.any():
+            # the smallest angle that does; within it, a hand within its limits, then the
+            # axis order
+            first = rows_angle[good].min()
+            chosen = np.nonzero(good & (rows_angle == first))[0]
+            free = chosen[~sols.limited[chosen]]
+            i = int(free[0] if len(free) else chosen[0])
+            return palms[i], fingers_t[i]
         i = int(np.argmax(np.where(touches, gaps, -np.inf)))
-        return palms[i], fingers_t[i]
+        if best is None or gaps[i] > best[0]:
+            best = (gaps[i], palms[i], fingers_t[i])
+    if best is None:
+        return palm, fingers
+    return best[1], best[2]
     # the smallest angle that does; within it, a hand within its limits, then the axis order
     first = rows_angle[good].min()
     chosen = np.nonzero(good & (rows_angle == first))[0]

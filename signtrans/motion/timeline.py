@@ -572,17 +572,28 @@ _SURFACE_VIAS = 3
 
 def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
                      linear: bool, sites, before, key) -> float:
-    """Add a via key halfway through a sign's movement from keyframe ``before`` to ``key``
-    where a hand touches the body at both (:func:`signtrans.motion.clearance.surface_via`:
-    the touching part stays on the skin instead of cutting under it); returns the rest of
-    the duration."""
-    from .clearance import surface_via
+    """Add via keys to a sign's movement from keyframe ``before`` to ``key``: where a hand
+    touches the body at both, :data:`_SURFACE_VIAS` on the skin
+    (:func:`signtrans.motion.clearance.surface_via`: the touching part stays on the skin
+    instead of cutting under it); where ``key`` places a hand near the body without a
+    touch, one halfway, clear of it (:func:`~signtrans.motion.clearance.near_via`). Returns
+    the rest of the duration."""
+    from ..lexicon.keyframes import AIR_SITES
+    from .clearance import near_via, surface_via
 
     ends = {p.hand: p.contact for p in before.placements if p.contact and p.location}
     contacts = [(p.hand, p.contact) for p in key.placements
                 if p.contact and p.location and ends.get(p.hand) == p.contact]
     if not contacts:
-        return dur
+        # hands placed at the body without touching it: one key in the middle, clear of it
+        near = [p.hand for p in key.placements
+                if p.location is not None and p.location not in AIR_SITES and not p.contact]
+        via = near_via(sites, skeleton, b.poses[-1], pose, near)
+        if via is None:
+            return dur
+        k = b.add(0.5 * dur, via, linear=linear)
+        b.refs.append(KeyRef(k, "via"))
+        return 0.5 * dur
     start = b.poses[-1]
     n = _SURFACE_VIAS + 1
     for i in range(1, n):
