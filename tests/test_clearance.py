@@ -188,3 +188,13 @@ def test_fists_shaking_in_front_of_the_chest_stay_out_of_it():
     # in the middle of each movement held it out
     worst = _depths("Zítra bude pršet a v Praze bude zima.")
     assert worst.max() <= 0.01
+
+
+def test_the_approach_to_a_touch_does_not_overshoot_into_the_head():
+    # HLAVA's index comes to the forehead from in front of it: the spline arriving at the
+    # contact key went 0.8 cm into the forehead (1.6 cm in "Jedu do Jihlavy.") before a via
+    # key halfway, clear of the head, held the approach out
+    tl = _sign_timeline("HLAVA")
+    times = [float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe"]
+    d = probe().depths(tl.poses_at(np.linspace(times[0], times[-1], 40)))
+    assert d.body[:, 0].max() <= 0.005

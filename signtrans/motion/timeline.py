@@ -585,9 +585,10 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
     contacts = [(p.hand, p.contact) for p in key.placements
                 if p.contact and p.location and ends.get(p.hand) == p.contact]
     if not contacts:
-        # hands placed at the body without touching it: one key in the middle, clear of it
+        # hands placed at the body that do not touch it at both keys (moving near it, on
+        # the way to a touch or away from one): one key in the middle, clear of it
         near = [p.hand for p in key.placements
-                if p.location is not None and p.location not in AIR_SITES and not p.contact]
+                if p.location is not None and p.location not in AIR_SITES]
         via = near_via(sites, skeleton, b.poses[-1], pose, near)
         if via is None:
             return dur
