@@ -85,9 +85,10 @@ def _pud(n):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: the spline between two "
-                   "contact keys (PRAHA's brush on the chest) bows into the torso, and the hands "
-                   "touch on the way back to the ready pose")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: in the issue's three "
+                   "sentences 6 of 258 frames (2.3 %) are more than 0.5 cm in, deepest 0.9 cm: the "
+                   "hands pass 0.7 cm into each other on the way from ZIMA back to the ready pose, "
+                   "and the spline arriving at a contact key still dips up to 0.75 cm under the skin")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0

@@ -104,9 +104,11 @@ def test_non_contact_keys_at_a_site_stay_clear():
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 19 of 170 contact keys "
-                   "(shoulder sites the arm cannot reach as written, ČÍNSKÝ at the eyes) stay more "
-                   "than 1 cm from the skin (docs/lexicon-format.md, Contact)")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 18 of 161 contact keys "
+                   "stay more than 1 cm from the skin (was 23; the chin pads now touch): 14 at the "
+                   "shoulders (ENERGIE's fist 4.2 cm, PŘEDTÍM's back 7.5 cm: the arm cannot reach "
+                   "its own shoulder as written), ČLEN 1.1 cm, ČÍNSKÝ's thumb never near the eyes "
+                   "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
     bad = []
