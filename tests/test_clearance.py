@@ -34,10 +34,9 @@ def _depths(text):
     return np.maximum(d.body.max(axis=1), d.hands)
 
 
-@pytest.mark.xfail(strict=False, reason="after the tempo merge a hand is 1.6 cm inside the body for "
-                   "3 frames of the sentence (the C² spline between two placed keys): issue 15, open")
 def test_rising_from_rest_into_a_chin_sign_stays_out_of_the_body():
-    # was 3.0 cm into the chin and chest at 0.6 s
+    # was 3.0 cm into the chin and chest at 0.6 s, then 1.6 cm while DOBRÝ-DEN's pad could
+    # not reach the chin (the hand hung 3.6 cm short, its fingers in the chin)
     worst = _depths("Dobrý den, jmenuji se Kateřina.")
     assert worst.max() <= 0.01
 
@@ -86,9 +85,10 @@ def _pud(n):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: the spline between two "
-                   "contact keys (PRAHA's brush on the chest) bows into the torso, and the hands "
-                   "touch on the way back to the ready pose")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: in the issue's three "
+                   "sentences 6 of 258 frames (2.3 %) are more than 0.5 cm in, deepest 0.9 cm: the "
+                   "hands pass 0.7 cm into each other on the way from ZIMA back to the ready pose, "
+                   "and the spline arriving at a contact key still dips up to 0.75 cm under the skin")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
@@ -99,3 +99,103 @@ def test_penetration_bar_over_fifty_pud_sentences():
         deepest = max(deepest, float(worst.max()))
     assert over <= 0.005 * frames, (over, frames)
     assert deepest <= 0.01, deepest
+
+
+def _key_poses(gloss):
+    from signtrans.lexicon.plan import PlanItem
+    from signtrans.motion import Timeline
+
+    p = pipeline()
+    item = PlanItem(gloss=gloss, kind="sign", span=(0, 1), surface=gloss, lemma=gloss,
+                    clips=(gloss,))
+    tl = Timeline.build([(item, p.lexicon.clips_for(item))], p.model.skeleton, sites=p.sites)
+    return [tl.key_poses[r.key] for r in tl.keys if r.role == "keyframe"]
+
+
+def test_via_keys_route_with_the_sites_the_build_was_given():
+    # the via keys once took the sites from a context variable that the hand placements
+    # set: a build without sites (and so without placements) routed its via keys round the
+    # body surface of an earlier build on the same avatar
+    import contextvars
+
+    from signtrans.lexicon.keyframes import Clip, Keyframe
+    from signtrans.lexicon.plan import PlanItem
+    from signtrans.motion import Timeline
+
+    p = pipeline()
+    sk = p.model.skeleton
+    # two solved key poses as plain rotations, no placements
+    poses = [_key_poses(g)[0] for g in ("AUTO", "BRIGÁDA")]
+    clip = Clip("X", tuple(Keyframe(0.4, dict(zip(sk.names, pose, strict=True))) for pose in poses),
+                resolved=True)
+    item = PlanItem(gloss="X", kind="sign", span=(0, 1), surface="x", lemma="x", clips=("X",))
+
+    def build(sites):
+        return Timeline.build([(item, [clip])], sk, sites=sites).key_poses
+
+    fresh = contextvars.Context().run(build, None)
+    routed = build(p.sites)
+    after = build(None)
+    assert routed.shape != fresh.shape or not np.allclose(routed, fresh)
+    assert after.shape == fresh.shape and np.allclose(after, fresh)
+
+
+def _sign_timeline(gloss):
+    from signtrans.lexicon.plan import PlanItem
+    from signtrans.motion import Timeline
+
+    p = pipeline()
+    item = PlanItem(gloss=gloss, kind="sign", span=(0, 1), surface=gloss, lemma=gloss,
+                    clips=(gloss,))
+    return Timeline.build([(item, p.lexicon.clips_for(item))], p.model.skeleton,
+                          sites=p.sites)
+
+
+def test_a_thumb_on_the_chest_keeps_the_rest_of_the_hand_out():
+    # PRAHA's C hand touched the chest with its thumb tip while the thumb's base sank
+    # 1.7 cm into it: the hand now tilts about the tip until the rest is out
+    tl = _sign_timeline("PRAHA")
+    keys = np.stack([tl.key_poses[r.key] for r in tl.keys if r.role == "keyframe"])
+    assert probe().depths(keys).body[:, 0].max() <= 0.005
+
+
+def test_a_brush_between_two_contact_keys_stays_on_the_skin():
+    # PRAHA brushes the thumb 9 cm down the chest: the spline through the two keys alone
+    # cut 3.1 cm under the skin; via keys on the skin keep it there
+    tl = _sign_timeline("PRAHA")
+    first, last = (float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe")
+    roles = [r.role for r in tl.keys if first < tl.times[r.key] < last]
+    assert roles and set(roles) == {"via"}
+    d = probe().depths(tl.poses_at(np.linspace(first, last, 30)))
+    assert d.body[:, 0].max() <= 0.006
+
+
+def test_batched_body_gaps_agree_with_one_pose_at_a_time():
+    from signtrans.motion.clearance import _forward, body_gap, body_gaps
+
+    p = pipeline()
+    sk = p.model.skeleton
+    poses = np.stack(_key_poses("PRAHA") + _key_poses("DOBRÝ-DEN"))
+    skip = {"thumb", "PalecC"}
+    batched = body_gaps(p.sites, sk, poses, "P", skip=skip)
+    one = [body_gap(p.sites, sk, *_forward(sk, pose), "P", skip)[0] for pose in poses]
+    assert np.allclose(batched, one, atol=1e-9)
+
+
+@pytest.mark.slow
+def test_fists_shaking_in_front_of_the_chest_stay_out_of_it():
+    # ZIMA after PRAHA: the keys are clear of the chest and so is the joint-space path, but
+    # the spline arriving with the transition's speed went 1.4 cm into it before a via key
+    # in the middle of each movement held it out
+    worst = _depths("Zítra bude pršet a v Praze bude zima.")
+    assert worst.max() <= 0.01
+
+
+def test_the_approach_to_a_touch_does_not_overshoot_into_the_head():
+    # HLAVA's index comes to the forehead from in front of it: the spline arriving at the
+    # contact key went 0.8 cm into the forehead (1.6 cm in "Jedu do Jihlavy.") before a via
+    # key halfway, clear of the head, held the approach out
+    tl = _sign_timeline("HLAVA")
+    times = [float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe"]
+    d = probe().depths(tl.poses_at(np.linspace(times[0], times[-1], 40)))
+    assert d.body[:, 0].max() <= 0.005

@@ -19,14 +19,13 @@ Pure numpy; the IK is :func:`signtrans.motion.ik.solve_arm`.
 from __future__ import annotations
 
 import math
-from contextvars import ContextVar
 
 import numpy as np
 
 from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
-           "body_gap", "clear_placement", "route_point", "hands_gap"]
+           "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -101,6 +100,45 @@ def body_gap(sites, skeleton, abs_t, abs_q, hand: str, skip=(), spare=None):
     return float(gap[i]), normal[i], pts[keep][i]
 
 
+def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=()) -> np.ndarray:
+    """``(N,)``: :func:`body_gap`'s gap for each of ``N`` poses ``(N, n, 4)`` at once (one
+    forward pass, one skinning of the hand sample per pose, one surface query per region);
+    ``inf`` without a body surface."""
+    from ..character.kinematics import absolute_transforms, local_rotations
+    from ..character.sites import INSIDE_SLACK
+
+    surface = getattr(sites, "surface", None)
+    poses = np.asarray(poses, dtype=np.float64)
+    if surface is None or not len(poses):
+        return np.full(len(poses), np.inf)
+    abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
+                                          local_rotations(skeleton, poses))
+    groups = []
+    skin = getattr(sites, "hands", {}).get(hand)
+    if skin is not None:
+        groups.append((np.stack([skin.skinned(skeleton, t, q) for t, q in zip(abs_t, abs_q,
+                                                                              strict=True)]),
+                       0.0))
+    parts = [p for name, p in getattr(sites, "parts", {}).items() if name not in skip]
+    if parts:
+        bones = np.array([skeleton.index(p.bone_for(hand)) for p in parts])
+        offsets = np.stack([p.offset_for(hand) for p in parts])
+        groups.append((abs_t[:, bones] + rotation.rotate(abs_q[:, bones], offsets), 0.0))
+    if skin is None:
+        joints = [skeleton.index(f"{hand}{b}") for b in _FINGER_BONES
+                  if f"{hand}{b}" in skeleton.names and b not in skip]
+        if joints:
+            groups.append((abs_t[:, joints], FINGER_RADIUS))
+    if not groups:
+        return np.full(len(poses), np.inf)
+    gaps = np.full(len(poses), np.inf)
+    for pts, radius in groups:
+        d, side, _, _ = surface.nearest(pts, skeleton, abs_t, abs_q)
+        inside = (side < 0.0) & (d < -side + INSIDE_SLACK)
+        gaps = np.minimum(gaps, (np.where(inside, side, d) - radius).min(axis=1))
+    return gaps
+
+
 def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
     """``(gap, direction)``: the smallest distance between the two hands' points (skin to
     skin, metres) and the unit direction from the left hand's nearest point to the right's."""
@@ -108,6 +146,16 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
         return np.inf, None
     a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P")
     b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L")
+    if not (ra.any() or rb.any()):
+        # points on the skin, no radii: the nearest pair from a k-d tree of one hand (the
+        # all-pairs distances of two 800-point skin samples cost 0.2 s a call)
+        from scipy.spatial import cKDTree
+
+        dist, idx = cKDTree(b).query(a)
+        i = int(np.argmin(dist))
+        j = int(idx[i])
+        diff = a[i] - b[j]
+        return float(dist[i]), diff / max(float(np.linalg.norm(diff)), 1e-9)
     diff = a[:, None, :] - b[None, :, :]
     dist = np.linalg.norm(diff, axis=-1) - ra[:, None] - rb[None, :]
     i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
@@ -257,37 +305,10 @@ def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray
     return target
 
 
-_SITES: ContextVar[tuple[object, object] | None] = ContextVar("signtrans_route_sites",
-                                                              default=None)
-
-
-def remember_sites(skeleton, sites) -> None:
-    """Note the sites a timeline's hand placements use, for its via keys' routing.
-
-    The timeline's via keys are built by a function whose callers do not pass the sites
-    (``timeline._add_via``): the placements of the same build leave them here, per context
-    (thread- and task-safe) and per skeleton, so that a build on another avatar never routes
-    with these.
-    """
-    _SITES.set((skeleton, sites))
-
-
-def recalled_sites(skeleton):
-    """The sites :func:`remember_sites` noted for this skeleton in this context, or
-    ``None``."""
-    noted = _SITES.get()
-    if noted is None or noted[0] is not skeleton:
-        return None
-    return noted[1]
-
-
 def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
     """The halfway pose ``(n, 4)`` of a transition from ``start`` to ``end`` (joint-space
     slerp) with any hand that is in the body or in the other hand routed out of it
     (:func:`route_point`), or ``None`` when no hand is."""
-    from ..errors import ModelError
-    from .ik import solve_arm
-
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return None
     via = rotation.slerp(start, end, 0.5)
@@ -305,9 +326,33 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
         hit = sorted(set(hit) | {"P", "L"})
     if not hit:
         return None
-    from .ik import palm_centre
+    return _routed(sites, skeleton, via, hit)
 
-    for hand in hit:
+
+def near_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
+             hands) -> np.ndarray | None:
+    """The halfway pose ``(n, 4)`` of a sign's movement between two keys that place
+    ``hands`` near the body without touching it (ZIMA's fists shaking in front of the chest),
+    each hand routed out of the body and the other hand (:func:`route_point`), or ``None``
+    without a body surface.
+
+    The keys are clear of the body, and so is the joint-space path between them; the spline
+    through them is not: arriving with the transition's speed toward the chest it overshoots
+    the first key 1.5 cm into it. A key in the middle, clear of the body, holds it out.
+    """
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None) \
+            or not hands:
+        return None
+    return _routed(sites, skeleton, rotation.slerp(start, end, 0.5), sorted(set(hands)))
+
+
+def _routed(sites, skeleton, via: np.ndarray, hands) -> np.ndarray:
+    """``via`` (updated in place) with each of ``hands`` routed out (:func:`route_point`)."""
+    from ..errors import ModelError
+    from .ik import palm_centre, solve_arm
+
+    abs_t, abs_q = _forward(skeleton, via)
+    for hand in hands:
         w = skeleton.index(f"{hand}Zapesti")
         point = palm_centre(skeleton, hand)
         target = abs_t[w] + (rotation.rotate(abs_q[w], point) if point is not None else 0.0)
@@ -321,3 +366,50 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
         except ModelError:
             continue
     return via
+
+
+def surface_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
+                contacts, fraction: float = 0.5) -> np.ndarray | None:
+    """The halfway pose ``(n, 4)`` of a sign's movement between two keys that touch the
+    body, with each touching part kept on the skin, or ``None`` (no body surface).
+
+    ``contacts``: ``(hand, part)`` pairs, the hands whose part touches at both keys
+    (``start`` and ``end``, ``(n, 4)``). Between two points of a convex surface (a brush
+    down the chest) the spline through the keys alone cuts a chord under the skin; this via
+    puts the part where the joint-space halfway pose has it, moved onto the surface (its
+    nearest vertex's tangent plane), with the hand turned as halfway, and then keeps the rest
+    of the hand out (:func:`clear_placement`, as at the keys).
+    """
+    from .contact import needs_tilt, part_in_hand, tilt_to_touch
+    from .ik import solve_arm
+
+    surface = getattr(sites, "surface", None)
+    parts = getattr(sites, "parts", None)
+    if surface is None or not parts or not contacts:
+        return None
+    via = rotation.slerp(start, end, fraction)
+    for hand, part in contacts:
+        abs_t, abs_q = _forward(skeleton, via)
+        w = skeleton.index(f"{hand}Zapesti")
+        hand_point, _ = part_in_hand(parts, part, skeleton, abs_t, abs_q, hand)
+        point = abs_t[w] + rotation.rotate(abs_q[w], hand_point)
+        _, _, near, normal = surface.nearest(point, skeleton, abs_t, abs_q)
+        target = point - np.dot(point - near[0], normal[0]) * normal[0]
+        palm = rotation.rotate(abs_q[w], np.array([0.0, 0.0, 1.0]))
+        fingers = rotation.rotate(abs_q[w], np.array([0.0, 1.0, 0.0]))
+        solution = solve_arm(skeleton, via, hand, target, palm=palm, fingers=fingers,
+                             hand_point=hand_point)
+        if needs_tilt(sites, skeleton, via, hand, target, part, solution):
+            palm, fingers = tilt_to_touch(skeleton, via, hand, target, hand_point, normal[0],
+                                          palm, fingers, solution, sites, part)
+            solution = solve_arm(skeleton, via, hand, target, palm=palm, fingers=fingers,
+                                 hand_point=hand_point)
+        for bone, q in solution.rotations.items():
+            via[skeleton.index(bone)] = q
+
+        def solve(t, turn=None, hand=hand, palm=palm, fingers=fingers, hand_point=hand_point):
+            return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
+                             fingers=turned(fingers, turn), hand_point=hand_point).rotations
+        clear_placement(sites, skeleton, via, hand, target, solve, contact=part)
+    return via
+

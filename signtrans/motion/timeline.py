@@ -443,7 +443,11 @@ class Timeline:
                         if ease == "in":
                             b.stops[-1] = True
                         if ki == 0 and policy.via_keys:
-                            dur = _via_once(routed, b, skeleton, pose, dur, ease == "linear")
+                            dur = _via_once(routed, b, skeleton, pose, dur, ease == "linear",
+                                            sites)
+                        elif policy.via_keys and sites is not None:
+                            dur = _add_surface_via(b, skeleton, pose, dur, ease == "linear",
+                                                   sites, clip.keyframes[ki - 1], kf)
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -464,7 +468,7 @@ class Timeline:
         if state != "rest":
             dur = max(policy.to_rest, policy.min_segment) / speed
             if policy.via_keys:
-                dur = _via_once(routed, b, skeleton, rest, dur, False)
+                dur = _via_once(routed, b, skeleton, rest, dur, False, sites)
             k = b.add(dur, rest, stop=True)
             b.refs.append(KeyRef(k, "rest"))
         b.hold(policy.lead_out / speed, "rest")
@@ -510,7 +514,7 @@ _VIA_TRAVEL = 0.12
 
 
 def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-             linear: bool) -> float:
+             linear: bool, sites=None) -> float:
     """Add a via key halfway through a long transition; returns the rest of the duration.
 
     Joint-space interpolation between two distant arm poses lets the elbow straighten before
@@ -520,15 +524,16 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     (midway between its two places, a little in front of that line so that it passes in front
     of the body) with the natural elbow; every other bone, the wrist included, is at the
     halfway rotation of its own shortest arc.
+
+    ``sites``: the avatar's body sites (the build's ``sites``): with a body surface the via
+    is routed round the body and the other hand (:mod:`signtrans.motion.clearance`);
+    ``None`` routes nothing.
     """
     from ..character.kinematics import absolute_transforms, local_rotations
     from ..errors import ModelError
-    from .clearance import needs_via, recalled_sites, route_point
+    from .clearance import needs_via, route_point
     from .ik import solve_arm
 
-    # the avatar's sites, as the placements of this build last gave them (the call sites of
-    # _add_via stay as they are; see clearance.remember_sites)
-    sites = recalled_sites(skeleton)
     start = b.poses[-1]
     both = np.stack([start, pose])
     abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
@@ -569,24 +574,21 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
 
 
 def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-              linear: bool) -> float:
+              linear: bool, sites) -> float:
     """:func:`_add_via`, worked out once per build for each transition.
 
     A transition from the same pose to the same pose in the same time gets the same via key
     (or none): its IK and routing round the body depend on nothing else but the sites the
-    build's placements noted (part of the key). So the keys :func:`_add_via` adds are
+    build was given (part of the key). So the keys :func:`_add_via` adds are
     recorded on a scratch builder the first time and appended again for a repeat (the
     transitions of repeated letters and signs). ``routed`` maps the inputs to the record."""
-    from .clearance import recalled_sites
-
-    sites = recalled_sites(skeleton)
     start = b.poses[-1]
     key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), id(sites))
     record = routed.get(key)
     if record is None:
         scratch = _Builder(start)
         scratch.stops[0] = b.stops[-1]
-        rest_of = _add_via(scratch, skeleton, pose, dur, linear)
+        rest_of = _add_via(scratch, skeleton, pose, dur, linear, sites)
         # the sites stay referenced by the key's owner, so that id() is not reused meanwhile
         record = routed[key] = (rest_of, scratch, sites)
     rest_of, scratch, _ = record
@@ -598,6 +600,46 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     for ref in scratch.refs[1:]:
         b.refs.append(replace(ref, key=ref.key + offset))
     return rest_of
+
+
+#: Via keys on the skin in a sign's movement between two touching keys.
+_SURFACE_VIAS = 3
+
+
+def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
+                     linear: bool, sites, before, key) -> float:
+    """Add via keys to a sign's movement from keyframe ``before`` to ``key``: where a hand
+    touches the body at both, :data:`_SURFACE_VIAS` on the skin
+    (:func:`signtrans.motion.clearance.surface_via`: the touching part stays on the skin
+    instead of cutting under it); where ``key`` places a hand near the body without a
+    touch, one halfway, clear of it (:func:`~signtrans.motion.clearance.near_via`). Returns
+    the rest of the duration."""
+    from ..lexicon.keyframes import AIR_SITES
+    from .clearance import near_via, surface_via
+
+    ends = {p.hand: p.contact for p in before.placements if p.contact and p.location}
+    contacts = [(p.hand, p.contact) for p in key.placements
+                if p.contact and p.location and ends.get(p.hand) == p.contact]
+    if not contacts:
+        # hands placed at the body that do not touch it at both keys (moving near it, on
+        # the way to a touch or away from one): one key in the middle, clear of it
+        near = [p.hand for p in key.placements
+                if p.location is not None and p.location not in AIR_SITES]
+        via = near_via(sites, skeleton, b.poses[-1], pose, near)
+        if via is None:
+            return dur
+        k = b.add(0.5 * dur, via, linear=linear)
+        b.refs.append(KeyRef(k, "via"))
+        return 0.5 * dur
+    start = b.poses[-1]
+    n = _SURFACE_VIAS + 1
+    for i in range(1, n):
+        via = surface_via(sites, skeleton, start, pose, contacts, i / n)
+        if via is None:
+            return dur if i == 1 else dur / n
+        k = b.add(dur / n, via, linear=linear)
+        b.refs.append(KeyRef(k, "via"))
+    return dur / n
 
 
 def _unused_bones(played, index: dict[str, int]) -> tuple[int, ...]:
@@ -704,6 +746,7 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                 palm = site_palm
         hand_point = palm_centre(skeleton, placement.hand)
         contact = getattr(placement, "contact", None)
+        touch = None
         if contact is not None and placement.location is not None:
             # the touching part of the hand goes onto the site's surface (motion/contact.py)
             from .contact import contact_touch
@@ -711,14 +754,24 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
             touch = contact_touch(sites, placement.location, placement.hand, contact,
                                   offset, skeleton, abs_t, abs_q)
             if touch is not None:
-                target, hand_point = touch
+                target, hand_point, _ = touch
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
                              fingers=fingers, hand_point=hand_point)
+        if touch is not None:
+            from .contact import needs_tilt, tilt_to_touch
+
+            if needs_tilt(sites, skeleton, pose, placement.hand, target, contact, solution):
+                # the touch wins over the written orientation: the hand tilts about the
+                # touching part until it reaches, the rest of it out of the body
+                palm, fingers = tilt_to_touch(skeleton, pose, placement.hand, target,
+                                              hand_point, touch[2], palm, fingers, solution,
+                                              sites, contact)
+                solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
+                                     fingers=fingers, hand_point=hand_point)
         for bone, q in solution.rotations.items():
             pose[skeleton.index(bone)] = q
-        from .clearance import clear_placement, remember_sites, separate_hands, turned
+        from .clearance import clear_placement, separate_hands, turned
 
-        remember_sites(skeleton, sites)
         # out of the body: clear of it without a contact, only the touching part on it with
         # one, and apart from the other hand (motion/clearance.py)
         clear_placement(sites, skeleton, pose, placement.hand, target,
