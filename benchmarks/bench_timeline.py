@@ -117,6 +117,10 @@ def longest_sentence(runs: int) -> None:
           f"of the best: {split or 'no clearance/contact stage'}")
 
 
+#: Wall seconds the ``--json`` run may take (``SIGNTRANS_BENCH_JSON_LIMIT``).
+LIMIT_S = float(os.environ.get("SIGNTRANS_BENCH_JSON_LIMIT", "600"))
+
+
 def json_text(words: int) -> None:
     exe = shutil.which("signtrans")
     cmd = [exe] if exe else [sys.executable, "-m", "signtrans"]
@@ -127,7 +131,21 @@ def json_text(words: int) -> None:
             t0 = time.perf_counter()
             child = subprocess.Popen(cmd + ["--json"], stdin=stdin, stdout=subprocess.DEVNULL,
                                      stderr=subprocess.PIPE)
-            _, status, usage = os.wait4(child.pid, 0)
+            # While the timeline is slow the 5,000 words take about an hour: give up after
+            # LIMIT_S of wall time (the figure is then only a lower bound), so make bench ends
+            while True:
+                pid, status, usage = os.wait4(child.pid, os.WNOHANG)
+                if pid or time.perf_counter() - t0 > LIMIT_S:
+                    break
+                time.sleep(0.2)
+            if not pid:
+                child.kill()
+                _, status, usage = os.wait4(child.pid, 0)
+                print(f"--json on {words} words: not finished after {LIMIT_S:.0f} s wall "
+                      f"({usage.ru_utime + usage.ru_stime:.1f} s CPU; targets <= 10 s, "
+                      f"<= 300 MB); SIGNTRANS_BENCH_JSON_LIMIT sets the limit")
+                child.stderr.close()
+                return
             wall = time.perf_counter() - t0
             err = child.stderr.read().decode("utf-8", "replace").strip()
             child.stderr.close()
