@@ -202,6 +202,9 @@ class BodySurface:
 
         self.regions = tuple(regions)
         self._trees = [cKDTree(r[2]) for r in self.regions]
+        # each region's bounding box in its frame: points beyond it by more than the reach
+        # need no tree query (a hand by the chest is nowhere near the head's 5,000 vertices)
+        self._boxes = [(r[2].min(axis=0), r[2].max(axis=0)) for r in self.regions]
 
     @classmethod
     def from_model(cls, model) -> BodySurface:
@@ -244,31 +247,48 @@ class BodySurface:
             points = np.atleast_2d(points)[None]
             abs_t, abs_q = abs_t[None], np.asarray(abs_q)[None]
         n_poses, v = points.shape[:2]
-        best = np.full((n_poses, v), np.inf)
-        side = np.full((n_poses, v), np.inf)
-        near_p = np.zeros((n_poses, v, 3))
-        near_n = np.zeros((n_poses, v, 3))
-        for (_name, bone, rpos, rnrm), tree in zip(self.regions, self._trees, strict=True):
+        # Flat over poses × points; each point keeps the region and vertex that are nearest
+        # so far, and only points that a region brings closer are worked on there (most
+        # points are far from most regions), the model-space point and normal once at the end.
+        best = np.full(n_poses * v, np.inf)
+        side = np.full(n_poses * v, np.inf)
+        region = np.full(n_poses * v, -1)
+        vertex = np.zeros(n_poses * v, dtype=np.intp)
+        bound = REACH if reach is None else reach
+        for r, ((_name, bone, rpos, rnrm), tree, (lo, hi)) in enumerate(
+                zip(self.regions, self._trees, self._boxes, strict=True)):
             b = skeleton.index(bone)
             q_b, t_b = abs_q[:, b][:, None], abs_t[:, b][:, None]
-            local = rotation.rotate(rotation.conjugate(q_b), points - t_b)
-            # points farther than REACH from a region are nowhere near it (and a bounded
-            # query skips them fast): their distance stays infinite
-            d, idx = tree.query(local.reshape(-1, 3), k=_SIDE_K,
-                                distance_upper_bound=REACH if reach is None else reach)
-            d, idx = d.reshape(n_poses, v, _SIDE_K), idx.reshape(n_poses, v, _SIDE_K)
+            local = rotation.rotate(rotation.conjugate(q_b), points - t_b).reshape(-1, 3)
+            # points farther than the reach from a region are nowhere near it: their
+            # distance stays infinite (the box test, then the bounded query, skip them)
+            near = np.flatnonzero(np.all((local > lo - bound) & (local < hi + bound), axis=1))
+            if not near.size:
+                continue
+            d, idx = tree.query(local[near], k=_SIDE_K, distance_upper_bound=bound)
+            hit = d[:, 0] < best[near]
+            closer = near[hit]
+            if not closer.size:
+                continue
+            d, idx = d[hit], idx[hit]
             found = np.isfinite(d)
             idx = np.where(found, idx, 0)
-            s = np.einsum("fvkc,fvkc->fvk", local[:, :, None, :] - rpos[idx], rnrm[idx])
-            s = np.where(found, s, -np.inf).max(axis=-1)
-            closer = d[..., 0] < best
-            if not closer.any():
-                continue
-            best = np.where(closer, d[..., 0], best)
-            side = np.where(closer, s, side)
-            i0 = idx[..., 0]
-            near_p = np.where(closer[..., None], t_b + rotation.rotate(q_b, rpos[i0]), near_p)
-            near_n = np.where(closer[..., None], rotation.rotate(q_b, rnrm[i0]), near_n)
+            s = np.einsum("vkc,vkc->vk", local[closer][:, None, :] - rpos[idx], rnrm[idx])
+            best[closer] = d[:, 0]
+            side[closer] = np.where(found, s, -np.inf).max(axis=-1)
+            region[closer] = r
+            vertex[closer] = idx[:, 0]
+        near_p = np.zeros((n_poses * v, 3))
+        near_n = np.zeros((n_poses * v, 3))
+        for r in np.unique(region[region >= 0]):
+            _name, bone, rpos, rnrm = self.regions[r]
+            b = skeleton.index(bone)
+            at = np.flatnonzero(region == r)
+            q_b, t_b = abs_q[at // v, b], abs_t[at // v, b]
+            near_p[at] = t_b + rotation.rotate(q_b, rpos[vertex[at]])
+            near_n[at] = rotation.rotate(q_b, rnrm[vertex[at]])
+        best, side = best.reshape(n_poses, v), side.reshape(n_poses, v)
+        near_p, near_n = near_p.reshape(n_poses, v, 3), near_n.reshape(n_poses, v, 3)
         if not batched:
             return best[0], side[0], near_p[0], near_n[0]
         return best, side, near_p, near_n
