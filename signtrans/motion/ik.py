@@ -190,19 +190,10 @@ def _perp(v: np.ndarray, axis: np.ndarray) -> np.ndarray:
     return v - _dot(v, axis)[..., None] * axis
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    a = np.asarray(a, dtype=np.float64)
-    b = np.asarray(b, dtype=np.float64)
-    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
-    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = ay * bz - az * by
-    out[..., 1] = az * bx - ax * bz
-    out[..., 2] = ax * by - ay * bx
-    return out
-
-def _conj(q: np.ndarray) -> np.ndarray:
-    return q * np.array([1.0, -1.0, -1.0, -1.0])
+#: ``a × b`` over the last axis (broadcasting), without np.cross's overhead; the inverse of
+#: a unit quaternion.
+_cross = rotation._cross
+_conj = rotation.conjugate
 
 
 def _axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
