@@ -57,23 +57,28 @@ def hand_points(sites, skeleton, abs_t: np.ndarray, abs_q: np.ndarray,
     if skin is not None:
         # the hand's own skin (a sample of it), as the measurement sees it
         sample = skin.skinned(skeleton, abs_t, abs_q)
-        pts += list(sample)
+        pts.append(sample)
         radii += [0.0] * len(sample)
         names += [""] * len(sample)
-    for name, part in getattr(sites, "parts", {}).items():
-        b = skeleton.index(part.bone_for(hand))
-        pts.append(abs_t[b] + rotation.rotate(abs_q[b], part.offset_for(hand)))
-        radii.append(0.0)
-        names.append(name)
+    parts = getattr(sites, "parts", {})
+    if parts:
+        # all parts in one rotation (this runs for every placement, via and check)
+        bones = [skeleton.index(part.bone_for(hand)) for part in parts.values()]
+        offsets = np.array([part.offset_for(hand) for part in parts.values()])
+        pts.append(abs_t[bones] + rotation.rotate(abs_q[bones], offsets))
+        radii += [0.0] * len(parts)
+        names += list(parts)
     for bone in () if skin is not None else _FINGER_BONES:
         try:
             b = skeleton.index(f"{hand}{bone}")
         except KeyError:
             continue
-        pts.append(abs_t[b])
+        pts.append(abs_t[b][None])
         radii.append(FINGER_RADIUS)
         names.append(bone)
-    return np.array(pts).reshape(-1, 3), np.array(radii), names
+    if not pts:
+        return np.zeros((0, 3)), np.array(radii), names
+    return np.concatenate(pts).reshape(-1, 3), np.array(radii), names
 
 
 def body_gap(sites, skeleton, abs_t, abs_q, hand: str, skip=(), spare=None):
