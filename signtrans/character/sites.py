@@ -621,17 +621,10 @@ def _hand_skins(model) -> dict[str, HandSkin]:
     """Every :data:`HAND_SAMPLE_STEP`-th skin and nail vertex of each hand (by its
     strongest bone: the wrist or a finger of that side)."""
     pos, nrm, dom, mat = _rest_vertices(model)
-    bones, weights = [], []
-    for mesh in model.meshes:
-        for sub in mesh.submeshes:
-            bones.append(np.asarray(sub.influence_bones))
-            weights.append(np.asarray(sub.influence_weights, dtype=np.float64))
-    width = max((b.shape[1] for b in bones), default=0)
-    if width == 0:
+    influences = _rest_influences(model)
+    if influences is None:
         return {}
-    bones = np.concatenate([np.pad(b, ((0, 0), (0, width - b.shape[1])), constant_values=-1)
-                            for b in bones])
-    weights = np.concatenate([np.pad(w, ((0, 0), (0, width - w.shape[1]))) for w in weights])
+    bones, weights = influences
     out = {}
     fingers = ("Zapesti", "Palec", "UKazovacek", "Prostrednicek", "Prstenicek", "Malicek")
     for hand in ("P", "L"):
@@ -669,6 +662,24 @@ def _rest_vertices(model):
     if not pos:
         return np.zeros((0, 3)), np.zeros((0, 3)), np.array([], dtype=str), np.array([], dtype=str)
     return np.concatenate(pos), np.concatenate(nrm), np.array(dom), np.array(mat)
+
+
+def _rest_influences(model):
+    """``(bones (v, k) int, weights (v, k) float64)``: every vertex's influences, in the
+    order of :func:`_rest_vertices`, padded to the widest submesh's ``k`` (bone ``-1``,
+    weight 0); ``None`` for a model without influences."""
+    bones, weights = [], []
+    for mesh in model.meshes:
+        for sub in mesh.submeshes:
+            bones.append(np.asarray(sub.influence_bones))
+            weights.append(np.asarray(sub.influence_weights, dtype=np.float64))
+    width = max((b.shape[1] for b in bones), default=0)
+    if width == 0:
+        return None
+    bones = np.concatenate([np.pad(b, ((0, 0), (0, width - b.shape[1])), constant_values=-1)
+                            for b in bones])
+    weights = np.concatenate([np.pad(w, ((0, 0), (0, width - w.shape[1]))) for w in weights])
+    return bones, weights
 
 
 def _rest_state(skeleton):

@@ -152,21 +152,13 @@ class SkinProbe:
     docstring). ``model``: a :class:`~signtrans.character.model.CoreModel`."""
 
     def __init__(self, model) -> None:
-        from ..character.sites import BodySurface, _rest_vertices
+        from ..character.sites import BodySurface, _rest_influences, _rest_vertices
 
         self.model = model
         sk = self.skeleton = model.skeleton
         self.surface = BodySurface.from_model(model)
         pos, nrm, dom, mat = _rest_vertices(model)
-        bones, weights = [], []
-        for mesh in model.meshes:
-            for sub in mesh.submeshes:
-                bones.append(np.asarray(sub.influence_bones))
-                weights.append(np.asarray(sub.influence_weights, dtype=np.float64))
-        width = max(b.shape[1] for b in bones)
-        bones = np.concatenate([np.pad(b, ((0, 0), (0, width - b.shape[1])),
-                                       constant_values=-1) for b in bones])
-        weights = np.concatenate([np.pad(w, ((0, 0), (0, width - w.shape[1]))) for w in weights])
+        bones, weights = _rest_influences(model)
         self.hand_index: dict[str, np.ndarray] = {}
         self._hands: dict[str, _Verts] = {}
         for hand in ("P", "L"):
