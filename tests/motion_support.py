@@ -9,6 +9,8 @@ the identity, which exercises the ``rest_local ⊗ q`` convention.
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 
 from signtrans import rotation
@@ -158,3 +160,20 @@ def place(hand: str, point, palm=None, fingers=None) -> HandPlacement:
     return HandPlacement(hand=hand, location=None, offset=np.asarray(point, float),
                          palm=None if palm is None else np.asarray(palm, float),
                          fingers=None if fingers is None else np.asarray(fingers, float))
+
+
+@cache
+def bundled_pipeline():
+    """One :class:`~signtrans.pipeline.Pipeline` of the bundled lexicon and avatar, shared by
+    the motion tests that measure on the skinned avatar."""
+    from signtrans.pipeline import Pipeline
+
+    return Pipeline()
+
+
+@cache
+def skin_probe():
+    """The :class:`~signtrans.motion.contact.SkinProbe` of :func:`bundled_pipeline`'s avatar."""
+    from signtrans.motion.contact import SkinProbe
+
+    return SkinProbe(bundled_pipeline().model)

@@ -3,28 +3,17 @@ measured on the CPU-skinned avatar."""
 
 from __future__ import annotations
 
-from functools import cache
 from pathlib import Path
 
 import numpy as np
 import pytest
+from motion_support import bundled_pipeline, skin_probe
 
 FPS = 25.0
 CORPUS = Path(__file__).parent / "data" / "corpus" / "cs_pud-ud-test.conllu"
 
 
-@cache
-def pipeline():
-    from signtrans.pipeline import Pipeline
-
-    return Pipeline()
-
-
-@cache
-def probe():
-    from signtrans.motion.contact import SkinProbe
-
-    return SkinProbe(pipeline().model)
+pipeline, probe = bundled_pipeline, skin_probe
 
 
 def _depths(text):

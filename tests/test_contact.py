@@ -3,10 +3,9 @@ CPU-skinned avatar."""
 
 from __future__ import annotations
 
-from functools import cache
-
 import numpy as np
 import pytest
+from motion_support import bundled_pipeline, skin_probe
 
 from signtrans.errors import KeyframeError, LexiconError
 from signtrans.lexicon.keyframes import format_keyframes, parse_keyframes
@@ -16,18 +15,7 @@ SURFACE = ("forehead", "eyes", "nose", "mouth", "chin", "cheek", "ear", "neck", 
            "stomach")
 
 
-@cache
-def pipeline():
-    from signtrans.pipeline import Pipeline
-
-    return Pipeline()
-
-
-@cache
-def probe():
-    from signtrans.motion.contact import SkinProbe
-
-    return SkinProbe(pipeline().model)
+pipeline, probe = bundled_pipeline, skin_probe
 
 
 def _timeline(gloss):
