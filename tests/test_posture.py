@@ -152,18 +152,15 @@ def _entry_items(pipeline, gloss: str):
                      lemma=gloss.lower(), clips=(gloss,))]
 
 
-@pytest.mark.parametrize("gloss", ["Ř", "Č", "Š", "Ž", "DOBRÝ-DEN", pytest.param("ZIMA", marks=
-    pytest.mark.xfail(strict=False, reason="with the fluent-tempo C² spline the elbow leaves its hinge by 12° "
-                                  "between two keys (bar 10°): issue 15, open"))])
+@pytest.mark.parametrize("gloss", ["Ř", "Č", "Š", "Ž", "DOBRÝ-DEN", "ZIMA"])
 def test_the_issues_signs_and_letters_stay_within_the_joint_limits(pipeline, gloss):
     # before: Ř bent the hand ~156° against the forearm (117° ulnar in "Kateřina")
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
-@pytest.mark.parametrize("gloss", ["HLAVA", "JIHLAVA"])
-@pytest.mark.xfail(strict=False, reason="with the fluent-tempo C² spline, between keys HLAVA's "
-                   "shoulder turns 95° out and JIHLAVA's wrist 39° ulnar (limits 90°, 30°): "
-                   "issue 15, open")
+@pytest.mark.parametrize("gloss", [pytest.param("HLAVA", marks=pytest.mark.xfail(
+    strict=False, reason="with the fluent-tempo C² spline, between keys HLAVA's shoulder turns "
+    "95° out (limit 90°): issue 15, open")), "JIHLAVA"])
 def test_hlava_keeps_its_elbow_near_the_shoulder(pipeline, gloss):
     # HLAVA's form puts the wrist 17 cm straight above the shoulder, where no elbow stays
     # below the shoulder: the posture holds it under 5 cm above (before: 8.2 cm, a salute for
