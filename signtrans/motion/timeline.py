@@ -566,6 +566,11 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
         # a short transition gets a via key too when its halfway pose has a hand in the
         # body or in the other hand: there the hand is routed out
         via = needs_via(sites, skeleton, start, pose)
+    return _halfway(b, via, dur, linear)
+
+
+def _halfway(b: _Builder, via: np.ndarray | None, dur: float, linear: bool) -> float:
+    """Add ``via`` (if any) as a key halfway through a move of ``dur``; the rest of it."""
     if via is None:
         return dur
     k = b.add(0.5 * dur, via, linear=linear)
@@ -578,20 +583,18 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     """:func:`_add_via`, worked out once per build for each transition.
 
     A transition from the same pose to the same pose in the same time gets the same via key
-    (or none): its IK and routing round the body depend on nothing else but the sites the
-    build was given (part of the key). So the keys :func:`_add_via` adds are
-    recorded on a scratch builder the first time and appended again for a repeat (the
+    (or none): its IK and routing round the body depend on nothing else but the sites, which
+    are one object for all of ``routed`` (:func:`_memo`). So the keys :func:`_add_via` adds
+    are recorded on a scratch builder the first time and appended again for a repeat (the
     transitions of repeated letters and signs). ``routed`` maps the inputs to the record."""
     start = b.poses[-1]
-    key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), id(sites))
+    key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear))
     record = routed.get(key)
     if record is None:
         scratch = _Builder(start)
         scratch.stops[0] = b.stops[-1]
-        rest_of = _add_via(scratch, skeleton, pose, dur, linear, sites)
-        # the sites stay referenced by the key's owner, so that id() is not reused meanwhile
-        record = routed[key] = (rest_of, scratch, sites)
-    rest_of, scratch, _ = record
+        record = routed[key] = (_add_via(scratch, skeleton, pose, dur, linear, sites), scratch)
+    rest_of, scratch = record
     b.stops[-1] = scratch.stops[0]
     offset = b.last
     for i in range(1, len(scratch.poses)):
@@ -625,12 +628,7 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
         # the way to a touch or away from one): one key in the middle, clear of it
         near = [p.hand for p in key.placements
                 if p.location is not None and p.location not in AIR_SITES]
-        via = near_via(sites, skeleton, b.poses[-1], pose, near)
-        if via is None:
-            return dur
-        k = b.add(0.5 * dur, via, linear=linear)
-        b.refs.append(KeyRef(k, "via"))
-        return 0.5 * dur
+        return _halfway(b, near_via(sites, skeleton, b.poses[-1], pose, near), dur, linear)
     start = b.poses[-1]
     n = _SURFACE_VIAS + 1
     for i in range(1, n):
