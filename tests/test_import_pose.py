@@ -119,6 +119,32 @@ def test_a_fist_seen_from_the_front_is_a_fist_though_the_depth_is_flat(retargete
     assert np.abs(got - want).max() <= 10.0
 
 
+@pytest.mark.parametrize("hand", ["P", "L"])
+def test_a_thumb_folded_across_the_palm_keeps_its_opposition(retargeter, hand):
+    """The thumb's metacarpal twists as it opposes (the handshapes of H, R, U, V, W: 37°):
+    the twist turns the plane its MCP and IP joints bend in. A fit without it matched the
+    joints' positions with the wrong bends: the IP joint came back 29° off."""
+    from signtrans.character.anatomy import anatomical_rotation
+
+    # handshape H (lexicon/handshapes/H.xml): thumb folded across the ring and little
+    # fingers, which are curled
+    pose, _ = _posed_hand(retargeter, hand, {
+        "UKazovacek": (0.0, 0.0, 0.0), "Prostrednicek": (0.0, 0.0, 0.0),
+        "Prstenicek": (88.0, 105.0, 65.0), "Malicek": (88.0, 105.0, 65.0),
+        "Palec": ((27.0, 22.7), 54.5, 53.7)})
+    name = f"{hand}PalecA"
+    pose[retargeter.skeleton.index(name)] = anatomical_rotation(name, flex=27.0, spread=22.7,
+                                                                twist=36.9)
+    true = retargeter.landmarks(pose, hand)
+    shape = retargeter.hand_rotations(500.0 * true, hand)
+    back = retargeter.rest.copy()
+    for bone, q in shape.items():
+        back[retargeter.skeleton.index(bone)] = q
+    error = np.abs(landmark_angles(retargeter.landmarks(back, hand)) - landmark_angles(true))
+    assert error[0].max() <= 10.0, error[0]  # the thumb's three joints
+    assert error.max() <= 10.0
+
+
 def test_finger_rotations_are_anatomical_angles(retargeter):
     """The fast single-angle quaternions are the anatomical convention's (both sides): a
     pose of known flexions (the thumb's CMC also abducted) comes back as those angles."""

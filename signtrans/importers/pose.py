@@ -87,6 +87,12 @@ LIMITS = {
     "PalecB": (-10.0, 60.0, -10.0, 10.0),
     "PalecC": (-15.0, 80.0, 0.0, 0.0),
 }
+#: Range (degrees) of the thumb metacarpal's twist about its own length, the rotation that
+#: opposition adds to abduction and flexion (reference/anatomy.md: "plus opposition"). It
+#: turns the plane the thumb's MCP and IP bend in, so a thumb folded across the palm (H, R,
+#: U, V, W: twist 37° in the handshapes) came back up to 29° off without it. The other
+#: fingers' knuckles do not twist.
+THUMB_TWIST = (-10.0, 80.0)
 #: Finger segment lengths beyond the last joint (m, the distal phalanx; reference/anatomy.md).
 DISTAL = {"Palec": 0.023, "UKazovacek": 0.016, "Prostrednicek": 0.017, "Prstenicek": 0.017,
           "Malicek": 0.016}
@@ -387,17 +393,20 @@ def _hand_basis(points: np.ndarray, hand: str) -> np.ndarray:
     return np.stack([radial, distal, normal], axis=1)
 
 
-def _knuckle(name: str, flex, spread) -> np.ndarray:
+def _knuckle(name: str, flex, spread, twist=0.0) -> np.ndarray:
     """The keyframe quaternion of a finger's first joint (a knuckle, or the thumb's CMC
-    with its abduction as spread): its flexion and spread in the anatomical convention
+    with its abduction as spread and its opposition as twist): its flexion, spread and
+    twist in the anatomical convention
     (:func:`signtrans.character.anatomy.anatomical_rotation`'s formula, for scalars or
     arrays of degrees: ``(..., 4)``)."""
     from .. import rotation
     from ..character.anatomy import axis_signs, mirror_rotation, side_of
 
-    flex, spread = np.broadcast_arrays(np.asarray(flex, np.float64),
-                                       np.asarray(spread, np.float64))
-    angles = np.stack([axis_signs(name)[0] * spread, flex, np.zeros_like(flex)], axis=-1)
+    flex, spread, twist = np.broadcast_arrays(np.asarray(flex, np.float64),
+                                              np.asarray(spread, np.float64),
+                                              np.asarray(twist, np.float64))
+    s_spread, s_twist = axis_signs(name)
+    angles = np.stack([s_spread * spread, flex, s_twist * twist], axis=-1)
     q = rotation.from_euler("ZXY", angles)
     return mirror_rotation(q) if side_of(name) == "L" else q
 
@@ -671,8 +680,11 @@ class Retargeter:
                     dofs.append((k, axis(name, self._joint_rotation(hand, finger, bone, 90.0)),
                                  lim[0], lim[1]))
                     continue
-                # the knuckle (and the thumb's CMC) flexes and spreads; the Euler order
-                # is spread (Z) after flexion (X), so spread is applied last
+                # the knuckle (and the thumb's CMC) flexes and spreads, and the thumb's CMC
+                # twists; the Euler order is ZXY (spread ⊗ flexion ⊗ twist), so about the
+                # rest axes twist is applied first and spread last
+                if finger == "Palec":
+                    dofs.append((k, axis(name, _knuckle(name, 0.0, 0.0, 90.0)), *THUMB_TWIST))
                 dofs.append((k, axis(name, _knuckle(name, 90.0, 0.0)), lim[0], lim[1]))
                 dofs.append((k, axis(name, _knuckle(name, 0.0, 90.0)), lim[2], lim[3]))
             joints = rest[list(chain[1:])]
@@ -730,10 +742,12 @@ class Retargeter:
             # the recording's B, C joints and tip from its A joint, in avatar metres
             target = (points[rows][:, list(chain[2:])] - points[rows][:, chain[1:2]]) / scale
             fitted = _fit_chain(joints, dofs, turn, target, grid)
+            # columns: C, B, then the A joint's (twist,) flexion, spread (the dofs' order)
+            twist = fitted[:, 2] if len(dofs) == 5 else 0.0
             quats = {f"{hand}{finger}C": self._joint_rotation(hand, finger, "C", fitted[:, 0]),
                      f"{hand}{finger}B": self._joint_rotation(hand, finger, "B", fitted[:, 1]),
-                     f"{hand}{finger}A": _knuckle(f"{hand}{finger}A", fitted[:, 2],
-                                                  fitted[:, 3])}
+                     f"{hand}{finger}A": _knuckle(f"{hand}{finger}A", fitted[:, -2],
+                                                  fitted[:, -1], twist)}
             for i, k in enumerate(rows):
                 for name, q in quats.items():
                     out[k][name] = q[i]
@@ -1128,6 +1142,9 @@ def _make_contacts(ret: Retargeter, targets: list[dict], shapes: list[dict],
         move = d - 2 * FINGER_RADIUS
         return None if abs(move) < 0.002 else (side, direction, move)
 
+    last: dict[int, float] = {}
+    straight: set[int] = set()
+
     def apart(i, av):
         # where the avatar's other fingers (not the recording's: its fingers are thicker
         # or longer) pass into the other hand: along the sum of every penetrating point's
@@ -1136,6 +1153,18 @@ def _make_contacts(ret: Retargeter, targets: list[dict], shapes: list[dict],
         length = float(np.linalg.norm(out))
         if deepest <= MAX_PENETRATION - 0.001 or length < 1e-9:
             return None
+        if deepest >= last.get(i, np.inf):
+            # no nearer the way out than a round ago: fingers interlaced so that every way
+            # out of one pushes another in (two-handed B with a fitted thumb swung between
+            # 1.0 and 1.7 cm for twenty rounds); from here the hands part along the line
+            # between them, which frees every finger in the end
+            straight.add(i)
+        last[i] = deepest
+        if i in straight:
+            out = av["P"].mean(axis=0) - av["L"].mean(axis=0)
+            length = float(np.linalg.norm(out))
+            if length < 1e-9:
+                return None
         return 0, out / length, -1.5 * (deepest - MAX_PENETRATION + 0.002)
 
     rounds(together)
