@@ -476,14 +476,16 @@ def test_one_hand_goes_to_the_wrist_it_is_at_in_the_picture_whatever_the_depth(t
 @pytest.mark.slow
 @pytest.mark.skipif(not _has_mediapipe(), reason="needs the capture extra (mediapipe<=0.10.14); "
                     "CI runs it in a venv of its own (scripts/ci-capture.sh)")
-@pytest.mark.parametrize("letter,mean", [("B", 8.0), ("A", 20.0)])
-def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter, letter, mean):
+@pytest.mark.parametrize("letter,mean,largest", [("B", 8.0, 20.0), ("A", 20.0, None),
+                                                  ("H", 11.0, None)])
+def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter, letter, mean,
+                                                      largest):
     """A letter rendered by ``signtrans preview``, read back by MediaPipe Holistic and
     imported: a checked entry whose right hand is the original's. The open hand B comes
     back closely; the fist A came back at 32.6° on average (knuckles bent 30-40° instead
     of 88°) before the fingers were fitted to the foreshortening, 14.7° since
     (docs/pose-import.md: the tracker's landmarks of the avatar's curled fingers are
-    themselves 2 cm off, so the bar of 20° at every joint is not met)."""
+    themselves 2 cm off, so the bar of 20° at every joint is met for B only)."""
     from signtrans import paths
     from signtrans.authoring import clip_pose
     from signtrans.character.sites import load_sites
@@ -503,6 +505,11 @@ def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter, lett
     want = landmark_angles(retargeter.landmarks(pose, "P"))
     got = landmark_angles(retargeter.landmarks(res.pose, "P"))
     assert np.abs(want - got).mean() <= mean
+    # B meets the bar, every joint within 20° (10° measured); H, whose thumb is folded
+    # across the palm, came back at 12.0° on average before the fit modelled the thumb's
+    # twist, 9.4° since
+    if largest is not None:
+        assert np.abs(want - got).max() <= largest
 
 
 def test_clip_without_frames_is_one_line_and_nothing_written(tmp_path):
