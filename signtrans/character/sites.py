@@ -198,10 +198,10 @@ class BodySurface:
     """
 
     def __init__(self, regions) -> None:
-        from scipy.spatial import cKDTree
+        from ..spatial import NearestTree
 
         self.regions = tuple(regions)
-        self._trees = [cKDTree(r[2]) for r in self.regions]
+        self._trees = [NearestTree(r[2]) for r in self.regions]
         # each region's bounding box in its frame: points beyond it by more than the reach
         # need no tree query (a hand by the chest is nowhere near the head's 5,000 vertices)
         self._boxes = [(r[2].min(axis=0), r[2].max(axis=0)) for r in self.regions]

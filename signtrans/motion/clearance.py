@@ -154,9 +154,9 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
     if not (ra.any() or rb.any()):
         # points on the skin, no radii: the nearest pair from a k-d tree of one hand (the
         # all-pairs distances of two 800-point skin samples cost 0.2 s a call)
-        from scipy.spatial import cKDTree
+        from ..spatial import NearestTree
 
-        dist, idx = cKDTree(b).query(a)
+        dist, idx = NearestTree(b).query(a)
         i = int(np.argmin(dist))
         j = int(idx[i])
         diff = a[i] - b[j]

@@ -16,7 +16,7 @@ Two halves:
   the nearest surface vertices and their normals. Tests and ``benchmarks/bench_contact.py``
   read the contact and penetration bars from it.
 
-Everything is numpy (scipy's KD-tree for the nearest vertices); no GL.
+Everything is numpy (a k-d tree for the nearest vertices, signtrans.spatial); no GL.
 """
 
 from __future__ import annotations
@@ -205,9 +205,8 @@ class SkinProbe:
 
     def depths(self, poses: np.ndarray) -> HandDepths:
         """:class:`HandDepths` of a ``(frames, n_bones, 4)`` pose sequence."""
-        from scipy.spatial import cKDTree
-
         from ..character.sites import INSIDE_SLACK, REACH
+        from ..spatial import NearestTree
 
         poses = np.asarray(poses, dtype=np.float64)
         body = np.zeros((len(poses), 2))
@@ -231,7 +230,7 @@ class SkinProbe:
                 hands[f] = -_HANDS_REACH
                 continue
             (pa, _), (pb, nb) = pts["P"], pts["L"]
-            d, idx = cKDTree(pb).query(pa, k=_K, distance_upper_bound=_HANDS_REACH)
+            d, idx = NearestTree(pb).query(pa, k=_K, distance_upper_bound=_HANDS_REACH)
             found = np.isfinite(d)
             idx = np.where(found, idx, 0)
             side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx])

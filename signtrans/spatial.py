@@ -1,0 +1,88 @@
+"""Nearest neighbours among a few thousand 3-D points: one tree, two possible engines.
+
+The body surface, the contact test and the hands' gap ask for the k nearest skin vertices
+within a bound (``cKDTree(data).query(x, k, distance_upper_bound=…)``). Importing
+``scipy.spatial`` for that pulls in ``scipy.sparse`` and, through scipy's array-API layer,
+``numpy.f2py``: about 1 s of CPU in every cold render on the 2-core machine, more than all
+the queries of a sentence. `pykdtree <https://github.com/storpipfugl/pykdtree>`_ (a small C
+extension, imported in 3 ms; LGPL-3.0, hence optional: ``pip install signtrans[fast]``)
+answers the same queries as fast, so it is used when it is installed, and scipy otherwise.
+
+A pure numpy k-d tree was tried first and answered the timeline's queries correctly but 15–25×
+slower than cKDTree (4.5 s more CPU for "Jedu do Jihlavy" against 1 s saved on the import):
+most query points lie centimetres from the skin, where a vectorised walk visits many nodes.
+
+Both engines give cKDTree's results: float64 distances that agree to the bit (squared
+differences summed, then the square root), neighbours strictly nearer than the bound,
+missing ones as ``inf`` with index ``len(data)``. Among points at exactly the same distance
+(vertices duplicated at a mesh's seams) the order is each tree's own.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["NearestTree", "engine"]
+
+
+def engine() -> str:
+    """``"pykdtree"`` when it is installed, else ``"scipy"``: the engine trees use."""
+    try:
+        import pykdtree.kdtree  # noqa: F401
+    except ImportError:
+        return "scipy"
+    return "pykdtree"
+
+
+class NearestTree:
+    """k-nearest-neighbour queries over fixed ``(n, 3)`` points, as ``cKDTree`` answers them.
+
+    Args:
+        data: ``(n, 3)`` points (n ≥ 1).
+        use: ``"pykdtree"``, ``"scipy"`` or None for :func:`engine`'s choice.
+    """
+
+    def __init__(self, data, use: str | None = None) -> None:
+        self.data = np.ascontiguousarray(np.asarray(data, dtype=np.float64).reshape(-1, 3))
+        self.engine = use or engine()
+        if self.engine == "pykdtree":
+            from pykdtree.kdtree import KDTree
+
+            self._tree = KDTree(self.data)
+        elif self.engine == "scipy":
+            from scipy.spatial import cKDTree
+
+            self._tree = cKDTree(self.data)
+        else:
+            raise ValueError(f"nearest-neighbour engine {use!r}: use 'pykdtree' or 'scipy'")
+
+    def __len__(self) -> int:
+        return len(self.data)
+
+    def query(self, x, k: int = 1, distance_upper_bound: float = np.inf):
+        """``(distances, indices)`` of the ``k`` nearest points to each of ``x`` (``(m, 3)``
+        or one ``(3,)`` point), only those strictly nearer than ``distance_upper_bound``.
+
+        Returns ``(m,)`` arrays for ``k == 1``, ``(m, k)`` for more, nearest first (scalars
+        and ``(k,)`` for one point); float64 distances, intp indices; a missing neighbour has
+        distance ``inf`` and index ``len(data)``.
+        """
+        if self.engine == "scipy":
+            return self._tree.query(x, k=k, distance_upper_bound=distance_upper_bound)
+        q = np.asarray(x, dtype=np.float64)
+        single = q.ndim == 1
+        q = np.ascontiguousarray(q.reshape(-1, 3))
+        bound = float(distance_upper_bound)
+        d, i = self._tree.query(q, k=k, distance_upper_bound=bound if np.isfinite(bound) else None)
+        d = np.asarray(d, dtype=np.float64).reshape(len(q), k)
+        i = np.asarray(i).astype(np.intp).reshape(len(q), k)
+        # pykdtree marks the slots beyond the last point (k > n) with a huge distance and
+        # index 2**32 - 1, and slots beyond the bound with inf and n: cKDTree's inf and n.
+        missing = (i >= len(self.data)) | (i < 0) | ~(d < bound)
+        d[missing] = np.inf
+        i[missing] = len(self.data)
+        if k == 1:
+            d, i = d[:, 0], i[:, 0]
+        if single:
+            return d[0], i[0]
+        return d, i
