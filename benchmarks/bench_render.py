@@ -18,12 +18,14 @@ import sys
 import tempfile
 import textwrap
 import time
+from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 FRAMES = 250
+STAGE_FRAMES = 50  # frames of the per-stage breakdown
 WIDTH, HEIGHT, FPS = 1280, 720, 25
 
 
@@ -118,6 +120,58 @@ def bench_render(model, transforms, **kw) -> list[np.ndarray]:
     return out
 
 
+def bench_stages(model, transforms, frames: list[np.ndarray]) -> None:
+    """CPU time per frame of each stage, each finished (``glFinish``) before the next starts,
+    so that llvmpipe's rasteriser threads are charged to the stage that queued the work: bone
+    upload and skinning (transform feedback), the shadow map, the colour pass, FXAA, the
+    readback; then, on the rendered frames, PyAV's RGB → YUV 4:2:0 conversion and x264 alone.
+    """
+    import av
+
+    from signtrans.render import Renderer
+
+    stages = {"skinning": 0.0, "shadow map": 0.0, "colour pass": 0.0, "FXAA": 0.0,
+              "readback": 0.0}
+    with Renderer(model, WIDTH, HEIGHT) as r:
+        list(r.render_many(transforms[:3]))
+        ctx = r._ctx
+        with ctx:
+            for t in transforms:
+                for name, step in (
+                    ("skinning", lambda t=t: r._upload_bones(t)),
+                    ("shadow map", lambda: r._draw_shadow(r._shadow_vao, r._caster_count)),
+                    ("colour pass", lambda: r._draw_scene(r._vaos["shade"])),
+                    ("FXAA", lambda: r._post_process(True)),
+                    ("readback", r._read),
+                ):
+                    c0 = _cpu()
+                    step()
+                    ctx.finish()
+                    stages[name] += _cpu() - c0
+    n = len(transforms)
+    c0 = _cpu()
+    yuv = []
+    for f in frames[:n]:
+        vf = av.VideoFrame.from_ndarray(f, format="rgb24")
+        yuv.append(vf.reformat(format="yuv420p", dst_colorspace="ITU709"))
+    stages["RGB → YUV (PyAV)"] = _cpu() - c0
+    codec = av.CodecContext.create("libx264", "w")
+    codec.width, codec.height, codec.pix_fmt = WIDTH, HEIGHT, "yuv420p"
+    codec.time_base = Fraction(1, FPS)
+    codec.options = {"preset": "veryfast", "crf": "20"}
+    c0 = _cpu()
+    for i, vf in enumerate(yuv):
+        vf.pts = i
+        codec.encode(vf)
+    codec.encode(None)
+    stages["x264 veryfast"] = _cpu() - c0
+    total = sum(stages.values())
+    print(f"per stage, {n} frames (CPU-ms/frame, all threads):", flush=True)
+    for name, cpu in stages.items():
+        print(f"  {name:<20} {1000 * cpu / n:6.1f}")
+    print(f"  {'total':<20} {1000 * total / n:6.1f}", flush=True)
+
+
 def bench_encode(frames: list[np.ndarray], target: Path) -> None:
     from signtrans.output import open_sink
 
@@ -205,6 +259,7 @@ def main() -> None:
     print(f"avatar: {len(model.skeleton)} bones, {n_tri} triangles; {len(transforms)} frames "
           f"at {WIDTH}x{HEIGHT}")
     frames = bench_render(model, transforms)
+    bench_stages(model, transforms[:STAGE_FRAMES], frames)
     bench_render(model, transforms, shadows=False)
     bench_render(model, transforms[:50], antialias="msaa", samples=4)
     with tempfile.TemporaryDirectory() as tmp:

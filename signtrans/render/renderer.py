@@ -574,9 +574,15 @@ class Renderer:
         ctx.disable(ctx.CULL_FACE)
 
     def _draw_frame(self, shade_vao, shadow_vao, skinned: bool) -> None:
-        ctx = self._ctx
         if self.shadows:
             self._draw_shadow(shadow_vao, self._caster_count)
+        self._draw_scene(shade_vao)
+        self._post_process(skinned)
+
+    def _draw_scene(self, shade_vao) -> None:
+        """The colour pass into the drawing framebuffer (the stages are apart so that
+        benchmarks/bench_render.py can time each)."""
+        ctx = self._ctx
         self._fbo_draw.use()
         bg = self.background
         if self.transparent:
@@ -589,6 +595,10 @@ class Renderer:
         self._shade["u_view_proj"].write(self._view_proj.T.tobytes())
         shade_vao.render(vertices=self._index_count)
         ctx.disable(ctx.CULL_FACE)
+
+    def _post_process(self, skinned: bool) -> None:
+        """The multisample resolve or the FXAA pass into the framebuffer that is read."""
+        ctx = self._ctx
         if self.antialias == "msaa":
             ctx.copy_framebuffer(self._fbo_read, self._fbo_draw)
         elif self.antialias == "fxaa":
