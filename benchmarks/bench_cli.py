@@ -1,6 +1,7 @@
 """End-to-end figures of the command line (issue 8).
 
-* cold wall time of ``signtrans "Jedu do Jihlavy" -o out.mp4`` at 1280×720 (target < 1.5 s);
+* cold wall and CPU time of ``signtrans "Jedu do Jihlavy" -o out.mp4`` at 1280×720 (issue 16:
+  at most 2.5 s wall and 60 % of the first wave's 7.1–7.5 s of CPU, i.e. 4.4 s);
 * throughput of a 100-sentence batch with ``-j 2``, in seconds of video per second of wall time
   (target ≥ 1.5);
 * cold ``signtrans --gloss "Jedu do Jihlavy"`` (target < 0.5 s).
@@ -40,12 +41,19 @@ def _children_cpu() -> float:
 
 
 def _time(cmd: list[str], runs: int = 3, **kw) -> float:
-    times = []
+    return _time_cpu(cmd, runs, **kw)[0]
+
+
+def _time_cpu(cmd: list[str], runs: int = 3, **kw) -> tuple[float, float]:
+    """Median wall and median CPU seconds (user + system, all threads) of ``runs`` runs: on a
+    shared machine the CPU time is the steadier of the two."""
+    times, cpus = [], []
     for _ in range(runs):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), _children_cpu()
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, **kw)
         times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+        cpus.append(_children_cpu() - c0)
+    return statistics.median(times), statistics.median(cpus)
 
 
 def _sentences(n: int) -> list[str]:
@@ -73,8 +81,9 @@ def main() -> None:
         gloss = _time(st + ["--gloss", "Jedu do Jihlavy"], runs=5)
         print(f"cold --gloss 'Jedu do Jihlavy': {gloss:.3f} s wall (target < 0.5 s)")
         out = tmp / "out.mp4"
-        video = _time(st + ["Jedu do Jihlavy", "-o", str(out), "-q"], runs=3)
-        print(f"cold 'Jedu do Jihlavy' -o out.mp4 (1280x720): {video:.2f} s wall (target < 1.5 s)")
+        video, cpu = _time_cpu(st + ["Jedu do Jihlavy", "-o", str(out), "-q"], runs=3)
+        print(f"cold 'Jedu do Jihlavy' -o out.mp4 (1280x720): {video:.2f} s wall, {cpu:.2f} s CPU "
+              "(targets, issue 16: <= 2.5 s wall and <= 4.4 s CPU on a quiet 2-core machine)")
         texts = tmp / "texts.txt"
         texts.write_text("\n".join(_sentences(100)) + "\n", encoding="utf-8")
         t0 = time.perf_counter()
