@@ -5,8 +5,8 @@ within a bound (``cKDTree(data).query(x, k, distance_upper_bound=…)``). Import
 ``scipy.spatial`` for that pulls in ``scipy.sparse`` and, through scipy's array-API layer,
 ``numpy.f2py``: about 1 s of CPU in every cold render on the 2-core machine, more than all
 the queries of a sentence. `pykdtree <https://github.com/storpipfugl/pykdtree>`_ (a small C
-extension, imported in 3 ms; LGPL-3.0, hence optional: ``pip install signtrans[fast]``)
-answers the same queries as fast, so it is used when it is installed, and scipy otherwise.
+extension, imported in 3 ms; a dependency, LGPL-3.0 like the FFmpeg inside PyAV) answers the
+same queries as fast, so it is used; where it is missing, scipy's cKDTree is.
 
 A pure numpy k-d tree was tried first and answered the timeline's queries correctly but 15–25×
 slower than cKDTree (4.5 s more CPU for "Jedu do Jihlavy" against 1 s saved on the import):
