@@ -91,3 +91,21 @@ def test_real_skin_and_hand_queries_match_ckdtree(use):
         x = points[rng.integers(len(points), size=400)] + rng.normal(size=(400, 3)) * 0.03
         _same(NearestTree(points, use=use), cKDTree(points), x, 3, REACH)
         _same(NearestTree(points, use=use), cKDTree(points), x, 1, np.inf)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(spatial.engine() != "pykdtree", reason="pykdtree is not installed")
+def test_a_sentence_to_frames_imports_no_scipy():
+    """The video path (plan, timeline with contact and clearance, poses, one frame's bone
+    transforms) loads no part of scipy: neither scipy.spatial's k-d tree nor
+    scipy.spatial.transform (rotation.py, anatomy.py)."""
+    code = ("import sys\n"
+            "from signtrans.pipeline import Pipeline\n"
+            "from signtrans.character.kinematics import pose_transforms\n"
+            "p = Pipeline()\n"
+            "tl = p.timeline(p.plan('Jedu do Jihlavy'))\n"
+            "pose_transforms(p.model.skeleton, tl.poses_at(tl.frame_times(25)))\n"
+            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy'))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip().splitlines()[-1]
+    assert out == "[]"
