@@ -188,3 +188,37 @@ def test_the_approach_to_a_touch_does_not_overshoot_into_the_head():
     times = [float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe"]
     d = probe().depths(tl.poses_at(np.linspace(times[0], times[-1], 40)))
     assert d.body[:, 0].max() <= 0.005
+
+
+def test_hands_in_each_other_read_as_a_negative_gap():
+    # the nearest-pair distance of the two hands' skin samples never went below 0, so a
+    # transition whose halfway pose had the hands 0.7 cm in each other got no via key
+    from signtrans.motion.clearance import _forward, hands_gap
+    from signtrans.motion.ik import palm_centre, solve_arm
+
+    p = pipeline()
+    sk = p.model.skeleton
+    pose = _key_poses("ZIMA")[0].copy()
+    # both fists' palm centres 2 cm apart, side by side: the knuckles overlap
+    abs_t, _ = _forward(sk, pose)
+    centre = 0.5 * (abs_t[sk.index("PZapesti")] + abs_t[sk.index("LZapesti")])
+    for hand, dx in (("P", -0.01), ("L", 0.01)):
+        solution = solve_arm(sk, pose, hand, centre + [dx, -0.05, 0.0],
+                             hand_point=palm_centre(sk, hand))
+        for bone, q in solution.rotations.items():
+            pose[sk.index(bone)] = q
+    depth = float(probe().depths(pose[None]).hands[0])
+    assert depth > 0.005  # the probe that measures the bar sees them in each other
+    gap, direction = hands_gap(p.sites, sk, *_forward(sk, pose))
+    assert gap < -0.5 * depth
+    assert direction is not None and abs(np.linalg.norm(direction) - 1.0) < 1e-9
+
+
+def test_hands_do_not_pass_into_each_other_on_the_way_back_to_rest():
+    # from ZIMA's last key back to the ready pose the fists passed 0.7 cm into each other:
+    # the move is short (no via for its length) and its halfway pose was not seen as hands
+    # in each other
+    tl = _sign_timeline("ZIMA")
+    last = max(float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe")
+    d = probe().depths(tl.poses_at(np.linspace(last, float(tl.times[-1]), 25)))
+    assert d.hands.max() <= 0.0

@@ -153,10 +153,16 @@ class HandSkin:
     def skinned(self, skeleton, abs_t: np.ndarray, abs_q: np.ndarray) -> np.ndarray:
         """``(v, 3)`` the sample's positions in the pose of absolute joint positions
         ``(n, 3)`` and rotations ``(n, 4)``."""
+        return self.posed(skeleton, abs_t, abs_q)[0]
+
+    def posed(self, skeleton, abs_t: np.ndarray, abs_q: np.ndarray
+              ) -> tuple[np.ndarray, np.ndarray]:
+        """``((v, 3) positions, (v, 3) unit normals)`` of the sample in the pose of absolute
+        joint positions ``(n, 3)`` and rotations ``(n, 4)``."""
         from .kinematics import skinning_transforms
         from .skinning import skin
 
-        return skin(self, skinning_transforms(skeleton, abs_t, abs_q))[0]
+        return skin(self, skinning_transforms(skeleton, abs_t, abs_q))
 
 
 #: Every how many of a hand's skin vertices the clearance sample keeps (the avatar's hand

@@ -48,15 +48,18 @@ _FINGER_BONES = tuple(f"{f}{j}" for f in ("Palec", "UKazovacek", "Prostrednicek"
 
 
 def hand_points(sites, skeleton, abs_t: np.ndarray, abs_q: np.ndarray,
-                hand: str) -> tuple[np.ndarray, np.ndarray, list[str]]:
+                hand: str, sample: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray, list[str]]:
     """``(points (p, 3), radii (p,), names)``: points of ``hand`` in the pose of absolute
     joint positions ``(n, 3)`` and rotations ``(n, 4)``: the sites file's hand parts on the
-    skin (radius 0) and the finger joints (radius :data:`FINGER_RADIUS`)."""
+    skin (radius 0) and the finger joints (radius :data:`FINGER_RADIUS`). ``sample``: the
+    hand's skin sample in this pose when the caller has skinned it already."""
     pts, radii, names = [], [], []
     skin = getattr(sites, "hands", {}).get(hand)
     if skin is not None:
         # the hand's own skin (a sample of it), as the measurement sees it
-        sample = skin.skinned(skeleton, abs_t, abs_q)
+        if sample is None:
+            sample = skin.skinned(skeleton, abs_t, abs_q)
         pts.append(sample)
         radii += [0.0] * len(sample)
         names += [""] * len(sample)
@@ -145,12 +148,19 @@ def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=()) -> np.ndar
 
 
 def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
-    """``(gap, direction)``: the smallest distance between the two hands' points (skin to
-    skin, metres) and the unit direction from the left hand's nearest point to the right's."""
+    """``(gap, direction)``: the signed distance between the two hands (skin to skin,
+    metres; negative when one hand's skin is inside the other: minus the depth of its
+    deepest point) and the unit direction in which the right hand would move to get away
+    from the left (from the left hand's nearest point to the right's when apart, along the
+    outward normal of the hand that is entered when they are in each other)."""
     if not getattr(sites, "parts", None):
         return np.inf, None
-    a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P")
-    b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L")
+    skins = getattr(sites, "hands", {})
+    posed = {h: skins[h].posed(skeleton, abs_t, abs_q) for h in ("P", "L") if h in skins}
+    a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P",
+                           posed["P"][0] if "P" in posed else None)
+    b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L",
+                           posed["L"][0] if "L" in posed else None)
     if not (ra.any() or rb.any()):
         # points on the skin, no radii: the nearest pair from a k-d tree of one hand (the
         # all-pairs distances of two 800-point skin samples cost 0.2 s a call)
@@ -159,6 +169,14 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
         dist, idx = cKDTree(b).query(a)
         i = int(np.argmin(dist))
         j = int(idx[i])
+        if dist[i] < _HANDS_NEAR and len(posed) == 2:
+            # skin samples closer than their spacing can as well be in each other: the
+            # nearest-pair distance of two samples never goes below 0 (the hands passed
+            # 0.7 cm into each other after ZIMA while it read 0), so look for a point of
+            # either hand under the other hand's skin
+            depth, direction = _hands_depth(posed["P"], posed["L"])
+            if depth > 0.0:
+                return -depth, direction
         diff = a[i] - b[j]
         return float(dist[i]), diff / max(float(np.linalg.norm(diff)), 1e-9)
     diff = a[:, None, :] - b[None, :, :]
@@ -166,6 +184,46 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
     i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
     direction = diff[i, j] / max(float(np.linalg.norm(diff[i, j])), 1e-9)
     return float(dist[i, j]), direction
+
+
+#: Hands whose skin samples are nearer than this (metres) are tested for one inside the
+#: other (:func:`_hands_depth`): the sample's spacing, with margin.
+_HANDS_NEAR = 0.02
+#: Nearest vertices of the other hand whose tangent planes decide a point's side (the most
+#: outside of them counts, as for the body and in ``contact.SkinProbe``).
+_HAND_SIDE_K = 3
+
+
+def _hands_depth(right, left) -> tuple[float, np.ndarray | None]:
+    """``(depth, direction)``: how deep (metres, ``> 0``) the deepest point of either
+    hand's skin sample is inside the other hand, and the right hand's way out (unit
+    ``(3,)``); ``(0.0, None)`` when neither is inside. ``right``, ``left``: ``((v, 3)
+    positions, (v, 3) unit normals)`` of the two samples.
+
+    A point is inside the other hand when it is under the tangent planes of the other's
+    nearest vertices and about as near the nearest of them as it is deep (within
+    ``INSIDE_SLACK``): the test of ``BodySurface.signed_distance`` and of the probe that
+    measures the bar."""
+    from scipy.spatial import cKDTree
+
+    from ..character.sites import INSIDE_SLACK
+
+    best, direction = 0.0, None
+    for (pa, _), (pb, nb), sign in ((right, left, 1.0), (left, right, -1.0)):
+        d, idx = cKDTree(pb).query(pa, k=_HAND_SIDE_K, distance_upper_bound=_HANDS_NEAR)
+        found = np.isfinite(d)
+        idx = np.where(found, idx, 0)
+        side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx])
+        side = np.where(found, side, np.inf).max(axis=1)
+        inside = (side < 0.0) & (d[:, 0] < -side + INSIDE_SLACK)
+        if not inside.any():
+            continue
+        i = int(np.argmin(np.where(inside, side, np.inf)))
+        if -side[i] > best:
+            # out of the entered hand along its normal there: the right hand moves along
+            # it when it is the one inside, the left hand when it is
+            best, direction = float(-side[i]), sign * nb[idx[i, 0]]
+    return best, direction
 
 
 def _touching(contact: str) -> set[str]:
@@ -259,8 +317,6 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
     ``solve_hand(hand, target) -> rotations`` places a hand's palm centre at ``target``."""
     if not getattr(sites, "parts", None):
         return
-    from .ik import palm_centre
-
     for _ in range(4):
         abs_t, abs_q = _forward(skeleton, pose)
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
@@ -269,25 +325,36 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
         # apart along the line between the palms (the nearest points of two interlocked
         # fists point any way), side to side and up and down, not toward the body or away
         # from it (the placement has just cleared the body)
-        centres = []
-        for hand in ("P", "L"):
-            w = skeleton.index(f"{hand}Zapesti")
-            c = palm_centre(skeleton, hand)
-            centres.append(abs_t[w] + (rotation.rotate(abs_q[w], c) if c is not None else 0.0))
-        between = centres[0] - centres[1]
-        if np.linalg.norm(between) > 1e-6:
-            direction = between / np.linalg.norm(between)
+        direction = _between_palms(skeleton, abs_t, abs_q, direction)
         flat = np.array([direction[0], 0.0, direction[2]])
         if np.linalg.norm(flat) < 1e-6:
             flat = np.array([-1.0, 0.0, 0.0])
         flat /= np.linalg.norm(flat)
         for hand, away in (("P", flat), ("L", -flat)):
-            w = skeleton.index(f"{hand}Zapesti")
-            c = palm_centre(skeleton, hand)
-            here = abs_t[w] + (rotation.rotate(abs_q[w], c) if c is not None else 0.0)
+            here = _palm_point(skeleton, abs_t, abs_q, hand)
             for bone, q in solve_hand(hand, here + 0.5 * (HANDS_GAP - gap + 0.002) * away
                                       ).items():
                 pose[skeleton.index(bone)] = q
+
+
+def _palm_point(skeleton, abs_t, abs_q, hand: str) -> np.ndarray:
+    """``(3,)`` the palm centre of ``hand`` (its wrist without one) in the posed
+    skeleton."""
+    from .ik import palm_centre
+
+    w = skeleton.index(f"{hand}Zapesti")
+    c = palm_centre(skeleton, hand)
+    return abs_t[w] + (rotation.rotate(abs_q[w], c) if c is not None else 0.0)
+
+
+def _between_palms(skeleton, abs_t, abs_q, fallback: np.ndarray) -> np.ndarray:
+    """The unit direction from the left palm's centre to the right's (``fallback`` where
+    they coincide): the way apart for two hands in each other, where the nearest points of
+    two interlocked fists, and the normals there, point any way."""
+    between = _palm_point(skeleton, abs_t, abs_q, "P") - _palm_point(skeleton, abs_t, abs_q,
+                                                                      "L")
+    size = float(np.linalg.norm(between))
+    return between / size if size > 1e-6 else fallback
 
 
 def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray, solve,
@@ -303,6 +370,8 @@ def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
         if direction is None or gap >= HANDS_GAP - 1e-4:
             break
+        if gap < 0.0:
+            direction = _between_palms(skeleton, abs_t, abs_q, direction)
         away = direction if hand == "P" else -direction
         target = target + 0.5 * (HANDS_GAP - gap + 0.002) * away
         for bone, q in solve(target, None).items():
