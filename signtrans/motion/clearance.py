@@ -25,7 +25,8 @@ import numpy as np
 from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
-           "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap"]
+           "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap",
+           "TOUCHING", "lift_via", "lift_fraction"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -487,3 +488,70 @@ def surface_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
         clear_placement(sites, skeleton, via, hand, target, solve, contact=part)
     return via
 
+
+
+#: A hand nearer the body than this (metres) at one end of a transition touches it there:
+#: the transition leaves (or arrives) along the surface's normal (:func:`lift_via`).
+TOUCHING = 0.005
+#: The earliest and latest fraction of a transition at which the hand is off the surface.
+_LIFT_FRACTIONS = (0.15, 0.4)
+
+
+def lift_fraction(lift: float, travel: float) -> float | None:
+    """When, as a fraction of a transition in which the hand travels ``travel`` (metres), a
+    minimum-jerk stroke has covered ``lift`` of it: where a via key that has the hand
+    ``lift`` off the surface belongs (bounded by :data:`_LIFT_FRACTIONS`); ``None`` for a
+    move hardly longer than the lift (it stays near the body anyway: no via)."""
+    if not travel > 2.5 * lift:
+        return None
+    grid = np.linspace(0.0, 1.0, 201)
+    covered = grid ** 3 * (10.0 - 15.0 * grid + 6.0 * grid * grid)
+    tau = float(np.interp(lift / travel, covered, grid))
+    return min(max(tau, _LIFT_FRACTIONS[0]), _LIFT_FRACTIONS[1])
+
+
+def lift_via(sites, skeleton, start: np.ndarray, end: np.ndarray, fraction: float,
+             at: np.ndarray, hands) -> np.ndarray | None:
+    """The pose ``(n, 4)`` at ``fraction`` of a transition from ``start`` to ``end``
+    (joint-space slerp) with each of ``hands`` that touches the body in the pose ``at`` (one
+    of the two ends; within :data:`TOUCHING`) where it is in ``at``, turned as there, and
+    lifted out along the body's normal to :data:`CLEARANCE` (then routed clear,
+    :func:`route_point`); ``None`` when none of them touches.
+
+    A transition into a touch (or out of one) moves the arm in joint space and carries the
+    spline's speed into the key: the hand comes in at a slant and cuts under the skin just
+    before the key (0.45 cm arriving at ZÍTRA's cheek, 0.9 cm leaving PRAHA's chest). A
+    signer's hand comes onto the body and leaves it along the normal: this key, a little
+    off the surface, holds the spline to that line."""
+    from ..errors import ModelError
+    from .ik import palm_centre, solve_arm
+
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    via = rotation.slerp(start, end, fraction)
+    abs_t, abs_q = _forward(skeleton, at)
+    lifted = False
+    for hand in hands:
+        try:
+            gap, normal, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
+        except KeyError:
+            continue
+        if normal is None or gap >= TOUCHING:
+            continue
+        w = skeleton.index(f"{hand}Zapesti")
+        palm = rotation.rotate(abs_q[w], np.array([0.0, 0.0, 1.0]))
+        fingers = rotation.rotate(abs_q[w], np.array([0.0, 1.0, 0.0]))
+        point = palm_centre(skeleton, hand)
+        target = _palm_point(skeleton, abs_t, abs_q, hand) + (CLEARANCE - gap) * normal
+
+        def solve(t, turn=None, hand=hand, palm=palm, fingers=fingers, point=point):
+            return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
+                             fingers=turned(fingers, turn), hand_point=point).rotations
+        try:
+            for bone, q in solve(target).items():
+                via[skeleton.index(bone)] = q
+            route_point(sites, skeleton, via, hand, target, solve)
+        except ModelError:
+            continue
+        lifted = True
+    return via if lifted else None

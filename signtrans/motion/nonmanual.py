@@ -301,6 +301,7 @@ class NonManualTrack:
         attrs: Sequence[dict[str, str]] | None = None,
         mouthing: bool = True,
         speed: float = 1.0,
+        touches: dict[str, Sequence[tuple[float, float]]] | None = None,
     ) -> NonManualTrack:
         """The track of a timed plan.
 
@@ -315,6 +316,9 @@ class NonManualTrack:
             attrs: per item, the non-manual attributes of its (first) clip.
             mouthing: play the mouth channels.
             speed: the tempo factor (the mouthing pace follows it; blinks do not).
+            touches: per side (``"P"``, ``"L"``), the ``(start, end)`` times at which that
+                hand touches the body: its shoulder does not rise then (the rise carries
+                the whole arm, and a touching hand would go into the skin).
         """
         from ..lexicon.nonmanual import NONMANUAL_MARKS
         from .timeline import Cue
@@ -344,7 +348,7 @@ class NonManualTrack:
                            t.sign_start + min(0.55, max(0.3, t.end - t.sign_start)) + 0.15)
                           for t in glances]
                          if sample.ok else [])
-        _body(ch, sample, duration)
+        _body(ch, sample, duration, touches or {})
         written = [n for n in ch.bones() if n in names]
         for key in [k for k in ch.curves if k[0] not in names]:
             del ch.curves[key]
@@ -603,9 +607,20 @@ def _blinks(ch: _Channels, timings, pauses, duration: float,
     return blinks
 
 
-def _body(ch: _Channels, sample: _HandSampler, duration: float) -> None:
+#: The shoulder's rise is held off this long (s) before and after a touch of its hand: the
+#: 0.5 s smoothing of the channel then leaves none of it at the touch.
+_TOUCH_MARGIN = 0.3
+
+
+def _body(ch: _Channels, sample: _HandSampler, duration: float,
+          touches: dict[str, Sequence[tuple[float, float]]] | None = None) -> None:
     """Breathing and weight shift (always), torso and head toward the active hand, shoulders
-    up when the hands work high."""
+    up when the hands work high, except around a touch of that hand (``touches``: per side,
+    ``(start, end)`` times).
+
+    The rise turns the clavicle and so carries the whole arm: 2° lifts the hand 0.5 cm, and
+    a hand touching the forehead (HLAVA) went 0.75 cm into it while the keys had it on the
+    skin."""
     breath = 4.2  # seconds per breath
     shift = 9.0  # seconds per weight shift, side to side and back
 
@@ -631,6 +646,8 @@ def _body(ch: _Channels, sample: _HandSampler, duration: float) -> None:
     ch.add("Zada", 2, _Curve(t, np.clip(16.0 * lead, -4.0, 4.0)))
     for s in ("L", "P"):
         high = smoothstep((sample.wrists[s][:, 2] - (sample.shoulders[s][2] - 0.28)) / 0.25)
+        for a, z in (touches or {}).get(s, ()):
+            high[(t >= a - _TOUCH_MARGIN) & (t <= z + _TOUCH_MARGIN)] = 0.0
         high = np.convolve(np.pad(high * sample.active(s), 2, mode="edge"), kernel,
                            mode="valid")
         ch.add(f"{s}Rameno", 1, _Curve(t, 2.0 * high))

@@ -504,7 +504,7 @@ class Timeline:
             track = NonManualTrack.build(
                 plan, timings, [(float(times[a]), float(times[z])) for _, a, z in pauses],
                 float(times[-1]), skeleton, spline.evaluate, attrs=attrs, mouthing=mouthing,
-                speed=speed)
+                speed=speed, touches=_touch_spans(items, b.refs, times, left_handed))
         return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
                    left_handed, track)
 
@@ -566,7 +566,51 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
         # a short transition gets a via key too when its halfway pose has a hand in the
         # body or in the other hand: there the hand is routed out
         via = needs_via(sites, skeleton, start, pose)
-    return _halfway(b, via, dur, linear)
+    keys = [] if via is None else [(0.5, via)]
+    if sites is not None:
+        # off a touch and onto one along the surface's normal, not at a slant under the skin
+        keys += _lift_keys(skeleton, start, pose, abs_t, sites)
+    return _keys_at(b, sorted(keys, key=lambda k: k[0]), dur, linear)
+
+
+def _lift_keys(skeleton: Skeleton, start: np.ndarray, pose: np.ndarray, abs_t: np.ndarray,
+               sites) -> list[tuple[float, np.ndarray]]:
+    """``(fraction, pose)`` via keys of a transition from ``start`` to ``pose`` that lift
+    a hand touching the body at either end off it along the normal
+    (:func:`signtrans.motion.clearance.lift_via`), at the fraction at which the wrist's
+    stroke covers the lift (:func:`~signtrans.motion.clearance.lift_fraction`).
+    ``abs_t``: ``(2, n, 3)`` the joint positions of the two ends."""
+    from .clearance import CLEARANCE, lift_fraction, lift_via
+
+    travel = {}
+    for hand in ("P", "L"):
+        if f"{hand}Zapesti" in skeleton.names:
+            w = skeleton.index(f"{hand}Zapesti")
+            travel[hand] = float(np.linalg.norm(abs_t[1, w] - abs_t[0, w]))
+    out = []
+    for at, leaving in ((start, True), (pose, False)):
+        hands = [h for h, d in travel.items() if lift_fraction(CLEARANCE, d) is not None]
+        if not hands:
+            continue
+        fraction = lift_fraction(CLEARANCE, max(travel[h] for h in hands))
+        if not leaving:
+            fraction = 1.0 - fraction
+        via = lift_via(sites, skeleton, start, pose, fraction, at, hands)
+        if via is not None:
+            out.append((fraction, via))
+    return out
+
+
+def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
+             linear: bool) -> float:
+    """Add via keys ``(fraction, pose)`` (fractions rising) through a move of ``dur``;
+    the rest of it."""
+    done = 0.0
+    for fraction, via in keys:
+        k = b.add((fraction - done) * dur, via, linear=linear)
+        b.refs.append(KeyRef(k, "via"))
+        done = fraction
+    return (1.0 - done) * dur
 
 
 def _halfway(b: _Builder, via: np.ndarray | None, dur: float, linear: bool) -> float:
@@ -628,8 +672,24 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
         # the way to a touch or away from one): one key in the middle, clear of it
         near = [p.hand for p in key.placements
                 if p.location is not None and p.location not in AIR_SITES]
-        return _halfway(b, near_via(sites, skeleton, b.poses[-1], pose, near), dur, linear)
+        start = b.poses[-1]
+        via = near_via(sites, skeleton, start, pose, near)
+        keys = [] if via is None else [(0.5, via)]
+        if near or any(p.contact for p in before.placements):
+            # onto a touch and off it along the surface's normal (HLAVA's index came in
+            # from the temple and sank 0.75 cm into the forehead around the touch)
+            from ..character.kinematics import absolute_transforms, local_rotations
+
+            abs_t, _, _ = absolute_transforms(skeleton, skeleton.translation,
+                                              local_rotations(skeleton, np.stack([start, pose])))
+            keys += _lift_keys(skeleton, start, pose, abs_t, sites)
+        return _keys_at(b, sorted(keys, key=lambda k: k[0]), dur, linear)
     start = b.poses[-1]
+    if len(b.refs) > 1 and b.refs[-2].role == "via" and not b.stops[-1]:
+        # a brush that starts from the air (the hand came in onto the skin along the normal,
+        # through a via): the hand lands, then moves along the skin. Carrying the arrival's
+        # speed into the turn along the surface overshot 0.7 cm into PRAHA's chest
+        b.stops[-1] = True
     n = _SURFACE_VIAS + 1
     for i in range(1, n):
         via = surface_via(sites, skeleton, start, pose, contacts, i / n)
@@ -982,6 +1042,28 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
         np.maximum.at(scale, group, ratio)
         durations *= np.maximum(scale[group], 1.0)
     return _fit_c2(times, poses, stops, linear, clip_runs, vias, pace)
+
+
+def _touch_spans(items, refs, times: np.ndarray, left_handed: bool
+                 ) -> dict[str, list[tuple[float, float]]]:
+    """``{side: [(start, end), ...]}``: when each hand touches the body (from a keyframe
+    whose placement has a ``contact`` to the end of its hold), for the non-manual body
+    channels, which must not move a touching hand off its touch or into the skin."""
+    spans: dict[str, list[tuple[float, float]]] = {"P": [], "L": []}
+    ends = {}
+    for r in refs:
+        if r.role in ("keyframe", "hold") and r.item is not None:
+            ends[(r.item, r.clip, r.keyframe)] = float(times[r.key])
+    for r in refs:
+        if r.role != "keyframe" or r.item is None:
+            continue
+        clips = items[r.item][1] or ()
+        kf = clips[r.clip].keyframes[r.keyframe]
+        for p in kf.placements:
+            if getattr(p, "contact", None) and p.location is not None and p.hand in spans:
+                side = {"P": "L", "L": "P"}[p.hand] if left_handed else p.hand
+                spans[side].append((float(times[r.key]), ends[(r.item, r.clip, r.keyframe)]))
+    return spans
 
 
 def _item_cues(items: list[PlanItem], spans, pauses, times: np.ndarray):
