@@ -158,15 +158,15 @@ def test_the_issues_signs_and_letters_stay_within_the_joint_limits(pipeline, glo
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
-@pytest.mark.parametrize("gloss", [pytest.param("HLAVA", marks=pytest.mark.xfail(
-    strict=False, reason="with the fluent-tempo C² spline, between keys HLAVA's shoulder turns "
-    "95° out (limit 90°): issue 15, open")), "JIHLAVA"])
+@pytest.mark.parametrize("gloss", ["HLAVA", "JIHLAVA"])
 def test_hlava_keeps_its_elbow_near_the_shoulder(pipeline, gloss):
     # HLAVA's form puts the wrist 17 cm straight above the shoulder, where no elbow stays
     # below the shoulder: the posture holds it under 5 cm above (before: 8.2 cm, a salute for
     # 1.2 s). The form itself is left to the contact work. Between J and HLAVA the spline
     # through two in-limit keys passes up to 3° beyond the wrist's deviation and pronation
-    # limits (the interpolation's part of the bar, not yet met).
+    # limits (the interpolation's part of the bar, not yet met). HLAVA's vias by the forehead
+    # once re-solved the forearm's twist (60° from the keys' and back in 0.17 s): the elbow
+    # went 21.6° off its hinge and to 145.7° between the keys; they keep the hand's turn.
     found = _violations(pipeline, _entry_items(pipeline, gloss))
     for v in found:
         value, limit = float(v.split()[-6]), float(v.split()[-4])

@@ -418,11 +418,15 @@ def near_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None) \
             or not hands:
         return None
-    return _routed(sites, skeleton, rotation.slerp(start, end, 0.5), sorted(set(hands)))
+    return _routed(sites, skeleton, rotation.slerp(start, end, 0.5), sorted(set(hands)),
+                   turned_as_via=True)
 
 
-def _routed(sites, skeleton, via: np.ndarray, hands) -> np.ndarray:
-    """``via`` (updated in place) with each of ``hands`` routed out (:func:`route_point`)."""
+def _routed(sites, skeleton, via: np.ndarray, hands, turned_as_via: bool = False
+            ) -> np.ndarray:
+    """``via`` (updated in place) with each of ``hands`` routed out (:func:`route_point`);
+    with ``turned_as_via`` each hand keeps the turn it has in ``via``, else the arm's
+    natural one."""
     from ..errors import ModelError
     from .ik import palm_centre, solve_arm
 
@@ -431,9 +435,18 @@ def _routed(sites, skeleton, via: np.ndarray, hands) -> np.ndarray:
         w = skeleton.index(f"{hand}Zapesti")
         point = palm_centre(skeleton, hand)
         target = abs_t[w] + (rotation.rotate(abs_q[w], point) if point is not None else 0.0)
+        # in a sign's movement, the hand turned as halfway between the keys: re-solved with
+        # the IK's own forearm twist, HLAVA's via swung the forearm 60° out of the keys'
+        # pronation and back in 0.17 s (and the elbow past its limit and off its hinge
+        # between the keys). A transition's via keeps the natural turn: its two ends are
+        # different signs, and the halfway turn of two fists crossed them after ZIMA
+        palm = rotation.rotate(abs_q[w], np.array([0.0, 0.0, 1.0])) if turned_as_via else None
+        fingers = rotation.rotate(abs_q[w], np.array([0.0, 1.0, 0.0])) if turned_as_via \
+            else None
 
-        def solve(t, turn=None, hand=hand, point=point):
-            return solve_arm(skeleton, via, hand, t, hand_point=point).rotations
+        def solve(t, turn=None, hand=hand, point=point, palm=palm, fingers=fingers):
+            return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
+                             fingers=turned(fingers, turn), hand_point=point).rotations
         try:
             for bone, q in solve(target).items():
                 via[skeleton.index(bone)] = q
