@@ -421,9 +421,3 @@ def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     if best is None:
         return palm, fingers
     return best[1], best[2]
-    # the smallest angle that does; within it, a hand within its limits, then the axis order
-    first = rows_angle[good].min()
-    chosen = np.nonzero(good & (rows_angle == first))[0]
-    free = chosen[~sols.limited[chosen]]
-    i = int(free[0] if len(free) else chosen[0])
-    return palms[i], fingers_t[i]
