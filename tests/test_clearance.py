@@ -222,3 +222,17 @@ def test_hands_do_not_pass_into_each_other_on_the_way_back_to_rest():
     last = max(float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe")
     d = probe().depths(tl.poses_at(np.linspace(last, float(tl.times[-1]), 25)))
     assert d.hands.max() <= 0.0
+
+
+def test_a_hand_moving_across_does_not_pass_through_the_resting_hand():
+    # REPUBLIKA's G hand moves 20 cm across in front of the body past the other hand, resting
+    # in the ready pose: the hands are 3.5 and 8.3 cm apart at its keys, but the joint-space
+    # path between them took the moving hand 0.7 cm into the resting one (PUD sentence 4)
+    p = pipeline()
+    plan = p.plan("Osud republiky.")
+    tl = p.timeline(plan)
+    k = next(i for i, item in enumerate(plan) if item.gloss == "REPUBLIKA")
+    first, last = (float(tl.times[r.key]) for r in tl.keys
+                   if r.role == "keyframe" and r.item == k)
+    d = probe().depths(tl.poses_at(np.linspace(first, last, 25)))
+    assert d.hands.max() <= 0.0

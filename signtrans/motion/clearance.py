@@ -26,7 +26,7 @@ from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
            "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap",
-           "TOUCHING", "lift_via", "lift_fraction"]
+           "TOUCHING", "lift_via", "lift_fraction", "hands_via"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -402,6 +402,35 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
     if not hit:
         return None
     return _routed(sites, skeleton, via, hit)
+
+
+#: Where along a movement (fractions) :func:`hands_via` looks for the hands in each other.
+_HANDS_PROBES = (0.25, 0.375, 0.5, 0.625, 0.75)
+
+
+def hands_via(sites, skeleton, start: np.ndarray, end: np.ndarray
+              ) -> tuple[float, np.ndarray] | None:
+    """``(fraction, pose (n, 4))``: for a sign's movement between two keys at which the
+    hands are apart, the joint-space pose where the hands are deepest in each other (of
+    :data:`_HANDS_PROBES`), with both hands routed out of each other (:func:`route_point`);
+    ``None`` where the hands stay apart.
+
+    Keys at which the hands touch or hold each other are left alone: the sign means that,
+    and the way between such keys is the sign's own. Between keys that have the hands apart
+    they pass through each other only by accident of the joint-space path (REPUBLIKA's
+    hands, 3.5 and 8.3 cm apart at its keys, passed 0.7 cm into each other between them)."""
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    for pose in (start, end):
+        if hands_gap(sites, skeleton, *_forward(skeleton, pose))[0] < 0.0:
+            return None
+    gaps = [(hands_gap(sites, skeleton, *_forward(skeleton, rotation.slerp(start, end, f)))[0],
+             f) for f in _HANDS_PROBES]
+    gap, fraction = min(gaps)
+    if gap >= 0.0:
+        return None
+    via = rotation.slerp(start, end, fraction)
+    return fraction, _routed(sites, skeleton, via, ["P", "L"], turned_as_via=True)
 
 
 def near_via(sites, skeleton, start: np.ndarray, end: np.ndarray,

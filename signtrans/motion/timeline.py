@@ -662,7 +662,7 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
     touch, one halfway, clear of it (:func:`~signtrans.motion.clearance.near_via`). Returns
     the rest of the duration."""
     from ..lexicon.keyframes import AIR_SITES
-    from .clearance import near_via, surface_via
+    from .clearance import hands_via, near_via, surface_via
 
     ends = {p.hand: p.contact for p in before.placements if p.contact and p.location}
     contacts = [(p.hand, p.contact) for p in key.placements
@@ -675,6 +675,10 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
         start = b.poses[-1]
         via = near_via(sites, skeleton, start, pose, near)
         keys = [] if via is None else [(0.5, via)]
+        if via is None:
+            # hands apart at both keys and in each other on the way: round each other
+            passing = hands_via(sites, skeleton, start, pose)
+            keys += [] if passing is None else [passing]
         if near or any(p.contact for p in before.placements):
             # onto a touch and off it along the surface's normal (HLAVA's index came in
             # from the temple and sank 0.75 cm into the forehead around the touch)
