@@ -74,10 +74,11 @@ def _pud(n):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: in the issue's three "
-                   "sentences 6 of 258 frames (2.3 %) are more than 0.5 cm in, deepest 0.9 cm: the "
-                   "hands pass 0.7 cm into each other on the way from ZIMA back to the ready pose, "
-                   "and the spline arriving at a contact key still dips up to 0.75 cm under the skin")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over 48 of the 50 "
+                   "sentences 65 of 20,308 frames (0.32 %, bar 0.5 %) are more than 0.5 cm in, but "
+                   "the deepest is 3.6 cm (bar 1 cm): ŽENA's hand leaving its touch for a pause's "
+                   "settling drift (no via there) 3.6 cm, the brushes of BRITSKÝ 3.0 cm and ÚŘAD "
+                   "2.6 cm; the issue's three sentences are within 0.3 cm")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0

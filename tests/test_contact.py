@@ -94,8 +94,11 @@ def test_non_contact_keys_at_a_site_stay_clear():
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 18 of 161 contact keys "
                    "stay more than 1 cm from the skin (was 23; the chin pads now touch): 14 at the "
-                   "shoulders (ENERGIE's fist 4.2 cm, PŘEDTÍM's back 7.5 cm: the arm cannot reach "
-                   "its own shoulder as written), ČLEN 1.1 cm, ČÍNSKÝ's thumb never near the eyes "
+                   "shoulders (ENERGIE's fist 1.3-4.2 cm, PŘEDTÍM's back 7.5 cm, PŮVODNĚ 4.8, BÝVALÝ 3.5, "
+                   "SÍLA 1.8: the same-side shoulder site is 5-7 cm from the shoulder joint, and "
+                   "each of these keys has the elbow at its 145° limit; KRÁL, NEMOCNICE 1.2 cm and "
+                   "ÚŘAD 1.9 cm at the other shoulder with the elbow at ~100°: reachable, not yet "
+                   "found why), ČLEN 1.1 cm, ČÍNSKÝ's thumb never near the eyes "
                    "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
