@@ -74,8 +74,8 @@ def _pud(n):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over 48 of the 50 "
-                   "sentences 65 of 20,308 frames (0.32 %, bar 0.5 %) are more than 0.5 cm in, but "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over the 50 "
+                   "sentences 65 of 21,473 frames (0.30 %, bar 0.5 %) are more than 0.5 cm in, but "
                    "the deepest is 3.6 cm (bar 1 cm): ŽENA's hand leaving its touch for a pause's "
                    "settling drift (no via there) 3.6 cm, the brushes of BRITSKÝ 3.0 cm and ÚŘAD "
                    "2.6 cm; the issue's three sentences are within 0.3 cm")
