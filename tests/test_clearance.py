@@ -74,10 +74,11 @@ def _pud(n):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: in the issue's three "
-                   "sentences 6 of 258 frames (2.3 %) are more than 0.5 cm in, deepest 0.9 cm: the "
-                   "hands pass 0.7 cm into each other on the way from ZIMA back to the ready pose, "
-                   "and the spline arriving at a contact key still dips up to 0.75 cm under the skin")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over the 50 "
+                   "sentences 65 of 21,473 frames (0.30 %, bar 0.5 %) are more than 0.5 cm in, but "
+                   "the deepest is 3.6 cm (bar 1 cm): ŽENA's hand leaving its touch for a pause's "
+                   "settling drift (no via there) 3.6 cm, the brushes of BRITSKÝ 3.0 cm and ÚŘAD "
+                   "2.6 cm; the issue's three sentences are within 0.3 cm")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
@@ -188,3 +189,51 @@ def test_the_approach_to_a_touch_does_not_overshoot_into_the_head():
     times = [float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe"]
     d = probe().depths(tl.poses_at(np.linspace(times[0], times[-1], 40)))
     assert d.body[:, 0].max() <= 0.005
+
+
+def test_hands_in_each_other_read_as_a_negative_gap():
+    # the nearest-pair distance of the two hands' skin samples never went below 0, so a
+    # transition whose halfway pose had the hands 0.7 cm in each other got no via key
+    from signtrans.motion.clearance import _forward, hands_gap
+    from signtrans.motion.ik import palm_centre, solve_arm
+
+    p = pipeline()
+    sk = p.model.skeleton
+    pose = _key_poses("ZIMA")[0].copy()
+    # both fists' palm centres 2 cm apart, side by side: the knuckles overlap
+    abs_t, _ = _forward(sk, pose)
+    centre = 0.5 * (abs_t[sk.index("PZapesti")] + abs_t[sk.index("LZapesti")])
+    for hand, dx in (("P", -0.01), ("L", 0.01)):
+        solution = solve_arm(sk, pose, hand, centre + [dx, -0.05, 0.0],
+                             hand_point=palm_centre(sk, hand))
+        for bone, q in solution.rotations.items():
+            pose[sk.index(bone)] = q
+    depth = float(probe().depths(pose[None]).hands[0])
+    assert depth > 0.005  # the probe that measures the bar sees them in each other
+    gap, direction = hands_gap(p.sites, sk, *_forward(sk, pose))
+    assert gap < -0.5 * depth
+    assert direction is not None and abs(np.linalg.norm(direction) - 1.0) < 1e-9
+
+
+def test_hands_do_not_pass_into_each_other_on_the_way_back_to_rest():
+    # from ZIMA's last key back to the ready pose the fists passed 0.7 cm into each other:
+    # the move is short (no via for its length) and its halfway pose was not seen as hands
+    # in each other
+    tl = _sign_timeline("ZIMA")
+    last = max(float(tl.times[r.key]) for r in tl.keys if r.role == "keyframe")
+    d = probe().depths(tl.poses_at(np.linspace(last, float(tl.times[-1]), 25)))
+    assert d.hands.max() <= 0.0
+
+
+def test_a_hand_moving_across_does_not_pass_through_the_resting_hand():
+    # REPUBLIKA's G hand moves 20 cm across in front of the body past the other hand, resting
+    # in the ready pose: the hands are 3.5 and 8.3 cm apart at its keys, but the joint-space
+    # path between them took the moving hand 0.7 cm into the resting one (PUD sentence 4)
+    p = pipeline()
+    plan = p.plan("Osud republiky.")
+    tl = p.timeline(plan)
+    k = next(i for i, item in enumerate(plan) if item.gloss == "REPUBLIKA")
+    first, last = (float(tl.times[r.key]) for r in tl.keys
+                   if r.role == "keyframe" and r.item == k)
+    d = probe().depths(tl.poses_at(np.linspace(first, last, 25)))
+    assert d.hands.max() <= 0.0

@@ -25,7 +25,8 @@ import numpy as np
 from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
-           "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap"]
+           "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap",
+           "TOUCHING", "lift_via", "lift_fraction", "hands_via"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -48,15 +49,18 @@ _FINGER_BONES = tuple(f"{f}{j}" for f in ("Palec", "UKazovacek", "Prostrednicek"
 
 
 def hand_points(sites, skeleton, abs_t: np.ndarray, abs_q: np.ndarray,
-                hand: str) -> tuple[np.ndarray, np.ndarray, list[str]]:
+                hand: str, sample: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray, list[str]]:
     """``(points (p, 3), radii (p,), names)``: points of ``hand`` in the pose of absolute
     joint positions ``(n, 3)`` and rotations ``(n, 4)``: the sites file's hand parts on the
-    skin (radius 0) and the finger joints (radius :data:`FINGER_RADIUS`)."""
+    skin (radius 0) and the finger joints (radius :data:`FINGER_RADIUS`). ``sample``: the
+    hand's skin sample in this pose when the caller has skinned it already."""
     pts, radii, names = [], [], []
     skin = getattr(sites, "hands", {}).get(hand)
     if skin is not None:
         # the hand's own skin (a sample of it), as the measurement sees it
-        sample = skin.skinned(skeleton, abs_t, abs_q)
+        if sample is None:
+            sample = skin.skinned(skeleton, abs_t, abs_q)
         pts.append(sample)
         radii += [0.0] * len(sample)
         names += [""] * len(sample)
@@ -145,12 +149,19 @@ def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=()) -> np.ndar
 
 
 def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
-    """``(gap, direction)``: the smallest distance between the two hands' points (skin to
-    skin, metres) and the unit direction from the left hand's nearest point to the right's."""
+    """``(gap, direction)``: the signed distance between the two hands (skin to skin,
+    metres; negative when one hand's skin is inside the other: minus the depth of its
+    deepest point) and the unit direction in which the right hand would move to get away
+    from the left (from the left hand's nearest point to the right's when apart, along the
+    outward normal of the hand that is entered when they are in each other)."""
     if not getattr(sites, "parts", None):
         return np.inf, None
-    a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P")
-    b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L")
+    skins = getattr(sites, "hands", {})
+    posed = {h: skins[h].posed(skeleton, abs_t, abs_q) for h in ("P", "L") if h in skins}
+    a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P",
+                           posed["P"][0] if "P" in posed else None)
+    b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L",
+                           posed["L"][0] if "L" in posed else None)
     if not (ra.any() or rb.any()):
         # points on the skin, no radii: the nearest pair from a k-d tree of one hand (the
         # all-pairs distances of two 800-point skin samples cost 0.2 s a call)
@@ -159,6 +170,14 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
         dist, idx = NearestTree(b).query(a)
         i = int(np.argmin(dist))
         j = int(idx[i])
+        if dist[i] < _HANDS_NEAR and len(posed) == 2:
+            # skin samples closer than their spacing can as well be in each other: the
+            # nearest-pair distance of two samples never goes below 0 (the hands passed
+            # 0.7 cm into each other after ZIMA while it read 0), so look for a point of
+            # either hand under the other hand's skin
+            depth, direction = _hands_depth(posed["P"], posed["L"])
+            if depth > 0.0:
+                return -depth, direction
         diff = a[i] - b[j]
         return float(dist[i]), diff / max(float(np.linalg.norm(diff)), 1e-9)
     diff = a[:, None, :] - b[None, :, :]
@@ -166,6 +185,46 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
     i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
     direction = diff[i, j] / max(float(np.linalg.norm(diff[i, j])), 1e-9)
     return float(dist[i, j]), direction
+
+
+#: Hands whose skin samples are nearer than this (metres) are tested for one inside the
+#: other (:func:`_hands_depth`): the sample's spacing, with margin.
+_HANDS_NEAR = 0.02
+#: Nearest vertices of the other hand whose tangent planes decide a point's side (the most
+#: outside of them counts, as for the body and in ``contact.SkinProbe``).
+_HAND_SIDE_K = 3
+
+
+def _hands_depth(right, left) -> tuple[float, np.ndarray | None]:
+    """``(depth, direction)``: how deep (metres, ``> 0``) the deepest point of either
+    hand's skin sample is inside the other hand, and the right hand's way out (unit
+    ``(3,)``); ``(0.0, None)`` when neither is inside. ``right``, ``left``: ``((v, 3)
+    positions, (v, 3) unit normals)`` of the two samples.
+
+    A point is inside the other hand when it is under the tangent planes of the other's
+    nearest vertices and about as near the nearest of them as it is deep (within
+    ``INSIDE_SLACK``): the test of ``BodySurface.signed_distance`` and of the probe that
+    measures the bar."""
+    from scipy.spatial import cKDTree
+
+    from ..character.sites import INSIDE_SLACK
+
+    best, direction = 0.0, None
+    for (pa, _), (pb, nb), sign in ((right, left, 1.0), (left, right, -1.0)):
+        d, idx = cKDTree(pb).query(pa, k=_HAND_SIDE_K, distance_upper_bound=_HANDS_NEAR)
+        found = np.isfinite(d)
+        idx = np.where(found, idx, 0)
+        side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx])
+        side = np.where(found, side, np.inf).max(axis=1)
+        inside = (side < 0.0) & (d[:, 0] < -side + INSIDE_SLACK)
+        if not inside.any():
+            continue
+        i = int(np.argmin(np.where(inside, side, np.inf)))
+        if -side[i] > best:
+            # out of the entered hand along its normal there: the right hand moves along
+            # it when it is the one inside, the left hand when it is
+            best, direction = float(-side[i]), sign * nb[idx[i, 0]]
+    return best, direction
 
 
 def _touching(contact: str) -> set[str]:
@@ -259,8 +318,6 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
     ``solve_hand(hand, target) -> rotations`` places a hand's palm centre at ``target``."""
     if not getattr(sites, "parts", None):
         return
-    from .ik import palm_centre
-
     for _ in range(4):
         abs_t, abs_q = _forward(skeleton, pose)
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
@@ -269,25 +326,36 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
         # apart along the line between the palms (the nearest points of two interlocked
         # fists point any way), side to side and up and down, not toward the body or away
         # from it (the placement has just cleared the body)
-        centres = []
-        for hand in ("P", "L"):
-            w = skeleton.index(f"{hand}Zapesti")
-            c = palm_centre(skeleton, hand)
-            centres.append(abs_t[w] + (rotation.rotate(abs_q[w], c) if c is not None else 0.0))
-        between = centres[0] - centres[1]
-        if np.linalg.norm(between) > 1e-6:
-            direction = between / np.linalg.norm(between)
+        direction = _between_palms(skeleton, abs_t, abs_q, direction)
         flat = np.array([direction[0], 0.0, direction[2]])
         if np.linalg.norm(flat) < 1e-6:
             flat = np.array([-1.0, 0.0, 0.0])
         flat /= np.linalg.norm(flat)
         for hand, away in (("P", flat), ("L", -flat)):
-            w = skeleton.index(f"{hand}Zapesti")
-            c = palm_centre(skeleton, hand)
-            here = abs_t[w] + (rotation.rotate(abs_q[w], c) if c is not None else 0.0)
+            here = _palm_point(skeleton, abs_t, abs_q, hand)
             for bone, q in solve_hand(hand, here + 0.5 * (HANDS_GAP - gap + 0.002) * away
                                       ).items():
                 pose[skeleton.index(bone)] = q
+
+
+def _palm_point(skeleton, abs_t, abs_q, hand: str) -> np.ndarray:
+    """``(3,)`` the palm centre of ``hand`` (its wrist without one) in the posed
+    skeleton."""
+    from .ik import palm_centre
+
+    w = skeleton.index(f"{hand}Zapesti")
+    c = palm_centre(skeleton, hand)
+    return abs_t[w] + (rotation.rotate(abs_q[w], c) if c is not None else 0.0)
+
+
+def _between_palms(skeleton, abs_t, abs_q, fallback: np.ndarray) -> np.ndarray:
+    """The unit direction from the left palm's centre to the right's (``fallback`` where
+    they coincide): the way apart for two hands in each other, where the nearest points of
+    two interlocked fists, and the normals there, point any way."""
+    between = _palm_point(skeleton, abs_t, abs_q, "P") - _palm_point(skeleton, abs_t, abs_q,
+                                                                      "L")
+    size = float(np.linalg.norm(between))
+    return between / size if size > 1e-6 else fallback
 
 
 def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray, solve,
@@ -303,6 +371,8 @@ def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
         if direction is None or gap >= HANDS_GAP - 1e-4:
             break
+        if gap < 0.0:
+            direction = _between_palms(skeleton, abs_t, abs_q, direction)
         away = direction if hand == "P" else -direction
         target = target + 0.5 * (HANDS_GAP - gap + 0.002) * away
         for bone, q in solve(target, None).items():
@@ -334,6 +404,35 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
     return _routed(sites, skeleton, via, hit)
 
 
+#: Where along a movement (fractions) :func:`hands_via` looks for the hands in each other.
+_HANDS_PROBES = (0.25, 0.375, 0.5, 0.625, 0.75)
+
+
+def hands_via(sites, skeleton, start: np.ndarray, end: np.ndarray
+              ) -> tuple[float, np.ndarray] | None:
+    """``(fraction, pose (n, 4))``: for a sign's movement between two keys at which the
+    hands are apart, the joint-space pose where the hands are deepest in each other (of
+    :data:`_HANDS_PROBES`), with both hands routed out of each other (:func:`route_point`);
+    ``None`` where the hands stay apart.
+
+    Keys at which the hands touch or hold each other are left alone: the sign means that,
+    and the way between such keys is the sign's own. Between keys that have the hands apart
+    they pass through each other only by accident of the joint-space path (REPUBLIKA's
+    hands, 3.5 and 8.3 cm apart at its keys, passed 0.7 cm into each other between them)."""
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    for pose in (start, end):
+        if hands_gap(sites, skeleton, *_forward(skeleton, pose))[0] < 0.0:
+            return None
+    gaps = [(hands_gap(sites, skeleton, *_forward(skeleton, rotation.slerp(start, end, f)))[0],
+             f) for f in _HANDS_PROBES]
+    gap, fraction = min(gaps)
+    if gap >= 0.0:
+        return None
+    via = rotation.slerp(start, end, fraction)
+    return fraction, _routed(sites, skeleton, via, ["P", "L"], turned_as_via=True)
+
+
 def near_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
              hands) -> np.ndarray | None:
     """The halfway pose ``(n, 4)`` of a sign's movement between two keys that place
@@ -348,11 +447,15 @@ def near_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None) \
             or not hands:
         return None
-    return _routed(sites, skeleton, rotation.slerp(start, end, 0.5), sorted(set(hands)))
+    return _routed(sites, skeleton, rotation.slerp(start, end, 0.5), sorted(set(hands)),
+                   turned_as_via=True)
 
 
-def _routed(sites, skeleton, via: np.ndarray, hands) -> np.ndarray:
-    """``via`` (updated in place) with each of ``hands`` routed out (:func:`route_point`)."""
+def _routed(sites, skeleton, via: np.ndarray, hands, turned_as_via: bool = False
+            ) -> np.ndarray:
+    """``via`` (updated in place) with each of ``hands`` routed out (:func:`route_point`);
+    with ``turned_as_via`` each hand keeps the turn it has in ``via``, else the arm's
+    natural one."""
     from ..errors import ModelError
     from .ik import palm_centre, solve_arm
 
@@ -361,9 +464,18 @@ def _routed(sites, skeleton, via: np.ndarray, hands) -> np.ndarray:
         w = skeleton.index(f"{hand}Zapesti")
         point = palm_centre(skeleton, hand)
         target = abs_t[w] + (rotation.rotate(abs_q[w], point) if point is not None else 0.0)
+        # in a sign's movement, the hand turned as halfway between the keys: re-solved with
+        # the IK's own forearm twist, HLAVA's via swung the forearm 60° out of the keys'
+        # pronation and back in 0.17 s (and the elbow past its limit and off its hinge
+        # between the keys). A transition's via keeps the natural turn: its two ends are
+        # different signs, and the halfway turn of two fists crossed them after ZIMA
+        palm = rotation.rotate(abs_q[w], np.array([0.0, 0.0, 1.0])) if turned_as_via else None
+        fingers = rotation.rotate(abs_q[w], np.array([0.0, 1.0, 0.0])) if turned_as_via \
+            else None
 
-        def solve(t, turn=None, hand=hand, point=point):
-            return solve_arm(skeleton, via, hand, t, hand_point=point).rotations
+        def solve(t, turn=None, hand=hand, point=point, palm=palm, fingers=fingers):
+            return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
+                             fingers=turned(fingers, turn), hand_point=point).rotations
         try:
             for bone, q in solve(target).items():
                 via[skeleton.index(bone)] = q
@@ -418,3 +530,70 @@ def surface_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
         clear_placement(sites, skeleton, via, hand, target, solve, contact=part)
     return via
 
+
+
+#: A hand nearer the body than this (metres) at one end of a transition touches it there:
+#: the transition leaves (or arrives) along the surface's normal (:func:`lift_via`).
+TOUCHING = 0.005
+#: The earliest and latest fraction of a transition at which the hand is off the surface.
+_LIFT_FRACTIONS = (0.15, 0.4)
+
+
+def lift_fraction(lift: float, travel: float) -> float | None:
+    """When, as a fraction of a transition in which the hand travels ``travel`` (metres), a
+    minimum-jerk stroke has covered ``lift`` of it: where a via key that has the hand
+    ``lift`` off the surface belongs (bounded by :data:`_LIFT_FRACTIONS`); ``None`` for a
+    move hardly longer than the lift (it stays near the body anyway: no via)."""
+    if not travel > 2.5 * lift:
+        return None
+    grid = np.linspace(0.0, 1.0, 201)
+    covered = grid ** 3 * (10.0 - 15.0 * grid + 6.0 * grid * grid)
+    tau = float(np.interp(lift / travel, covered, grid))
+    return min(max(tau, _LIFT_FRACTIONS[0]), _LIFT_FRACTIONS[1])
+
+
+def lift_via(sites, skeleton, start: np.ndarray, end: np.ndarray, fraction: float,
+             at: np.ndarray, hands) -> np.ndarray | None:
+    """The pose ``(n, 4)`` at ``fraction`` of a transition from ``start`` to ``end``
+    (joint-space slerp) with each of ``hands`` that touches the body in the pose ``at`` (one
+    of the two ends; within :data:`TOUCHING`) where it is in ``at``, turned as there, and
+    lifted out along the body's normal to :data:`CLEARANCE` (then routed clear,
+    :func:`route_point`); ``None`` when none of them touches.
+
+    A transition into a touch (or out of one) moves the arm in joint space and carries the
+    spline's speed into the key: the hand comes in at a slant and cuts under the skin just
+    before the key (0.45 cm arriving at ZÍTRA's cheek, 0.9 cm leaving PRAHA's chest). A
+    signer's hand comes onto the body and leaves it along the normal: this key, a little
+    off the surface, holds the spline to that line."""
+    from ..errors import ModelError
+    from .ik import palm_centre, solve_arm
+
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    via = rotation.slerp(start, end, fraction)
+    abs_t, abs_q = _forward(skeleton, at)
+    lifted = False
+    for hand in hands:
+        try:
+            gap, normal, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
+        except KeyError:
+            continue
+        if normal is None or gap >= TOUCHING:
+            continue
+        w = skeleton.index(f"{hand}Zapesti")
+        palm = rotation.rotate(abs_q[w], np.array([0.0, 0.0, 1.0]))
+        fingers = rotation.rotate(abs_q[w], np.array([0.0, 1.0, 0.0]))
+        point = palm_centre(skeleton, hand)
+        target = _palm_point(skeleton, abs_t, abs_q, hand) + (CLEARANCE - gap) * normal
+
+        def solve(t, turn=None, hand=hand, palm=palm, fingers=fingers, point=point):
+            return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
+                             fingers=turned(fingers, turn), hand_point=point).rotations
+        try:
+            for bone, q in solve(target).items():
+                via[skeleton.index(bone)] = q
+            route_point(sites, skeleton, via, hand, target, solve)
+        except ModelError:
+            continue
+        lifted = True
+    return via if lifted else None
