@@ -424,28 +424,7 @@ def _cmd_translate(argv: list[str]) -> int:
 
         if args.gloss and not args.json:
             return _print_gloss(pipe, text)
-        items = pipe.plan(text)
-        if not items:  # a plan of skipped items is still worth printing; an empty one is not
-            require_signable(items)
-        if args.json:
-            doc = {"text": text, "mode": args.mode, "alphabet": pipe.lexicon.alphabet,
-                   "plan": [_item_json(pipe, i) for i in items]}
-            if any(i.kind not in ("dropped", "skipped", "pause") for i in items):
-                # The same clips, checks and errors as a render: a plan that could not be
-                # signed is not printed as if it could.
-                tl = pipe.timeline(items)
-                doc["duration"] = tl.duration
-                doc["glosses"] = [c.to_json() for c in tl.glosses]
-                doc["words"] = [c.to_json() for c in tl.words]
-                if tl.nonmanual is not None:
-                    doc["nonmanual"] = [c.to_json() for c in tl.nonmanual.spans]
-                    doc["mouthing"] = [c.to_json() for c in tl.nonmanual.mouthing]
-                    doc["blinks"] = [round(float(t), 4) for t in tl.nonmanual.blinks]
-            print(json.dumps(doc, ensure_ascii=False, indent=2))
-        # Printed, because it says what was skipped and why; but a text with nothing to sign
-        # fails here as its render would (exit 1), not only when rendered.
-        require_signable(items)
-        return EXIT_OK
+        return _print_json(pipe, text, args.mode)
     from .pipeline import require_signable
 
     t0 = time.monotonic()
@@ -604,6 +583,65 @@ def _item_json(pipe, item) -> dict:
             (item.gloss,) if item.gloss in pipe.lexicon.entries else item.clips)}
         doc["form"] = "sourced" if forms == {"sourced"} else "provisional"
     return doc
+
+
+def _print_json(pipe, text: str, mode: str) -> int:
+    """Print the plan and its timing as one JSON document, planned and timed sentence by
+    sentence (``Pipeline.timelines``): a book-sized text needs the keys of one sentence at a
+    time, and only the small plan and cue records of the whole. Nothing is printed before
+    every sentence is timed, so a sign that fails leaves no half document."""
+    from dataclasses import replace
+
+    from .pipeline import require_signable
+
+    plan: list[dict] = []
+    timed: dict[str, list] = {"glosses": [], "words": [], "nonmanual": [], "mouthing": [],
+                              "blinks": []}
+    signable = False
+    unsigned: list = []  # the first items, while none is signable: the error names them
+    face = False
+    duration = 0.0
+
+    def planned():
+        nonlocal signable
+        for item in pipe.planner.plan(text):
+            plan.append(_item_json(pipe, item))
+            if not signable:
+                signable = item.kind not in ("dropped", "skipped", "pause")
+                # enough for require_signable's message: it names the first five skipped
+                if not unsigned or (item.kind == "skipped" and len(unsigned) < 7):
+                    unsigned.append(item)
+            yield item
+
+    def shifted(cues, offset: float) -> list[dict]:
+        return [replace(c, start=c.start + offset, end=c.end + offset).to_json() for c in cues]
+
+    # The same clips, checks and errors as a render: a plan that could not be signed is not
+    # printed as if it could.
+    for tl in pipe.timelines(planned()):
+        duration = tl.offset + tl.duration
+        timed["glosses"] += shifted(tl.glosses, tl.offset)
+        timed["words"] += shifted(tl.words, tl.offset)
+        if tl.nonmanual is not None:
+            face = True
+            timed["nonmanual"] += shifted(tl.nonmanual.spans, tl.offset)
+            timed["mouthing"] += shifted(tl.nonmanual.mouthing, tl.offset)
+            timed["blinks"] += [round(tl.offset + float(t), 4) for t in tl.nonmanual.blinks]
+    if not plan:  # a plan of skipped items is still worth printing; an empty one is not
+        require_signable([])
+    doc = {"text": text, "mode": mode, "alphabet": pipe.lexicon.alphabet, "plan": plan}
+    if signable:
+        doc["duration"] = duration
+        doc["glosses"], doc["words"] = timed["glosses"], timed["words"]
+        if face:
+            for key in ("nonmanual", "mouthing", "blinks"):
+                doc[key] = timed[key]
+    print(json.dumps(doc, ensure_ascii=False, indent=2))
+    # Printed, because it says what was skipped and why; but a text with nothing to sign
+    # fails here as its render would (exit 1), not only when rendered.
+    if not signable:
+        require_signable(unsigned)
+    return EXIT_OK
 
 
 def _print_gloss(pipe, text: str) -> int:

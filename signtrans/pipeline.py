@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -378,8 +378,9 @@ class Pipeline:
         """The plan of ``text`` (no avatar, no GL)."""
         return list(self.planner.plan(text))
 
-    def timeline(self, items: Iterable[PlanItem]):
-        """The timeline of a plan on this pipeline's avatar."""
+    def timeline(self, items: Iterable[PlanItem], *, start=None, final: bool = True):
+        """The timeline of a plan on this pipeline's avatar (``start``, ``final``: a piece of
+        a longer text, as in ``Timeline.build``)."""
         from .motion import Timeline
 
         items = list(items)
@@ -393,7 +394,50 @@ class Pipeline:
             nonmanual=True,
             mouthing=self.options.mouthing,
             memo=self._motion_memo,
+            start=start,
+            final=final,
         )
+
+    def timelines(self, items: Iterable[PlanItem]) -> Iterator:
+        """The timeline of a plan sentence by sentence, each going on from where the one
+        before ended (its ``offset`` is where it starts in the text), so that a long text
+        needs memory for one sentence's keys, not for all of them. ``items`` may be a stream
+        (the planner's): a sentence is built once the next one begins, and given out once
+        the next one is built (the face may begin its next sentence during its closing pause).
+
+        Together the pieces are the one-piece :meth:`timeline` of the plan (its keys, times
+        and cues; ``Timeline.build``): a piece ends only where the motion stops, after a
+        sentence's closing pause; a sentence without one is built with the next."""
+        from itertools import groupby
+
+        pending: list[PlanItem] = []
+        start = None
+        built = None  # a piece is given out once the next one is built (_join)
+        for _, sentence in groupby(items, key=lambda item: item.sentence):
+            sentence = list(sentence)
+            # a sentence that opens with punctuation (a bracket, a quote) has it joined to
+            # the words before it (Timeline.words): then it is built with them
+            if pending and pending[-1].kind == "pause" and sentence[0].kind != "pause":
+                piece = self.timeline(pending, start=start, final=False)
+                # a pause of no length is no stop: then the next sentence joins this one
+                if piece.end.stop:
+                    if built is not None:
+                        yield self._join(built, piece)
+                    built, start, pending = piece, piece.end, []
+            pending.extend(sentence)
+        if pending or start is None:
+            piece = self.timeline(pending, start=start, final=True)
+            if built is not None:
+                yield self._join(built, piece)
+            yield piece
+
+    def _join(self, piece, following):
+        """``piece`` with the non-manual curves of ``following`` that begin before it does
+        (the brows rising into a question during the pause before it)."""
+        if piece.nonmanual is not None and following.nonmanual is not None:
+            piece.nonmanual.join_next(following.nonmanual, piece.duration,
+                                      self.model.skeleton)
+        return piece
 
     # -- timeline → frames → sink ------------------------------------------------------------
     def renderer(self, settings: RenderSettings):

@@ -177,6 +177,7 @@ class _Curve:
         keep = np.concatenate([[True], np.diff(t) > 1e-4])
         self.t, self.v = t[keep], v[keep]
         self.m = _pchip_slopes(self.t, self.v)
+        self.first, self.last = float(self.t[0]), float(self.t[-1])
 
     def __call__(self, times: np.ndarray) -> np.ndarray:
         t, v, m = self.t, self.v, self.m
@@ -191,6 +192,18 @@ class _Curve:
         h01 = s * s * (3 - 2 * s)
         h11 = s * s * (s - 1)
         return h00 * v[i] + h10 * h * m[i] + h01 * v[i + 1] + h11 * h * m[i + 1]
+
+
+class _Shifted:
+    """A curve of the previous sentence's track that runs on into this one (a question's
+    brows easing out after its pause): ``curve(t + shift)``."""
+
+    def __init__(self, curve, shift: float) -> None:
+        self.curve, self.shift = curve, shift
+        self.first, self.last = curve.first - shift, curve.last - shift
+
+    def __call__(self, times: np.ndarray) -> np.ndarray:
+        return self.curve(times + self.shift)
 
 
 def _pchip_slopes(t: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -244,7 +257,7 @@ class NonManualTrack:
     """
 
     def __init__(self, names, bones, channels: _Channels, spans, mouthing, blinks,
-                 mouthing_on: bool) -> None:
+                 mouthing_on: bool, blink_state: tuple | None = None) -> None:
         self.names = tuple(names)
         self.bones = np.asarray(bones, dtype=np.int64)
         self._channels = channels
@@ -252,6 +265,12 @@ class NonManualTrack:
         self.mouthing = mouthing
         self.blinks = np.asarray(blinks, dtype=np.float64)
         self.mouthing_on = mouthing_on
+        #: the blink schedule's state at the end, for the next sentence's track (``blinks``
+        #: of :meth:`build`)
+        self.blink_state = blink_state
+        #: ``(bone, axis, curve)`` of the curves that run on past the end (the next
+        #: sentence's track goes on with them: :meth:`build`'s ``carry``)
+        self.carry: tuple = ()
 
     def angles(self, times: np.ndarray) -> np.ndarray:
         """``(..., n, 3) float64`` degrees (flex, spread, twist) of each track bone."""
@@ -301,6 +320,11 @@ class NonManualTrack:
         attrs: Sequence[dict[str, str]] | None = None,
         mouthing: bool = True,
         speed: float = 1.0,
+        offset: float = 0.0,
+        blinks: tuple | None = None,
+        final: bool = True,
+        rest: np.ndarray | None = None,
+        carry: Sequence[tuple] = (),
     ) -> NonManualTrack:
         """The track of a timed plan.
 
@@ -315,12 +339,25 @@ class NonManualTrack:
             attrs: per item, the non-manual attributes of its (first) clip.
             mouthing: play the mouth channels.
             speed: the tempo factor (the mouthing pace follows it; blinks do not).
+            offset: seconds of the text before this track's time 0 (a later sentence's
+                timeline, built on its own: ``Timeline.build``'s ``start``).
+            blinks: the previous sentence's :attr:`blink_state` (``None``: the text's start).
+            final: whether the text ends here; ``False`` leaves the blinks whose choice
+                depends on what comes next to the next sentence's track (its
+                :attr:`blink_state`), so that the blinks are those of one track for the
+                whole text.
+            rest: ``(1, n_bones, 4)`` the ready pose, where the hands rest (``None``: the
+                manual pose at time 0, which is the ready pose at a text's start).
+            carry: the previous sentence's :attr:`carry` (curves that run on into this one);
+                their times are the previous track's, so ``offset`` must be where it ended.
         """
         from ..lexicon.nonmanual import NONMANUAL_MARKS
         from .timeline import Cue
 
         names = set(skeleton.names)
         ch = _Channels()
+        for bone, axis, curve, shift in carry:
+            ch.add(bone, axis, _Shifted(curve, shift))
         attrs = list(attrs) if attrs is not None else [{} for _ in items]
         mouth_cues = _mouth(ch, items, timings, attrs, speed)
         if not mouthing:
@@ -335,22 +372,45 @@ class NonManualTrack:
             _sentence_feature(ch, cue.text, cue.start, cue.end)
         for timing in timings:
             _entry_features(ch, attrs[timing.index], timing)
-        sample = _HandSampler(skeleton, manual, duration)
+        sample = _HandSampler(skeleton, manual, duration, rest)
         glances = [t for t in timings if items[t.index].kind == "fingerspelled"
                    or attrs[t.index].get("gaze") == "hands"]
         _gaze(ch, glances, attrs, sample)
-        blinks = _blinks(ch, timings, pauses, duration,
-                         [(t.sign_start - 0.08,
-                           t.sign_start + min(0.55, max(0.3, t.end - t.sign_start)) + 0.15)
-                          for t in glances]
-                         if sample.ok else [])
-        _body(ch, sample, duration)
+        blink_times, blink_state = _blinks(
+            ch, timings, pauses, duration,
+            [(t.sign_start - 0.08, t.sign_start + min(0.55, max(0.3, t.end - t.sign_start))
+              + 0.15) for t in glances] if sample.ok else [],
+            offset=offset, state=blinks, final=final)
+        _body(ch, sample, duration, offset)
         written = [n for n in ch.bones() if n in names]
         for key in [k for k in ch.curves if k[0] not in names]:
             del ch.curves[key]
         order = sorted(written, key=skeleton.names.index)
-        return cls(order, [skeleton.names.index(n) for n in order], ch, spans, mouth_cues,
-                   blinks, mouthing)
+        track = cls(order, [skeleton.names.index(n) for n in order], ch, spans, mouth_cues,
+                    blink_times, mouthing, blink_state)
+        if not final:
+            # (a curve that came from another sentence's track is that track's; it is not
+            # passed on again)
+            track.carry = tuple((bone, axis, c, duration) for (bone, axis), curves
+                                in ch.curves.items() for c in curves
+                                if isinstance(c, _Curve) and c.last > duration)
+        return track
+
+    def join_next(self, following: NonManualTrack, duration: float, skeleton: Skeleton) -> None:
+        """Take in the curves of the next sentence's track that begin before it does (the
+        brows of a question rising during this sentence's closing pause, a blink the next
+        track chose here): ``duration`` is this track's length, ``following`` starts there."""
+        early = [(bone, axis, _Shifted(c, -duration))
+                 for (bone, axis), curves in following._channels.curves.items()
+                 for c in curves if isinstance(c, _Curve) and c.first < 0.0]
+        if not early:
+            return
+        for bone, axis, curve in early:
+            self._channels.add(bone, axis, curve)
+        order = sorted(set(self.names) | {bone for bone, _, _ in early},
+                       key=skeleton.names.index)
+        self.names = tuple(order)
+        self.bones = np.asarray([skeleton.names.index(n) for n in order], dtype=np.int64)
 
 
 def _mark_runs(items, timings, mark: str) -> list[tuple[float, float]]:
@@ -519,7 +579,8 @@ class _HandSampler:
 
     rate = 10.0
 
-    def __init__(self, skeleton: Skeleton, manual, duration: float) -> None:
+    def __init__(self, skeleton: Skeleton, manual, duration: float,
+                 ready: np.ndarray | None = None) -> None:
         from ..character.kinematics import absolute_transforms, local_rotations
 
         self.times = np.linspace(0.0, duration, max(2, int(duration * self.rate) + 1))
@@ -535,6 +596,9 @@ class _HandSampler:
         self.wrists = {s: abs_t[:, skeleton.index(f"{s}Zapesti")] for s in ("L", "P")}
         # a hand at rest is where the timeline starts (the ready pose, hands in front), not
         # the skeleton's rest pose with the arms hanging
+        if ready is not None:
+            abs_t, _, _ = absolute_transforms(skeleton, skeleton.translation,
+                                              local_rotations(skeleton, ready))
         self.rest = {s: abs_t[0, skeleton.index(f"{s}Zapesti")] for s in ("L", "P")}
         self.shoulders = {s: rest[skeleton.index(f"{s}Paze")] if f"{s}Paze" in skeleton.names
                           else rest[skeleton.index("Hlava")] for s in ("L", "P")}
@@ -572,19 +636,32 @@ def _gaze(ch: _Channels, glances: Sequence[ItemTiming], attrs, sample: _HandSamp
 
 
 def _blinks(ch: _Channels, timings, pauses, duration: float,
-            avoid: Sequence[tuple[float, float]] = ()) -> list[float]:
+            avoid: Sequence[tuple[float, float]] = (), *, offset: float = 0.0,
+            state: tuple | None = None, final: bool = True) -> tuple[list[float], tuple]:
     """Blinks at sign boundaries and pauses, one every 2–5.5 s (about 15 a minute), not
     during a glance at the hands (``avoid``: (start, end) windows), whose lowered lids would
-    run into the blink."""
-    candidates = sorted({round(t.end + 0.02, 3) for t in timings}
-                        | {round(a + 0.05, 3) for a, z in pauses if z - a > 0.25}
-                        | {round(t.start, 3) for t in timings[:1]})
+    run into the blink. Returns their times and the schedule's state for the next sentence.
+
+    The schedule runs in text seconds (this track's times + ``offset``) and goes on from
+    ``state`` (the last blink and the candidates not yet passed, from the previous sentence).
+    Unless ``final``, a blink whose window of candidates runs past this track's end is left
+    to the next track: it picks from candidates that lie in both, as one track would."""
+    candidates = sorted({round(offset + t.end + 0.02, 3) for t in timings}
+                        | {round(offset + a + 0.05, 3) for a, z in pauses if z - a > 0.25}
+                        | ({round(offset + t.start, 3) for t in timings[:1]}
+                           if state is None else set()))
     candidates = [c for c in candidates
-                  if not any(a - BLINK_LENGTH < c < z for a, z in avoid)]
+                  if not any(offset + a - BLINK_LENGTH < c < offset + z for a, z in avoid)]
     last = -1.5  # the first blink comes 1–4 s in
+    if state is not None:
+        last = state[0]
+        candidates = sorted(set(state[1]) | set(candidates))
     blinks: list[float] = []
-    end = duration - BLINK_LENGTH - 0.05
+    # a track that the text goes on from has no end of its own: the next one's decides
+    end = offset + duration - BLINK_LENGTH - 0.05 if final else math.inf
     while last + _BLINK_MIN_GAP <= end:
+        if not final and last + _BLINK_MAX_GAP > offset + duration:
+            break  # the window reaches into the next sentence: its track chooses
         window = [c for c in candidates
                   if last + _BLINK_MIN_GAP <= c <= min(last + _BLINK_MAX_GAP, end)]
         if window:
@@ -595,22 +672,24 @@ def _blinks(ch: _Channels, timings, pauses, duration: float,
             break
         blinks.append(t)
         last = t
-    for t0 in blinks:
+    local = [t - offset for t in blinks]
+    for t0 in local:
         for b in _both("Vicko"):
             # the lid comes down faster than it goes up: a skewed bump
             ch.add(b, 0, _Curve([t0, t0 + 0.4 * BLINK_LENGTH, t0 + BLINK_LENGTH],
                                 [0.0, _BLINK_CLOSED, 0.0]))
-    return blinks
+    return local, (last, tuple(c for c in candidates if c >= last + _BLINK_MIN_GAP))
 
 
-def _body(ch: _Channels, sample: _HandSampler, duration: float) -> None:
+def _body(ch: _Channels, sample: _HandSampler, duration: float, offset: float = 0.0) -> None:
     """Breathing and weight shift (always), torso and head toward the active hand, shoulders
     up when the hands work high."""
     breath = 4.2  # seconds per breath
     shift = 9.0  # seconds per weight shift, side to side and back
 
     def wave(period, amplitude, phase=0.0):
-        return lambda t: amplitude * np.sin(2.0 * np.pi * t / period + phase)
+        # in text seconds: the breath goes on through the sentences of a text built piecewise
+        return lambda t: amplitude * np.sin(2.0 * np.pi * (t + offset) / period + phase)
 
     ch.add("Zada", 0, wave(breath, 0.7))
     for b in _both("Rameno"):

@@ -64,7 +64,7 @@ if TYPE_CHECKING:
     from ..lexicon.keyframes import Clip
     from ..lexicon.plan import PlanItem
 
-__all__ = ["Cue", "KeyRef", "Timeline", "frame_count", "ready_pose"]
+__all__ = ["Continuation", "Cue", "KeyRef", "Timeline", "frame_count", "ready_pose"]
 
 _TIMED_KINDS_EXCLUDED = ("pause", "dropped", "skipped")
 _EASINGS = (None, "smooth", "linear", "in", "out")
@@ -109,6 +109,39 @@ class KeyRef:
     item: int = -1
     clip: int = -1
     keyframe: int = -1
+
+
+@dataclass(frozen=True)
+class Continuation:
+    """Where a timeline ended, for the timeline of the next sentence to go on from
+    (:meth:`Timeline.build`'s ``start``; :attr:`Timeline.end`).
+
+    A text's sentences flow into each other: the next one starts from the pose and at the
+    time the previous one ended, with its transition chosen by what came last. Built from a
+    key at which the motion stops (the end of a pause), the pieces join into exactly the
+    timeline of the whole text, because the spline's velocities are solved run by run between
+    stops.
+
+    Attributes:
+        pose: ``(n_bones, 4) float64`` the last key's pose before any mirroring.
+        time: seconds from the text's start to this point (the next timeline's
+            :attr:`Timeline.offset`).
+        state: what the next transition starts from: ``rest``, ``pause`` or ``sign``.
+        stop: whether the last key is a stop (the motion at rest there): only then does a
+            continued build equal the one-piece one.
+        blinks: the non-manual blink schedule's state, ``(last blink, pending candidates)``
+            in text seconds (:meth:`~signtrans.motion.nonmanual.NonManualTrack.build`), or
+            ``None`` without the non-manual channels.
+        carry: the non-manual curves that run on into the next sentence (a question's brows
+            easing out after its pause): :attr:`NonManualTrack.carry`.
+    """
+
+    pose: np.ndarray
+    time: float
+    state: str
+    stop: bool
+    blinks: tuple | None = None
+    carry: tuple = ()
 
 
 def frame_count(duration: float, fps: float) -> int:
@@ -240,11 +273,15 @@ class Timeline:
             (:class:`~signtrans.motion.nonmanual.NonManualTrack`) composed onto the manual
             poses by :meth:`pose_at`, :meth:`poses_at` and :meth:`sample`, or ``None``. The
             spline (and :attr:`key_poses`) is the manual channel alone.
+        offset: seconds of the text before this timeline (0 unless it continues another
+            one: :meth:`build`'s ``start``); its own times start at 0.
+        end: where it ended (:class:`Continuation`), for the next sentence's build.
     """
 
     def __init__(self, bones: tuple[str, ...], spline: QuaternionSpline, keys: tuple[KeyRef, ...],
                  words: list[Cue], glosses: list[Cue], clip_cues: list[Cue],
-                 left_handed: bool = False, nonmanual=None) -> None:
+                 left_handed: bool = False, nonmanual=None, offset: float = 0.0,
+                 end: Continuation | None = None) -> None:
         self.bones = bones
         self.spline = spline
         self.keys = keys
@@ -253,6 +290,8 @@ class Timeline:
         self.clip_cues = clip_cues
         self.left_handed = left_handed
         self.nonmanual = nonmanual
+        self.offset = float(offset)
+        self.end = end
 
     # ------------------------------------------------------------------ queries
     @property
@@ -315,6 +354,8 @@ class Timeline:
         nonmanual: bool = False,
         mouthing: bool = True,
         memo: dict | None = None,
+        start: Continuation | None = None,
+        final: bool = True,
     ) -> Timeline:
         """The timeline of a resolved plan.
 
@@ -337,6 +378,20 @@ class Timeline:
                 the next sentence does not solve them again (:func:`_place_once`,
                 :func:`_via_once`); at most :data:`_MEMO_SIZE` of each. ``None``: within this
                 build only.
+            start: go on from where the previous sentence's timeline ended (its
+                :attr:`end`) instead of from the ready pose: no lead-in, the first key is its
+                last pose, the first transition the one its state calls for, and the
+                non-manual blinks keep their rhythm. The times of this timeline start at 0;
+                :attr:`offset` says where that is in the text. ``None``: a text's start.
+            final: whether the text ends with these items: back to the ready pose and the
+                lead-out. ``False``: the last pause is held like any other (more sentences
+                follow) and the timeline ends at its last key.
+
+        A text cut into sentences that each end in a pause (:func:`chunks`), built one after
+        the other with ``start`` = the previous :attr:`end` and ``final`` only for the last,
+        gives the same keys, times (plus :attr:`offset`) and cues as one build of the whole
+        text (the manual channel to float rounding; the non-manual body sway is sampled per
+        piece, so it differs by a fraction of a degree near the joins).
 
         The :attr:`words` cues: one per signed item, from the start of the transition into it
         to the end of its last keyframe (with its hold). Words of dropped and skipped items are
@@ -360,11 +415,16 @@ class Timeline:
         n = len(skeleton)
         index = {name: i for i, name in enumerate(skeleton.names)}
         rest = ready_pose(skeleton) if policy.ready_pose else rotation.identity(n)
-        b = _Builder(rest)
-        b.hold(policy.lead_in / speed, "rest")
+        if start is None:
+            b = _Builder(rest)
+            b.hold(policy.lead_in / speed, "rest")
+            state = "rest"  # what the next transition starts from: rest | pause | sign
+        else:
+            b = _Builder(np.array(start.pose, dtype=np.float64))
+            b.stops[0] = bool(start.stop)
+            state = start.state
         placed, routed = _memo(memo, skeleton, sites)
 
-        state = "rest"  # what the next transition starts from: rest | pause | sign
         clip_runs: list[tuple[int, int]] = []  # first and last key of each clip
         item_spans: list[tuple[int, int, int]] = []  # (item, key before, last key)
         clip_spans: list[tuple[str, int, int]] = []
@@ -378,7 +438,7 @@ class Timeline:
                 before = b.last
                 # the pause after the last sign is the way back to the ready pose: standing
                 # still first would only freeze the end
-                if last_signed < 0 or item_index < last_signed:
+                if last_signed < 0 or item_index < last_signed or not final:
                     # the hands settle a little toward the ready pose instead of freezing,
                     # so sentences flow into each other
                     b.hold(policy.pause_length(item.gloss, item.pause) / speed, "pause",
@@ -465,13 +525,14 @@ class Timeline:
                 prev_letter = letter
             item_spans.append((item_index, item_before, b.last))
             item_keys.append((item_index, item_before, item_first, b.last))
-        if state != "rest":
-            dur = max(policy.to_rest, policy.min_segment) / speed
-            if policy.via_keys:
-                dur = _via_once(routed, b, skeleton, rest, dur, False, sites)
-            k = b.add(dur, rest, stop=True)
-            b.refs.append(KeyRef(k, "rest"))
-        b.hold(policy.lead_out / speed, "rest")
+        if final:
+            if state != "rest":
+                dur = max(policy.to_rest, policy.min_segment) / speed
+                if policy.via_keys:
+                    dur = _via_once(routed, b, skeleton, rest, dur, False, sites)
+                k = b.add(dur, rest, stop=True)
+                b.refs.append(KeyRef(k, "rest"))
+            b.hold(policy.lead_out / speed, "rest")
         if b.last == 0:
             # nothing at all, not even a lead-in: a single frame of rest
             b.hold(policy.min_segment / speed, "rest")
@@ -492,7 +553,9 @@ class Timeline:
         words, glosses = _item_cues([it for it, _ in items], item_spans, pauses, times)
         clip_cues = [Cue(float(times[a]), float(times[z]), name, "clip")
                      for name, a, z in clip_spans]
+        offset = 0.0 if start is None else float(start.time)
         track = None
+        blinks, carry = None, ()
         if nonmanual:
             from .nonmanual import ItemTiming, NonManualTrack
 
@@ -504,9 +567,24 @@ class Timeline:
             track = NonManualTrack.build(
                 plan, timings, [(float(times[a]), float(times[z])) for _, a, z in pauses],
                 float(times[-1]), skeleton, spline.evaluate, attrs=attrs, mouthing=mouthing,
-                speed=speed)
+                speed=speed, offset=offset, blinks=None if start is None else start.blinks,
+                final=final,
+                rest=None if start is None else _mirrored(rest, skeleton, left_handed)[None],
+                carry=() if start is None else start.carry)
+            blinks, carry = track.blink_state, track.carry
+        end = Continuation(b.poses[-1].copy(), offset + float(times[-1]), state,
+                           bool(b.stops[-1]), blinks, carry)
         return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
-                   left_handed, track)
+                   left_handed, track, offset, end)
+
+
+def _mirrored(pose: np.ndarray, skeleton: Skeleton, left_handed: bool) -> np.ndarray:
+    """``pose`` as the timeline shows it: mirrored for a left-handed one."""
+    if not left_handed:
+        return pose
+    from .mirror import mirror_poses
+
+    return mirror_poses(pose[None], skeleton)[0]
 
 
 #: A transition moves a wrist at least this far (m) before it gets a via key.

@@ -1,0 +1,148 @@
+"""A text timed sentence by sentence (issue 16): ``Timeline.build``'s ``start``/``final``,
+``Pipeline.timelines`` and the streamed ``--json``.
+
+The pieces must join into the one-piece timeline of the whole text: the same keys, times and
+cues, the same poses. Tolerances: key times within 1e-4 s (the speed limiter's last
+lengthening round runs over the whole text in one piece, over one sentence in pieces: a
+segment just under its limit is stretched by a few microseconds more or less, 5.5e-6 s on the
+3-sentence text); manual poses within 1e-3 (the same); the full poses within 0.02 (the body
+sway is a curve through 10 Hz samples of the hands, taken per piece: up to 0.006 here, about
+0.7° of the torso's turn, near the joins).
+"""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+
+import numpy as np
+import pytest
+
+from signtrans.pipeline import Pipeline
+
+#: Three sentences (issue 15's kind): a statement, a yes/no question (brows raised from
+#: before its first sign, during the pause before it), a wh-question with a comma inside.
+TEXT = "Jedu do Jihlavy. Máma má ráda kávu? Ahoj, jak se máš."
+
+
+@cache
+def _pipe() -> Pipeline:
+    return Pipeline()
+
+
+@cache
+def _built(text: str):
+    pipe = _pipe()
+    items = pipe.plan(text)
+    return items, pipe.timeline(items), list(pipe.timelines(items))
+
+
+def _stitched(pieces, times: np.ndarray, manual: bool) -> np.ndarray:
+    out = np.full((len(times), len(pieces[0].bones), 4), np.nan)
+    for p in pieces:
+        inside = (times >= p.offset) & (times <= p.offset + p.duration)
+        local = times[inside] - p.offset
+        out[inside] = p.spline.evaluate(local) if manual else p.poses_at(local)
+    return out
+
+
+def _cues(tl, name: str, offset: float = 0.0) -> list:
+    return [(round(c.start + offset, 4), round(c.end + offset, 4), c.text, c.kind)
+            for c in getattr(tl, name)]
+
+
+def test_three_sentences_are_three_pieces_that_join():
+    _, one, pieces = _built(TEXT)
+    assert len(pieces) == 3
+    assert pieces[0].offset == 0.0
+    for a, b in zip(pieces, pieces[1:], strict=False):
+        assert b.offset == pytest.approx(a.offset + a.duration, abs=1e-12)
+        np.testing.assert_array_equal(b.key_poses[0], a.key_poses[-1])
+    assert pieces[-1].offset + pieces[-1].duration == pytest.approx(one.duration, abs=1e-4)
+    # the same keys: each piece starts with the key the one before ended with
+    times = np.concatenate([p.offset + p.times[(i > 0):] for i, p in enumerate(pieces)])
+    assert len(times) == len(one.times)
+    np.testing.assert_allclose(times, one.times, atol=1e-4, rtol=0)
+
+
+def test_pieces_pose_as_the_one_piece_timeline():
+    _, one, pieces = _built(TEXT)
+    t = np.linspace(0.0, pieces[-1].offset + pieces[-1].duration, 700)
+    np.testing.assert_allclose(_stitched(pieces, t, True), one.spline.evaluate(t), atol=1e-3,
+                               rtol=0)
+    # with the face and body: the brows of the question rise during the pause before it,
+    # which belongs to the piece before (Pipeline._join)
+    np.testing.assert_allclose(_stitched(pieces, t, False), one.poses_at(t), atol=0.02, rtol=0)
+
+
+def test_pieces_have_the_one_piece_cues():
+    _, one, pieces = _built(TEXT)
+    for name in ("words", "glosses", "clip_cues"):
+        assert _cues(one, name) == sum((_cues(p, name, p.offset) for p in pieces), [])
+    face = one.nonmanual
+    assert _cues(face, "spans") == sum((_cues(p.nonmanual, "spans", p.offset) for p in pieces), [])
+    assert _cues(face, "mouthing") == sum((_cues(p.nonmanual, "mouthing", p.offset)
+                                           for p in pieces), [])
+    assert np.round(face.blinks, 4).tolist() == [
+        round(p.offset + float(b), 4) for p in pieces for b in p.nonmanual.blinks]
+
+
+def test_left_handed_pieces_join():
+    from signtrans.pipeline import TranslateOptions
+
+    pipe = Pipeline(options=TranslateOptions(left_handed=True))
+    pipe._lexicon, pipe._model, pipe._sites = _pipe().lexicon, _pipe().model, _pipe().sites
+    items = pipe.plan(TEXT)
+    one, pieces = pipe.timeline(items), list(pipe.timelines(items))
+    t = np.linspace(0.0, one.duration - 1e-3, 400)
+    np.testing.assert_allclose(_stitched(pieces, t, False), one.poses_at(t), atol=0.02, rtol=0)
+
+
+def test_timelines_stream_one_sentence_ahead():
+    """A piece is given out once the next sentence has been built, not after the whole text
+    has been read: the plan of a long text is never held whole."""
+    pipe = _pipe()
+    items = pipe.plan(" ".join([TEXT] * 4))
+    read = []
+
+    def stream():
+        for item in items:
+            read.append(item.sentence)
+            yield item
+
+    pieces = pipe.timelines(stream())
+    first = next(pieces)
+    assert first.offset == 0.0 and first.end.stop
+    # sentence 0 is given out once sentence 1 is built, when sentence 2 has been read (and
+    # the first item of sentence 3, which ends it)
+    assert max(read) == 3
+    assert len(list(pieces)) == 11
+
+
+def test_a_sentence_opening_with_a_bracket_joins_the_one_before():
+    """"Ahoj.(" is the one-piece word cue (a pause's punctuation joins the words before it):
+    the sentence that opens with it is not cut off from them."""
+    _, one, pieces = _built("Ahoj. (Jak) se máš? Dobře!")
+    assert len(pieces) == 2
+    assert _cues(one, "words") == sum((_cues(p, "words", p.offset) for p in pieces), [])
+
+
+def _json(capsys, *argv) -> dict:
+    from signtrans.cli import main
+
+    code = main(["--json", *argv])
+    out, err = capsys.readouterr()
+    assert code == 0, err
+    return json.loads(out)
+
+
+def test_json_of_a_text_is_the_one_piece_document(capsys):
+    doc = _json(capsys, TEXT)
+    _, one, _ = _built(TEXT)
+    assert doc["duration"] == pytest.approx(one.duration, abs=1e-4)
+    assert doc["glosses"] == [c.to_json() for c in one.glosses]
+    assert doc["words"] == [c.to_json() for c in one.words]
+    assert doc["nonmanual"] == [c.to_json() for c in one.nonmanual.spans]
+    assert doc["mouthing"] == [c.to_json() for c in one.nonmanual.mouthing]
+    assert doc["blinks"] == [round(float(t), 4) for t in one.nonmanual.blinks]
+    assert [i["gloss"] for i in doc["plan"]] == [i.gloss for i in _built(TEXT)[0]]
