@@ -572,8 +572,9 @@ class Timeline:
                 rest=None if start is None else _mirrored(rest, skeleton, left_handed)[None],
                 carry=() if start is None else start.carry)
             blinks, carry = track.blink_state, track.carry
-        end = Continuation(b.poses[-1].copy(), offset + float(times[-1]), state,
-                           bool(b.stops[-1]), blinks, carry)
+        # a final timeline is back in the ready pose: what follows it starts from rest
+        end = Continuation(b.poses[-1].copy(), offset + float(times[-1]),
+                           "rest" if final else state, bool(b.stops[-1]), blinks, carry)
         return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
                    left_handed, track, offset, end)
 
@@ -1005,11 +1006,19 @@ _C2_ROUNDS = 1
 
 
 def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace,
-            rounds: int = _C2_ROUNDS) -> QuaternionSpline:
+            rounds: int = _C2_ROUNDS, first: QuaternionSpline | None = None) -> QuaternionSpline:
     """The spline with the run tangents (:func:`_tangents`), corrected ``rounds`` times by
-    the acceleration residuals measured on the fitted curve."""
+    the acceleration residuals measured on the fitted curve. ``first``: the uncorrected
+    spline of these same arguments, when it is at hand (``rounds=0`` gave it), which is then
+    not fitted again."""
     correction = None
     for round_ in range(rounds + 1):
+        if round_ == 0 and first is not None:
+            spline = first
+            if rounds == 0 or len(times) < 3:
+                return spline
+            correction = acceleration_residuals(spline)
+            continue
         start, end, resting = _tangents(times, poses, stops, clip_runs, vias, correction)
         # a linear segment keeps its constant speed: its ends are not slowed for one bone
         lin = np.nonzero(linear)[0]
@@ -1059,7 +1068,8 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
         scale = np.ones(len(durations))
         np.maximum.at(scale, group, ratio)
         durations *= np.maximum(scale[group], 1.0)
-    return _fit_c2(times, poses, stops, linear, clip_runs, vias, pace)
+    # the loop ends on the durations of its last fit: that fit is the first round here
+    return _fit_c2(times, poses, stops, linear, clip_runs, vias, pace, first=spline)
 
 
 def _item_cues(items: list[PlanItem], spans, pauses, times: np.ndarray):
