@@ -7,7 +7,9 @@
   Target: at most 0.2 s.
 * ``signtrans --json`` on a 5,000-word text (PUD sentences in corpus order until the words
   add up), in a child process: its CPU time (user + system) and peak RSS from ``wait4``, and
-  its wall time. Target: at most 10 s and 300 MB.
+  its wall time. Target: at most 10 s and 300 MB. ``--json`` times the text sentence by
+  sentence (``Pipeline.timelines``), so its peak RSS should not grow with the text; a run cut
+  at the wall limit still gives the peak RSS it reached.
 
 CPU time is given because the 2 cores are shared and wall time is unreliable there. Nothing is
 asserted. ``--words N`` measures a shorter text (the long one can take very long while the
@@ -142,8 +144,9 @@ def json_text(words: int) -> None:
                 child.kill()
                 _, status, usage = os.wait4(child.pid, 0)
                 print(f"--json on {words} words: not finished after {LIMIT_S:.0f} s wall "
-                      f"({usage.ru_utime + usage.ru_stime:.1f} s CPU; targets <= 10 s, "
-                      f"<= 300 MB); SIGNTRANS_BENCH_JSON_LIMIT sets the limit")
+                      f"({usage.ru_utime + usage.ru_stime:.1f} s CPU, peak RSS so far "
+                      f"{usage.ru_maxrss / 1024:.0f} MB; targets <= 10 s, <= 300 MB); "
+                      "SIGNTRANS_BENCH_JSON_LIMIT sets the limit")
                 child.stderr.close()
                 return
             wall = time.perf_counter() - t0

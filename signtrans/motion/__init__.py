@@ -7,10 +7,10 @@ modules (scipy) load when a timeline is first built.
 from __future__ import annotations
 
 from .policy import DEFAULT_POLICY, TransitionPolicy
-from .timeline import Cue, KeyRef, Timeline, frame_count
+from .timeline import Continuation, Cue, KeyRef, Timeline, frame_count
 
-__all__ = ["Timeline", "Cue", "KeyRef", "TransitionPolicy", "DEFAULT_POLICY", "frame_count",
-           "export_xaf"]
+__all__ = ["Timeline", "Continuation", "Cue", "KeyRef", "TransitionPolicy", "DEFAULT_POLICY",
+           "frame_count", "export_xaf"]
 
 
 def export_xaf(timeline, skeleton, path, fps: float = 25, **options):
