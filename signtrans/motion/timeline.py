@@ -374,10 +374,11 @@ class Timeline:
             mouthing: with ``nonmanual``, play the mouthing (``False``: the jaw and lips
                 stay neutral; every other bone is as with it).
             memo: a dict kept between builds (the pipeline keeps one) in which the solved
-                placements and via keys of repeated letters and signs are remembered, so that
-                the next sentence does not solve them again (:func:`_place_once`,
-                :func:`_via_once`); at most :data:`_MEMO_SIZE` of each. ``None``: within this
-                build only.
+                placements and via keys of repeated letters and signs (those of the
+                transitions and of the signs' own movements) and the ready pose are
+                remembered, so that the next sentence does not solve them again
+                (:func:`_place_once`, :func:`_via_once`, :func:`_surface_via_once`); at most
+                :data:`_MEMO_SIZE` of each. ``None``: within this build only.
             start: go on from where the previous sentence's timeline ended (its
                 :attr:`end`) instead of from the ready pose: no lead-in, the first key is its
                 last pose, the first transition the one its state calls for, and the
@@ -414,7 +415,17 @@ class Timeline:
             raise OptionError(f"speed must be a positive number, not {speed!r}")
         n = len(skeleton)
         index = {name: i for i, name in enumerate(skeleton.names)}
-        rest = ready_pose(skeleton) if policy.ready_pose else rotation.identity(n)
+        placed, routed = _memo(memo, skeleton, sites)
+        if not policy.ready_pose:
+            rest = rotation.identity(n)
+        elif memo is not None:
+            # the same skeleton's ready pose (two arm IK solves) for every sentence of a text
+            rest = memo.get("ready")
+            if rest is None:
+                rest = memo["ready"] = ready_pose(skeleton)
+            rest = rest.copy()
+        else:
+            rest = ready_pose(skeleton)
         if start is None:
             b = _Builder(rest)
             b.hold(policy.lead_in / speed, "rest")
@@ -423,7 +434,6 @@ class Timeline:
             b = _Builder(np.array(start.pose, dtype=np.float64))
             b.stops[0] = bool(start.stop)
             state = start.state
-        placed, routed = _memo(memo, skeleton, sites)
 
         clip_runs: list[tuple[int, int]] = []  # first and last key of each clip
         item_spans: list[tuple[int, int, int]] = []  # (item, key before, last key)
@@ -506,8 +516,9 @@ class Timeline:
                             dur = _via_once(routed, b, skeleton, pose, dur, ease == "linear",
                                             sites)
                         elif policy.via_keys and sites is not None:
-                            dur = _add_surface_via(b, skeleton, pose, dur, ease == "linear",
-                                                   sites, clip.keyframes[ki - 1], kf)
+                            dur = _surface_via_once(routed, b, skeleton, pose, dur,
+                                                    ease == "linear", sites,
+                                                    clip.keyframes[ki - 1], kf)
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -668,11 +679,19 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     transitions of repeated letters and signs). ``routed`` maps the inputs to the record."""
     start = b.poses[-1]
     key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear))
+    return _replayed(routed, key, b,
+                     lambda scratch: _add_via(scratch, skeleton, pose, dur, linear, sites))
+
+
+def _replayed(routed: dict, key: tuple, b: _Builder, add) -> float:
+    """The keys ``add(builder) -> rest of the duration`` lays down after ``b``'s last key,
+    recorded on a scratch builder under ``key`` the first time and appended again from the
+    record after that (:func:`_via_once`, :func:`_surface_via_once`)."""
     record = routed.get(key)
     if record is None:
-        scratch = _Builder(start)
+        scratch = _Builder(b.poses[-1])
         scratch.stops[0] = b.stops[-1]
-        record = routed[key] = (_add_via(scratch, skeleton, pose, dur, linear, sites), scratch)
+        record = routed[key] = (add(scratch), scratch)
     rest_of, scratch = record
     b.stops[-1] = scratch.stops[0]
     offset = b.last
@@ -682,6 +701,23 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     for ref in scratch.refs[1:]:
         b.refs.append(replace(ref, key=ref.key + offset))
     return rest_of
+
+
+def _surface_via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray,
+                      dur: float, linear: bool, sites, before, key) -> float:
+    """:func:`_add_surface_via`, worked out once per build for each movement.
+
+    Its keys depend on the pose before the movement and after it, its time, and of the two
+    keyframes' placements only on each one's hand, contact and site (which hands touch at
+    both ends, which are placed near the body): a repeated sign's movement from the same pose
+    gets the same keys (:func:`_replayed`), as a transition does in :func:`_via_once`."""
+    def ends(kf):
+        return tuple((p.hand, p.contact, p.location) for p in kf.placements)
+
+    memo_key = ("surface", b.poses[-1].tobytes(), pose.tobytes(), float(dur), bool(linear),
+                ends(before), ends(key))
+    return _replayed(routed, memo_key, b, lambda scratch: _add_surface_via(
+        scratch, skeleton, pose, dur, linear, sites, before, key))
 
 
 #: Via keys on the skin in a sign's movement between two touching keys.
