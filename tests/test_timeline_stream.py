@@ -240,3 +240,26 @@ def test_a_piece_that_is_not_final_ends_on_its_last_pause():
     assert going_on.end.state == "pause" and final.end.state == "rest"
     assert going_on.glosses[-1].kind == "pause"
     assert going_on.glosses[-1].end - going_on.glosses[-1].start > 0.3
+
+
+@pytest.mark.slow
+def test_a_sentence_built_again_solves_no_movement_again(monkeypatch):
+    """The pipeline's memo keeps the via keys of a sign's own movements (on the skin, clear
+    of the body) as it keeps the transitions': the same sentence again solves none of them,
+    and its timeline is the same to the bit."""
+    from signtrans.motion import timeline as tl_module
+
+    pipe = _pipe()
+    items = pipe.plan("Dobrý den, jmenuji se Kateřina.")
+    pipe._motion_memo.clear()
+    calls = []
+    real = tl_module._add_surface_via
+    monkeypatch.setattr(tl_module, "_add_surface_via",
+                        lambda *a, **k: calls.append(1) or real(*a, **k))
+    cold = pipe.timeline(items)
+    assert calls  # the sentence has such movements
+    calls.clear()
+    warm = pipe.timeline(items)
+    assert not calls
+    np.testing.assert_array_equal(warm.times, cold.times)
+    np.testing.assert_array_equal(warm.key_poses, cold.key_poses)
