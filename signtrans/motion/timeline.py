@@ -64,7 +64,7 @@ if TYPE_CHECKING:
     from ..lexicon.keyframes import Clip
     from ..lexicon.plan import PlanItem
 
-__all__ = ["Cue", "KeyRef", "Timeline", "frame_count", "ready_pose"]
+__all__ = ["Continuation", "Cue", "KeyRef", "Timeline", "frame_count", "ready_pose"]
 
 _TIMED_KINDS_EXCLUDED = ("pause", "dropped", "skipped")
 _EASINGS = (None, "smooth", "linear", "in", "out")
@@ -109,6 +109,39 @@ class KeyRef:
     item: int = -1
     clip: int = -1
     keyframe: int = -1
+
+
+@dataclass(frozen=True)
+class Continuation:
+    """Where a timeline ended, for the timeline of the next sentence to go on from
+    (:meth:`Timeline.build`'s ``start``; :attr:`Timeline.end`).
+
+    A text's sentences flow into each other: the next one starts from the pose and at the
+    time the previous one ended, with its transition chosen by what came last. Built from a
+    key at which the motion stops (the end of a pause), the pieces join into exactly the
+    timeline of the whole text, because the spline's velocities are solved run by run between
+    stops.
+
+    Attributes:
+        pose: ``(n_bones, 4) float64`` the last key's pose before any mirroring.
+        time: seconds from the text's start to this point (the next timeline's
+            :attr:`Timeline.offset`).
+        state: what the next transition starts from: ``rest``, ``pause`` or ``sign``.
+        stop: whether the last key is a stop (the motion at rest there): only then does a
+            continued build equal the one-piece one.
+        blinks: the non-manual blink schedule's state, ``(last blink, pending candidates)``
+            in text seconds (:meth:`~signtrans.motion.nonmanual.NonManualTrack.build`), or
+            ``None`` without the non-manual channels.
+        carry: the non-manual curves that run on into the next sentence (a question's brows
+            easing out after its pause): :attr:`NonManualTrack.carry`.
+    """
+
+    pose: np.ndarray
+    time: float
+    state: str
+    stop: bool
+    blinks: tuple | None = None
+    carry: tuple = ()
 
 
 def frame_count(duration: float, fps: float) -> int:
@@ -240,11 +273,15 @@ class Timeline:
             (:class:`~signtrans.motion.nonmanual.NonManualTrack`) composed onto the manual
             poses by :meth:`pose_at`, :meth:`poses_at` and :meth:`sample`, or ``None``. The
             spline (and :attr:`key_poses`) is the manual channel alone.
+        offset: seconds of the text before this timeline (0 unless it continues another
+            one: :meth:`build`'s ``start``); its own times start at 0.
+        end: where it ended (:class:`Continuation`), for the next sentence's build.
     """
 
     def __init__(self, bones: tuple[str, ...], spline: QuaternionSpline, keys: tuple[KeyRef, ...],
                  words: list[Cue], glosses: list[Cue], clip_cues: list[Cue],
-                 left_handed: bool = False, nonmanual=None) -> None:
+                 left_handed: bool = False, nonmanual=None, offset: float = 0.0,
+                 end: Continuation | None = None) -> None:
         self.bones = bones
         self.spline = spline
         self.keys = keys
@@ -253,6 +290,8 @@ class Timeline:
         self.clip_cues = clip_cues
         self.left_handed = left_handed
         self.nonmanual = nonmanual
+        self.offset = float(offset)
+        self.end = end
 
     # ------------------------------------------------------------------ queries
     @property
@@ -315,6 +354,8 @@ class Timeline:
         nonmanual: bool = False,
         mouthing: bool = True,
         memo: dict | None = None,
+        start: Continuation | None = None,
+        final: bool = True,
     ) -> Timeline:
         """The timeline of a resolved plan.
 
@@ -333,10 +374,25 @@ class Timeline:
             mouthing: with ``nonmanual``, play the mouthing (``False``: the jaw and lips
                 stay neutral; every other bone is as with it).
             memo: a dict kept between builds (the pipeline keeps one) in which the solved
-                placements and via keys of repeated letters and signs are remembered, so that
-                the next sentence does not solve them again (:func:`_place_once`,
-                :func:`_via_once`); at most :data:`_MEMO_SIZE` of each. ``None``: within this
-                build only.
+                placements and via keys of repeated letters and signs (those of the
+                transitions and of the signs' own movements) and the ready pose are
+                remembered, so that the next sentence does not solve them again
+                (:func:`_place_once`, :func:`_via_once`, :func:`_surface_via_once`); at most
+                :data:`_MEMO_SIZE` of each. ``None``: within this build only.
+            start: go on from where the previous sentence's timeline ended (its
+                :attr:`end`) instead of from the ready pose: no lead-in, the first key is its
+                last pose, the first transition the one its state calls for, and the
+                non-manual blinks keep their rhythm. The times of this timeline start at 0;
+                :attr:`offset` says where that is in the text. ``None``: a text's start.
+            final: whether the text ends with these items: back to the ready pose and the
+                lead-out. ``False``: the last pause is held like any other (more sentences
+                follow) and the timeline ends at its last key.
+
+        A text cut into sentences that each end in a pause (:func:`chunks`), built one after
+        the other with ``start`` = the previous :attr:`end` and ``final`` only for the last,
+        gives the same keys, times (plus :attr:`offset`) and cues as one build of the whole
+        text (the manual channel to float rounding; the non-manual body sway is sampled per
+        piece, so it differs by a fraction of a degree near the joins).
 
         The :attr:`words` cues: one per signed item, from the start of the transition into it
         to the end of its last keyframe (with its hold). Words of dropped and skipped items are
@@ -359,12 +415,26 @@ class Timeline:
             raise OptionError(f"speed must be a positive number, not {speed!r}")
         n = len(skeleton)
         index = {name: i for i, name in enumerate(skeleton.names)}
-        rest = ready_pose(skeleton) if policy.ready_pose else rotation.identity(n)
-        b = _Builder(rest)
-        b.hold(policy.lead_in / speed, "rest")
         placed, routed = _memo(memo, skeleton, sites)
+        if not policy.ready_pose:
+            rest = rotation.identity(n)
+        elif memo is not None:
+            # the same skeleton's ready pose (two arm IK solves) for every sentence of a text
+            rest = memo.get("ready")
+            if rest is None:
+                rest = memo["ready"] = ready_pose(skeleton)
+            rest = rest.copy()
+        else:
+            rest = ready_pose(skeleton)
+        if start is None:
+            b = _Builder(rest)
+            b.hold(policy.lead_in / speed, "rest")
+            state = "rest"  # what the next transition starts from: rest | pause | sign
+        else:
+            b = _Builder(np.array(start.pose, dtype=np.float64))
+            b.stops[0] = bool(start.stop)
+            state = start.state
 
-        state = "rest"  # what the next transition starts from: rest | pause | sign
         clip_runs: list[tuple[int, int]] = []  # first and last key of each clip
         item_spans: list[tuple[int, int, int]] = []  # (item, key before, last key)
         clip_spans: list[tuple[str, int, int]] = []
@@ -378,7 +448,7 @@ class Timeline:
                 before = b.last
                 # the pause after the last sign is the way back to the ready pose: standing
                 # still first would only freeze the end
-                if last_signed < 0 or item_index < last_signed:
+                if last_signed < 0 or item_index < last_signed or not final:
                     # the hands settle a little toward the ready pose instead of freezing,
                     # so sentences flow into each other
                     b.hold(policy.pause_length(item.gloss, item.pause) / speed, "pause",
@@ -446,8 +516,9 @@ class Timeline:
                             dur = _via_once(routed, b, skeleton, pose, dur, ease == "linear",
                                             sites)
                         elif policy.via_keys and sites is not None:
-                            dur = _add_surface_via(b, skeleton, pose, dur, ease == "linear",
-                                                   sites, clip.keyframes[ki - 1], kf)
+                            dur = _surface_via_once(routed, b, skeleton, pose, dur,
+                                                    ease == "linear", sites,
+                                                    clip.keyframes[ki - 1], kf)
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -465,13 +536,14 @@ class Timeline:
                 prev_letter = letter
             item_spans.append((item_index, item_before, b.last))
             item_keys.append((item_index, item_before, item_first, b.last))
-        if state != "rest":
-            dur = max(policy.to_rest, policy.min_segment) / speed
-            if policy.via_keys:
-                dur = _via_once(routed, b, skeleton, rest, dur, False, sites)
-            k = b.add(dur, rest, stop=True)
-            b.refs.append(KeyRef(k, "rest"))
-        b.hold(policy.lead_out / speed, "rest")
+        if final:
+            if state != "rest":
+                dur = max(policy.to_rest, policy.min_segment) / speed
+                if policy.via_keys:
+                    dur = _via_once(routed, b, skeleton, rest, dur, False, sites)
+                k = b.add(dur, rest, stop=True)
+                b.refs.append(KeyRef(k, "rest"))
+            b.hold(policy.lead_out / speed, "rest")
         if b.last == 0:
             # nothing at all, not even a lead-in: a single frame of rest
             b.hold(policy.min_segment / speed, "rest")
@@ -492,7 +564,9 @@ class Timeline:
         words, glosses = _item_cues([it for it, _ in items], item_spans, pauses, times)
         clip_cues = [Cue(float(times[a]), float(times[z]), name, "clip")
                      for name, a, z in clip_spans]
+        offset = 0.0 if start is None else float(start.time)
         track = None
+        blinks, carry = None, ()
         if nonmanual:
             from .nonmanual import ItemTiming, NonManualTrack
 
@@ -504,9 +578,26 @@ class Timeline:
             track = NonManualTrack.build(
                 plan, timings, [(float(times[a]), float(times[z])) for _, a, z in pauses],
                 float(times[-1]), skeleton, spline.evaluate, attrs=attrs, mouthing=mouthing,
-                speed=speed, touches=_touch_spans(items, b.refs, times, left_handed))
+                speed=speed, touches=_touch_spans(items, b.refs, times, left_handed),
+                offset=offset, blinks=None if start is None else start.blinks,
+                final=final,
+                rest=None if start is None else _mirrored(rest, skeleton, left_handed)[None],
+                carry=() if start is None else start.carry)
+            blinks, carry = track.blink_state, track.carry
+        # a final timeline is back in the ready pose: what follows it starts from rest
+        end = Continuation(b.poses[-1].copy(), offset + float(times[-1]),
+                           "rest" if final else state, bool(b.stops[-1]), blinks, carry)
         return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
-                   left_handed, track)
+                   left_handed, track, offset, end)
+
+
+def _mirrored(pose: np.ndarray, skeleton: Skeleton, left_handed: bool) -> np.ndarray:
+    """``pose`` as the timeline shows it: mirrored for a left-handed one."""
+    if not left_handed:
+        return pose
+    from .mirror import mirror_poses
+
+    return mirror_poses(pose[None], skeleton)[0]
 
 
 #: A transition moves a wrist at least this far (m) before it gets a via key.
@@ -633,11 +724,19 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     transitions of repeated letters and signs). ``routed`` maps the inputs to the record."""
     start = b.poses[-1]
     key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear))
+    return _replayed(routed, key, b,
+                     lambda scratch: _add_via(scratch, skeleton, pose, dur, linear, sites))
+
+
+def _replayed(routed: dict, key: tuple, b: _Builder, add) -> float:
+    """The keys ``add(builder) -> rest of the duration`` lays down after ``b``'s last key,
+    recorded on a scratch builder under ``key`` the first time and appended again from the
+    record after that (:func:`_via_once`, :func:`_surface_via_once`)."""
     record = routed.get(key)
     if record is None:
-        scratch = _Builder(start)
+        scratch = _Builder(b.poses[-1])
         scratch.stops[0] = b.stops[-1]
-        record = routed[key] = (_add_via(scratch, skeleton, pose, dur, linear, sites), scratch)
+        record = routed[key] = (add(scratch), scratch)
     rest_of, scratch = record
     b.stops[-1] = scratch.stops[0]
     offset = b.last
@@ -647,6 +746,23 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     for ref in scratch.refs[1:]:
         b.refs.append(replace(ref, key=ref.key + offset))
     return rest_of
+
+
+def _surface_via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray,
+                      dur: float, linear: bool, sites, before, key) -> float:
+    """:func:`_add_surface_via`, worked out once per build for each movement.
+
+    Its keys depend on the pose before the movement and after it, its time, and of the two
+    keyframes' placements only on each one's hand, contact and site (which hands touch at
+    both ends, which are placed near the body): a repeated sign's movement from the same pose
+    gets the same keys (:func:`_replayed`), as a transition does in :func:`_via_once`."""
+    def ends(kf):
+        return tuple((p.hand, p.contact, p.location) for p in kf.placements)
+
+    memo_key = ("surface", b.poses[-1].tobytes(), pose.tobytes(), float(dur), bool(linear),
+                ends(before), ends(key))
+    return _replayed(routed, memo_key, b, lambda scratch: _add_surface_via(
+        scratch, skeleton, pose, dur, linear, sites, before, key))
 
 
 #: Via keys on the skin in a sign's movement between two touching keys.
@@ -991,11 +1107,19 @@ _C2_ROUNDS = 1
 
 
 def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace,
-            rounds: int = _C2_ROUNDS) -> QuaternionSpline:
+            rounds: int = _C2_ROUNDS, first: QuaternionSpline | None = None) -> QuaternionSpline:
     """The spline with the run tangents (:func:`_tangents`), corrected ``rounds`` times by
-    the acceleration residuals measured on the fitted curve."""
+    the acceleration residuals measured on the fitted curve. ``first``: the uncorrected
+    spline of these same arguments, when it is at hand (``rounds=0`` gave it), which is then
+    not fitted again."""
     correction = None
     for round_ in range(rounds + 1):
+        if round_ == 0 and first is not None:
+            spline = first
+            if rounds == 0 or len(times) < 3:
+                return spline
+            correction = acceleration_residuals(spline)
+            continue
         start, end, resting = _tangents(times, poses, stops, clip_runs, vias, correction)
         # a linear segment keeps its constant speed: its ends are not slowed for one bone
         lin = np.nonzero(linear)[0]
@@ -1045,7 +1169,8 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
         scale = np.ones(len(durations))
         np.maximum.at(scale, group, ratio)
         durations *= np.maximum(scale[group], 1.0)
-    return _fit_c2(times, poses, stops, linear, clip_runs, vias, pace)
+    # the loop ends on the durations of its last fit: that fit is the first round here
+    return _fit_c2(times, poses, stops, linear, clip_runs, vias, pace, first=spline)
 
 
 def _touch_spans(items, refs, times: np.ndarray, left_handed: bool
