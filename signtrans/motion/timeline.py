@@ -658,10 +658,10 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
         # body or in the other hand: there the hand is routed out
         via = needs_via(sites, skeleton, start, pose)
     keys = [] if via is None else [(0.5, via)]
-    if sites is not None:
+    if sites is not None and dur >= _LIFT_MIN_MOVE:
         # off a touch and onto one along the surface's normal, not at a slant under the skin
         keys += _lift_keys(skeleton, start, pose, abs_t, sites)
-    return _keys_at(b, sorted(keys, key=lambda k: k[0]), dur, linear)
+    return _keys_at(b, keys, dur, linear)
 
 
 def _lift_keys(skeleton: Skeleton, start: np.ndarray, pose: np.ndarray, abs_t: np.ndarray,
@@ -692,12 +692,26 @@ def _lift_keys(skeleton: Skeleton, start: np.ndarray, pose: np.ndarray, abs_t: n
     return out
 
 
+#: Moves shorter than this (s) get no lift keys onto or off a touch: a lift a few tens of
+#: milliseconds from the key it leaves made the wrist's acceleration jump 31 m/s² there (a
+#: 0.12 s movement of a PUD sentence's sign), and so short a move slants little under the skin.
+_LIFT_MIN_MOVE = 0.2
+#: Via keys of one move closer than this fraction of it are not both kept: two poses a few
+#: milliseconds apart make the spline's acceleration jump (a halfway via and an arrival lift
+#: 8.6 ms apart in a PUD sentence: 100 m/s² at the wrist).
+_VIA_SPACING = 0.2
+
+
 def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
              linear: bool) -> float:
-    """Add via keys ``(fraction, pose)`` (fractions rising) through a move of ``dur``;
-    the rest of it."""
-    done = 0.0
+    """Add via keys ``(fraction, pose)`` through a move of ``dur``, the earlier in ``keys``
+    first where two are closer than :data:`_VIA_SPACING`; the rest of it."""
+    kept: list[tuple[float, np.ndarray]] = []
     for fraction, via in keys:
+        if all(abs(fraction - f) >= _VIA_SPACING for f, _ in kept):
+            kept.append((fraction, via))
+    done = 0.0
+    for fraction, via in sorted(kept, key=lambda k: k[0]):
         k = b.add((fraction - done) * dur, via, linear=linear)
         b.refs.append(KeyRef(k, "via"))
         done = fraction
@@ -723,7 +737,8 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     are recorded on a scratch builder the first time and appended again for a repeat (the
     transitions of repeated letters and signs). ``routed`` maps the inputs to the record."""
     start = b.poses[-1]
-    key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear))
+    # the stop at the last key goes into the record too (_replayed sets it back)
+    key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), bool(b.stops[-1]))
     return _replayed(routed, key, b,
                      lambda scratch: _add_via(scratch, skeleton, pose, dur, linear, sites))
 
@@ -759,10 +774,13 @@ def _surface_via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.nd
     def ends(kf):
         return tuple((p.hand, p.contact, p.location) for p in kf.placements)
 
+    # whether the hand came onto the movement's first key through a via (it lands there
+    # before a brush): read off this builder, which the scratch one replaying it lacks
+    landing = len(b.refs) > 1 and b.refs[-2].role == "via"
     memo_key = ("surface", b.poses[-1].tobytes(), pose.tobytes(), float(dur), bool(linear),
-                ends(before), ends(key))
+                bool(b.stops[-1]), landing, ends(before), ends(key))
     return _replayed(routed, memo_key, b, lambda scratch: _add_surface_via(
-        scratch, skeleton, pose, dur, linear, sites, before, key))
+        scratch, skeleton, pose, dur, linear, sites, before, key, landing))
 
 
 #: Via keys on the skin in a sign's movement between two touching keys.
@@ -770,13 +788,14 @@ _SURFACE_VIAS = 3
 
 
 def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-                     linear: bool, sites, before, key) -> float:
+                     linear: bool, sites, before, key, landing: bool = False) -> float:
     """Add via keys to a sign's movement from keyframe ``before`` to ``key``: where a hand
     touches the body at both, :data:`_SURFACE_VIAS` on the skin
     (:func:`signtrans.motion.clearance.surface_via`: the touching part stays on the skin
     instead of cutting under it); where ``key`` places a hand near the body without a
     touch, one halfway, clear of it (:func:`~signtrans.motion.clearance.near_via`). Returns
-    the rest of the duration."""
+    the rest of the duration. ``landing``: the hand came onto ``before`` through a via key.
+    """
     from ..lexicon.keyframes import AIR_SITES
     from .clearance import hands_via, near_via, surface_via
 
@@ -795,7 +814,7 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
             # hands apart at both keys and in each other on the way: round each other
             passing = hands_via(sites, skeleton, start, pose)
             keys += [] if passing is None else [passing]
-        if near or any(p.contact for p in before.placements):
+        if dur >= _LIFT_MIN_MOVE and (near or any(p.contact for p in before.placements)):
             # onto a touch and off it along the surface's normal (HLAVA's index came in
             # from the temple and sank 0.75 cm into the forehead around the touch)
             from ..character.kinematics import absolute_transforms, local_rotations
@@ -803,9 +822,9 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
             abs_t, _, _ = absolute_transforms(skeleton, skeleton.translation,
                                               local_rotations(skeleton, np.stack([start, pose])))
             keys += _lift_keys(skeleton, start, pose, abs_t, sites)
-        return _keys_at(b, sorted(keys, key=lambda k: k[0]), dur, linear)
+        return _keys_at(b, keys, dur, linear)
     start = b.poses[-1]
-    if len(b.refs) > 1 and b.refs[-2].role == "via" and not b.stops[-1]:
+    if landing and not b.stops[-1]:
         # a brush that starts from the air (the hand came in onto the skin along the normal,
         # through a via): the hand lands, then moves along the skin. Carrying the arrival's
         # speed into the turn along the surface overshot 0.7 cm into PRAHA's chest
@@ -1151,6 +1170,11 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
     group = np.arange(len(durations))
     via_k = np.nonzero(vias[1:-1])[0] + 1
     group[via_k] = group[via_k - 1]
+    # the runs of segments between stops (where the motion is at rest) settle each on its
+    # own: a run within its limits is not lengthened again because another one is not, so a
+    # sentence is timed the same whether it is built alone or within its text
+    # (Pipeline.timelines builds a text's sentences one by one)
+    run = np.cumsum(stops[:len(durations)])
     check_wrists = skeleton is not None and math.isfinite(max_wrist_speed)
     for attempt in range(13):
         times = np.concatenate([[0.0], np.cumsum(durations)])
@@ -1164,11 +1188,12 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
         if check_wrists:
             ratio = np.maximum(ratio, _wrist_peaks(spline, skeleton, probe)
                                / (max_wrist_speed * 0.97))
-        if not (ratio > 0.98 / 0.97).any() or attempt == 12:
+        over = ratio > 0.98 / 0.97
+        if not over.any() or attempt == 12:
             break
         scale = np.ones(len(durations))
         np.maximum.at(scale, group, ratio)
-        durations *= np.maximum(scale[group], 1.0)
+        durations *= np.where(np.isin(run, run[over]), np.maximum(scale[group], 1.0), 1.0)
     # the loop ends on the durations of its last fit: that fit is the first round here
     return _fit_c2(times, poses, stops, linear, clip_runs, vias, pace, first=spline)
 
