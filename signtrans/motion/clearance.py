@@ -205,13 +205,12 @@ def _hands_depth(right, left) -> tuple[float, np.ndarray | None]:
     nearest vertices and about as near the nearest of them as it is deep (within
     ``INSIDE_SLACK``): the test of ``BodySurface.signed_distance`` and of the probe that
     measures the bar."""
-    from scipy.spatial import cKDTree
-
     from ..character.sites import INSIDE_SLACK
+    from ..spatial import NearestTree
 
     best, direction = 0.0, None
     for (pa, _), (pb, nb), sign in ((right, left, 1.0), (left, right, -1.0)):
-        d, idx = cKDTree(pb).query(pa, k=_HAND_SIDE_K, distance_upper_bound=_HANDS_NEAR)
+        d, idx = NearestTree(pb).query(pa, k=_HAND_SIDE_K, distance_upper_bound=_HANDS_NEAR)
         found = np.isfinite(d)
         idx = np.where(found, idx, 0)
         side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx])
@@ -456,8 +455,7 @@ def _routed(sites, skeleton, via: np.ndarray, hands, turned_as_via: bool = False
     """``via`` (updated in place) with each of ``hands`` routed out (:func:`route_point`);
     with ``turned_as_via`` each hand keeps the turn it has in ``via``, else the arm's
     natural one."""
-    from ..errors import ModelError
-    from .ik import palm_centre, solve_arm
+    from .ik import palm_centre
 
     abs_t, abs_q = _forward(skeleton, via)
     for hand in hands:
@@ -473,16 +471,29 @@ def _routed(sites, skeleton, via: np.ndarray, hands, turned_as_via: bool = False
         fingers = rotation.rotate(abs_q[w], np.array([0.0, 1.0, 0.0])) if turned_as_via \
             else None
 
-        def solve(t, turn=None, hand=hand, point=point, palm=palm, fingers=fingers):
-            return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
-                             fingers=turned(fingers, turn), hand_point=point).rotations
-        try:
-            for bone, q in solve(target).items():
-                via[skeleton.index(bone)] = q
-            route_point(sites, skeleton, via, hand, target, solve)
-        except ModelError:
-            continue
+        _place_routed(sites, skeleton, via, hand, target, palm, fingers, point)
     return via
+
+
+def _place_routed(sites, skeleton, via: np.ndarray, hand: str, target: np.ndarray,
+                  palm, fingers, point) -> bool:
+    """Put ``hand``'s ``point`` (the palm centre) of ``via`` (updated in place) at
+    ``target`` with the hand turned to ``palm``/``fingers`` (``None``: the arm's natural
+    turn), routed out of the body and the other hand (:func:`route_point`); ``False`` where
+    the arm cannot be solved (``via`` then keeps what it had)."""
+    from ..errors import ModelError
+    from .ik import solve_arm
+
+    def solve(t, turn=None):
+        return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
+                         fingers=turned(fingers, turn), hand_point=point).rotations
+    try:
+        for bone, q in solve(target).items():
+            via[skeleton.index(bone)] = q
+        route_point(sites, skeleton, via, hand, target, solve)
+    except ModelError:
+        return False
+    return True
 
 
 def surface_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
@@ -565,8 +576,7 @@ def lift_via(sites, skeleton, start: np.ndarray, end: np.ndarray, fraction: floa
     before the key (0.45 cm arriving at ZÍTRA's cheek, 0.9 cm leaving PRAHA's chest). A
     signer's hand comes onto the body and leaves it along the normal: this key, a little
     off the surface, holds the spline to that line."""
-    from ..errors import ModelError
-    from .ik import palm_centre, solve_arm
+    from .ik import palm_centre
 
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return None
@@ -586,14 +596,6 @@ def lift_via(sites, skeleton, start: np.ndarray, end: np.ndarray, fraction: floa
         point = palm_centre(skeleton, hand)
         target = _palm_point(skeleton, abs_t, abs_q, hand) + (CLEARANCE - gap) * normal
 
-        def solve(t, turn=None, hand=hand, palm=palm, fingers=fingers, point=point):
-            return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
-                             fingers=turned(fingers, turn), hand_point=point).rotations
-        try:
-            for bone, q in solve(target).items():
-                via[skeleton.index(bone)] = q
-            route_point(sites, skeleton, via, hand, target, solve)
-        except ModelError:
-            continue
-        lifted = True
+        if _place_routed(sites, skeleton, via, hand, target, palm, fingers, point):
+            lifted = True
     return via if lifted else None
