@@ -193,6 +193,26 @@ INSIDE_SLACK = 0.015
 REACH = 0.08
 
 
+def inside_surface(points: np.ndarray, surface: np.ndarray, normals: np.ndarray, k: int,
+                   reach: float):
+    """Which of ``points (m, 3)`` are inside a sampled surface (``surface (v, 3)`` with
+    unit outward ``normals (v, 3)``), by the test of ``BodySurface.signed_distance``:
+    under the tangent planes of all of its ``k`` nearest samples within ``reach`` and about
+    as near the nearest as that depth (within :data:`INSIDE_SLACK`).
+
+    Returns ``(distance (m, k), index (m, k), side (m,), inside (m,))``: the nearest
+    samples' distances (``inf`` past ``reach``) and indices (0 there), the height over the
+    highest of their planes (``inf`` with none in reach), and the test."""
+    from ..spatial import NearestTree
+
+    d, idx = NearestTree(surface).query(points, k=k, distance_upper_bound=reach)
+    found = np.isfinite(d)
+    idx = np.where(found, idx, 0)
+    side = np.einsum("vkc,vkc->vk", points[:, None, :] - surface[idx], normals[idx])
+    side = np.where(found, side, np.inf).max(axis=1)
+    return d, idx, side, (side < 0.0) & (d[:, 0] < -side + INSIDE_SLACK)
+
+
 class BodySurface:
     """The skin (and clothing) of the head, jaw, neck, torso and shoulders, each region in
     its frame bone's rest frame, so that it follows the pose without skinning: signed

@@ -205,17 +205,11 @@ def _hands_depth(right, left) -> tuple[float, np.ndarray | None]:
     nearest vertices and about as near the nearest of them as it is deep (within
     ``INSIDE_SLACK``): the test of ``BodySurface.signed_distance`` and of the probe that
     measures the bar."""
-    from ..character.sites import INSIDE_SLACK
-    from ..spatial import NearestTree
+    from ..character.sites import inside_surface
 
     best, direction = 0.0, None
     for (pa, _), (pb, nb), sign in ((right, left, 1.0), (left, right, -1.0)):
-        d, idx = NearestTree(pb).query(pa, k=_HAND_SIDE_K, distance_upper_bound=_HANDS_NEAR)
-        found = np.isfinite(d)
-        idx = np.where(found, idx, 0)
-        side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx])
-        side = np.where(found, side, np.inf).max(axis=1)
-        inside = (side < 0.0) & (d[:, 0] < -side + INSIDE_SLACK)
+        _, idx, side, inside = inside_surface(pa, pb, nb, _HAND_SIDE_K, _HANDS_NEAR)
         if not inside.any():
             continue
         i = int(np.argmin(np.where(inside, side, np.inf)))

@@ -205,8 +205,7 @@ class SkinProbe:
 
     def depths(self, poses: np.ndarray) -> HandDepths:
         """:class:`HandDepths` of a ``(frames, n_bones, 4)`` pose sequence."""
-        from ..character.sites import INSIDE_SLACK, REACH
-        from ..spatial import NearestTree
+        from ..character.sites import REACH, inside_surface
 
         poses = np.asarray(poses, dtype=np.float64)
         body = np.zeros((len(poses), 2))
@@ -230,14 +229,9 @@ class SkinProbe:
                 hands[f] = -_HANDS_REACH
                 continue
             (pa, _), (pb, nb) = pts["P"], pts["L"]
-            d, idx = NearestTree(pb).query(pa, k=_K, distance_upper_bound=_HANDS_REACH)
-            found = np.isfinite(d)
-            idx = np.where(found, idx, 0)
-            side = np.einsum("vkc,vkc->vk", pa[:, None, :] - pb[idx], nb[idx])
-            side = np.where(found, side, np.inf).max(axis=1)
             # inside the other hand: under its nearest vertices' planes, and about as far
             # from its nearest vertex as that depth (as BodySurface.signed_distance)
-            inside = (side < 0.0) & (d[:, 0] < -side + INSIDE_SLACK)
+            d, _, side, inside = inside_surface(pa, pb, nb, _K, _HANDS_REACH)
             if inside.any():
                 hands[f] = float(-side[inside].min())
             else:
