@@ -57,6 +57,7 @@ from .interpolate import (
     run_tangents,
     stroke_pace,
 )
+from .limits import SoftLimits
 from .policy import DEFAULT_POLICY, TransitionPolicy
 
 if TYPE_CHECKING:
@@ -276,12 +277,15 @@ class Timeline:
         offset: seconds of the text before this timeline (0 unless it continues another
             one: :meth:`build`'s ``start``); its own times start at 0.
         end: where it ended (:class:`Continuation`), for the next sentence's build.
+        limits: the soft end ranges that keep the arm joints within their limits between
+            keys (:class:`~signtrans.motion.limits.SoftLimits`), applied by :meth:`poses_at`
+            before the non-manual channels, or ``None``; the spline is uncorrected.
     """
 
     def __init__(self, bones: tuple[str, ...], spline: QuaternionSpline, keys: tuple[KeyRef, ...],
                  words: list[Cue], glosses: list[Cue], clip_cues: list[Cue],
                  left_handed: bool = False, nonmanual=None, offset: float = 0.0,
-                 end: Continuation | None = None) -> None:
+                 end: Continuation | None = None, limits=None) -> None:
         self.bones = bones
         self.spline = spline
         self.keys = keys
@@ -292,6 +296,7 @@ class Timeline:
         self.nonmanual = nonmanual
         self.offset = float(offset)
         self.end = end
+        self.limits = limits
 
     # ------------------------------------------------------------------ queries
     @property
@@ -318,6 +323,8 @@ class Timeline:
         """``(..., n_bones, 4)`` poses at an array of times ``(...)``."""
         times = np.asarray(times, dtype=np.float64)
         poses = self.spline.evaluate(times)
+        if self.limits is not None:
+            poses = self.limits.apply(times, poses)
         if self.nonmanual is not None:
             poses = self.nonmanual.apply(poses, np.clip(times, 0.0, self.duration))
         return poses
@@ -560,6 +567,7 @@ class Timeline:
                               clip_runs, policy.max_speed * speed, vias, skeleton,
                               policy.max_wrist_speed * speed)
         times = spline.times
+        limits = SoftLimits.fit(skeleton, spline)
 
         words, glosses = _item_cues([it for it, _ in items], item_spans, pauses, times)
         clip_cues = [Cue(float(times[a]), float(times[z]), name, "clip")
@@ -588,7 +596,7 @@ class Timeline:
         end = Continuation(b.poses[-1].copy(), offset + float(times[-1]),
                            "rest" if final else state, bool(b.stops[-1]), blinks, carry)
         return cls(tuple(skeleton.names), spline, tuple(b.refs), words, glosses, clip_cues,
-                   left_handed, track, offset, end)
+                   left_handed, track, offset, end, limits)
 
 
 def _mirrored(pose: np.ndarray, skeleton: Skeleton, left_handed: bool) -> np.ndarray:

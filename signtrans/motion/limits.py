@@ -1,0 +1,180 @@
+"""Joint limits between keys: soft end ranges on the interpolated arms.
+
+The arm IK keeps every key :data:`~signtrans.motion.posture.SOLVE_MARGIN` inside the joint
+limits of :mod:`signtrans.motion.posture`, and the spline's limiter keeps each bone within the
+range of its keys along its own direction of travel. Neither keeps an *anatomical* angle within
+its limit between two keys: the angles are a swing–twist reading of the bone's rotation, and the
+shortest arc between two rotations that bend differently does not keep their twist between the
+keys' twists. UŽ's wrist flexes 86° between two keys that both pronate the forearm 76°; on the
+way the pronation reached 86.8° (limit 80°). Signs and the transitions into them did the same by
+2–7° (pronation, the wrist's deviation, the upper arm's rotation, the elbow).
+
+A real joint's range ends softly: the tissue stiffens over the last degrees. :class:`SoftLimits`
+gives each angle such an end range. Up to ``onset = limit − SOLVE_MARGIN`` (where every key the
+IK solves lies) the angle is untouched; beyond it, ``onset + m · tanh((angle − onset) / m)``
+with ``m = SOLVE_MARGIN − TARGET_MARGIN``, which never reaches ``limit − TARGET_MARGIN``. The map
+has slope 1 and curvature 0 at the onset, so the curve keeps continuous angular velocity and
+acceleration, and the keys within the IK's margin (contacts, handshapes) stay exactly as solved.
+The angles and their corrections are the swing–twist angles of
+:func:`~signtrans.motion.posture.anatomical_angles`:
+
+* the wrist's flexion/extension and radial/ulnar deviation (its swing);
+* pronation/supination: the forearm's twist plus the wrist's, corrected in the shares the
+  radius and ulna turn them (:data:`~signtrans.motion.posture.FOREARM_TWIST_SHARE`);
+* the elbow's flexion, and its spread off the hinge;
+* the upper arm's internal/external rotation (its twist).
+
+A twist is corrected by turning the bone about its own axis (the swing is untouched), a swing by
+re-composing it with the corrected angle (the twist is untouched). A segment whose key is itself
+past an onset (an authored pose, not one the IK solved) is left alone in that angle. Shoulder elevation and
+extension and the elbow's height are positions of the arm, not joint angles to saturate: the
+IK and the sign forms answer for those.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import posture
+
+__all__ = ["TARGET_MARGIN", "SoftLimits", "soft_limit"]
+
+#: The soft range never brings an angle nearer its limit than this (degrees).
+TARGET_MARGIN = 1.0
+
+# (bone suffixes, component, low limit, high limit): component 0 flexion (swing about X),
+# 1 spread (swing about Z), 2 twist; two bones: the twist of both together (pronation).
+_CHANNELS = (
+    (("Zapesti",), 0, -posture.WRIST_EXTEND, posture.WRIST_FLEX),
+    (("Zapesti",), 1, -posture.WRIST_ULNAR, posture.WRIST_RADIAL),
+    (("Predlokti", "Zapesti"), 2, -posture.PRONATION, posture.PRONATION),
+    (("Predlokti",), 0, 0.0, posture.ELBOW_FLEX),
+    (("Predlokti",), 1, -posture.ELBOW_OFF_HINGE, posture.ELBOW_OFF_HINGE),
+    (("Paze",), 2, -posture.SHOULDER_EXTERNAL, posture.SHOULDER_INTERNAL),
+)
+_ARM = ("Paze", "Predlokti", "Zapesti")
+#: A key counts as within its onset this near it (degrees): the IK clamps to the onset exactly.
+_KEY_TOL = 1e-6
+#: Probes per segment, and the farthest beyond a limit (degrees) an excursion between two keys
+#: within it is taken for the interpolation's overshoot (measured: up to 11°).
+_PROBES, _MAX_OVERSHOOT = 17, 25.0
+#: The largest bend (degrees) of a bone whose angles are corrected (the elbow's limit is 145°).
+_MAX_SWING = 155.0
+_SHARES = {("Predlokti", "Zapesti"): (posture.FOREARM_TWIST_SHARE,
+                                      1.0 - posture.FOREARM_TWIST_SHARE)}
+
+
+def soft_limit(x: np.ndarray, lo: float, hi: float, soft: float = posture.SOLVE_MARGIN,
+               margin: float = TARGET_MARGIN) -> np.ndarray:
+    """``x`` (degrees) with soft end ranges: unchanged within ``[lo + soft, hi − soft]``,
+    beyond it ``onset ± m · tanh(excess / m)``, ``m = soft − margin``, so never nearer ``lo``
+    or ``hi`` than ``margin``; slope 1 and curvature 0 at the onsets (C²)."""
+    x = np.asarray(x, dtype=np.float64)
+    m = soft - margin
+    top, bottom = hi - soft, lo + soft
+    out = np.where(x > top, top + m * np.tanh((x - top) / m), x)
+    return np.where(x < bottom, bottom - m * np.tanh((bottom - x) / m), out)
+
+
+@dataclass(frozen=True, eq=False)
+class SoftLimits:
+    """The soft end ranges of a timeline's arms (see the module docstring).
+
+    Attributes:
+        names: the arm bones corrected (``sPaze``, ``sPredlokti``, ``sZapesti`` of each side
+            with all three), ``bones`` ``(J,) int`` their skeleton indices.
+        times: ``(K,)`` the spline's key times.
+        eligible: ``(K - 1, 2, C) bool`` per segment, arm and channel of ``_CHANNELS``:
+            whether both keys have the angle within its onsets and the curve between them
+            goes no farther than ``_MAX_OVERSHOOT`` beyond the limit. A segment from or to a
+            key that is itself past an onset (an authored pose the IK did not solve) is left
+            as the spline gives it: a soft range there would move the key.
+    """
+
+    names: tuple[str, ...]
+    bones: np.ndarray
+    times: np.ndarray
+    eligible: np.ndarray
+
+    @classmethod
+    def fit(cls, skeleton, spline) -> SoftLimits | None:
+        """The limits of ``spline`` (a :class:`~signtrans.motion.interpolate.QuaternionSpline`
+        over ``skeleton``'s bones), or ``None`` if the skeleton has no complete arm or the
+        spline a single key."""
+        names = tuple(f"{h}{b}" for h in "PL" for b in _ARM
+                      if all(f"{h}{a}" in skeleton.names for a in _ARM))
+        if not names or len(spline.times) < 2:
+            return None
+        bones = np.array([skeleton.index(n) for n in names])
+        keys = np.asarray(spline.keys)
+        inside = np.zeros((len(keys), len(names) // 3, len(_CHANNELS)), bool)
+        for arm, angles in enumerate(_arm_angles(names, bones, keys)):
+            for c, (parts, comp, lo, hi) in enumerate(_CHANNELS):
+                value = sum(angles[b][:, comp] for b in parts)
+                inside[:, arm, c] = (value <= hi - posture.SOLVE_MARGIN + _KEY_TOL) & (
+                    value >= lo + posture.SOLVE_MARGIN - _KEY_TOL)
+        eligible = inside[:-1] & inside[1:]
+        # probe the segments: an excursion far beyond a limit is no overshoot of two keys
+        # within it (a wrist swung through 180° reads its deviation as 0 at the key)
+        n_seg = len(keys) - 1
+        tau = np.linspace(0.0, 1.0, _PROBES)
+        probed = spline.evaluate_segments(np.repeat(np.arange(n_seg), _PROBES),
+                                          np.tile(tau, n_seg), bones)
+        full = np.zeros((len(probed),) + keys.shape[1:])
+        full[:, bones] = probed
+        for arm, angles in enumerate(_arm_angles(names, bones, full)):
+            # near a swing of 180° the swing–twist reading is singular (its twist and its
+            # swing's axis jump): no correction of a bone bent that far
+            regular = {b: (np.hypot(angles[b][:, 0], angles[b][:, 1]).reshape(n_seg, _PROBES)
+                           .max(axis=1) < _MAX_SWING) for b in _ARM}
+            for c, (parts, comp, lo, hi) in enumerate(_CHANNELS):
+                value = sum(angles[b][:, comp] for b in parts).reshape(n_seg, _PROBES)
+                eligible[:, arm, c] &= (value.max(axis=1) <= hi + _MAX_OVERSHOOT) & (
+                    value.min(axis=1) >= lo - _MAX_OVERSHOOT)
+                for b in parts:
+                    eligible[:, arm, c] &= regular[b]
+        if not np.any(eligible):
+            return None
+        return cls(names, bones, np.asarray(spline.times, dtype=np.float64), eligible)
+
+    def apply(self, times: np.ndarray, poses: np.ndarray) -> np.ndarray:
+        """``poses`` ``(..., n_bones, 4)`` (the spline at ``times`` ``(...)``) with every arm
+        angle in its soft range; the same array when no angle is past an onset, else a
+        corrected copy (only the poses past an onset differ)."""
+        poses = np.asarray(poses, dtype=np.float64)
+        flat = poses.reshape((-1,) + poses.shape[-2:])
+        t = np.asarray(times, dtype=np.float64).reshape(-1)
+        seg = np.clip(np.searchsorted(self.times, t, side="right") - 1, 0, len(self.eligible) - 1)
+        out = None
+        for arm, angles in enumerate(_arm_angles(self.names, self.bones, flat)):
+            side = self.names[3 * arm][0]
+            delta = {b: np.zeros_like(angles[b]) for b in _ARM}
+            for c, (parts, comp, lo, hi) in enumerate(_CHANNELS):
+                value = sum(angles[b][:, comp] for b in parts)
+                change = np.where(self.eligible[seg, arm, c], soft_limit(value, lo, hi) - value,
+                                  0.0)
+                for b, share in zip(parts, _SHARES.get(parts, (1.0,)), strict=True):
+                    delta[b][:, comp] += share * change
+            for k, b in enumerate(_ARM):
+                moved = np.nonzero(np.any(delta[b] != 0.0, axis=1))[0]
+                if not len(moved):
+                    continue
+                if out is None:
+                    out = flat.copy()
+                new = angles[b][moved] + delta[b][moved]
+                col = self.bones[3 * arm + k]
+                q = posture._from_angles(f"{side}{b}", new[:, 0], new[:, 1], new[:, 2])
+                # keep each quaternion's sign as the spline gave it (signs aligned along time)
+                same = np.sum(q * flat[moved, col], axis=-1, keepdims=True) >= 0.0
+                out[moved, col] = np.where(same, q, -q)
+        return poses if out is None else out.reshape(poses.shape)
+
+
+def _arm_angles(names, bones, flat: np.ndarray):
+    """Per arm of ``names`` (three bones each): ``{bone suffix: (F, 3) degrees}`` of the
+    poses ``flat`` ``(F, n_bones, 4)``."""
+    for i in range(0, len(names), 3):
+        yield {b: np.stack(posture.anatomical_angles(names[i + k], flat[:, bones[i + k]]), -1)
+               for k, b in enumerate(_ARM)}

@@ -1,0 +1,100 @@
+"""Soft end ranges of the arm joints between keys (signtrans.motion.limits)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from signtrans.motion import posture
+from signtrans.motion.limits import TARGET_MARGIN, SoftLimits, soft_limit
+
+ROOT = Path(__file__).resolve().parents[1]
+FPS = 25
+
+
+def test_soft_limit_leaves_the_range_inside_its_onsets_alone():
+    x = np.linspace(-75.0 + posture.SOLVE_MARGIN, 80.0 - posture.SOLVE_MARGIN, 101)
+    assert np.array_equal(soft_limit(x, -75.0, 80.0), x)
+
+
+def test_soft_limit_never_comes_nearer_than_its_margin_and_is_monotone():
+    x = np.linspace(-400.0, 400.0, 8001)
+    y = soft_limit(x, -30.0, 20.0)
+    assert y.max() < 20.0 - TARGET_MARGIN + 1e-9 and y.min() > -30.0 + TARGET_MARGIN - 1e-9
+    assert np.all(np.diff(y) >= 0.0)
+
+
+@pytest.mark.parametrize("onset", [80.0 - posture.SOLVE_MARGIN, -80.0 + posture.SOLVE_MARGIN])
+def test_soft_limit_is_smooth_through_its_onset(onset):
+    # slope 1 and no curvature at the onset: a curve that crosses it keeps its angular
+    # velocity and acceleration continuous
+    h = 1e-3
+    x = onset + np.array([-2 * h, -h, 0.0, h, 2 * h])
+    y = soft_limit(x, -80.0, 80.0)
+    slope_in = (y[2] - y[0]) / (2 * h)
+    slope_out = (y[4] - y[2]) / (2 * h)
+    assert slope_in == pytest.approx(1.0, abs=1e-6) and slope_out == pytest.approx(1.0, abs=1e-4)
+    curvature = (y[3] - 2 * y[2] + y[1]) / h**2
+    assert abs(curvature) < 1e-2
+
+
+@pytest.fixture(scope="module")
+def pipeline():
+    if not (ROOT / "models" / "anna" / "anna.cfg").exists():
+        pytest.skip("the bundled avatar models/anna is not there")
+    from signtrans.pipeline import Pipeline
+
+    return Pipeline()
+
+
+def _timeline(pipeline, gloss):
+    from signtrans.lexicon.plan import PlanItem
+
+    item = PlanItem(gloss=gloss, kind="sign", span=(0, 1), surface=gloss.lower(),
+                    lemma=gloss.lower(), clips=(gloss,))
+    return pipeline.timeline([item])
+
+
+def test_a_wrist_flexing_between_two_pronated_keys_stays_within_pronation(pipeline):
+    # UŽ: both keys pronate 76° (within 80° less the IK's margin) while the wrist flexes 86°
+    # between them; the shortest arc took the pronation to 86.8° on the way
+    tl = _timeline(pipeline, "UŽ")
+    sk = pipeline.model.skeleton
+    poses = tl.sample(FPS)
+    for hand in "PL":
+        a = posture.arm_angles(sk, poses, hand)
+        assert np.abs(a.pronation).max() <= posture.PRONATION - TARGET_MARGIN + 1e-6
+        assert posture.violations(a) == []
+        raw = posture.arm_angles(sk, tl.spline.evaluate(tl.frame_times(FPS)), hand)
+        assert np.abs(raw.pronation).max() > posture.PRONATION + 5.0  # what it corrects
+
+
+def test_the_keys_stay_exactly_as_solved(pipeline):
+    tl = _timeline(pipeline, "UŽ")
+    assert tl.limits is not None
+    assert np.array_equal(tl.limits.apply(tl.times, tl.key_poses), tl.key_poses)
+    at_keys = tl.spline.evaluate(tl.times)
+    assert np.array_equal(tl.limits.apply(tl.times, at_keys), at_keys)
+
+
+def test_a_skeleton_without_arms_has_no_limits():
+    from types import SimpleNamespace
+
+    spline = SimpleNamespace(times=np.array([0.0, 1.0]), keys=np.zeros((2, 2, 4)))
+    assert SoftLimits.fit(SimpleNamespace(names=("Panev", "Hlava")), spline) is None
+
+
+def test_a_segment_from_an_authored_key_beyond_the_limit_is_left_alone(pipeline):
+    # a wrist turned 180° by hand (no IK) must come out as written, not be reinterpreted
+    from signtrans.motion.interpolate import QuaternionSpline
+
+    sk = pipeline.model.skeleton
+    keys = np.tile(np.array([1.0, 0.0, 0.0, 0.0]), (3, len(sk), 1))
+    keys[1, sk.index("PZapesti")] = [0.0, 0.0, 0.0, -1.0]
+    spline = QuaternionSpline.fit(np.array([0.0, 0.5, 1.0]), keys)
+    limits = SoftLimits.fit(sk, spline)
+    t = np.linspace(0.0, 1.0, 21)
+    poses = spline.evaluate(t)
+    assert np.array_equal(limits.apply(t, poses), poses)
