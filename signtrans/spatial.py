@@ -20,6 +20,8 @@ missing ones as ``inf`` with index ``len(data)``. Among points at exactly the sa
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 __all__ = ["NearestTree", "engine"]
@@ -28,10 +30,38 @@ __all__ = ["NearestTree", "engine"]
 def engine() -> str:
     """``"pykdtree"`` when it is installed, else ``"scipy"``: the engine trees use."""
     try:
-        import pykdtree.kdtree  # noqa: F401
+        _import_pykdtree()
     except ImportError:
         return "scipy"
     return "pykdtree"
+
+
+def _import_pykdtree():
+    """``pykdtree.kdtree``, its OpenMP runtime started with one thread.
+
+    pykdtree splits every query over an OpenMP team of one thread per core. Our queries are
+    a few hundred points (a hand's skin sample): the team's start and its threads spinning
+    after each query cost far more than the query, more so on shared cores (an 800-point
+    query of an 800-point tree: 3.7 ms of CPU with two threads against 0.8 ms with one, on
+    the 2-core machine; the longest PUD sentence's timeline spent 3.2 of 16.4 CPU seconds
+    there). The wheel carries its own libgomp, which reads ``OMP_NUM_THREADS`` once, when
+    it is loaded: that is set to 1 for the import only and put back after, so no other
+    library and no child process sees the change. The answers do not depend on the number
+    of threads (each query point is searched on its own)."""
+    import sys
+
+    if "pykdtree.kdtree" in sys.modules:
+        return sys.modules["pykdtree.kdtree"]
+    before = os.environ.get("OMP_NUM_THREADS")
+    os.environ["OMP_NUM_THREADS"] = "1"
+    try:
+        import pykdtree.kdtree
+    finally:
+        if before is None:
+            del os.environ["OMP_NUM_THREADS"]
+        else:
+            os.environ["OMP_NUM_THREADS"] = before
+    return pykdtree.kdtree
 
 
 class NearestTree:
@@ -46,9 +76,7 @@ class NearestTree:
         self.data = np.ascontiguousarray(np.asarray(data, dtype=np.float64).reshape(-1, 3))
         self.engine = use or engine()
         if self.engine == "pykdtree":
-            from pykdtree.kdtree import KDTree
-
-            self._tree = KDTree(self.data)
+            self._tree = _import_pykdtree().KDTree(self.data)
         elif self.engine == "scipy":
             from scipy.spatial import cKDTree
 

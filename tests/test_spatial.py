@@ -3,6 +3,7 @@ importing scipy.spatial (about 1 s of every cold render) when pykdtree is instal
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -109,3 +110,26 @@ def test_a_sentence_to_frames_imports_no_scipy():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.strip().splitlines()[-1]
     assert out == "[]"
+
+
+@pytest.mark.skipif(spatial.engine() != "pykdtree" or not os.path.isdir("/proc/self/task"),
+                    reason="needs pykdtree and Linux's /proc")
+def test_pykdtree_queries_run_on_one_thread():
+    # pykdtree's OpenMP team (a thread per core) cost 4-5x the CPU of a one-thread query of
+    # a hand's skin sample, and spun on the shared cores; the process's OMP_NUM_THREADS (as
+    # the user set it, or unset) is left as it was
+    code = ("import os, numpy as np\n"
+            "from signtrans.spatial import NearestTree\n"
+            "p = np.random.default_rng(0).normal(size=(2000, 3))\n"
+            "before = len(os.listdir('/proc/self/task'))\n"
+            "NearestTree(p).query(p, k=3)\n"
+            "print(len(os.listdir('/proc/self/task')) - before, "
+            "os.environ.get('OMP_NUM_THREADS'))\n")
+    for env_value in (None, "4"):
+        env = {k: v for k, v in os.environ.items() if k != "OMP_NUM_THREADS"}
+        if env_value is not None:
+            env["OMP_NUM_THREADS"] = env_value
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             env=env, timeout=60)
+        assert out.returncode == 0, out.stderr
+        assert out.stdout.split() == ["0", str(env_value)]
