@@ -89,9 +89,9 @@ def body_gap(sites, skeleton, abs_t, abs_q, hand: str, skip=(), spare=None):
     """``(gap, normal, point)``: the smallest signed distance (metres) of ``hand``'s points
     (:func:`hand_points`, less the names in ``skip``) from the body, the surface normal
     there (``(3,)``) and that hand point; ``(inf, None, None)`` without a body surface or
-    hand points."""
+    hand points, or with the hand beyond the surface's reach (:func:`_far_from_body`)."""
     surface = getattr(sites, "surface", None)
-    if surface is None:
+    if surface is None or _far_from_body(sites, skeleton, abs_t, abs_q, hand):
         return np.inf, None, None
     pts, radii, names = hand_points(sites, skeleton, abs_t, abs_q, hand)
     keep = np.array([n not in skip for n in names], dtype=bool)
@@ -185,6 +185,155 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
     i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
     direction = diff[i, j] / max(float(np.linalg.norm(diff[i, j])), 1e-9)
     return float(dist[i, j]), direction
+
+
+#: Hands whose bounding spheres (:func:`_hand_bound`) are farther apart than this (metres)
+#: are certainly apart for every check of the hands' gap: beyond :data:`HANDS_GAP` (what
+#: separating and routing aim for) and beyond :data:`_HANDS_NEAR` (where :func:`hands_gap`
+#: looks for one hand inside the other, so the gap is then the plain nearest-pair distance,
+#: at least the spheres' distance, and not negative).
+_HANDS_APART = 0.02
+#: Slack (metres) on the bounds of :func:`_hand_bound` for rounding in the skinning.
+_BOUND_SLACK = 1e-6
+_hand_bounds: dict = {}
+
+
+def _hand_bound(sites, skeleton, hand: str) -> tuple[np.ndarray, float] | None:
+    """``(centre (3,), radius)``: a sphere about ``hand``'s palm centre, in the wrist's
+    frame, that holds every point of :func:`hand_points` in every pose of the skeleton
+    (the broad phase of the hands' checks); ``None`` where no such bound is known (no
+    palm centre, finger joints with radii, a skin vertex without influences).
+
+    Not fitted to one pose but bounded through the skeleton, so that no pose can break it
+    (a margin fitted at bind pose could be broken by a curled finger and change a
+    decision): a bone's joint is at most the lengths of the bones between it and the
+    wrist from the palm centre (the wrist's children exactly as far as at rest: they ride
+    on the wrist's frame); a skinned vertex, ``Σ w_j M_j v``, at most
+    ``Σ w_j (that + |v in bone j's frame|)`` (for the forearm, the wrist's parent: the
+    vertex's offset from the wrist joint in its frame plus the palm centre's from the
+    wrist) plus ``|Σ w_j - 1|`` times the farthest the palm centre gets from the origin
+    (Cal3D's weights are not normalised); a site part, its bone's bound plus its offset."""
+    key = (id(sites), id(skeleton), hand)
+    hit = _hand_bounds.get(key)
+    if hit is not None and hit[0] is sites and hit[1] is skeleton:
+        return hit[2]
+    bound = _fit_hand_bound(sites, skeleton, hand)
+    _hand_bounds[key] = (sites, skeleton, bound)
+    return bound
+
+
+def _fit_hand_bound(sites, skeleton, hand: str):
+    from ..character.kinematics import skinning_transforms
+    from .ik import palm_centre
+
+    centre = palm_centre(skeleton, hand)
+    skin = getattr(sites, "hands", {}).get(hand)
+    if centre is None or skin is None:
+        return None
+    parents = np.asarray(skeleton.parents)
+    length = np.linalg.norm(np.asarray(skeleton.translation, dtype=np.float64), axis=1)
+    w = skeleton.index(f"{hand}Zapesti")
+    n = len(parents)
+
+    def up(b):
+        path = [b]
+        while parents[path[-1]] >= 0:
+            path.append(int(parents[path[-1]]))
+        return path
+
+    to_root = up(w)
+    reach = np.full(n, np.inf)
+    for b in range(n):
+        path = up(b)
+        if w in path:  # in the hand: from the palm centre down to the bone
+            below = path[:path.index(w)]
+            if not below:
+                reach[b] = float(np.linalg.norm(centre))
+            else:
+                first = below[-1]
+                reach[b] = (float(np.linalg.norm(skeleton.translation[first] - centre))
+                            + float(length[below[:-1]].sum()))
+        else:  # up to the common ancestor and down again
+            common = next(a for a in to_root if a in path)
+            reach[b] = (float(np.linalg.norm(centre))
+                        + float(length[to_root[:to_root.index(common)]].sum())
+                        + float(length[path[:path.index(common)]].sum()))
+    # the palm centre's distance from the origin: the root's translation and the bones'
+    far = float(np.linalg.norm(centre)) + float(length[to_root].sum())
+    bones = np.asarray(skin.influence_bones)
+    weights = np.asarray(skin.influence_weights, dtype=np.float64)
+    used = bones >= 0
+    if not used.any(axis=1).all():
+        return None
+    # |v| in each influencing bone's frame: its skinning transform at the identity pose
+    m = skinning_transforms(skeleton, np.zeros((n, 3)), np.tile([1.0, 0.0, 0.0, 0.0], (n, 1)))
+    safe = np.where(used, bones, 0)
+    p = np.asarray(skin.positions, dtype=np.float64)
+    local = np.einsum("vkij,vj->vki", m[safe][..., :3], p) + m[safe][..., 3]
+    dist = reach[safe] + np.linalg.norm(local, axis=-1)
+    if parents[w] >= 0:
+        # the forearm's vertices by the wrist ride on it as the wrist does: from the palm
+        # centre, the vertex's offset from the wrist joint in the forearm's frame and then
+        # the palm centre's from the wrist
+        fore = safe == parents[w]
+        dist[fore] = (np.linalg.norm(local[fore] - skeleton.translation[w], axis=-1)
+                      + float(np.linalg.norm(centre)))
+    term = np.where(used, weights * dist, 0.0)
+    total = np.where(used, weights, 0.0).sum(axis=1)
+    radius = float((term.sum(axis=1) + np.abs(total - 1.0) * far).max())
+    for part in getattr(sites, "parts", {}).values():
+        b = skeleton.index(part.bone_for(hand))
+        radius = max(radius, float(reach[b] + np.linalg.norm(part.offset_for(hand))))
+    if not np.isfinite(radius):
+        return None
+    return centre, radius + _BOUND_SLACK
+
+
+def _hands_apart(sites, skeleton, abs_t, abs_q) -> bool:
+    """Whether the two hands' bounding spheres (:func:`_hand_bound`) are more than
+    :data:`_HANDS_APART` apart in the pose: then :func:`hands_gap` is at least that (its
+    exact test is not needed for any decision that compares it with 0 or
+    :data:`HANDS_GAP`)."""
+    ends = []
+    for hand in ("P", "L"):
+        bound = _hand_bound(sites, skeleton, hand)
+        if bound is None:
+            return False
+        w = skeleton.index(f"{hand}Zapesti")
+        ends.append((abs_t[w] + rotation.rotate(abs_q[w], bound[0]), bound[1]))
+    (a, ra), (b, rb) = ends
+    return float(np.linalg.norm(a - b)) - ra - rb > _HANDS_APART
+
+
+_region_boxes: dict = {}
+
+
+def _far_from_body(sites, skeleton, abs_t, abs_q, hand: str) -> bool:
+    """Whether every point of ``hand`` (:func:`hand_points`) is certainly farther than the
+    surface's reach from every region of the body in the pose, by the same per-axis box
+    test that ``BodySurface.nearest`` applies to each point (the hand's bounding sphere,
+    :func:`_hand_bound`, out of each region's box grown by the reach on some axis of the
+    region's frame): then no point finds a surface vertex and :func:`body_gap` is
+    ``inf`` without skinning the hand or querying a tree."""
+    from ..character.sites import REACH
+
+    surface = sites.surface
+    bound = _hand_bound(sites, skeleton, hand)
+    if bound is None:
+        return False
+    boxes = _region_boxes.get(id(surface))
+    if boxes is None or boxes[0] is not surface:
+        boxes = (surface, [(skeleton.index(r[1]), r[2].min(axis=0), r[2].max(axis=0))
+                           for r in surface.regions])
+        _region_boxes[id(surface)] = boxes
+    w = skeleton.index(f"{hand}Zapesti")
+    centre = abs_t[w] + rotation.rotate(abs_q[w], bound[0])
+    grow = REACH + bound[1]
+    for b, lo, hi in boxes[1]:
+        local = rotation.rotate(rotation.conjugate(abs_q[b]), centre - abs_t[b])
+        if np.all((local > lo - grow) & (local < hi + grow)):
+            return False
+    return True
 
 
 #: Hands whose skin samples are nearer than this (metres) are tested for one inside the
@@ -313,6 +462,8 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
         return
     for _ in range(4):
         abs_t, abs_q = _forward(skeleton, pose)
+        if _hands_apart(sites, skeleton, abs_t, abs_q):
+            return
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
         if direction is None or gap >= HANDS_GAP - 1e-4:
             return
@@ -361,6 +512,8 @@ def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray
         return target
     for _ in range(steps):
         abs_t, abs_q = _forward(skeleton, pose)
+        if _hands_apart(sites, skeleton, abs_t, abs_q):
+            break
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
         if direction is None or gap >= HANDS_GAP - 1e-4:
             break
@@ -389,7 +542,8 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
             continue
         if gap < 0.0:
             hit.append(hand)
-    h_gap, _ = hands_gap(sites, skeleton, abs_t, abs_q)
+    h_gap = np.inf if _hands_apart(sites, skeleton, abs_t, abs_q) \
+        else hands_gap(sites, skeleton, abs_t, abs_q)[0]
     if h_gap < 0.0:
         hit = sorted(set(hit) | {"P", "L"})
     if not hit:
@@ -415,15 +569,24 @@ def hands_via(sites, skeleton, start: np.ndarray, end: np.ndarray
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return None
     for pose in (start, end):
-        if hands_gap(sites, skeleton, *_forward(skeleton, pose))[0] < 0.0:
+        if _hands_gap_or_apart(sites, skeleton, *_forward(skeleton, pose)) < 0.0:
             return None
-    gaps = [(hands_gap(sites, skeleton, *_forward(skeleton, rotation.slerp(start, end, f)))[0],
-             f) for f in _HANDS_PROBES]
+    gaps = [(_hands_gap_or_apart(sites, skeleton,
+                                 *_forward(skeleton, rotation.slerp(start, end, f))), f)
+            for f in _HANDS_PROBES]
     gap, fraction = min(gaps)
     if gap >= 0.0:
         return None
     via = rotation.slerp(start, end, fraction)
     return fraction, _routed(sites, skeleton, via, ["P", "L"], turned_as_via=True)
+
+
+def _hands_gap_or_apart(sites, skeleton, abs_t, abs_q) -> float:
+    """:func:`hands_gap`'s gap, or ``inf`` where the hands are certainly apart
+    (:func:`_hands_apart`): a gap that is only compared with 0."""
+    if _hands_apart(sites, skeleton, abs_t, abs_q):
+        return np.inf
+    return hands_gap(sites, skeleton, abs_t, abs_q)[0]
 
 
 def near_via(sites, skeleton, start: np.ndarray, end: np.ndarray,

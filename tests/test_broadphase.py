@@ -1,0 +1,100 @@
+"""The clearance checks' broad phase (issue 16): a sphere about each hand, bounded through
+the skeleton so that no pose breaks it, lets a check whose answer is certain (hands far
+apart, a hand beyond the body surface's reach) skip skinning the hand and the tree
+queries. The answers, and so the timeline, stay the same to the bit."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+import pytest
+
+from signtrans import rotation
+from signtrans.character.kinematics import absolute_transforms, local_rotations
+from signtrans.motion import clearance
+from signtrans.pipeline import Pipeline
+
+
+@cache
+def _pipe() -> Pipeline:
+    return Pipeline()
+
+
+def _random_poses(skeleton, count: int, seed: int, spread: float) -> np.ndarray:
+    """``(count, n, 4)`` keyframe-relative rotations: every bone turned at random, by up
+    to ``spread`` radians about a random axis (fingers curled, wrists bent any way)."""
+    rng = np.random.default_rng(seed)
+    n = len(skeleton.names)
+    axes = rng.normal(size=(count, n, 3))
+    axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
+    return rotation.from_axis_angle(axes, rng.uniform(0.0, spread, size=(count, n)))
+
+
+def _posed(skeleton, pose):
+    abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
+                                          local_rotations(skeleton, pose))
+    return abs_t, abs_q
+
+
+def test_the_hand_sphere_holds_the_hand_in_any_pose():
+    pipe = _pipe()
+    sites, sk = pipe.sites, pipe.model.skeleton
+    worst = 0.0
+    for pose in _random_poses(sk, 40, 1, np.pi):
+        abs_t, abs_q = _posed(sk, pose)
+        for hand in ("P", "L"):
+            centre, radius = clearance._hand_bound(sites, sk, hand)
+            w = sk.index(f"{hand}Zapesti")
+            c = abs_t[w] + rotation.rotate(abs_q[w], centre)
+            pts, _, _ = clearance.hand_points(sites, sk, abs_t, abs_q, hand)
+            worst = max(worst, float(np.linalg.norm(pts - c, axis=1).max()) / radius)
+    assert worst <= 1.0
+    # and it is not a sphere that holds everything: the hand fills most of it
+    assert worst > 0.8
+
+
+def test_certain_answers_are_the_exact_ones():
+    """Where the broad phase answers, the exact test agrees: hands certainly apart are at
+    least HANDS_GAP apart (and not in each other), a hand certainly far from the body has
+    no surface point within reach. Both cases, and the uncertain one, occur."""
+    pipe = _pipe()
+    sites, sk = pipe.sites, pipe.model.skeleton
+    seen = {"apart": 0, "near": 0, "far": 0, "close": 0}
+    for pose in _random_poses(sk, 60, 2, 1.6):
+        abs_t, abs_q = _posed(sk, pose)
+        if clearance._hands_apart(sites, sk, abs_t, abs_q):
+            seen["apart"] += 1
+            assert clearance.hands_gap(sites, sk, abs_t, abs_q)[0] >= clearance.HANDS_GAP
+        else:
+            seen["near"] += 1
+        for hand in ("P", "L"):
+            if clearance._far_from_body(sites, sk, abs_t, abs_q, hand):
+                seen["far"] += 1
+                pts, _, _ = clearance.hand_points(sites, sk, abs_t, abs_q, hand)
+                d, _, _, _ = sites.surface.nearest(pts, sk, abs_t, abs_q)
+                assert np.isinf(d).all()
+            else:
+                seen["close"] += 1
+    assert all(seen.values()), seen
+
+
+@pytest.mark.slow
+def test_a_timeline_is_the_same_to_the_bit_without_the_broad_phase(monkeypatch):
+    pipe = _pipe()
+    items = pipe.plan("Zítra bude pršet a v Praze bude zima.")
+    hits = []
+    for name in ("_hands_apart", "_far_from_body"):
+        real = getattr(clearance, name)
+        monkeypatch.setattr(clearance, name,
+                            lambda *a, _real=real, **k: hits.append(_real(*a, **k)) or hits[-1])
+    pipe._motion_memo.clear()
+    fast = pipe.timeline(items)
+    assert any(hits) and not all(hits)  # the broad phase answered some checks, not all
+    for name in ("_hands_apart", "_far_from_body"):
+        monkeypatch.setattr(clearance, name, lambda *a, **k: False)
+    pipe._motion_memo.clear()
+    exact = pipe.timeline(items)
+    np.testing.assert_array_equal(fast.times, exact.times)
+    np.testing.assert_array_equal(fast.key_poses, exact.key_poses)
+    np.testing.assert_array_equal(fast.sample(25.0), exact.sample(25.0))
