@@ -98,3 +98,25 @@ def test_a_timeline_is_the_same_to_the_bit_without_the_broad_phase(monkeypatch):
     np.testing.assert_array_equal(fast.times, exact.times)
     np.testing.assert_array_equal(fast.key_poses, exact.key_poses)
     np.testing.assert_array_equal(fast.sample(25.0), exact.sample(25.0))
+
+
+def test_forward_kinematics_of_a_pose_asked_again_is_kept_read_only():
+    """The checks pose the same pose again (a halfway pose checked, then routed): its
+    forward kinematics is kept, as read-only arrays so that no caller changes the next
+    caller's, and equals a fresh computation to the bit."""
+    pipe = _pipe()
+    sk = pipe.model.skeleton
+    pose, other = _random_poses(sk, 2, 3, 1.0)
+    t1, q1 = clearance._forward(sk, pose)
+    t2, q2 = clearance._forward(sk, pose.copy())
+    assert t2 is t1 and q2 is q1
+    assert not t1.flags.writeable and not q1.flags.writeable
+    fresh_t, fresh_q = _posed(sk, pose)
+    np.testing.assert_array_equal(t1, fresh_t)
+    np.testing.assert_array_equal(q1, fresh_q)
+    t3, _ = clearance._forward(sk, other)
+    assert t3 is not t1 and not np.array_equal(t3, t1)
+    for i in range(clearance._FORWARD_KEEP + 1):  # it keeps only the last poses
+        clearance._forward(sk, _random_poses(sk, 1, 100 + i, 1.0)[0])
+    assert len(clearance._forwarded) <= clearance._FORWARD_KEEP
+    assert clearance._forward(sk, pose)[0] is not t1

@@ -382,11 +382,33 @@ def _touching(contact: str) -> set[str]:
     return {contact}
 
 
+#: How many poses' forward kinematics :func:`_forward` keeps (the last ones asked for).
+_FORWARD_KEEP = 64
+_forwarded: dict = {}
+
+
 def _forward(skeleton, pose):
+    """``(abs_t (n, 3), abs_q (n, 4))`` of ``pose`` ``(n, 4)``, read-only.
+
+    The checks ask again for poses they have just posed: a transition's halfway pose is
+    checked, then routed from the same pose; a placement's last check is the next one's
+    first (the longest PUD sentence asked 974 times for 565 poses). The last
+    :data:`_FORWARD_KEEP` are kept, keyed on the pose's bytes: the same pose gives the same
+    arrays, which are made read-only so that no caller can change them for the next."""
     from ..character.kinematics import absolute_transforms, local_rotations
 
+    pose = np.asarray(pose, dtype=np.float64)
+    key = (id(skeleton), pose.shape, pose.tobytes())
+    hit = _forwarded.get(key)
+    if hit is not None and hit[0] is skeleton:
+        return hit[1], hit[2]
     abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
                                           local_rotations(skeleton, pose))
+    abs_t.flags.writeable = False
+    abs_q.flags.writeable = False
+    if len(_forwarded) >= _FORWARD_KEEP:
+        del _forwarded[next(iter(_forwarded))]
+    _forwarded[key] = (skeleton, abs_t, abs_q)
     return abs_t, abs_q
 
 
