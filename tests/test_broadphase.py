@@ -120,3 +120,43 @@ def test_forward_kinematics_of_a_pose_asked_again_is_kept_read_only():
         clearance._forward(sk, _random_poses(sk, 1, 100 + i, 1.0)[0])
     assert len(clearance._forwarded) <= clearance._FORWARD_KEEP
     assert clearance._forward(sk, pose)[0] is not t1
+
+
+def _tilt_cases():
+    from pathlib import Path
+
+    data = np.load(Path(__file__).parent / "data" / "tilt" / "cases.npz")
+    count = len({k.split("_")[0] for k in data.files})
+    return [{k.split("_", 1)[1]: data[k] for k in data.files if k.split("_")[0] == str(i)}
+            for i in range(count)]
+
+
+def _given(v):
+    return None if np.isnan(v).all() else v
+
+
+@pytest.mark.parametrize("which", [0, pytest.param("all", marks=pytest.mark.slow)])
+def test_tilts_are_solved_in_one_ik_call_with_the_same_choice(monkeypatch, which):
+    """tilt_to_touch solves all its candidate tilts in one vectorised IK call (the calls
+    recorded in tests/data/tilt needed two or three of the old two-angle batches) and
+    chooses the directions it chose before, to the bit."""
+    from signtrans.motion import contact, ik
+
+    pipe = _pipe()
+    sk, sites = pipe.model.skeleton, pipe.sites
+    cases = _tilt_cases()
+    calls = []
+    real = ik.solve_arms
+    monkeypatch.setattr(ik, "solve_arms", lambda *a, **k: calls.append(1) or real(*a, **k))
+    for case in cases if which == "all" else [cases[which]]:
+        hand, part = str(case["hand"]), str(case["contact"])
+        palm, fingers = _given(case["palm"]), _given(case["fingers"])
+        solution = ik.solve_arm(sk, case["pose"], hand, case["target"], palm=palm,
+                                fingers=fingers, hand_point=case["hand_point"])
+        calls.clear()
+        got = contact.tilt_to_touch(sk, case["pose"], hand, case["target"],
+                                    case["hand_point"], case["normal"], palm, fingers,
+                                    solution, sites, part)
+        assert len(calls) == 1
+        np.testing.assert_array_equal(got[0], case["out_palm"])
+        np.testing.assert_array_equal(got[1], case["out_fingers"])

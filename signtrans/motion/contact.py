@@ -342,8 +342,8 @@ def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     IK's hand point from settling (it ends centimetres short); a C hand's thumb on the chest
     with the palm sideways sinks the thumb's base into it. A signer keeps the touch and
     gives up a little of the orientation, tilting the hand: the smallest of
-    :data:`TILT_ANGLES` (about the axes of :data:`TILT_SPREAD`, two angles at a time solved
-    in one vectorised IK call and measured in one batched surface query) whose solve reaches the
+    :data:`TILT_ANGLES` (about the axes of :data:`TILT_SPREAD`, all solved in one vectorised
+    IK call, then two angles at a time measured in one batched surface query) whose solve reaches the
     target within :data:`REACH_TOLERANCE` and, with ``sites`` that have a body surface,
     keeps the hand's skin (less the ``contact`` part, :func:`clearance._touching`) within
     :data:`~signtrans.motion.clearance.CONTACT_PRESS` of it; a hand within its wrist limits
@@ -381,31 +381,38 @@ def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     touching = _touching(contact) if contact is not None else ()
     measure = getattr(sites, "surface", None) is not None and contact is not None
     best = None  # (gap, palm, fingers) of the touching tilt with the hand least deep
-    # two angles at a time, smallest first: most contacts need the first or second
+    # Every tilt solved in one vectorised IK call: its passes cost the same for 16 rows as
+    # for all 48 (0.17 s of CPU either way on the shared machine), and each row's solve is
+    # its own (the same to the bit in any batch). The tilts are then judged two angles at a
+    # time, smallest first, the body measured only for the angles judged: most contacts need
+    # the first or second.
+    rows_axis = np.tile(axes, (len(TILT_ANGLES), 1))
+    rows_angle_all = np.repeat(TILT_ANGLES, len(TILT_SPREAD))
+    turns = rotation.from_axis_angle(rows_axis, rows_angle_all)
+    palms_all = rotation.rotate(turns, np.broadcast_to(base_palm, (len(turns), 3)))
+    fingers_all = rotation.rotate(turns, np.broadcast_to(base_fingers, (len(turns), 3)))
+    sols_all = solve_arms(skeleton, pose, hand, np.broadcast_to(target, (len(turns), 3)),
+                          palm=palms_all, fingers=fingers_all, hand_point=hand_point)
+    placed_all = sols_all.apply(pose)
     for angles in np.split(TILT_ANGLES, np.arange(2, len(TILT_ANGLES), 2)):
-        rows_axis = np.tile(axes, (len(angles), 1))
-        rows_angle = np.repeat(angles, len(TILT_SPREAD))
-        turns = rotation.from_axis_angle(rows_axis, rows_angle)
-        n = len(turns)
-        palms = rotation.rotate(turns, np.broadcast_to(base_palm, (n, 3)))
-        fingers_t = rotation.rotate(turns, np.broadcast_to(base_fingers, (n, 3)))
-        sols = solve_arms(skeleton, pose, hand, np.broadcast_to(target, (n, 3)), palm=palms,
-                          fingers=fingers_t, hand_point=hand_point)
-        touches = np.linalg.norm(sols.point - target, axis=-1) < REACH_TOLERANCE
+        at = np.isin(rows_angle_all, angles)
+        rows_angle, palms, fingers_t = rows_angle_all[at], palms_all[at], fingers_all[at]
+        point, limited, placed = sols_all.point[at], sols_all.limited[at], placed_all[at]
+        n = len(rows_angle)
+        touches = np.linalg.norm(point - target, axis=-1) < REACH_TOLERANCE
         if not touches.any():
             continue
         gaps = np.zeros(n)
         if measure:
             rows = np.nonzero(touches)[0]
-            gaps[rows] = body_gaps(sites, skeleton, sols.apply(pose)[rows], hand,
-                                   skip=touching)
+            gaps[rows] = body_gaps(sites, skeleton, placed[rows], hand, skip=touching)
         good = touches & (gaps >= -CONTACT_PRESS - REACH_TOLERANCE)
         if good.any():
             # the smallest angle that does; within it, a hand within its limits, then the
             # axis order
             first = rows_angle[good].min()
             chosen = np.nonzero(good & (rows_angle == first))[0]
-            free = chosen[~sols.limited[chosen]]
+            free = chosen[~limited[chosen]]
             i = int(free[0] if len(free) else chosen[0])
             return palms[i], fingers_t[i]
         i = int(np.argmax(np.where(touches, gaps, -np.inf)))
