@@ -120,6 +120,17 @@ def test_forward_kinematics_of_a_pose_asked_again_is_kept_read_only():
         clearance._forward(sk, _random_poses(sk, 1, 100 + i, 1.0)[0])
     assert len(clearance._forwarded) <= clearance._FORWARD_KEEP
     assert clearance._forward(sk, pose)[0] is not t1
+    # several poses in one batched pass: each the same to the bit as posed alone, a kept
+    # one taken as kept
+    many = list(_random_poses(sk, 5, 7, 2.0))
+    kept = clearance._forward(sk, many[2])
+    got = clearance._forward_all(sk, many)
+    assert got[2][0] is kept[0]
+    for p, (t, q) in zip(many, got, strict=True):
+        fresh_t, fresh_q = _posed(sk, p)
+        np.testing.assert_array_equal(t, fresh_t)
+        np.testing.assert_array_equal(q, fresh_q)
+        assert not t.flags.writeable
 
 
 def _tilt_cases():

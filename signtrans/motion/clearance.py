@@ -406,10 +406,42 @@ def _forward(skeleton, pose):
                                           local_rotations(skeleton, pose))
     abs_t.flags.writeable = False
     abs_q.flags.writeable = False
+    _keep_forward(key, skeleton, abs_t, abs_q)
+    return abs_t, abs_q
+
+
+def _keep_forward(key, skeleton, abs_t, abs_q) -> None:
     if len(_forwarded) >= _FORWARD_KEEP:
         del _forwarded[next(iter(_forwarded))]
     _forwarded[key] = (skeleton, abs_t, abs_q)
-    return abs_t, abs_q
+
+
+def _forward_all(skeleton, poses) -> list:
+    """:func:`_forward` of each of ``poses`` (``(n, 4)`` each), those not kept computed in
+    one batched forward pass (each pose's the same to the bit as alone: the pass is
+    elementwise over poses)."""
+    from ..character.kinematics import absolute_transforms, local_rotations
+
+    poses = [np.asarray(p, dtype=np.float64) for p in poses]
+    keys = [(id(skeleton), p.shape, p.tobytes()) for p in poses]
+    out = [None] * len(poses)
+    missing = []
+    for i, key in enumerate(keys):
+        hit = _forwarded.get(key)
+        if hit is not None and hit[0] is skeleton:
+            out[i] = (hit[1], hit[2])
+        else:
+            missing.append(i)
+    if missing:
+        abs_t, abs_q, _ = absolute_transforms(
+            skeleton, skeleton.translation,
+            local_rotations(skeleton, np.stack([poses[i] for i in missing])))
+        abs_t.flags.writeable = False
+        abs_q.flags.writeable = False
+        for row, i in enumerate(missing):
+            out[i] = (abs_t[row], abs_q[row])
+            _keep_forward(keys[i], skeleton, abs_t[row], abs_q[row])
+    return out
 
 
 def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray, solve,
@@ -590,12 +622,14 @@ def hands_via(sites, skeleton, start: np.ndarray, end: np.ndarray
     hands, 3.5 and 8.3 cm apart at its keys, passed 0.7 cm into each other between them)."""
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return None
-    for pose in (start, end):
-        if _hands_gap_or_apart(sites, skeleton, *_forward(skeleton, pose)) < 0.0:
+    # the two keys and the probes between them posed in one batched forward pass
+    posed = _forward_all(skeleton, [start, end] + [rotation.slerp(start, end, f)
+                                                   for f in _HANDS_PROBES])
+    for abs_t, abs_q in posed[:2]:
+        if _hands_gap_or_apart(sites, skeleton, abs_t, abs_q) < 0.0:
             return None
-    gaps = [(_hands_gap_or_apart(sites, skeleton,
-                                 *_forward(skeleton, rotation.slerp(start, end, f))), f)
-            for f in _HANDS_PROBES]
+    gaps = [(_hands_gap_or_apart(sites, skeleton, abs_t, abs_q), f)
+            for (abs_t, abs_q), f in zip(posed[2:], _HANDS_PROBES, strict=True)]
     gap, fraction = min(gaps)
     if gap >= 0.0:
         return None
