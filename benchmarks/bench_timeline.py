@@ -3,8 +3,9 @@
 * CPU time (``time.process_time``) of building the timeline of the longest PUD sentence (by
   characters), the best and the median of ``--runs`` builds after a warm-up build, and the
   share of it spent in the clearance and contact stages (motion/clearance.py, contact.py;
-  with the arm IK solves those stages ask for).
-  Target: at most 0.2 s.
+  with the arm IK solves those stages ask for), and how many of the clearance checks the
+  broad phase answered (``clearance._hands_apart``, ``_far_from_body``) or left to the exact
+  test. Target: at most 0.2 s.
 * ``signtrans --json`` on a 5,000-word text (PUD sentences in corpus order until the words
   add up), in a child process: its CPU time (user + system) and peak RSS from ``wait4``, and
   its wall time. Target: at most 10 s and 300 MB. ``--json`` times the text sentence by
@@ -84,6 +85,21 @@ def _staged(stages: dict[str, float]):
             setattr(module, name, timed)
             undo.append((module, name, real))
 
+    # how often the broad phase (clearance._hands_apart, _far_from_body) answered a check
+    for name in ("_hands_apart", "_far_from_body"):
+        real = getattr(clearance, name, None)
+        if real is None:
+            continue
+
+        def counted(*a, _real=real, _name=name, **k):
+            answer = _real(*a, **k)
+            key = f"{_name} {'answered' if answer else 'left to the exact test'}"
+            stages[key] = stages.get(key, 0) + 1
+            return answer
+
+        setattr(clearance, name, counted)
+        undo.append((clearance, name, real))
+
     def restore() -> None:
         for module, name, real in undo:
             setattr(module, name, real)
@@ -112,11 +128,14 @@ def longest_sentence(runs: int) -> None:
         shares.append(stages)
     best = min(range(runs), key=lambda i: builds[i])
     split = ", ".join(f"{name} {sec:.2f} s ({sec / builds[best]:.0%})"
-                      for name, sec in sorted(shares[best].items()))
+                      for name, sec in sorted(shares[best].items()) if isinstance(sec, float))
+    counts = ", ".join(f"{name}: {n}" for name, n in sorted(shares[best].items())
+                       if isinstance(n, int))
     print(f"longest PUD sentence ({len(text)} characters, {len(tl.times)} keys, "
           f"{tl.duration:.1f} s of signing): timeline built in {builds[best]:.2f} s CPU best, "
           f"{statistics.median(builds):.2f} s median of {runs} (target <= 0.2 s); "
-          f"of the best: {split or 'no clearance/contact stage'}")
+          f"of the best: {split or 'no clearance/contact stage'}"
+          + (f"; broad phase checks: {counts}" if counts else ""))
 
 
 #: Wall seconds the ``--json`` run may take (``SIGNTRANS_BENCH_JSON_LIMIT``).

@@ -202,7 +202,8 @@ def _hand_bound(sites, skeleton, hand: str) -> tuple[np.ndarray, float] | None:
     """``(centre (3,), radius)``: a sphere about ``hand``'s palm centre, in the wrist's
     frame, that holds every point of :func:`hand_points` in every pose of the skeleton
     (the broad phase of the hands' checks); ``None`` where no such bound is known (no
-    palm centre, finger joints with radii, a skin vertex without influences).
+    palm centre, finger joints with radii, a skin vertex without influences or with a
+    negative weight).
 
     Not fitted to one pose but bounded through the skeleton, so that no pose can break it
     (a margin fitted at bind pose could be broken by a curled finger and change a
@@ -263,7 +264,8 @@ def _fit_hand_bound(sites, skeleton, hand: str):
     bones = np.asarray(skin.influence_bones)
     weights = np.asarray(skin.influence_weights, dtype=np.float64)
     used = bones >= 0
-    if not used.any(axis=1).all():
+    if not used.any(axis=1).all() or np.any(weights[used] < 0.0):
+        # a bare vertex stays where it is at rest; a negative weight leaves the blend
         return None
     # |v| in each influencing bone's frame: its skinning transform at the identity pose
     m = skinning_transforms(skeleton, np.zeros((n, 3)), np.tile([1.0, 0.0, 0.0, 0.0], (n, 1)))
