@@ -58,8 +58,8 @@ _ARM = ("Paze", "Predlokti", "Zapesti")
 #: A key counts as within its onset this near it (degrees): the IK clamps to the onset exactly.
 _KEY_TOL = 1e-6
 #: Probes per segment, and the farthest beyond a limit (degrees) an excursion between two keys
-#: within it is taken for the interpolation's overshoot (measured: up to 11°).
-_PROBES, _MAX_OVERSHOOT = 17, 25.0
+#: within it is taken for the interpolation's overshoot (measured: up to 29°, PUD sentence 48).
+_PROBES, _MAX_OVERSHOOT = 17, 45.0
 #: The largest bend (degrees) of a bone whose angles are corrected (the elbow's limit is 145°).
 _MAX_SWING = 155.0
 _SHARES = {("Predlokti", "Zapesti"): (posture.FOREARM_TWIST_SHARE,
