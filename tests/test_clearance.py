@@ -237,3 +237,20 @@ def test_a_hand_moving_across_does_not_pass_through_the_resting_hand():
                    if r.role == "keyframe" and r.item == k)
     d = probe().depths(tl.poses_at(np.linspace(first, last, 25)))
     assert d.hands.max() <= 0.0
+
+
+def test_a_pause_after_a_touch_lifts_off_the_body_instead_of_drifting_into_it():
+    # ŽENA's palm is on the ear when the comma's pause starts; the pause settled a quarter of
+    # the way to the ready pose in joint space with no clearance check: the hand drifted 4 cm
+    # into the head on the way and was 2.4 cm in at the pause's key (PUD sentence 24)
+    p = pipeline()
+    plan = p.plan("Žena, poté.")
+    tl = p.timeline(plan)
+    comma = next(i for i, item in enumerate(plan) if item.gloss == ",")
+    hold = max(r.key for r in tl.keys if r.role == "hold" and plan[r.item].gloss == "ŽENA")
+    pause = next(r.key for r in tl.keys if r.role == "pause" and r.item == comma)
+    d = probe().depths(tl.poses_at(np.linspace(tl.times[hold], tl.times[pause], 20)))
+    depth = d.body[:, 0]
+    # no deeper than the touch it leaves (whatever that is), and clear of the head at the key
+    assert depth.max() <= max(depth[0], 0.005) + 0.003
+    assert depth[-1] < 0.0

@@ -26,7 +26,7 @@ from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
            "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap",
-           "TOUCHING", "lift_via", "lift_fraction", "hands_via"]
+           "TOUCHING", "lift_via", "lift_fraction", "hands_via", "settled"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -395,6 +395,32 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
     if not hit:
         return None
     return _routed(sites, skeleton, via, hit)
+
+
+def settled(sites, skeleton, pose: np.ndarray) -> np.ndarray | None:
+    """``pose`` ``(n, 4)`` (a copy) with each hand that is in the body or in the other hand
+    routed out of it (:func:`route_point`, the hand turned as in ``pose``), or ``None`` when
+    neither is (or without a body surface).
+
+    For a pause's settle key: the hands drift part of the way toward the ready pose in joint
+    space, and from a touch that drift can go straight into the body (ŽENA's palm on the
+    ear drifted 2.4 cm into the head by the pause's key, and 4 cm on the way there)."""
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    abs_t, abs_q = _forward(skeleton, pose)
+    hit = []
+    for hand in ("P", "L"):
+        try:
+            gap, _, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
+        except KeyError:
+            continue
+        if gap < 0.0:
+            hit.append(hand)
+    if hands_gap(sites, skeleton, abs_t, abs_q)[0] < 0.0:
+        hit = ["P", "L"]
+    if not hit:
+        return None
+    return _routed(sites, skeleton, np.array(pose, dtype=np.float64), hit, turned_as_via=True)
 
 
 #: Where along a movement (fractions) :func:`hands_via` looks for the hands in each other.

@@ -451,9 +451,15 @@ class Timeline:
                 if last_signed < 0 or item_index < last_signed or not final:
                     # the hands settle a little toward the ready pose instead of freezing,
                     # so sentences flow into each other
-                    b.hold(policy.pause_length(item.gloss, item.pause) / speed, "pause",
-                           toward=rest if state == "sign" else None,
-                           fraction=policy.pause_settle, item=item_index)
+                    length = policy.pause_length(item.gloss, item.pause) / speed
+                    if (state == "sign" and policy.via_keys and sites is not None
+                            and policy.pause_settle > 0.0 and length > 0.0):
+                        # a move like any other: routed round the body and off a touch
+                        _settle_once(routed, b, skeleton, rest, length, policy.pause_settle,
+                                     sites, item_index)
+                    else:
+                        b.hold(length, "pause", toward=rest if state == "sign" else None,
+                               fraction=policy.pause_settle, item=item_index)
                 pauses.append((item_index, before, b.last))
                 if state == "sign":
                     state = "pause"
@@ -605,7 +611,7 @@ _VIA_TRAVEL = 0.12
 
 
 def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-             linear: bool, sites=None) -> float:
+             linear: bool, sites=None, sweep: bool = True) -> float:
     """Add a via key halfway through a long transition; returns the rest of the duration.
 
     Joint-space interpolation between two distant arm poses lets the elbow straighten before
@@ -618,7 +624,8 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
 
     ``sites``: the avatar's body sites (the build's ``sites``): with a body surface the via
     is routed round the body and the other hand (:mod:`signtrans.motion.clearance`);
-    ``None`` routes nothing.
+    ``None`` routes nothing. ``sweep=False``: no halfway key for a long move (a pause's
+    settle, which is no sweep across the body), only the clearance keys.
     """
     from ..character.kinematics import absolute_transforms, local_rotations
     from ..errors import ModelError
@@ -637,7 +644,7 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
             continue
         a, z = abs_t[0, w], abs_t[1, w]
         travel = float(np.linalg.norm(z - a))
-        if travel < _VIA_TRAVEL:
+        if travel < _VIA_TRAVEL or not sweep:
             continue
         if via is None:
             via = rotation.slerp(start, pose, 0.5)
@@ -728,7 +735,7 @@ def _halfway(b: _Builder, via: np.ndarray | None, dur: float, linear: bool) -> f
 
 
 def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-              linear: bool, sites) -> float:
+              linear: bool, sites, sweep: bool = True) -> float:
     """:func:`_add_via`, worked out once per build for each transition.
 
     A transition from the same pose to the same pose in the same time gets the same via key
@@ -739,8 +746,40 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     start = b.poses[-1]
     # the stop at the last key goes into the record too (_replayed sets it back)
     key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), bool(b.stops[-1]))
-    return _replayed(routed, key, b,
-                     lambda scratch: _add_via(scratch, skeleton, pose, dur, linear, sites))
+    if not sweep:
+        key += ("no sweep",)
+    return _replayed(routed, key, b, lambda scratch: _add_via(scratch, skeleton, pose, dur,
+                                                              linear, sites, sweep))
+
+
+def _settle_once(routed: dict, b: _Builder, skeleton: Skeleton, rest: np.ndarray,
+                 dur: float, fraction: float, sites, item: int) -> None:
+    """A pause of ``dur`` after a sign: the hands settle ``fraction`` of the way toward
+    ``rest`` (as :meth:`_Builder.hold` with ``toward``), through the checks of a transition.
+
+    The settle key is a key like any other: a hand that the joint-space drift puts into the
+    body or into the other hand is routed out (:func:`signtrans.motion.clearance.settled`),
+    and the move to it gets the clearance keys of a transition (:func:`_via_once` without
+    the halfway sweep: off a touch along the surface's normal, round the body): ŽENA's palm
+    on the ear drifted 4 cm into the head in the comma's pause that followed."""
+    from .clearance import lift_via, settled
+
+    b.stops[-1] = True
+    start = b.poses[-1]
+    key = ("settle", start.tobytes(), rest.tobytes(), float(fraction))
+    pose = routed.get(key)
+    if pose is None:
+        # a hand that touches the body lifts off it along the normal and waits there, turned
+        # as it touched; the rest of the body settles. Drifting on toward the ready pose
+        # from the touch swung ŽENA's fingers through the cheek, whatever keys were between
+        pose = lift_via(sites, skeleton, start, rest, fraction, start, ("P", "L"))
+        if pose is None:
+            pose = rotation.slerp(start, rest, fraction)
+        out = settled(sites, skeleton, pose)
+        pose = routed[key] = pose if out is None else out
+    dur = _via_once(routed, b, skeleton, pose.copy(), dur, False, sites, sweep=False)
+    k = b.add(dur, pose.copy(), stop=True)
+    b.refs.append(KeyRef(k, "pause", item=item))
 
 
 def _replayed(routed: dict, key: tuple, b: _Builder, add) -> float:
