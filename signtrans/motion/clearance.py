@@ -294,7 +294,44 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
         target = step
         for bone, q in solve(target, turn).items():
             pose[skeleton.index(bone)] = q
+    if contact is not None:
+        _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
     return target
+
+
+#: The turns :func:`_search_turn` tries about each axis (radians).
+_SEARCH_ANGLES = tuple(math.radians(a) for a in (-40.0, -20.0, 20.0, 40.0))
+
+
+def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn) -> None:
+    """A touching hand still in the body after the lift and the tilt: ``pose`` (in place)
+    re-solved with the hand turned about its touching point by the one of a few turns (about
+    the model's axes, :data:`_SEARCH_ANGLES`) that has the rest of the hand deepest out of
+    the body, twice over, where that is better than what it has.
+
+    The tilt turns the hand toward the normal at its deepest point; where the wrist's limits
+    do not let the arm follow that turn the hand stays in (BRITSKÝ's thumb on the chin, the
+    heel of the hand 2.2 cm under it after a 40° tilt), while another turn, toward a side
+    the arm can follow, takes it out."""
+    gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
+    for _ in range(2):
+        if gap >= want - 1e-4:
+            return
+        best = None
+        for axis in np.eye(3):
+            for angle in _SEARCH_ANGLES:
+                q = rotation.from_axis_angle(axis, np.float64(angle))
+                q = q if turn is None else rotation.multiply(q, turn)
+                trial = pose.copy()
+                for bone, r in solve(target, q).items():
+                    trial[skeleton.index(bone)] = r
+                g = body_gap(sites, skeleton, *_forward(skeleton, trial), hand, skip)[0]
+                if best is None or g > best[0]:
+                    best = (g, q, trial)
+        if best is None or best[0] <= gap + 1e-4:
+            return
+        gap, turn, trial = best
+        pose[...] = trial
 
 
 def turned(direction, turn):
