@@ -254,3 +254,17 @@ def test_a_pause_after_a_touch_lifts_off_the_body_instead_of_drifting_into_it():
     # no deeper than the touch it leaves (whatever that is), and clear of the head at the key
     assert depth.max() <= max(depth[0], 0.005) + 0.003
     assert depth[-1] < 0.0
+
+
+def test_the_way_between_two_clear_keys_stays_out_of_the_head():
+    # from ŽENA's pause beside the ear to the next sign's halfway key, both keys clear of the
+    # head, the joint-space way between them swept the hand 2.3 cm through the cheek: the
+    # way between the keys of a move is checked as the keys are
+    p = pipeline()
+    plan = p.plan("Žena, poté.")
+    tl = p.timeline(plan)
+    comma = next(i for i, item in enumerate(plan) if item.gloss == ",")
+    pause = next(r.key for r in tl.keys if r.role == "pause" and r.item == comma)
+    nxt = next(r.key for r in tl.keys if r.role == "keyframe" and r.item > comma)
+    d = probe().depths(tl.poses_at(np.linspace(tl.times[pause], tl.times[nxt], 30)))
+    assert d.body[:, 0].max() <= 0.005

@@ -26,7 +26,8 @@ from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
            "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap",
-           "TOUCHING", "lift_via", "lift_fraction", "hands_via", "settled"]
+           "TOUCHING", "lift_via", "lift_fraction", "hands_via", "settled",
+           "segment_via"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -458,6 +459,50 @@ def settled(sites, skeleton, pose: np.ndarray) -> np.ndarray | None:
     if not hit:
         return None
     return _routed(sites, skeleton, np.array(pose, dtype=np.float64), hit, turned_as_via=True)
+
+
+#: Where along the way between two keys (fractions) :func:`segment_via` looks for a hand
+#: in the body or in the other hand.
+_SEGMENT_PROBES = (0.2, 0.35, 0.5, 0.65, 0.8)
+#: Wrists farther apart than this (metres) have hands that cannot be in each other.
+_WRISTS_APART = 0.45
+
+
+def segment_via(sites, skeleton, start: np.ndarray, end: np.ndarray
+                ) -> tuple[float, np.ndarray] | None:
+    """``(fraction, pose (n, 4))``: where on the joint-space way from ``start`` to ``end``
+    (two keys, ``(n, 4)``) a hand is deepest in the body or in the other hand (of
+    :data:`_SEGMENT_PROBES`), with the hands that are in routed out (:func:`route_point`,
+    turned as there); ``None`` where the way is clear (or without a body surface).
+
+    The keys of a move are each checked, but the way between two of them is not: from
+    ŽENA's ear to the transition's halfway key the hand swept 2 cm through the cheek, both
+    keys clear of the head."""
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    poses = np.stack([rotation.slerp(start, end, f) for f in _SEGMENT_PROBES])
+    gaps = {}
+    for hand in ("P", "L"):
+        if f"{hand}Zapesti" in skeleton.names:
+            gaps[hand] = body_gaps(sites, skeleton, poses, hand)
+    worst = np.min(np.stack(list(gaps.values())), axis=0) if gaps else np.full(len(poses),
+                                                                               np.inf)
+    between = np.full(len(poses), np.inf)
+    if len(gaps) == 2:
+        wp, wl = skeleton.index("PZapesti"), skeleton.index("LZapesti")
+        for i, pose in enumerate(poses):
+            abs_t, abs_q = _forward(skeleton, pose)
+            if np.linalg.norm(abs_t[wp] - abs_t[wl]) < _WRISTS_APART:
+                between[i] = hands_gap(sites, skeleton, abs_t, abs_q)[0]
+    depth = np.minimum(worst, between)
+    i = int(np.argmin(depth))
+    if depth[i] >= 0.0:
+        return None
+    hit = [h for h, g in gaps.items() if g[i] < 0.0]
+    if between[i] < 0.0:
+        hit = ["P", "L"]
+    return _SEGMENT_PROBES[i], _routed(sites, skeleton, poses[i].copy(), hit,
+                                       turned_as_via=True)
 
 
 #: Where along a movement (fractions) :func:`hands_via` looks for the hands in each other.

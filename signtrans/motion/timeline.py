@@ -668,7 +668,7 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     if sites is not None and dur >= _LIFT_MIN_MOVE:
         # off a touch and onto one along the surface's normal, not at a slant under the skin
         keys += _lift_keys(skeleton, start, pose, abs_t, sites)
-    return _keys_at(b, keys, dur, linear)
+    return _keys_at(b, keys, dur, linear, None if sites is None else (skeleton, pose, sites))
 
 
 def _lift_keys(skeleton: Skeleton, start: np.ndarray, pose: np.ndarray, abs_t: np.ndarray,
@@ -709,20 +709,60 @@ _LIFT_MIN_MOVE = 0.2
 _VIA_SPACING = 0.2
 
 
+#: Keys that take the way between two keys of a move out of the body
+#: (:func:`_cleared_between`) keep this fraction of the move from the others and its ends.
+_SEGMENT_SPACING = 0.1
+#: Rounds of :func:`_cleared_between` (each can split a stretch between two keys).
+_SEGMENT_ROUNDS = 2
+
+
 def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
-             linear: bool) -> float:
+             linear: bool, clear=None) -> float:
     """Add via keys ``(fraction, pose)`` through a move of ``dur``, the earlier in ``keys``
-    first where two are closer than :data:`_VIA_SPACING`; the rest of it."""
+    first where two are closer than :data:`_VIA_SPACING`; the rest of it. ``clear``:
+    ``(skeleton, end pose, sites)``: the way between the keys is checked too
+    (:func:`_cleared_between`)."""
     kept: list[tuple[float, np.ndarray]] = []
     for fraction, via in keys:
         if all(abs(fraction - f) >= _VIA_SPACING for f, _ in kept):
             kept.append((fraction, via))
+    if clear is not None:
+        kept = _cleared_between(b.poses[-1], kept, *clear)
     done = 0.0
     for fraction, via in sorted(kept, key=lambda k: k[0]):
         k = b.add((fraction - done) * dur, via, linear=linear)
         b.refs.append(KeyRef(k, "via"))
         done = fraction
     return (1.0 - done) * dur
+
+
+def _cleared_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
+                     skeleton: Skeleton, end: np.ndarray, sites
+                     ) -> list[tuple[float, np.ndarray]]:
+    """``keys`` ``(fraction, pose)`` of a move from ``start`` to ``end`` with a key added
+    in each stretch between two of them (the ends included) whose joint-space way has a hand
+    in the body or in the other hand, routed out there
+    (:func:`signtrans.motion.clearance.segment_via`), at most :data:`_SEGMENT_ROUNDS` times
+    over; a key that would come nearer than :data:`_SEGMENT_SPACING` to another or to an end
+    is left out (two keys a few milliseconds apart make the acceleration jump)."""
+    from .clearance import segment_via
+
+    keys = sorted(keys, key=lambda k: k[0])
+    for _ in range(_SEGMENT_ROUNDS):
+        ends = [(0.0, start), *keys, (1.0, end)]
+        added = []
+        for (fa, a), (fz, z) in zip(ends, ends[1:], strict=False):
+            found = segment_via(sites, skeleton, a, z)
+            if found is None:
+                continue
+            f, via = found
+            at = fa + f * (fz - fa)
+            if all(abs(at - g) >= _SEGMENT_SPACING for g, _ in ends + added):
+                added.append((at, via))
+        if not added:
+            break
+        keys = sorted(keys + added, key=lambda k: k[0])
+    return keys
 
 
 def _halfway(b: _Builder, via: np.ndarray | None, dur: float, linear: bool) -> float:
@@ -861,7 +901,7 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
             abs_t, _, _ = absolute_transforms(skeleton, skeleton.translation,
                                               local_rotations(skeleton, np.stack([start, pose])))
             keys += _lift_keys(skeleton, start, pose, abs_t, sites)
-        return _keys_at(b, keys, dur, linear)
+        return _keys_at(b, keys, dur, linear, (skeleton, pose, sites))
     start = b.poses[-1]
     if landing and not b.stops[-1]:
         # a brush that starts from the air (the hand came in onto the skin along the normal,
