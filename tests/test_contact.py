@@ -138,14 +138,15 @@ def test_place_contact_refuses_what_cannot_touch(attrs, message):
 
 
 # the lift and the tilt toward the normal left these hands in the body: ÚŘAD's fist at the
-# other shoulder 2.7 cm, ŽENA's fingers beside the ear 1.5 cm (the arm cannot follow a tilt
-# the wrist's limits forbid); another turn about the touching part takes them out
-@pytest.mark.parametrize("gloss", ["ÚŘAD", "ŽENA"])
+# other shoulder 2.7 cm, ŽENA's fingers beside the ear 1.5 cm, the heel of BRITSKÝ's hand
+# under the chin at the end of its brush 2.1 cm (the arm cannot follow a tilt the wrist's
+# limits forbid); another turn about the touching part takes them out
+@pytest.mark.parametrize("gloss", ["ÚŘAD", "ŽENA", "BRITSKÝ"])
 def test_the_rest_of_a_touching_hand_stays_out_of_the_body(gloss):
     tl, clips = _timeline(gloss)
-    first = next(r for r in tl.keys if r.role == "keyframe" and r.keyframe == 0)
-    pl = clips[first.clip].keyframes[0].placements[0]
-    pose = tl.key_poses[first.key]
-    assert pl.contact
-    assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01
-    assert probe().depths(pose[None]).body[0, 0] <= 0.005
+    keys = [r for r in tl.keys if r.role == "keyframe"]
+    first = clips[keys[0].clip].keyframes[0].placements[0]
+    assert first.contact
+    assert abs(probe().part_gap(first.hand, first.contact, tl.key_poses[keys[0].key])) <= 0.01
+    d = probe().depths(np.stack([tl.key_poses[r.key] for r in keys]))
+    assert d.body[:, 0].max() <= 0.005

@@ -301,7 +301,7 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
 
 
 #: The turns :func:`_search_turn` tries about each axis (radians).
-_SEARCH_ANGLES = tuple(math.radians(a) for a in (-40.0, -20.0, 20.0, 40.0))
+_SEARCH_ANGLES = tuple(math.radians(a) for a in (-70.0, -35.0, 35.0, 70.0))
 
 
 def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn) -> None:
