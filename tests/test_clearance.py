@@ -75,10 +75,12 @@ def _pud(n):
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over the 50 "
-                   "sentences 65 of 21,473 frames (0.30 %, bar 0.5 %) are more than 0.5 cm in, but "
-                   "the deepest is 3.6 cm (bar 1 cm): ŽENA's hand leaving its touch for a pause's "
-                   "settling drift (no via there) 3.6 cm, the brushes of BRITSKÝ 3.0 cm and ÚŘAD "
-                   "2.6 cm; the issue's three sentences are within 0.3 cm")
+                   "sentences 65 of 21,473 frames (0.30 %, bar 0.5 %) were more than 0.5 cm in; "
+                   "of the deepest (bar 1 cm), after the pause settle, the way-between-keys check "
+                   "and the contact turn search: ŽENA's (sentence 24) 2.7 cm on the way in to the "
+                   "ear (a key in front of the face and the lift key too close for one between), "
+                   "ÚŘAD's 0.73, AMERIKA's hands 0.67/0.71, BRITSKÝ's 0.41; the other 45 "
+                   "sentences not measured again")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
