@@ -75,10 +75,12 @@ def _pud(n):
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over the 50 "
-                   "sentences 65 of 21,473 frames (0.30 %, bar 0.5 %) are more than 0.5 cm in, but "
-                   "the deepest is 3.6 cm (bar 1 cm): ŽENA's hand leaving its touch for a pause's "
-                   "settling drift (no via there) 3.6 cm, the brushes of BRITSKÝ 3.0 cm and ÚŘAD "
-                   "2.6 cm; the issue's three sentences are within 0.3 cm")
+                   "sentences 65 of 21,473 frames (0.30 %, bar 0.5 %) were more than 0.5 cm in; "
+                   "of the deepest (bar 1 cm), after the pause settle, the way-between-keys check "
+                   "and the contact turn search: ŽENA's (sentence 24) 2.7 cm on the way in to the "
+                   "ear (a key in front of the face and the lift key too close for one between), "
+                   "ÚŘAD's 0.73, AMERIKA's hands 0.67/0.71, BRITSKÝ's 0.41; the other 45 "
+                   "sentences not measured again")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
@@ -237,3 +239,34 @@ def test_a_hand_moving_across_does_not_pass_through_the_resting_hand():
                    if r.role == "keyframe" and r.item == k)
     d = probe().depths(tl.poses_at(np.linspace(first, last, 25)))
     assert d.hands.max() <= 0.0
+
+
+def test_a_pause_after_a_touch_lifts_off_the_body_instead_of_drifting_into_it():
+    # ŽENA's palm is on the ear when the comma's pause starts; the pause settled a quarter of
+    # the way to the ready pose in joint space with no clearance check: the hand drifted 4 cm
+    # into the head on the way and was 2.4 cm in at the pause's key (PUD sentence 24)
+    p = pipeline()
+    plan = p.plan("Žena, poté.")
+    tl = p.timeline(plan)
+    comma = next(i for i, item in enumerate(plan) if item.gloss == ",")
+    hold = max(r.key for r in tl.keys if r.role == "hold" and plan[r.item].gloss == "ŽENA")
+    pause = next(r.key for r in tl.keys if r.role == "pause" and r.item == comma)
+    d = probe().depths(tl.poses_at(np.linspace(tl.times[hold], tl.times[pause], 20)))
+    depth = d.body[:, 0]
+    # no deeper than the touch it leaves (whatever that is), and clear of the head at the key
+    assert depth.max() <= max(depth[0], 0.005) + 0.003
+    assert depth[-1] < 0.0
+
+
+def test_the_way_between_two_clear_keys_stays_out_of_the_head():
+    # from ŽENA's pause beside the ear to the next sign's halfway key, both keys clear of the
+    # head, the joint-space way between them swept the hand 2.3 cm through the cheek: the
+    # way between the keys of a move is checked as the keys are
+    p = pipeline()
+    plan = p.plan("Žena, poté.")
+    tl = p.timeline(plan)
+    comma = next(i for i, item in enumerate(plan) if item.gloss == ",")
+    pause = next(r.key for r in tl.keys if r.role == "pause" and r.item == comma)
+    nxt = next(r.key for r in tl.keys if r.role == "keyframe" and r.item > comma)
+    d = probe().depths(tl.poses_at(np.linspace(tl.times[pause], tl.times[nxt], 30)))
+    assert d.body[:, 0].max() <= 0.005

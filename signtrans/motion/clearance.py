@@ -26,7 +26,8 @@ from .. import rotation
 
 __all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
            "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap",
-           "TOUCHING", "lift_via", "lift_fraction", "hands_via"]
+           "TOUCHING", "lift_via", "lift_fraction", "hands_via", "settled",
+           "segment_via"]
 
 #: A hand without a contact keeps at least this far from the body (metres).
 CLEARANCE = 0.015
@@ -499,7 +500,44 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
         target = step
         for bone, q in solve(target, turn).items():
             pose[skeleton.index(bone)] = q
+    if contact is not None:
+        _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
     return target
+
+
+#: The turns :func:`_search_turn` tries about each axis (radians).
+_SEARCH_ANGLES = tuple(math.radians(a) for a in (-70.0, -35.0, 35.0, 70.0))
+
+
+def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn) -> None:
+    """A touching hand still in the body after the lift and the tilt: ``pose`` (in place)
+    re-solved with the hand turned about its touching point by the one of a few turns (about
+    the model's axes, :data:`_SEARCH_ANGLES`) that has the rest of the hand deepest out of
+    the body, twice over, where that is better than what it has.
+
+    The tilt turns the hand toward the normal at its deepest point; where the wrist's limits
+    do not let the arm follow that turn the hand stays in (BRITSKÝ's thumb on the chin, the
+    heel of the hand 2.2 cm under it after a 40° tilt), while another turn, toward a side
+    the arm can follow, takes it out."""
+    gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
+    for _ in range(2):
+        if gap >= want - 1e-4:
+            return
+        best = None
+        for axis in np.eye(3):
+            for angle in _SEARCH_ANGLES:
+                q = rotation.from_axis_angle(axis, np.float64(angle))
+                q = q if turn is None else rotation.multiply(q, turn)
+                trial = pose.copy()
+                for bone, r in solve(target, q).items():
+                    trial[skeleton.index(bone)] = r
+                g = body_gap(sites, skeleton, *_forward(skeleton, trial), hand, skip)[0]
+                if best is None or g > best[0]:
+                    best = (g, q, trial)
+        if best is None or best[0] <= gap + 1e-4:
+            return
+        gap, turn, trial = best
+        pose[...] = trial
 
 
 def turned(direction, turn):
@@ -605,6 +643,76 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
     if not hit:
         return None
     return _routed(sites, skeleton, via, hit)
+
+
+def settled(sites, skeleton, pose: np.ndarray) -> np.ndarray | None:
+    """``pose`` ``(n, 4)`` (a copy) with each hand that is in the body or in the other hand
+    routed out of it (:func:`route_point`, the hand turned as in ``pose``), or ``None`` when
+    neither is (or without a body surface).
+
+    For a pause's settle key: the hands drift part of the way toward the ready pose in joint
+    space, and from a touch that drift can go straight into the body (ŽENA's palm on the
+    ear drifted 2.4 cm into the head by the pause's key, and 4 cm on the way there)."""
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    abs_t, abs_q = _forward(skeleton, pose)
+    hit = []
+    for hand in ("P", "L"):
+        try:
+            gap, _, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
+        except KeyError:
+            continue
+        if gap < 0.0:
+            hit.append(hand)
+    if hands_gap(sites, skeleton, abs_t, abs_q)[0] < 0.0:
+        hit = ["P", "L"]
+    if not hit:
+        return None
+    return _routed(sites, skeleton, np.array(pose, dtype=np.float64), hit, turned_as_via=True)
+
+
+#: Where along the way between two keys (fractions) :func:`segment_via` looks for a hand
+#: in the body or in the other hand.
+_SEGMENT_PROBES = (0.2, 0.35, 0.5, 0.65, 0.8)
+#: Wrists farther apart than this (metres) have hands that cannot be in each other.
+_WRISTS_APART = 0.45
+
+
+def segment_via(sites, skeleton, start: np.ndarray, end: np.ndarray
+                ) -> tuple[float, np.ndarray] | None:
+    """``(fraction, pose (n, 4))``: where on the joint-space way from ``start`` to ``end``
+    (two keys, ``(n, 4)``) a hand is deepest in the body or in the other hand (of
+    :data:`_SEGMENT_PROBES`), with the hands that are in routed out (:func:`route_point`,
+    turned as there); ``None`` where the way is clear (or without a body surface).
+
+    The keys of a move are each checked, but the way between two of them is not: from
+    ŽENA's ear to the transition's halfway key the hand swept 2 cm through the cheek, both
+    keys clear of the head."""
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    poses = np.stack([rotation.slerp(start, end, f) for f in _SEGMENT_PROBES])
+    gaps = {}
+    for hand in ("P", "L"):
+        if f"{hand}Zapesti" in skeleton.names:
+            gaps[hand] = body_gaps(sites, skeleton, poses, hand)
+    worst = np.min(np.stack(list(gaps.values())), axis=0) if gaps else np.full(len(poses),
+                                                                               np.inf)
+    between = np.full(len(poses), np.inf)
+    if len(gaps) == 2:
+        wp, wl = skeleton.index("PZapesti"), skeleton.index("LZapesti")
+        for i, pose in enumerate(poses):
+            abs_t, abs_q = _forward(skeleton, pose)
+            if np.linalg.norm(abs_t[wp] - abs_t[wl]) < _WRISTS_APART:
+                between[i] = hands_gap(sites, skeleton, abs_t, abs_q)[0]
+    depth = np.minimum(worst, between)
+    i = int(np.argmin(depth))
+    if depth[i] >= 0.0:
+        return None
+    hit = [h for h, g in gaps.items() if g[i] < 0.0]
+    if between[i] < 0.0:
+        hit = ["P", "L"]
+    return _SEGMENT_PROBES[i], _routed(sites, skeleton, poses[i].copy(), hit,
+                                       turned_as_via=True)
 
 
 #: Where along a movement (fractions) :func:`hands_via` looks for the hands in each other.

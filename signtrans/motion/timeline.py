@@ -458,9 +458,15 @@ class Timeline:
                 if last_signed < 0 or item_index < last_signed or not final:
                     # the hands settle a little toward the ready pose instead of freezing,
                     # so sentences flow into each other
-                    b.hold(policy.pause_length(item.gloss, item.pause) / speed, "pause",
-                           toward=rest if state == "sign" else None,
-                           fraction=policy.pause_settle, item=item_index)
+                    length = policy.pause_length(item.gloss, item.pause) / speed
+                    if (state == "sign" and policy.via_keys and sites is not None
+                            and policy.pause_settle > 0.0 and length > 0.0):
+                        # a move like any other: routed round the body and off a touch
+                        _settle_once(routed, b, skeleton, rest, length, policy.pause_settle,
+                                     sites, item_index)
+                    else:
+                        b.hold(length, "pause", toward=rest if state == "sign" else None,
+                               fraction=policy.pause_settle, item=item_index)
                 pauses.append((item_index, before, b.last))
                 if state == "sign":
                     state = "pause"
@@ -613,7 +619,7 @@ _VIA_TRAVEL = 0.12
 
 
 def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-             linear: bool, sites=None) -> float:
+             linear: bool, sites=None, sweep: bool = True) -> float:
     """Add a via key halfway through a long transition; returns the rest of the duration.
 
     Joint-space interpolation between two distant arm poses lets the elbow straighten before
@@ -626,7 +632,8 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
 
     ``sites``: the avatar's body sites (the build's ``sites``): with a body surface the via
     is routed round the body and the other hand (:mod:`signtrans.motion.clearance`);
-    ``None`` routes nothing.
+    ``None`` routes nothing. ``sweep=False``: no halfway key for a long move (a pause's
+    settle, which is no sweep across the body), only the clearance keys.
     """
     from ..character.kinematics import absolute_transforms, local_rotations
     from ..errors import ModelError
@@ -645,7 +652,7 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
             continue
         a, z = abs_t[0, w], abs_t[1, w]
         travel = float(np.linalg.norm(z - a))
-        if travel < _VIA_TRAVEL:
+        if travel < _VIA_TRAVEL or not sweep:
             continue
         if via is None:
             via = rotation.slerp(start, pose, 0.5)
@@ -669,7 +676,7 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     if sites is not None and dur >= _LIFT_MIN_MOVE:
         # off a touch and onto one along the surface's normal, not at a slant under the skin
         keys += _lift_keys(skeleton, start, pose, abs_t, sites)
-    return _keys_at(b, keys, dur, linear)
+    return _keys_at(b, keys, dur, linear, None if sites is None else (skeleton, pose, sites))
 
 
 def _lift_keys(skeleton: Skeleton, start: np.ndarray, pose: np.ndarray, abs_t: np.ndarray,
@@ -710,20 +717,60 @@ _LIFT_MIN_MOVE = 0.2
 _VIA_SPACING = 0.2
 
 
+#: Keys that take the way between two keys of a move out of the body
+#: (:func:`_cleared_between`) keep this fraction of the move from the others and its ends.
+_SEGMENT_SPACING = 0.1
+#: Rounds of :func:`_cleared_between` (each can split a stretch between two keys).
+_SEGMENT_ROUNDS = 2
+
+
 def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
-             linear: bool) -> float:
+             linear: bool, clear=None) -> float:
     """Add via keys ``(fraction, pose)`` through a move of ``dur``, the earlier in ``keys``
-    first where two are closer than :data:`_VIA_SPACING`; the rest of it."""
+    first where two are closer than :data:`_VIA_SPACING`; the rest of it. ``clear``:
+    ``(skeleton, end pose, sites)``: the way between the keys is checked too
+    (:func:`_cleared_between`)."""
     kept: list[tuple[float, np.ndarray]] = []
     for fraction, via in keys:
         if all(abs(fraction - f) >= _VIA_SPACING for f, _ in kept):
             kept.append((fraction, via))
+    if clear is not None:
+        kept = _cleared_between(b.poses[-1], kept, *clear)
     done = 0.0
     for fraction, via in sorted(kept, key=lambda k: k[0]):
         k = b.add((fraction - done) * dur, via, linear=linear)
         b.refs.append(KeyRef(k, "via"))
         done = fraction
     return (1.0 - done) * dur
+
+
+def _cleared_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
+                     skeleton: Skeleton, end: np.ndarray, sites
+                     ) -> list[tuple[float, np.ndarray]]:
+    """``keys`` ``(fraction, pose)`` of a move from ``start`` to ``end`` with a key added
+    in each stretch between two of them (the ends included) whose joint-space way has a hand
+    in the body or in the other hand, routed out there
+    (:func:`signtrans.motion.clearance.segment_via`), at most :data:`_SEGMENT_ROUNDS` times
+    over; a key that would come nearer than :data:`_SEGMENT_SPACING` to another or to an end
+    is left out (two keys a few milliseconds apart make the acceleration jump)."""
+    from .clearance import segment_via
+
+    keys = sorted(keys, key=lambda k: k[0])
+    for _ in range(_SEGMENT_ROUNDS):
+        ends = [(0.0, start), *keys, (1.0, end)]
+        added = []
+        for (fa, a), (fz, z) in zip(ends, ends[1:], strict=False):
+            found = segment_via(sites, skeleton, a, z)
+            if found is None:
+                continue
+            f, via = found
+            at = fa + f * (fz - fa)
+            if all(abs(at - g) >= _SEGMENT_SPACING for g, _ in ends + added):
+                added.append((at, via))
+        if not added:
+            break
+        keys = sorted(keys + added, key=lambda k: k[0])
+    return keys
 
 
 def _halfway(b: _Builder, via: np.ndarray | None, dur: float, linear: bool) -> float:
@@ -736,7 +783,7 @@ def _halfway(b: _Builder, via: np.ndarray | None, dur: float, linear: bool) -> f
 
 
 def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-              linear: bool, sites) -> float:
+              linear: bool, sites, sweep: bool = True) -> float:
     """:func:`_add_via`, worked out once per build for each transition.
 
     A transition from the same pose to the same pose in the same time gets the same via key
@@ -747,8 +794,40 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     start = b.poses[-1]
     # the stop at the last key goes into the record too (_replayed sets it back)
     key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), bool(b.stops[-1]))
-    return _replayed(routed, key, b,
-                     lambda scratch: _add_via(scratch, skeleton, pose, dur, linear, sites))
+    if not sweep:
+        key += ("no sweep",)
+    return _replayed(routed, key, b, lambda scratch: _add_via(scratch, skeleton, pose, dur,
+                                                              linear, sites, sweep))
+
+
+def _settle_once(routed: dict, b: _Builder, skeleton: Skeleton, rest: np.ndarray,
+                 dur: float, fraction: float, sites, item: int) -> None:
+    """A pause of ``dur`` after a sign: the hands settle ``fraction`` of the way toward
+    ``rest`` (as :meth:`_Builder.hold` with ``toward``), through the checks of a transition.
+
+    The settle key is a key like any other: a hand that the joint-space drift puts into the
+    body or into the other hand is routed out (:func:`signtrans.motion.clearance.settled`),
+    and the move to it gets the clearance keys of a transition (:func:`_via_once` without
+    the halfway sweep: off a touch along the surface's normal, round the body): ŽENA's palm
+    on the ear drifted 4 cm into the head in the comma's pause that followed."""
+    from .clearance import lift_via, settled
+
+    b.stops[-1] = True
+    start = b.poses[-1]
+    key = ("settle", start.tobytes(), rest.tobytes(), float(fraction))
+    pose = routed.get(key)
+    if pose is None:
+        # a hand that touches the body lifts off it along the normal and waits there, turned
+        # as it touched; the rest of the body settles. Drifting on toward the ready pose
+        # from the touch swung ŽENA's fingers through the cheek, whatever keys were between
+        pose = lift_via(sites, skeleton, start, rest, fraction, start, ("P", "L"))
+        if pose is None:
+            pose = rotation.slerp(start, rest, fraction)
+        out = settled(sites, skeleton, pose)
+        pose = routed[key] = pose if out is None else out
+    dur = _via_once(routed, b, skeleton, pose.copy(), dur, False, sites, sweep=False)
+    k = b.add(dur, pose.copy(), stop=True)
+    b.refs.append(KeyRef(k, "pause", item=item))
 
 
 def _replayed(routed: dict, key: tuple, b: _Builder, add) -> float:
@@ -830,7 +909,7 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
             abs_t, _, _ = absolute_transforms(skeleton, skeleton.translation,
                                               local_rotations(skeleton, np.stack([start, pose])))
             keys += _lift_keys(skeleton, start, pose, abs_t, sites)
-        return _keys_at(b, keys, dur, linear)
+        return _keys_at(b, keys, dur, linear, (skeleton, pose, sites))
     start = b.poses[-1]
     if landing and not b.stops[-1]:
         # a brush that starts from the air (the hand came in onto the skin along the normal,
