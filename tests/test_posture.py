@@ -176,10 +176,12 @@ def test_hlava_keeps_its_elbow_near_the_shoulder(pipeline, gloss):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: the spline between two "
-                   "in-limit keys passes a few degrees beyond the wrist's ulnar/pronation limits, "
-                   "the elbow leaves its hinge between keys, and HLAVA's form puts the wrist above "
-                   "the shoulder (docs/motion.md, Arm posture)")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met, at keys only: the "
+                   "soft end ranges keep every angle within its limit between keys (50 PUD "
+                   "sentences 173 -> 14 violations), but the IK and provisional forms leave the "
+                   "elbow above the shoulder at the forehead (PREZIDENT, MANŽEL), the upper arm's "
+                   "twist at the other shoulder and the ear (POLICIE, ŽENA) and the elbow up to 3° "
+                   "past 145° (docs/motion.md, Arm posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
