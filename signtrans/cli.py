@@ -471,13 +471,11 @@ def _is_gltf_name(path) -> bool:
 def _write_gltf(pipe, timeline, path: str, settings) -> None:
     """The avatar and ``timeline`` as glTF at ``path``, with the camera ``settings`` name."""
     from .output.gltf import export_gltf
-    from .render.camera import Camera
 
-    aspect = settings.width / settings.height
-    camera = Camera.preset(settings.camera, pipe.model, aspect=aspect, azimuth=settings.azimuth,
-                           elevation=settings.elevation, distance=settings.distance,
-                           framing=settings.framing)
-    export_gltf(timeline, pipe.model, path, camera=camera, aspect=aspect, fps=settings.fps)
+    # the render's camera, framed for this signing (Pipeline.camera)
+    camera = pipe.camera(settings, timeline)
+    export_gltf(timeline, pipe.model, path, camera=camera, aspect=settings.width / settings.height,
+                fps=settings.fps)
 
 
 def _translate_to_gltf(args) -> int:

@@ -440,31 +440,24 @@ class Pipeline:
         return piece
 
     # -- timeline → frames → sink ------------------------------------------------------------
-    def renderer(self, settings: RenderSettings):
-        """A renderer for these settings, reused while they stay the same."""
+    def renderer(self, settings: RenderSettings, timeline=None):
+        """A renderer for these settings, reused while they stay the same; its camera is
+        :meth:`camera`'s for ``timeline`` (when given)."""
         key = (settings.width, settings.height, settings.camera, settings.azimuth,
                settings.elevation, settings.distance, settings.framing, settings.background,
                settings.transparent, settings.samples, settings.shadows)
         if self._renderer is not None and self._renderer_key == key:
+            if timeline is not None:
+                self._renderer.camera = self.camera(settings, timeline)
             return self._renderer
         self.close()
         from .render import Renderer
-        from .render.camera import Camera
 
-        camera = Camera.preset(
-            settings.camera,
-            self.model,
-            aspect=settings.width / settings.height,
-            azimuth=settings.azimuth,
-            elevation=settings.elevation,
-            distance=settings.distance,
-            framing=settings.framing,
-        )
         self._renderer = Renderer(
             self.model,
             settings.width,
             settings.height,
-            camera=camera,
+            camera=self.camera(settings, timeline),
             samples=settings.samples,
             background=settings.background,
             transparent=settings.transparent,
@@ -472,6 +465,21 @@ class Pipeline:
         )
         self._renderer_key = key
         return self._renderer
+
+    def camera(self, settings: RenderSettings, timeline=None):
+        """The camera of ``settings``. With the ``signing`` framing (the default) and no
+        ``distance``, it is fitted to ``timeline``: to where its arms (to every fingertip
+        vertex) and head go at the frames that ``settings.fps`` renders, seen from this very
+        angle, so that no fingertip leaves the picture and the signer is as large as that
+        allows; one camera for the whole output (it never zooms during a clip)."""
+        from .render.camera import Camera
+
+        kwargs = dict(aspect=settings.width / settings.height, azimuth=settings.azimuth,
+                      elevation=settings.elevation, distance=settings.distance,
+                      framing=settings.framing)
+        if timeline is None:
+            return Camera.preset(settings.camera, self.model, **kwargs)
+        return Camera.for_timeline(settings.camera, self.model, timeline, settings.fps, **kwargs)
 
     def render_timeline(
         self,
@@ -490,7 +498,7 @@ class Pipeline:
         settings.validate()
         if os.fspath(target) == "-":
             stdout = stdout_stream(stdout)
-        renderer = self.renderer(settings)
+        renderer = self.renderer(settings, timeline)
         times = timeline.frame_times(settings.fps)
         n = len(times)
         skeleton = self.model.skeleton
@@ -535,7 +543,8 @@ class Pipeline:
     def render_still(
         self, timeline, t: float, target: str | os.PathLike[str], settings: RenderSettings
     ) -> None:
-        """One image of the signing at time ``t`` (seconds), for quick looks."""
+        """One image of the signing at time ``t`` (seconds), for quick looks: framed as the
+        video of ``timeline`` is (:meth:`camera`), so the still is that video's frame."""
         import numpy as np
 
         from .character.kinematics import pose_transforms
@@ -545,7 +554,8 @@ class Pipeline:
         if not (0.0 <= t <= timeline.duration):
             raise OptionError(f"--still {t:g}: must be between 0 and {timeline.duration:.2f} s")
         pose = np.asarray(timeline.pose_at(t))
-        frame = self.renderer(settings).render(pose_transforms(self.model.skeleton, pose))
+        frame = self.renderer(settings, timeline).render(
+            pose_transforms(self.model.skeleton, pose))
         write_still(frame, target)
 
     def translate(

@@ -26,7 +26,9 @@ __all__ = [
     "FRAMINGS",
     "DEFAULT_FOV",
     "FramingBox",
+    "SigningReach",
     "framing_box",
+    "frame_edges",
     "hand_reach",
     "look_at",
     "perspective",
@@ -51,6 +53,16 @@ DEFAULT_FOV = 30.0
 
 #: Fraction of the picture's half-extent left free around the framed box.
 _MARGIN = 0.06
+
+#: The margin of a framing fitted to one signing's reach (:class:`SigningReach`): smaller,
+#: as the fit is exact (every hand vertex of every frame is inside it), so the signer is as
+#: large as it can be; at 640×360 it leaves 7 px between the highest fingertip and the edge.
+_FIT_MARGIN = 0.04
+
+#: Every how many head vertices a :class:`SigningReach` follows: the head moves rigidly
+#: (nods, tilts), so a sample of its dense mesh (9,841 vertices on the bundled avatar, 1 to
+#: 2 mm apart) finds its top and sides within a millimetre at a quarter of the cost.
+_HEAD_STRIDE = 4
 
 # The signing framing (broadcast interpreter framing: head to waist, the whole reach of the
 # hands), as fractions of the pelvis-to-shoulder height: room above the top of the head for
@@ -263,11 +275,7 @@ class Camera:
         Raises:
             OptionError: an unknown preset or framing, or an unusable angle or distance.
         """
-        key = (name or "front").strip().lower().replace("_", "-").replace(" ", "-")
-        if key not in PRESETS:
-            raise OptionError(
-                f"unknown camera preset {name!r}; choose one of {', '.join(PRESETS)}"
-            )
+        az, el = _preset_angles(name, azimuth, elevation)
         framing = framing or "signing"
         if framing not in FRAMINGS:
             raise OptionError(f"unknown framing {framing!r}; choose one of {', '.join(FRAMINGS)}")
@@ -276,13 +284,18 @@ class Camera:
         fov = DEFAULT_FOV if fov is None else float(fov)
         if not (0.5 <= fov <= 170.0):
             raise OptionError(f"camera field of view {fov:g}°: must be between 0.5 and 170")
-        az0, el0 = PRESETS[key]
-        az = az0 if azimuth is None else float(azimuth)
-        el = el0 if elevation is None else float(elevation)
         if model is None:
             raise OptionError("a camera preset needs the avatar (model or skeleton) to frame")
         box = framing_box(model, framing, hand_reach)
         half = box.half_extent
+        depth_range = float(np.linalg.norm(half)) + 2.0
+        if framing == "signing" and hand_reach is not None and distance is None:
+            # Fitted to this signing from this very angle: the nearest eye from which the
+            # body (head to waist) and every vertex of the reach are inside the frame.
+            eye, forward = _fit_eye(model, hand_reach, az, el, aspect, fov)
+            d = float(forward @ (box.center - eye))
+            return cls.orbit(eye + d * forward, d, az, el, fov=fov,
+                             depth_range=max(depth_range, 0.5 * d))
         # The box is fitted as seen from the front; other azimuths orbit at the same distance
         # so that switching presets keeps the avatar's size on screen.
         tan_half = math.tan(math.radians(fov) / 2.0) * (1.0 - _MARGIN)
@@ -290,8 +303,117 @@ class Camera:
         # The front face of the box is nearer to the camera than its centre.
         fit += half[1]
         d = fit if distance is None else float(distance)
-        reach = float(np.linalg.norm(half)) + 2.0
-        return cls.orbit(box.center, d, az, el, fov=fov, depth_range=max(reach, 0.5 * d))
+        return cls.orbit(box.center, d, az, el, fov=fov, depth_range=max(depth_range, 0.5 * d))
+
+
+    @classmethod
+    def for_timeline(
+        cls,
+        name: str,
+        model,
+        timeline,
+        fps: float,
+        *,
+        aspect: float = 16 / 9,
+        azimuth: float | None = None,
+        elevation: float | None = None,
+        distance: float | None = None,
+        framing: str | None = None,
+        fov: float | None = None,
+    ) -> Camera:
+        """:meth:`preset` framed for ``timeline`` rendered at ``fps``: the ``signing``
+        framing (the default) without a ``distance`` is fitted exactly to where the arms
+        (every vertex to the fingertips) and the head go at those frames (:func:`hand_reach`
+        with this camera's :func:`frame_edges`), so no fingertip leaves the picture and the
+        signer is as large as that allows; other framings, or an avatar without the arm and
+        head bones that framing needs, get :meth:`preset` as it is."""
+        kwargs = dict(aspect=aspect, azimuth=azimuth, elevation=elevation,
+                      distance=distance, framing=framing, fov=fov)
+        skeleton = getattr(model, "skeleton", model)
+        needed = ("Hlava", "LPaze", "PPaze", "LPredlokti", "PPredlokti")
+        if ((framing or "signing") != "signing" or distance is not None
+                or not getattr(model, "meshes", None)
+                or any(n not in skeleton.names for n in needed)):
+            return cls.preset(name, model, **kwargs)
+        times = timeline.frame_times(fps)
+        edges = frame_edges(name, aspect=aspect, azimuth=azimuth, elevation=elevation, fov=fov)
+        # in chunks: memory for 256 poses, whatever the length of the text
+        chunks = (timeline.poses_at(times[i:i + 256]) for i in range(0, len(times), 256))
+        return cls.preset(name, model, hand_reach=hand_reach(model, chunks, edges=edges),
+                          **kwargs)
+
+
+def _preset_angles(name: str | None, azimuth: float | None,
+                   elevation: float | None) -> tuple[float, float]:
+    """``(azimuth, elevation)`` degrees of preset ``name`` with the overrides given."""
+    key = (name or "front").strip().lower().replace("_", "-").replace(" ", "-")
+    if key not in PRESETS:
+        raise OptionError(f"unknown camera preset {name!r}; choose one of {', '.join(PRESETS)}")
+    az0, el0 = PRESETS[key]
+    return (az0 if azimuth is None else float(azimuth),
+            el0 if elevation is None else float(elevation))
+
+
+def _support_for(reach, edges: np.ndarray) -> np.ndarray | None:
+    """``(4,)`` how far ``reach`` goes toward each of ``edges``, where it was measured for
+    them (each edge one of its own, in any order), else ``None``."""
+    r_edges, r_support = getattr(reach, "edges", None), getattr(reach, "support", None)
+    if r_edges is None or r_support is None:
+        return None
+    out = np.empty(len(edges))
+    for k, e in enumerate(edges):
+        match = np.nonzero(np.all(np.isclose(r_edges, e, rtol=0.0, atol=1e-9), axis=1))[0]
+        if not len(match):
+            return None
+        out[k] = r_support[match[0]]
+    return out
+
+
+def _corners(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """``(8, 3)`` corners of the box ``lo``–``hi``."""
+    return np.array([[(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]
+                     for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+
+
+def _fit_eye(model, reach, azimuth: float, elevation: float, aspect: float,
+             fov: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(eye, forward)``: the nearest eye looking along ``forward`` (the angles' direction)
+    from which the body (:func:`framing_box`'s signing box without the reach: head to waist)
+    and all of ``reach`` are inside the frame edges (:func:`frame_edges`).
+
+    With the edges' normals ``n_k`` and how far the points reach toward each, ``S_k = max
+    n_k · p``, a point is inside from ``e`` when ``n_k · e >= S_k`` for each ``k``: in the
+    camera's axes (``e = u·right + v·up + w·forward``) that is ``u − a·w >= S_right``,
+    ``−u − a·w >= S_left`` (and the same with ``t`` and ``v`` for top and bottom), whose
+    nearest solution is ``w = −(S_right + S_left) / 2a``, ``u = (S_right − S_left) / 2``, the
+    smaller ``w`` of the two pairs binding (a linear programme solved in closed form); on
+    the other axis the eye has room and centres the body."""
+    right, up, forward = _camera_basis(azimuth, elevation)
+    edges = frame_edges(aspect=aspect, azimuth=azimuth, elevation=elevation, fov=fov)
+    body = framing_box(model, "signing", _EMPTY_REACH)
+    r_support = _support_for(reach, edges)
+    if r_support is not None:
+        # The reach holds the head's own vertices as it moves: the body adds the torso up
+        # to the neck (the corner of a box around the head would stand in front of its top
+        # and cost 10 px at 640×360).
+        neck = framing_box(model, "face").lo[2]
+        torso_hi = np.array([body.hi[0], body.hi[1], min(body.hi[2], neck)])
+        support = np.maximum((_corners(body.lo, torso_hi) @ edges.T).max(axis=0), r_support)
+    else:  # measured for another camera (or only a box): its box's corners, which hold it
+        lo, hi = (np.asarray(c, dtype=np.float64) for c in reach)
+        support = np.maximum((_corners(body.lo, body.hi) @ edges.T).max(axis=0),
+                             (_corners(lo, hi) @ edges.T).max(axis=0))
+    t = math.tan(math.radians(fov) / 2.0) * (1.0 - _FIT_MARGIN)
+    a = aspect * t
+    w = min(-(support[0] + support[1]) / (2.0 * a), -(support[2] + support[3]) / (2.0 * t))
+    # Along the axis that does not bind, the eye may move sideways (or up and down) within
+    # a range and still show everything: then it centres the body as nearly as it can (the
+    # reach of a right-handed signing lies mostly to one side; a signer off-centre looks
+    # like a mistake).
+    c = body.center
+    u = float(np.clip(right @ c, support[0] + a * w, -support[1] - a * w))
+    v = float(np.clip(up @ c, support[2] + t * w, -support[3] - t * w))
+    return u * right + v * up + w * forward, forward
 
 
 # -- framing from the skeleton ---------------------------------------------------------------
@@ -405,19 +527,17 @@ def framing_box(model, framing: str = "signing", hand_reach=None) -> FramingBox:
 
     if framing == "signing":
         torso = shoulder_z - float(hips[2])
-        waist = float(hips[2]) + _WAIST * torso
         if hand_reach is None:
             # any signing: room for a hand raised over the head
+            waist = float(hips[2]) + _WAIST * torso
             lo = np.array([mid_x - reach, depth[0], waist])
             hi = np.array([mid_x + reach, depth[1], head_top + _RAISED_HAND * torso])
         else:
-            # this signing: the head, the waist and wherever the hands go
+            # this signing: head to waist (the pelvis joint: the hands low in front of the
+            # body are in the reach) and wherever the arms and the head go
             h_lo, h_hi = (np.asarray(c, dtype=np.float64) / scale for c in hand_reach)
-            side = max(reach, abs(float(h_lo[0]) - mid_x), abs(float(h_hi[0]) - mid_x))
-            # (the depth stays the body's: hands in front of it are nearer the camera, which
-            # the margin absorbs, and fitting their depth would move the camera back)
-            lo = np.array([mid_x - side, depth[0], min(waist, h_lo[2])])
-            hi = np.array([mid_x + side, depth[1], max(head_top, h_hi[2])])
+            lo = np.minimum([mid_x - shoulder_half, depth[0], float(hips[2])], h_lo)
+            hi = np.maximum([mid_x + shoulder_half, depth[1], head_top], h_hi)
     elif framing == "face":
         neck_z = shoulder_z - 0.1 * (head_top - shoulder_z)
         half_w = max(shoulder_half, 0.5 * (head_hi[0] - head_lo[0]))
@@ -430,44 +550,143 @@ def framing_box(model, framing: str = "signing", hand_reach=None) -> FramingBox:
     return _scaled(lo, hi, scale)
 
 
-def hand_reach(model, poses: np.ndarray, step: int = 1) -> tuple[np.ndarray, np.ndarray]:
-    """``(lo, hi)``: world-space corners of every vertex of the hands (the wrists and
-    fingers) over ``poses`` ``(n, n_bones, 4)`` (keyframe-relative, e.g.
-    ``timeline.sample(fps)``), by CPU skinning; every ``step``-th pose is used.
+@dataclass(frozen=True)
+class SigningReach:
+    """Everywhere the arms (to every fingertip vertex) and the head go in one signing.
 
-    For :meth:`Camera.preset`'s ``hand_reach``: a framing that shows every fingertip of
-    that signing."""
-    from ..character.kinematics import pose_transforms
-    from ..character.skinning import skin
+    Unpacks as ``lo, hi = reach``. With ``edges`` it also holds, for the frame edges of one
+    or more cameras, how far the skinned vertices reach toward each: what
+    :meth:`Camera.preset` needs to fit such a camera exactly (no vertex outside, none of the
+    picture wasted); any other camera is fitted to the box ``lo``–``hi``, which holds them all
+    but wastes some of the picture.
 
+    Attributes:
+        lo: ``(3,) float64`` world-space minimum corner (x, y, z) of every vertex, metres.
+        hi: ``(3,) float64`` maximum corner.
+        edges: ``(k, 3) float64`` outward normals of frame edges (:func:`frame_edges`: the
+            right, left, top and bottom of one or more cameras), or ``None``.
+        support: ``(k,) float64`` the largest ``edges[k] · p`` over every vertex ``p`` of
+            every pose, or ``None``.
+    """
+
+    lo: np.ndarray
+    hi: np.ndarray
+    edges: np.ndarray | None = None
+    support: np.ndarray | None = None
+
+    def __iter__(self):
+        yield self.lo
+        yield self.hi
+
+
+def _camera_basis(azimuth: float, elevation: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(right, up, forward)`` unit vectors of a camera at ``azimuth``/``elevation`` degrees
+    (as :meth:`Camera.orbit` places it and :func:`look_at` orients it)."""
+    az, el = math.radians(azimuth), math.radians(elevation)
+    forward = -np.array([math.sin(az) * math.cos(el), -math.cos(az) * math.cos(el),
+                         math.sin(el)])
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    return right, np.cross(right, forward), forward
+
+
+def frame_edges(name: str | None = "front", *, aspect: float = 16 / 9,
+                azimuth: float | None = None, elevation: float | None = None,
+                fov: float | None = None, margin: float = _FIT_MARGIN) -> np.ndarray:
+    """``(4, 3) float64`` outward normals of the right, left, top and bottom planes of the
+    view frustum of the camera of preset ``name`` (with the angles and field of view of
+    :meth:`Camera.preset`), each plane moved in by ``margin`` of the
+    picture's half-extent: a point ``p`` is inside them, seen from an eye ``e``, when
+    ``edges @ (p - e) <= 0`` (the normals are ``±right − a·forward`` and ``±up − t·forward``
+    with ``t = tan(fov / 2)·(1 − margin)`` and ``a = aspect·t``)."""
+    azimuth, elevation = _preset_angles(name, azimuth, elevation)
+    fov = DEFAULT_FOV if fov is None else float(fov)
+    right, up, forward = _camera_basis(azimuth, elevation)
+    t = math.tan(math.radians(fov) / 2.0) * (1.0 - margin)
+    a = aspect * t
+    return np.stack([right - a * forward, -right - a * forward, up - t * forward,
+                     -up - t * forward])
+
+
+def _moving_parts(model) -> list:
+    """The submeshes reduced to the vertices of the arms (each ``Paze`` subtree: upper arm,
+    forearm, hand, fingers) and every :data:`_HEAD_STRIDE`-th vertex of the head, by each
+    vertex's main bone."""
     skeleton = model.skeleton
-    hands = np.zeros(len(skeleton), dtype=bool)
+    arms = np.zeros(len(skeleton), dtype=bool)
     for side in ("L", "P"):
-        if f"{side}Zapesti" in skeleton.names:
-            hands |= _subtree(skeleton, skeleton.index(f"{side}Zapesti"))
-    scale = float(getattr(model, "scale", 1.0) or 1.0)
-    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+        for bone in ("Paze", "Zapesti"):  # an arm without an upper-arm bone: its hand
+            if f"{side}{bone}" in skeleton.names:
+                arms |= _subtree(skeleton, skeleton.index(f"{side}{bone}"))
+                break
+    head = (_subtree(skeleton, skeleton.index("Hlava")) if "Hlava" in skeleton.names
+            else np.zeros(len(skeleton), dtype=bool))
     parts = []
     for mesh in model.meshes:
         for sub in mesh.submeshes:
             ids = np.asarray(sub.influence_bones)
-            if ids.shape[1] == 0:
+            if ids.shape[1] == 0 or len(ids) == 0:
                 continue
             w = np.where(ids >= 0, np.asarray(sub.influence_weights, dtype=np.float64), -1.0)
             top = ids[np.arange(len(ids)), np.argmax(w, axis=1)]
-            keep = np.nonzero((top >= 0) & hands[np.maximum(top, 0)])[0]
+            ok = top >= 0
+            top = np.maximum(top, 0)
+            on_head = ok & head[top] & ~arms[top]
+            on_head &= np.cumsum(on_head) % _HEAD_STRIDE == 1
+            keep = np.nonzero((ok & arms[top]) | on_head)[0]
             if len(keep):
                 parts.append(_vertex_subset(sub, keep))
-    poses = np.asarray(poses, dtype=np.float64)[::max(1, int(step))]
-    for start in range(0, len(poses), 64):
-        transforms = pose_transforms(skeleton, poses[start:start + 64])
-        for part in parts:
-            pos, _ = skin(part, transforms)
-            flat = pos.reshape(-1, 3)
-            lo, hi = np.minimum(lo, flat.min(axis=0)), np.maximum(hi, flat.max(axis=0))
-    if not np.all(np.isfinite(lo)):
-        raise OptionError("hand reach: the model has no hand vertices, or no poses were given")
-    return lo * scale, hi * scale
+    return parts
+
+
+def hand_reach(model, poses, step: int = 1, *, edges: np.ndarray | None = None) -> SigningReach:
+    """Where the arms (every vertex to the fingertips) and the head go over ``poses``, by CPU
+    skinning: ``(n, n_bones, 4)`` keyframe-relative poses (e.g. ``timeline.sample(fps)``) or
+    an iterable of such chunks (a long text in bounded memory); every ``step``-th pose of
+    each array is used.
+
+    For :meth:`Camera.preset`'s ``hand_reach``: its ``signing`` framing then shows every
+    fingertip of that signing. ``edges`` (``(k, 3)``, the :func:`frame_edges` of the camera
+    to be fitted) make that fit exact; the default measures those of every preset at 16:9.
+    A camera whose edges were not measured is fitted to the reach's box, which holds every
+    vertex but wastes some of the picture.
+
+    Raises:
+        OptionError: the model has no arm or head vertices, or no poses were given.
+    """
+    from ..character.kinematics import pose_transforms
+    from ..character.skinning import blend_matrices
+
+    skeleton = model.skeleton
+    scale = float(getattr(model, "scale", 1.0) or 1.0)
+    parts = [(part, np.asarray(part.positions, dtype=np.float64)) for part in _moving_parts(model)]
+    # Without a camera named, the edges of every preset's camera at 16:9 (the default size)
+    # are measured: a 16:9 preset fitted with this reach is fitted exactly.
+    edges = (_preset_edges() if edges is None
+             else np.asarray(edges, dtype=np.float64).reshape(-1, 3))
+    # The box's six directions and the frame's edges in one product per frame.
+    dirs = np.concatenate([np.eye(3), -np.eye(3)] + ([edges] if edges is not None else []))
+    best = np.full(len(dirs), -np.inf)
+    chunks = [poses] if isinstance(poses, np.ndarray) else poses
+    for chunk in chunks:
+        chunk = np.asarray(chunk, dtype=np.float64)[::max(1, int(step))]
+        for start in range(0, len(chunk), 64):
+            transforms = pose_transforms(skeleton, chunk[start:start + 64])
+            for m in transforms:
+                for part, p in parts:
+                    b = blend_matrices(part, m)  # positions only: no normals needed here
+                    pos = np.einsum("vij,vj->vi", b[..., :3], p) + b[..., 3]
+                    best = np.maximum(best, (pos * scale @ dirs.T).max(axis=0))
+    if not parts or not np.all(np.isfinite(best)):
+        raise OptionError("hand reach: the model has no arm or head vertices, or no poses "
+                          "were given")
+    return SigningReach(-best[3:6], best[:3], edges, best[6:])
+
+
+def _preset_edges() -> np.ndarray:
+    """``(k, 3)`` the :func:`frame_edges` of every preset's camera at 16:9, each once."""
+    edges = np.concatenate([frame_edges(name) for name in PRESETS])
+    return np.unique(np.round(edges, 12), axis=0)
 
 
 def _vertex_subset(sub, keep: np.ndarray):
@@ -478,6 +697,10 @@ def _vertex_subset(sub, keep: np.ndarray):
         sub, positions=np.asarray(sub.positions)[keep], normals=np.asarray(sub.normals)[keep],
         influence_bones=np.asarray(sub.influence_bones)[keep],
         influence_weights=np.asarray(sub.influence_weights)[keep])
+
+
+#: A reach of no points: :func:`framing_box`'s signing box of the body alone.
+_EMPTY_REACH = (np.full(3, np.inf), np.full(3, -np.inf))
 
 
 def _scaled(lo: np.ndarray, hi: np.ndarray, scale: float) -> FramingBox:
