@@ -13,13 +13,7 @@ from framing_support import SENTENCES, framing, hand_parts, pud_sentences
 from render_fixtures import make_character, sample_poses
 
 from signtrans import rotation
-from signtrans.render.camera import (
-    _FIT_MARGIN,
-    Camera,
-    SigningReach,
-    frame_edges,
-    hand_reach,
-)
+from signtrans.render.camera import Camera
 
 W, H = 1280, 720
 
@@ -30,6 +24,8 @@ def model():
 
 
 def _reach_of(points, name="front", aspect=16 / 9, **angles):
+    from signtrans.render.camera import SigningReach, frame_edges
+
     edges = frame_edges(name, aspect=aspect, **angles)
     return SigningReach(points.min(axis=0), points.max(axis=0), edges,
                         (points @ edges.T).max(axis=0))
@@ -51,6 +47,8 @@ def _cloud(seed=3):
 ])
 def test_a_fitted_camera_shows_every_point_of_the_reach_and_wastes_no_room(
         model, name, aspect, angles):
+    from signtrans.render.camera import _FIT_MARGIN
+
     pts = _cloud()
     w, h = (W, int(W / aspect)) if aspect >= 1 else (int(H * aspect), H)
     cam = Camera.preset(name, model, aspect=w / h, hand_reach=_reach_of(pts, name, w / h,
@@ -72,10 +70,13 @@ def test_a_reach_known_only_as_a_box_is_shown_whole(model):
     lo, hi = np.array([-0.45, -0.6, 0.9]), np.array([0.35, 0.0, 1.75])
     corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
                         for z in (lo[2], hi[2])])
-    for reach in ((lo, hi), _reach_of(corners, "side")):  # the second: edges of another view
-        cam = Camera.preset("front", model, aspect=16 / 9, hand_reach=reach)
-        px, _ = cam.project(corners, W, H)
-        assert (px >= 0).all() and (px[:, 0] <= W).all() and (px[:, 1] <= H).all(), px
+    cam = Camera.preset("front", model, aspect=16 / 9, hand_reach=(lo, hi))
+    px, _ = cam.project(corners, W, H)
+    assert (px >= 0).all() and (px[:, 0] <= W).all() and (px[:, 1] <= H).all(), px
+    # measured for another camera's edges: the same
+    cam = Camera.preset("front", model, aspect=16 / 9, hand_reach=_reach_of(corners, "side"))
+    px, _ = cam.project(corners, W, H)
+    assert (px >= 0).all() and (px[:, 0] <= W).all() and (px[:, 1] <= H).all(), px
 
 
 def test_the_fit_centres_the_body_where_the_reach_leaves_room(model):
@@ -101,6 +102,7 @@ def _poses(model):
 def test_hand_reach_is_where_the_skinned_hands_go(model):
     from signtrans.character.kinematics import pose_transforms
     from signtrans.character.skinning import skin
+    from signtrans.render.camera import frame_edges, hand_reach
 
     poses = _poses(model)
     edges = frame_edges(aspect=16 / 9)
