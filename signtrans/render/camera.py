@@ -268,8 +268,12 @@ class Camera:
             distance: metres from the target; overrides the framing's distance.
             framing: one of :data:`FRAMINGS`; ``signing`` (default) is broadcast interpreter
                 framing: the waist to a hand raised over the head, the elbows' reach across.
-            hand_reach: ``(lo, hi)`` corners of the hands' reach in the signing to be shown
-                (:func:`hand_reach`): the ``signing`` framing fits it instead.
+            hand_reach: where the arms and head go in the signing to be shown (a
+                :class:`SigningReach` from :func:`hand_reach`, or ``(lo, hi)`` corners):
+                without a ``distance`` the ``signing`` framing then places the nearest eye
+                from which it and the body from head to waist are inside the frame, exactly
+                where the reach was measured for this camera's :func:`frame_edges`, by the
+                reach's box otherwise (:meth:`for_timeline` does both steps).
             fov: vertical field of view in degrees.
 
         Raises:
@@ -473,10 +477,11 @@ def _mesh_points(model, bones: np.ndarray | None = None) -> np.ndarray:
 def framing_box(model, framing: str = "signing", hand_reach=None) -> FramingBox:
     """The world-space box a framing shows, from the rest joints (and mesh) of ``model``.
 
-    ``hand_reach``: ``(lo, hi)`` world-space corners of everywhere the hands go in the
-    signing to be shown (:func:`hand_reach`); with it the ``signing`` framing is fitted to
-    that signing (head, waist and hands) instead of leaving room for a hand raised over the
-    head, so the signer is larger when the hands stay low.
+    ``hand_reach``: ``(lo, hi)`` world-space corners of everywhere the arms and head go in
+    the signing to be shown (:func:`hand_reach`); with it the ``signing`` box is that of the
+    signing (the head, down to the pelvis joint, and the reach) instead of leaving room for a
+    hand raised over the head. (:meth:`Camera.preset` fits the reach itself, not this box,
+    where it can.)
 
     ``model`` is a CoreModel (its mesh locates the top of the head and the full body; its
     ``scale`` applies) or a Skeleton. Framings: ``signing`` (broadcast interpreter framing:
