@@ -50,12 +50,15 @@ def page(pipe, tmp_path_factory):
     from selenium.webdriver.chrome.service import Service
 
     from signtrans.output.gltf import export_gltf
+    from signtrans.pipeline import RenderSettings
     from signtrans.player import write_player
 
     browser, driver_exe = _chromium()
     timeline = pipe.timeline(pipe.plan("Jedu do Jihlavy"))
     work = tmp_path_factory.mktemp("browser")
-    export_gltf(timeline, pipe.model, work / "jedu.glb")
+    # the camera that `signtrans "…" -o jedu.glb` gives it: the render's, fitted to the signing
+    export_gltf(timeline, pipe.model, work / "jedu.glb", aspect=WIDTH / HEIGHT,
+                camera=pipe.camera(RenderSettings(width=WIDTH, height=HEIGHT), timeline))
     folder = work / "player"
     write_player(work / "jedu.glb", folder)
 
@@ -134,7 +137,6 @@ def test_screenshot_mid_sign_matches_the_offline_render(pipe, page, tmp_path):
 
     from signtrans.errors import RenderError
     from signtrans.pipeline import RenderSettings
-    from signtrans.render.camera import Camera
 
     driver, timeline, _ = page
     sign = next(g for g in timeline.glosses if g.kind != "pause")
@@ -154,7 +156,7 @@ def test_screenshot_mid_sign_matches_the_offline_render(pipe, page, tmp_path):
     offline = np.asarray(Image.open(still).convert("RGB"))
     Image.fromarray(shot).save(tmp_path / "browser.png")  # for a look when it fails
 
-    camera = Camera.preset("front", pipe.model, aspect=WIDTH / HEIGHT)
+    camera = pipe.camera(RenderSettings(width=WIDTH, height=HEIGHT), timeline)
     x0, y0, x1, y1 = _hand_box(pipe, timeline, mid, camera)
     a, b = _skin(shot)[y0:y1, x0:x1], _skin(offline)[y0:y1, x0:x1]
     assert b.sum() > 300, "the hand is not in view in the offline render"
