@@ -185,3 +185,36 @@ def test_no_hand_vertex_leaves_the_default_16_9_frame_in_fifty_pud_sentences(pip
         if f.out:
             failed.append((text, f))
     assert not failed, failed
+
+
+
+class _Poses:
+    """A timeline's two methods that framing uses, over the synthetic sample poses."""
+
+    def __init__(self, poses):
+        self.poses = poses
+
+    def frame_times(self, fps):
+        return np.arange(len(self.poses)) / fps
+
+    def poses_at(self, times):
+        return self.poses[np.rint(np.asarray(times) * 25.0).astype(int)]
+
+
+def test_an_avatar_without_arm_vertices_gets_the_preset(model):
+    """A skeleton with the canonical bones but a mesh all on the pelvis (no vertex on the
+    arms or head) cannot be fitted: the preset as it is, not an error."""
+    import dataclasses
+
+    timeline = _Poses(_poses(model))
+    pelvis = model.skeleton.index("Panev")
+    bare = dataclasses.replace(model, meshes=tuple(
+        dataclasses.replace(m, submeshes=tuple(
+            dataclasses.replace(s, influence_bones=np.where(
+                np.asarray(s.influence_bones) >= 0, pelvis, -1)) for s in m.submeshes))
+        for m in model.meshes))
+    a = Camera.for_timeline("front", bare, timeline, 25.0)
+    b = Camera.preset("front", bare)
+    assert np.allclose(a.eye, b.eye) and np.allclose(a.target, b.target)
+    fitted = Camera.for_timeline("front", model, timeline, 25.0)
+    assert not np.allclose(fitted.eye, Camera.preset("front", model).eye)

@@ -330,14 +330,14 @@ class Camera:
         (every vertex to the fingertips) and the head go at those frames (:func:`hand_reach`
         with this camera's :func:`frame_edges`), so no fingertip leaves the picture and the
         signer is as large as that allows; other framings, or an avatar without the arm and
-        head bones that framing needs, get :meth:`preset` as it is."""
+        head bones (or their vertices) that framing needs, get :meth:`preset` as it is."""
         kwargs = dict(aspect=aspect, azimuth=azimuth, elevation=elevation,
                       distance=distance, framing=framing, fov=fov)
         skeleton = getattr(model, "skeleton", model)
         needed = ("Hlava", "LPaze", "PPaze", "LPredlokti", "PPredlokti")
         if ((framing or "signing") != "signing" or distance is not None
                 or not getattr(model, "meshes", None)
-                or any(n not in skeleton.names for n in needed)):
+                or any(n not in skeleton.names for n in needed) or not _moving_parts(model)):
             return cls.preset(name, model, **kwargs)
         times = timeline.frame_times(fps)
         edges = frame_edges(name, aspect=aspect, azimuth=azimuth, elevation=elevation, fov=fov)
