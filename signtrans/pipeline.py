@@ -442,13 +442,13 @@ class Pipeline:
     # -- timeline → frames → sink ------------------------------------------------------------
     def renderer(self, settings: RenderSettings, timeline=None):
         """A renderer for these settings, reused while they stay the same; its camera is
-        :meth:`camera`'s for ``timeline`` (when given)."""
+        :meth:`camera`'s for ``timeline`` (without one, the framing for any signing)."""
         key = (settings.width, settings.height, settings.camera, settings.azimuth,
                settings.elevation, settings.distance, settings.framing, settings.background,
                settings.transparent, settings.samples, settings.shadows)
         if self._renderer is not None and self._renderer_key == key:
-            if timeline is not None:
-                self._renderer.camera = self.camera(settings, timeline)
+            # the last output's camera was fitted to its own signing
+            self._renderer.camera = self.camera(settings, timeline)
             return self._renderer
         self.close()
         from .render import Renderer
