@@ -110,10 +110,11 @@ def body_gap(sites, skeleton, abs_t, abs_q, hand: str, skip=(), spare=None):
     return float(gap[i]), normal[i], pts[keep][i]
 
 
-def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=()) -> np.ndarray:
+def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=(), posed=None) -> np.ndarray:
     """``(N,)``: :func:`body_gap`'s gap for each of ``N`` poses ``(N, n, 4)`` at once (one
     forward pass, one skinning of the hand sample per pose, one surface query per region);
-    ``inf`` without a body surface."""
+    ``inf`` without a body surface. ``posed``: the poses' ``(abs_t (N, n, 3), abs_q (N, n,
+    4))`` where the caller has them already (the forward pass is then skipped)."""
     from ..character.kinematics import absolute_transforms, local_rotations
     from ..character.sites import INSIDE_SLACK
 
@@ -121,8 +122,11 @@ def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=()) -> np.ndar
     poses = np.asarray(poses, dtype=np.float64)
     if surface is None or not len(poses):
         return np.full(len(poses), np.inf)
-    abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
-                                          local_rotations(skeleton, poses))
+    if posed is None:
+        abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
+                                              local_rotations(skeleton, poses))
+    else:
+        abs_t, abs_q = posed
     groups = []
     skin = getattr(sites, "hands", {}).get(hand)
     if skin is not None:
@@ -691,19 +695,29 @@ def segment_via(sites, skeleton, start: np.ndarray, end: np.ndarray
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return None
     poses = np.stack([rotation.slerp(start, end, f) for f in _SEGMENT_PROBES])
+    posed = _forward_all(skeleton, list(poses))
     gaps = {}
     for hand in ("P", "L"):
         if f"{hand}Zapesti" in skeleton.names:
-            gaps[hand] = body_gaps(sites, skeleton, poses, hand)
+            # a hand beyond the surface's reach has no surface point: its gap is inf
+            # (body_gaps would find the same), so only the probes near the body are skinned
+            near = np.array([not _far_from_body(sites, skeleton, abs_t, abs_q, hand)
+                             for abs_t, abs_q in posed])
+            gaps[hand] = np.full(len(poses), np.inf)
+            if near.any():
+                at = np.nonzero(near)[0]
+                gaps[hand][near] = body_gaps(
+                    sites, skeleton, poses[near], hand,
+                    posed=(np.stack([posed[i][0] for i in at]), np.stack([posed[i][1] for i in at])))
     worst = np.min(np.stack(list(gaps.values())), axis=0) if gaps else np.full(len(poses),
                                                                                np.inf)
     between = np.full(len(poses), np.inf)
     if len(gaps) == 2:
         wp, wl = skeleton.index("PZapesti"), skeleton.index("LZapesti")
-        for i, pose in enumerate(poses):
-            abs_t, abs_q = _forward(skeleton, pose)
+        for i, (abs_t, abs_q) in enumerate(posed):
             if np.linalg.norm(abs_t[wp] - abs_t[wl]) < _WRISTS_APART:
-                between[i] = hands_gap(sites, skeleton, abs_t, abs_q)[0]
+                # only compared with 0: hands certainly apart count as clear
+                between[i] = _hands_gap_or_apart(sites, skeleton, abs_t, abs_q)
     depth = np.minimum(worst, between)
     i = int(np.argmin(depth))
     if depth[i] >= 0.0:
