@@ -624,14 +624,8 @@ def route_point(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray
     return target
 
 
-def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
-    """The halfway pose ``(n, 4)`` of a transition from ``start`` to ``end`` (joint-space
-    slerp) with any hand that is in the body or in the other hand routed out of it
-    (:func:`route_point`), or ``None`` when no hand is."""
-    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
-        return None
-    via = rotation.slerp(start, end, 0.5)
-    abs_t, abs_q = _forward(skeleton, via)
+def _hands_in(sites, skeleton, abs_t, abs_q) -> tuple[list[str], bool]:
+    """``(hands in the body, whether the hands are in each other)`` in the pose."""
     hit = []
     for hand in ("P", "L"):
         try:
@@ -640,9 +634,18 @@ def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
             continue
         if gap < 0.0:
             hit.append(hand)
-    h_gap = np.inf if _hands_apart(sites, skeleton, abs_t, abs_q) \
-        else hands_gap(sites, skeleton, abs_t, abs_q)[0]
-    if h_gap < 0.0:
+    return hit, _hands_gap_or_apart(sites, skeleton, abs_t, abs_q) < 0.0
+
+
+def needs_via(sites, skeleton, start: np.ndarray, end: np.ndarray):
+    """The halfway pose ``(n, 4)`` of a transition from ``start`` to ``end`` (joint-space
+    slerp) with any hand that is in the body or in the other hand routed out of it
+    (:func:`route_point`), or ``None`` when no hand is."""
+    if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
+        return None
+    via = rotation.slerp(start, end, 0.5)
+    hit, in_each_other = _hands_in(sites, skeleton, *_forward(skeleton, via))
+    if in_each_other:
         hit = sorted(set(hit) | {"P", "L"})
     if not hit:
         return None
@@ -659,16 +662,8 @@ def settled(sites, skeleton, pose: np.ndarray) -> np.ndarray | None:
     ear drifted 2.4 cm into the head by the pause's key, and 4 cm on the way there)."""
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return None
-    abs_t, abs_q = _forward(skeleton, pose)
-    hit = []
-    for hand in ("P", "L"):
-        try:
-            gap, _, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
-        except KeyError:
-            continue
-        if gap < 0.0:
-            hit.append(hand)
-    if hands_gap(sites, skeleton, abs_t, abs_q)[0] < 0.0:
+    hit, in_each_other = _hands_in(sites, skeleton, *_forward(skeleton, pose))
+    if in_each_other:
         hit = ["P", "L"]
     if not hit:
         return None
