@@ -75,12 +75,11 @@ def _pud(n):
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over the 50 "
-                   "sentences 65 of 21,473 frames (0.30 %, bar 0.5 %) were more than 0.5 cm in; "
-                   "of the deepest (bar 1 cm), after the pause settle, the way-between-keys check "
-                   "and the contact turn search: ŽENA's (sentence 24) 2.7 cm on the way in to the "
-                   "ear (a key in front of the face and the lift key too close for one between), "
-                   "ÚŘAD's 0.73, AMERIKA's hands 0.67/0.71, BRITSKÝ's 0.41; the other 45 "
-                   "sentences not measured again")
+                   "sentences 33 of 21,389 frames (0.15 %, bar 0.5 %) are more than 0.5 cm in, but "
+                   "the deepest is 2.73 cm (bar 1 cm): ŽENA's hand (sentence 25) on the way in to "
+                   "the ear (a key in front of the face and the lift key too close for one "
+                   "between), then ŽIVOT's hands 1.26 cm in each other (sentence 17); every other "
+                   "sentence within 0.79 cm")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
