@@ -720,6 +720,11 @@ _VIA_SPACING = 0.2
 #: Keys that take the way between two keys of a move out of the body
 #: (:func:`_cleared_between`) keep this fraction of the move from the others and its ends.
 _SEGMENT_SPACING = 0.1
+#: ... and at least this many seconds: in a short move a tenth is a few tens of milliseconds
+#: (BRZY's 0.11 s movement in a PUD sentence got keys 24 ms apart, and the wrist's
+#: acceleration jumped 12 m/s² there; with a 25 fps frame between them the sentence's largest
+#: jump is 4.0, at another key).
+_SEGMENT_GAP = 0.04
 #: Rounds of :func:`_cleared_between` (each can split a stretch between two keys).
 _SEGMENT_ROUNDS = 2
 
@@ -735,7 +740,7 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
         if all(abs(fraction - f) >= _VIA_SPACING for f, _ in kept):
             kept.append((fraction, via))
     if clear is not None:
-        kept = _cleared_between(b.poses[-1], kept, *clear)
+        kept = _cleared_between(b.poses[-1], kept, *clear, dur=dur)
     done = 0.0
     for fraction, via in sorted(kept, key=lambda k: k[0]):
         k = b.add((fraction - done) * dur, via, linear=linear)
@@ -745,17 +750,19 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
 
 
 def _cleared_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
-                     skeleton: Skeleton, end: np.ndarray, sites
+                     skeleton: Skeleton, end: np.ndarray, sites, dur: float = 1.0
                      ) -> list[tuple[float, np.ndarray]]:
     """``keys`` ``(fraction, pose)`` of a move from ``start`` to ``end`` with a key added
     in each stretch between two of them (the ends included) whose joint-space way has a hand
     in the body or in the other hand, routed out there
     (:func:`signtrans.motion.clearance.segment_via`), at most :data:`_SEGMENT_ROUNDS` times
     over; a key that would come nearer than :data:`_SEGMENT_SPACING` to another or to an end
-    is left out (two keys a few milliseconds apart make the acceleration jump)."""
+    is left out (two keys a few milliseconds apart make the acceleration jump), or nearer
+    than :data:`_SEGMENT_GAP` seconds of the move's ``dur``."""
     from .clearance import segment_via
 
     keys = sorted(keys, key=lambda k: k[0])
+    spacing = max(_SEGMENT_SPACING, _SEGMENT_GAP / dur) if dur > 0 else 1.0
     for _ in range(_SEGMENT_ROUNDS):
         ends = [(0.0, start), *keys, (1.0, end)]
         added = []
@@ -765,7 +772,7 @@ def _cleared_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
                 continue
             f, via = found
             at = fa + f * (fz - fa)
-            if all(abs(at - g) >= _SEGMENT_SPACING for g, _ in ends + added):
+            if all(abs(at - g) >= spacing for g, _ in ends + added):
                 added.append((at, via))
         if not added:
             break
