@@ -50,7 +50,10 @@ def main(letters: list[str], size: str = SIZE) -> int:
     lex = Lexicon.load(ROOT / "lexicon")
     sites = load_sites(ret.model)
     width, height = (int(v) for v in size.split("x"))
-    camera = Camera.preset("front", ret.model, aspect=width / height)  # preview's default
+    # the front preset at its fixed distance: a webcam's picture (preview's default camera is
+    # fitted to each clip, so it is passed as --distance to preview below)
+    camera = Camera.preset("front", ret.model, aspect=width / height)
+    distance = float(np.linalg.norm(camera.target - camera.eye))
 
     def angles_of(shape):
         pose = ret.rest.copy()
@@ -66,7 +69,8 @@ def main(letters: list[str], size: str = SIZE) -> int:
             t0 = time.perf_counter()
             subprocess.run([sys.executable, "-m", "signtrans", "preview",
                             str(ROOT / "lexicon" / "letters" / f"{letter}.xml"), "-o",
-                            str(video), "--size", size, "-q"], check=True, cwd=tmp)
+                            str(video), "--size", size, "--distance", f"{distance:.6f}", "-q"],
+                           check=True, cwd=tmp)
             rec = read_video(video)
             try:
                 _, res = retarget_clip(rec, ret, letter, {})

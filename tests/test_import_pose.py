@@ -489,10 +489,17 @@ def test_round_trip_through_a_video_signtrans_renders(tmp_path, retargeter, lett
     from signtrans import paths
     from signtrans.authoring import clip_pose
     from signtrans.character.sites import load_sites
+    from signtrans.render.camera import Camera
 
+    # the front preset's fixed distance: the webcam picture these bounds were measured on
+    # (the default camera is fitted to each clip since issue 15, nearer for a held letter;
+    # through MediaPipe that moved H from 9.4° to 12.2°)
+    cam = Camera.preset("front", retargeter.model, aspect=640 / 480)
+    distance = float(np.linalg.norm(cam.target - cam.eye))
     video = tmp_path / f"{letter}.mp4"
     r = _cli("preview", str(paths.default_lexicon_dir() / "letters" / f"{letter}.xml"), "-o",
-             str(video), "--size", "640x480", "-q", cwd=tmp_path)
+             str(video), "--size", "640x480", "--distance", f"{distance:.6f}", "-q",
+             cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     out = tmp_path / "lex"
     report = import_pose([video], ["XX"], out, retargeter=retargeter)
