@@ -8,10 +8,10 @@ and projected with :meth:`Camera.project` at every rendered frame.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
+from tempo_support import parts_outside, vertex_subset
 
 #: The three sentences the issue measured, and the greeting whose fingertips left the top.
 SENTENCES = ("Dobrý den, jmenuji se Kateřina.", "Jedu do Jihlavy.",
@@ -39,13 +39,6 @@ class Framing:
     fill_height: float
 
 
-def _subset(sub, keep):
-    return dataclasses.replace(
-        sub, positions=np.asarray(sub.positions)[keep], normals=np.asarray(sub.normals)[keep],
-        influence_bones=np.asarray(sub.influence_bones)[keep],
-        influence_weights=np.asarray(sub.influence_weights)[keep])
-
-
 def hand_parts(model) -> list:
     """The submeshes reduced to the vertices whose main bone is in a wrist's subtree."""
     sk = model.skeleton
@@ -65,7 +58,7 @@ def hand_parts(model) -> list:
             top = ids[np.arange(len(ids)), np.argmax(w, axis=1)]
             keep = np.nonzero((top >= 0) & hand[np.maximum(top, 0)])[0]
             if len(keep):
-                parts.append(_subset(sub, keep))
+                parts.append(vertex_subset(sub, keep))
     return parts
 
 
@@ -76,20 +69,8 @@ def framing(timeline, model, camera, width: int = 1280, height: int = 720, fps: 
     from signtrans.character.kinematics import pose_transforms
     from signtrans.character.skinning import skin
 
-    parts = hand_parts(model)
-    times = timeline.frame_times(fps)
-    out = np.zeros(len(times), bool)
-    worst, clearance = 0.0, np.inf
-    for lo in range(0, len(times), 32):
-        tr = pose_transforms(model.skeleton, timeline.poses_at(times[lo:lo + 32]))
-        for part in parts:
-            pos, _ = skin(part, tr)
-            px, _ = camera.project(pos, width, height)
-            over = np.maximum.reduce([-px[..., 0], px[..., 0] - width, -px[..., 1],
-                                      px[..., 1] - height])
-            out[lo:lo + 32] |= (over > 0).any(axis=-1)
-            worst = max(worst, float(over.max()))
-            clearance = min(clearance, float(-over.max()))
+    out, worst, clearance = parts_outside(timeline, model.skeleton, hand_parts(model), camera,
+                                          width, height, fps)
     subs = [s for m in model.meshes for s in m.submeshes]
     fill_w = fill_h = 0.0
     ft = timeline.frame_times(fill_fps)
@@ -102,7 +83,7 @@ def framing(timeline, model, camera, width: int = 1280, height: int = 720, fps: 
         if len(px):
             fill_w = max(fill_w, float(np.ptp(px[:, 0]) / width))
             fill_h = max(fill_h, float(np.ptp(px[:, 1]) / height))
-    return Framing(len(times), int(out.sum()), worst, clearance, fill_w, fill_h)
+    return Framing(len(out), int(out.sum()), worst, clearance, fill_w, fill_h)
 
 
 def pud_sentences(n: int = 50) -> list[str]:

@@ -183,30 +183,39 @@ def fingertip_vertices(model) -> list[np.ndarray]:
 def fingertips_outside(timeline, model, camera, width: int = 1280, height: int = 720,
                        fps: float = 25.0) -> tuple[int, int, float]:
     """``(frames with a fingertip vertex outside the picture, frames, worst overshoot px)``."""
+    subs = [s for m in model.meshes for s in m.submeshes]
+    parts = [vertex_subset(sub, pick) for sub, pick in zip(subs, fingertip_vertices(model),
+                                                      strict=True) if len(pick)]
+    out, worst, _ = parts_outside(timeline, model.skeleton, parts, camera, width, height, fps)
+    return int(out.sum()), len(out), worst
+
+
+def parts_outside(timeline, skeleton, parts, camera, width: int, height: int,
+                  fps: float) -> tuple[np.ndarray, float, float]:
+    """Where the vertices of ``parts`` (submeshes) go in the picture at each frame at ``fps``:
+    ``(frames,) bool`` one is outside it, the farthest one is outside (px, 0 when none is)
+    and the nearest one comes to an edge (px, negative when outside)."""
     from signtrans.character.kinematics import pose_transforms
     from signtrans.character.skinning import skin
 
-    picks = fingertip_vertices(model)
-    subs = [s for m in model.meshes for s in m.submeshes]
     times = timeline.frame_times(fps)
     out = np.zeros(len(times), bool)
-    worst = 0.0
+    worst, clearance = 0.0, np.inf
     for lo in range(0, len(times), 32):
-        tr = pose_transforms(model.skeleton, timeline.poses_at(times[lo:lo + 32]))
-        for sub, pick in zip(subs, picks, strict=True):
-            if len(pick) == 0:
-                continue
-            part = _subset(sub, pick)
+        tr = pose_transforms(skeleton, timeline.poses_at(times[lo:lo + 32]))
+        for part in parts:
             pos, _ = skin(part, tr)
             px, _ = camera.project(pos, width, height)
             over = np.maximum.reduce([-px[..., 0], px[..., 0] - width, -px[..., 1],
                                       px[..., 1] - height])
             out[lo:lo + 32] |= (over > 0).any(axis=-1)
             worst = max(worst, float(over.max()))
-    return int(out.sum()), len(times), worst
+            clearance = min(clearance, float(-over.max()))
+    return out, worst, clearance
 
 
-def _subset(sub, pick):
+def vertex_subset(sub, pick):
+    """``sub`` reduced to its vertices ``pick`` (for skinning only those)."""
     import dataclasses
 
     return dataclasses.replace(
@@ -268,7 +277,7 @@ def fingertip_extent(timeline, model, fps: float = 25.0) -> tuple[np.ndarray, np
         tr = pose_transforms(model.skeleton, timeline.poses_at(times[start:start + 32]))
         for sub, pick in zip(subs, picks, strict=True):
             if len(pick):
-                pos, _ = skin(_subset(sub, pick), tr)
+                pos, _ = skin(vertex_subset(sub, pick), tr)
                 lo = np.minimum(lo, pos.reshape(-1, 3).min(axis=0))
                 hi = np.maximum(hi, pos.reshape(-1, 3).max(axis=0))
     return lo, hi
