@@ -326,6 +326,33 @@ def test_timeline_properties(items, speed, left_handed):
     assert _same(poses[0], READY) and _same(poses[-1], READY)
 
 
+def test_the_speed_limit_holds_for_the_spline_the_fit_returns(monkeypatch):
+    # found by the property test above: the limiter checked the quick fit it times with, and
+    # the final fit's multi-axis corrections turned the index finger at 29.5 rad/s (limit 24)
+    import signtrans.motion.timeline as timeline
+
+    items = [(sign("G0", "w0", 0, "sign", ["C00", "C01"]), [
+        clip("C00", keyframe(0)),
+        clip("C01", keyframe(0, PUKazovacekA=[0.104175, 0.868122, -0.217031, 0.434061]),
+             keyframe(0, PUKazovacekA=[0.0, -0.707107, -0.707107, 0.0]),
+             keyframe(0, placements=[place("P", [0.0, -0.5, 1.0])]))])]
+    final = []
+    fit = timeline._fit_c2
+
+    def recorded(*args, **kwargs):
+        out = fit(*args, **kwargs)
+        if "first" in kwargs:
+            final.append(out)
+        return out
+
+    monkeypatch.setattr(timeline, "_fit_c2", recorded)
+    tl = Timeline.build(items, SK)
+    fps = 2000.0
+    assert angular_speed(tl.sample(fps), 1 / fps).max() <= P.max_speed * 1.001
+    # the first final fit, the one returned before, is too fast: the case exercises the check
+    assert final[0].peak_speeds(400).max() > P.max_speed * 1.02
+
+
 def test_left_handed_mirrors_every_pose():
     from signtrans.motion.mirror import mirror_poses
 

@@ -91,18 +91,32 @@ class SoftLimits:
             goes no farther than ``_MAX_OVERSHOOT`` beyond the limit. A segment from or to a
             key that is itself past an onset (an authored pose the IK did not solve) is left
             as the spline gives it: a soft range there would move the key.
+        overspeed: ``(K - 1,)`` per segment, how much faster than allowed the corrected
+            curve turns an arm bone where the spline turns it slower (> 1: too fast; 0 where
+            the corrections do not speed a bone up), or ``None`` without a ``max_speed``.
     """
 
     names: tuple[str, ...]
     bones: np.ndarray
     times: np.ndarray
     eligible: np.ndarray
+    overspeed: np.ndarray | None = None
 
     @classmethod
-    def fit(cls, skeleton, spline) -> SoftLimits | None:
+    def fit(cls, skeleton, spline, max_speed: float | None = None,
+            cap: bool = True) -> SoftLimits | None:
         """The limits of ``spline`` (a :class:`~signtrans.motion.interpolate.QuaternionSpline`
         over ``skeleton``'s bones), or ``None`` if the skeleton has no complete arm or the
-        spline a single key."""
+        spline a single key.
+
+        ``max_speed`` (rad/s): moving a twist between the forearm and the wrist (pronation's
+        shares) can turn one of them faster than the spline does, and faster than the
+        spline's limiter allows (random keys of the timeline's property test: the wrist at
+        26.2 rad/s where the spline peaks at 23.9, limit 24). :attr:`overspeed` says where
+        (:func:`_overspeed`), so that the build can lengthen those segments; with ``cap``
+        such a segment's arm also keeps the spline's curve (its corrections are 0 and flat
+        at both keys of an eligible segment, so the curve stays continuous), the last resort.
+        """
         names = tuple(f"{h}{b}" for h in "PL" for b in _ARM
                       if all(f"{h}{a}" in skeleton.names for a in _ARM))
         if not names or len(spline.times) < 2:
@@ -135,9 +149,16 @@ class SoftLimits:
                     value.min(axis=1) >= lo - _MAX_OVERSHOOT)
                 for b in parts:
                     eligible[:, arm, c] &= regular[b]
+        times = np.asarray(spline.times, dtype=np.float64)
+        overspeed = None
+        if max_speed is not None and np.any(eligible):
+            over = _overspeed(names, bones, spline, eligible, full, tau, max_speed)
+            overspeed = over.max(axis=1)
+            if cap:
+                eligible[over > 1.0] = False
         if not np.any(eligible):
             return None
-        return cls(names, bones, np.asarray(spline.times, dtype=np.float64), eligible)
+        return cls(names, bones, times, eligible, overspeed)
 
     def apply(self, times: np.ndarray, poses: np.ndarray) -> np.ndarray:
         """``poses`` ``(..., n_bones, 4)`` (the spline at ``times`` ``(...)``) with every arm
@@ -170,6 +191,53 @@ class SoftLimits:
                 same = np.sum(q * flat[moved, col], axis=-1, keepdims=True) >= 0.0
                 out[moved, col] = np.where(same, q, -q)
         return poses if out is None else out.reshape(poses.shape)
+
+
+#: Probes per segment of the speed check of corrected segments: a correction's onset
+#: sharpens the speed's peak (a wrist at 24.4 rad/s between probes 1/16 of its segment apart
+#: that read 23.5, and 25.1 at 2,000 fps).
+_SPEED_PROBES = 129
+
+
+def _overspeed(names, bones, spline, eligible: np.ndarray, probed: np.ndarray,
+               tau: np.ndarray, max_speed: float) -> np.ndarray:
+    """``(S, arms)`` for each segment and arm, the fastest the corrected curve turns one of
+    the arm's bones, as a multiple of ``max_speed`` less a margin, where that is faster than
+    the spline turns it (0 elsewhere). ``probed``: ``(S * P, n_bones, 4)`` the spline at
+    fractions ``tau`` ``(P,)`` of each of the ``S`` segments; the segments corrected there
+    are probed again, :data:`_SPEED_PROBES` times."""
+    from .. import rotation
+
+    times = np.asarray(spline.times, dtype=np.float64)
+    n_seg = len(times) - 1
+    out = np.zeros((n_seg, len(names) // 3))
+    dt = np.diff(times)
+    limits = SoftLimits(names, bones, times, eligible)
+    at = (times[:-1, None] + tau[None, :] * dt[:, None]).reshape(-1)
+    corrected = limits.apply(at, probed)
+    if corrected is probed:
+        return out
+    moved = np.any(corrected[:, bones] != probed[:, bones], axis=(1, 2))
+    segs = np.nonzero(moved.reshape(n_seg, len(tau)).any(axis=1))[0]
+    fine = np.linspace(0.0, 1.0, _SPEED_PROBES)
+    raw = np.zeros((len(segs) * len(fine), probed.shape[1], 4))
+    raw[..., 0] = 1.0
+    raw[:, bones] = spline.evaluate_segments(np.repeat(segs, len(fine)),
+                                             np.tile(fine, len(segs)), bones)
+    # the probes' times, inside each segment (its end key belongs to the next one)
+    at = (times[segs, None] + np.minimum(fine, 1.0 - 1e-9)[None, :] * dt[segs, None])
+    soft = limits.apply(at.reshape(-1), raw)
+
+    def peaks(poses):  # (segs, arms): the fastest of each arm's bones on each segment
+        q = poses[:, bones].reshape(len(segs), len(fine), len(bones), 4)
+        step = rotation.angle_between(q[:, :-1], q[:, 1:]).max(axis=1)
+        speed = step / (dt[segs, None] * (fine[1] - fine[0]))
+        return speed.reshape(len(segs), -1, 3).max(axis=-1)
+
+    fast, slow = peaks(soft), peaks(raw)
+    # a margin: sampled peaks still slightly underestimate the true one
+    out[segs] = np.where(fast > slow, fast / (0.995 * max_speed), 0.0)
+    return out
 
 
 def _arm_angles(names, bones, flat: np.ndarray):

@@ -572,8 +572,22 @@ class Timeline:
         spline = _fit_limited(durations, poses, np.array(b.stops), np.array(b.linear),
                               clip_runs, policy.max_speed * speed, vias, skeleton,
                               policy.max_wrist_speed * speed)
+        limits = SoftLimits.fit(skeleton, spline, policy.max_speed * speed, cap=False)
+        for _ in range(_LIMIT_ROUNDS):
+            if limits is None or limits.overspeed is None or limits.overspeed.max() <= 1.0:
+                break
+            # the soft end ranges turn a bone too fast there: slow those segments down as
+            # the limiter does (with its 1 % to spare: stretched by the ratio alone, a PUD
+            # sentence's segment came back at 1.0000x), and fit again
+            over = limits.overspeed
+            durations = np.diff(spline.times) * np.where(over > 1.0, 1.01 * over, 1.0)
+            spline = _fit_limited(durations, poses, np.array(b.stops), np.array(b.linear),
+                                  clip_runs, policy.max_speed * speed, vias, skeleton,
+                                  policy.max_wrist_speed * speed)
+            limits = SoftLimits.fit(skeleton, spline, policy.max_speed * speed, cap=False)
+        if limits is not None and limits.overspeed is not None and limits.overspeed.max() > 1.0:
+            limits = SoftLimits.fit(skeleton, spline, policy.max_speed * speed)
         times = spline.times
-        limits = SoftLimits.fit(skeleton, spline)
 
         words, glosses = _item_cues([it for it, _ in items], item_spans, pauses, times)
         clip_cues = [Cue(float(times[a]), float(times[z]), name, "clip")
@@ -1248,6 +1262,11 @@ def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace,
     return spline
 
 
+#: Times the segments whose soft joint limits turn a bone too fast are lengthened before
+#: those segments keep the spline's curve instead (:meth:`SoftLimits.fit`'s ``cap``).
+_LIMIT_ROUNDS = 2
+
+
 def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
                  linear: np.ndarray, clip_runs, max_speed: float, vias: np.ndarray,
                  skeleton: Skeleton | None = None,
@@ -1270,6 +1289,14 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
     # (Pipeline.timelines builds a text's sentences one by one)
     run = np.cumsum(stops[:len(durations)])
     check_wrists = skeleton is not None and math.isfinite(max_wrist_speed)
+    def ratios(spline):
+        # a little margin: sampled speeds slightly underestimate the true peak
+        ratio = spline.peak_speeds(probe) / (max_speed * 0.97)
+        if check_wrists:
+            ratio = np.maximum(ratio, _wrist_peaks(spline, skeleton, probe)
+                               / (max_wrist_speed * 0.97))
+        return ratio
+
     for attempt in range(13):
         times = np.concatenate([[0.0], np.cumsum(durations)])
         # the speed checks need the timing, not the last fraction of C² accuracy: correct
@@ -1277,19 +1304,21 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
         spline = _fit_c2(times, poses, stops, linear, clip_runs, vias, pace, rounds=0)
         if len(durations) == 0:
             return spline
-        # a little margin: sampled speeds slightly underestimate the true peak
-        ratio = spline.peak_speeds(probe) / (max_speed * 0.97)
-        if check_wrists:
-            ratio = np.maximum(ratio, _wrist_peaks(spline, skeleton, probe)
-                               / (max_wrist_speed * 0.97))
+        ratio = ratios(spline)
         over = ratio > 0.98 / 0.97
         if not over.any() or attempt == 12:
-            break
+            # the loop ends on the durations of its last fit: that fit is the first round
+            # here. The corrections can speed a segment up (random keys of the property
+            # test: a finger from 23.3 to 29.5 rad/s, limit 24), so the result is checked too
+            fitted = _fit_c2(times, poses, stops, linear, clip_runs, vias, pace, first=spline)
+            ratio = ratios(fitted)
+            over = ratio > 0.98 / 0.97
+            if not over.any() or attempt == 12:
+                return fitted
         scale = np.ones(len(durations))
         np.maximum.at(scale, group, ratio)
         durations *= np.where(np.isin(run, run[over]), np.maximum(scale[group], 1.0), 1.0)
-    # the loop ends on the durations of its last fit: that fit is the first round here
-    return _fit_c2(times, poses, stops, linear, clip_runs, vias, pace, first=spline)
+    raise AssertionError("unreachable: the last attempt returns")  # pragma: no cover
 
 
 def _touch_spans(items, refs, times: np.ndarray, left_handed: bool
