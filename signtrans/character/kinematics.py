@@ -182,6 +182,7 @@ def skinning_transforms(
     abs_translation: np.ndarray,
     abs_rotation: np.ndarray,
     reached: np.ndarray | None = None,
+    bones: np.ndarray | None = None,
 ) -> np.ndarray:
     """Per-bone skinning transforms ``[R | T]`` with ``v' = R v + T``.
 
@@ -190,18 +191,29 @@ def skinning_transforms(
     abs_translation`` (``getTranslationBoneSpace``). Bones not ``reached`` get all zeros, as
     in Cal3D (their vertices collapse toward the origin).
 
+    ``bones``: ``(u,)`` bone ids to compute only those (a hand's skin needs about a third of
+    the avatar's bones); each is the same to the bit as in the full result, whose ``n``
+    axis is then ``u``.
+
     Returns:
         ``(..., n, 3, 4)`` float64.
     """
     abs_t = np.asarray(abs_translation, dtype=np.float64)
     abs_q = np.asarray(abs_rotation, dtype=np.float64)
-    r = rotation.to_matrix(rotation.multiply(abs_q, skeleton.inv_bind_rotation))
-    tr = _sandwich(abs_q, np.broadcast_to(skeleton.inv_bind_translation, abs_q.shape[:-1] + (3,)))
-    out = np.concatenate([r, (tr + abs_t)[..., None]], axis=-1)
+    inv_q, inv_t = skeleton.inv_bind_rotation, skeleton.inv_bind_translation
     if reached is None:
         reached = _topology(skeleton).reached
+    reached = np.asarray(reached, bool)
+    if bones is not None:
+        # elementwise over bones: the subset's transforms equal the full ones
+        bones = np.asarray(bones, dtype=np.intp)
+        abs_t, abs_q = abs_t[..., bones, :], abs_q[..., bones, :]
+        inv_q, inv_t, reached = inv_q[bones], inv_t[bones], reached[bones]
+    r = rotation.to_matrix(rotation.multiply(abs_q, inv_q))
+    tr = _sandwich(abs_q, np.broadcast_to(inv_t, abs_q.shape[:-1] + (3,)))
+    out = np.concatenate([r, (tr + abs_t)[..., None]], axis=-1)
     if not np.all(reached):
-        out[..., ~np.asarray(reached, bool), :, :] = 0.0
+        out[..., ~reached, :, :] = 0.0
     return out
 
 

@@ -152,17 +152,67 @@ class HandSkin:
 
     def skinned(self, skeleton, abs_t: np.ndarray, abs_q: np.ndarray) -> np.ndarray:
         """``(v, 3)`` the sample's positions in the pose of absolute joint positions
-        ``(n, 3)`` and rotations ``(n, 4)``."""
-        return self.posed(skeleton, abs_t, abs_q)[0]
+        ``(n, 3)`` and rotations ``(n, 4)``; batched, ``(N, v, 3)`` in ``N`` poses ``(N, n,
+        3)``, ``(N, n, 4)``. The same to the bit as ``skinning.skin``'s, without the normals."""
+        return self._skin(skeleton, abs_t, abs_q, normals=False)[0]
 
     def posed(self, skeleton, abs_t: np.ndarray, abs_q: np.ndarray
               ) -> tuple[np.ndarray, np.ndarray]:
         """``((v, 3) positions, (v, 3) unit normals)`` of the sample in the pose of absolute
-        joint positions ``(n, 3)`` and rotations ``(n, 4)``."""
-        from .kinematics import skinning_transforms
-        from .skinning import skin
+        joint positions ``(n, 3)`` and rotations ``(n, 4)`` (batched as :meth:`skinned`)."""
+        return self._skin(skeleton, abs_t, abs_q, normals=True)
 
-        return skin(self, skinning_transforms(skeleton, abs_t, abs_q))
+    def _influences(self):
+        """``(bones (u,), slots)``: the bones that move the sample, and per influence slot
+        ``(vertices, their ids in bones, their weights)`` of the vertices that slot weights
+        (the others add nothing to ``skinning.blend_matrices``' sum); kept on the sample."""
+        hit = self.__dict__.get("_kept_influences")
+        if hit is not None:
+            return hit
+        ids = np.asarray(self.influence_bones)
+        weights = np.asarray(self.influence_weights, dtype=np.float64)
+        used = ids >= 0
+        bones, compact = np.unique(np.where(used, ids, ids[used].min(initial=0)),
+                                   return_inverse=True)
+        compact = compact.reshape(ids.shape)
+        slots = []
+        for j in range(ids.shape[1]):
+            at = np.flatnonzero(used[:, j] & (weights[:, j] != 0.0))
+            slots.append((at, compact[at, j], weights[at, j]))
+        bare = ~np.any(used, axis=1)
+        hit = (bones, tuple(slots), bare)
+        object.__setattr__(self, "_kept_influences", hit)
+        return hit
+
+    def _skin(self, skeleton, abs_t, abs_q, normals: bool):
+        """``skinning.skin`` of the sample with the transforms of only the bones that move
+        it (a hand's 18 of the avatar's 53): the same sums in the same order, less the
+        slots whose weight is 0 (adding their ``0 · M`` changes no sum)."""
+        from .kinematics import skinning_transforms
+
+        bones, slots, bare = self._influences()
+        if len(bones) and int(bones.max()) >= len(skeleton):
+            raise ModelError(f"influence bone id {int(bones.max())} is out of range (the "
+                             f"skeleton has {len(skeleton)} bones)", item="the hand's skin")
+        m = skinning_transforms(skeleton, abs_t, abs_q, bones=bones)
+        v = len(self.positions)
+        blend = np.zeros(m.shape[:-3] + (v, 3, 4))
+        for at, ids, w in slots:
+            blend[..., at, :, :] += w[:, None, None] * m[..., ids, :, :]
+        p = np.asarray(self.positions, dtype=np.float64)
+        r = blend[..., :3]
+        pos = (r[..., 0] * p[:, None, 0] + r[..., 1] * p[:, None, 1]
+               + r[..., 2] * p[:, None, 2] + blend[..., 3])
+        if bare.any():
+            pos[..., bare, :] = p[bare]
+        if not normals:
+            return pos, None
+        n = np.asarray(self.normals, dtype=np.float64)
+        nrm = r[..., 0] * n[:, None, 0] + r[..., 1] * n[:, None, 1] + r[..., 2] * n[:, None, 2]
+        if bare.any():
+            nrm[..., bare, :] = n[bare]
+        length = np.linalg.norm(nrm, axis=-1, keepdims=True)
+        return pos, nrm / np.where(length > 0.0, length, 1.0)
 
 
 #: Every how many of a hand's skin vertices the clearance sample keeps (the avatar's hand
@@ -211,6 +261,31 @@ def inside_surface(points: np.ndarray, surface: np.ndarray, normals: np.ndarray,
     side = np.einsum("vkc,vkc->vk", points[:, None, :] - surface[idx], normals[idx])
     side = np.where(found, side, np.inf).max(axis=1)
     return d, idx, side, (side < 0.0) & (d[:, 0] < -side + INSIDE_SLACK)
+
+
+def _spheres(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(centre (N, 3), radius (N,))``: a sphere that holds each pose's points ``(N, v,
+    3)``, ``v >= 1`` (radius ``inf`` for a pose with a point that is not finite)."""
+    centre = 0.5 * (points.min(axis=1) + points.max(axis=1))
+    radius = np.linalg.norm(points - centre[:, None], axis=-1).max(axis=1)
+    # the slack is far above the rounding of a rotation (|q| = 1 to 1e-15)
+    radius = radius * (1.0 + 1e-9) + 1e-9
+    return centre, np.where(np.isfinite(radius), radius, np.inf)
+
+
+def _poses_near(spheres, q_b: np.ndarray, t_b: np.ndarray, lo: np.ndarray,
+                hi: np.ndarray) -> np.ndarray:
+    """Ids of the poses whose sphere (:func:`_spheres`) may hold a point inside the box
+    ``lo``..``hi`` of a region's frame (``q_b (N, 4)``, ``t_b (N, 3)`` per pose): every
+    point of the others is out of the box on some axis, so ``BodySurface.nearest`` need
+    not turn them into the frame to find that (most poses are far from most regions)."""
+    from .. import rotation
+
+    centre, radius = spheres
+    c = rotation.rotate(rotation.conjugate(q_b), centre - t_b)
+    grow = radius[:, None]
+    return np.flatnonzero(np.all((c > lo - grow) & (c < hi + grow), axis=1)
+                          | np.isinf(radius))
 
 
 class BodySurface:
@@ -281,17 +356,30 @@ class BodySurface:
         region = np.full(n_poses * v, -1)
         vertex = np.zeros(n_poses * v, dtype=np.intp)
         bound = REACH if reach is None else reach
+        # A sphere about each pose's points: a pose whose sphere is out of a region's box
+        # (grown by the reach) has every point out of it, and its points need not be
+        # turned into the region's frame to find that (most poses are far from most regions)
+        spheres = _spheres(points) if v else None
         for r, ((_name, bone, rpos, rnrm), tree, (lo, hi)) in enumerate(
                 zip(self.regions, self._trees, self._boxes, strict=True)):
+            if not v:
+                break
             b = skeleton.index(bone)
             q_b, t_b = abs_q[:, b][:, None], abs_t[:, b][:, None]
-            local = rotation.rotate(rotation.conjugate(q_b), points - t_b).reshape(-1, 3)
+            poses = _poses_near(spheres, q_b[:, 0], t_b[:, 0], lo - bound, hi + bound)
+            if not poses.size:
+                continue
+            local = rotation.rotate(rotation.conjugate(q_b[poses]),
+                                    points[poses] - t_b[poses]).reshape(-1, 3)
             # points farther than the reach from a region are nowhere near it: their
             # distance stays infinite (the box test, then the bounded query, skip them)
-            near = np.flatnonzero(np.all((local > lo - bound) & (local < hi + bound), axis=1))
-            if not near.size:
+            in_local = np.flatnonzero(np.all((local > lo - bound) & (local < hi + bound),
+                                             axis=1))
+            if not in_local.size:
                 continue
-            d, idx = tree.query(local[near], k=_SIDE_K, distance_upper_bound=bound)
+            # the same points' flat indices over all poses
+            near = (poses[in_local // v] * v + in_local % v)
+            d, idx = tree.query(local[in_local], k=_SIDE_K, distance_upper_bound=bound)
             hit = d[:, 0] < best[near]
             closer = near[hit]
             if not closer.size:
@@ -299,7 +387,8 @@ class BodySurface:
             d, idx = d[hit], idx[hit]
             found = np.isfinite(d)
             idx = np.where(found, idx, 0)
-            s = np.einsum("vkc,vkc->vk", local[closer][:, None, :] - rpos[idx], rnrm[idx])
+            s = np.einsum("vkc,vkc->vk", local[in_local[hit]][:, None, :] - rpos[idx],
+                          rnrm[idx])
             best[closer] = d[:, 0]
             side[closer] = np.where(found, s, -np.inf).max(axis=-1)
             region[closer] = r

@@ -130,9 +130,8 @@ def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=(), posed=None
     groups = []
     skin = getattr(sites, "hands", {}).get(hand)
     if skin is not None:
-        groups.append((np.stack([skin.skinned(skeleton, t, q) for t, q in zip(abs_t, abs_q,
-                                                                              strict=True)]),
-                       0.0))
+        # all poses in one batched skinning (each pose's the same to the bit as alone)
+        groups.append((skin.skinned(skeleton, np.asarray(abs_t), np.asarray(abs_q)), 0.0))
     parts = [p for name, p in getattr(sites, "parts", {}).items() if name not in skip]
     if parts:
         bones = np.array([skeleton.index(p.bone_for(hand)) for p in parts])
@@ -162,11 +161,10 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
     if not getattr(sites, "parts", None):
         return np.inf, None
     skins = getattr(sites, "hands", {})
-    posed = {h: skins[h].posed(skeleton, abs_t, abs_q) for h in ("P", "L") if h in skins}
-    a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P",
-                           posed["P"][0] if "P" in posed else None)
-    b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L",
-                           posed["L"][0] if "L" in posed else None)
+    # positions only: the normals are needed only for hands near enough to be in each other
+    posed = {h: skins[h].skinned(skeleton, abs_t, abs_q) for h in ("P", "L") if h in skins}
+    a, ra, _ = hand_points(sites, skeleton, abs_t, abs_q, "P", posed.get("P"))
+    b, rb, _ = hand_points(sites, skeleton, abs_t, abs_q, "L", posed.get("L"))
     if not (ra.any() or rb.any()):
         # points on the skin, no radii: the nearest pair from a k-d tree of one hand (the
         # all-pairs distances of two 800-point skin samples cost 0.2 s a call)
@@ -180,7 +178,8 @@ def hands_gap(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
             # nearest-pair distance of two samples never goes below 0 (the hands passed
             # 0.7 cm into each other after ZIMA while it read 0), so look for a point of
             # either hand under the other hand's skin
-            depth, direction = _hands_depth(posed["P"], posed["L"])
+            depth, direction = _hands_depth(skins["P"].posed(skeleton, abs_t, abs_q),
+                                            skins["L"].posed(skeleton, abs_t, abs_q))
             if depth > 0.0:
                 return -depth, direction
         diff = a[i] - b[j]
@@ -329,18 +328,20 @@ def _far_from_body(sites, skeleton, abs_t, abs_q, hand: str) -> bool:
     if bound is None:
         return False
     boxes = _region_boxes.get(id(surface))
-    if boxes is None or boxes[0] is not surface:
-        boxes = (surface, [(skeleton.index(r[1]), r[2].min(axis=0), r[2].max(axis=0))
-                           for r in surface.regions])
+    if boxes is None or boxes[0] is not surface or boxes[1] is not skeleton:
+        regions = surface.regions
+        boxes = (surface, skeleton,
+                 np.array([skeleton.index(r[1]) for r in regions], dtype=np.intp),
+                 np.array([r[2].min(axis=0) for r in regions]).reshape(-1, 3),
+                 np.array([r[2].max(axis=0) for r in regions]).reshape(-1, 3))
         _region_boxes[id(surface)] = boxes
+    _, _, bones, lo, hi = boxes
     w = skeleton.index(f"{hand}Zapesti")
     centre = abs_t[w] + rotation.rotate(abs_q[w], bound[0])
     grow = REACH + bound[1]
-    for b, lo, hi in boxes[1]:
-        local = rotation.rotate(rotation.conjugate(abs_q[b]), centre - abs_t[b])
-        if np.all((local > lo - grow) & (local < hi + grow)):
-            return False
-    return True
+    # every region in one rotation (elementwise: each the same as alone)
+    local = rotation.rotate(rotation.conjugate(abs_q[bones]), centre - abs_t[bones])
+    return not np.any(np.all((local > lo - grow) & (local < hi + grow), axis=1))
 
 
 #: Hands whose skin samples are nearer than this (metres) are tested for one inside the
