@@ -76,7 +76,7 @@ def _nearest_of_every_pose(surface, points, skeleton, abs_t, abs_q):
     (the code before the sphere test)."""
     real = sites_mod._poses_near
     try:
-        sites_mod._poses_near = lambda spheres, q_b, *a: np.arange(len(q_b))
+        sites_mod._poses_near = lambda spheres, q_b, *a: np.ones(q_b.shape[:2], bool)
         return surface.nearest(points, skeleton, abs_t, abs_q)
     finally:
         sites_mod._poses_near = real
@@ -173,7 +173,8 @@ def test_a_timeline_is_the_same_to_the_bit_with_the_full_skinning_and_queries(
         return skin(self, kinematics.skinning_transforms(skeleton, abs_t, abs_q))
 
     monkeypatch.setattr(sites_mod.HandSkin, "_skin", full_skin)
-    monkeypatch.setattr(sites_mod, "_poses_near", lambda spheres, q_b, *a: np.arange(len(q_b)))
+    monkeypatch.setattr(sites_mod, "_poses_near",
+                        lambda spheres, q_b, *a: np.ones(q_b.shape[:2], bool))
     monkeypatch.setattr(clearance, "_far_from_body", _far_from_body_region_by_region)
     pipe._motion_memo.clear()
     clearance._forwarded.clear()
@@ -181,3 +182,30 @@ def test_a_timeline_is_the_same_to_the_bit_with_the_full_skinning_and_queries(
     np.testing.assert_array_equal(fast.times, old.times)
     np.testing.assert_array_equal(fast.key_poses, old.key_poses)
     np.testing.assert_array_equal(fast.sample(25.0), old.sample(25.0))
+
+
+def test_a_pose_skinned_again_is_taken_as_kept_read_only():
+    pipe = _pipe()
+    sk = pipe.model.skeleton
+    sample = pipe.sites.hands["P"]
+    abs_t, abs_q = _posed(sk, 3, 11, 1.0)
+    first = sample.skinned(sk, abs_t[0], abs_q[0])
+    again = sample.skinned(sk, abs_t[0].copy(), abs_q[0].copy())
+    assert again is first and not first.flags.writeable
+    # in a batch: the kept pose as kept, the others skinned, each as a fresh skinning
+    many = sample.skinned(sk, abs_t, abs_q)
+    np.testing.assert_array_equal(many[0], first)
+    for i in range(3):
+        np.testing.assert_array_equal(many[i], sample._skin_all(sk, abs_t[i], abs_q[i],
+                                                                False)[0])
+    # a bone that does not move the hand changes nothing; one that does is skinned anew
+    other_t = abs_t[0].copy()
+    other_t[sk.index("LZapesti")] += 1.0
+    assert sample.skinned(sk, other_t, abs_q[0]) is first
+    other_t[sk.index("PZapesti")] += 0.01
+    moved = sample.skinned(sk, other_t, abs_q[0])
+    assert moved is not first and not np.array_equal(moved, first)
+    for i in range(sites_mod.SKIN_KEEP + 1):  # it keeps only the last poses
+        sample.skinned(sk, *(a[0] for a in _posed(sk, 1, 200 + i, 1.0)))
+    assert len(sample._kept_skins) <= sites_mod.SKIN_KEEP
+    assert sample.skinned(sk, abs_t[0], abs_q[0]) is not first

@@ -185,6 +185,47 @@ class HandSkin:
         return hit
 
     def _skin(self, skeleton, abs_t, abs_q, normals: bool):
+        """``(positions, normals or None)``: :meth:`_skin_all`, each pose's positions kept
+        (read-only) for the next :data:`SKIN_KEEP` poses asked, keyed on the transforms of
+        the bones that move the sample: the clearance checks skin a pose again (a probe's
+        pose routed, a placement's last check the next one's first; the longest PUD
+        sentence skinned 2,763 hand poses, 1,972 different)."""
+        abs_t = np.asarray(abs_t, dtype=np.float64)
+        abs_q = np.asarray(abs_q, dtype=np.float64)
+        if normals:
+            return self._skin_all(skeleton, abs_t, abs_q, True)
+        bones = self._influences()[0]
+        if len(bones) and int(bones.max()) >= len(skeleton):
+            return self._skin_all(skeleton, abs_t, abs_q, False)  # raises the error
+        single = abs_t.ndim == 2
+        t, q = (abs_t[None], abs_q[None]) if single else (abs_t, abs_q)
+        kept = self.__dict__.get("_kept_skins")
+        if kept is None:
+            kept = {}
+            object.__setattr__(self, "_kept_skins", kept)
+        keys = [(id(skeleton), t[i][bones].tobytes(), q[i][bones].tobytes())
+                for i in range(len(t))]
+        out = [None] * len(t)
+        missing = []
+        for i, key in enumerate(keys):
+            hit = kept.get(key)
+            if hit is not None and hit[0] is skeleton:
+                out[i] = hit[1]
+            else:
+                missing.append(i)
+        if missing:
+            pos = self._skin_all(skeleton, t[missing], q[missing], False)[0]
+            pos.flags.writeable = False
+            for row, i in enumerate(missing):
+                out[i] = pos[row]
+                if len(kept) >= SKIN_KEEP:
+                    del kept[next(iter(kept))]
+                kept[keys[i]] = (skeleton, out[i])
+        if single:
+            return out[0], None
+        return (np.stack(out) if out else np.zeros((0,) + self.positions.shape)), None
+
+    def _skin_all(self, skeleton, abs_t, abs_q, normals: bool):
         """``skinning.skin`` of the sample with the transforms of only the bones that move
         it (a hand's 18 of the avatar's 53): the same sums in the same order, less the
         slots whose weight is 0 (adding their ``0 · M`` changes no sum)."""
@@ -196,9 +237,19 @@ class HandSkin:
                              f"skeleton has {len(skeleton)} bones)", item="the hand's skin")
         m = skinning_transforms(skeleton, abs_t, abs_q, bones=bones)
         v = len(self.positions)
-        blend = np.zeros(m.shape[:-3] + (v, 3, 4))
+        blend = None
         for at, ids, w in slots:
-            blend[..., at, :, :] += w[:, None, None] * m[..., ids, :, :]
+            term = w[:, None, None] * m[..., ids, :, :]
+            if blend is None and len(at) == v:
+                # a slot that weights every vertex (the first): 0 + term, as the sum
+                # starts from zeros (which also makes a -0 term +0)
+                blend = term + 0.0
+                continue
+            if blend is None:
+                blend = np.zeros(m.shape[:-3] + (v, 3, 4))
+            blend[..., at, :, :] += term
+        if blend is None:
+            blend = np.zeros(m.shape[:-3] + (v, 3, 4))
         p = np.asarray(self.positions, dtype=np.float64)
         r = blend[..., :3]
         pos = (r[..., 0] * p[:, None, 0] + r[..., 1] * p[:, None, 1]
@@ -214,6 +265,9 @@ class HandSkin:
         length = np.linalg.norm(nrm, axis=-1, keepdims=True)
         return pos, nrm / np.where(length > 0.0, length, 1.0)
 
+
+#: How many poses' skinned positions a :class:`HandSkin` keeps (the last ones asked for).
+SKIN_KEEP = 64
 
 #: Every how many of a hand's skin vertices the clearance sample keeps (the avatar's hand
 #: has 3,300; a quarter of them are 5 mm apart).
@@ -275,17 +329,17 @@ def _spheres(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def _poses_near(spheres, q_b: np.ndarray, t_b: np.ndarray, lo: np.ndarray,
                 hi: np.ndarray) -> np.ndarray:
-    """Ids of the poses whose sphere (:func:`_spheres`) may hold a point inside the box
-    ``lo``..``hi`` of a region's frame (``q_b (N, 4)``, ``t_b (N, 3)`` per pose): every
-    point of the others is out of the box on some axis, so ``BodySurface.nearest`` need
-    not turn them into the frame to find that (most poses are far from most regions)."""
+    """``(N, R)`` bool: whether each pose's sphere (:func:`_spheres`) may hold a point
+    inside the box ``lo``..``hi`` ``(R, 3)`` of each region's frame (``q_b (N, R, 4)``,
+    ``t_b (N, R, 3)``): every point of the others is out of the box on some axis, so
+    ``BodySurface.nearest`` need not turn them into the frame to find that (most poses are
+    far from most regions). All regions in one rotation."""
     from .. import rotation
 
     centre, radius = spheres
-    c = rotation.rotate(rotation.conjugate(q_b), centre - t_b)
-    grow = radius[:, None]
-    return np.flatnonzero(np.all((c > lo - grow) & (c < hi + grow), axis=1)
-                          | np.isinf(radius))
+    c = rotation.rotate(rotation.conjugate(q_b), centre[:, None] - t_b)
+    grow = radius[:, None, None]
+    return np.all((c > lo - grow) & (c < hi + grow), axis=-1) | np.isinf(radius)[:, None]
 
 
 class BodySurface:
@@ -359,14 +413,19 @@ class BodySurface:
         # A sphere about each pose's points: a pose whose sphere is out of a region's box
         # (grown by the reach) has every point out of it, and its points need not be
         # turned into the region's frame to find that (most poses are far from most regions)
-        spheres = _spheres(points) if v else None
-        for r, ((_name, bone, rpos, rnrm), tree, (lo, hi)) in enumerate(
+        bones = [skeleton.index(r[1]) for r in self.regions]
+        if v and bones:
+            lo = np.array([box[0] for box in self._boxes])
+            hi = np.array([box[1] for box in self._boxes])
+            near_poses = _poses_near(_spheres(points), abs_q[:, bones], abs_t[:, bones],
+                                     lo - bound, hi + bound)
+        for r, ((_name, _bone, rpos, rnrm), tree, (lo, hi)) in enumerate(
                 zip(self.regions, self._trees, self._boxes, strict=True)):
             if not v:
                 break
-            b = skeleton.index(bone)
+            b = bones[r]
             q_b, t_b = abs_q[:, b][:, None], abs_t[:, b][:, None]
-            poses = _poses_near(spheres, q_b[:, 0], t_b[:, 0], lo - bound, hi + bound)
+            poses = np.flatnonzero(near_poses[:, r])
             if not poses.size:
                 continue
             local = rotation.rotate(rotation.conjugate(q_b[poses]),

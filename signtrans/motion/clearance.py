@@ -145,10 +145,15 @@ def body_gaps(sites, skeleton, poses: np.ndarray, hand: str, skip=(), posed=None
     if not groups:
         return np.full(len(poses), np.inf)
     gaps = np.full(len(poses), np.inf)
-    for pts, radius in groups:
-        d, side, _, _ = surface.nearest(pts, skeleton, abs_t, abs_q)
-        inside = (side < 0.0) & (d < -side + INSIDE_SLACK)
-        gaps = np.minimum(gaps, (np.where(inside, side, d) - radius).min(axis=1))
+    # the groups' points in one query (each point's answer is its own), each group's
+    # minimum then taken as before
+    ends = np.cumsum([0] + [len(pts[0]) for pts, _ in groups])
+    d, side, _, _ = surface.nearest(np.concatenate([pts for pts, _ in groups], axis=1),
+                                    skeleton, abs_t, abs_q)
+    for (_, radius), lo, hi in zip(groups, ends[:-1], ends[1:], strict=True):
+        dg, sg = d[:, lo:hi], side[:, lo:hi]
+        inside = (sg < 0.0) & (dg < -sg + INSIDE_SLACK)
+        gaps = np.minimum(gaps, (np.where(inside, sg, dg) - radius).min(axis=1))
     return gaps
 
 
