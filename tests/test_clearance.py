@@ -269,3 +269,37 @@ def test_the_way_between_two_clear_keys_stays_out_of_the_head():
     nxt = next(r.key for r in tl.keys if r.role == "keyframe" and r.item > comma)
     d = probe().depths(tl.poses_at(np.linspace(tl.times[pause], tl.times[nxt], 30)))
     assert d.body[:, 0].max() <= 0.005
+
+
+def _depths_per_move(text, step=0.01):
+    """``[(from role, to role, deepest (m))]`` for each move between two keyframe, pause or
+    rest keys of ``text``'s timeline, sampled every ``step`` seconds."""
+    p = pipeline()
+    tl = p.timeline(p.plan(text))
+    t = np.arange(0.0, float(tl.times[-1]), step)
+    d = probe().depths(tl.poses_at(t))
+    worst = np.maximum(d.body.max(axis=1), d.hands)
+    ends = [(float(tl.times[r.key]), r.role) for r in tl.keys
+            if r.role in ("keyframe", "pause", "rest")]
+    out = []
+    for (a, ra), (z, rz) in zip(ends, ends[1:], strict=False):
+        inside = (t >= a) & (t <= z)
+        if inside.any():
+            out.append((ra, rz, float(worst[inside].max())))
+    return out
+
+
+def test_zena_comes_onto_the_ear_and_leaves_it_after_a_pause_round_the_cheek():
+    # PUD sentence 25's ŽENA after a fingerspelled word: its transition is laid down in 0.15 s
+    # and lasts 0.42 s once slowed to the speed limits; judged by the 0.15 s it got no lift
+    # key onto the ear nor a key between its halfway key and the ear (3.0 cm through the
+    # cheek), and leaving the ear after the comma's pause the key in the cheek was a tenth of
+    # the way on, too near the pause key, so none went in (3.3 cm)
+    moves = _depths_per_move("Ý žen, poté")
+    roles = [(a, z) for a, z, _ in moves]
+    onto = moves[roles.index(("keyframe", "pause")) - 1]
+    leaving = moves[roles.index(("pause", "keyframe"))]
+    assert leaving[2] <= 0.005, leaving
+    # the way in still grazes the cheek by 1.1 cm between two clearance keys 0.08 s apart
+    # (no room for a third): the bar's 1 cm is not met there yet
+    assert onto[2] <= 0.012, onto

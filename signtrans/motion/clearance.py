@@ -677,19 +677,28 @@ _SEGMENT_PROBES = (0.2, 0.35, 0.5, 0.65, 0.8)
 _WRISTS_APART = 0.45
 
 
-def segment_via(sites, skeleton, start: np.ndarray, end: np.ndarray
+def segment_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
+                within: tuple[float, float] = (0.0, 1.0)
                 ) -> tuple[float, np.ndarray] | None:
     """``(fraction, pose (n, 4))``: where on the joint-space way from ``start`` to ``end``
     (two keys, ``(n, 4)``) a hand is deepest in the body or in the other hand (of
-    :data:`_SEGMENT_PROBES`), with the hands that are in routed out (:func:`route_point`,
-    turned as there); ``None`` where the way is clear (or without a body surface).
+    :data:`_SEGMENT_PROBES` within the fractions ``within``), with the hands that are in
+    routed out (:func:`route_point`, turned as there); ``None`` where the way is clear there
+    (or without a body surface).
+
+    ``within``: where a key may go (the timeline keeps keys apart): the deepest probe can be
+    too near a key while the hand is in the body at the next one too (leaving ŽENA's ear
+    after a pause, 2.3 cm through the cheek a tenth of the way on, 1.6 cm a fifth).
 
     The keys of a move are each checked, but the way between two of them is not: from
     ŽENA's ear to the transition's halfway key the hand swept 2 cm through the cheek, both
     keys clear of the head."""
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return None
-    poses = np.stack([rotation.slerp(start, end, f) for f in _SEGMENT_PROBES])
+    probes = [f for f in _SEGMENT_PROBES if within[0] <= f <= within[1]]
+    if not probes:
+        return None
+    poses = np.stack([rotation.slerp(start, end, f) for f in probes])
     posed = _forward_all(skeleton, list(poses))
     gaps = {}
     for hand in ("P", "L"):
@@ -720,8 +729,7 @@ def segment_via(sites, skeleton, start: np.ndarray, end: np.ndarray
     hit = [h for h, g in gaps.items() if g[i] < 0.0]
     if between[i] < 0.0:
         hit = ["P", "L"]
-    return _SEGMENT_PROBES[i], _routed(sites, skeleton, poses[i].copy(), hit,
-                                       turned_as_via=True)
+    return probes[i], _routed(sites, skeleton, poses[i].copy(), hit, turned_as_via=True)
 
 
 #: Where along a movement (fractions) :func:`hands_via` looks for the hands in each other.

@@ -450,6 +450,9 @@ class Timeline:
         signed = [i for i, (item, clips) in enumerate(items)
                   if item.kind not in _TIMED_KINDS_EXCLUDED and any(c.keyframes for c in clips or ())]
         last_signed = signed[-1] if signed else -1
+        # the routing's keys keep their distance in the time a move will take once the
+        # spline is slowed to the speed limits (_stroke_time)
+        speeds = (policy.max_speed * speed, policy.max_wrist_speed * speed)
         for item_index, (item, clips) in enumerate(items):
             if item.kind == "pause":
                 before = b.last
@@ -463,7 +466,7 @@ class Timeline:
                             and policy.pause_settle > 0.0 and length > 0.0):
                         # a move like any other: routed round the body and off a touch
                         _settle_once(routed, b, skeleton, rest, length, policy.pause_settle,
-                                     sites, item_index)
+                                     sites, item_index, speeds)
                     else:
                         b.hold(length, "pause", toward=rest if state == "sign" else None,
                                fraction=policy.pause_settle, item=item_index)
@@ -527,11 +530,11 @@ class Timeline:
                             b.stops[-1] = True
                         if ki == 0 and policy.via_keys:
                             dur = _via_once(routed, b, skeleton, pose, dur, ease == "linear",
-                                            sites)
+                                            sites, speeds=speeds)
                         elif policy.via_keys and sites is not None:
                             dur = _surface_via_once(routed, b, skeleton, pose, dur,
                                                     ease == "linear", sites,
-                                                    clip.keyframes[ki - 1], kf)
+                                                    clip.keyframes[ki - 1], kf, speeds)
                         k = b.add(dur, pose, stop=(ease == "out"), linear=(ease == "linear"))
                         b.refs.append(KeyRef(k, "keyframe", **ref))
                     if first_key is None:
@@ -553,7 +556,8 @@ class Timeline:
             if state != "rest":
                 dur = max(policy.to_rest, policy.min_segment) / speed
                 if policy.via_keys:
-                    dur = _via_once(routed, b, skeleton, rest, dur, False, sites)
+                    dur = _via_once(routed, b, skeleton, rest, dur, False, sites,
+                                    speeds=speeds)
                 k = b.add(dur, rest, stop=True)
                 b.refs.append(KeyRef(k, "rest"))
             b.hold(policy.lead_out / speed, "rest")
@@ -619,7 +623,8 @@ _VIA_TRAVEL = 0.12
 
 
 def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-             linear: bool, sites=None, sweep: bool = True) -> float:
+             linear: bool, sites=None, sweep: bool = True,
+             speeds: tuple[float, float] | None = None) -> float:
     """Add a via key halfway through a long transition; returns the rest of the duration.
 
     Joint-space interpolation between two distant arm poses lets the elbow straighten before
@@ -633,7 +638,9 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
     ``sites``: the avatar's body sites (the build's ``sites``): with a body surface the via
     is routed round the body and the other hand (:mod:`signtrans.motion.clearance`);
     ``None`` routes nothing. ``sweep=False``: no halfway key for a long move (a pause's
-    settle, which is no sweep across the body), only the clearance keys.
+    settle, which is no sweep across the body), only the clearance keys. ``speeds``: the
+    build's joint and wrist speed limits (rad/s, m/s), for the time the move will take
+    (:func:`_stroke_time`; ``None``: ``dur``).
     """
     from ..character.kinematics import absolute_transforms, local_rotations
     from ..errors import ModelError
@@ -673,10 +680,48 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
         # body or in the other hand: there the hand is routed out
         via = needs_via(sites, skeleton, start, pose)
     keys = [] if via is None else [(0.5, via)]
-    if sites is not None and dur >= _LIFT_MIN_MOVE:
+    span = _stroke_time(skeleton, start, keys, pose, dur, speeds)
+    if sites is not None and (dur >= _LIFT_MIN_MOVE or speeds is not None):
         # off a touch and onto one along the surface's normal, not at a slant under the skin
-        keys += _lift_keys(skeleton, start, pose, abs_t, sites)
-    return _keys_at(b, keys, dur, linear, None if sites is None else (skeleton, pose, sites))
+        lifts = _lift_keys(skeleton, start, pose, abs_t, sites)
+        if lifts and (dur >= _LIFT_MIN_MOVE or span() >= _LIFT_MIN_MOVE):
+            keys += lifts
+    return _keys_at(b, keys, dur, linear, None if sites is None else (skeleton, pose, sites),
+                    span=span)
+
+
+def _stroke_time(skeleton: Skeleton, start: np.ndarray, keys, end: np.ndarray, dur: float,
+                 speeds: tuple[float, float] | None):
+    """A function of no arguments that gives the time (s) a move laid down in ``dur``
+    from ``start`` through the via keys ``keys`` ``(fraction, pose)`` to ``end`` takes in
+    the timeline: the spline's fit lengthens a move, its via keys with it, until no joint
+    and no wrist is faster than ``speeds`` (rad/s, m/s; ``None``: ``dur``). Worked out the
+    first time it is asked for, by the same fit on the move alone (from rest to rest): a
+    few tens of milliseconds, so only where a decision depends on it.
+
+    The via keys' spacing rules (:data:`_LIFT_MIN_MOVE`, :data:`_SEGMENT_GAP`) are about
+    keys a few milliseconds apart in the timeline, not in the laid-down time: ŽENA's
+    transition to the ear in a PUD sentence is laid down in 0.15 s but lasts 0.42 s (this
+    fit: 0.415 s), and measured in the 0.15 s it got neither the lift key onto the ear nor
+    a key between its halfway key and the ear: the hand passed 2.7 cm through the cheek."""
+    from functools import cache
+
+    @cache
+    def span() -> float:
+        if speeds is None or dur <= 0.0:
+            return dur
+        ordered = sorted(keys, key=lambda k: k[0])
+        fractions = np.array([0.0, *(f for f, _ in ordered), 1.0])
+        poses = np.stack([start, *(p for _, p in ordered), end])
+        n = len(poses)
+        vias = np.zeros(n, bool)
+        vias[1:-1] = True
+        stops = np.zeros(n, bool)
+        stops[[0, -1]] = True
+        spline = _fit_limited(np.diff(fractions) * dur, poses, stops, np.zeros(n - 1, bool),
+                              [], speeds[0], vias, skeleton, speeds[1])
+        return max(dur, float(spline.times[-1]))
+    return span
 
 
 def _lift_keys(skeleton: Skeleton, start: np.ndarray, pose: np.ndarray, abs_t: np.ndarray,
@@ -730,17 +775,18 @@ _SEGMENT_ROUNDS = 2
 
 
 def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
-             linear: bool, clear=None) -> float:
+             linear: bool, clear=None, span=None) -> float:
     """Add via keys ``(fraction, pose)`` through a move of ``dur``, the earlier in ``keys``
     first where two are closer than :data:`_VIA_SPACING`; the rest of it. ``clear``:
     ``(skeleton, end pose, sites)``: the way between the keys is checked too
-    (:func:`_cleared_between`)."""
+    (:func:`_cleared_between`), its keys spaced in the time the move will take, ``span()``
+    (:func:`_stroke_time`; ``None``: ``dur``)."""
     kept: list[tuple[float, np.ndarray]] = []
     for fraction, via in keys:
         if all(abs(fraction - f) >= _VIA_SPACING for f, _ in kept):
             kept.append((fraction, via))
     if clear is not None:
-        kept = _cleared_between(b.poses[-1], kept, *clear, dur=dur)
+        kept = _cleared_between(b.poses[-1], kept, *clear, dur=dur, span=span)
     done = 0.0
     for fraction, via in sorted(kept, key=lambda k: k[0]):
         k = b.add((fraction - done) * dur, via, linear=linear)
@@ -750,30 +796,54 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
 
 
 def _cleared_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
-                     skeleton: Skeleton, end: np.ndarray, sites, dur: float = 1.0
-                     ) -> list[tuple[float, np.ndarray]]:
+                     skeleton: Skeleton, end: np.ndarray, sites, dur: float = 1.0,
+                     span=None) -> list[tuple[float, np.ndarray]]:
     """``keys`` ``(fraction, pose)`` of a move from ``start`` to ``end`` with a key added
     in each stretch between two of them (the ends included) whose joint-space way has a hand
     in the body or in the other hand, routed out there
-    (:func:`signtrans.motion.clearance.segment_via`), at most :data:`_SEGMENT_ROUNDS` times
-    over; a key that would come nearer than :data:`_SEGMENT_SPACING` to another or to an end
-    is left out (two keys a few milliseconds apart make the acceleration jump), or nearer
-    than :data:`_SEGMENT_GAP` seconds of the move's ``dur``."""
+    (:func:`signtrans.motion.clearance.segment_via`, at the deepest point where a key may
+    go), at most :data:`_SEGMENT_ROUNDS` times over; no key comes nearer than
+    :data:`_SEGMENT_SPACING` of the move to another or to an end (two keys a few
+    milliseconds apart make the acceleration jump), nor nearer than :data:`_SEGMENT_GAP`
+    seconds in the time the move takes: ``span()`` (:func:`_stroke_time`), asked for only
+    where the laid-down ``dur`` (which the fit only lengthens) would leave a key out."""
     from .clearance import segment_via
 
+    def spacing(seconds: float) -> float:
+        return max(_SEGMENT_SPACING, _SEGMENT_GAP / seconds) if seconds > 0 else 1.0
+
+    def clear(at: float, room: float, others) -> bool:
+        return all(abs(at - g) >= room for g, _ in others)
+
     keys = sorted(keys, key=lambda k: k[0])
-    spacing = max(_SEGMENT_SPACING, _SEGMENT_GAP / dur) if dur > 0 else 1.0
+    sure = spacing(dur)  # far enough whatever the fit makes of the move
     for _ in range(_SEGMENT_ROUNDS):
         ends = [(0.0, start), *keys, (1.0, end)]
         added = []
         for (fa, a), (fz, z) in zip(ends, ends[1:], strict=False):
-            found = segment_via(sites, skeleton, a, z)
+            # only where a key may go: the deepest point can be too near an end while the
+            # hand is in the body farther on too (leaving ŽENA's ear after a pause)
+            length = fz - fa
+            if length <= 2.0 * _SEGMENT_SPACING:
+                continue
+            found = segment_via(sites, skeleton, a, z,
+                                within=(_SEGMENT_SPACING / length, 1.0 - _SEGMENT_SPACING / length))
             if found is None:
                 continue
-            f, via = found
-            at = fa + f * (fz - fa)
-            if all(abs(at - g) >= spacing for g, _ in ends + added):
-                added.append((at, via))
+            at = fa + found[0] * length
+            if not clear(at, sure, ends + added):
+                room = spacing(span()) if span is not None else sure
+                if room > sure - 1e-12 or length <= 2.0 * room:
+                    continue
+                if not clear(at, room, ends + added):
+                    found = segment_via(sites, skeleton, a, z,
+                                        within=(room / length, 1.0 - room / length))
+                    if found is None:
+                        continue
+                    at = fa + found[0] * length
+                    if not clear(at, room, ends + added):
+                        continue
+            added.append((at, found[1]))
         if not added:
             break
         keys = sorted(keys + added, key=lambda k: k[0])
@@ -790,7 +860,7 @@ def _halfway(b: _Builder, via: np.ndarray | None, dur: float, linear: bool) -> f
 
 
 def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-              linear: bool, sites, sweep: bool = True) -> float:
+              linear: bool, sites, sweep: bool = True, speeds: tuple[float, float] | None = None) -> float:
     """:func:`_add_via`, worked out once per build for each transition.
 
     A transition from the same pose to the same pose in the same time gets the same via key
@@ -800,15 +870,18 @@ def _via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray, d
     transitions of repeated letters and signs). ``routed`` maps the inputs to the record."""
     start = b.poses[-1]
     # the stop at the last key goes into the record too (_replayed sets it back)
-    key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), bool(b.stops[-1]))
+    key = (start.tobytes(), pose.tobytes(), float(dur), bool(linear), bool(b.stops[-1]),
+           speeds)
     if not sweep:
         key += ("no sweep",)
     return _replayed(routed, key, b, lambda scratch: _add_via(scratch, skeleton, pose, dur,
-                                                              linear, sites, sweep))
+                                                              linear, sites, sweep,
+                                                              speeds))
 
 
 def _settle_once(routed: dict, b: _Builder, skeleton: Skeleton, rest: np.ndarray,
-                 dur: float, fraction: float, sites, item: int) -> None:
+                 dur: float, fraction: float, sites, item: int,
+                 speeds: tuple[float, float] | None = None) -> None:
     """A pause of ``dur`` after a sign: the hands settle ``fraction`` of the way toward
     ``rest`` (as :meth:`_Builder.hold` with ``toward``), through the checks of a transition.
 
@@ -832,7 +905,8 @@ def _settle_once(routed: dict, b: _Builder, skeleton: Skeleton, rest: np.ndarray
             pose = rotation.slerp(start, rest, fraction)
         out = settled(sites, skeleton, pose)
         pose = routed[key] = pose if out is None else out
-    dur = _via_once(routed, b, skeleton, pose.copy(), dur, False, sites, sweep=False)
+    dur = _via_once(routed, b, skeleton, pose.copy(), dur, False, sites, sweep=False,
+                    speeds=speeds)
     k = b.add(dur, pose.copy(), stop=True)
     b.refs.append(KeyRef(k, "pause", item=item))
 
@@ -858,7 +932,8 @@ def _replayed(routed: dict, key: tuple, b: _Builder, add) -> float:
 
 
 def _surface_via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.ndarray,
-                      dur: float, linear: bool, sites, before, key) -> float:
+                      dur: float, linear: bool, sites, before, key,
+                      speeds: tuple[float, float] | None = None) -> float:
     """:func:`_add_surface_via`, worked out once per build for each movement.
 
     Its keys depend on the pose before the movement and after it, its time, and of the two
@@ -872,9 +947,9 @@ def _surface_via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.nd
     # before a brush): read off this builder, which the scratch one replaying it lacks
     landing = len(b.refs) > 1 and b.refs[-2].role == "via"
     memo_key = ("surface", b.poses[-1].tobytes(), pose.tobytes(), float(dur), bool(linear),
-                bool(b.stops[-1]), landing, ends(before), ends(key))
+                bool(b.stops[-1]), landing, ends(before), ends(key), speeds)
     return _replayed(routed, memo_key, b, lambda scratch: _add_surface_via(
-        scratch, skeleton, pose, dur, linear, sites, before, key, landing))
+        scratch, skeleton, pose, dur, linear, sites, before, key, landing, speeds))
 
 
 #: Via keys on the skin in a sign's movement between two touching keys.
@@ -882,13 +957,15 @@ _SURFACE_VIAS = 3
 
 
 def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
-                     linear: bool, sites, before, key, landing: bool = False) -> float:
+                     linear: bool, sites, before, key, landing: bool = False,
+                     speeds: tuple[float, float] | None = None) -> float:
     """Add via keys to a sign's movement from keyframe ``before`` to ``key``: where a hand
     touches the body at both, :data:`_SURFACE_VIAS` on the skin
     (:func:`signtrans.motion.clearance.surface_via`: the touching part stays on the skin
     instead of cutting under it); where ``key`` places a hand near the body without a
     touch, one halfway, clear of it (:func:`~signtrans.motion.clearance.near_via`). Returns
     the rest of the duration. ``landing``: the hand came onto ``before`` through a via key.
+    ``wrist_speed``: the build's wrist speed limit (m/s; :func:`_stroke_time`).
     """
     from ..lexicon.keyframes import AIR_SITES
     from .clearance import hands_via, near_via, surface_via
@@ -908,15 +985,19 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
             # hands apart at both keys and in each other on the way: round each other
             passing = hands_via(sites, skeleton, start, pose)
             keys += [] if passing is None else [passing]
-        if dur >= _LIFT_MIN_MOVE and (near or any(p.contact for p in before.placements)):
-            # onto a touch and off it along the surface's normal (HLAVA's index came in
-            # from the temple and sank 0.75 cm into the forehead around the touch)
+        span = _stroke_time(skeleton, start, keys, pose, dur, speeds)
+        if (dur >= _LIFT_MIN_MOVE or speeds is not None) and (
+                near or any(p.contact for p in before.placements)):
             from ..character.kinematics import absolute_transforms, local_rotations
 
             abs_t, _, _ = absolute_transforms(skeleton, skeleton.translation,
                                               local_rotations(skeleton, np.stack([start, pose])))
-            keys += _lift_keys(skeleton, start, pose, abs_t, sites)
-        return _keys_at(b, keys, dur, linear, (skeleton, pose, sites))
+            # onto a touch and off it along the surface's normal (HLAVA's index came in
+            # from the temple and sank 0.75 cm into the forehead around the touch)
+            lifts = _lift_keys(skeleton, start, pose, abs_t, sites)
+            if lifts and (dur >= _LIFT_MIN_MOVE or span() >= _LIFT_MIN_MOVE):
+                keys += lifts
+        return _keys_at(b, keys, dur, linear, (skeleton, pose, sites), span=span)
     start = b.poses[-1]
     if landing and not b.stops[-1]:
         # a brush that starts from the air (the hand came in onto the skin along the normal,
