@@ -75,11 +75,13 @@ def _pud(n):
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over the 50 "
-                   "sentences 33 of 21,389 frames (0.15 %, bar 0.5 %) are more than 0.5 cm in, but "
-                   "the deepest is 2.73 cm (bar 1 cm): ŽENA's hand (sentence 25) on the way in to "
-                   "the ear (a key in front of the face and the lift key too close for one "
-                   "between), then ŽIVOT's hands 1.26 cm in each other (sentence 17); every other "
-                   "sentence within 0.79 cm")
+                   "sentences 29 of 21,406 frames (0.14 %, bar 0.5 %) are more than 0.5 cm in "
+                   "(33 sentences measured again with the via keys spaced in the time a move "
+                   "takes, the other 17 with their figures before), but the deepest is 2.34 cm "
+                   "(bar 1 cm): sentences 22 and 23 (0-based 21, 22), 2.34 and 2.30 cm, were 0.40 "
+                   "and 0.66 before the lift onto a touch in a move laid down shorter than 0.2 s "
+                   "(DCERA's way in); ŽENA's (24) 2.73 -> 0.57 cm, ŽIVOT's (16) 1.26 -> 0.88 cm; "
+                   "every other measured sentence within 0.75 cm")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
