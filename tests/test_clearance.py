@@ -75,11 +75,13 @@ def _pud(n):
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over the 50 "
-                   "sentences 33 of 21,389 frames (0.15 %, bar 0.5 %) are more than 0.5 cm in, but "
-                   "the deepest is 2.73 cm (bar 1 cm): ŽENA's hand (sentence 25) on the way in to "
-                   "the ear (a key in front of the face and the lift key too close for one "
-                   "between), then ŽIVOT's hands 1.26 cm in each other (sentence 17); every other "
-                   "sentence within 0.79 cm")
+                   "sentences 29 of 21,406 frames (0.14 %, bar 0.5 %) are more than 0.5 cm in "
+                   "(33 sentences measured again with the via keys spaced in the time a move "
+                   "takes, the other 17 with their figures before), but the deepest is 2.34 cm "
+                   "(bar 1 cm): sentences 22 and 23 (0-based 21, 22), 2.34 and 2.30 cm, were 0.40 "
+                   "and 0.66 before the lift onto a touch in a move laid down shorter than 0.2 s "
+                   "(DCERA's way in); ŽENA's (24) 2.73 -> 0.57 cm, ŽIVOT's (16) 1.26 -> 0.88 cm; "
+                   "every other measured sentence within 0.75 cm")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
@@ -269,3 +271,37 @@ def test_the_way_between_two_clear_keys_stays_out_of_the_head():
     nxt = next(r.key for r in tl.keys if r.role == "keyframe" and r.item > comma)
     d = probe().depths(tl.poses_at(np.linspace(tl.times[pause], tl.times[nxt], 30)))
     assert d.body[:, 0].max() <= 0.005
+
+
+def _depths_per_move(text, step=0.01):
+    """``[(from role, to role, deepest (m))]`` for each move between two keyframe, pause or
+    rest keys of ``text``'s timeline, sampled every ``step`` seconds."""
+    p = pipeline()
+    tl = p.timeline(p.plan(text))
+    t = np.arange(0.0, float(tl.times[-1]), step)
+    d = probe().depths(tl.poses_at(t))
+    worst = np.maximum(d.body.max(axis=1), d.hands)
+    ends = [(float(tl.times[r.key]), r.role) for r in tl.keys
+            if r.role in ("keyframe", "pause", "rest")]
+    out = []
+    for (a, ra), (z, rz) in zip(ends, ends[1:], strict=False):
+        inside = (t >= a) & (t <= z)
+        if inside.any():
+            out.append((ra, rz, float(worst[inside].max())))
+    return out
+
+
+def test_zena_comes_onto_the_ear_and_leaves_it_after_a_pause_round_the_cheek():
+    # PUD sentence 25's ŽENA after a fingerspelled word: its transition is laid down in 0.15 s
+    # and lasts 0.42 s once slowed to the speed limits; judged by the 0.15 s it got no lift
+    # key onto the ear nor a key between its halfway key and the ear (3.0 cm through the
+    # cheek), and leaving the ear after the comma's pause the key in the cheek was a tenth of
+    # the way on, too near the pause key, so none went in (3.3 cm)
+    moves = _depths_per_move("Ý žen, poté")
+    roles = [(a, z) for a, z, _ in moves]
+    onto = moves[roles.index(("keyframe", "pause")) - 1]
+    leaving = moves[roles.index(("pause", "keyframe"))]
+    assert leaving[2] <= 0.005, leaving
+    # the way in still grazes the cheek by 1.1 cm between two clearance keys 0.08 s apart
+    # (no room for a third): the bar's 1 cm is not met there yet
+    assert onto[2] <= 0.012, onto
