@@ -173,6 +173,19 @@ def test_hlava_keeps_its_elbow_near_the_shoulder(pipeline, gloss):
         assert value <= limit + (0.05 if v.startswith("P elbow above") else 3.5), v
 
 
+@pytest.mark.parametrize("gloss, before, bound", [("PREZIDENT", 0.195, 0.06),
+                                                   ("MANŽEL", 0.150, 0.10)])
+def test_forehead_signs_with_the_fingers_up_keep_the_elbow_lower(pipeline, gloss, before, bound):
+    # the provisional forms pointed the fingers of a C across at the forehead, which only an
+    # elbow raised beside the head reaches (PREZIDENT 19.5 cm, MANŽEL 15.0 cm above the
+    # shoulder); with the fingers up the front of the C touches and the elbow comes down. Not
+    # yet below the shoulder: a hand at the forehead keeps it up to ~5-10 cm (docs/motion.md)
+    found = _violations(pipeline, _entry_items(pipeline, gloss))
+    heights = [float(v.split()[-6]) for v in found if v.startswith("P elbow above")]
+    assert max(heights, default=0.0) <= bound < before, found
+    assert [v for v in found if not v.startswith("P elbow above")] == []
+
+
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
