@@ -89,6 +89,22 @@ def test_non_contact_keys_at_a_site_stay_clear():
             assert probe().hand_distance(pose, pl.hand).min() >= 0.01
 
 
+# The fist, the back and the palm of the provisional forms on the signing hand's own shoulder
+# never reached it (ENERGIE 1.3-4.2 cm, PŘEDTÍM 7.5, PŮVODNĚ 4.8, BÝVALÝ 3.5, SÍLA 1.8, each
+# with the elbow at its 145° limit: the wrist cannot come nearer the shoulder joint than
+# 17.4 cm, a fist's front is at most 9.2 cm from the wrist and the site 5.2 cm from the joint).
+# ENERGIE now takes ENERGETICKÝ's SignWriting form (the fist at the other shoulder); the past
+# signs are made beside the shoulder like SignWriting's MINULOST, and SÍLA in front of it
+# (lexicon/NOTES.md): every key that touches touches, every other stays clear.
+@pytest.mark.parametrize("gloss", ["ENERGIE", "PŘEDTÍM", "PŮVODNĚ", "BÝVALÝ", "SÍLA"])
+def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
+    for pl, pose in _contact_keys(gloss):
+        if pl.contact:
+            assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, (gloss, pl)
+        elif pl.location in ("shoulder", "shoulder-other"):
+            assert probe().hand_distance(pose, pl.hand).min() >= 0.01, (gloss, pl)
+
+
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow

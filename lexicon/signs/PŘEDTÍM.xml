@@ -3,9 +3,9 @@
 <keyframes gloss="PŘEDTÍM" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="shoulder" offset="0 -0.153 -0.01" palm="forward" fingers="up"/>
+    <place hand="P" location="shoulder" offset="0 -0.167 0.07" palm="back" fingers="up"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="shoulder" offset="0 -0.03 0" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="shoulder" offset="0 -0.047 0.07" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

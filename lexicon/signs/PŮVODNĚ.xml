@@ -3,12 +3,9 @@
 <keyframes gloss="PŮVODNĚ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="shoulder" offset="0 -0.17 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="shoulder" offset="0.027 -0.155 -0.035" palm="back" fingers="up"/>
   </keyframe>
-  <keyframe time="150">
-    <place hand="P" location="shoulder" palm="left" fingers="back" contact="fingertip"/>
-  </keyframe>
-  <keyframe time="150" hold="200">
-    <place hand="P" location="shoulder" offset="0 -0.165 0.027" palm="left" fingers="back"/>
+  <keyframe time="250" hold="200">
+    <place hand="P" location="shoulder" offset="0.027 -0.035 -0.035" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>

@@ -3,16 +3,12 @@
 <keyframes gloss="SÍLA" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="S"/>
-    <place hand="P" location="shoulder" offset="0 -0.09 -0.035" palm="back" fingers="up"/>
+    <place hand="P" location="shoulder" offset="0 -0.11 0.01" palm="back" fingers="up"/>
     <handshape hand="L" name="S"/>
-    <place hand="L" location="shoulder" offset="0 -0.09 -0.035" palm="back" fingers="up"/>
+    <place hand="L" location="shoulder" offset="0 -0.11 0.01" palm="back" fingers="up"/>
   </keyframe>
-  <keyframe time="150">
-    <place hand="P" location="shoulder" palm="back" fingers="up" contact="fist"/>
-    <place hand="L" location="shoulder" palm="back" fingers="up" contact="fist"/>
-  </keyframe>
-  <keyframe time="150" hold="200">
-    <place hand="P" location="shoulder" offset="0 -0.085 -0.035" palm="back" fingers="up"/>
-    <place hand="L" location="shoulder" offset="0 -0.085 -0.035" palm="back" fingers="up"/>
+  <keyframe time="250" hold="200">
+    <place hand="P" location="shoulder" offset="0 -0.11 -0.08" palm="back" fingers="up"/>
+    <place hand="L" location="shoulder" offset="0 -0.11 -0.08" palm="back" fingers="up"/>
   </keyframe>
 </keyframes>
