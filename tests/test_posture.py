@@ -186,6 +186,14 @@ def test_forehead_signs_with_the_fingers_up_keep_the_elbow_lower(pipeline, gloss
     assert [v for v in found if not v.startswith("P elbow above")] == []
 
 
+@pytest.mark.parametrize("gloss", ["JÁ", "MY"])
+def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipeline, gloss):
+    # the index pointed straight back at the chest, which turned the upper arm 73.3° (JÁ) and
+    # 75.6° (MY) inward at the touching key, past 70°; pointing back from the signing side
+    # (fingers -0.4 0.9 0) the fingertip still touches and the arm stays within every limit
+    assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+
+
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
