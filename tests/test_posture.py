@@ -199,10 +199,13 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met, at keys only: the "
                    "soft end ranges keep every angle within its limit between keys (50 PUD "
-                   "sentences 173 -> 14 violations), but the IK and provisional forms leave the "
-                   "elbow above the shoulder at the forehead (PREZIDENT, MANŽEL), the upper arm's "
-                   "twist at the other shoulder and the ear (POLICIE, ŽENA) and the elbow up to 3° "
-                   "past 145° (docs/motion.md, Arm posture)")
+                   "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
+                   "at the forehead (PREZIDENT 5.5 cm, MANŽEL 9.5 cm with the fingers up, were "
+                   "19.5 and 15.0; HLAVA 4.9), the upper arm's twist at the other shoulder and "
+                   "the ear (KRÁL, NEMOCNICE, BRNO 72-75°, ÚŘAD 94°, ŽENA 97°, REGISTR 119° "
+                   "against 70°; JÁ and MY now within), the shoulder's extension at the ear "
+                   "(REGISTR 84°, ŠTERNBERK 90° against 60°) and the elbow up to 3° past 145° "
+                   "(docs/motion.md, Arm posture; measured on those entries, not all 717 again)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
