@@ -53,8 +53,10 @@ def test_surface_sites_lie_on_the_skin():
 
 
 # DOBRÝ-DEN: the written palm-back, fingers-up hand cannot put its pad on the chin (the
-# wrist would be in the chest, the wrist clamp kept the IK 3.6 cm short): the hand tilts
-@pytest.mark.parametrize("gloss", ["HLAVA", "JÁ", "BABIČKA", "DOBRÝ-DEN", "PRAHA"])
+# wrist would be in the chest, the wrist clamp kept the IK 3.6 cm short): the hand tilts.
+# ČLEN's flat hand brushed the chest with the fingers up, 1.08 cm off at the first key; with
+# the fingers across the chest 0.87 and 0.69 cm (lexicon/NOTES.md)
+@pytest.mark.parametrize("gloss", ["HLAVA", "JÁ", "BABIČKA", "DOBRÝ-DEN", "PRAHA", "ČLEN"])
 def test_contact_key_brings_the_part_to_the_surface(gloss):
     keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
     assert keys, f"{gloss} has no contact key"

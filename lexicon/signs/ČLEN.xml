@@ -3,9 +3,9 @@
 <keyframes gloss="ČLEN" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="B"/>
-    <place hand="P" location="chest" offset="-0.02 -0.02 0" palm="back" fingers="up" contact="palm"/>
+    <place hand="P" location="chest" offset="-0.02 -0.02 0" palm="back" fingers="left" contact="palm"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="chest" offset="0.06 -0.02 0" palm="back" fingers="up" contact="palm"/>
+    <place hand="P" location="chest" offset="0.06 -0.02 0" palm="back" fingers="left" contact="palm"/>
   </keyframe>
 </keyframes>
