@@ -110,13 +110,14 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 18 of 161 contact keys "
-                   "stay more than 1 cm from the skin (was 23; the chin pads now touch): 14 at the "
-                   "shoulders (ENERGIE's fist 1.3-4.2 cm, PŘEDTÍM's back 7.5 cm, PŮVODNĚ 4.8, BÝVALÝ 3.5, "
-                   "SÍLA 1.8: the same-side shoulder site is 5-7 cm from the shoulder joint, and "
-                   "each of these keys has the elbow at its 145° limit; KRÁL, NEMOCNICE 1.2 cm and "
-                   "ÚŘAD 1.9 cm at the other shoulder with the elbow at ~100°: reachable, not yet "
-                   "found why), ČLEN 1.1 cm, ČÍNSKÝ's thumb never near the eyes "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 12 contact keys "
+                   "stay more than 1 cm from the skin (was 18; the own-shoulder signs, ČLEN and "
+                   "PREZIDENT now touch, lexicon/NOTES.md): ROZHOVOR's edge at the mouth 6.4 cm "
+                   "(two keys), MANŽELKA's fist at the cheek 2.7 cm (elbow at 145°), ÚŘAD 1.9 cm, "
+                   "KRÁL and NEMOCNICE 1.24 cm at the other shoulder (elbow ~106°: reachable, and "
+                   "no finger direction tried brings it under 1.08 cm: the contact solver's "
+                   "lift/turn), NÁŠ 1.14, MODŘINA 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
+                   "MENSTRUACE 1.01 cm, ČÍNSKÝ's thumb never near the eyes "
                    "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
