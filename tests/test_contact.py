@@ -53,8 +53,10 @@ def test_surface_sites_lie_on_the_skin():
 
 
 # DOBRÝ-DEN: the written palm-back, fingers-up hand cannot put its pad on the chin (the
-# wrist would be in the chest, the wrist clamp kept the IK 3.6 cm short): the hand tilts
-@pytest.mark.parametrize("gloss", ["HLAVA", "JÁ", "BABIČKA", "DOBRÝ-DEN", "PRAHA"])
+# wrist would be in the chest, the wrist clamp kept the IK 3.6 cm short): the hand tilts.
+# ČLEN's flat hand brushed the chest with the fingers up, 1.08 cm off at the first key; with
+# the fingers across the chest 0.87 and 0.69 cm (lexicon/NOTES.md)
+@pytest.mark.parametrize("gloss", ["HLAVA", "JÁ", "BABIČKA", "DOBRÝ-DEN", "PRAHA", "ČLEN"])
 def test_contact_key_brings_the_part_to_the_surface(gloss):
     keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
     assert keys, f"{gloss} has no contact key"
@@ -89,16 +91,33 @@ def test_non_contact_keys_at_a_site_stay_clear():
             assert probe().hand_distance(pose, pl.hand).min() >= 0.01
 
 
+# The fist, the back and the palm of the provisional forms on the signing hand's own shoulder
+# never reached it (ENERGIE 1.3-4.2 cm, PŘEDTÍM 7.5, PŮVODNĚ 4.8, BÝVALÝ 3.5, SÍLA 1.8, each
+# with the elbow at its 145° limit: the wrist cannot come nearer the shoulder joint than
+# 17.4 cm, a fist's front is at most 9.2 cm from the wrist and the site 5.2 cm from the joint).
+# ENERGIE now takes ENERGETICKÝ's SignWriting form (the fist at the other shoulder); the past
+# signs are made beside the shoulder like SignWriting's MINULOST, and SÍLA in front of it
+# (lexicon/NOTES.md): every key that touches touches, every other stays clear.
+@pytest.mark.parametrize("gloss", ["ENERGIE", "PŘEDTÍM", "PŮVODNĚ", "BÝVALÝ", "SÍLA"])
+def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
+    for pl, pose in _contact_keys(gloss):
+        if pl.contact:
+            assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, (gloss, pl)
+        elif pl.location in ("shoulder", "shoulder-other"):
+            assert probe().hand_distance(pose, pl.hand).min() >= 0.01, (gloss, pl)
+
+
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 18 of 161 contact keys "
-                   "stay more than 1 cm from the skin (was 23; the chin pads now touch): 14 at the "
-                   "shoulders (ENERGIE's fist 1.3-4.2 cm, PŘEDTÍM's back 7.5 cm, PŮVODNĚ 4.8, BÝVALÝ 3.5, "
-                   "SÍLA 1.8: the same-side shoulder site is 5-7 cm from the shoulder joint, and "
-                   "each of these keys has the elbow at its 145° limit; KRÁL, NEMOCNICE 1.2 cm and "
-                   "ÚŘAD 1.9 cm at the other shoulder with the elbow at ~100°: reachable, not yet "
-                   "found why), ČLEN 1.1 cm, ČÍNSKÝ's thumb never near the eyes "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 12 contact keys "
+                   "stay more than 1 cm from the skin (was 18; the own-shoulder signs, ČLEN and "
+                   "PREZIDENT now touch, lexicon/NOTES.md): ROZHOVOR's edge at the mouth 6.4 cm "
+                   "(two keys), MANŽELKA's fist at the cheek 2.7 cm (elbow at 145°), ÚŘAD 1.9 cm, "
+                   "KRÁL and NEMOCNICE 1.24 cm at the other shoulder (elbow ~106°: reachable, and "
+                   "no finger direction tried brings it under 1.08 cm: the contact solver's "
+                   "lift/turn), NÁŠ 1.14, MODŘINA 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
+                   "MENSTRUACE 1.01 cm, ČÍNSKÝ's thumb never near the eyes "
                    "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
