@@ -111,8 +111,8 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 12 contact keys "
-                   "stay more than 1 cm from the skin (was 18; the own-shoulder signs, ČLEN and "
-                   "PREZIDENT now touch, lexicon/NOTES.md): ROZHOVOR's edge at the mouth 6.4 cm "
+                   "stay more than 1 cm from the skin (was 18; the own-shoulder signs and ČLEN "
+                   "now touch, lexicon/NOTES.md): ROZHOVOR's edge at the mouth 6.4 cm "
                    "(two keys), MANŽELKA's fist at the cheek 2.7 cm (elbow at 145°), ÚŘAD 1.9 cm, "
                    "KRÁL and NEMOCNICE 1.24 cm at the other shoulder (elbow ~106°: reachable, and "
                    "no finger direction tried brings it under 1.08 cm: the contact solver's "

@@ -173,20 +173,6 @@ def test_hlava_keeps_its_elbow_near_the_shoulder(pipeline, gloss):
         assert value <= limit + (0.05 if v.startswith("P elbow above") else 3.5), v
 
 
-@pytest.mark.parametrize("gloss, before, bound", [("PREZIDENT", 0.195, 0.02),
-                                                   ("MANŽEL", 0.150, 0.10)])
-def test_forehead_signs_with_the_fingers_up_keep_the_elbow_lower(pipeline, gloss, before, bound):
-    # the provisional forms pointed the fingers of a C across at the forehead, which only an
-    # elbow raised beside the head reaches (PREZIDENT 19.5 cm, MANŽEL 15.0 cm above the
-    # shoulder); with the fingers up the front of the C touches and the elbow comes down (and
-    # PREZIDENT brushes 4 cm each way, not 12 cm out to the temple). MANŽEL's not yet below
-    # the shoulder: a hand held at the forehead keeps it up (docs/motion.md)
-    found = _violations(pipeline, _entry_items(pipeline, gloss))
-    heights = [float(v.split()[-6]) for v in found if v.startswith("P elbow above")]
-    assert max(heights, default=0.0) <= bound < before, found
-    assert [v for v in found if not v.startswith("P elbow above")] == []
-
-
 @pytest.mark.parametrize("gloss", ["JÁ", "MY"])
 def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipeline, gloss):
     # the index pointed straight back at the chest, which turned the upper arm 73.3° (JÁ) and
@@ -201,8 +187,8 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met, at keys only: the "
                    "soft end ranges keep every angle within its limit between keys (50 PUD "
                    "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
-                   "at the forehead (PREZIDENT 1.1 cm, MANŽEL 9.5 cm with the fingers up, were "
-                   "19.5 and 15.0; HLAVA 4.9), the upper arm's twist at the other shoulder and "
+                   "at the forehead (PREZIDENT 19.5 cm, MANŽEL 15.0: with the fingers up the "
+                   "forearm hid the face, lexicon/NOTES.md; HLAVA 4.9), the upper arm's twist at the other shoulder and "
                    "the ear (KRÁL, NEMOCNICE, BRNO 72-75°, ÚŘAD 94°, ŽENA 97°, REGISTR 119° "
                    "against 70°; JÁ and MY now within), the shoulder's extension at the ear "
                    "(REGISTR 84°, ŠTERNBERK 90° against 60°) and the elbow up to 3° past 145° "

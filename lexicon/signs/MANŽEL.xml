@@ -3,9 +3,9 @@
 <keyframes gloss="MANŽEL" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="forehead" offset="0 -0.02 0.045" palm="back" fingers="up" contact="fist"/>
+    <place hand="P" location="forehead" offset="0 -0.02 0.045" palm="back" fingers="left" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="forehead" offset="0 -0.02 -0.045" palm="back" fingers="up" contact="fist"/>
+    <place hand="P" location="forehead" offset="0 -0.02 -0.045" palm="back" fingers="left" contact="fist"/>
   </keyframe>
 </keyframes>

@@ -3,9 +3,9 @@
 <keyframes gloss="PREZIDENT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="C"/>
-    <place hand="P" location="forehead" offset="-0.07 0 0" palm="back" fingers="up" contact="fist"/>
+    <place hand="P" location="forehead" offset="-0.01 0 0" palm="back" fingers="left" contact="fist"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="forehead" offset="0.01 0 0" palm="back" fingers="up" contact="fist"/>
+    <place hand="P" location="forehead" offset="-0.13 0 0" palm="back" fingers="left" contact="fist"/>
   </keyframe>
 </keyframes>
