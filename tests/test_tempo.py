@@ -181,10 +181,6 @@ def test_pud_sentences_meet_the_speed_tempo_and_framing_bars(pipe, pud):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="issue 15 regression, to fix first: with the way between "
-                   "keys routed (clearance.segment_via) and the contact turn search, PUD sentence "
-                   "18 ('Tento podíl se v průběhu let…', ÚŘAD) has a wrist acceleration jump of "
-                   "12.0 m/s² at a key (bar 10; 2.4 before those keys); the other 49 within the bar")
 def test_pud_sentences_have_no_acceleration_jump_at_keys(pipe, pud):
     sk = pipe.model.skeleton
     worst = max((float(acceleration_jumps(tl, sk).max()), text) for text, tl in pud)
