@@ -486,12 +486,12 @@ def test_a_repeated_transition_gets_its_via_key_worked_out_once(monkeypatch):
     items = _repeated_placements()
     calls = []
     real = timeline._add_via
-    monkeypatch.setattr(timeline, "_add_via", lambda *a: calls.append(1) or real(*a))
+    monkeypatch.setattr(timeline, "_add_via", lambda *a, **k: calls.append(1) or real(*a, **k))
     cached = Timeline.build(items, SK)
     # rest→A, A→X, X→A, A→rest; the second A→X and X→A are repeats
     assert len(calls) == 4
     assert any(r.role == "via" for r in cached.keys)
-    monkeypatch.setattr(timeline, "_via_once", lambda routed, b, *a: real(b, *a))
+    monkeypatch.setattr(timeline, "_via_once", lambda routed, b, *a, **k: real(b, *a, **k))
     fresh = Timeline.build(items, SK)
     assert cached.keys == fresh.keys
     assert np.array_equal(cached.key_poses, fresh.key_poses)
@@ -510,7 +510,8 @@ def test_a_memo_carries_solved_placements_and_vias_to_the_next_build(monkeypatch
     places, vias = [], []
     real_place, real_via = timeline._place, timeline._add_via
     monkeypatch.setattr(timeline, "_place", lambda *a: places.append(1) or real_place(*a))
-    monkeypatch.setattr(timeline, "_add_via", lambda *a: vias.append(1) or real_via(*a))
+    monkeypatch.setattr(timeline, "_add_via",
+                        lambda *a, **k: vias.append(1) or real_via(*a, **k))
     again = Timeline.build(items, SK, memo=memo)
     assert places == [] and vias == []
     assert again.keys == fresh.keys
