@@ -829,6 +829,14 @@ def _cleared_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
     def clear(at: float, room: float, others) -> bool:
         return all(abs(at - g) >= room for g, _ in others)
 
+    def deepest(fa: float, a: np.ndarray, fz: float, z: np.ndarray, margin: float):
+        """``(fraction of the move, via)`` at the deepest probe between the keys ``a`` at
+        ``fa`` and ``z`` at ``fz`` that is ``margin`` of the move from both, or ``None``."""
+        length = fz - fa
+        found = segment_via(sites, skeleton, a, z,
+                            within=(margin / length, 1.0 - margin / length))
+        return None if found is None else (fa + found[0] * length, found[1])
+
     keys = sorted(keys, key=lambda k: k[0])
     sure = spacing(dur)  # far enough whatever the fit makes of the move
     for _ in range(_SEGMENT_ROUNDS):
@@ -840,24 +848,18 @@ def _cleared_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
             length = fz - fa
             if length <= 2.0 * _SEGMENT_SPACING:
                 continue
-            found = segment_via(sites, skeleton, a, z,
-                                within=(_SEGMENT_SPACING / length, 1.0 - _SEGMENT_SPACING / length))
+            found = deepest(fa, a, fz, z, _SEGMENT_SPACING)
             if found is None:
                 continue
-            at = fa + found[0] * length
-            if not clear(at, sure, ends + added):
+            if not clear(found[0], sure, ends + added):
                 room = spacing(span()) if span is not None else sure
                 if room > sure - 1e-12 or length <= 2.0 * room:
                     continue
-                if not clear(at, room, ends + added):
-                    found = segment_via(sites, skeleton, a, z,
-                                        within=(room / length, 1.0 - room / length))
-                    if found is None:
+                if not clear(found[0], room, ends + added):
+                    found = deepest(fa, a, fz, z, room)
+                    if found is None or not clear(found[0], room, ends + added):
                         continue
-                    at = fa + found[0] * length
-                    if not clear(at, room, ends + added):
-                        continue
-            added.append((at, found[1]))
+            added.append(found)
         if not added:
             break
         keys = sorted(keys + added, key=lambda k: k[0])
