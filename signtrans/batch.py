@@ -510,15 +510,44 @@ def _record(job: Job, status: str, **fields) -> dict:
     return rec
 
 
-def _remove_partials(job: Job) -> None:
-    """Remove the temporary files that a killed worker left for ``job`` (an interrupted
-    worker removes its own; SIGKILL gives it no chance). Its locks died with it; a live
-    writer's temporaries stay locked and are left alone."""
+def _file_identity(path: str | None) -> tuple | None:
+    """Which file ``path`` is now (device, inode, mtime, size), or ``None`` where no regular
+    local file is there. An output is committed by a rename, so a new identity means a new file."""
+    if not path or _is_url(path):
+        return None
+    try:
+        info = os.stat(path, follow_symlinks=False)
+    except (OSError, ValueError):
+        return None
+    if not stat.S_ISREG(info.st_mode):
+        return None
+    return (info.st_dev, info.st_ino, info.st_mtime_ns, info.st_size)
+
+
+def _outputs_identity(job: Job) -> tuple:
+    """:func:`_file_identity` of the job's output and subtitles, taken before it is given out."""
+    return (_file_identity(job.output), _file_identity(job.subtitles))
+
+
+def _remove_partials(job: Job, before: tuple | None = None) -> None:
+    """Remove what an item that ended without a record left for ``job``: the temporary files
+    of a killed worker (an interrupted one removes its own; SIGKILL gives it no chance; its
+    locks died with it, and a live writer's temporaries stay locked and are left alone), and,
+    given ``before`` (:func:`_outputs_identity` when the item was given out), an output or
+    subtitles file that this attempt put in place: a stop that lands between the rename that
+    commits the video and the result reaching this process would otherwise leave a file that
+    the manifest does not list (and a video without its subtitles)."""
     from .fileio import remove_temporaries_of
 
-    for target in (job.output, job.subtitles):
-        if target:
-            remove_temporaries_of(target)
+    for target, was in zip((job.output, job.subtitles), before or (None, None)):
+        if not target:
+            continue
+        remove_temporaries_of(target)
+        if before is not None:
+            now = _file_identity(target)
+            if now is not None and now != was:
+                with contextlib.suppress(OSError):
+                    os.unlink(target)
 
 
 # -- the worker side ------------------------------------------------------------------------
@@ -659,9 +688,10 @@ def run_job(job: Job, pipeline: Pipeline, settings: RenderSettings, *,
 # -- the parent side ------------------------------------------------------------------------
 @contextlib.contextmanager
 def _signals_blocked(signals=_STOP_SIGNALS) -> Iterator[None]:
-    """Hold the stop signals while a worker is spawned: the child inherits the mask, so a
-    Ctrl-C during its start-up waits for _worker_main instead of printing a traceback from
-    the middle of an import; here the signal is delivered as soon as the block ends."""
+    """Hold the stop signals for a moment: while a worker is spawned (the child inherits the
+    mask, so a Ctrl-C during its start-up waits for _worker_main instead of printing a
+    traceback from the middle of an import), and while a finished item is recorded. The
+    signal is delivered as soon as the block ends."""
     try:
         old = signal.pthread_sigmask(signal.SIG_BLOCK, signals)
     except (AttributeError, ValueError, OSError):
@@ -710,9 +740,11 @@ class _Worker:
             self.process.start()
         child.close()
         self.task: tuple[Job, int, str | None] | None = None
+        self.before: tuple | None = None  # the task's outputs as they were when it was given
 
     def give(self, task) -> None:
         self.task = task
+        self.before = _outputs_identity(task[0])
         try:
             self.conn.send(task[0])
         except OSError:
@@ -795,15 +827,18 @@ class _Runner:
         global _worker_pipeline
         _init_worker(*initargs)
         current: Job | None = None
+        before: tuple | None = None
         try:
             for job in todo:
-                current = job
+                current, before = job, _outputs_identity(job)
                 fields = _run_job(job)
-                current = None
-                self.record_result((job, 1, None), fields, os.getpid())
+                with _signals_blocked():  # a stop now comes after the item is recorded
+                    current = None
+                    self.record_result((job, 1, None), fields, os.getpid())
         except BaseException:
             with _signals_ignored():
                 if current is not None:  # Ctrl-C in the middle of an item: its sink discarded it
+                    _remove_partials(current, before)  # or it landed just after the commit
                     self.record(_record(current, "interrupted", attempts=1, worker=os.getpid()))
             raise
         finally:
@@ -855,16 +890,20 @@ class _Runner:
                 for w in list(pool):
                     if w.conn not in ready and w.process.sentinel not in ready:
                         continue
-                    fields = w.result()
+                    # A stop that lands between taking the result and recording it would lose
+                    # a finished item (its video on disk, unlisted): it waits until recorded.
+                    with _signals_blocked():
+                        fields = w.result()
+                        if fields is not None:
+                            task, w.task = w.task, None
+                            self.record_result(task, fields, w.process.pid)
                     if fields is not None:
-                        task, w.task = w.task, None
-                        self.record_result(task, fields, w.process.pid)
                         continue
                     # The worker died with the item: it alone pays, with one retry.
                     pool.remove(w)
                     w.reap(timeout=5)
                     job, attempt, note = w.task
-                    _remove_partials(job)
+                    _remove_partials(job, w.before)
                     why = f"worker {w.process.pid} {_death(w.process.exitcode)}"
                     if attempt == 1:
                         fresh = _Worker(ctx, initargs)
@@ -907,19 +946,19 @@ class _Runner:
                 if w.conn in ready or w.process.sentinel in ready:
                     busy.remove(w)
                     # fields: it finished just before the signal reached it
-                    ended.append((w.task, w.result(), w.process.pid))
+                    ended.append((w.task, w.result(), w.process.pid, w.before))
         for w in busy:
-            ended.append((w.task, None, w.process.pid))
+            ended.append((w.task, None, w.process.pid, w.before))
         for w in pool + retired:
             w.kill()
             w.reap(timeout=1)
-        for task, fields, pid in ended:
+        for task, fields, pid, before in ended:
             job, attempt, note = task
             try:
                 if fields is not None:
                     self.record_result(task, fields, pid)
                     continue
-                _remove_partials(job)
+                _remove_partials(job, before)
                 extra = {"retried_after": note} if note else {}
                 self.record(_record(job, "interrupted", attempts=attempt, worker=pid, **extra))
             except OutputError:

@@ -427,3 +427,62 @@ def test_a_line_repeated_many_times_is_one_job_and_one_readable_record(tmp_path)
     assert len(rec["duplicates"]) == MAX_LISTED_DUPLICATES
     assert rec["more_duplicates"] == 99_999 - MAX_LISTED_DUPLICATES
     assert len(json.dumps(rec)) < MAX_MANIFEST_LINE
+
+
+def _job(tmp_path, subtitles=True):
+    from signtrans.batch import Job
+
+    return Job(input="t.txt:1", text="Ahoj", output=str(tmp_path / "a.mp4"),
+               subtitles=str(tmp_path / "a.vtt") if subtitles else None, key="k")
+
+
+def test_an_item_that_ended_without_a_record_takes_away_only_the_files_it_put_in_place(tmp_path):
+    """A stop between the rename that commits an item's video and its result reaching the
+    batch left a video the manifest did not list (CI, stop 22): what that attempt put in
+    place goes; what was there before it, and other files, stay."""
+    from signtrans.batch import _outputs_identity, _remove_partials
+
+    job = _job(tmp_path)
+    Path(job.subtitles).write_text("old subtitles")  # there before the item was given out
+    before = _outputs_identity(job)
+    Path(job.output).write_bytes(b"new video")  # committed by the attempt
+    (tmp_path / "other.mp4").write_bytes(b"another item")
+    _remove_partials(job, before)
+    assert not Path(job.output).exists()
+    assert Path(job.subtitles).read_text() == "old subtitles"
+    assert (tmp_path / "other.mp4").exists()
+
+    # A file replaced by the attempt (a rename onto it) is a new file too.
+    old = tmp_path / "old.vtt"
+    old.write_text("x")
+    before = _outputs_identity(job)
+    os.replace(old, job.subtitles)
+    _remove_partials(job, before)
+    assert not Path(job.subtitles).exists()
+
+    # Without ``before`` (a caller that cannot know) only temporaries are removed.
+    Path(job.output).write_bytes(b"v")
+    _remove_partials(job)
+    assert Path(job.output).exists()
+
+
+def test_an_interrupt_just_after_the_commit_leaves_no_unlisted_output(tmp_path, monkeypatch):
+    from signtrans import batch
+    from signtrans.pipeline import RenderSettings, TranslateOptions
+
+    job = _job(tmp_path, subtitles=False)
+
+    def committed_then_interrupted(j):
+        Path(j.output).write_bytes(b"a finished video")
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(batch, "_init_worker", lambda *a: None)
+    monkeypatch.setattr(batch, "_run_job", committed_then_interrupted)
+    summary = batch.BatchSummary()
+    manifest = tmp_path / "manifest.jsonl"
+    with pytest.raises(KeyboardInterrupt):
+        batch.run_batch([job], manifest=str(manifest), settings=RenderSettings(),
+                        options=TranslateOptions(), summary=summary)
+    recs = [json.loads(line) for line in manifest.read_text().splitlines()]
+    assert [r["status"] for r in recs] == ["interrupted"]
+    assert not Path(job.output).exists()
