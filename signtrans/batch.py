@@ -539,7 +539,7 @@ def _remove_partials(job: Job, before: tuple | None = None) -> None:
     the manifest does not list (and a video without its subtitles)."""
     from .fileio import remove_temporaries_of
 
-    for target, was in zip((job.output, job.subtitles), before or (None, None)):
+    for target, was in zip((job.output, job.subtitles), before or (None, None), strict=True):
         if not target:
             continue
         remove_temporaries_of(target)
