@@ -209,3 +209,32 @@ def test_a_pose_skinned_again_is_taken_as_kept_read_only():
         sample.skinned(sk, *(a[0] for a in _posed(sk, 1, 200 + i, 1.0)))
     assert len(sample._kept_skins) <= sites_mod.SKIN_KEEP
     assert sample.skinned(sk, abs_t[0], abs_q[0]) is not first
+
+
+class _CountedNames(tuple):
+    """Bone names that count how often they are read item by item."""
+
+    reads = 0
+
+    def __getitem__(self, i):
+        type(self).reads += 1
+        return super().__getitem__(i)
+
+
+def test_skeleton_index_is_a_lookup_not_a_scan_with_the_last_of_duplicates():
+    import dataclasses
+
+    sk = _pipe().model.skeleton
+    names = _CountedNames(sk.names + ("PZapesti",))  # a duplicate: the last id wins
+    dup = dataclasses.replace(sk, names=names)
+    _CountedNames.reads = 0
+    for _ in range(50):
+        assert dup.index("PZapesti") == len(names) - 1
+        assert dup.index(sk.names[0]) == 0
+    # the scan read the names one by one on every call (tens of thousands per build)
+    assert _CountedNames.reads == 0
+    with pytest.raises(KeyError):
+        dup.index("NoSuchBone")
+    for i, name in enumerate(sk.names):
+        if name != "PZapesti":
+            assert sk.index(name) == i

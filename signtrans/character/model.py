@@ -9,6 +9,7 @@ bundled avatar), times in seconds.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -43,10 +44,14 @@ class Skeleton:
 
     def index(self, name: str) -> int:
         """The id of the bone called ``name`` (the last one if duplicated, as Cal3D does)."""
-        for i in range(len(self.names) - 1, -1, -1):
-            if self.names[i] == name:
-                return i
-        raise KeyError(name)
+        return self._ids[name]
+
+    @cached_property
+    def _ids(self) -> dict[str, int]:
+        # name -> id, built once: a timeline build asks about 28,000 times, and the scan
+        # over the names it replaces was 0.6 s of a long sentence's build. The later of two
+        # equal names overwrites the earlier one, so a duplicate gives the last id
+        return {name: i for i, name in enumerate(self.names)}
 
 
 @dataclass(frozen=True, eq=False)
