@@ -82,23 +82,25 @@ def solve_tridiagonal_batch(ab: np.ndarray, b: np.ndarray) -> np.ndarray:
     rhs = np.ascontiguousarray(b.transpose(1, 0, 2))  # (n, B, m)
     c = np.zeros_like(diag)
     d = np.empty_like(rhs)
-
-    def check(pivot: np.ndarray, i: int) -> None:
-        if not np.all(np.isfinite(pivot) & (pivot != 0.0)):
-            raise ValueError(f"the tridiagonal system is singular (zero pivot in row {i})")
-
-    pivot = diag[0]
-    check(pivot, 0)
-    if n > 1:
-        c[0] = sup[1] / pivot
-    d[0] = rhs[0] / pivot[:, None]
-    for i in range(1, n):
-        a = sub[i - 1]
-        pivot = diag[i] - a * c[i - 1]
-        check(pivot, i)
-        if i + 1 < n:
-            c[i] = sup[i + 1] / pivot
-        d[i] = (rhs[i] - a[:, None] * d[i - 1]) / pivot[:, None]
+    # every row's pivots, checked once after the elimination: a check per row was a third
+    # of the loop's array operations. A bad pivot only makes the rows after it inf or NaN,
+    # which the check then rejects as a whole, naming the first bad row
+    pivots = np.empty_like(diag)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        pivot = pivots[0] = diag[0]
+        if n > 1:
+            c[0] = sup[1] / pivot
+        d[0] = rhs[0] / pivot[:, None]
+        for i in range(1, n):
+            a = sub[i - 1]
+            pivot = pivots[i] = diag[i] - a * c[i - 1]
+            if i + 1 < n:
+                c[i] = sup[i + 1] / pivot
+            d[i] = (rhs[i] - a[:, None] * d[i - 1]) / pivot[:, None]
+    bad = ~(np.isfinite(pivots) & (pivots != 0.0)).all(axis=1)
+    if bad.any():
+        raise ValueError("the tridiagonal system is singular (zero pivot in row "
+                         f"{int(np.argmax(bad))})")
     for i in range(n - 2, -1, -1):
         d[i] -= c[i][:, None] * d[i + 1]
     return d.transpose(1, 0, 2)

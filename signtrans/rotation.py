@@ -57,7 +57,8 @@ def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     # thousands of times.
     aw, ax, ay, az = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
     bw, bx, by, bz = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    # np.broadcast_shapes costs more than a small product: most products are of equal shapes
+    out = np.empty(a.shape if a.shape == b.shape else np.broadcast_shapes(a.shape, b.shape))
     out[..., 0] = aw * bw - ax * bx - ay * by - az * bz
     out[..., 1] = aw * bx + ax * bw + ay * bz - az * by
     out[..., 2] = aw * by - ax * bz + ay * bw + az * bx
@@ -113,7 +114,12 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     and so does np.stack's (written into one output array instead, as :func:`multiply`)."""
     ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
     bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape), dtype=np.result_type(a, b))
+    # equal shapes and float64 (most calls) without asking numpy: both ask more than the
+    # arithmetic of a small array costs
+    same = a.shape == b.shape
+    out = np.empty(a.shape if same else np.broadcast_shapes(a.shape, b.shape),
+                   dtype=np.float64 if same and a.dtype == b.dtype == np.float64
+                   else np.result_type(a, b))
     out[..., 0] = ay * bz - az * by
     out[..., 1] = az * bx - ax * bz
     out[..., 2] = ax * by - ay * bx

@@ -87,3 +87,28 @@ def test_a_zero_pivot_in_one_system_of_a_batch_is_refused():
     bad = np.array([[0.0, 1.0], [1.0, 1.0], [1.0, 0.0]])
     with pytest.raises(ValueError, match="singular"):
         solve_tridiagonal_batch(np.stack([good, bad], axis=1), np.ones((2, 2, 1)))
+
+
+
+def test_a_batch_names_the_first_singular_row_and_warns_of_nothing():
+    # the pivots are checked once after the elimination: the row named is still the first
+    # bad one of any system, and the infinities after it are neither warned of nor returned
+    import warnings
+
+    from signtrans.banded import solve_tridiagonal_batch
+
+    a, _ = _system(np.random.default_rng(3), 6, 1)
+    late = a.copy()
+    late[2, 3] = late[1, 4] = 0.0  # row 4's pivot: its diagonal less nothing, zero
+    early = a.copy()
+    c0 = a[0, 1] / a[1, 0]
+    c1 = a[0, 2] / (a[1, 1] - a[2, 0] * c0)
+    early[1, 2] = a[2, 1] * c1  # row 2's pivot cancels to exactly zero
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match=r"zero pivot in row 4\)"):
+            solve_tridiagonal_batch(np.stack([a, late], axis=1), np.ones((2, 6, 1)))
+        with pytest.raises(ValueError, match=r"zero pivot in row 2\)"):
+            solve_tridiagonal_batch(np.stack([late, early, a], axis=1), np.ones((3, 6, 1)))
+        with pytest.raises(ValueError, match=r"zero pivot in row 2\)"):
+            solve_tridiagonal(early, np.ones(6))
