@@ -137,3 +137,53 @@ def test_soft_limits_never_make_an_arm_bone_turn_faster_than_the_policy_allows(m
     monkeypatch.setattr(timeline, "SoftLimits", Unchecked)
     fast = Timeline.build(items, sk)
     assert fast.duration < tl.duration and peak(fast) > DEFAULT_POLICY.max_speed * 1.04
+
+
+
+def _too_fast_items():
+    """The property test's case above: a move whose soft-limit correction turns the wrist
+    faster than the limit (skeleton, items)."""
+    from motion_support import clip, keyframe, place, sign, synthetic_skeleton
+
+    return synthetic_skeleton(), [
+        (sign("G0", "w0", 0, "sign", ["C00"]), [clip("C00", keyframe(
+            0, PZapesti=np.array([0.0, 0.721596, -0.002726, 0.692309]),
+            placements=[place("P", [0.384867, -0.25, 1.577147])]))]),
+        (sign("G1", "w1", 1, "sign", ["C10", "C11"]), [
+            clip("C10", keyframe(0), keyframe(0, PZapesti=np.array(
+                [0.108908, -0.67279, 0.633738, 0.365879]))),
+            clip("C11", keyframe(0))]),
+    ]
+
+
+def test_the_build_caps_its_last_check_instead_of_probing_the_spline_again(monkeypatch):
+    # with no rounds of lengthening the first check's too fast segment is left to the cap:
+    # the build caps that check's answer (SoftLimits.capped), the same as a capped fit of
+    # the same spline, instead of probing the whole spline once more (a fit per build)
+    import signtrans.motion.timeline as timeline
+    from signtrans.motion import Timeline
+    from signtrans.motion.policy import DEFAULT_POLICY
+
+    sk, items = _too_fast_items()
+    monkeypatch.setattr(timeline, "_LIMIT_ROUNDS", 0)
+    fits = []
+    real = SoftLimits.fit.__func__
+
+    class Counted(SoftLimits):
+        @classmethod
+        def fit(cls, *args, **kwargs):
+            fits.append(kwargs.get("cap", True))
+            return real(SoftLimits, *args, **kwargs)
+
+    monkeypatch.setattr(timeline, "SoftLimits", Counted)
+    tl = Timeline.build(items, sk)
+    assert fits == [False]
+    loose = SoftLimits.fit(sk, tl.spline, DEFAULT_POLICY.max_speed, cap=False)
+    capped = SoftLimits.fit(sk, tl.spline, DEFAULT_POLICY.max_speed)
+    assert (loose.over > 1.0).any() and loose.eligible.sum() > capped.eligible.sum()
+    for limits in (tl.limits, loose.capped()):
+        for name in ("names", "bones", "times", "eligible", "overspeed", "over"):
+            np.testing.assert_array_equal(getattr(limits, name), getattr(capped, name))
+    # nothing too fast: capping changes nothing
+    fine = SoftLimits.fit(sk, tl.spline, 1e6, cap=False)
+    np.testing.assert_array_equal(fine.capped().eligible, fine.eligible)

@@ -33,7 +33,7 @@ IK and the sign forms answer for those.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -94,6 +94,8 @@ class SoftLimits:
         overspeed: ``(K - 1,)`` per segment, how much faster than allowed the corrected
             curve turns an arm bone where the spline turns it slower (> 1: too fast; 0 where
             the corrections do not speed a bone up), or ``None`` without a ``max_speed``.
+        over: ``(K - 1, 2)`` the same per segment and arm (``overspeed`` is its maximum over
+            the arms), or ``None`` without a ``max_speed``: what :meth:`capped` needs.
     """
 
     names: tuple[str, ...]
@@ -101,6 +103,7 @@ class SoftLimits:
     times: np.ndarray
     eligible: np.ndarray
     overspeed: np.ndarray | None = None
+    over: np.ndarray | None = None
 
     @classmethod
     def fit(cls, skeleton, spline, max_speed: float | None = None,
@@ -150,15 +153,27 @@ class SoftLimits:
                 for b in parts:
                     eligible[:, arm, c] &= regular[b]
         times = np.asarray(spline.times, dtype=np.float64)
-        overspeed = None
+        overspeed = over = None
         if max_speed is not None and np.any(eligible):
             over = _overspeed(names, bones, spline, eligible, full, tau, max_speed)
             overspeed = over.max(axis=1)
-            if cap:
-                eligible[over > 1.0] = False
         if not np.any(eligible):
             return None
-        return cls(names, bones, times, eligible, overspeed)
+        limits = cls(names, bones, times, eligible, overspeed, over)
+        return limits.capped() if cap else limits
+
+    def capped(self) -> SoftLimits | None:
+        """These limits with ``cap``: an arm of a segment whose corrected curve turns too
+        fast (:attr:`over` > 1) keeps the spline's curve there (not eligible); ``None`` where
+        no segment is left eligible. The same as :meth:`fit` with ``cap`` on the same spline,
+        without probing it again (the build checks without ``cap`` first and caps only what
+        its rounds of lengthening left too fast)."""
+        if self.over is None:
+            return self
+        eligible = self.eligible & ~(self.over > 1.0)[:, :, None]
+        if not np.any(eligible):
+            return None
+        return replace(self, eligible=eligible)
 
     def apply(self, times: np.ndarray, poses: np.ndarray) -> np.ndarray:
         """``poses`` ``(..., n_bones, 4)`` (the spline at ``times`` ``(...)``) with every arm

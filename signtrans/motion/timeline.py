@@ -590,7 +590,8 @@ class Timeline:
                                   policy.max_wrist_speed * speed)
             limits = SoftLimits.fit(skeleton, spline, policy.max_speed * speed, cap=False)
         if limits is not None and limits.overspeed is not None and limits.overspeed.max() > 1.0:
-            limits = SoftLimits.fit(skeleton, spline, policy.max_speed * speed)
+            # the last check's answer capped, not the same spline probed again
+            limits = limits.capped()
         times = spline.times
 
         words, glosses = _item_cues([it for it, _ in items], item_spans, pauses, times)
