@@ -305,3 +305,15 @@ def test_zena_comes_onto_the_ear_and_leaves_it_after_a_pause_round_the_cheek():
     # the way in still grazes the cheek by 1.1 cm between two clearance keys 0.08 s apart
     # (no room for a third): the bar's 1 cm is not met there yet
     assert onto[2] <= 0.012, onto
+
+
+@pytest.mark.parametrize("text", ["Svou dceru.", "Dcera."])
+def test_coming_down_onto_dceras_cheek_touch_stays_out_of_the_cheek(text):
+    # DCERA's pad came onto the cheek from under its skin, 2.4 cm deep 30 ms before the touch
+    # (after SVŮJ's hold, and from rest): the spline went through the lift key over the touch
+    # at speed and rounded the corner from the way in to the normal beside the touch. At 100
+    # fps, as the peak lasts a few frames; the touch itself presses 0.3 cm in
+    p = pipeline()
+    tl = p.timeline(p.plan(text))
+    d = probe().depths(tl.poses_at(np.arange(0.0, tl.duration, 0.01)))
+    assert np.maximum(d.body.max(axis=1), d.hands).max() <= 0.005

@@ -695,13 +695,15 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
         via = needs_via(sites, skeleton, start, pose)
     keys = [] if via is None else [(0.5, via)]
     span = _stroke_time(skeleton, start, keys, pose, dur, speeds)
+    landings = ()
     if sites is not None and (dur >= _LIFT_MIN_MOVE or speeds is not None):
         # off a touch and onto one along the surface's normal, not at a slant under the skin
         lifts = _lift_keys(skeleton, start, pose, abs_t, sites)
         if lifts and (dur >= _LIFT_MIN_MOVE or span() >= _LIFT_MIN_MOVE):
             keys += lifts
+            landings = _landings(lifts)
     return _keys_at(b, keys, dur, linear, None if sites is None else (skeleton, pose, sites),
-                    span=span)
+                    span=span, landings=landings)
 
 
 def _stroke_time(skeleton: Skeleton, start: np.ndarray, keys, end: np.ndarray, dur: float,
@@ -789,12 +791,13 @@ _SEGMENT_ROUNDS = 2
 
 
 def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
-             linear: bool, clear=None, span=None) -> float:
+             linear: bool, clear=None, span=None, landings=()) -> float:
     """Add via keys ``(fraction, pose)`` through a move of ``dur``, the earlier in ``keys``
     first where two are closer than :data:`_VIA_SPACING`; the rest of it. ``clear``:
     ``(skeleton, end pose, sites)``: the way between the keys is checked too
     (:func:`_cleared_between`), its keys spaced in the time the move will take, ``span()``
-    (:func:`_stroke_time`; ``None``: ``dur``)."""
+    (:func:`_stroke_time`; ``None``: ``dur``). ``landings``: the fractions of the keys at
+    which the hand comes to rest (:func:`_landings`: the lift key onto a touch)."""
     kept: list[tuple[float, np.ndarray]] = []
     for fraction, via in keys:
         if all(abs(fraction - f) >= _VIA_SPACING for f, _ in kept):
@@ -803,10 +806,21 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
         kept = _cleared_between(b.poses[-1], kept, *clear, dur=dur, span=span)
     done = 0.0
     for fraction, via in sorted(kept, key=lambda k: k[0]):
-        k = b.add((fraction - done) * dur, via, linear=linear)
+        k = b.add((fraction - done) * dur, via, linear=linear, stop=fraction in landings)
         b.refs.append(KeyRef(k, "via"))
         done = fraction
     return (1.0 - done) * dur
+
+
+def _landings(lifts: list[tuple[float, np.ndarray]]) -> tuple[float, ...]:
+    """The fractions of a move's lift keys ``(fraction, pose)`` (:func:`_lift_keys`) at
+    which the hand stops: the lift onto a touch (in the move's second half; the lift off
+    one is in its first). The hand comes to rest there, over the touch
+    along its normal, and then goes onto it: through that key at speed the spline rounded
+    the corner from the way in to the normal, and the hand cut under the skin beside the
+    touch (DCERA's pad came in 2.4 cm under the cheek 30 ms before the touch, the joint-space
+    way between the lift key and the touch clear of it)."""
+    return tuple(f for f, _ in lifts if f > 0.5)
 
 
 def _cleared_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
@@ -962,10 +976,13 @@ def _surface_via_once(routed: dict, b: _Builder, skeleton: Skeleton, pose: np.nd
     # whether the hand came onto the movement's first key through a via (it lands there
     # before a brush): read off this builder, which the scratch one replaying it lacks
     landing = len(b.refs) > 1 and b.refs[-2].role == "via"
+    # ... and whether it came to rest there, over the touch (a lift key onto it: _landings)
+    landed = landing and len(b.stops) > 1 and bool(b.stops[-2])
     memo_key = ("surface", b.poses[-1].tobytes(), pose.tobytes(), float(dur), bool(linear),
-                bool(b.stops[-1]), landing, ends(before), ends(key), speeds)
+                bool(b.stops[-1]), landing, ends(before), ends(key), speeds, landed)
     return _replayed(routed, memo_key, b, lambda scratch: _add_surface_via(
-        scratch, skeleton, pose, dur, linear, sites, before, key, landing, speeds))
+        scratch, skeleton, pose, dur, linear, sites, before, key, landing, speeds,
+        landed=landed))
 
 
 #: Via keys on the skin in a sign's movement between two touching keys.
@@ -974,13 +991,14 @@ _SURFACE_VIAS = 3
 
 def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
                      linear: bool, sites, before, key, landing: bool = False,
-                     speeds: tuple[float, float] | None = None) -> float:
+                     speeds: tuple[float, float] | None = None, landed: bool = False) -> float:
     """Add via keys to a sign's movement from keyframe ``before`` to ``key``: where a hand
     touches the body at both, :data:`_SURFACE_VIAS` on the skin
     (:func:`signtrans.motion.clearance.surface_via`: the touching part stays on the skin
     instead of cutting under it); where ``key`` places a hand near the body without a
     touch, one halfway, clear of it (:func:`~signtrans.motion.clearance.near_via`). Returns
-    the rest of the duration. ``landing``: the hand came onto ``before`` through a via key.
+    the rest of the duration. ``landing``: the hand came onto ``before`` through a via key;
+    ``landed``: it was at rest at that key, over the touch (:func:`_landings`).
     ``wrist_speed``: the build's wrist speed limit (m/s; :func:`_stroke_time`).
     """
     from ..lexicon.keyframes import AIR_SITES
@@ -995,6 +1013,13 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
         near = [p.hand for p in key.placements
                 if p.location is not None and p.location not in AIR_SITES]
         start = b.poses[-1]
+        if landed and not b.stops[-1] and any(p.contact and p.location
+                                              for p in before.placements):
+            # the hand came down onto the touch along the normal: it rests there before it
+            # leaves, as it does before a brush. Through the touch at speed the spline's
+            # tangent there leant the way in toward the way out, and DCERA's pad came onto
+            # the cheek from under its skin (1.3 cm, with the lift key a stop)
+            b.stops[-1] = True
         via = near_via(sites, skeleton, start, pose, near)
         keys = [] if via is None else [(0.5, via)]
         if via is None:
@@ -1002,6 +1027,7 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
             passing = hands_via(sites, skeleton, start, pose)
             keys += [] if passing is None else [passing]
         span = _stroke_time(skeleton, start, keys, pose, dur, speeds)
+        landings = ()
         if (dur >= _LIFT_MIN_MOVE or speeds is not None) and (
                 near or any(p.contact for p in before.placements)):
             from ..character.kinematics import absolute_transforms, local_rotations
@@ -1013,7 +1039,9 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
             lifts = _lift_keys(skeleton, start, pose, abs_t, sites)
             if lifts and (dur >= _LIFT_MIN_MOVE or span() >= _LIFT_MIN_MOVE):
                 keys += lifts
-        return _keys_at(b, keys, dur, linear, (skeleton, pose, sites), span=span)
+                landings = _landings(lifts)
+        return _keys_at(b, keys, dur, linear, (skeleton, pose, sites), span=span,
+                        landings=landings)
     start = b.poses[-1]
     if landing and not b.stops[-1]:
         # a brush that starts from the air (the hand came in onto the skin along the normal,
