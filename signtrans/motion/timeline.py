@@ -772,6 +772,10 @@ def _lift_keys(skeleton: Skeleton, start: np.ndarray, pose: np.ndarray, abs_t: n
 #: milliseconds from the key it leaves made the wrist's acceleration jump 31 m/s² there (a
 #: 0.12 s movement of a PUD sentence's sign), and so short a move slants little under the skin.
 _LIFT_MIN_MOVE = 0.2
+#: The way from a lift key onto its touch, from rest to rest (:func:`_landings`), takes at
+#: least this long (s): in the 31 ms a fifth of ŘÍCI's short way in gave it, the wrist's
+#: acceleration jumped 11.5 m/s² at both ends (a PUD sentence); in 60 ms, 2.8 at most.
+_LANDING_TIME = 0.06
 #: Via keys of one move closer than this fraction of it are not both kept: two poses a few
 #: milliseconds apart make the spline's acceleration jump (a halfway via and an arrival lift
 #: 8.6 ms apart in a PUD sentence: 100 m/s² at the wrist).
@@ -797,7 +801,8 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
     ``(skeleton, end pose, sites)``: the way between the keys is checked too
     (:func:`_cleared_between`), its keys spaced in the time the move will take, ``span()``
     (:func:`_stroke_time`; ``None``: ``dur``). ``landings``: the fractions of the keys at
-    which the hand comes to rest (:func:`_landings`: the lift key onto a touch)."""
+    which the hand comes to rest (:func:`_landings`: the lift key onto a touch); the way on
+    from the last of them takes at least :data:`_LANDING_TIME`."""
     kept: list[tuple[float, np.ndarray]] = []
     for fraction, via in keys:
         if all(abs(fraction - f) >= _VIA_SPACING for f, _ in kept):
@@ -809,6 +814,9 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
         k = b.add((fraction - done) * dur, via, linear=linear, stop=fraction in landings)
         b.refs.append(KeyRef(k, "via"))
         done = fraction
+    if done in landings:
+        # from rest to rest: the way down onto the touch gets time of its own
+        return max((1.0 - done) * dur, _LANDING_TIME)
     return (1.0 - done) * dur
 
 
