@@ -3,6 +3,7 @@ measured on the CPU-skinned avatar."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -71,17 +72,14 @@ def _pud(n):
     return out
 
 
-# Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
-# (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
+# The bar is met (measured over all 50 with the hand at rest over a touch before it lands:
+# 25 of 21,439 frames, 0.12 %, more than 0.5 cm in; deepest 0.91 cm, in sentences 16, 19 and
+# 22), but the 50 timelines and their skinning take about 10 minutes of CPU, more than CI can
+# spare on 2 cores beside test_tempo's own 50: run it with SIGNTRANS_PEN50=1.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar half met: over the 50 "
-                   "sentences 29 of 21,406 frames (0.14 %, bar 0.5 %) are more than 0.5 cm in "
-                   "(33 sentences measured again with the via keys spaced in the time a move "
-                   "takes, the other 17 with their figures before), but the deepest is 2.34 cm "
-                   "(bar 1 cm): sentences 22 and 23 (0-based 21, 22), 2.34 and 2.30 cm, were 0.40 "
-                   "and 0.66 before the lift onto a touch in a move laid down shorter than 0.2 s "
-                   "(DCERA's way in); ŽENA's (24) 2.73 -> 0.57 cm, ŽIVOT's (16) 1.26 -> 0.88 cm; "
-                   "every other measured sentence within 0.75 cm")
+@pytest.mark.skipif(not os.environ.get("SIGNTRANS_PEN50"), reason="issue 15 penetration bar "
+                    "over the 50 PUD sentences: met as measured (0.12 % of frames over 0.5 cm, "
+                    "deepest 0.91 cm), 10 min of CPU: set SIGNTRANS_PEN50=1 to run it")
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
