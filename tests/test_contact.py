@@ -114,9 +114,11 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
                    "stay more than 1 cm from the skin (was 18; the own-shoulder signs and ČLEN "
                    "now touch, lexicon/NOTES.md): ROZHOVOR's edge at the mouth 6.4 cm "
                    "(two keys), MANŽELKA's fist at the cheek 2.7 cm (elbow at 145°), ÚŘAD 1.9 cm, "
-                   "KRÁL and NEMOCNICE 1.24 cm at the other shoulder (elbow ~106°: reachable, and "
-                   "no finger direction tried brings it under 1.08 cm: the contact solver's "
-                   "lift/turn), NÁŠ 1.14, MODŘINA 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
+                   "KRÁL and NEMOCNICE 1.24 cm at the other shoulder (the solve reaches the target: "
+                   "every tilt of contact.tilt_to_touch leaves the K/H hand's curled ring and "
+                   "little fingers, 3-6 cm from the palm centre, 0.7-4 cm in the body, so "
+                   "clearance lifts the touch its whole 8 mm: a palm contact with a half-closed "
+                   "hand), NÁŠ 1.14, MODŘINA 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
                    "MENSTRUACE 1.01 cm, ČÍNSKÝ's thumb never near the eyes "
                    "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
