@@ -623,7 +623,13 @@ def contact_part(shape: str, palm: str, fingers: str, site: str) -> str:
     z, y = np.array(_DIR_VECTORS[palm]), np.array(_DIR_VECTORS[fingers])
     closed = shape in CONTACT_POINTS and CONTACT_POINTS[shape][2] > 0.0
     if np.dot(z, approach) >= 0.5:
-        return "fist" if closed else ("pad" if site in FACE_SITES else "palm")
+        if closed:
+            return "fist"
+        # a hand that points with some fingers and curls the others (1, V, H, K…) presents
+        # the pads of the pointing fingers, where CONTACT_POINTS puts its touch: its palm is
+        # behind the curled fingers (KRÁL's K on the other shoulder: every tilt of a palm
+        # touch left them 0.7-4 cm in the body)
+        return "pad" if site in FACE_SITES or shape in CONTACT_POINTS else "palm"
     if np.dot(z, approach) <= -0.5:
         return "back"
     if np.dot(y, approach) >= 0.3:

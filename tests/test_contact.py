@@ -91,6 +91,18 @@ def test_non_contact_keys_at_a_site_stay_clear():
             assert probe().hand_distance(pose, pl.hand).min() >= 0.01
 
 
+# KRÁL's K and NEMOCNICE's H on the other shoulder touched with the palm: every tilt left the
+# curled ring and little fingers 0.7-4 cm in the body, the touch was lifted 8 mm and stayed
+# 1.24 cm off; with the pointing fingers' pads 0.19-0.73 cm (authoring_data.contact_part)
+@pytest.mark.slow
+@pytest.mark.parametrize("gloss", ["KRÁL", "NEMOCNICE"])
+def test_a_half_closed_hand_touches_the_other_shoulder(gloss):
+    keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
+    assert len(keys) == 2
+    for pl, pose in keys:
+        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, (gloss, pl)
+
+
 # The fist, the back and the palm of the provisional forms on the signing hand's own shoulder
 # never reached it (ENERGIE 1.3-4.2 cm, PŘEDTÍM 7.5, PŮVODNĚ 4.8, BÝVALÝ 3.5, SÍLA 1.8, each
 # with the elbow at its 145° limit: the wrist cannot come nearer the shoulder joint than

@@ -3,9 +3,9 @@
 <keyframes gloss="KRÁL" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="K"/>
-    <place hand="P" location="shoulder-other" offset="0 0 0.045" palm="back" fingers="up" contact="palm"/>
+    <place hand="P" location="shoulder-other" offset="0 0 0.045" palm="back" fingers="up" contact="pad"/>
   </keyframe>
   <keyframe time="250" hold="200">
-    <place hand="P" location="shoulder-other" offset="0 0 -0.045" palm="back" fingers="up" contact="palm"/>
+    <place hand="P" location="shoulder-other" offset="0 0 -0.045" palm="back" fingers="up" contact="pad"/>
   </keyframe>
 </keyframes>
