@@ -91,6 +91,33 @@ def test_non_contact_keys_at_a_site_stay_clear():
             assert probe().hand_distance(pose, pl.hand).min() >= 0.01
 
 
+# ÚŘAD's brush along the other shoulder ends 4 cm out, over the upper arm, which is not part of
+# the body's surface: on its nearest vertex's tangent plane the target hung 1.96 cm (2.17 cm
+# at the key) from the skin, and the fist 1.88 cm off it
+@pytest.mark.parametrize("offset", [(0.04, -0.03, 0.0), (0.06, 0.0, 0.0), (-0.04, -0.03, 0.0)])
+def test_a_contact_slid_past_the_body_surface_stops_at_its_edge(offset):
+    from signtrans import rotation
+    from signtrans.character.kinematics import absolute_transforms, local_rotations
+    from signtrans.motion.contact import SURFACE_SPACING, contact_touch
+
+    p = pipeline()
+    sk = p.model.skeleton
+    abs_t, abs_q, _ = absolute_transforms(sk, sk.translation,
+                                          local_rotations(sk, rotation.identity(len(sk))))
+    target, _, _ = contact_touch(p.sites, "shoulder-other", "P", "fist", np.array(offset), sk,
+                                 abs_t, abs_q)
+    near = p.sites.surface.nearest(target[None], sk, abs_t, abs_q)[0][0]
+    assert near <= SURFACE_SPACING + 1e-9
+
+
+@pytest.mark.slow
+def test_the_fist_brushing_the_other_shoulder_touches_at_both_keys():
+    keys = [(pl, pose) for pl, pose in _contact_keys("ÚŘAD") if pl.contact]
+    assert len(keys) == 2
+    for pl, pose in keys:
+        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, pl
+
+
 # KRÁL's K and NEMOCNICE's H on the other shoulder touched with the palm: every tilt left the
 # curled ring and little fingers 0.7-4 cm in the body, the touch was lifted 8 mm and stayed
 # 1.24 cm off; with the pointing fingers' pads 0.19-0.73 cm (authoring_data.contact_part)

@@ -267,6 +267,28 @@ class SkinProbe:
         return near
 
 
+#: The farthest (metres) a contact's target may lie from the body surface's nearest vertex
+#: (the surface's sampling: the shoulder site itself is 0.96 cm from its nearest vertex).
+SURFACE_SPACING = 0.005
+
+
+def _onto_surface(surface, point, skeleton, abs_t, abs_q) -> np.ndarray:
+    """``(3,)`` ``point`` moved onto the body's surface: into the tangent plane of its nearest
+    vertex (``BodySurface.project``), and no farther from that vertex than
+    :data:`SURFACE_SPACING`. A brush that slides past the edge of the body's surface (ÚŘAD's
+    fist 4 cm out along the other shoulder, over the upper arm, which moves with the arm and
+    is not part of it) stops at that edge; on the tangent plane alone the target hung in the
+    air 2.2 cm from the nearest skin, and the touch with it."""
+    _, _, near, normal = surface.nearest(point, skeleton, abs_t, abs_q)
+    near, normal = near[0], normal[0]
+    point = np.asarray(point, dtype=np.float64)
+    on = point - np.dot(point - near, normal) * normal
+    off = float(np.linalg.norm(on - near))
+    if off > SURFACE_SPACING:
+        on = near + (on - near) * (SURFACE_SPACING / off)
+    return on
+
+
 def contact_touch(sites, location: str, hand: str, part: str, offset: np.ndarray, skeleton,
                   abs_t: np.ndarray, abs_q: np.ndarray):
     """``(target (3,), hand_point (3,), normal (3,))`` for a contact: the point on the
@@ -293,7 +315,7 @@ def contact_touch(sites, location: str, hand: str, part: str, offset: np.ndarray
     project = None
     if surface is not None:
         def project(p):
-            return surface.project(p, skeleton, abs_t, abs_q)
+            return _onto_surface(surface, p, skeleton, abs_t, abs_q)
     target = contact_target(point, normal, offset, project)
     hand_point, _ = part_in_hand(parts, part, skeleton, abs_t, abs_q, hand)
     return target, hand_point, normal / np.linalg.norm(normal)
