@@ -118,6 +118,16 @@ def test_the_fist_brushing_the_other_shoulder_touches_at_both_keys():
         assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, pl
 
 
+# MANŽELKA's C touched the cheek with the front of a fist, the inside of its curve: 2.7 cm off
+# with the elbow at 145°; with the fingertips -0.11 and -0.14 cm (lexicon/NOTES.md)
+@pytest.mark.slow
+def test_the_c_hand_down_the_cheek_touches_with_its_fingertips():
+    keys = [(pl, pose) for pl, pose in _contact_keys("MANŽELKA") if pl.contact]
+    assert [pl.contact for pl, _ in keys] == ["fingertip", "fingertip"]
+    for pl, pose in keys:
+        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, pl
+
+
 # KRÁL's K and NEMOCNICE's H on the other shoulder touched with the palm: every tilt left the
 # curled ring and little fingers 0.7-4 cm in the body, the touch was lifted 8 mm and stayed
 # 1.24 cm off; with the pointing fingers' pads 0.19-0.73 cm (authoring_data.contact_part)
