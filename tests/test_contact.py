@@ -110,9 +110,11 @@ def test_a_contact_slid_past_the_body_surface_stops_at_its_edge(offset):
     assert near <= SURFACE_SPACING + 1e-9
 
 
+# NÁŠ's flat hand brushing the chest likewise: 1.14 cm -> 0.97 and 0.74 cm
 @pytest.mark.slow
-def test_the_fist_brushing_the_other_shoulder_touches_at_both_keys():
-    keys = [(pl, pose) for pl, pose in _contact_keys("ÚŘAD") if pl.contact]
+@pytest.mark.parametrize("gloss", ["ÚŘAD", "NÁŠ"])
+def test_a_brush_to_the_edge_of_the_surface_touches_at_both_keys(gloss):
+    keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
     assert len(keys) == 2
     for pl, pose in keys:
         assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, pl
@@ -159,16 +161,14 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 12 contact keys "
-                   "stay more than 1 cm from the skin (was 18; the own-shoulder signs and ČLEN "
-                   "now touch, lexicon/NOTES.md): ROZHOVOR's edge at the mouth 6.4 cm "
-                   "(two keys), MANŽELKA's fist at the cheek 2.7 cm (elbow at 145°), ÚŘAD 1.9 cm, "
-                   "KRÁL and NEMOCNICE 1.24 cm at the other shoulder (the solve reaches the target: "
-                   "every tilt of contact.tilt_to_touch leaves the K/H hand's curled ring and "
-                   "little fingers, 3-6 cm from the palm centre, 0.7-4 cm in the body, so "
-                   "clearance lifts the touch its whole 8 mm: a palm contact with a half-closed "
-                   "hand), NÁŠ 1.14, MODŘINA 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
-                   "MENSTRUACE 1.01 cm, ČÍNSKÝ's thumb never near the eyes "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 7 contact keys "
+                   "stay more than 1 cm from the skin (was 12: KRÁL and NEMOCNICE now touch with "
+                   "the pointing fingers' pads, MANŽELKA with the C's fingertips, ÚŘAD and NÁŠ "
+                   "since a slid target stays on the surface, lexicon/NOTES.md): ROZHOVOR's edge "
+                   "at the mouth 1.8 cm (two keys; the form puts two index hands 6-10 cm beside "
+                   "the mouth, and in front of it instead they stood upright before the eyes), "
+                   "MODŘINA's thumb at the neck 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
+                   "MENSTRUACE 1.005 cm, ČÍNSKÝ's thumb never near the eyes "
                    "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()

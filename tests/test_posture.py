@@ -188,12 +188,15 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met, at keys only: the "
                    "soft end ranges keep every angle within its limit between keys (50 PUD "
                    "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
-                   "at the forehead (PREZIDENT 19.5 cm, MANŽEL 15.0: with the fingers up the "
-                   "forearm hid the face, lexicon/NOTES.md; HLAVA 4.9), the upper arm's twist at the other shoulder and "
-                   "the ear (KRÁL, NEMOCNICE, BRNO 72-75°, ÚŘAD 94°, ŽENA 97°, REGISTR 119° "
-                   "against 70°; JÁ 73°, MY now within), the shoulder's extension at the ear "
-                   "(REGISTR 84°, ŠTERNBERK 90° against 60°) and the elbow up to 3° past 145° "
-                   "(docs/motion.md, Arm posture; measured on those entries, not all 717 again)")
+                   "at the forehead (PREZIDENT 17.0 cm, MANŽEL 15.0: with the fingers up the "
+                   "forearm hid the face, lexicon/NOTES.md; HLAVA 2.0, ŽENA 5.1, REGISTR 3.7), "
+                   "the upper arm's twist at the ear and the other shoulder (BRNO 73°, ŽENA 107°, "
+                   "REGISTR 129° against 70°; JÁ 73°; KRÁL, NEMOCNICE, ÚŘAD and MY now within), "
+                   "PREZIDENT's outward twist 110.9° against 90°, the shoulder's extension at "
+                   "the ear (REGISTR 82°, ŠTERNBERK 88° against 60°), ŠTERNBERK's supination "
+                   "140° and the elbow up to 3.4° past 145° (ŠTERNBERK 148.4, MANŽELKA 145.8 "
+                   "between its keys held at 145) (docs/motion.md, Arm posture; measured on "
+                   "those entries, not all 717 again)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
