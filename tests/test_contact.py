@@ -91,6 +91,57 @@ def test_non_contact_keys_at_a_site_stay_clear():
             assert probe().hand_distance(pose, pl.hand).min() >= 0.01
 
 
+# ÚŘAD's brush along the other shoulder ends 4 cm out, over the upper arm, which is not part of
+# the body's surface: on its nearest vertex's tangent plane the target hung 1.96 cm (2.17 cm
+# at the key) from the skin, and the fist 1.88 cm off it
+@pytest.mark.parametrize("offset", [(0.04, -0.03, 0.0), (0.06, 0.0, 0.0), (-0.04, -0.03, 0.0)])
+def test_a_contact_slid_past_the_body_surface_stops_at_its_edge(offset):
+    from signtrans import rotation
+    from signtrans.character.kinematics import absolute_transforms, local_rotations
+    from signtrans.motion.contact import SURFACE_SPACING, contact_touch
+
+    p = pipeline()
+    sk = p.model.skeleton
+    abs_t, abs_q, _ = absolute_transforms(sk, sk.translation,
+                                          local_rotations(sk, rotation.identity(len(sk))))
+    target, _, _ = contact_touch(p.sites, "shoulder-other", "P", "fist", np.array(offset), sk,
+                                 abs_t, abs_q)
+    near = p.sites.surface.nearest(target[None], sk, abs_t, abs_q)[0][0]
+    assert near <= SURFACE_SPACING + 1e-9
+
+
+# NÁŠ's flat hand brushing the chest likewise: 1.14 cm -> 0.97 and 0.74 cm
+@pytest.mark.slow
+@pytest.mark.parametrize("gloss", ["ÚŘAD", "NÁŠ"])
+def test_a_brush_to_the_edge_of_the_surface_touches_at_both_keys(gloss):
+    keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
+    assert len(keys) == 2
+    for pl, pose in keys:
+        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, pl
+
+
+# MANŽELKA's C touched the cheek with the front of a fist, the inside of its curve: 2.7 cm off
+# with the elbow at 145°; with the fingertips -0.11 and -0.14 cm (lexicon/NOTES.md)
+@pytest.mark.slow
+def test_the_c_hand_down_the_cheek_touches_with_its_fingertips():
+    keys = [(pl, pose) for pl, pose in _contact_keys("MANŽELKA") if pl.contact]
+    assert [pl.contact for pl, _ in keys] == ["fingertip", "fingertip"]
+    for pl, pose in keys:
+        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, pl
+
+
+# KRÁL's K and NEMOCNICE's H on the other shoulder touched with the palm: every tilt left the
+# curled ring and little fingers 0.7-4 cm in the body, the touch was lifted 8 mm and stayed
+# 1.24 cm off; with the pointing fingers' pads 0.19-0.73 cm (authoring_data.contact_part)
+@pytest.mark.slow
+@pytest.mark.parametrize("gloss", ["KRÁL", "NEMOCNICE"])
+def test_a_half_closed_hand_touches_the_other_shoulder(gloss):
+    keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
+    assert len(keys) == 2
+    for pl, pose in keys:
+        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, (gloss, pl)
+
+
 # The fist, the back and the palm of the provisional forms on the signing hand's own shoulder
 # never reached it (ENERGIE 1.3-4.2 cm, PŘEDTÍM 7.5, PŮVODNĚ 4.8, BÝVALÝ 3.5, SÍLA 1.8, each
 # with the elbow at its 145° limit: the wrist cannot come nearer the shoulder joint than
@@ -110,14 +161,14 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 12 contact keys "
-                   "stay more than 1 cm from the skin (was 18; the own-shoulder signs and ČLEN "
-                   "now touch, lexicon/NOTES.md): ROZHOVOR's edge at the mouth 6.4 cm "
-                   "(two keys), MANŽELKA's fist at the cheek 2.7 cm (elbow at 145°), ÚŘAD 1.9 cm, "
-                   "KRÁL and NEMOCNICE 1.24 cm at the other shoulder (elbow ~106°: reachable, and "
-                   "no finger direction tried brings it under 1.08 cm: the contact solver's "
-                   "lift/turn), NÁŠ 1.14, MODŘINA 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
-                   "MENSTRUACE 1.01 cm, ČÍNSKÝ's thumb never near the eyes "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 7 contact keys "
+                   "stay more than 1 cm from the skin (was 12: KRÁL and NEMOCNICE now touch with "
+                   "the pointing fingers' pads, MANŽELKA with the C's fingertips, ÚŘAD and NÁŠ "
+                   "since a slid target stays on the surface, lexicon/NOTES.md): ROZHOVOR's edge "
+                   "at the mouth 1.8 cm (two keys; the form puts two index hands 6-10 cm beside "
+                   "the mouth, and in front of it instead they stood upright before the eyes), "
+                   "MODŘINA's thumb at the neck 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
+                   "MENSTRUACE 1.005 cm, ČÍNSKÝ's thumb never near the eyes "
                    "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
