@@ -1,11 +1,16 @@
 PY ?= python3
 
-.PHONY: check install dev test test-slow test-all lint bench golden avatar clean
+.PHONY: check install dev test test-slow test-bars test-all lint bench golden avatar clean
 
 check:              ## fresh machine: system packages, editable install, every test (CI runs this)
 	bash scripts/system-deps.sh
 	$(PY) -m pip install -q -e '.[test,cluster]'
-	$(PY) -m pytest -q -m 'slow or not slow'
+	@# The heaviest bar measures run in a second pytest beside the rest: the suite keeps one
+	@# core busy for most of its hour, and they would add a sixth to it on their own.
+	$(PY) -m pytest -q -p no:cacheprovider -m bars > .bars.log 2>&1 & bars=$$!; \
+	$(PY) -m pytest -q -m '(slow or not slow) and not bars'; main=$$?; \
+	wait $$bars; rc=$$?; echo "--- the bar measures (pytest -m bars):"; cat .bars.log; \
+	rm -f .bars.log; test $$main -eq 0 && test $$rc -eq 0
 
 install:            ## install signtrans (non-editable) with its runtime dependencies
 	$(PY) -m pip install .
@@ -18,6 +23,9 @@ test:               ## the fast suite (a few minutes on 2 cores)
 
 test-slow:          ## only the heavy checks (marked slow)
 	$(PY) -m pytest -q -m slow
+
+test-bars:          ## only the heaviest bar measures (minutes of CPU each)
+	$(PY) -m pytest -q -m bars
 
 test-all:           ## everything, as CI runs it
 	$(PY) -m pytest -q -m 'slow or not slow'

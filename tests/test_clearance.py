@@ -3,7 +3,6 @@ measured on the CPU-skinned avatar."""
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -74,12 +73,11 @@ def _pud(n):
 
 # The bar is met (measured over all 50 with the hand at rest over a touch before it lands:
 # 25 of 21,439 frames, 0.12 %, more than 0.5 cm in; deepest 0.91 cm, in sentences 16, 19 and
-# 22), but the 50 timelines and their skinning take about 10 minutes of CPU, more than CI can
-# spare on 2 cores beside test_tempo's own 50: run it with SIGNTRANS_PEN50=1.
+# 22). The 50 timelines and their skinning take about 10 minutes of CPU: marked `bars`, which
+# `make check` runs in a second pytest beside the rest (on the other core) and `make test-bars`
+# alone.
 @pytest.mark.slow
-@pytest.mark.skipif(not os.environ.get("SIGNTRANS_PEN50"), reason="issue 15 penetration bar "
-                    "over the 50 PUD sentences: met as measured (0.12 % of frames over 0.5 cm, "
-                    "deepest 0.91 cm), 10 min of CPU: set SIGNTRANS_PEN50=1 to run it")
+@pytest.mark.bars
 def test_penetration_bar_over_fifty_pud_sentences():
     frames = over = 0
     deepest = 0.0
