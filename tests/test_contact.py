@@ -110,24 +110,33 @@ def test_a_contact_slid_past_the_body_surface_stops_at_its_edge(offset):
     assert near <= SURFACE_SPACING + 1e-9
 
 
+def _touching_keys(gloss):
+    """``[(placement, pose)]`` of the entry's keys whose placement names a contact."""
+    return [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
+
+
+def _assert_touch(keys, *about):
+    """Each contacting hand part within 1 cm of its site's surface (the bar)."""
+    for pl, pose in keys:
+        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, (*about, pl)
+
+
 # NÁŠ's flat hand brushing the chest likewise: 1.14 cm -> 0.97 and 0.74 cm
 @pytest.mark.slow
 @pytest.mark.parametrize("gloss", ["ÚŘAD", "NÁŠ"])
 def test_a_brush_to_the_edge_of_the_surface_touches_at_both_keys(gloss):
-    keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
+    keys = _touching_keys(gloss)
     assert len(keys) == 2
-    for pl, pose in keys:
-        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, pl
+    _assert_touch(keys)
 
 
 # MANŽELKA's C touched the cheek with the front of a fist, the inside of its curve: 2.7 cm off
 # with the elbow at 145°; with the fingertips -0.11 and -0.14 cm (lexicon/NOTES.md)
 @pytest.mark.slow
 def test_the_c_hand_down_the_cheek_touches_with_its_fingertips():
-    keys = [(pl, pose) for pl, pose in _contact_keys("MANŽELKA") if pl.contact]
+    keys = _touching_keys("MANŽELKA")
     assert [pl.contact for pl, _ in keys] == ["fingertip", "fingertip"]
-    for pl, pose in keys:
-        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, pl
+    _assert_touch(keys)
 
 
 # KRÁL's K and NEMOCNICE's H on the other shoulder touched with the palm: every tilt left the
@@ -136,10 +145,9 @@ def test_the_c_hand_down_the_cheek_touches_with_its_fingertips():
 @pytest.mark.slow
 @pytest.mark.parametrize("gloss", ["KRÁL", "NEMOCNICE"])
 def test_a_half_closed_hand_touches_the_other_shoulder(gloss):
-    keys = [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
+    keys = _touching_keys(gloss)
     assert len(keys) == 2
-    for pl, pose in keys:
-        assert abs(probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, (gloss, pl)
+    _assert_touch(keys, gloss)
 
 
 # The fist, the back and the palm of the provisional forms on the signing hand's own shoulder

@@ -104,23 +104,12 @@ def test_soft_limits_never_make_an_arm_bone_turn_faster_than_the_policy_allows(m
     # found by test_timeline's property test: the wrist's twist swung past pronation's onset
     # in a fast move, and its 30 % share of the correction turned the wrist at 26.2 rad/s
     # (the spline itself peaks at 23.9; the limit is 24): the build lengthens that move
-    from motion_support import clip, keyframe, place, sign, synthetic_skeleton
-
     import signtrans.motion.timeline as timeline
     from signtrans.motion import Timeline
     from signtrans.motion.interpolate import angular_speed
     from signtrans.motion.policy import DEFAULT_POLICY
 
-    sk = synthetic_skeleton()
-    items = [
-        (sign("G0", "w0", 0, "sign", ["C00"]), [clip("C00", keyframe(
-            0, PZapesti=np.array([0.0, 0.721596, -0.002726, 0.692309]),
-            placements=[place("P", [0.384867, -0.25, 1.577147])]))]),
-        (sign("G1", "w1", 1, "sign", ["C10", "C11"]), [
-            clip("C10", keyframe(0), keyframe(0, PZapesti=np.array(
-                [0.108908, -0.67279, 0.633738, 0.365879]))),
-            clip("C11", keyframe(0))]),
-    ]
+    sk, items = _too_fast_items()
 
     def peak(tl, fps=2000.0):
         return angular_speed(tl.sample(fps), 1 / fps).max()
@@ -141,8 +130,8 @@ def test_soft_limits_never_make_an_arm_bone_turn_faster_than_the_policy_allows(m
 
 
 def _too_fast_items():
-    """The property test's case above: a move whose soft-limit correction turns the wrist
-    faster than the limit (skeleton, items)."""
+    """The property test's minimised case: a move whose soft-limit correction turns the
+    wrist faster than the limit (skeleton, items)."""
     from motion_support import clip, keyframe, place, sign, synthetic_skeleton
 
     return synthetic_skeleton(), [
