@@ -12,14 +12,18 @@ full disk, no home directory) is skipped, and :func:`report_skipped` says so on 
 from __future__ import annotations
 
 import os
+import time
 from pathlib import Path
 
-__all__ = ["cache_dir", "cache_disabled", "free_bytes", "report_skipped", "LOGGER"]
+__all__ = ["cache_dir", "cache_disabled", "free_bytes", "report_skipped", "trim", "LOGGER"]
 
 #: The logger that skipped caches are reported on (WARNING level).
 LOGGER = "signtrans.cache"
 
 _reported: set[str] = set()
+
+#: Temporary files older than this are left over from a killed writer and may be removed.
+_STALE_TEMP_SECONDS = 3600
 
 
 def cache_dir() -> Path:
@@ -77,3 +81,30 @@ def report_skipped(message: str) -> None:
     if not any(isinstance(h, logging.NullHandler) for h in root.handlers):
         root.addHandler(logging.NullHandler())
     logging.getLogger(LOGGER).warning(message)
+
+
+def trim(directory: Path, keep: Path, max_bytes: int, suffix: str = ".npz") -> None:
+    """Delete the least recently used ``suffix`` files in ``directory`` beyond ``max_bytes``
+    in all (never ``keep``, the entry just written), and temporary files left over from a
+    killed writer. A file another process removes meanwhile is skipped."""
+    now = time.time()
+    found = []
+    for p in directory.iterdir():
+        try:
+            st = p.stat()
+        except OSError:
+            continue
+        if p.name.endswith((".tmp", ".partial")) and now - st.st_mtime > _STALE_TEMP_SECONDS:
+            p.unlink(missing_ok=True)
+        elif p.suffix == suffix and p != keep:
+            found.append((st.st_mtime, st.st_size, p))
+    try:
+        total = keep.stat().st_size
+    except OSError:
+        total = 0
+    total += sum(size for _, size, _ in found)
+    for _, size, p in sorted(found):
+        if total <= max_bytes:
+            break
+        p.unlink(missing_ok=True)
+        total -= size

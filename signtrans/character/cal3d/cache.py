@@ -38,7 +38,6 @@ entry's mtime).
 from __future__ import annotations
 
 import os
-import time
 from dataclasses import fields, is_dataclass, replace
 from functools import cache
 from pathlib import Path
@@ -60,8 +59,6 @@ CACHE_FORMAT = 1
 MIN_SOURCE_BYTES = 8 * 1024
 #: The cache directory is trimmed to this size, least recently used entries first.
 MAX_CACHE_BYTES = 256 * 1024 * 1024
-#: Temporary files older than this are left over from a killed writer and may be removed.
-_STALE_TEMP_SECONDS = 3600
 
 _TYPES = {c.__name__: c for c in (Skeleton, Submesh, Mesh, Material, Track, Animation)}
 _KIND_TYPE = {"skeleton": Skeleton, "mesh": Mesh, "material": Material, "animation": Animation}
@@ -335,20 +332,6 @@ def _store(entry: Path, kind: str, key: str, obj) -> None:
 
 def _trim(directory: Path, keep: Path) -> None:
     """Delete least recently used entries beyond :data:`MAX_CACHE_BYTES`, and stale temps."""
-    now = time.time()
-    found = []
-    for p in directory.iterdir():
-        try:
-            st = p.stat()
-        except OSError:
-            continue
-        if p.name.endswith(".tmp") and now - st.st_mtime > _STALE_TEMP_SECONDS:
-            p.unlink(missing_ok=True)
-        elif p.suffix == ".npz" and p != keep:
-            found.append((st.st_mtime, st.st_size, p))
-    total = keep.stat().st_size + sum(size for _, size, _ in found)
-    for _, size, p in sorted(found):
-        if total <= MAX_CACHE_BYTES:
-            break
-        p.unlink(missing_ok=True)
-        total -= size
+    from ...cache import trim
+
+    trim(directory, keep, MAX_CACHE_BYTES)
