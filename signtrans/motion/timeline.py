@@ -44,6 +44,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from itertools import islice
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -1086,7 +1087,7 @@ def _check_fps(fps: float) -> None:
 
 
 #: Entries of each kind a build memo keeps (a placement's entry is about 4 KB with the bundled
-#: avatar); a full memo starts afresh, so a book-length text's memo stays a few MB.
+#: avatar); a full memo drops its oldest half, so a book-length text's memo stays a few MB.
 _MEMO_SIZE = 2048
 
 
@@ -1101,8 +1102,13 @@ def _memo(memo: dict | None, skeleton: Skeleton, sites) -> tuple[dict, dict]:
         memo.update({"for": (id(skeleton), id(sites)), "objects": (skeleton, sites),
                      "placed": {}, "routed": {}})
     for kind in ("placed", "routed"):
-        if len(memo[kind]) > _MEMO_SIZE:
-            memo[kind].clear()
+        entries = memo[kind]
+        if len(entries) > _MEMO_SIZE:
+            # the oldest half goes (a dict keeps its insertion order), not all of it: a memo
+            # loaded full from disk (signtrans.motion.memofile) stays warm after one more
+            # sentence's entries
+            for key in list(islice(entries, len(entries) - _MEMO_SIZE // 2)):
+                del entries[key]
     return memo["placed"], memo["routed"]
 
 
