@@ -335,6 +335,8 @@ class Pipeline:
         #: Solved placements and via keys remembered from one timeline to the next
         #: (``Timeline.build``'s ``memo``): a text's sentences repeat letters and signs.
         self._motion_memo: dict = {}
+        #: Its copy on disk (motion/memofile.py), opened at the first timeline.
+        self._disk_memo = None
         self._renderer = None
         #: Seconds of a monotonic clock, for keeping a stream in real time (tests pass a fake).
         self.clock = time.monotonic
@@ -385,7 +387,8 @@ class Pipeline:
 
         items = list(items)
         resolved = [(item, self.lexicon.clips_for(item)) for item in items]
-        return Timeline.build(
+        disk = self._open_disk_memo()
+        built = Timeline.build(
             resolved,
             self.model.skeleton,
             sites=self.sites,
@@ -397,6 +400,19 @@ class Pipeline:
             start=start,
             final=final,
         )
+        if final:  # the end of a text: what it solved is there for the next process
+            disk.save(self._motion_memo)
+        return built
+
+    def _open_disk_memo(self):
+        """The build memo's disk copy for this avatar, loaded into the memo at the first
+        timeline, so that a new process starts warm (``SIGNTRANS_NO_CACHE=1``: none)."""
+        if self._disk_memo is None:
+            from .motion.memofile import DiskMemo
+
+            self._disk_memo = DiskMemo(self.model.skeleton, self.sites)
+            self._disk_memo.load(self._motion_memo)
+        return self._disk_memo
 
     def timelines(self, items: Iterable[PlanItem]) -> Iterator:
         """The timeline of a plan sentence by sentence, each going on from where the one
