@@ -19,9 +19,10 @@ Why it cannot give a wrong answer:
   ids or file names), the sources of the modules the motion is decided in
   (:data:`_SOURCES`), the signtrans, numpy and Python versions and the machine's
   architecture, and :data:`FORMAT`. Anything else is another file.
-* **Damage.** The entry is an uncompressed ``.npz`` of one byte buffer and a JSON tree;
-  the zip's CRC-32 of each member is checked as it is read, the file must name its own key
-  and format, and every pose must be ``(bones, 4)`` finite float64. A truncated, corrupt or
+* **Damage.** The entry is an uncompressed ``.npz`` of the poses (``(k, bones, 4)``
+  float64, each distinct pose once), one byte buffer (the keys' byte strings) and a JSON
+  tree; the zip's CRC-32 of each member is checked as it is read, the file must name its
+  own key, format and bone count, and every pose must be finite. A truncated, corrupt or
   foreign file is ignored (a cold start) and rewritten by the next save. No pickle: loading
   runs no code from the file.
 * **Concurrency.** A save reads the file again, adds this process's entries (its own win)
@@ -47,7 +48,7 @@ import numpy as np
 __all__ = ["DiskMemo", "FORMAT", "MAX_CACHE_BYTES", "memo_directory"]
 
 #: Bumped whenever the file layout or the memo's structure changes.
-FORMAT = 1
+FORMAT = 2
 #: The memo folder is trimmed to this size, least recently used files first (one file is at
 #: most about 2 × 2,048 entries of a few KB: ~20 MB with the bundled avatar).
 MAX_CACHE_BYTES = 128 * 1024 * 1024
@@ -149,14 +150,17 @@ def memo_key(skeleton, sites) -> str:
 
 
 class _Packer:
-    """Encodes memo entries as a JSON-able tree over one byte buffer (each distinct byte
-    string once: the same pose starts many keys and ends others)."""
+    """Encodes memo entries as a JSON-able tree over one byte buffer and one array of poses,
+    each distinct byte string and pose once (the same pose starts many keys and ends
+    others)."""
 
     def __init__(self, n_bones: int) -> None:
         self.n_bones = n_bones
         self.chunks: list[bytes] = []
         self.size = 0
         self.seen: dict[bytes, int] = {}
+        self.poses: list[np.ndarray] = []
+        self.pose_ids: dict[bytes, int] = {}
 
     def _bytes(self, data: bytes) -> list[int]:
         offset = self.seen.get(data)
@@ -165,6 +169,16 @@ class _Packer:
             self.chunks.append(data)
             self.size += len(data)
         return [offset, len(data)]
+
+    def _pose(self, pose: np.ndarray) -> int:
+        if pose.dtype != np.float64 or pose.shape != (self.n_bones, 4):
+            raise TypeError(f"not a pose: {pose.dtype} {pose.shape}")
+        data = pose.tobytes()
+        i = self.pose_ids.get(data)
+        if i is None:
+            i = self.pose_ids[data] = len(self.poses)
+            self.poses.append(pose)
+        return i
 
     def encode(self, value):
         from .timeline import KeyRef, _Builder
@@ -180,29 +194,27 @@ class _Packer:
         if isinstance(value, bytes):
             return {"y": self._bytes(value)}
         if isinstance(value, np.ndarray):
-            if value.dtype != np.float64 or value.shape != (self.n_bones, 4):
-                raise TypeError(f"not a pose: {value.dtype} {value.shape}")
-            return {"p": self._bytes(np.ascontiguousarray(value).tobytes())}
+            return {"p": self._pose(value)}
         if isinstance(value, tuple):
             return {"t": [self.encode(v) for v in value]}
         if type(value) is _Builder:
-            return {"B": {"durations": [self.encode(float(d)) for d in value.durations],
-                          "poses": [self.encode(p) for p in value.poses],
-                          "stops": [bool(s) for s in value.stops],
-                          "linear": [bool(s) for s in value.linear],
-                          "refs": [[getattr(r, f.name) for f in fields(KeyRef)]
-                                   for r in value.refs]}}
+            return {"B": [[float(d).hex() for d in value.durations],
+                          [self._pose(p) for p in value.poses],
+                          [bool(s) for s in value.stops],
+                          [bool(s) for s in value.linear],
+                          [[getattr(r, f.name) for f in fields(KeyRef)] for r in value.refs]]}
         raise TypeError(f"cannot store a {type(value).__name__} in the disk memo")
 
-    def buffer(self) -> np.ndarray:
-        return np.frombuffer(b"".join(self.chunks), dtype=np.uint8)
+    def buffers(self) -> dict[str, np.ndarray]:
+        poses = (np.stack(self.poses) if self.poses
+                 else np.zeros((0, self.n_bones, 4), np.float64))
+        return {"blob": np.frombuffer(b"".join(self.chunks), dtype=np.uint8), "poses": poses}
 
 
 class _Unpacker:
-    def __init__(self, blob: bytes, n_bones: int) -> None:
+    def __init__(self, blob: bytes, poses: np.ndarray) -> None:
         self.blob = blob
-        self.n_bones = n_bones
-        self.pose_bytes = n_bones * 4 * 8
+        self.poses = poses  # (k, bones, 4) float64, checked finite by the caller
 
     def _slice(self, where) -> bytes:
         offset, size = (int(x) for x in where)
@@ -210,9 +222,12 @@ class _Unpacker:
             raise ValueError("outside the buffer")
         return self.blob[offset:offset + size]
 
-    def decode(self, node):
-        from .timeline import KeyRef, _Builder
+    def _pose(self, i) -> np.ndarray:
+        if not (isinstance(i, int) and 0 <= i < len(self.poses)):
+            raise ValueError("no such pose")
+        return self.poses[i]
 
+    def decode(self, node):
         if node is None or isinstance(node, (bool, str, int)):
             return node
         if isinstance(node, dict) and len(node) == 1:
@@ -222,30 +237,27 @@ class _Unpacker:
             if tag == "y":
                 return self._slice(v)
             if tag == "p":
-                data = self._slice(v)
-                if len(data) != self.pose_bytes:
-                    raise ValueError("not a pose")
-                pose = np.frombuffer(data, dtype=np.float64).reshape(self.n_bones, 4).copy()
-                if not np.isfinite(pose).all():
-                    raise ValueError("not a finite pose")
-                return pose
+                return self._pose(v)
             if tag == "t":
                 return tuple(self.decode(x) for x in v)
             if tag == "B":
-                b = _Builder(self.decode(v["poses"][0]))
-                b.durations = [self.decode(d) for d in v["durations"]]
-                b.poses = [self.decode(p) for p in v["poses"]]
-                b.stops = [bool(s) for s in v["stops"]]
-                b.linear = [bool(s) for s in v["linear"]]
-                b.refs = [KeyRef(*r) for r in v["refs"]]
-                k = len(b.poses)
-                if not (k >= 1 and len(b.durations) == len(b.stops) == k
-                        and len(b.linear) == k - 1
-                        and all(isinstance(d, float) for d in b.durations)
-                        and all(isinstance(r.key, int) and 0 <= r.key < k for r in b.refs)):
-                    raise ValueError("inconsistent via record")
-                return b
+                return self._builder(*v)
         raise ValueError("unexpected node")
+
+    def _builder(self, durations, poses, stops, linear, refs):
+        from .timeline import KeyRef, _Builder
+
+        b = _Builder(self._pose(poses[0]))
+        b.durations = [float.fromhex(d) for d in durations]
+        b.poses = [self._pose(p) for p in poses]
+        b.stops = [bool(s) for s in stops]
+        b.linear = [bool(s) for s in linear]
+        b.refs = [KeyRef(*r) for r in refs]
+        k = len(b.poses)
+        if not (len(b.durations) == len(b.stops) == k and len(b.linear) == k - 1
+                and all(isinstance(r.key, int) and 0 <= r.key < k for r in b.refs)):
+            raise ValueError("inconsistent via record")
+        return b
 
 
 # ------------------------------------------------------------------------------ the file
@@ -264,6 +276,7 @@ class DiskMemo:
         path: the file, or ``None`` when there is no disk memo (``SIGNTRANS_NO_CACHE``, no
             home folder, sites or a skeleton it cannot key on).
         loaded: entries the last :meth:`load` found (placements + vias).
+        written: entries the file held after this object's last save (0: none written).
     """
 
     def __init__(self, skeleton, sites) -> None:
@@ -273,6 +286,7 @@ class DiskMemo:
         self.sites = sites
         self.path: Path | None = None
         self.loaded = 0
+        self.written = 0
         self._saved: set = set()  # (kind, key) of the entries the file is known to hold
         if cache_disabled():
             return
@@ -299,10 +313,12 @@ class DiskMemo:
                 if not (isinstance(meta, dict) and meta.get("format") == FORMAT
                         and meta.get("key") == self.key and meta.get("bones") == n):
                     return None
-                blob = npz["blob"]
-                if blob.dtype != np.uint8 or blob.shape != (meta["size"],):
-                    return None
-            unpack = _Unpacker(blob.tobytes(), n)
+                blob, poses = npz["blob"], npz["poses"]
+            if not (blob.dtype == np.uint8 and blob.shape == (meta["size"],)
+                    and poses.dtype == np.float64 and poses.ndim == 3
+                    and poses.shape[1:] == (n, 4) and np.isfinite(poses).all()):
+                return None
+            unpack = _Unpacker(blob.tobytes(), poses)
             out = {kind: {unpack.decode(k): unpack.decode(v) for k, v in meta[kind]}
                    for kind in ("placed", "routed")}
             out["ready"] = None if meta["ready"] is None else unpack.decode(meta["ready"])
@@ -360,6 +376,7 @@ class DiskMemo:
             ready = found["ready"]
         if self._write(merged, ready):
             self._saved = {(kind, k) for kind in merged for k, _ in merged[kind]}
+            self.written = len(self._saved)
             return True
         return False
 
@@ -374,9 +391,9 @@ class DiskMemo:
             tree = {kind: [[pack.encode(k), pack.encode(v)] for k, v in merged[kind]]
                     for kind in ("placed", "routed")}
             tree["ready"] = None if ready is None else pack.encode(ready)
-            blob = pack.buffer()
+            buffers = pack.buffers()
             meta = json.dumps({"format": FORMAT, "key": self.key, "bones": len(self.skeleton),
-                               "size": int(blob.size), **tree}).encode("utf-8")
+                               "size": int(buffers["blob"].size), **tree}).encode("utf-8")
         except (TypeError, ValueError):  # an entry it cannot store: keep no file, quietly
             return False
         try:
@@ -385,7 +402,7 @@ class DiskMemo:
             # the next load ignores (the zip's CRC), and a batch saves after every item
             with atomic_file(self.path, fsync=False) as handle:
                 np.savez(handle, allow_pickle=False, meta=np.frombuffer(meta, np.uint8),
-                         blob=blob)
+                         **buffers)
         except OSError as err:
             report_skipped(f"{self.path.parent}: cannot write the motion memo "
                            f"({err.strerror or err}); every run solves its placements anew")
