@@ -424,7 +424,9 @@ def _cmd_translate(argv: list[str]) -> int:
 
         if args.gloss and not args.json:
             return _print_gloss(pipe, text)
-        return _print_json(pipe, text, args.mode)
+        code = _print_json(pipe, text, args.mode)
+        _log_motion_memo(args, pipe)
+        return code
     from .pipeline import require_signable
 
     t0 = time.monotonic()
@@ -458,7 +460,15 @@ def _cmd_translate(argv: list[str]) -> int:
         _log(args, f"rendered on {result.device}"
                    + (f"; {result.repeated} frames repeated to keep real time"
                       if result.repeated else ""))
+    _log_motion_memo(args, pipe)
     return EXIT_OK
+
+
+def _log_motion_memo(args, pipe) -> None:
+    """``--verbose``: what the timeline build memo on disk gave and took (motion/memofile.py)."""
+    report = pipe.motion_memo_report()
+    if report:
+        _log(args, report)
 
 
 # -- glTF (output kind .glb/.gltf, --export-gltf) and the web player ----------------------------
@@ -521,6 +531,7 @@ def _translate_to_gltf(args) -> int:
             export_xaf(timeline, pipe.model.skeleton, args.export_xaf, fps=settings.fps,
                        model=pipe.model)
     _log(args, f"wrote {args.output}: {timeline.duration:.2f} s of signing")
+    _log_motion_memo(args, pipe)
     return EXIT_OK
 
 

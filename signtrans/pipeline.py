@@ -404,6 +404,17 @@ class Pipeline:
             disk.save(self._motion_memo)
         return built
 
+    def motion_memo_report(self) -> str:
+        """One line on the build memo's disk copy (for ``--verbose``), ``""`` before the
+        first timeline."""
+        disk = self._disk_memo
+        if disk is None:
+            return ""
+        if disk.path is None:
+            return "motion memo: off (SIGNTRANS_NO_CACHE, or no cache folder to put it in)"
+        return (f"motion memo {disk.path}: {disk.loaded} placements and vias loaded, "
+                f"{disk.written} written")
+
     def _open_disk_memo(self):
         """The build memo's disk copy for this avatar, loaded into the memo at the first
         timeline, so that a new process starts warm (``SIGNTRANS_NO_CACHE=1``: none)."""
