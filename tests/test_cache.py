@@ -82,3 +82,27 @@ def test_each_skipped_cache_is_reported_once(caplog):
         for _ in range(3):
             cache.report_skipped("the same folder, three models")
     assert [r.getMessage() for r in caplog.records] == ["the same folder, three models"]
+
+
+def test_trim_removes_the_least_recently_used_beyond_the_size_and_stale_temporaries(tmp_path):
+    import time
+
+    files = []
+    for age in range(4):
+        p = tmp_path / f"entry-{age}.npz"
+        p.write_bytes(b"x" * 100)
+        os.utime(p, (1_000_000 + age, 1_000_000 + age))
+        files.append(p)
+    # what atomic_file leaves when its writer is killed, an hour old and a fresh one
+    stale = tmp_path / ".entry-9.npz.1a2b3c4d.partial"
+    stale.write_bytes(b"x")
+    old = time.time() - 2 * 3600
+    os.utime(stale, (old, old))
+    fresh = tmp_path / ".entry-8.npz.5e6f7a8b.partial"
+    fresh.write_bytes(b"x")
+    other = tmp_path / "notes.txt"
+    other.write_bytes(b"x" * 1000)
+    keep = files[0]  # the oldest, but just written: never trimmed
+    cache.trim(tmp_path, keep, 250)
+    assert [p.exists() for p in files] == [True, False, False, True]
+    assert not stale.exists() and fresh.exists() and other.exists()

@@ -9,7 +9,6 @@ import copy
 import logging
 import os
 import subprocess
-import sys
 from dataclasses import replace
 
 import numpy as np
@@ -146,8 +145,8 @@ def test_a_damaged_file_is_ignored_and_rewritten(monkeypatch, damage):
         at = len(data) // 3
         path.write_bytes(data[:at] + bytes([data[at] ^ 0x10]) + data[at + 1:])
     elif damage == "foreign":
-        np.savez(path, meta=np.frombuffer(b'{"format": 1, "key": "x"}', np.uint8),
-                 blob=np.zeros(3, np.uint8))
+        np.savez(path, meta=np.frombuffer(b'{"format": 2, "key": "x"}', np.uint8),
+                 blob=np.zeros(3, np.uint8), poses=np.zeros((1, len(SK), 4)))
     else:
         path.write_bytes(b"")
     memo: dict = {}
@@ -162,8 +161,9 @@ def test_a_file_with_poses_that_are_not_finite_is_ignored():
     # a well-formed file (its CRCs right) whose poses are NaN: not taken as solved poses
     path = _warm_process(_items()).path
     with np.load(path) as npz:
-        meta, blob = npz["meta"], npz["blob"]
-    np.savez(path, meta=meta, blob=np.full_like(blob, 0xFF))
+        members = dict(npz)
+    members["poses"][..., 0] = np.nan
+    np.savez(path, **members)
     assert DiskMemo(SK, None).load({}) == 0
 
 
@@ -228,19 +228,41 @@ def test_old_files_are_trimmed_least_recently_used_first(monkeypatch):
 
 
 @pytest.mark.slow
-def test_the_command_line_starts_warm_from_the_disk_memo(tmp_path):
-    """Two runs of the command line: the second loads what the first solved (and the same
-    plan and timing come out)."""
+def test_the_command_line_starts_warm_from_the_disk_memo(signtrans_exe, tmp_path):
+    """Two runs of ``--json``: the second loads what the first solved, says so under
+    ``--verbose``, and prints the same timing to the character."""
     env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path / "cache")}
     env.pop("SIGNTRANS_NO_CACHE", None)
-    code = ("import sys; from signtrans.pipeline import Pipeline; p = Pipeline(); "
-            "t = p.timeline(p.plan('Jedu do Jihlavy.')); "
-            "print(p._disk_memo.loaded, t.key_poses.tobytes().hex().__hash__(), "
-            "t.times.tobytes().hex().__hash__())")
-    runs = [subprocess.run([sys.executable, "-c", code], env={**env, "PYTHONHASHSEED": "0"},
-                           capture_output=True, text=True, check=True).stdout.split()
-            for _ in range(2)]
-    assert runs[0][0] == "0" and int(runs[1][0]) > 0
-    assert runs[0][1:] == runs[1][1:]
+    runs = [subprocess.run(signtrans_exe + ["--json", "-v", "Jedu do Jihlavy."], env=env,
+                           capture_output=True, text=True, timeout=300) for _ in range(2)]
+    for r in runs:
+        assert r.returncode == 0, r.stderr
+    reports = [[line for line in r.stderr.splitlines() if line.startswith("motion memo ")]
+               for r in runs]
+    assert len(reports[0]) == len(reports[1]) == 1, [r.stderr for r in runs]
+    assert ": 0 placements and vias loaded" in reports[0][0]
+    assert ": 0 placements" not in reports[1][0]
+    assert runs[0].stdout == runs[1].stdout
     files = list((tmp_path / "cache" / "signtrans" / "motion").glob("memo-*.npz"))
     assert len(files) == 1
+    # switched off: nothing loaded, nothing written, and the same timing
+    off = subprocess.run(signtrans_exe + ["--json", "-v", "Jedu do Jihlavy."],
+                         env={**env, "SIGNTRANS_NO_CACHE": "1",
+                              "XDG_CACHE_HOME": str(tmp_path / "off")},
+                         capture_output=True, text=True, timeout=300)
+    assert off.returncode == 0 and off.stdout == runs[0].stdout
+    assert "motion memo: off" in off.stderr
+    assert not (tmp_path / "off" / "signtrans" / "motion").exists()
+
+
+def test_a_full_memo_drops_its_oldest_half_not_all_of_it(monkeypatch):
+    # a memo loaded full from disk, and one more sentence: the next build must still find
+    # the loaded entries it meets (a full memo used to start afresh)
+    monkeypatch.setattr(timeline, "_MEMO_SIZE", 4)
+    memo: dict = {}
+    placed, routed = timeline._memo(memo, SK, None)
+    placed.update({("old", i): i for i in range(5)})
+    routed.update({("old", i): i for i in range(3)})
+    placed, routed = timeline._memo(memo, SK, None)
+    assert list(placed) == [("old", 3), ("old", 4)]  # the newest half of the size
+    assert len(routed) == 3  # not over the size: untouched
