@@ -178,15 +178,97 @@ def json_text(words: int) -> None:
           + (f": {err.splitlines()[-1]}" if code and err else ""))
 
 
+#: The child process of :func:`disk_memo`'s builds: the lexicon, avatar and sites load
+#: before the clock starts; the clock covers ``Pipeline.timeline``, which loads the disk
+#: memo at its first call and saves it at the end of the text (both in the figure).
+_BUILD = """
+import sys, time
+from signtrans.pipeline import Pipeline
+pipe = Pipeline()
+plan = pipe.plan(sys.argv[1])
+pipe.lexicon, pipe.model, pipe.sites
+t0 = time.process_time()
+tl = pipe.timeline(plan)
+print(f"{time.process_time() - t0:.3f} {len(tl.times)} {pipe._disk_memo.loaded}")
+"""
+
+
+def _child_cpu(cmd: list[str], env: dict, **kw) -> tuple[float, float, int]:
+    """(CPU s, peak RSS MB, exit code) of a child process, from ``wait4``."""
+    child = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, **kw)
+    _, status, usage = os.wait4(child.pid, 0)
+    return (usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024,
+            os.waitstatus_to_exitcode(status))
+
+
+def disk_memo(words: int) -> None:
+    """The disk memo (motion/memofile.py), each figure in a new process: cold (no memo file)
+    and warm (the file an earlier process left). The lemma index and model caches are
+    prepared first, so that only the memo differs between cold and warm."""
+    text = max(_texts(), key=len)
+    # a new sentence of signs the longest one has already used, in another order
+    shuffled = " ".join(sorted(text.rstrip(".").split(), key=lambda w: (len(w) % 3, w))) + "."
+    exe = shutil.which("signtrans")
+    cli = [exe] if exe else [sys.executable, "-m", "signtrans"]
+    with tempfile.TemporaryDirectory() as tmp:
+        env = {**os.environ, "XDG_CACHE_HOME": tmp}
+        env.pop("SIGNTRANS_NO_CACHE", None)
+        memo_dir = Path(tmp) / "signtrans" / "motion"
+        subprocess.run(cli + ["--gloss", "Jedu do Jihlavy"], env=env, check=True,
+                       capture_output=True)
+
+        def build(sentence: str) -> tuple[float, int, int]:
+            out = subprocess.run([sys.executable, "-c", _BUILD, sentence], env=env, check=True,
+                                 capture_output=True, text=True).stdout.split()
+            return float(out[0]), int(out[1]), int(out[2])
+
+        cold, keys, _ = build(text)
+        warm, _, loaded = build(text)
+        seen, seen_keys, _ = build(shuffled)
+        shutil.rmtree(memo_dir, ignore_errors=True)
+        fresh, _, _ = build(shuffled)
+        print(f"disk memo, longest PUD sentence ({keys} keys): timeline built in {cold:.2f} s "
+              f"CPU cold (no memo file), {warm:.2f} s warm in a new process ({loaded} "
+              f"entries loaded; target <= 0.2 s); its signs in another order ({seen_keys} "
+              f"keys): {seen:.2f} s warm from the longest sentence's memo, {fresh:.2f} s cold")
+        shutil.rmtree(memo_dir, ignore_errors=True)
+        with tempfile.TemporaryDirectory() as work:
+            out = Path(work) / "out.mp4"
+            figures = [_child_cpu(cli + ["Jedu do Jihlavy", "-o", str(out)], env)
+                       for _ in range(2)]
+        print("disk memo, signtrans 'Jedu do Jihlavy' -o out.mp4: "
+              f"{figures[0][0]:.2f} s CPU cold memo, {figures[1][0]:.2f} s warm (lemma, model "
+              "and shader caches warm in both)")
+        if words > 0:
+            shutil.rmtree(memo_dir, ignore_errors=True)
+            path = Path(tmp) / "text.txt"
+            path.write_text(long_text(words), encoding="utf-8")
+            runs = []
+            for _ in range(2):
+                with open(path, "rb") as stdin:
+                    runs.append(_child_cpu(cli + ["--json"], env, stdin=stdin))
+            size = sum(p.stat().st_size for p in memo_dir.glob("*.npz")) / 1e6
+            print(f"disk memo, --json on {words} words: {runs[0][0]:.1f} s CPU cold "
+                  f"({runs[0][1]:.0f} MB peak RSS), {runs[1][0]:.1f} s warm ({runs[1][1]:.0f} "
+                  f"MB; targets <= 10 s, <= 300 MB for 5,000 words); memo file {size:.1f} MB")
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=3, help="timeline builds to time (default 3)")
     ap.add_argument("--words", type=int, default=5000,
                     help="words of the --json text (default 5000; 0: skip)")
+    ap.add_argument("--memo-words", type=int, default=500,
+                    help="words of the --json text of the disk memo figures (default 500; "
+                         "0: skip it; the memo figures take minutes cold)")
+    ap.add_argument("--no-memo", action="store_true", help="skip the disk memo figures")
     args = ap.parse_args(argv if argv is not None else [])
     longest_sentence(max(args.runs, 1))
     if args.words > 0:
         json_text(args.words)
+    if not args.no_memo:
+        disk_memo(args.memo_words)
 
 
 if __name__ == "__main__":
