@@ -44,3 +44,10 @@ def pytest_configure(config):
         cache = tempfile.mkdtemp(prefix="signtrans-test-cache-")
         os.environ["XDG_CACHE_HOME"] = cache
         config.add_cleanup(lambda: shutil.rmtree(cache, ignore_errors=True))
+    # No timeline build memo on disk in this process: a test that patches a motion function
+    # would leave what the patched code solved for the tests after it, and a build after
+    # `_motion_memo.clear()` would not be cold. Its own tests switch it on
+    # (tests/test_timeline_diskmemo.py); the command lines the tests spawn keep it.
+    from signtrans.motion import memofile
+
+    memofile.ENABLED = False

@@ -27,6 +27,7 @@ def cache_home(tmp_path, monkeypatch):
     home = tmp_path / "cache"
     monkeypatch.setenv("XDG_CACHE_HOME", str(home))
     monkeypatch.delenv("SIGNTRANS_NO_CACHE", raising=False)
+    monkeypatch.setattr(memofile, "ENABLED", True)  # off elsewhere in the suite (conftest)
     return home
 
 

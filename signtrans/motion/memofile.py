@@ -52,6 +52,11 @@ FORMAT = 2
 #: The memo folder is trimmed to this size, least recently used files first (one file is at
 #: most about 2 × 2,048 entries of a few KB: ~20 MB with the bundled avatar).
 MAX_CACHE_BYTES = 128 * 1024 * 1024
+#: Whether pipelines use the disk memo at all. The test suite turns it off in its own
+#: process (tests/conftest.py): a test that patches a motion function and builds through a
+#: pipeline would otherwise leave entries solved by the patched code for the tests after it
+#: (the code digest covers the sources, not what a test patches in at run time).
+ENABLED = True
 #: The sources the remembered solves depend on besides their inputs (relative to the
 #: package): the motion, the character (skeleton, kinematics, skinning, sites), the
 #: rotation, spatial and banded helpers, and the keyframe model the placements come from.
@@ -288,7 +293,7 @@ class DiskMemo:
         self.loaded = 0
         self.written = 0
         self._saved: set = set()  # (kind, key) of the entries the file is known to hold
-        if cache_disabled():
+        if cache_disabled() or not ENABLED:
             return
         try:
             self.key = memo_key(skeleton, sites)
