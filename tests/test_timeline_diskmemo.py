@@ -267,3 +267,29 @@ def test_a_full_memo_drops_its_oldest_half_not_all_of_it(monkeypatch):
     placed, routed = timeline._memo(memo, SK, None)
     assert list(placed) == [("old", 3), ("old", 4)]  # the newest half of the size
     assert len(routed) == 3  # not over the size: untouched
+
+
+def test_every_field_of_a_placement_is_in_its_memo_key(monkeypatch):
+    # a field added to the placement later (as contact was) must tell two placements apart
+    # in the memo, which now outlives the process, without anyone extending a list of fields
+    from dataclasses import dataclass
+
+    from signtrans.lexicon.keyframes import HandPlacement
+
+    @dataclass(frozen=True, eq=False)
+    class Wider(HandPlacement):
+        reach: float = 0.0
+
+    solved = []
+    monkeypatch.setattr(timeline, "_place", lambda sk, pose, placement, *a: solved.append(
+        placement.reach))
+    placed: dict = {}
+    pose = np.zeros((len(SK), 4))
+    for reach in (0.0, 0.1, 0.0):
+        timeline._place_once(placed, SK, pose, Wider("P", None, np.zeros(3), reach=reach),
+                             None, None, None)
+    assert solved == [0.0, 0.1]
+    # the source line is not part of it: the same placement on another line is a hit
+    timeline._place_once(placed, SK, pose, Wider("P", None, np.zeros(3), line=7), None, None,
+                         None)
+    assert solved == [0.0, 0.1]

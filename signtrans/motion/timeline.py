@@ -1121,18 +1121,31 @@ def _place_once(placed: dict, skeleton: Skeleton, pose: np.ndarray, placement, s
     depends on nothing else: its IK, clearance and contact solve gives the same pose every
     time, so the first result is reused (in a long sentence most placements are repeats,
     and the solve is most of the build). ``placed`` maps the inputs to the solved pose."""
-    def vector(v):
-        return None if v is None else np.asarray(v, dtype=np.float64).tobytes()
-
-    key = (pose.tobytes(), placement.hand, placement.location, vector(placement.offset),
-           vector(placement.palm), vector(placement.fingers),
-           getattr(placement, "contact", None))
+    key = (pose.tobytes(),) + _placement_key(placement)
     solved = placed.get(key)
     if solved is None:
         _place(skeleton, pose, placement, sites, clip, kf)
         placed[key] = pose.copy()
     else:
         pose[...] = solved
+
+
+def _placement_key(placement) -> tuple:
+    """Every field of a placement but its source line, as a memo key: ``(name, value)``
+    pairs, vectors as their float64 bytes. All of them, not a list of the ones the solve
+    reads today, so that a field added to the placement can never be left out of the key
+    (the memo outlives the process: signtrans.motion.memofile)."""
+    from dataclasses import fields
+
+    key = []
+    for f in fields(placement):
+        if f.name == "line":  # only for error messages, which are never remembered
+            continue
+        v = getattr(placement, f.name)
+        if v is not None and not isinstance(v, (str, int)):
+            v = np.asarray(v, dtype=np.float64).tobytes()
+        key.append((f.name, v))
+    return tuple(key)
 
 
 def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, kf) -> None:
