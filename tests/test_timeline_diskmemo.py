@@ -10,6 +10,7 @@ import logging
 import os
 import subprocess
 from dataclasses import replace
+from functools import cache
 
 import numpy as np
 import pytest
@@ -68,20 +69,35 @@ def _same(a: Timeline, b: Timeline) -> None:
     np.testing.assert_array_equal(a.sample(25.0), b.sample(25.0))
 
 
-def _warm_process(items, skeleton=SK, sites=None) -> DiskMemo:
-    """What a first process does: load (nothing), build, save."""
+OTHER = (-0.22, -0.33, 1.33)  # A's first placement moved
+
+
+@cache
+def _cold(offset=None) -> Timeline:
+    """The timeline built without any memo (kept: the tests only read it)."""
+    return Timeline.build(_items() if offset is None else _items(offset), SK)
+
+
+@cache
+def _built_memo(offset=None) -> dict:
+    """The memo one build of the items leaves (kept: saving only reads it)."""
     memo: dict = {}
-    disk = DiskMemo(skeleton, sites)
-    disk.load(memo)
-    Timeline.build(items, skeleton, sites=sites, memo=memo)
-    assert disk.save(memo)
+    Timeline.build(_items() if offset is None else _items(offset), SK, memo=memo)
+    return memo
+
+
+def _warm_process(offset=None) -> DiskMemo:
+    """What a process does: load what the file holds, build, save."""
+    disk = DiskMemo(SK, None)
+    disk.load({})
+    assert disk.save(_built_memo(offset))
     return disk
 
 
 def test_a_new_process_starts_warm_and_builds_the_same_timeline_to_the_bit(monkeypatch):
     items = _items()
-    cold = Timeline.build(items, SK)
-    disk = _warm_process(items)
+    cold = _cold()
+    disk = _warm_process()
     assert disk.path.is_file() and disk.path.parent.name == "motion"
     # a later process: its own skeleton object, equal in content, and an empty memo
     skeleton = copy.deepcopy(SK)
@@ -98,9 +114,9 @@ def test_a_new_process_starts_warm_and_builds_the_same_timeline_to_the_bit(monke
 
 
 def test_a_changed_entry_misses_and_builds_what_a_cold_build_gives(monkeypatch):
-    _warm_process(_items())
-    changed = _items(offset=(-0.22, -0.33, 1.33))  # A's first placement moved
-    cold = Timeline.build(changed, SK)
+    _warm_process()
+    changed = _items(OTHER)
+    cold = _cold(OTHER)
     memo: dict = {}
     DiskMemo(SK, None).load(memo)
     calls = _counting(monkeypatch)
@@ -110,7 +126,7 @@ def test_a_changed_entry_misses_and_builds_what_a_cold_build_gives(monkeypatch):
 
 
 def test_another_skeleton_other_sites_or_other_code_is_another_file(monkeypatch):
-    first = _warm_process(_items())
+    first = _warm_process()
     moved = replace(SK, translation=SK.translation + np.array([0.0, 0.0, 1e-9]))
     assert DiskMemo(moved, None).path != first.path
     assert DiskMemo(moved, None).load({}) == 0
@@ -134,8 +150,8 @@ def test_the_code_digest_covers_the_motion_and_character_sources():
 @pytest.mark.parametrize("damage", ["garbage", "truncated", "flipped", "foreign", "empty"])
 def test_a_damaged_file_is_ignored_and_rewritten(monkeypatch, damage):
     items = _items()
-    cold = Timeline.build(items, SK)
-    path = _warm_process(items).path
+    cold = _cold()
+    path = _warm_process().path
     data = path.read_bytes()
     if damage == "garbage":
         path.write_bytes(b"not a zip at all")
@@ -160,7 +176,7 @@ def test_a_damaged_file_is_ignored_and_rewritten(monkeypatch, damage):
 
 def test_a_file_with_poses_that_are_not_finite_is_ignored():
     # a well-formed file (its CRCs right) whose poses are NaN: not taken as solved poses
-    path = _warm_process(_items()).path
+    path = _warm_process().path
     with np.load(path) as npz:
         members = dict(npz)
     members["poses"][..., 0] = np.nan
@@ -191,11 +207,11 @@ def test_an_unwritable_folder_only_costs_speed(monkeypatch, tmp_path, caplog):
     with caplog.at_level(logging.WARNING, logger="signtrans.cache"):
         assert not disk.save(memo)
     assert any("cannot write the motion memo" in r.getMessage() for r in caplog.records)
-    _same(built, Timeline.build(items, SK))
+    _same(built, _cold())
 
 
 def test_two_workers_saving_at_once_keep_both_their_entries():
-    one, other = _items(), _items(offset=(-0.22, -0.33, 1.33))
+    one, other = _items(), _items(OTHER)
     memos = [{}, {}]
     disks = [DiskMemo(SK, None), DiskMemo(SK, None)]
     for disk, memo in zip(disks, memos, strict=True):
@@ -212,19 +228,19 @@ def test_two_workers_saving_at_once_keep_both_their_entries():
 
 def test_the_file_stays_bounded(monkeypatch):
     monkeypatch.setattr(timeline, "_MEMO_SIZE", 2)
-    _warm_process(_items())
-    _warm_process(_items(offset=(-0.22, -0.33, 1.33)))
+    _warm_process()
+    _warm_process(OTHER)
     memo: dict = {}
     DiskMemo(SK, None).load(memo)
     assert 0 < len(memo["placed"]) <= 2 and 0 < len(memo["routed"]) <= 2
 
 
 def test_old_files_are_trimmed_least_recently_used_first(monkeypatch):
-    first = _warm_process(_items()).path
+    first = _warm_process().path
     os.utime(first, (1_000_000, 1_000_000))
     monkeypatch.setattr(memofile, "MAX_CACHE_BYTES", first.stat().st_size + 1)
     monkeypatch.setattr(memofile, "_code_digest", lambda: b"newer code")
-    second = _warm_process(_items()).path
+    second = _warm_process().path
     assert second.is_file() and not first.exists()
 
 
