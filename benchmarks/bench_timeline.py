@@ -11,6 +11,12 @@
   its wall time. Target: at most 10 s and 300 MB. ``--json`` times the text sentence by
   sentence (``Pipeline.timelines``), so its peak RSS should not grow with the text; a run cut
   at the wall limit still gives the peak RSS it reached.
+* The build memo on disk (``signtrans/motion/memofile.py``), each figure in a new process
+  with its own cache folder: the longest sentence's build cold (no memo file) and warm (the
+  file the cold process left), a new sentence of its words in another order warm and cold,
+  and whole ``signtrans "Jedu do Jihlavy" -o out.mp4`` and ``--json`` (``--memo-words``, 500
+  by default) commands cold and warm. The warm figures are not cold builds: they show what a
+  later process saves. ``--no-memo`` skips them.
 
 CPU time is given because the 2 cores are shared and wall time is unreliable there. Nothing is
 asserted. ``--words N`` measures a shorter text (the long one can take very long while the
