@@ -586,23 +586,33 @@ class QuaternionSpline:
             out[lo : lo + step] = self.evaluate_segments(seg, tau)
         return out.reshape(t.shape + self.keys.shape[1:])
 
-    def peak_speeds(self, probes: int = 17, chunk: int = 16384) -> np.ndarray:
+    def peak_speeds(self, probes: int = 17, chunk: int = 16384,
+                    segments: np.ndarray | None = None) -> np.ndarray:
         """``(K - 1,)`` the fastest any bone turns on each segment (rad/s), from ``probes``
-        evenly spaced samples per segment (a slight underestimate of the true peak).
+        evenly spaced samples per segment (a slight underestimate of the true peak); of the
+        ``segments`` listed only, when given: ``(len(segments),)``.
 
         Only the (segment, bone) pairs that move are evaluated, ``chunk`` at a time, so this
-        stays cheap and bounded in memory for long timelines.
+        stays cheap and bounded in memory for long timelines. A segment's peak depends on
+        its own key, coefficients, paces and duration only, the same to the bit whichever
+        segments are evaluated with it (the speed-limited fit samples only the segments a
+        round changed).
         """
         n_seg = len(self.times) - 1
-        peak = np.zeros(max(n_seg, 0))
-        if n_seg <= 0:
+        if segments is None:
+            segments = np.arange(max(n_seg, 0))
+        segments = np.asarray(segments, dtype=np.intp)
+        peak = np.zeros(len(segments))
+        if n_seg <= 0 or len(segments) == 0:
             return peak
+        a, b, c = self.a[segments], self.b[segments], self.c[segments]
         moves = (
-            (np.abs(self.a).max(axis=-1) > 0)
-            | (np.abs(self.b).max(axis=-1) > 0)
-            | (np.abs(self.c).max(axis=-1) > 0)
+            (np.abs(a).max(axis=-1) > 0)
+            | (np.abs(b).max(axis=-1) > 0)
+            | (np.abs(c).max(axis=-1) > 0)
         )
-        seg, bone = np.nonzero(moves)
+        row, bone = np.nonzero(moves)
+        seg = segments[row]
         tau = np.linspace(0.0, 1.0, probes)
         dt = np.diff(self.times)
         for lo in range(0, len(seg), chunk):
@@ -618,7 +628,7 @@ class QuaternionSpline:
             q /= np.linalg.norm(q, axis=-1, keepdims=True)
             step = rotation.angle_between(q[:, :-1], q[:, 1:]).max(axis=1)
             speed = step / (dt[s_] * (tau[1] - tau[0]))
-            np.maximum.at(peak, s_, speed)
+            np.maximum.at(peak, row[lo : lo + chunk], speed)
         return peak
 
     def evaluate_segments(self, seg: np.ndarray, tau: np.ndarray,

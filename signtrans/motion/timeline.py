@@ -1316,14 +1316,20 @@ def _stroke_pace(stops: np.ndarray, vias: np.ndarray) -> np.ndarray:
     return pace
 
 
-def _wrist_peaks(spline: QuaternionSpline, skeleton: Skeleton | None, probes: int) -> np.ndarray:
-    """``(K-1,)`` the fastest either wrist joint moves (m/s, model space) on each segment."""
+def _wrist_peaks(spline: QuaternionSpline, skeleton: Skeleton | None, probes: int,
+                 segments: np.ndarray | None = None) -> np.ndarray:
+    """``(K-1,)`` the fastest either wrist joint moves (m/s, model space) on each segment; of
+    the ``segments`` listed only, when given: ``(len(segments),)`` (each segment's figure is
+    the same to the bit whichever segments are sampled with it)."""
     n_seg = len(spline.times) - 1
-    if skeleton is None or n_seg <= 0:
-        return np.zeros(max(n_seg, 0))
+    if segments is None:
+        segments = np.arange(max(n_seg, 0))
+    segments = np.asarray(segments, dtype=np.intp)
+    if skeleton is None or n_seg <= 0 or len(segments) == 0:
+        return np.zeros(len(segments))
     wrists = [i for i, name in enumerate(skeleton.names) if name in ("PZapesti", "LZapesti")]
     if not wrists:
-        return np.zeros(n_seg)
+        return np.zeros(len(segments))
     # a wrist's place depends on its ancestors only: evaluate and move just those
     parents = np.asarray(skeleton.parents)
     chain: set[int] = set()
@@ -1333,9 +1339,10 @@ def _wrist_peaks(spline: QuaternionSpline, skeleton: Skeleton | None, probes: in
             chain.add(b)
             b = int(parents[b])
     bones = np.array(sorted(chain), dtype=int)
-    moves = np.nonzero((np.abs(spline.b[:, bones]).max(axis=(1, 2)) > 0)
-                       | (np.abs(spline.a[:, bones]).max(axis=(1, 2)) > 0))[0]
-    peak = np.zeros(n_seg)
+    moving = np.nonzero((np.abs(spline.b[segments][:, bones]).max(axis=(1, 2)) > 0)
+                        | (np.abs(spline.a[segments][:, bones]).max(axis=(1, 2)) > 0))[0]
+    moves = segments[moving]
+    peak = np.zeros(len(segments))
     if len(moves) == 0 or len(bones) == 0:
         return peak
     tau = np.linspace(0.0, 1.0, probes)
@@ -1345,7 +1352,7 @@ def _wrist_peaks(spline: QuaternionSpline, skeleton: Skeleton | None, probes: in
     p = np.stack([_chain_point(skeleton, parents, w, q) for w in wrists], axis=1)
     p = p.reshape(len(moves), probes, len(wrists), 3)
     step = np.linalg.norm(np.diff(p, axis=1), axis=-1).max(axis=(1, 2))
-    peak[moves] = step / (np.diff(spline.times)[moves] * (tau[1] - tau[0]))
+    peak[moving] = step / (np.diff(spline.times)[moves] * (tau[1] - tau[0]))
     return peak
 
 
@@ -1401,6 +1408,20 @@ def _fit_c2(times, poses, stops, linear, clip_runs, vias, pace,
     return spline
 
 
+def _segment_signatures(spline: QuaternionSpline) -> list[bytes]:
+    """``K - 1`` byte strings, one per segment: everything its sampled speeds depend on (its
+    first key, its three coefficient vectors, the paces at its ends and its duration, of
+    every bone), so two segments with equal bytes have equal peak speeds to the bit."""
+    n = len(spline.times) - 1
+    if n <= 0:
+        return []
+    rows = np.concatenate([spline.keys[:-1].reshape(n, -1), spline.a.reshape(n, -1),
+                           spline.b.reshape(n, -1), spline.c.reshape(n, -1),
+                           spline.pace[:-1].reshape(n, -1), spline.pace[1:].reshape(n, -1),
+                           np.diff(spline.times)[:, None]], axis=1)
+    return [row.tobytes() for row in np.ascontiguousarray(rows, dtype=np.float64)]
+
+
 #: Times the segments whose soft joint limits turn a bone too fast are lengthened before
 #: those segments keep the spline's curve instead (:meth:`SoftLimits.fit`'s ``cap``).
 _LIMIT_ROUNDS = 2
@@ -1428,13 +1449,22 @@ def _fit_limited(durations: np.ndarray, poses: np.ndarray, stops: np.ndarray,
     # (Pipeline.timelines builds a text's sentences one by one)
     run = np.cumsum(stops[:len(durations)])
     check_wrists = skeleton is not None and math.isfinite(max_wrist_speed)
+    # each segment's ratio by the bytes it depends on (_segment_signatures): a round that
+    # lengthens some runs leaves the other runs' segments as they were, and sampling them
+    # again was most of the speed checks (the longest PUD sentence: 898 of 2,604 segments
+    # sampled). The skeleton and limits are fixed for the call, so the memo lives in it
+    seen: dict[bytes, float] = {}
     def ratios(spline):
-        # a little margin: sampled speeds slightly underestimate the true peak
-        ratio = spline.peak_speeds(probe) / (max_speed * 0.97)
-        if check_wrists:
-            ratio = np.maximum(ratio, _wrist_peaks(spline, skeleton, probe)
-                               / (max_wrist_speed * 0.97))
-        return ratio
+        sigs = _segment_signatures(spline)
+        todo = np.array([s for s, sig in enumerate(sigs) if sig not in seen], dtype=np.intp)
+        if len(todo):
+            # a little margin: sampled speeds slightly underestimate the true peak
+            ratio = spline.peak_speeds(probe, segments=todo) / (max_speed * 0.97)
+            if check_wrists:
+                ratio = np.maximum(ratio, _wrist_peaks(spline, skeleton, probe, todo)
+                                   / (max_wrist_speed * 0.97))
+            seen.update(zip([sigs[s] for s in todo], ratio.tolist(), strict=True))
+        return np.array([seen[sig] for sig in sigs], dtype=np.float64)
 
     for attempt in range(13):
         times = np.concatenate([[0.0], np.cumsum(durations)])
