@@ -192,3 +192,45 @@ def test_the_tangent_solve_leaves_out_bones_that_never_move(monkeypatch):
         s1, e1 = run_tangents(times, keys[:, [b]], stops)
         assert np.allclose(s1[:, 0], start[:, b], rtol=0, atol=1e-12)
         assert np.allclose(e1[:, 0], end[:, b], rtol=0, atol=1e-12)
+
+
+def test_a_resting_side_cannot_wind_the_bone_across_its_chord():
+    # found by test_timeline_properties: a forearm resting at both ends of an 11.4 s segment
+    # (lengthened by the speed limit) kept a side tangent of 5 rad/s across a chord of 0.14
+    # rad/s; the increment (tangent × time / 6) turned it through three whole turns, which the
+    # soft limits then flipped at 980 rad/s
+    q0 = rotation.identity(1)[0]
+    q1 = quat_exp(np.array([0.0, 0.0, 0.8]))  # the chord: 0.8 rad of half-angle about z
+    times = np.array([0.0, 11.4])
+    keys = np.stack([q0, q1])[:, None]
+    across = np.array([[[5.3, -4.5, 0.0]]])  # rad/s, across the chord
+    for pace in (np.zeros(2), np.array([1.0, 0.0])):
+        spline = QuaternionSpline.fit(times, keys, stops=np.array([False, False]),
+                                      tangents=(across, across),
+                                      pace=np.where(pace > 0, 1.0, 0.0)[:, None], limit=False)
+        ends = [spline.c[0, 0]] if pace[0] else [spline.a[0, 0], spline.c[0, 0]]
+        for inc in ends:
+            side = inc - inc @ np.array([0, 0, 1.0]) * np.array([0, 0, 1.0])
+            assert np.linalg.norm(side) <= 0.8 + 1e-12
+        if pace[0]:  # a side the bone moves through keeps its tangent (velocity continuity)
+            assert np.array_equal(spline.a[0, 0], across[0, 0] * (11.4 / 6.0))
+            continue
+        t = np.linspace(0, 11.4, 20001)
+        q = spline.evaluate(t)[:, 0]
+        # 25.3 rad of path before (four turns), 5.8 now: a bulge beside the 1.6 rad chord
+        assert rotation.angle_between(q[:-1], q[1:]).sum() < 2 * np.pi
+
+
+def test_a_resting_side_within_its_bound_keeps_its_tangent():
+    # the bound changes nothing where a side turns less than its chord or _ACROSS_FLOOR
+    # across it: the timelines of ordinary signing stay the same to the bit
+    from signtrans.motion.interpolate import _ACROSS_FLOOR
+
+    q1 = quat_exp(np.array([0.0, 0.0, 0.1]))
+    keys = np.stack([rotation.identity(1)[0], q1])[:, None]
+    dt = 0.5
+    side = np.array([[[6 * _ACROSS_FLOOR / dt * 0.99, 0.0, 0.0]]])
+    spline = QuaternionSpline.fit(np.array([0.0, dt]), keys, tangents=(side, side),
+                                  limit=False)
+    assert np.array_equal(spline.a[0, 0], side[0, 0] * dt / 6.0)
+    assert np.array_equal(spline.c[0, 0], side[0, 0] * dt / 6.0)

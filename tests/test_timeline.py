@@ -326,6 +326,37 @@ def test_timeline_properties(items, speed, left_handed):
     assert _same(poses[0], READY) and _same(poses[-1], READY)
 
 
+def test_a_bone_resting_across_a_lengthened_segment_does_not_spin():
+    # found by the property test above: the speed limit lengthened a segment to 11.4 s over
+    # which the forearm rests at both ends, its side tangent (5 rad/s across a slow chord)
+    # grew into three whole turns of the bone, and the soft limits flipped it at 980 rad/s
+    # (QuaternionSpline.fit now bounds a resting side across its chord)
+    items = [(sign("G0", "w0", 0, "sign", ["C00", "C01"]), [
+        clip("C00",
+             keyframe(0, Zada=[0.0, 0.0, 0.523902, 0.851779], Hlava=[-0.4765, 0.0, 0.0, 0.879175],
+                      PPaze=[0.0, -0.237102, -0.512085, -0.825561]),
+             keyframe(0, Zada=[0.906213, -0.376652, 0.192124, 0.0],
+                      Hlava=[0.953122, 0.210743, 0.0, 0.217131],
+                      placements=[place("P", [-0.035599, -0.33027, 1.681461])]),
+             keyframe(0, Zada=[-0.020894, -0.78536, 0.0, -0.618686],
+                      Hlava=[-0.158408, 0.779817, 0.486165, -0.361159],
+                      PPaze=[0.0, 0.0, -0.832731, -0.553677]),
+             keyframe(0, Zada=[-1.0, 0.0, 0.0, 0.0],
+                      placements=[place("P", [0.265278, -0.175037, 1.124384])])),
+        clip("C01",
+             keyframe(0, Zada=[-1.0, 0.0, 0.0, 0.0], PUKazovacekB=[0.0, 0.0, 1.0, 0.0],
+                      placements=[place("P", [0.0, -0.6, 0.9])]),
+             keyframe(0, Zada=[0.0, 0.0, -1.0, 0.0], Hlava=[0.0, -1.0, 0.0, 0.0],
+                      PPaze=[0.0, 1.0, 0.0, 0.0]),
+             keyframe(400, PPredlokti=[-0.689677, -0.520054, 0.093737, -0.49508]),
+             keyframe(0, PUKazovacekA=[0.0, 0.0, -1.0, 0.0],
+                      PPredlokti=[0.38337, 0.616991, 0.279555, -0.627852],
+                      PZapesti=[0.0, -1.0, 0.0, 0.0]))])]
+    tl = Timeline.build(items, SK)
+    fps = 400.0
+    assert angular_speed(tl.sample(fps), 1 / fps).max() <= P.max_speed * 1.001
+
+
 def test_the_speed_limit_holds_for_the_spline_the_fit_returns(monkeypatch):
     # found by the property test above: the limiter checked the quick fit it times with, and
     # the final fit's multi-axis corrections turned the index finger at 29.5 rad/s (limit 24)

@@ -122,6 +122,20 @@ def _solve_tangents(dt: np.ndarray, v: np.ndarray, fixed: np.ndarray, fixed_valu
     return sol.reshape((k,) + shape)
 
 
+#: The half-angle (rad) a resting side's increment may always turn across its chord (about
+#: 57°): below it the bound on resting sides in :meth:`QuaternionSpline.fit` changes nothing.
+_ACROSS_FLOOR = 0.5
+
+
+def _across_bounded(m: np.ndarray, unit: np.ndarray, cap: np.ndarray) -> np.ndarray:
+    """``m`` with its component across the chord direction ``unit`` at most ``cap`` long
+    (``m``, ``unit``: ``(..., 3)``; ``cap``: ``(..., 1)``)."""
+    along = np.sum(m * unit, axis=-1, keepdims=True) * unit
+    across = m - along
+    size = np.linalg.norm(across, axis=-1, keepdims=True)
+    return np.where(size > cap, along + across * (cap / np.maximum(size, 1e-300)), m)
+
+
 def _backward_free(m: np.ndarray, unit: np.ndarray) -> np.ndarray:
     """``m`` without its component against the chord direction ``unit`` (where negative)."""
     p = np.sum(m * unit, axis=-1, keepdims=True)
@@ -541,6 +555,19 @@ class QuaternionSpline:
             start[seg] = np.where(moving[seg, None, None], start[seg], v[seg])
             end[seg] = np.where(moving[seg + 1, None, None], end[seg], v[seg])
 
+        # Where a bone comes to rest (a stop, or a key it turns back at: pace 0), its side's
+        # tangent is the path's shape only, and nothing above bounds its part across the
+        # chord: from a lengthened segment (the increment grows with its time) it wound the
+        # bone through whole turns between two slow keys, and the soft limits flipped it
+        # (980 rad/s, found by test_timeline_properties). Across the chord, a resting
+        # side's increment may not exceed the chord's own half-angle or _ACROSS_FLOOR,
+        # whichever is larger (so ordinary curved strokes keep their shape).
+        speed = np.linalg.norm(v, axis=-1, keepdims=True)
+        unit = np.where(speed > 1e-9, v / np.maximum(speed, 1e-300), 0.0)
+        cap = np.maximum(3.0 * speed, 6.0 * _ACROSS_FLOOR / dt[:, None, None])
+        start = np.where((pace[:-1] == 0.0)[..., None], _across_bounded(start, unit, cap),
+                         start)
+        end = np.where((pace[1:] == 0.0)[..., None], _across_bounded(end, unit, cap), end)
         a = start * (dt[:, None, None] / 6.0)
         c = end * (dt[:, None, None] / 6.0)
         # b = log(exp(-a) ⊗ q0⁻¹ ⊗ q3 ⊗ exp(-c))
