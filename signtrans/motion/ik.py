@@ -83,6 +83,8 @@ _SWIVEL_STEP = math.radians(10.0)
 #: clamped wrist is the lesser fault). Where the preferred swivel breaks nothing its cost is
 #: 0, the least there is: most targets need no search.
 _W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
+#: The upper arm's twist beyond its limit against the wrist's (per degree, before squaring).
+_W_TWIST = 10.0
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
@@ -516,8 +518,12 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     q_sm = q_s if arm.hand == "P" else q_s * np.array([1.0, 1.0, -1.0, -1.0])
     q_sm = rotation.canonical(q_sm)
     rot = -np.degrees(2.0 * np.arctan2(q_sm[..., 2], q_sm[..., 0]))
-    excess = excess + np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
-        -rot - posture.SHOULDER_EXTERNAL, 0.0)
+    # the wrist's excess is cured afterwards by its clamp (the hand then faces a little off
+    # what was asked); nothing clamps the upper arm's twist, so its excess (kept inside the
+    # limit by the same margin, for the spline's overshoot between keys) weighs far more
+    twist_excess = np.maximum(rot - (posture.SHOULDER_INTERNAL - m), 0.0) + np.maximum(
+        -rot - (posture.SHOULDER_EXTERNAL - m), 0.0)
+    excess = np.hypot(excess, _W_TWIST * twist_excess)
     # the elbow's height above the shoulder, on its circle about the shoulder–wrist line
     rise = (b.along * _dot(b.axis, b.up))[:, None] + b.radius[:, None] * (
         np.cos(psi) * _dot(b.down, b.up)[:, None] + np.sin(psi) * _dot(b.side, b.up)[:, None])
