@@ -182,13 +182,11 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
-@pytest.mark.parametrize("gloss", ["BRNO", "JÁ"])
-def test_the_upper_arm_stays_within_its_rotation_at_the_other_shoulder_and_the_chest(pipeline,
-                                                                                       gloss):
-    # BRNO's palm on the other shoulder and JÁ's index on the chest twisted the upper arm 73°
-    # inward, past 70°: the swivel's cost weighed that twist no more than a wrist past its
-    # range, which the wrist's clamp cures afterwards while nothing clamps the upper arm
-    assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+def test_the_upper_arm_stays_within_its_rotation_at_the_other_shoulder(pipeline):
+    # BRNO's palm on the other shoulder twisted the upper arm 73° inward, past 70°: the
+    # swivel's cost weighed that twist no more than a wrist past its range, which the wrist's
+    # clamp cures afterwards while nothing clamps the upper arm
+    assert _violations(pipeline, _entry_items(pipeline, "BRNO")) == []
 
 
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile

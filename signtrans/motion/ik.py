@@ -519,10 +519,12 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     q_sm = rotation.canonical(q_sm)
     rot = -np.degrees(2.0 * np.arctan2(q_sm[..., 2], q_sm[..., 0]))
     # the wrist's excess is cured afterwards by its clamp (the hand then faces a little off
-    # what was asked); nothing clamps the upper arm's twist, so its excess (kept inside the
-    # limit by the same margin, for the spline's overshoot between keys) weighs far more
-    twist_excess = np.maximum(rot - (posture.SHOULDER_INTERNAL - m), 0.0) + np.maximum(
-        -rot - (posture.SHOULDER_EXTERNAL - m), 0.0)
+    # what was asked); nothing clamps the upper arm's twist, so its excess weighs far more.
+    # (Keeping it SOLVE_MARGIN inside, as the wrist, was tried: ÚŘAD's fist and BRITSKÝ's
+    # hand at the end of its brush then went 0.8 and 1.2 cm into the body, no tilt of the
+    # contact solve keeping them out.)
+    twist_excess = np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
+        -rot - posture.SHOULDER_EXTERNAL, 0.0)
     excess = np.hypot(excess, _W_TWIST * twist_excess)
     # the elbow's height above the shoulder, on its circle about the shoulder–wrist line
     rise = (b.along * _dot(b.axis, b.up))[:, None] + b.radius[:, None] * (
