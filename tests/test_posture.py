@@ -189,6 +189,18 @@ def test_the_upper_arm_stays_within_its_rotation_at_the_other_shoulder(pipeline)
     assert _violations(pipeline, _entry_items(pipeline, "BRNO")) == []
 
 
+def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):
+    # the import read ŽENA as the palm flat on the ear with the fingers forward: the wrist
+    # then lay behind the ear, the elbow crossed in front of the chest (the upper arm twisted
+    # 107° inward, the elbow 4.8 cm above the shoulder), and no swivel of the arm reaches the
+    # ear with the elbow below the shoulder. The SignWriting's contact is a grasp (S208): the
+    # thumb and index hold the earlobe, the hand below it, the elbow low
+    assert _violations(pipeline, _entry_items(pipeline, "ŽENA")) == []
+    item = _entry_items(pipeline, "ŽENA")[0]
+    place = pipeline.lexicon.clips_for(item)[0].keyframes[0].placements[0]
+    assert place.contact == "thumb" and place.location == "ear"
+
+
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
