@@ -84,7 +84,10 @@ _SWIVEL_STEP = math.radians(10.0)
 #: 0, the least there is: most targets need no search.
 _W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
 #: The upper arm's twist beyond its limit against the wrist's (per degree, before squaring).
-_W_TWIST = 10.0
+#: Measured: 1 leaves BRNO's upper arm at 73.1°, 2 at 71.4°, 3 within 70°; 10 and 5 made the
+#: contact solve's tilts miss: ÚŘAD's fist stopped touching the other shoulder (10) or its
+#: elbow rose 1.9 cm above the shoulder (5).
+_W_TWIST = 3.0
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
