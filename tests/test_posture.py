@@ -159,18 +159,19 @@ def test_the_issues_signs_and_letters_stay_within_the_joint_limits(pipeline, glo
 
 
 @pytest.mark.parametrize("gloss", ["HLAVA", "JIHLAVA"])
-def test_hlava_keeps_its_elbow_near_the_shoulder(pipeline, gloss):
-    # HLAVA's form puts the wrist 17 cm straight above the shoulder, where no elbow stays
-    # below the shoulder: the posture holds it under 5 cm above (before: 8.2 cm, a salute for
-    # 1.2 s). The form itself is left to the contact work. Between J and HLAVA the spline
-    # through two in-limit keys passes up to 3° beyond the wrist's deviation and pronation
-    # limits (the interpolation's part of the bar, not yet met). HLAVA's vias by the forehead
-    # once re-solved the forearm's twist (60° from the keys' and back in 0.17 s): the elbow
-    # went 21.6° off its hinge and to 145.7° between the keys; they keep the hand's turn.
-    found = _violations(pipeline, _entry_items(pipeline, gloss))
-    for v in found:
-        value, limit = float(v.split()[-6]), float(v.split()[-4])
-        assert value <= limit + (0.05 if v.startswith("P elbow above") else 3.5), v
+def test_hlava_keeps_its_elbow_below_the_shoulder(pipeline, gloss):
+    # HLAVA's index pointed straight across the forehead (fingers in), which only a forearm
+    # held level reaches: the elbow stood 2.0 cm above the shoulder (8.2 cm before the
+    # posture work, a salute for 1.2 s). Tilted 30° up, the index still touches (pad -0.1 cm)
+    # and the elbow stays below the shoulder, the face uncovered (lexicon/NOTES.md). HLAVA's
+    # vias by the forehead once re-solved the forearm's twist (60° from the keys' and back in
+    # 0.17 s): the elbow went 21.6° off its hinge and to 145.7° between the keys; they keep
+    # the hand's turn.
+    assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+    if gloss == "HLAVA":
+        item = _entry_items(pipeline, gloss)[0]
+        touch = pipeline.lexicon.clips_for(item)[0].keyframes[1].placements[0]
+        assert touch.contact == "pad" and touch.fingers[2] > 0.4  # the index tilted up
 
 
 @pytest.mark.parametrize("gloss", ["MY"])
