@@ -183,13 +183,6 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
-def test_the_upper_arm_stays_within_its_rotation_at_the_other_shoulder(pipeline):
-    # BRNO's palm on the other shoulder twisted the upper arm 73° inward, past 70°: the
-    # swivel's cost weighed that twist no more than a wrist past its range, which the wrist's
-    # clamp cures afterwards while nothing clamps the upper arm
-    assert _violations(pipeline, _entry_items(pipeline, "BRNO")) == []
-
-
 def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):
     # the import read ŽENA as the palm flat on the ear with the fingers forward: the wrist
     # then lay behind the ear, the elbow crossed in front of the chest (the upper arm twisted

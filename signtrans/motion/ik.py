@@ -83,11 +83,6 @@ _SWIVEL_STEP = math.radians(10.0)
 #: clamped wrist is the lesser fault). Where the preferred swivel breaks nothing its cost is
 #: 0, the least there is: most targets need no search.
 _W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
-#: The upper arm's twist beyond its limit against the wrist's (per degree, before squaring).
-#: Measured: 1 leaves BRNO's upper arm at 73.1°, 2 at 71.4°, 3 within 70°; 10 and 5 made the
-#: contact solve's tilts miss: ÚŘAD's fist stopped touching the other shoulder (10) or its
-#: elbow rose 1.9 cm above the shoulder (5).
-_W_TWIST = 3.0
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
@@ -521,14 +516,8 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     q_sm = q_s if arm.hand == "P" else q_s * np.array([1.0, 1.0, -1.0, -1.0])
     q_sm = rotation.canonical(q_sm)
     rot = -np.degrees(2.0 * np.arctan2(q_sm[..., 2], q_sm[..., 0]))
-    # the wrist's excess is cured afterwards by its clamp (the hand then faces a little off
-    # what was asked); nothing clamps the upper arm's twist, so its excess weighs far more.
-    # (Keeping it SOLVE_MARGIN inside, as the wrist, was tried: ÚŘAD's fist and BRITSKÝ's
-    # hand at the end of its brush then went 0.8 and 1.2 cm into the body, no tilt of the
-    # contact solve keeping them out.)
-    twist_excess = np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
+    excess = excess + np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
         -rot - posture.SHOULDER_EXTERNAL, 0.0)
-    excess = np.hypot(excess, _W_TWIST * twist_excess)
     # the elbow's height above the shoulder, on its circle about the shoulder–wrist line
     rise = (b.along * _dot(b.axis, b.up))[:, None] + b.radius[:, None] * (
         np.cos(psi) * _dot(b.down, b.up)[:, None] + np.sin(psi) * _dot(b.side, b.up)[:, None])
