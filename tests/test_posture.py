@@ -195,6 +195,14 @@ def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):
     assert place.contact == "thumb" and place.location == "ear"
 
 
+def test_registr_at_the_ear_keeps_the_arm_within_its_limits(pipeline):
+    # as imported, REGISTR put the bent hand's palm on the ear with the fingers pointing up and
+    # out, then the G hand pointing straight out below it: the upper arm twisted 126° inward,
+    # the elbow rose 2.9 cm above the shoulder and the arm went 70° behind the trunk, the hand
+    # crossing the face. The bent fingers now touch the ear, and the G hand points 45° up
+    assert _violations(pipeline, _entry_items(pipeline, "REGISTR")) == []
+
+
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
@@ -202,12 +210,11 @@ def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):
                    "soft end ranges keep every angle within its limit between keys (50 PUD "
                    "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
                    "at the forehead (PREZIDENT 17.0 cm, MANŽEL 15.0: with the fingers up the "
-                   "forearm hid the face, lexicon/NOTES.md; REGISTR 2.9), the upper arm's twist at "
-                   "the ear and the other shoulder (BRNO 73°, REGISTR 126° against 70°; JÁ 73° "
-                   "between keys at 69.5°; KRÁL, NEMOCNICE, ÚŘAD, MY, ŽENA and HLAVA now "
-                   "within), "
+                   "forearm hid the face, lexicon/NOTES.md), the upper arm's twist at the other "
+                   "shoulder (BRNO 73° against 70°; JÁ 73° between keys at 69.5°; KRÁL, "
+                   "NEMOCNICE, ÚŘAD, MY, ŽENA, REGISTR and HLAVA now within), "
                    "PREZIDENT's outward twist 110.8° against 90°, the shoulder's extension at "
-                   "the ear (REGISTR 70°, ŠTERNBERK 88° against 60°), ŠTERNBERK's supination "
+                   "the ear (ŠTERNBERK 88° against 60°), ŠTERNBERK's supination "
                    "140° and the elbow up to 3.5° past 145° (ŠTERNBERK 148.5, MANŽELKA 146.0 "
                    "between its keys held at 145) (docs/motion.md, Arm posture; measured on "
                    "those entries, not all 717 again)")
