@@ -159,18 +159,19 @@ def test_the_issues_signs_and_letters_stay_within_the_joint_limits(pipeline, glo
 
 
 @pytest.mark.parametrize("gloss", ["HLAVA", "JIHLAVA"])
-def test_hlava_keeps_its_elbow_near_the_shoulder(pipeline, gloss):
-    # HLAVA's form puts the wrist 17 cm straight above the shoulder, where no elbow stays
-    # below the shoulder: the posture holds it under 5 cm above (before: 8.2 cm, a salute for
-    # 1.2 s). The form itself is left to the contact work. Between J and HLAVA the spline
-    # through two in-limit keys passes up to 3° beyond the wrist's deviation and pronation
-    # limits (the interpolation's part of the bar, not yet met). HLAVA's vias by the forehead
-    # once re-solved the forearm's twist (60° from the keys' and back in 0.17 s): the elbow
-    # went 21.6° off its hinge and to 145.7° between the keys; they keep the hand's turn.
-    found = _violations(pipeline, _entry_items(pipeline, gloss))
-    for v in found:
-        value, limit = float(v.split()[-6]), float(v.split()[-4])
-        assert value <= limit + (0.05 if v.startswith("P elbow above") else 3.5), v
+def test_hlava_keeps_its_elbow_below_the_shoulder(pipeline, gloss):
+    # HLAVA's index pointed straight across the forehead (fingers in), which only a forearm
+    # held level reaches: the elbow stood 2.0 cm above the shoulder (8.2 cm before the
+    # posture work, a salute for 1.2 s). Tilted 30° up, the index still touches (pad -0.1 cm)
+    # and the elbow stays below the shoulder, the face uncovered (lexicon/NOTES.md). HLAVA's
+    # vias by the forehead once re-solved the forearm's twist (60° from the keys' and back in
+    # 0.17 s): the elbow went 21.6° off its hinge and to 145.7° between the keys; they keep
+    # the hand's turn.
+    assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+    if gloss == "HLAVA":
+        item = _entry_items(pipeline, gloss)[0]
+        touch = pipeline.lexicon.clips_for(item)[0].keyframes[1].placements[0]
+        assert touch.contact == "pad" and touch.fingers[2] > 0.4  # the index tilted up
 
 
 @pytest.mark.parametrize("gloss", ["MY"])
@@ -182,6 +183,26 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
+def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):
+    # the import read ŽENA as the palm flat on the ear with the fingers forward: the wrist
+    # then lay behind the ear, the elbow crossed in front of the chest (the upper arm twisted
+    # 107° inward, the elbow 4.8 cm above the shoulder), and no swivel of the arm reaches the
+    # ear with the elbow below the shoulder. The SignWriting's contact is a grasp (S208): the
+    # thumb and index hold the earlobe, the hand below it, the elbow low
+    assert _violations(pipeline, _entry_items(pipeline, "ŽENA")) == []
+    item = _entry_items(pipeline, "ŽENA")[0]
+    place = pipeline.lexicon.clips_for(item)[0].keyframes[0].placements[0]
+    assert place.contact == "thumb" and place.location == "ear"
+
+
+def test_registr_at_the_ear_keeps_the_arm_within_its_limits(pipeline):
+    # as imported, REGISTR put the bent hand's palm on the ear with the fingers pointing up and
+    # out, then the G hand pointing straight out below it: the upper arm twisted 126° inward,
+    # the elbow rose 2.9 cm above the shoulder and the arm went 70° behind the trunk, the hand
+    # crossing the face. The bent fingers now touch the ear, and the G hand points 45° up
+    assert _violations(pipeline, _entry_items(pipeline, "REGISTR")) == []
+
+
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
@@ -189,12 +210,12 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
                    "soft end ranges keep every angle within its limit between keys (50 PUD "
                    "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
                    "at the forehead (PREZIDENT 17.0 cm, MANŽEL 15.0: with the fingers up the "
-                   "forearm hid the face, lexicon/NOTES.md; HLAVA 2.0, ŽENA 5.1, REGISTR 3.7), "
-                   "the upper arm's twist at the ear and the other shoulder (BRNO 73°, ŽENA 107°, "
-                   "REGISTR 129° against 70°; JÁ 73°; KRÁL, NEMOCNICE, ÚŘAD and MY now within), "
-                   "PREZIDENT's outward twist 110.9° against 90°, the shoulder's extension at "
-                   "the ear (REGISTR 82°, ŠTERNBERK 88° against 60°), ŠTERNBERK's supination "
-                   "140° and the elbow up to 3.4° past 145° (ŠTERNBERK 148.4, MANŽELKA 145.8 "
+                   "forearm hid the face, lexicon/NOTES.md), the upper arm's twist at the other "
+                   "shoulder (BRNO 73° against 70°; JÁ 73° between keys at 69.5°; KRÁL, "
+                   "NEMOCNICE, ÚŘAD, MY, ŽENA, REGISTR and HLAVA now within), "
+                   "PREZIDENT's outward twist 110.8° against 90°, the shoulder's extension at "
+                   "the ear (ŠTERNBERK 88° against 60°), ŠTERNBERK's supination "
+                   "140° and the elbow up to 3.5° past 145° (ŠTERNBERK 148.5, MANŽELKA 146.0 "
                    "between its keys held at 145) (docs/motion.md, Arm posture; measured on "
                    "those entries, not all 717 again)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
