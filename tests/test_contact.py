@@ -110,6 +110,31 @@ def test_a_contact_slid_past_the_body_surface_stops_at_its_edge(offset):
     assert near <= SURFACE_SPACING + 1e-9
 
 
+# A site is a point near the sampled skin, not on it: the stomach's is 7.4 mm from its nearest
+# vertex, and a touch there without an offset (DOPORUČIT's palm, SPOLEHLIVOST's back) went to
+# the site as it is and stayed 0.7 cm off the skin before any lift (1.10 and 1.11 cm after)
+@pytest.mark.parametrize("location", ["stomach", "chest"])
+def test_a_contact_without_an_offset_goes_onto_the_surface(location):
+    from signtrans import rotation
+    from signtrans.character.kinematics import absolute_transforms, local_rotations
+    from signtrans.motion.contact import SURFACE_SPACING, contact_touch
+
+    p = pipeline()
+    sk = p.model.skeleton
+    abs_t, abs_q, _ = absolute_transforms(sk, sk.translation,
+                                          local_rotations(sk, rotation.identity(len(sk))))
+    target, _, _ = contact_touch(p.sites, location, "P", "palm", np.zeros(3), sk, abs_t,
+                                 abs_q)
+    near = p.sites.surface.nearest(target[None], sk, abs_t, abs_q)[0][0]
+    assert near <= SURFACE_SPACING + 1e-9, (location, near)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("gloss", ["DOPORUČIT", "SPOLEHLIVOST"])
+def test_a_flat_hand_on_the_stomach_touches_it(gloss):
+    _assert_touch(_touching_keys(gloss), gloss)
+
+
 def _touching_keys(gloss):
     """``[(placement, pose)]`` of the entry's keys whose placement names a contact."""
     return [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
