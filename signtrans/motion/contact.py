@@ -105,10 +105,7 @@ def contact_target(site_point: np.ndarray, site_normal: np.ndarray | None,
     n = n / np.linalg.norm(n)
     slide = offset - np.dot(offset, n) * n
     point = site_point + slide
-    if project is not None:
-        # the site itself too: a site is a point near the sampled skin, not on it (the
-        # stomach's is 7.4 mm from its nearest vertex and 1.9 mm over its tangent plane), and
-        # a touch there hung 0.7 cm off the skin before any lift
+    if project is not None and np.dot(slide, slide) > 1e-10:
         point = project(point)
     return point
 
