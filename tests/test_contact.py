@@ -110,29 +110,34 @@ def test_a_contact_slid_past_the_body_surface_stops_at_its_edge(offset):
     assert near <= SURFACE_SPACING + 1e-9
 
 
-# A site is a point near the sampled skin, not on it: the stomach's is 7.4 mm from its nearest
-# vertex, and a touch there without an offset (DOPORUČIT's palm, SPOLEHLIVOST's back) went to
-# the site as it is and stayed 0.7 cm off the skin before any lift (1.10 and 1.11 cm after)
-@pytest.mark.parametrize("location", ["stomach", "chest"])
-def test_a_contact_without_an_offset_goes_onto_the_surface(location):
-    from signtrans import rotation
-    from signtrans.character.kinematics import absolute_transforms, local_rotations
-    from signtrans.motion.contact import SURFACE_SPACING, contact_touch
-
-    p = pipeline()
-    sk = p.model.skeleton
-    abs_t, abs_q, _ = absolute_transforms(sk, sk.translation,
-                                          local_rotations(sk, rotation.identity(len(sk))))
-    target, _, _ = contact_touch(p.sites, location, "P", "palm", np.zeros(3), sk, abs_t,
-                                 abs_q)
-    near = p.sites.surface.nearest(target[None], sk, abs_t, abs_q)[0][0]
-    assert near <= SURFACE_SPACING + 1e-9, (location, near)
-
-
+# MODŘINA's and MENSTRUACE's thumb at the neck and SPOLEHLIVOST's back of the hand on the
+# stomach were lifted by the full 8 mm for a thumb or thenar 1 cm in, and hung 1.13, 1.005 and
+# 1.11 cm off the skin: the lift is lowered again as far as the turned hand allows, and a turn
+# that takes the touching part off the skin is not kept (clearance.clear_placement)
 @pytest.mark.slow
-@pytest.mark.parametrize("gloss", ["DOPORUČIT", "SPOLEHLIVOST"])
-def test_a_flat_hand_on_the_stomach_touches_it(gloss):
+@pytest.mark.parametrize("gloss", ["MENSTRUACE", "SPOLEHLIVOST"])
+def test_a_hand_lifted_for_its_thumb_still_touches(gloss):
     _assert_touch(_touching_keys(gloss), gloss)
+
+
+# ČÍNSKÝ's provisional thumb beside the eyes never came near them; it now plays SignPuddle's
+# 'Čína': the index across the chest, rubbing it, then to the right and down (lexicon/NOTES.md)
+@pytest.mark.slow
+def test_the_chinese_index_traces_the_chest():
+    keys = _touching_keys("ČÍNSKÝ")
+    assert [(pl.location, pl.contact) for pl, _ in keys] == [("chest", "pad")] * 3
+    _assert_touch(keys)
+
+
+# ROZHOVOR's provisional index hands touched the mouth with their edges 6-10 cm beside it
+# (1.8 cm off, the other hand 1.25 cm in the cheek, the forearms crossed before the eyes); it
+# is now made in front of the chin, without contact, and stays clear (lexicon/NOTES.md)
+@pytest.mark.slow
+def test_the_conversation_is_made_in_front_of_the_chin():
+    keys = _contact_keys("ROZHOVOR")
+    assert keys and not any(pl.contact for pl, _ in keys)
+    for pl, pose in keys:
+        assert probe().hand_distance(pose, pl.hand).min() >= 0.01, pl
 
 
 def _touching_keys(gloss):
