@@ -199,15 +199,15 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 7 contact keys "
-                   "stay more than 1 cm from the skin (was 12: KRÁL and NEMOCNICE now touch with "
-                   "the pointing fingers' pads, MANŽELKA with the C's fingertips, ÚŘAD and NÁŠ "
-                   "since a slid target stays on the surface, lexicon/NOTES.md): ROZHOVOR's edge "
-                   "at the mouth 1.8 cm (two keys; the form puts two index hands 6-10 cm beside "
-                   "the mouth, and in front of it instead they stood upright before the eyes), "
-                   "MODŘINA's thumb at the neck 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
-                   "MENSTRUACE 1.005 cm, ČÍNSKÝ's thumb never near the eyes "
-                   "(docs/lexicon-format.md, Contact)")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 1 contact key "
+                   "stays more than 1 cm from the skin (was 7: MODŘINA, MENSTRUACE and "
+                   "SPOLEHLIVOST touch since the 8 mm lift is lowered again and a turn may not "
+                   "take the touching part off the skin, ČÍNSKÝ plays the real form of 'Čína' "
+                   "on the chest, ROZHOVOR is made in front of the chin without contact, "
+                   "lexicon/NOTES.md): DOPORUČIT's palm on the stomach 1.10 cm (the stomach "
+                   "site is 7.4 mm from its nearest vertex; putting the target on the skin "
+                   "brought it to 0.89 cm but pressed ENERGIE's fist 1.45 cm into the other "
+                   "shoulder) (docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
     bad = []

@@ -573,13 +573,14 @@ def _on_skin(sites, skeleton, pose, trial, hand, contact, lift: float = 0.0) -> 
 def _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, want, turn):
     """The lift of a touch (from ``start`` to ``target``) lowered, with the hand turned by
     ``turn``, to the least of a few fractions of it (halving, :data:`_LOWER_STEPS` times)
-    that keeps the rest of the hand as far out as the whole lift does (or :data:`want` out),
-    the touching part on its target: ``pose`` updated in place, the final target returned."""
+    that keeps the rest of the hand as far out as the whole lift does, the touching part on
+    the skin: ``pose`` updated in place, the final target returned."""
     lift = target - start
     if not np.linalg.norm(lift) > 1e-6:
         return target
-    gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
-    need = min(want, gap)
+    # no less far out than with the whole lift: lowered to CONTACT_PRESS alone, DCERA's pad
+    # on the cheek pressed the skin 0.51 cm in
+    need = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
     lo, hi = 0.0, 1.0
     for _ in range(_LOWER_STEPS):
         mid = 0.5 * (lo + hi)
@@ -587,7 +588,11 @@ def _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, wan
         trial = pose.copy()
         for bone, r in solve(step, turn).items():
             trial[skeleton.index(bone)] = r
-        if _on_skin(sites, skeleton, pose, trial, hand, contact) and body_gap(
+        # the touching part itself may not be pressed in by the lowering either (DCERA's
+        # pad on the cheek went 0.51 cm in)
+        if _on_skin(sites, skeleton, pose, trial, hand, contact) and _skin_side(
+                sites, skeleton, trial, hand, contact) >= min(
+                _skin_side(sites, skeleton, pose, hand, contact), -CONTACT_PRESS) and body_gap(
                 sites, skeleton, *_forward(skeleton, trial), hand, skip)[0] >= need - 1e-4:
             hi = mid
             pose[...] = trial
