@@ -180,14 +180,15 @@ def test_generator_refuses_lookalikes_and_shared_lemmas(tmp_path):
     shutil.copytree(LEXICON, copy)
     table = copy / "tools" / "signs.txt"
     original = table.read_text(encoding="utf-8")
-    hlava = next(line for line in original.splitlines() if line.startswith("HLAVA "))
-    twin = "HLAVA2 | hlava2 |" + hlava.split("|", 2)[2]
+    # AHOJ is a generated row (HLAVA, the example before, is now hand-written: `file`)
+    ahoj = next(line for line in original.splitlines() if line.startswith("AHOJ "))
+    twin = "AHOJ2 | ahoj2 |" + ahoj.split("|", 2)[2]
     table.write_text(original + twin + "\n", encoding="utf-8")
-    with pytest.raises(LexiconError, match="looks exactly like HLAVA"):
+    with pytest.raises(LexiconError, match="looks exactly like AHOJ"):
         generate(copy)
-    table.write_text(original + "HLAVA2 | hlava | 1 | 5 | nose | - | in | up | tap\n",
+    table.write_text(original + "AHOJ2 | ahoj | 1 | 5 | nose | - | in | up | tap\n",
                      encoding="utf-8")
-    with pytest.raises(LexiconError, match="already belongs to HLAVA"):
+    with pytest.raises(LexiconError, match="already belongs to AHOJ"):
         generate(copy)
 
 
