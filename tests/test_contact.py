@@ -110,36 +110,6 @@ def test_a_contact_slid_past_the_body_surface_stops_at_its_edge(offset):
     assert near <= SURFACE_SPACING + 1e-9
 
 
-# MODŘINA's and MENSTRUACE's thumb at the neck and SPOLEHLIVOST's back of the hand on the
-# stomach were lifted by the full 8 mm for a thumb or thenar 1 cm in, and hung 1.13, 1.005 and
-# 1.11 cm off the skin: the lift is lowered again as far as the turned hand allows, and a turn
-# that takes the touching part off the skin is not kept (clearance.clear_placement)
-@pytest.mark.slow
-@pytest.mark.parametrize("gloss", ["MENSTRUACE", "SPOLEHLIVOST"])
-def test_a_hand_lifted_for_its_thumb_still_touches(gloss):
-    _assert_touch(_touching_keys(gloss), gloss)
-
-
-# ČÍNSKÝ's provisional thumb beside the eyes never came near them; it now plays SignPuddle's
-# 'Čína': the index across the chest, rubbing it, then to the right and down (lexicon/NOTES.md)
-@pytest.mark.slow
-def test_the_chinese_index_traces_the_chest():
-    keys = _touching_keys("ČÍNSKÝ")
-    assert [(pl.location, pl.contact) for pl, _ in keys] == [("chest", "pad")] * 3
-    _assert_touch(keys)
-
-
-# ROZHOVOR's provisional index hands touched the mouth with their edges 6-10 cm beside it
-# (1.8 cm off, the other hand 1.25 cm in the cheek, the forearms crossed before the eyes); it
-# is now made in front of the chin, without contact, and stays clear (lexicon/NOTES.md)
-@pytest.mark.slow
-def test_the_conversation_is_made_in_front_of_the_chin():
-    keys = _contact_keys("ROZHOVOR")
-    assert keys and not any(pl.contact for pl, _ in keys)
-    for pl, pose in keys:
-        assert probe().hand_distance(pose, pl.hand).min() >= 0.01, pl
-
-
 def _touching_keys(gloss):
     """``[(placement, pose)]`` of the entry's keys whose placement names a contact."""
     return [(pl, pose) for pl, pose in _contact_keys(gloss) if pl.contact]
@@ -199,15 +169,15 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 1 contact key "
-                   "stays more than 1 cm from the skin (was 7: MODŘINA, MENSTRUACE and "
-                   "SPOLEHLIVOST touch since the 8 mm lift is lowered again and a turn may not "
-                   "take the touching part off the skin, ČÍNSKÝ plays the real form of 'Čína' "
-                   "on the chest, ROZHOVOR is made in front of the chin without contact, "
-                   "lexicon/NOTES.md): DOPORUČIT's palm on the stomach 1.10 cm (the stomach "
-                   "site is 7.4 mm from its nearest vertex; putting the target on the skin "
-                   "brought it to 0.89 cm but pressed ENERGIE's fist 1.45 cm into the other "
-                   "shoulder) (docs/lexicon-format.md, Contact)")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 7 contact keys "
+                   "stay more than 1 cm from the skin (was 12: KRÁL and NEMOCNICE now touch with "
+                   "the pointing fingers' pads, MANŽELKA with the C's fingertips, ÚŘAD and NÁŠ "
+                   "since a slid target stays on the surface, lexicon/NOTES.md): ROZHOVOR's edge "
+                   "at the mouth 1.8 cm (two keys; the form puts two index hands 6-10 cm beside "
+                   "the mouth, and in front of it instead they stood upright before the eyes), "
+                   "MODŘINA's thumb at the neck 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
+                   "MENSTRUACE 1.005 cm, ČÍNSKÝ's thumb never near the eyes "
+                   "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
     bad = []

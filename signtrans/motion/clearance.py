@@ -485,16 +485,9 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
         want = -CONTACT_PRESS
     turn = None
     tilted = 0.0
-    # the states a touch goes through (gap of the rest of the hand, pose, target, turn): the
-    # lift and the turns below may take the touching part off the skin with the rest of the
-    # hand (a turn the arm cannot follow moves the part instead), and the touch then ends
-    # in the best of them that keeps the part on the skin (_on_skin)
-    seen = []
     for _ in range(steps):
         abs_t, abs_q = _forward(skeleton, pose)
         gap, normal, point = body_gap(sites, skeleton, abs_t, abs_q, hand, skip)
-        if contact is not None:
-            seen.append((gap, pose.copy(), target, turn))
         if normal is None or gap >= want - 1e-4:
             break
         step = target + (want - gap + 0.001) * normal
@@ -517,101 +510,17 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
         target = step
         for bone, q in solve(target, turn).items():
             pose[skeleton.index(bone)] = q
-    else:
-        if contact is not None:
-            gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
-            seen.append((gap, pose.copy(), target, turn))
-    if contact is None:
-        return target
-    turn = _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
-    gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
-    seen.append((gap, pose.copy(), target, turn))
-    first = seen[0][1]
-    kept = [s for s in seen if _on_skin(sites, skeleton, first, s[1], hand, contact,
-                                        float(np.linalg.norm(s[2] - start)))]
-    # the last of those with the rest of the hand farthest out (the first state always
-    # keeps the part where it was)
-    _, best, target, turn = max(reversed(kept), key=lambda s: s[0])
-    pose[...] = best
-    # lifted by its full 8 mm, a hand whose thumb or thenar sat 1 cm in (MODŘINA's thumb at
-    # the neck, MENSTRUACE's) hung 1.0-1.1 cm off the skin after the turns had taken the
-    # rest of it out: the lift is lowered as far as the turned hand allows
-    return _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, want,
-                  turn)
-
-
-#: A turn about the touching part may leave it no farther than this off the skin (metres),
-#: or than it was: a turn the arm cannot follow moves the part, not the rest of the hand
-#: (turning ENERGIE's fist at the other shoulder took it 15 cm off its target and 4.3 cm off
-#: the skin). Along the skin it may move (a brush's part slides: BRITSKÝ's thumb under the
-#: chin), and into it as far as :data:`ON_SKIN_IN`.
-ON_SKIN = 0.004
-ON_SKIN_IN = 0.008
-
-
-def _skin_side(sites, skeleton, pose, hand, contact) -> float:
-    """Signed distance (metres, negative inside) of the ``contact`` part of ``hand`` from
-    the body's surface in ``pose``."""
-    from .contact import part_in_hand
-
-    abs_t, abs_q = _forward(skeleton, pose)
-    point, _ = part_in_hand(sites.parts, contact, skeleton, abs_t, abs_q, hand)
-    w = skeleton.index(f"{hand}Zapesti")
-    point = abs_t[w] + rotation.rotate(abs_q[w], point)
-    return float(sites.surface.signed_distance(point[None], skeleton, abs_t, abs_q)[0])
-
-
-def _on_skin(sites, skeleton, pose, trial, hand, contact, lift: float = 0.0) -> bool:
-    """Whether ``trial`` keeps the touching part on the skin: no more than :data:`ON_SKIN`
-    off it (beyond a ``lift`` off the surface, metres) and :data:`ON_SKIN_IN` in it, or no
-    farther either way than in ``pose``."""
-    was = _skin_side(sites, skeleton, pose, hand, contact)
-    now = _skin_side(sites, skeleton, trial, hand, contact)
-    return min(was, -ON_SKIN_IN) - 1e-6 <= now <= max(was, ON_SKIN) + lift + 1e-6
-
-
-def _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, want, turn):
-    """The lift of a touch (from ``start`` to ``target``) lowered, with the hand turned by
-    ``turn``, to the least of a few fractions of it (halving, :data:`_LOWER_STEPS` times)
-    that keeps the rest of the hand as far out as the whole lift does, the touching part on
-    the skin: ``pose`` updated in place, the final target returned."""
-    lift = target - start
-    if not np.linalg.norm(lift) > 1e-6:
-        return target
-    # no less far out than with the whole lift: lowered to CONTACT_PRESS alone, DCERA's pad
-    # on the cheek pressed the skin 0.51 cm in
-    need = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
-    lo, hi = 0.0, 1.0
-    for _ in range(_LOWER_STEPS):
-        mid = 0.5 * (lo + hi)
-        step = start + mid * lift
-        trial = pose.copy()
-        for bone, r in solve(step, turn).items():
-            trial[skeleton.index(bone)] = r
-        # the touching part itself may not be pressed in by the lowering either (DCERA's
-        # pad on the cheek went 0.51 cm in)
-        if _on_skin(sites, skeleton, pose, trial, hand, contact) and _skin_side(
-                sites, skeleton, trial, hand, contact) >= min(
-                _skin_side(sites, skeleton, pose, hand, contact), -CONTACT_PRESS) and body_gap(
-                sites, skeleton, *_forward(skeleton, trial), hand, skip)[0] >= need - 1e-4:
-            hi = mid
-            pose[...] = trial
-            target = step
-        else:
-            lo = mid
+    if contact is not None:
+        _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
     return target
-
-
-#: How many halvings :func:`_lower` tries.
-_LOWER_STEPS = 4
 
 
 #: The turns :func:`_search_turn` tries about each axis (radians).
 _SEARCH_ANGLES = tuple(math.radians(a) for a in (-70.0, -35.0, 35.0, 70.0))
 
 
-def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
-    """``turn`` as it ends: a touching hand still in the body after the lift and the tilt: ``pose`` (in place)
+def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn) -> None:
+    """A touching hand still in the body after the lift and the tilt: ``pose`` (in place)
     re-solved with the hand turned about its touching point by the one of a few turns (about
     the model's axes, :data:`_SEARCH_ANGLES`) that has the rest of the hand deepest out of
     the body, twice over, where that is better than what it has.
@@ -623,7 +532,7 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
     gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
     for _ in range(2):
         if gap >= want - 1e-4:
-            return turn
+            return
         best = None
         for axis in np.eye(3):
             for angle in _SEARCH_ANGLES:
@@ -636,10 +545,9 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
                 if best is None or g > best[0]:
                     best = (g, q, trial)
         if best is None or best[0] <= gap + 1e-4:
-            return turn
+            return
         gap, turn, trial = best
         pose[...] = trial
-    return turn
 
 
 def turned(direction, turn):
