@@ -150,6 +150,27 @@ def test_a_half_closed_hand_touches_the_other_shoulder(gloss):
     _assert_touch(keys, gloss)
 
 
+# ČÍNSKÝ's provisional thumb beside the eyes never came near them, and the slanted-eye sign is
+# avoided by Deaf communities as offensive; it now plays SignPuddle's 'Čína': the index across
+# the chest, rubbing it, then to the right and down (lexicon/NOTES.md)
+@pytest.mark.slow
+def test_the_chinese_index_traces_the_chest():
+    keys = _touching_keys("ČÍNSKÝ")
+    assert [(pl.location, pl.contact) for pl, _ in keys] == [("chest", "pad")] * 3
+    _assert_touch(keys)
+
+
+# ROZHOVOR's provisional index hands touched the mouth with their edges 6-10 cm beside it
+# (1.8 cm off, the other hand 1.25 cm in the cheek, the forearms crossed before the eyes); it
+# is now made in front of the chin, without contact, and stays clear (lexicon/NOTES.md)
+@pytest.mark.slow
+def test_the_conversation_is_made_in_front_of_the_chin():
+    keys = _contact_keys("ROZHOVOR")
+    assert keys and not any(pl.contact for pl, _ in keys)
+    for pl, pose in keys:
+        assert probe().hand_distance(pose, pl.hand).min() >= 0.01, pl
+
+
 # The fist, the back and the palm of the provisional forms on the signing hand's own shoulder
 # never reached it (ENERGIE 1.3-4.2 cm, PŘEDTÍM 7.5, PŮVODNĚ 4.8, BÝVALÝ 3.5, SÍLA 1.8, each
 # with the elbow at its 145° limit: the wrist cannot come nearer the shoulder joint than
@@ -169,14 +190,12 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 7 contact keys "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 4 contact keys "
                    "stay more than 1 cm from the skin (was 12: KRÁL and NEMOCNICE now touch with "
                    "the pointing fingers' pads, MANŽELKA with the C's fingertips, ÚŘAD and NÁŠ "
-                   "since a slid target stays on the surface, lexicon/NOTES.md): ROZHOVOR's edge "
-                   "at the mouth 1.8 cm (two keys; the form puts two index hands 6-10 cm beside "
-                   "the mouth, and in front of it instead they stood upright before the eyes), "
-                   "MODŘINA's thumb at the neck 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, "
-                   "MENSTRUACE 1.005 cm, ČÍNSKÝ's thumb never near the eyes "
+                   "since a slid target stays on the surface, ROZHOVOR is made without contact "
+                   "and ČÍNSKÝ plays SignPuddle's 'Čína', lexicon/NOTES.md): MODŘINA's thumb at "
+                   "the neck 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, MENSTRUACE 1.005 cm "
                    "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()

@@ -218,8 +218,9 @@ def test_sheet_shows_the_signwriting_beside_the_avatar(tmp_path, bundled):
     picture, frame = img[:48, :48].astype(int), img[:48, 48:96].astype(int)
     assert (picture.sum(axis=2) > 700).mean() > 0.5  # white ground of the SignWriting
     assert (frame.sum(axis=2) > 700).mean() < 0.1  # the avatar's grey background
-    # the 284 imported from SignPuddle, and ENERGIE, which plays ENERGETICKÝ's form (NOTES.md)
-    assert len(imported_entries(bundled)) == 285
+    # the 284 imported from SignPuddle, and ENERGIE and ČÍNSKÝ, which play ENERGETICKÝ's and
+    # Čína's forms (NOTES.md)
+    assert len(imported_entries(bundled)) == 286
     with pytest.raises(OptionError, match="HLAVA: not an entry imported"):
         signwriting_sheet(bundled, out, glosses=["HLAVA"])
     r = _run("lexicon", "sheet", "--gloss", "SESTRA", "-o", str(out))

@@ -3,20 +3,20 @@
 <keyframes gloss="ROZHOVOR" hands="both" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="mouth" offset="-0.06 -0.04 0" palm="left" fingers="forward" contact="edge"/>
+    <place hand="P" location="chin" offset="-0.06 -0.172 -0.15" palm="left" fingers="up"/>
     <handshape hand="L" name="1"/>
-    <place hand="L" location="mouth" offset="0.06 -0.04 0" palm="right" fingers="forward" contact="edge"/>
+    <place hand="L" location="chin" offset="0.06 -0.172 -0.15" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="mouth" offset="-0.1 -0.04 0" palm="left" fingers="forward" contact="edge"/>
-    <place hand="L" location="mouth" offset="0.1 -0.04 0" palm="right" fingers="forward" contact="edge"/>
+    <place hand="P" location="chin" offset="-0.06 -0.142 -0.15" palm="left" fingers="up"/>
+    <place hand="L" location="chin" offset="0.06 -0.142 -0.15" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="mouth" offset="-0.06 -0.04 0" palm="left" fingers="forward" contact="edge"/>
-    <place hand="L" location="mouth" offset="0.06 -0.04 0" palm="right" fingers="forward" contact="edge"/>
+    <place hand="P" location="chin" offset="-0.06 -0.172 -0.15" palm="left" fingers="up"/>
+    <place hand="L" location="chin" offset="0.06 -0.172 -0.15" palm="right" fingers="up"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="mouth" offset="-0.1 -0.04 0" palm="left" fingers="forward" contact="edge"/>
-    <place hand="L" location="mouth" offset="0.1 -0.04 0" palm="right" fingers="forward" contact="edge"/>
+    <place hand="P" location="chin" offset="-0.06 -0.142 -0.15" palm="left" fingers="up"/>
+    <place hand="L" location="chin" offset="0.06 -0.142 -0.15" palm="right" fingers="up"/>
   </keyframe>
 </keyframes>
