@@ -15,7 +15,8 @@ import os
 import time
 from pathlib import Path
 
-__all__ = ["cache_dir", "cache_disabled", "free_bytes", "report_skipped", "trim", "LOGGER"]
+__all__ = ["cache_dir", "cache_disabled", "free_bytes", "report_skipped", "source_digest", "trim",
+           "LOGGER"]
 
 #: The logger that skipped caches are reported on (WARNING level).
 LOGGER = "signtrans.cache"
@@ -37,6 +38,31 @@ def cache_dir() -> Path:
     base = os.environ.get("XDG_CACHE_HOME") or ""
     root = Path(base) if os.path.isabs(base) else Path.home() / ".cache"
     return root / "signtrans"
+
+
+def source_digest(header: str, root: Path, patterns) -> bytes:
+    """SHA-256 of ``header`` and of the source files a cached result depends on.
+
+    ``patterns`` are glob patterns relative to ``root`` (a plain file name is a pattern that
+    matches itself), taken in sorted order; each file's path relative to ``root`` is hashed with
+    its bytes, so that a renamed or moved module changes the digest too.
+
+    Raises:
+        OSError: when a source cannot be read (then there is no key, and no cache: safe).
+        FileNotFoundError: when a pattern matches nothing (a source went missing).
+    """
+    import hashlib
+
+    h = hashlib.sha256(header.encode() + b"\n")
+    root = root.resolve()
+    for pattern in patterns:
+        paths = sorted(root.glob(pattern))
+        if not paths:
+            raise FileNotFoundError(f"{root / pattern}: no cache source")
+        for path in paths:
+            h.update(os.path.relpath(path.resolve(), root).replace(os.sep, "/").encode() + b"\0")
+            h.update(path.read_bytes())
+    return h.digest()
 
 
 def cache_disabled() -> bool:

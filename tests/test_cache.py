@@ -106,3 +106,23 @@ def test_trim_removes_the_least_recently_used_beyond_the_size_and_stale_temporar
     cache.trim(tmp_path, keep, 250)
     assert [p.exists() for p in files] == [True, False, False, True]
     assert not stale.exists() and fresh.exists() and other.exists()
+
+
+# The motion memo and the parsed-avatar cache each hashed their sources with a copy of the same
+# loop; both keys now come from cache.source_digest: the header, each file's path and bytes
+def test_source_digest_follows_the_header_the_bytes_and_the_names_of_its_sources(tmp_path):
+    (tmp_path / "pkg").mkdir()
+    (tmp_path / "pkg" / "a.py").write_text("a = 1\n")
+    (tmp_path / "pkg" / "b.py").write_text("b = 2\n")
+    (tmp_path / "top.py").write_text("t = 3\n")
+    root = tmp_path / "pkg"
+    base = cache.source_digest("v1", root, ["*.py", "../top.py"])
+    assert base == cache.source_digest("v1", root, ["*.py", "../top.py"])
+    assert base != cache.source_digest("v2", root, ["*.py", "../top.py"])
+    (tmp_path / "top.py").write_text("t = 4\n")
+    assert base != cache.source_digest("v1", root, ["*.py", "../top.py"])
+    (tmp_path / "top.py").write_text("t = 3\n")
+    (root / "b.py").rename(root / "c.py")  # same bytes under another name
+    assert base != cache.source_digest("v1", root, ["*.py", "../top.py"])
+    with pytest.raises(FileNotFoundError, match="gone.py: no cache source"):
+        cache.source_digest("v1", root, ["gone.py"])

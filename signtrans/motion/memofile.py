@@ -78,20 +78,15 @@ def memo_directory() -> Path:
 @cache
 def _code_digest() -> bytes:
     """SHA-256 of the code the memo's solves depend on and of the versions that run it."""
-    import hashlib
     import platform
     import sys
 
     from .. import __version__
+    from ..cache import source_digest
 
-    h = hashlib.sha256(f"signtrans-motion-memo {FORMAT} {__version__} {np.__version__} "
-                       f"{sys.version_info[:3]} {platform.machine()}\n".encode())
-    package = Path(__file__).resolve().parent.parent
-    for pattern in _SOURCES:
-        for path in sorted(package.glob(pattern)):
-            h.update(path.relative_to(package).as_posix().encode() + b"\0")
-            h.update(path.read_bytes())  # OSError: no sources, no disk memo (safe)
-    return h.digest()
+    return source_digest(f"signtrans-motion-memo {FORMAT} {__version__} {np.__version__} "
+                         f"{sys.version_info[:3]} {platform.machine()}",
+                         Path(__file__).resolve().parent.parent, _SOURCES)
 
 
 def _digest(value, h) -> None:

@@ -79,15 +79,11 @@ def cache_directory() -> Path:
 @cache
 def _code_digest() -> bytes:
     """Digest of everything the parse result depends on besides the file itself."""
-    import hashlib
-
     from ... import __version__
+    from ...cache import source_digest
 
-    h = hashlib.sha256(f"signtrans-cal3d-cache {CACHE_FORMAT} {__version__}\n".encode())
-    here = Path(__file__).parent
-    for name in _SOURCES:
-        h.update((here / name).read_bytes())  # OSError: no sources, no cache (safe)
-    return h.digest()
+    return source_digest(f"signtrans-cal3d-cache {CACHE_FORMAT} {__version__}",
+                         Path(__file__).parent, _SOURCES)
 
 
 def _key(kind: str, data: bytes) -> str:
