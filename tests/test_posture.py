@@ -203,20 +203,39 @@ def test_registr_at_the_ear_keeps_the_arm_within_its_limits(pipeline):
     assert _violations(pipeline, _entry_items(pipeline, "REGISTR")) == []
 
 
+@pytest.mark.parametrize("gloss", ["PREZIDENT", "MANŽEL", "ŠTERNBERK"])
+def test_the_c_hand_by_the_forehead_and_temple_keeps_the_arm_within_its_limits(pipeline, gloss):
+    # the C lying across the forehead (PREZIDENT, MANŽEL) needed a level forearm: the elbow
+    # stood 17.2 and 15.0 cm above the shoulder, PREZIDENT's upper arm twisted 110.8° outward
+    # (limit 90°); ŠTERNBERK's C on the ear with the palm back swung the arm 89.1° behind the
+    # trunk (limit 60°) and twisted it 171.9° inward. The C's fingertips on the side of the
+    # forehead, and ŠTERNBERK's C beside the temple with the palm toward the head, keep the
+    # elbow low and still touch within the 1 cm bar (lexicon/NOTES.md)
+    from motion_support import skin_probe
+
+    items = _entry_items(pipeline, gloss)
+    assert _violations(pipeline, items) == []
+    tl = pipeline.timeline(items)
+    clips = pipeline.lexicon.clips_for(items[0])
+    touching = [(pl, tl.key_poses[ref.key]) for ref in tl.keys if ref.role == "keyframe"
+                for pl in clips[ref.clip].keyframes[ref.keyframe].placements if pl.contact]
+    assert touching
+    for pl, pose in touching:
+        assert abs(skin_probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, (gloss, pl)
+
+
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met, at keys only: the "
                    "soft end ranges keep every angle within its limit between keys (50 PUD "
                    "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
-                   "at the forehead (PREZIDENT 17.0 cm, MANŽEL 15.0: with the fingers up the "
-                   "forearm hid the face, lexicon/NOTES.md), the upper arm's twist at the other "
+                   "at the forehead (CÍSAŘ 15.7 cm; PREZIDENT and MANŽEL now within, the C's "
+                   "fingertips at its side, lexicon/NOTES.md), the upper arm's twist at the other "
                    "shoulder (BRNO 73° against 70°; JÁ 73° between keys at 69.5°; KRÁL, "
                    "NEMOCNICE, ÚŘAD, MY, ŽENA, REGISTR and HLAVA now within), "
-                   "PREZIDENT's outward twist 110.8° against 90°, the shoulder's extension at "
-                   "the ear (ŠTERNBERK 88° against 60°), ŠTERNBERK's supination "
-                   "140° and the elbow up to 3.5° past 145° (ŠTERNBERK 148.5, MANŽELKA 146.0 "
-                   "between its keys held at 145) (docs/motion.md, Arm posture; measured on "
+                   "the elbow past 145° (MANŽELKA 146.0 between its keys held at 145; ŠTERNBERK, "
+                   "beside the temple, now within every limit) (docs/motion.md, Arm posture; measured on "
                    "those entries, not all 717 again)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
