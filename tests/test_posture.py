@@ -203,14 +203,17 @@ def test_registr_at_the_ear_keeps_the_arm_within_its_limits(pipeline):
     assert _violations(pipeline, _entry_items(pipeline, "REGISTR")) == []
 
 
-@pytest.mark.parametrize("gloss", ["PREZIDENT", "MANŽEL", "ŠTERNBERK"])
-def test_the_c_hand_by_the_forehead_and_temple_keeps_the_arm_within_its_limits(pipeline, gloss):
-    # the C lying across the forehead (PREZIDENT, MANŽEL) needed a level forearm: the elbow
-    # stood 17.2 and 15.0 cm above the shoulder, PREZIDENT's upper arm twisted 110.8° outward
-    # (limit 90°); ŠTERNBERK's C on the ear with the palm back swung the arm 89.1° behind the
-    # trunk (limit 60°) and twisted it 171.9° inward. The C's fingertips on the side of the
-    # forehead, and ŠTERNBERK's C beside the temple with the palm toward the head, keep the
-    # elbow low and still touch within the 1 cm bar (lexicon/NOTES.md)
+@pytest.mark.parametrize("gloss", ["PREZIDENT", "MANŽEL", "ŠTERNBERK", "CÍSAŘ", "ZNÁT",
+                                   "VĚDĚT", "MYSLET", "VLÁDA"])
+def test_hands_at_the_forehead_and_temple_keep_the_arm_within_its_limits(pipeline, gloss):
+    # a C or flat hand lying across the forehead, or an upright index touching it with the
+    # thumb, needed a level forearm: the elbow stood above the shoulder by 17.2 (PREZIDENT,
+    # which also twisted the upper arm 110.8° outward, limit 90°), 15.0 (MANŽEL), 15.7
+    # (CÍSAŘ), 3.8 (ZNÁT), 3.3 (VĚDĚT), 5.6 (MYSLET) and 5.1 cm (VLÁDA); ŠTERNBERK's C on the
+    # ear with the palm back swung the arm 89.1° behind the trunk (limit 60°) and twisted it
+    # 171.9° inward. Fingers tilted up on the side of the forehead, and ŠTERNBERK's C beside
+    # the temple with the palm toward the head, keep the elbow low and still touch within the
+    # 1 cm bar (lexicon/NOTES.md)
     from motion_support import skin_probe
 
     items = _entry_items(pipeline, gloss)
@@ -230,12 +233,14 @@ def test_the_c_hand_by_the_forehead_and_temple_keeps_the_arm_within_its_limits(p
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met, at keys only: the "
                    "soft end ranges keep every angle within its limit between keys (50 PUD "
                    "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
-                   "at the forehead (CÍSAŘ 15.7 cm; PREZIDENT and MANŽEL now within, the C's "
-                   "fingertips at its side, lexicon/NOTES.md), the upper arm's twist at the other "
+                   "at the forehead (PREZIDENT, MANŽEL, CÍSAŘ, ZNÁT, VĚDĚT, MYSLET and VLÁDA now "
+                   "within, the fingers tilted up at its side, lexicon/NOTES.md), the upper arm's "
+                   "twist at the other "
                    "shoulder (BRNO 73° against 70°; JÁ 73° between keys at 69.5°; KRÁL, "
                    "NEMOCNICE, ÚŘAD, MY, ŽENA, REGISTR and HLAVA now within), "
                    "the elbow past 145° (MANŽELKA 146.0 between its keys held at 145; ŠTERNBERK, "
-                   "beside the temple, now within every limit) (docs/motion.md, Arm posture; measured on "
+                   "beside the temple, now within every limit) (docs/motion.md, Arm posture; "
+                   "measured on "
                    "those entries, not all 717 again)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
