@@ -204,8 +204,8 @@ def test_registr_at_the_ear_keeps_the_arm_within_its_limits(pipeline):
 
 
 @pytest.mark.parametrize("gloss", ["PREZIDENT", "MANŽEL", "ŠTERNBERK", "CÍSAŘ", "ZNÁT",
-                                   "VĚDĚT", "MYSLET", "VLÁDA"])
-def test_hands_at_the_forehead_and_temple_keep_the_arm_within_its_limits(pipeline, gloss):
+                                   "VĚDĚT", "MYSLET", "VLÁDA", "NESLYŠET"])
+def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gloss):
     # a C or flat hand lying across the forehead, or an upright index touching it with the
     # thumb, needed a level forearm: the elbow stood above the shoulder by 17.2 (PREZIDENT,
     # which also twisted the upper arm 110.8° outward, limit 90°), 15.0 (MANŽEL), 15.7
@@ -213,7 +213,9 @@ def test_hands_at_the_forehead_and_temple_keep_the_arm_within_its_limits(pipelin
     # ear with the palm back swung the arm 89.1° behind the trunk (limit 60°) and twisted it
     # 171.9° inward. Fingers tilted up on the side of the forehead, and ŠTERNBERK's C beside
     # the temple with the palm toward the head, keep the elbow low and still touch within the
-    # 1 cm bar (lexicon/NOTES.md)
+    # 1 cm bar. NESLYŠET's imported circle went 7.8 cm behind the cheek toward the ear: the
+    # upper arm twisted 107.4° inward (limit 70°), the forearm across the face, the elbow
+    # 4.6 cm above the shoulder; drawn in front of the touch it stays within (lexicon/NOTES.md)
     from motion_support import skin_probe
 
     items = _entry_items(pipeline, gloss)
