@@ -233,18 +233,23 @@ def test_registr_at_the_ear_keeps_the_arm_within_its_limits(pipeline):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met, at keys only: the "
-                   "soft end ranges keep every angle within its limit between keys (50 PUD "
-                   "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
-                   "at the forehead (PREZIDENT 17.0 cm, MANŽEL 15.0: with the fingers up the "
-                   "forearm hid the face, lexicon/NOTES.md), the upper arm's twist at the other "
-                   "shoulder (BRNO 73° against 70°; JÁ 73° between keys at 69.5°; KRÁL, "
-                   "NEMOCNICE, ÚŘAD, MY, ŽENA, REGISTR and HLAVA now within), "
-                   "PREZIDENT's outward twist 110.8° against 90°, the shoulder's extension at "
-                   "the ear (ŠTERNBERK 88° against 60°), ŠTERNBERK's supination "
-                   "140° and the elbow up to 3.5° past 145° (ŠTERNBERK 148.5, MANŽELKA 146.0 "
-                   "between its keys held at 145) (docs/motion.md, Arm posture; measured on "
-                   "those entries, not all 717 again)")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: on the full "
+                   "count (every entry, the two-handed letters, 50 PUD sentences) 75 -> 44 "
+                   "items break a limit (posture5: elbow flexion 25 -> 0, internal rotation "
+                   "18 -> 12, elbow above the shoulder 30 -> 24, external rotation 3 -> 0). "
+                   "Left: the elbow above the shoulder at the forehead (MANŽEL 17.1 cm, "
+                   "PREZIDENT 17.1, CÍSAŘ 17.7, PUD 13 16.9, PUD 2 14.0: forms, "
+                   "lexicon/NOTES.md), and 0.2-4.9 cm in NESLYŠET 4.9, POLITIKA 4.8 (new), "
+                   "ŠTERNBERK 3.7, MYSLET 3.2, two-handed T 2.5, MUŽ 2.3 (new), DĚLITELNOST "
+                   "1.6, HLEDAT 1.5, two-handed K 1.4, VLÁDA 1.1, ZNÁT 0.7, AGREGACE 0.6, PUD 26 "
+                   "0.6, SLON 0.4, CHLAPEC 0.3, two-handed A 0.3, Ň, DĚDEČEK, VYPADAT 0.2; the "
+                   "upper arm's internal rotation at keys (ŠTERNBERK 172°, NESLYŠET 91.1, "
+                   "RUMUNSKO 76.1, ZODPOVĚDNÝ 75.7, VEJCE 75.5, JÁ 73.3, SAMÝ 73.3, PUD 35 "
+                   "73.3, NUDNÝ 73.0, KULHAT 72.7, SAMOZŘEJMĚ 71.6 (new), POHYB-V-ROZTOKU 71.3; "
+                   "limit 70); the elbow off its hinge between keys (two-handed D 18.2°, P "
+                   "15.0, G 14.0, M 12.9, N 12.4, Ď 12.8, Ň 13.0, X 11.4, DOKÁZAT 11.4, PUD 22 "
+                   "15.7; limit 10); ŠTERNBERK's shoulder extension 88.2 against 60 "
+                   "(docs/motion.md, Arm posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
