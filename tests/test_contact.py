@@ -52,6 +52,23 @@ def test_surface_sites_lie_on_the_skin():
         assert abs(gap) < 0.008, (name, gap)  # the nearest vertex: within the mesh spacing
 
 
+# The skin is measured at its vertices, and the top's mesh is sparse on the stomach: its
+# site's plane point lay 7.4 mm from the nearest vertex, and DOPORUČIT's palm and
+# SPOLEHLIVOST's back of the hand touching it read 1.10 and 1.11 cm off the skin; a midline
+# site goes onto its nearest midline vertex when farther than 5 mm (character/sites.py)
+def test_midline_sites_lie_on_a_vertex_of_the_skin():
+    from signtrans.character.sites import site_position
+
+    p = pipeline()
+    rest = np.tile([1.0, 0.0, 0.0, 0.0], (len(p.model.skeleton), 1))
+    for name in SURFACE:
+        site = p.sites[name]
+        if site.side != "mid":
+            continue
+        point = site_position(site, "P", p.model.skeleton)
+        assert probe().body_distance(point[None], rest)[0] <= 0.005, name
+
+
 # DOBRÝ-DEN: the written palm-back, fingers-up hand cannot put its pad on the chin (the
 # wrist would be in the chest, the wrist clamp kept the IK 3.6 cm short): the hand tilts.
 # ČLEN's flat hand brushed the chest with the fingers up, 1.08 cm off at the first key; with
@@ -148,6 +165,27 @@ def test_a_half_closed_hand_touches_the_other_shoulder(gloss):
     keys = _touching_keys(gloss)
     assert len(keys) == 2
     _assert_touch(keys, gloss)
+
+
+# A thumb or thenar 1 cm in the neck had the touch lifted its whole 8 mm, and MENSTRUACE's
+# thumb hung 1.005 cm off it; the stomach site 7.4 mm from its nearest vertex left
+# DOPORUČIT's palm 1.10 cm off (clearance._lower, the site onto a vertex). A lowering that
+# let the rest of the hand sink took MENSTRUACE's K 0.1 -> 1.4 cm into the neck: the rest
+# of these hands stays under the 0.5 cm bar (0.28 and 0.27 cm in)
+@pytest.mark.slow
+@pytest.mark.parametrize("gloss", ["MENSTRUACE", "DOPORUČIT"])
+def test_a_lowered_touch_keeps_the_rest_of_the_hand_out(gloss):
+    keys = _touching_keys(gloss)
+    _assert_touch(keys, gloss)
+    d = probe().depths(np.stack([pose for _, pose in keys]))
+    assert d.body.max() <= 0.005, (gloss, d.body.max())
+
+
+# SPOLEHLIVOST's back of the hand on the stomach likewise (1.11 cm off before); the rest of
+# the hand is 3.4 cm in the stomach at the key (3.6 before), a form's problem left open
+@pytest.mark.slow
+def test_the_back_of_the_hand_touches_the_stomach():
+    _assert_touch(_touching_keys("SPOLEHLIVOST"), "SPOLEHLIVOST")
 
 
 # ČÍNSKÝ's provisional thumb beside the eyes never came near them, and the slanted-eye sign is

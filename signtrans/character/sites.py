@@ -132,6 +132,9 @@ class SiteTable(dict):
         #: ``"P"``/``"L"`` -> :class:`HandSkin`, once fitted: a sample of each hand's skin
         #: that the clearance checks skin in the current pose.
         self.hands: dict[str, HandSkin] = {}
+        #: The same with every skin vertex of each hand: what the few checks that must not
+        #: let a hand sink deeper measure (a sample's deepest point missed 2 mm of MODŘINA's).
+        self.hands_dense: dict[str, HandSkin] = {}
 
 
 @dataclass(frozen=True, eq=False)
@@ -684,6 +687,9 @@ _SITE_MATERIALS = {"chest": ("top",), "stomach": ("top",), "shoulder": ("top",),
 _FACE_MATERIALS = ("skin", "lips")
 #: Vertices whose normals and positions make a site's local surface.
 _SURFACE_K = 8
+#: The farthest (metres) a midline site's plane point may lie from its surface's nearest
+#: vertex before it goes onto one (the face's mesh is denser: the nose's is 3.5 mm off).
+_SITE_SPACING = 0.005
 
 
 def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
@@ -733,6 +739,14 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
         on = point - np.dot(point - centre, normal) * normal
         if s.side == "mid":
             on[0] = 0.0
+            # the skin is measured at its vertices (BodySurface): on the top's sparse mesh
+            # the stomach's plane point lay 7.4 mm from the nearest one, and a hand touching
+            # it read 1.1 cm off the skin (DOPORUČIT, SPOLEHLIVOST); such a site goes to the
+            # nearest vertex on the midline (the shoulders, off it, keep their plane point)
+            mid = np.flatnonzero(np.abs(cand[:, 0]) < 1e-4)
+            if mid.size and np.linalg.norm(cand - on, axis=1).min() > _SITE_SPACING:
+                on = cand[mid[np.argmin(np.linalg.norm(cand[mid] - on, axis=1))]].copy()
+                on[0] = 0.0
         inv = rotation.conjugate(rest_q[b])
         out[s.name] = BodySite(s.name, s.side, s.bone,
                                np.round(rotation.rotate(inv, on - rest_t[b]), 4) + 0.0, s.palm,
@@ -788,12 +802,13 @@ def fit_to_surface(model, sites: dict[str, BodySite]) -> SiteTable:
         out.parts = {}
     out.surface = BodySurface.from_model(model)
     out.hands = _hand_skins(model)
+    out.hands_dense = _hand_skins(model, step=1)
     return out
 
 
-def _hand_skins(model) -> dict[str, HandSkin]:
-    """Every :data:`HAND_SAMPLE_STEP`-th skin and nail vertex of each hand (by its
-    strongest bone: the wrist or a finger of that side)."""
+def _hand_skins(model, step: int = HAND_SAMPLE_STEP) -> dict[str, HandSkin]:
+    """Every ``step``-th skin and nail vertex of each hand (by its strongest bone: the
+    wrist or a finger of that side)."""
     pos, nrm, dom, mat = _rest_vertices(model)
     influences = _rest_influences(model)
     if influences is None:
@@ -803,7 +818,7 @@ def _hand_skins(model) -> dict[str, HandSkin]:
     fingers = ("Zapesti", "Palec", "UKazovacek", "Prostrednicek", "Prstenicek", "Malicek")
     for hand in ("P", "L"):
         own = np.array([d[:1] == hand and d[1:].startswith(fingers) for d in dom], dtype=bool)
-        sel = np.nonzero(own & np.isin(mat, ("skin", "nail")))[0][::HAND_SAMPLE_STEP]
+        sel = np.nonzero(own & np.isin(mat, ("skin", "nail")))[0][::step]
         if len(sel):
             out[hand] = HandSkin(pos[sel], nrm[sel], bones[sel], weights[sel])
     return out

@@ -511,16 +511,142 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
         for bone, q in solve(target, turn).items():
             pose[skeleton.index(bone)] = q
     if contact is not None:
-        _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
+        turn = _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
+        target = _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, want,
+                        turn)
     return target
+
+
+#: A touching part farther than this (metres) off the skin after the lift and the turns has
+#: its lift lowered (:func:`_lower`): a hand whose thumb or thenar sat 1 cm in was lifted the
+#: whole :data:`CONTACT_LIFT` and its thumb hung 1.0-1.1 cm off the neck (MODŘINA,
+#: MENSTRUACE).
+LOWER_ABOVE = 0.007
+#: How far (metres) :func:`_lower` lets the rest of a touching hand sink that was less deep
+#: with the whole lift: the skin beside a thumb on the neck meets the neck too (MENSTRUACE's
+#: K, 0.09 cm in with the whole lift, went in a little at every lowering), and the bar on
+#: the sentences is 0.5 cm.
+REST_SINK = 0.003
+#: How far (metres) beyond the lift :func:`_lower` lets a touching part move.
+_PART_SLIDE = 0.005
+#: The fractions of the lift :func:`_lower` tries, the least lowered first.
+_LOWER_FRACTIONS = (0.75, 0.5, 0.25, 0.0)
+
+
+def _part_point(sites, skeleton, pose, hand, contact) -> np.ndarray:
+    """``(3,)`` the ``contact`` part of ``hand`` in ``pose`` (model space)."""
+    from .contact import part_in_hand
+
+    abs_t, abs_q = _forward(skeleton, pose)
+    point, _ = part_in_hand(sites.parts, contact, skeleton, abs_t, abs_q, hand)
+    w = skeleton.index(f"{hand}Zapesti")
+    return abs_t[w] + rotation.rotate(abs_q[w], point)
+
+
+def _skin_side(sites, skeleton, pose, hand, contact) -> float:
+    """Signed distance (metres, negative inside) of the ``contact`` part of ``hand`` from
+    the body's surface in ``pose``."""
+    point = _part_point(sites, skeleton, pose, hand, contact)
+    return float(sites.surface.signed_distance(point[None], skeleton,
+                                               *_forward(skeleton, pose))[0])
+
+
+#: The skin within this of the touching part (metres) is the part's, not the rest of the
+#: hand's (the measurement's part: within 1 cm of its point).
+_PART_RADIUS = 0.01
+
+
+def _rest_gap(sites, skeleton, pose, hand, contact) -> float:
+    """The smallest signed distance (metres, negative inside) from the body of ``hand``'s
+    skin, every vertex of it (:attr:`~signtrans.character.sites.SiteTable.hands_dense`, the
+    sample where there is none), less the skin within :data:`_PART_RADIUS` of the
+    ``contact`` part: how deep the rest of a touching hand is."""
+    skin = getattr(sites, "hands_dense", {}).get(hand) or sites.hands.get(hand)
+    if skin is None:
+        return np.inf
+    abs_t, abs_q = _forward(skeleton, pose)
+    pts = skin.skinned(skeleton, abs_t, abs_q)
+    point = _part_point(sites, skeleton, pose, hand, contact)
+    pts = pts[np.linalg.norm(pts - point, axis=1) > _PART_RADIUS]
+    if not len(pts):
+        return np.inf
+    return float(sites.surface.signed_distance(pts, skeleton, abs_t, abs_q).min())
+
+
+def _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, want, turn):
+    """The lift of a touch (from ``start`` to ``target``) lowered where its part hangs more
+    than :data:`LOWER_ABOVE` off the skin: to the least lowered of :data:`_LOWER_FRACTIONS`
+    that brings the part within it, each at the turn (of :func:`_turns_about`) that has the
+    rest of the hand farthest out,
+    kept only where the part comes nearer the skin, no more than :data:`CONTACT_PRESS` into
+    it and no farther from where it was than the lift and :data:`_PART_SLIDE`, and the rest
+    of the hand (every vertex, :func:`_rest_gap`) is no deeper in the body than with the
+    whole lift, or than :data:`REST_SINK`. ``pose`` is updated in place; the final target is
+    returned.
+
+    An earlier lowering, judged by the hand's skin sample at one turn after keeping the
+    states whose part stayed on the skin, left the rest deeper on the skinned mesh
+    (MENSTRUACE's K at the neck 0.1 -> 1.4 cm in, MODŘINA's 1.5 -> 2.0 cm): here the hand
+    as the lift and the turns left it is the one to beat, on every vertex of its skin (the
+    sample missed 2 mm of MODŘINA's), and each lowered hand is turned again about the part
+    (MENSTRUACE's thumb 1.005 -> 0.55 cm off, the rest 0.09 -> 0.28 cm in)."""
+    lift = target - start
+    if not np.linalg.norm(lift) > 1e-6:
+        return target
+    off = _skin_side(sites, skeleton, pose, hand, contact)
+    if off <= LOWER_ABOVE:
+        return target
+    rest = _rest_gap(sites, skeleton, pose, hand, contact)
+    floor = min(off, -CONTACT_PRESS)
+    was = _part_point(sites, skeleton, pose, hand, contact)
+    best = None
+    for fraction in _LOWER_FRACTIONS:
+        step = start + fraction * lift
+        found = None
+        for q in _turns_about(turn):
+            trial = pose.copy()
+            for bone, r in solve(step, q).items():
+                trial[skeleton.index(bone)] = r
+            # a turn the arm cannot follow moves the part rather than the hand about it
+            # (re-turned by _search_turn at a quarter of the lift, MODŘINA's thumb went 9 cm
+            # from where it was; ENERGIE's fist 15 cm off the other shoulder): the part may
+            # come down by the lift, not slide away
+            if np.linalg.norm(_part_point(sites, skeleton, trial, hand, contact) - was) > \
+                    _PART_SLIDE + np.linalg.norm(lift):
+                continue
+            part = _skin_side(sites, skeleton, trial, hand, contact)
+            if part < floor - 1e-6 or part >= off:
+                continue
+            gap = _rest_gap(sites, skeleton, trial, hand, contact)
+            if found is None or gap > found[0]:
+                found = (gap, part, step, trial)
+        if found is None or found[0] < min(rest, -REST_SINK) - 1e-4:
+            continue
+        best = found[2:]
+        if found[1] <= LOWER_ABOVE:
+            break
+    if best is None:
+        return target
+    pose[...] = best[1]
+    return best[0]
+
+
+def _turns_about(turn):
+    """``turn`` and each of :data:`_SEARCH_ANGLES`' turns about the model's axes after it."""
+    yield turn
+    for axis in np.eye(3):
+        for angle in _SEARCH_ANGLES:
+            q = rotation.from_axis_angle(axis, np.float64(angle))
+            yield q if turn is None else rotation.multiply(q, turn)
 
 
 #: The turns :func:`_search_turn` tries about each axis (radians).
 _SEARCH_ANGLES = tuple(math.radians(a) for a in (-70.0, -35.0, 35.0, 70.0))
 
 
-def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn) -> None:
-    """A touching hand still in the body after the lift and the tilt: ``pose`` (in place)
+def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
+    """The turn a touching hand ends with (``turn`` where it is out of the body or nothing
+    is better). A touching hand still in the body after the lift and the tilt: ``pose`` (in place)
     re-solved with the hand turned about its touching point by the one of a few turns (about
     the model's axes, :data:`_SEARCH_ANGLES`) that has the rest of the hand deepest out of
     the body, twice over, where that is better than what it has.
@@ -532,7 +658,7 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn) -
     gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
     for _ in range(2):
         if gap >= want - 1e-4:
-            return
+            return turn
         best = None
         for axis in np.eye(3):
             for angle in _SEARCH_ANGLES:
@@ -545,9 +671,10 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn) -
                 if best is None or g > best[0]:
                     best = (g, q, trial)
         if best is None or best[0] <= gap + 1e-4:
-            return
+            return turn
         gap, turn, trial = best
         pose[...] = trial
+    return turn
 
 
 def turned(direction, turn):
