@@ -228,12 +228,14 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 4 contact keys "
-                   "stay more than 1 cm from the skin (was 12: KRÁL and NEMOCNICE now touch with "
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 1 contact key "
+                   "stays more than 1 cm from the skin (was 12: KRÁL and NEMOCNICE now touch with "
                    "the pointing fingers' pads, MANŽELKA with the C's fingertips, ÚŘAD and NÁŠ "
                    "since a slid target stays on the surface, ROZHOVOR is made without contact "
-                   "and ČÍNSKÝ plays SignPuddle's 'Čína', lexicon/NOTES.md): MODŘINA's thumb at "
-                   "the neck 1.13, SPOLEHLIVOST 1.11, DOPORUČIT 1.10, MENSTRUACE 1.005 cm "
+                   "and ČÍNSKÝ plays SignPuddle's 'Čína', lexicon/NOTES.md; MENSTRUACE since a "
+                   "lift left too high is lowered, DOPORUČIT and SPOLEHLIVOST since the stomach "
+                   "site is on a vertex, docs/motion.md): MODŘINA's thumb at the neck 1.13 cm "
+                   "(lowered, the rest of its U hand would sink 1.50 -> 1.66 cm in) "
                    "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
