@@ -90,6 +90,17 @@ def test_penetration_bar_over_fifty_pud_sentences():
     assert deepest <= 0.01, deepest
 
 
+# A touch's lowered lift changes the way to the next key, which the check at the key does
+# not see: lowered wherever the part was 7 mm off, ÚŘAD's fist on the other shoulder went
+# 1.68 cm into the body between its keys (PUD sentence 17, 0-based) and PREZIDENT's brush
+# across the forehead, its via lowered, 1.06 cm (13): only a part more than 1 cm off is
+# lowered, never a brush's via (clearance._lower; now 0.41 and 0.85 cm)
+@pytest.mark.slow
+@pytest.mark.parametrize("sentence", [13, 17])
+def test_a_lowered_touch_keeps_the_way_between_keys_out(sentence):
+    assert _depths(_pud(sentence + 1)[sentence]).max() <= 0.01
+
+
 def _key_poses(gloss):
     from signtrans.lexicon.plan import PlanItem
     from signtrans.motion import Timeline

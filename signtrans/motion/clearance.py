@@ -458,7 +458,8 @@ def _forward_all(skeleton, poses) -> list:
 
 
 def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray, solve,
-                    contact: str | None = None, steps: int = 6) -> np.ndarray:
+                    contact: str | None = None, steps: int = 6,
+                    lower: bool = True) -> np.ndarray:
     """Move a placed hand out of the body (``pose`` is updated in place, ``target`` moved).
 
     ``solve(target, turn=None) -> rotations`` re-solves the arm (``{bone: q}``) for a new
@@ -469,8 +470,9 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
     the touching part stays on the surface and the rest of the hand comes out of the body:
     first lifted along the normal (by at most :data:`CONTACT_LIFT`), then tilted about the
     touching part, away from the body, by at most :data:`CONTACT_TILT`: the way a signer's
-    hand meets a chin or a cheek at an angle rather than through it. Returns the final
-    target.
+    hand meets a chin or a cheek at an angle rather than through it; then, with ``lower``,
+    the lift is lowered where it left the part too far off the skin (:func:`_lower`).
+    Returns the final target.
     """
     if getattr(sites, "surface", None) is None or not getattr(sites, "parts", None):
         return target
@@ -512,16 +514,21 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
             pose[skeleton.index(bone)] = q
     if contact is not None:
         turn = _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
-        target = _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, want,
-                        turn)
+        if lower:
+            target = _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip,
+                            want, turn)
     return target
 
 
-#: A touching part farther than this (metres) off the skin after the lift and the turns has
-#: its lift lowered (:func:`_lower`): a hand whose thumb or thenar sat 1 cm in was lifted the
-#: whole :data:`CONTACT_LIFT` and its thumb hung 1.0-1.1 cm off the neck (MODŘINA,
-#: MENSTRUACE).
-LOWER_ABOVE = 0.007
+#: A touching part farther than this (metres, the bar's 1 cm) off the skin after the lift
+#: and the turns has its lift lowered (:func:`_lower`): a hand whose thumb or thenar sat 1 cm
+#: in was lifted the whole :data:`CONTACT_LIFT` and its thumb hung 1.0-1.1 cm off the neck
+#: (MODŘINA, MENSTRUACE). Not nearer: a lowered key changes the way to the next, and
+#: ÚŘAD's fist on the other shoulder, 0.98 and 0.92 cm off, lowered, went 1.68 cm in the
+#: body between its keys in PUD sentence 17 (0.41 cm with the whole lift).
+LOWER_ABOVE = 0.01
+#: How near (metres) :func:`_lower` brings the part, where the rest of the hand lets it.
+LOWER_TO = 0.007
 #: How far (metres) :func:`_lower` lets the rest of a touching hand sink that was less deep
 #: with the whole lift: the skin beside a thumb on the neck meets the neck too (MENSTRUACE's
 #: K, 0.09 cm in with the whole lift, went in a little at every lowering), and the bar on
@@ -576,7 +583,7 @@ def _rest_gap(sites, skeleton, pose, hand, contact) -> float:
 def _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, want, turn):
     """The lift of a touch (from ``start`` to ``target``) lowered where its part hangs more
     than :data:`LOWER_ABOVE` off the skin: to the least lowered of :data:`_LOWER_FRACTIONS`
-    that brings the part within it, each at the turn (of :func:`_turns_about`) that has the
+    that brings the part within :data:`LOWER_TO`, each at the turn (of :func:`_turns_about`) that has the
     rest of the hand farthest out,
     kept only where the part comes nearer the skin, no more than :data:`CONTACT_PRESS` into
     it and no farther from where it was than the lift and :data:`_PART_SLIDE`, and the rest
@@ -623,7 +630,7 @@ def _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, wan
         if found is None or found[0] < min(rest, -REST_SINK) - 1e-4:
             continue
         best = found[2:]
-        if found[1] <= LOWER_ABOVE:
+        if found[1] <= LOWER_TO:
             break
     if best is None:
         return target
@@ -1011,7 +1018,9 @@ def surface_via(sites, skeleton, start: np.ndarray, end: np.ndarray,
         def solve(t, turn=None, hand=hand, palm=palm, fingers=fingers, hand_point=hand_point):
             return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
                              fingers=turned(fingers, turn), hand_point=hand_point).rotations
-        clear_placement(sites, skeleton, via, hand, target, solve, contact=part)
+        # a brush's via keeps the whole lift: lowered, PREZIDENT's fist brushing across the
+        # forehead went 1.06 cm in between its keys (PUD sentence 13; 0.85 cm with the lift)
+        clear_placement(sites, skeleton, via, hand, target, solve, contact=part, lower=False)
     return via
 
 
