@@ -73,7 +73,8 @@ def _pud(n):
 
 # The bar is met (measured over all 50 with the hand at rest over a touch before it lands:
 # 25 of 21,439 frames, 0.12 %, more than 0.5 cm in; deepest 0.91 cm, in sentences 16, 19 and
-# 22; with the contact changes of the same session, 31 of 21,446, 0.14 %, deepest 0.91 cm). The 50 timelines and their skinning take about 10 minutes of CPU: marked `bars`, which
+# 22; with the contact changes of the same session, 31 of 21,446, 0.14 %, deepest 0.91 cm; with
+# the lowered lift and the stomach site on a vertex, 28 of 21,439, 0.13 %, deepest 0.912 cm). The 50 timelines and their skinning take about 10 minutes of CPU: marked `bars`, which
 # `make check` runs in a second pytest beside the rest (on the other core) and `make test-bars`
 # alone.
 @pytest.mark.slow
