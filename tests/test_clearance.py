@@ -73,7 +73,8 @@ def _pud(n):
 
 # The bar is met (measured over all 50 with the hand at rest over a touch before it lands:
 # 25 of 21,439 frames, 0.12 %, more than 0.5 cm in; deepest 0.91 cm, in sentences 16, 19 and
-# 22; with the contact changes of the same session, 31 of 21,446, 0.14 %, deepest 0.91 cm). The 50 timelines and their skinning take about 10 minutes of CPU: marked `bars`, which
+# 22; with the contact changes of the same session, 31 of 21,446, 0.14 %, deepest 0.91 cm; with
+# the lowered lift and the stomach site on a vertex, 28 of 21,439, 0.13 %, deepest 0.912 cm). The 50 timelines and their skinning take about 10 minutes of CPU: marked `bars`, which
 # `make check` runs in a second pytest beside the rest (on the other core) and `make test-bars`
 # alone.
 @pytest.mark.slow
@@ -88,6 +89,17 @@ def test_penetration_bar_over_fifty_pud_sentences():
         deepest = max(deepest, float(worst.max()))
     assert over <= 0.005 * frames, (over, frames)
     assert deepest <= 0.01, deepest
+
+
+# A touch's lowered lift changes the way to the next key, which the check at the key does
+# not see: lowered wherever the part was 7 mm off, ÚŘAD's fist on the other shoulder went
+# 1.68 cm into the body between its keys (PUD sentence 17, 0-based) and PREZIDENT's brush
+# across the forehead, its via lowered, 1.06 cm (13): only a part more than 1 cm off is
+# lowered, never a brush's via (clearance._lower; now 0.41 and 0.85 cm)
+@pytest.mark.slow
+@pytest.mark.parametrize("sentence", [13, 17])
+def test_a_lowered_touch_keeps_the_way_between_keys_out(sentence):
+    assert _depths(_pud(sentence + 1)[sentence]).max() <= 0.01
 
 
 def _key_poses(gloss):
