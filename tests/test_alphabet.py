@@ -102,8 +102,30 @@ def test_bundled_letters_are_what_the_recordings_give(tmp_path):
     assert not report.problems
     bundled = paths.default_lexicon_dir() / "letters-two-handed"
     for letter in TWO_HANDED:
-        assert (tmp_path / f"{letter}.xml").read_bytes() == \
-            (bundled / f"{letter}.xml").read_bytes(), letter
+        _assert_same_keyframes(tmp_path / f"{letter}.xml", bundled / f"{letter}.xml")
+
+
+def _assert_same_keyframes(made, bundled):
+    """The same XML, element by element and attribute by attribute, with numbers equal to
+    1e-12: the retargeting's linear algebra rounds differently in the last bit on another CPU
+    (on an AMD EPYC every letter differed from the bundled files by 1 ulp here and there)."""
+    from lxml import etree
+
+    a, b = etree.parse(str(made)).getroot(), etree.parse(str(bundled)).getroot()
+    ea, eb = list(a.iter()), list(b.iter())
+    assert [e.tag for e in ea] == [e.tag for e in eb], made.name
+    for x, y in zip(ea, eb, strict=True):
+        assert sorted(x.attrib) == sorted(y.attrib), (made.name, x.tag)
+        for key, value in x.attrib.items():
+            try:
+                got, want = float(value), float(y.attrib[key])
+            except ValueError:
+                assert value == y.attrib[key], (made.name, x.tag, key)
+            else:
+                assert got == pytest.approx(want, rel=1e-12, abs=1e-12), (made.name, x.tag, key)
+    assert a.text == b.text or (a.text or "").strip() == (b.text or "").strip()
+    assert made.read_text(encoding="utf-8").splitlines()[:2] == \
+        bundled.read_text(encoding="utf-8").splitlines()[:2], made.name  # the header, as is
 
 
 def test_contact_sheet_shows_both_alphabets(lexicon):
