@@ -150,7 +150,7 @@ def _given(v):
 def test_tilts_are_solved_in_one_ik_call_with_the_same_choice(monkeypatch, which):
     """tilt_to_touch solves all its candidate tilts in one vectorised IK call (the calls
     recorded in tests/data/tilt needed two or three of the old two-angle batches) and
-    chooses the directions it chose before, to the bit."""
+    chooses the directions it chose before (to 1e-12: recorded on another CPU)."""
     from signtrans.motion import contact, ik
 
     pipe = _pipe()
@@ -169,5 +169,7 @@ def test_tilts_are_solved_in_one_ik_call_with_the_same_choice(monkeypatch, which
                                     case["hand_point"], case["normal"], palm, fingers,
                                     solution, sites, part)
         assert len(calls) == 1
-        np.testing.assert_array_equal(got[0], case["out_palm"])
-        np.testing.assert_array_equal(got[1], case["out_fingers"])
+        # the same directions; recorded on another CPU, whose linear algebra rounds the last
+        # bit differently (an AMD EPYC here: 1.8e-16 apart), so to 1e-12, not to the bit
+        np.testing.assert_allclose(got[0], case["out_palm"], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(got[1], case["out_fingers"], rtol=0, atol=1e-12)
