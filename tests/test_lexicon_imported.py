@@ -108,6 +108,16 @@ def test_site_points_are_the_bundled_avatars():
                                    atol=1e-3, err_msg=name)
 
 
+def _edited_by_hand(gloss: str) -> bool:
+    """Whether the bundled file of ``gloss`` says (in its header comment) that it was edited
+    by hand after the import."""
+    from signtrans import paths
+
+    head = (paths.default_lexicon_dir() / "signs" / f"{gloss}.xml").read_text(
+        encoding="utf-8").split("<keyframes", 1)[0]
+    return "edited by hand" in head
+
+
 @pytest.mark.slow
 def test_contacts_with_a_head_touch_the_site_on_the_skinned_avatar(bundled):
     """For every imported entry with a head and a contact symbol, the hand's skin comes
@@ -137,7 +147,7 @@ def test_contacts_with_a_head_touch_the_site_on_the_skinned_avatar(bundled):
         return out
 
     masks = {h: hand_vertices(h) for h in "PL"}
-    checked = []
+    checked, moved = [], []
     for gloss, meta in _imported(bundled).items():
         key0 = 0
         clip = bundled.clip(gloss)
@@ -148,7 +158,15 @@ def test_contacts_with_a_head_touch_the_site_on_the_skinned_avatar(bundled):
                     if c.site is None:
                         continue
                     key = key0 + c.key
-                    assert clip.keyframes[key].placements[0].location is not None
+                    placed = clip.keyframes[key].placements[0].location
+                    assert placed is not None
+                    if placed != c.site and _edited_by_hand(gloss):
+                        # a place moved by hand after the import, and said so in the file
+                        # (ŠTERNBERK: the temple, as the arm cannot reach the ear within its
+                        # limits, lexicon/NOTES.md); its touch is checked on the skin in
+                        # test_posture.py::test_hands_by_the_head_keep_the_arm_within_…
+                        moved.append((gloss, c.site, placed))
+                        continue
                     pose = clip_pose(clip, skeleton, sites, key)
                     transforms = pose_transforms(skeleton, pose)
                     target = site_position(sites[c.site], c.hand, skeleton, pose)
@@ -158,6 +176,7 @@ def test_contacts_with_a_head_touch_the_site_on_the_skinned_avatar(bundled):
                     checked.append((gloss, c.hand, c.site, gap))
             key0 += max(len(t.poses) for t in form.tracks)
     assert len(checked) >= 15
+    assert len(moved) <= 2, moved  # a few documented edits, not a way round the check
     far = [(g, h, s, round(d * 1000, 1)) for g, h, s, d in checked if d > 0.015]
     assert not far, f"hands farther than 1.5 cm from the site (mm): {far}"
 
