@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from signtrans.motion import posture
-from signtrans.motion.limits import TARGET_MARGIN, SoftLimits, soft_limit
+from signtrans.motion.limits import TARGET_MARGIN, SoftLimits, onto_hinge, soft_limit
 
 ROOT = Path(__file__).resolve().parents[1]
 FPS = 25
@@ -98,6 +98,25 @@ def test_the_keys_stay_exactly_as_solved(pipeline):
     assert np.array_equal(tl.limits.apply(tl.times, tl.key_poses), tl.key_poses)
     at_keys = tl.spline.evaluate(tl.times)
     assert np.array_equal(tl.limits.apply(tl.times, at_keys), at_keys)
+
+
+def test_onto_hinge_brings_an_elbow_back_to_the_onset_and_keeps_its_flexion_and_twist(pipeline):
+    # the clearance's lift key into two-handed D held the right elbow 18.4° off its hinge
+    # (the other arm's slerp), a key the soft ranges leave alone: 18.2° between keys (limit 10)
+    sk = pipeline.model.skeleton
+    pose = np.tile(np.array([1.0, 0.0, 0.0, 0.0]), (len(sk), 1))
+    p, left = sk.index("PPredlokti"), sk.index("LPredlokti")
+    pose[p] = posture._from_angles("PPredlokti", 134.3, 18.4, 12.5)
+    pose[left] = posture._from_angles("LPredlokti", 120.0, -3.0, 30.0)  # within the onset
+    out = onto_hinge(sk, pose)
+    onset = posture.ELBOW_OFF_HINGE - posture.SOLVE_MARGIN
+    flex, spread, twist = (float(a) for a in posture.anatomical_angles("PPredlokti", out[p]))
+    assert (flex, spread, twist) == pytest.approx((134.3, onset, 12.5), abs=1e-9)
+    assert np.array_equal(out[left], pose[left])
+    others = np.ones(len(sk), bool)
+    others[p] = False
+    assert np.array_equal(out[others], pose[others])
+    assert onto_hinge(sk, out) is out  # nothing beyond the onset left: the same array
 
 
 def test_a_skeleton_without_arms_has_no_limits():

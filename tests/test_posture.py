@@ -152,10 +152,29 @@ def _entry_items(pipeline, gloss: str):
                      lemma=gloss.lower(), clips=(gloss,))]
 
 
-@pytest.mark.parametrize("gloss", ["Ř", "Č", "Š", "Ž", "DOBRÝ-DEN", "ZIMA"])
+@pytest.mark.parametrize("gloss", ["Ř", "Č", "Š", "Ž", "DOBRÝ-DEN", "ZIMA", "DOKÁZAT"])
 def test_the_issues_signs_and_letters_stay_within_the_joint_limits(pipeline, gloss):
-    # before: Ř bent the hand ~156° against the forearm (117° ulnar in "Kateřina")
+    # before: Ř bent the hand ~156° against the forearm (117° ulnar in "Kateřina"); DOKÁZAT's
+    # clearance vias held the left elbow 11.5° off its hinge (the slerp), 11.4° between keys
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+
+
+@pytest.mark.parametrize("gloss", ["D", "P", "G", "M", "N", "Ď", "Ň", "X"])
+def test_the_two_handed_letters_keep_the_elbow_on_its_hinge(pipeline, gloss):
+    # the clearance's lift keys into and out of these letters routed the hand that touches
+    # the body and left the other arm on the joint-space slerp, its flexion and twist both
+    # changing: off its hinge at the key, 18.2° (D), 15.0 (P), 14.0 (G) ... 11.4 (X) against
+    # 10° between keys; the keys now go back onto the hinge (limits.onto_hinge)
+    from signtrans.lexicon import Lexicon
+
+    two = Lexicon.load(pipeline.lexicon_dir).with_alphabet("two-handed")
+    original = pipeline._lexicon
+    pipeline._lexicon = two
+    try:
+        item = _entry_items(pipeline, gloss)
+        assert _violations(pipeline, item) == []
+    finally:
+        pipeline._lexicon = original
 
 
 @pytest.mark.parametrize("gloss", ["HLAVA", "JIHLAVA"])

@@ -39,7 +39,7 @@ import numpy as np
 
 from . import posture
 
-__all__ = ["TARGET_MARGIN", "SoftLimits", "soft_limit"]
+__all__ = ["TARGET_MARGIN", "SoftLimits", "onto_hinge", "soft_limit"]
 
 #: The soft range never brings an angle nearer its limit than this (degrees).
 TARGET_MARGIN = 1.0
@@ -76,6 +76,37 @@ def soft_limit(x: np.ndarray, lo: float, hi: float, soft: float = posture.SOLVE_
     top, bottom = hi - soft, lo + soft
     out = np.where(x > top, top + m * np.tanh((x - top) / m), x)
     return np.where(x < bottom, bottom - m * np.tanh((bottom - x) / m), out)
+
+
+#: Where a via key's elbow goes back toward its hinge (degrees): the soft range's onset.
+_HINGE_ONSET = posture.ELBOW_OFF_HINGE - posture.SOLVE_MARGIN
+
+
+def onto_hinge(skeleton, pose: np.ndarray) -> np.ndarray:
+    """``pose`` ``(n_bones, 4)`` with each elbow off its hinge by more than the soft range's
+    onset (``ELBOW_OFF_HINGE − SOLVE_MARGIN``) brought back to it, its flexion and twist kept;
+    the same array where no elbow is that far off.
+
+    The clearance's via keys start from a joint-space slerp of the move's ends and place by IK
+    only the hand they route; the other arm keeps the slerp. A forearm whose flexion and twist
+    both change (the transitions into the two-handed letters: 97° → 145° bent, −35° → 41°
+    turned) is off its hinge there: D's lift key held the right elbow 18.4° off it (limit 10°),
+    a key the soft ranges leave alone as authored. Back at the onset, the key is one the soft
+    ranges start from, and the spline between it and its neighbours stays within the limit."""
+    out = None
+    for side in "PL":
+        bone = f"{side}Predlokti"
+        if bone not in skeleton.names:
+            continue
+        i = skeleton.index(bone)
+        flex, spread, twist = posture.anatomical_angles(bone, pose[i])
+        if abs(float(spread)) <= _HINGE_ONSET + _KEY_TOL:  # one already put back reads 6 + 4e-15
+            continue
+        if out is None:
+            out = np.array(pose, dtype=np.float64, copy=True)
+        q = posture._from_angles(bone, flex, np.clip(spread, -_HINGE_ONSET, _HINGE_ONSET), twist)
+        out[i] = q if float(np.dot(q, pose[i])) >= 0.0 else -q
+    return pose if out is None else out
 
 
 #: The least room (degrees) between a soft range's onset and where it ends, for a key held

@@ -58,7 +58,7 @@ from .interpolate import (
     run_tangents,
     stroke_pace,
 )
-from .limits import SoftLimits
+from .limits import SoftLimits, onto_hinge
 from .policy import DEFAULT_POLICY, TransitionPolicy
 
 if TYPE_CHECKING:
@@ -810,6 +810,10 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
         if all(abs(fraction - f) >= _VIA_SPACING for f, _ in kept):
             kept.append((fraction, via))
     if clear is not None:
+        # the clearance's keys leave the arm they do not route on the slerp, off its hinge
+        # where flexion and twist change together (D's lift key 18.4°, limit 10°); back on
+        # it before the way between the keys is checked
+        kept = [(fraction, onto_hinge(clear[0], via)) for fraction, via in kept]
         kept = _cleared_between(b.poses[-1], kept, *clear, dur=dur, span=span)
     done = 0.0
     for fraction, via in sorted(kept, key=lambda k: k[0]):
@@ -1063,7 +1067,8 @@ def _add_surface_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: flo
         via = surface_via(sites, skeleton, start, pose, contacts, i / n)
         if via is None:
             return dur if i == 1 else dur / n
-        k = b.add(dur / n, via, linear=linear)
+        # the arm that does not touch keeps the slerp: back on its hinge (see _keys_at)
+        k = b.add(dur / n, onto_hinge(skeleton, via), linear=linear)
         b.refs.append(KeyRef(k, "via"))
     return dur / n
 
