@@ -159,6 +159,22 @@ def test_the_issues_signs_and_letters_stay_within_the_joint_limits(pipeline, glo
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
+def test_a_pause_settles_with_the_elbow_on_its_hinge(pipeline):
+    # the comma's settle toward the ready pose is a joint-space slerp: after POKOJ (PUD
+    # sentence 22) it held the right elbow 15.7° off its hinge (limit 10), keys both sides on it
+    text = ("Policie uvedla, že zabila Andre Price III tím, že mu přitiskla obličej do matrace "
+            "v obývacím pokoji, načež se pokusila udělat totéž své dceři Angel.")
+    tl = pipeline.timeline(pipeline.plan(text))
+    kp = tl.key_poses
+    sk = pipeline.model.skeleton
+    pauses = [r.key for r in tl.keys if r.role == "pause"]
+    assert pauses
+    for hand in "PL":
+        spread = posture.arm_angles(sk, kp[pauses], hand).elbow_spread
+        assert np.abs(spread).max() <= posture.ELBOW_OFF_HINGE - posture.SOLVE_MARGIN + 1e-6
+    assert _violations(pipeline, pipeline.plan(text)) == []
+
+
 @pytest.mark.parametrize("gloss", ["D", "P", "G", "M", "N", "Ď", "Ň", "X"])
 def test_the_two_handed_letters_keep_the_elbow_on_its_hinge(pipeline, gloss):
     # the clearance's lift keys into and out of these letters routed the hand that touches

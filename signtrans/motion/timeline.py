@@ -947,6 +947,9 @@ def _settle_once(routed: dict, b: _Builder, skeleton: Skeleton, rest: np.ndarray
         pose = lift_via(sites, skeleton, start, rest, fraction, start, ("P", "L"))
         if pose is None:
             pose = rotation.slerp(start, rest, fraction)
+        # the drift is a slerp: a forearm whose flexion and twist both change goes off its
+        # hinge (PUD sentence 22's comma after POKOJ: 15.7°, limit 10)
+        pose = onto_hinge(skeleton, pose)
         out = settled(sites, skeleton, pose)
         pose = routed[key] = pose if out is None else out
     dur = _via_once(routed, b, skeleton, pose.copy(), dur, False, sites, sweep=False,
