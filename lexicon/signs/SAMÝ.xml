@@ -3,15 +3,15 @@
 <keyframes gloss="SAMÝ" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="1"/>
-    <place hand="P" location="chest" offset="-0.07 -0.165 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="chest" offset="-0.09 -0.165 0.027" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.03 0 0" palm="left" fingers="back" contact="fingertip"/>
+    <place hand="P" location="chest" offset="-0.05 0 0" palm="left" fingers="back" contact="fingertip"/>
   </keyframe>
   <keyframe time="120">
-    <place hand="P" location="chest" offset="-0.07 -0.165 0.027" palm="left" fingers="back"/>
+    <place hand="P" location="chest" offset="-0.09 -0.165 0.027" palm="left" fingers="back"/>
   </keyframe>
   <keyframe time="120" hold="200">
-    <place hand="P" location="chest" offset="-0.03 0 0" palm="left" fingers="back" contact="fingertip"/>
+    <place hand="P" location="chest" offset="-0.05 0 0" palm="left" fingers="back" contact="fingertip"/>
   </keyframe>
 </keyframes>
