@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<keyframes gloss="SPOLEHLIVOST" source="SignPuddle Online, puddle 52 Slovník CZ (via J22Melody/signwriting-translation); entry source IMoTeSP" confidence="M" note="SignWriting 'spolehlivost'; two hands, base" hands="both" license="CC BY-SA 3.0" fsw="M542x580S15d39482x552S22a03513x523S20500506x546S30007482x482S15d21519x494S15d31492x557">
+<keyframes gloss="SPOLEHLIVOST" source="SignPuddle Online, puddle 52 Slovník CZ (via J22Melody/signwriting-translation); entry source IMoTeSP" confidence="L" note="SignWriting 'spolehlivost'; two hands, base; edited by hand after the import: the right hand comes down from in front of the chest to lie with its back in the left palm, the written touch being between the hands, not on the stomach (lexicon/NOTES.md)" hands="both" license="CC BY-SA 3.0" fsw="M542x580S15d39482x552S22a03513x523S20500506x546S30007482x482S15d21519x494S15d31492x557">
   <keyframe time="350">
     <handshape hand="P" name="B-thumb"/>
     <handshape hand="L" name="B-thumb"/>
-    <place hand="P" location="stomach" palm="forward" fingers="0.707106781187 0.0 0.707106781187" contact="back"/>
+    <place hand="P" location="neutral" offset="-0.02 0.0 0.06" palm="forward" fingers="0.707106781187 0.0 0.707106781187"/>
     <place hand="L" location="neutral" offset="-0.0193 0.0 -0.0913" palm="up" fingers="-0.707106781187 -0.707106781187 0.0"/>
   </keyframe>
   <keyframe time="230" hold="200">
-    <place hand="P" location="stomach" offset="0.0283 -0.015 -0.0425" palm="up" fingers="0.707106781187 -0.707106781187 0.0"/>
+    <place hand="P" location="neutral" offset="0.09 0.0 -0.08" palm="up" fingers="0.707106781187 -0.707106781187 0.0"/>
   </keyframe>
 </keyframes>
