@@ -181,11 +181,20 @@ def test_a_lowered_touch_keeps_the_rest_of_the_hand_out(gloss):
     assert d.body.max() <= 0.005, (gloss, d.body.max())
 
 
-# SPOLEHLIVOST's back of the hand on the stomach likewise (1.11 cm off before); the rest of
-# the hand is 3.4 cm in the stomach at the key (3.6 before), a form's problem left open
+# The imported U hands at the neck and flat hands on the stomach touched with a part the rest
+# of the hand could not follow: MODŘINA's thumb under the jaw with the fingers up (second key
+# 1.13 cm off, the rest of the hand 1.50 cm in the chin), ZODPOVĚDNÝ's palms with the U's
+# thumb folded on them (the left hand's rest 2.07 cm in the stomach), SPOLEHLIVOST's back of
+# a palm-forward hand, which no arm turns flat onto the stomach (the rest 3.4 cm in). They now
+# touch with the U's fingertips and pads and the flat hand's edge (lexicon/NOTES.md): every
+# touch within 1 cm and no hand more than 0.5 cm in at any key
 @pytest.mark.slow
-def test_the_back_of_the_hand_touches_the_stomach():
-    _assert_touch(_touching_keys("SPOLEHLIVOST"), "SPOLEHLIVOST")
+@pytest.mark.parametrize("gloss", ["MODŘINA", "ZODPOVĚDNÝ", "SPOLEHLIVOST"])
+def test_the_hand_rests_on_the_skin_at_the_touch(gloss):
+    assert _touching_keys(gloss), gloss
+    _assert_touch(_touching_keys(gloss), gloss)
+    d = probe().depths(np.stack([pose for _, pose in _contact_keys(gloss)]))
+    assert d.body.max() <= 0.005, (gloss, d.body.max())
 
 
 # ČÍNSKÝ's provisional thumb beside the eyes never came near them, and the slanted-eye sign is
@@ -225,18 +234,9 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
             assert probe().hand_distance(pose, pl.hand).min() >= 0.01, (gloss, pl)
 
 
-# Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
-# (benchmarks/bench_contact.py prints the figures); drop run=False with the fix.
+# The issue's bar over the whole lexicon: 12 keys failed at first, the last MODŘINA's thumb at
+# the neck 1.13 cm off (docs/motion.md). 10+ minutes on 2 cores.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: 1 contact key "
-                   "stays more than 1 cm from the skin (was 12: KRÁL and NEMOCNICE now touch with "
-                   "the pointing fingers' pads, MANŽELKA with the C's fingertips, ÚŘAD and NÁŠ "
-                   "since a slid target stays on the surface, ROZHOVOR is made without contact "
-                   "and ČÍNSKÝ plays SignPuddle's 'Čína', lexicon/NOTES.md; MENSTRUACE since a "
-                   "lift left too high is lowered, DOPORUČIT and SPOLEHLIVOST since the stomach "
-                   "site is on a vertex, docs/motion.md): MODŘINA's thumb at the neck 1.13 cm "
-                   "(lowered, the rest of its U hand would sink 1.50 -> 1.66 cm in) "
-                   "(docs/lexicon-format.md, Contact)")
 def test_every_contact_key_of_the_lexicon_touches():
     p = pipeline()
     bad = []
