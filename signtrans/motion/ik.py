@@ -59,6 +59,7 @@ __all__ = [
     "solve_arms",
     "palm_centre",
     "DEFAULT_SWIVEL",
+    "ELBOW_CLEARANCE",
     "ELBOW_MAX_FLEX",
     "FOREARM_MAX_TWIST",
     "SiteResolver",
@@ -83,6 +84,15 @@ _SWIVEL_STEP = math.radians(10.0)
 #: clamped wrist is the lesser fault). Where the preferred swivel breaks nothing its cost is
 #: 0, the least there is: most targets need no search.
 _W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
+#: Per degree² of the upper arm's twist beyond its limit: more than the wrist's, whose excess
+#: is clamped afterwards (the hand turns a little from the asked orientation), where the
+#: twist's would stay in the pose.
+_W_TWIST = 5.0
+#: How far below the shoulder (m) the girdle's protraction leaves room for the elbow where a
+#: hand near the face would bring it up: the spline between keys rises a little above them.
+ELBOW_CLEARANCE = 0.01
+#: The shares of the girdle's protraction tried there (1: the rhythm's own).
+_PROTRACTIONS = np.linspace(1.0, 0.0, 11)
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
@@ -350,6 +360,7 @@ class _Base:
     above_head: np.ndarray
     pref: np.ndarray  # the preferred swivel
     outward: np.ndarray  # +1 where a positive turn about ``axis`` takes the elbow outward
+    back: np.ndarray  # the share of the girdle's protraction kept (ELBOW_CLEARANCE)
     upper0: np.ndarray | None = None  # the upper arm's absolute rotation at swivel 0
     hand0: np.ndarray | None = None  # the hand's rest frame then
 
@@ -366,7 +377,25 @@ def _trunk(arm: _Arm, poses: np.ndarray, skeleton: Skeleton):
     return t, q
 
 
-def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _Base:
+def _lowest_elbow(arm: _Arm, wt: np.ndarray, shoulder: np.ndarray,
+                  down_t: np.ndarray) -> np.ndarray:
+    """``(...)`` the height of the elbow above the shoulder at its lowest swivel (0: straight
+    below the shoulder–wrist line) for wrist targets ``wt`` from ``shoulder`` (``(..., 3)``),
+    the trunk's down ``down_t``: the elbow's circle about that line, in closed form."""
+    to = wt - shoulder
+    dist = np.linalg.norm(to, axis=-1)
+    c0, a0, _ = arm.coef
+    d = np.clip(dist, max(arm.min_reach, 1e-9), math.sqrt(max(c0 + a0, 1e-18)))
+    along = (d * d + arm.l1 * arm.l1 - arm.l2 * arm.l2) / (2.0 * d)
+    radius = np.sqrt(np.maximum(arm.l1 * arm.l1 - along * along, 0.0))
+    a_up = -_dot(to, down_t) / np.maximum(dist, 1e-12)
+    return along * a_up - radius * np.sqrt(np.maximum(1.0 - a_up * a_up, 0.0))
+
+
+def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref,
+          back: np.ndarray | None = None) -> _Base:
+    """The rows' arms before the swivel is chosen; ``back`` ``(N,)`` the girdle's
+    protraction shares chosen at an earlier pass (``None``: choose them here)."""
     n = len(wt)
     delta = rotation.multiply(q_top, _conj(arm.trunk_rest))
     down_t = rotation.rotate(delta, np.broadcast_to([0.0, 0.0, -1.0], (n, 3)))
@@ -391,6 +420,8 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
         posed_r = rotation.multiply(w_r, q_r)
         shoulder = p_r + rotation.rotate(posed_r, t_s)
         near = np.linalg.norm(wt - shoulder, axis=-1) < arm.min_reach - 1e-12
+        scale = np.ones(n)
+        rows = np.arange(n)
         if np.any(near):
             fractions = np.array([1.0, 0.75, 0.5, 0.25, 0.0])
             q_f = posture.girdle_rotation(arm.hand, elevation[:, None], forward[:, None],
@@ -400,12 +431,56 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
             far = np.linalg.norm(wt[:, None] - shoulder_f, axis=-1) >= arm.min_reach - 1e-12
             far[:, -1] = True
             pick = np.argmax(far, axis=1)
-            rows = np.arange(n)
             q_r = np.where(near[:, None], q_f[rows, pick], q_r)
             shoulder = np.where(near[:, None], shoulder_f[rows, pick], shoulder)
             posed_r = np.where(near[:, None], posed_f[rows, pick], posed_r)
+            scale = np.where(near, fractions[pick], 1.0)
+        # A hand close in front of the face (AHOJ, ZNÁT, MYSLET): with the shoulder
+        # protracted the wrist's target is nearly straight above it, and the elbow's whole
+        # circle about the shoulder–wrist line lies above the shoulder (no swivel keeps it
+        # down). Drawn back (less protraction, the elevation kept), the shoulder leaves the
+        # target further in front of it and the elbow's lowest point drops: as little as
+        # brings it ELBOW_CLEARANCE below the shoulder, or the least high there is.
+        chosen = np.ones(n)
+        if back is not None:
+            # the passes that settle the hand point keep the first pass's girdle: choosing
+            # it again for each nudged target moves the shoulder under the held swivel
+            lift = back < 1.0
+            if np.any(lift):
+                sub = np.nonzero(lift)[0]
+                q_r[sub] = posture.girdle_rotation(arm.hand, elevation[sub], forward[sub],
+                                                   scale[sub], back[sub])
+                posed_r[sub] = rotation.multiply(w_r[sub], q_r[sub])
+                shoulder[sub] = p_r[sub] + rotation.rotate(posed_r[sub], t_s[sub])
+            chosen = back
+            lift = np.zeros(n, bool)
+        else:
+            low = _lowest_elbow(arm, wt, shoulder, down_t)
+            lift = low > -ELBOW_CLEARANCE
+            if head_top is not None:
+                lift &= wt[:, 2] <= head_top
+        if np.any(lift):
+            sub = np.nonzero(lift)[0]
+            backs = _PROTRACTIONS
+            q_f = posture.girdle_rotation(arm.hand, elevation[sub, None], forward[sub, None],
+                                          scale[sub, None], backs)
+            posed_f = rotation.multiply(w_r[sub, None], q_f)
+            shoulder_f = p_r[sub, None] + rotation.rotate(posed_f, t_s[sub, None])
+            reach = np.linalg.norm(wt[sub, None] - shoulder_f, axis=-1) >= arm.min_reach - 1e-12
+            low_f = np.where(reach, _lowest_elbow(arm, wt[sub, None], shoulder_f,
+                                                  down_t[sub, None]), np.inf)
+            ok = low_f <= -ELBOW_CLEARANCE
+            pick = np.where(ok.any(axis=1), np.argmax(ok, axis=1), np.argmin(low_f, axis=1))
+            r = np.arange(len(sub))
+            better = low_f[r, pick] < low[sub]
+            sub, pick, r = sub[better], pick[better], r[better]
+            q_r[sub] = q_f[r, pick]
+            shoulder[sub] = shoulder_f[r, pick]
+            posed_r[sub] = posed_f[r, pick]
+            chosen[sub] = backs[pick]
         w_s = rotation.multiply(posed_r, skeleton.rotation[arm.s])
     else:
+        chosen = np.ones(n)
         shoulder = t_top + rotation.rotate(q_top, np.broadcast_to(skeleton.translation[arm.s],
                                                                  (n, 3)))
         w_s = rotation.multiply(q_top, skeleton.rotation[arm.s])
@@ -446,7 +521,7 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
     radius = np.sqrt(np.maximum(arm.l1 * arm.l1 - along * along, 0.0))
     above = wt[:, 2] > head_top if head_top is not None else np.zeros(n, bool)
     return _Base(shoulder, w_s, q_r, q_e, wia, axis, down, side, -down_t, along, radius,
-                 reach_ok, above, pref, np.where(flip, -1.0, 1.0))
+                 reach_ok, above, pref, np.where(flip, -1.0, 1.0), chosen)
 
 
 def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode: np.ndarray,
@@ -516,14 +591,15 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     q_sm = q_s if arm.hand == "P" else q_s * np.array([1.0, 1.0, -1.0, -1.0])
     q_sm = rotation.canonical(q_sm)
     rot = -np.degrees(2.0 * np.arctan2(q_sm[..., 2], q_sm[..., 0]))
-    excess = excess + np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
+    twist_excess = np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
         -rot - posture.SHOULDER_EXTERNAL, 0.0)
     # the elbow's height above the shoulder, on its circle about the shoulder–wrist line
     rise = (b.along * _dot(b.axis, b.up))[:, None] + b.radius[:, None] * (
         np.cos(psi) * _dot(b.down, b.up)[:, None] + np.sin(psi) * _dot(b.side, b.up)[:, None])
     height = np.where(b.above_head[:, None], 0.0, np.maximum(rise, 0.0))
     cost = (_W_SWIVEL * ((psi - b.pref[:, None]) / math.radians(30.0)) ** 2
-            + _W_LIMIT * excess ** 2 + _W_ELBOW * (height / 0.01) ** 2)
+            + _W_LIMIT * (excess + _W_TWIST * twist_excess) ** 2
+            + _W_ELBOW * (height / 0.01) ** 2)
     return cost, q_s, q_e, q_w
 
 
@@ -606,8 +682,11 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
     psi = None
     passes = 0
     last_miss = np.full(n, np.inf)
+    back = None
     while True:
-        base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref)
+        base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref,
+                     None if psi is None else back)
+        back = base.back
         # the swivel is chosen at the first pass, and once more where the first wrist target
         # ignored the hand point (the hand's orientation was not known yet); the later passes
         # hold it, so that they settle smoothly
