@@ -84,12 +84,9 @@ _SWIVEL_STEP = math.radians(10.0)
 #: clamped wrist is the lesser fault). Where the preferred swivel breaks nothing its cost is
 #: 0, the least there is: most targets need no search.
 _W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
-#: Per degree² of the upper arm's twist beyond its limit: more than the wrist's, whose excess
-#: is clamped afterwards (the hand turns a little from the asked orientation), where the
-#: twist's would stay in the pose.
-_W_TWIST = 5.0
-#: How far below the shoulder (m) the girdle's protraction leaves room for the elbow where a
-#: hand near the face would bring it up: the spline between keys rises a little above them.
+#: How far below the shoulder (m) the elbow must come, at the chosen swivel, for the girdle's
+#: protraction to be drawn back (:func:`_drawn_back`): the spline between keys rises a little
+#: above them.
 ELBOW_CLEARANCE = 0.01
 #: The shares of the girdle's protraction tried there (1: the rhythm's own).
 _PROTRACTIONS = np.linspace(1.0, 0.0, 11)
@@ -377,25 +374,10 @@ def _trunk(arm: _Arm, poses: np.ndarray, skeleton: Skeleton):
     return t, q
 
 
-def _lowest_elbow(arm: _Arm, wt: np.ndarray, shoulder: np.ndarray,
-                  down_t: np.ndarray) -> np.ndarray:
-    """``(...)`` the height of the elbow above the shoulder at its lowest swivel (0: straight
-    below the shoulder–wrist line) for wrist targets ``wt`` from ``shoulder`` (``(..., 3)``),
-    the trunk's down ``down_t``: the elbow's circle about that line, in closed form."""
-    to = wt - shoulder
-    dist = np.linalg.norm(to, axis=-1)
-    c0, a0, _ = arm.coef
-    d = np.clip(dist, max(arm.min_reach, 1e-9), math.sqrt(max(c0 + a0, 1e-18)))
-    along = (d * d + arm.l1 * arm.l1 - arm.l2 * arm.l2) / (2.0 * d)
-    radius = np.sqrt(np.maximum(arm.l1 * arm.l1 - along * along, 0.0))
-    a_up = -_dot(to, down_t) / np.maximum(dist, 1e-12)
-    return along * a_up - radius * np.sqrt(np.maximum(1.0 - a_up * a_up, 0.0))
-
-
 def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref,
-          back: np.ndarray | None = None) -> _Base:
-    """The rows' arms before the swivel is chosen; ``back`` ``(N,)`` the girdle's
-    protraction shares chosen at an earlier pass (``None``: choose them here)."""
+          back: np.ndarray) -> _Base:
+    """The rows' arms before the swivel is chosen; ``back`` ``(N,)`` the shares of the
+    girdle's protraction kept (1: the rhythm's own; :func:`_drawn_back`)."""
     n = len(wt)
     delta = rotation.multiply(q_top, _conj(arm.trunk_rest))
     down_t = rotation.rotate(delta, np.broadcast_to([0.0, 0.0, -1.0], (n, 3)))
@@ -435,49 +417,18 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref,
             shoulder = np.where(near[:, None], shoulder_f[rows, pick], shoulder)
             posed_r = np.where(near[:, None], posed_f[rows, pick], posed_r)
             scale = np.where(near, fractions[pick], 1.0)
-        # A hand close in front of the face (AHOJ, ZNÁT, MYSLET): with the shoulder
-        # protracted the wrist's target is nearly straight above it, and the elbow's whole
-        # circle about the shoulder–wrist line lies above the shoulder (no swivel keeps it
-        # down). Drawn back (less protraction, the elevation kept), the shoulder leaves the
-        # target further in front of it and the elbow's lowest point drops: as little as
-        # brings it ELBOW_CLEARANCE below the shoulder, or the least high there is.
-        chosen = np.ones(n)
-        if back is not None:
-            # the passes that settle the hand point keep the first pass's girdle: choosing
-            # it again for each nudged target moves the shoulder under the held swivel
-            lift = back < 1.0
-            if np.any(lift):
-                sub = np.nonzero(lift)[0]
-                q_r[sub] = posture.girdle_rotation(arm.hand, elevation[sub], forward[sub],
-                                                   scale[sub], back[sub])
-                posed_r[sub] = rotation.multiply(w_r[sub], q_r[sub])
-                shoulder[sub] = p_r[sub] + rotation.rotate(posed_r[sub], t_s[sub])
-            chosen = back
-            lift = np.zeros(n, bool)
-        else:
-            low = _lowest_elbow(arm, wt, shoulder, down_t)
-            lift = low > -ELBOW_CLEARANCE
-            if head_top is not None:
-                lift &= wt[:, 2] <= head_top
+        # the girdle's protraction drawn back where _drawn_back chose it (a hand close in
+        # front of the face); the passes that settle the hand point keep the first pass's
+        # share: choosing it again for each nudged target moves the shoulder under the held
+        # swivel
+        chosen = np.asarray(back, dtype=np.float64)
+        lift = chosen < 1.0
         if np.any(lift):
             sub = np.nonzero(lift)[0]
-            backs = _PROTRACTIONS
-            q_f = posture.girdle_rotation(arm.hand, elevation[sub, None], forward[sub, None],
-                                          scale[sub, None], backs)
-            posed_f = rotation.multiply(w_r[sub, None], q_f)
-            shoulder_f = p_r[sub, None] + rotation.rotate(posed_f, t_s[sub, None])
-            reach = np.linalg.norm(wt[sub, None] - shoulder_f, axis=-1) >= arm.min_reach - 1e-12
-            low_f = np.where(reach, _lowest_elbow(arm, wt[sub, None], shoulder_f,
-                                                  down_t[sub, None]), np.inf)
-            ok = low_f <= -ELBOW_CLEARANCE
-            pick = np.where(ok.any(axis=1), np.argmax(ok, axis=1), np.argmin(low_f, axis=1))
-            r = np.arange(len(sub))
-            better = low_f[r, pick] < low[sub]
-            sub, pick, r = sub[better], pick[better], r[better]
-            q_r[sub] = q_f[r, pick]
-            shoulder[sub] = shoulder_f[r, pick]
-            posed_r[sub] = posed_f[r, pick]
-            chosen[sub] = backs[pick]
+            q_r[sub] = posture.girdle_rotation(arm.hand, elevation[sub], forward[sub],
+                                               scale[sub], chosen[sub])
+            posed_r[sub] = rotation.multiply(w_r[sub], q_r[sub])
+            shoulder[sub] = p_r[sub] + rotation.rotate(posed_r[sub], t_s[sub])
         w_s = rotation.multiply(posed_r, skeleton.rotation[arm.s])
     else:
         chosen = np.ones(n)
@@ -591,15 +542,14 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     q_sm = q_s if arm.hand == "P" else q_s * np.array([1.0, 1.0, -1.0, -1.0])
     q_sm = rotation.canonical(q_sm)
     rot = -np.degrees(2.0 * np.arctan2(q_sm[..., 2], q_sm[..., 0]))
-    twist_excess = np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
+    excess = excess + np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
         -rot - posture.SHOULDER_EXTERNAL, 0.0)
     # the elbow's height above the shoulder, on its circle about the shoulder–wrist line
     rise = (b.along * _dot(b.axis, b.up))[:, None] + b.radius[:, None] * (
         np.cos(psi) * _dot(b.down, b.up)[:, None] + np.sin(psi) * _dot(b.side, b.up)[:, None])
     height = np.where(b.above_head[:, None], 0.0, np.maximum(rise, 0.0))
     cost = (_W_SWIVEL * ((psi - b.pref[:, None]) / math.radians(30.0)) ** 2
-            + _W_LIMIT * (excess + _W_TWIST * twist_excess) ** 2
-            + _W_ELBOW * (height / 0.01) ** 2)
+            + _W_LIMIT * excess ** 2 + _W_ELBOW * (height / 0.01) ** 2)
     return cost, q_s, q_e, q_w
 
 
@@ -644,6 +594,58 @@ def _choose(arm, skeleton, base, mode, want, pose_w):
     return psi, q_s, q_e, q_w
 
 
+def _elbow_rise(base: _Base, psi: np.ndarray) -> np.ndarray:
+    """``(N,)`` the elbow's height above the shoulder at the swivels ``psi`` ``(N,)``."""
+    return base.along * _dot(base.axis, base.up) + base.radius * (
+        np.cos(psi) * _dot(base.down, base.up) + np.sin(psi) * _dot(base.side, base.up))
+
+
+def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
+                head_top) -> np.ndarray | None:
+    """``(N,)`` the girdle's protraction shares, where the swivel chosen for ``base`` (the
+    rhythm's protraction) leaves the elbow less than :data:`ELBOW_CLEARANCE` below the
+    shoulder: the largest share of :data:`_PROTRACTIONS` at which the swivel chosen anew
+    leaves that clearance and the posture cost (:func:`_evaluate`) is lower; the rhythm's
+    own (1) where none does. ``None``: no row drawn back.
+
+    A hand close in front of the face (AHOJ, ZNÁT, UČIT) with the shoulder protracted has
+    its wrist's target nearly straight above the shoulder, and the elbow rises above it.
+    Drawn back by the elbow's lowest point on its circle alone (posture5), the shoulder went
+    back also where the swivel that turns the hand as asked sits well above that point: the
+    arm came out worse, and the contact's tilt search then picked a tilt only that girdle
+    reached (POLITIKA's fist on the forehead 4.8 cm above the shoulder, MUŽ 2.3, CÍSAŘ; main
+    within). Drawn back only where it clears the elbow, the other keys keep main's girdle."""
+    if arm.girdle < 0:
+        return None
+    rise = _elbow_rise(base, psi)
+    redo = (rise > -ELBOW_CLEARANCE) & ~base.above_head & base.reach_ok
+    if not np.any(redo):
+        return None
+    rows = np.nonzero(redo)[0]
+    m_r, w_r, p_r = mode[rows], want[rows], pose_w[rows]
+    sub0 = _subset(base, rows)
+    best = np.ones(len(rows))
+    best_cost = _evaluate(arm, skeleton, sub0, psi[rows, None], m_r, w_r, p_r)[0][:, 0]
+    for share in _PROTRACTIONS[1:]:
+        trial = np.ones(len(wt))
+        trial[rows] = share
+        sub = _subset(_base(arm, skeleton, wt, t_top, q_top, head_top, base.pref, trial), rows)
+        p = _choose(arm, skeleton, sub, m_r, w_r, p_r)[0]
+        cost = np.where(sub.reach_ok,
+                        _evaluate(arm, skeleton, sub, p[:, None], m_r, w_r, p_r)[0][:, 0],
+                        np.inf)
+        # only where drawn back this far the elbow clears the shoulder, and the arm is the
+        # better for it: the largest such share
+        clear = (_elbow_rise(sub, p) <= -ELBOW_CLEARANCE) & (best >= 1.0)
+        take = clear & (cost < best_cost - 1e-9)
+        best[take], best_cost[take] = share, cost[take]
+    if np.all(best >= 1.0):
+        return None
+    out = np.ones(len(wt))
+    out[rows] = best
+    return out
+
+
 def _subset(base: _Base, rows: np.ndarray) -> _Base:
     """The rows ``rows`` of ``base`` (its swivel-0 arm computed first)."""
     from dataclasses import fields
@@ -685,13 +687,19 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
     back = None
     while True:
         base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref,
-                     None if psi is None else back)
+                     np.ones(n) if psi is None else back)
         back = base.back
         # the swivel is chosen at the first pass, and once more where the first wrist target
         # ignored the hand point (the hand's orientation was not known yet); the later passes
         # hold it, so that they settle smoothly
         if psi is None:
             psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
+            redrawn = _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top,
+                                  q_top, head_top)
+            if redrawn is not None:
+                base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref, redrawn)
+                back = base.back
+                psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
         else:
             if passes == 1 and offset is not None and np.any(mode != 3):
                 psi = np.where(mode == 3, psi, _choose(arm, skeleton, base, mode, want, pose_w)[0])
