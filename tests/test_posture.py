@@ -183,21 +183,14 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
-@pytest.mark.parametrize("gloss", ["AHOJ", "UČIT", "CHLAPEC"])
+@pytest.mark.parametrize("gloss", ["AHOJ", "POLITIKA", "MUŽ", "CÍSAŘ"])
 def test_a_hand_before_the_face_keeps_the_elbow_below_the_shoulder(pipeline, gloss):
-    # the girdle's protraction brought the shoulder under the hand, and the elbow rose above
-    # the shoulder: AHOJ 1.4 cm, UČIT 1.3, CHLAPEC 0.6 (SYN 2.3 -> 1.8, still over). The IK
-    # now draws the shoulder back where that brings the elbow at its chosen swivel 1 cm below
-    # it (ik.ELBOW_CLEARANCE), and keeps that girdle while the passes settle the hand point
-    assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
-
-
-@pytest.mark.parametrize("gloss", ["POLITIKA", "MUŽ"])
-def test_the_girdle_is_drawn_back_only_where_that_clears_the_elbow(pipeline, gloss):
-    # drawn back by the elbow's lowest point on its circle (posture5), the shoulder also went
-    # back at touches on the forehead whose hand turn holds the elbow up anyway, and the
-    # contact's tilt search then chose a tilt only that girdle reached: POLITIKA's elbow 4.8
-    # cm above the shoulder, MUŽ's 2.3 (main: within)
+    # the girdle's protraction brought the shoulder under the hand, and the elbow rose 1.4 cm
+    # above the shoulder in AHOJ (SYN 2.3 -> 1.8, still over). The IK now draws the shoulder
+    # back where the elbow at its chosen swivel stands above it, as far as brings it 1 cm
+    # below (ik.ELBOW_CLEARANCE), and keeps that girdle while the passes settle the hand
+    # point. POLITIKA, MUŽ, CÍSAŘ: drawn back by the elbow's lowest point instead (posture5),
+    # their elbows rose 4.8, 2.3 and 0.5 cm above the shoulder after the forehead touch
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 

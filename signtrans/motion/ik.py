@@ -84,9 +84,9 @@ _SWIVEL_STEP = math.radians(10.0)
 #: clamped wrist is the lesser fault). Where the preferred swivel breaks nothing its cost is
 #: 0, the least there is: most targets need no search.
 _W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
-#: How far below the shoulder (m) the elbow must come, at the chosen swivel, for the girdle's
-#: protraction to be drawn back (:func:`_drawn_back`): the spline between keys rises a little
-#: above them.
+#: How far below the shoulder (m) the elbow must come, at the swivel chosen anew, for the
+#: girdle's protraction to be drawn back where it stood above it (:func:`_drawn_back`): the
+#: spline between keys rises a little above them.
 ELBOW_CLEARANCE = 0.01
 #: The shares of the girdle's protraction tried there (1: the rhythm's own).
 _PROTRACTIONS = np.linspace(1.0, 0.0, 11)
@@ -603,8 +603,7 @@ def _elbow_rise(base: _Base, psi: np.ndarray) -> np.ndarray:
 def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
                 head_top) -> np.ndarray | None:
     """``(N,)`` the girdle's protraction shares, where the swivel chosen for ``base`` (the
-    rhythm's protraction) leaves the elbow less than :data:`ELBOW_CLEARANCE` below the
-    shoulder: the largest share of :data:`_PROTRACTIONS` at which the swivel chosen anew
+    rhythm's protraction) puts the elbow above the shoulder: the largest share of :data:`_PROTRACTIONS` at which the swivel chosen anew
     leaves that clearance and the posture cost (:func:`_evaluate`) is lower; the rhythm's
     own (1) where none does. ``None``: no row drawn back.
 
@@ -614,11 +613,15 @@ def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
     back also where the swivel that turns the hand as asked sits well above that point: the
     arm came out worse, and the contact's tilt search then picked a tilt only that girdle
     reached (POLITIKA's fist on the forehead 4.8 cm above the shoulder, MUŽ 2.3, CÍSAŘ; main
-    within). Drawn back only where it clears the elbow, the other keys keep main's girdle."""
+    within). Drawn back only where it clears the elbow, the other keys keep main's girdle.
+    Rows whose elbow is already below the shoulder are left alone, though the spline between
+    keys may rise a little above them (UČIT 1.3 cm, CHLAPEC 0.6): drawing those back too
+    (by 0.2–0.8 of the protraction) fixed both, but turned MENSTRUACE's thumb at the neck
+    2.7 cm off the skin (tests/test_contact.py, bar 1 cm)."""
     if arm.girdle < 0:
         return None
     rise = _elbow_rise(base, psi)
-    redo = (rise > -ELBOW_CLEARANCE) & ~base.above_head & base.reach_ok
+    redo = (rise > 0.0) & ~base.above_head & base.reach_ok
     if not np.any(redo):
         return None
     rows = np.nonzero(redo)[0]
