@@ -183,13 +183,13 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
-@pytest.mark.parametrize("gloss", ["AHOJ", "POLITIKA", "MUŽ", "CÍSAŘ"])
+@pytest.mark.parametrize("gloss", ["AHOJ", "UČIT", "POLITIKA", "MUŽ", "CÍSAŘ"])
 def test_a_hand_before_the_face_keeps_the_elbow_below_the_shoulder(pipeline, gloss):
-    # the girdle's protraction brought the shoulder under the hand, and the elbow rose 1.4 cm
-    # above the shoulder in AHOJ (SYN 2.3 -> 1.8, still over). The IK now draws the shoulder
-    # back where the elbow at its chosen swivel stands above it, as far as brings it 1 cm
-    # below (ik.ELBOW_CLEARANCE), and keeps that girdle while the passes settle the hand
-    # point. POLITIKA, MUŽ, CÍSAŘ: drawn back by the elbow's lowest point instead (posture5),
+    # the girdle's protraction brought the shoulder under the hand, and the elbow rose above
+    # the shoulder: AHOJ 1.4 cm, UČIT 1.3 (SYN 2.3 -> 1.8, still over). The IK now draws the
+    # shoulder back where the elbow at its chosen swivel is less than 1 cm below it
+    # (ik.ELBOW_CLEARANCE), as far as brings it there, and keeps that girdle while the
+    # passes settle the hand point. POLITIKA, MUŽ, CÍSAŘ: drawn back by the elbow's lowest point instead (posture5),
     # their elbows rose 4.8, 2.3 and 0.5 cm above the shoulder after the forehead touch
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 

@@ -90,6 +90,8 @@ _W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
 ELBOW_CLEARANCE = 0.01
 #: The shares of the girdle's protraction tried there (1: the rhythm's own).
 _PROTRACTIONS = np.linspace(1.0, 0.0, 11)
+#: ... and the least kept where the elbow is already below the shoulder at the rhythm's own
+_HALF_BACK = 0.5
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
@@ -603,7 +605,8 @@ def _elbow_rise(base: _Base, psi: np.ndarray) -> np.ndarray:
 def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
                 head_top) -> np.ndarray | None:
     """``(N,)`` the girdle's protraction shares, where the swivel chosen for ``base`` (the
-    rhythm's protraction) puts the elbow above the shoulder: the largest share of :data:`_PROTRACTIONS` at which the swivel chosen anew
+    rhythm's protraction) leaves the elbow less than :data:`ELBOW_CLEARANCE` below the
+    shoulder: the largest share of :data:`_PROTRACTIONS` at which the swivel chosen anew
     leaves that clearance and the posture cost (:func:`_evaluate`) is lower; the rhythm's
     own (1) where none does. ``None``: no row drawn back.
 
@@ -614,14 +617,17 @@ def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
     arm came out worse, and the contact's tilt search then picked a tilt only that girdle
     reached (POLITIKA's fist on the forehead 4.8 cm above the shoulder, MUŽ 2.3, CÍSAŘ; main
     within). Drawn back only where it clears the elbow, the other keys keep main's girdle.
-    Rows whose elbow is already below the shoulder are left alone, though the spline between
-    keys may rise a little above them (UČIT 1.3 cm, CHLAPEC 0.6): drawing those back too
-    (by 0.2–0.8 of the protraction) fixed both, but turned MENSTRUACE's thumb at the neck
-    2.7 cm off the skin (tests/test_contact.py, bar 1 cm)."""
+    Where the elbow is already below the shoulder (the spline between keys rises a little
+    above them: UČIT 1.3 cm, CHLAPEC 0.6) the girdle keeps at least :data:`_HALF_BACK` of
+    its protraction: drawn back to 0.2–0.3 there, MENSTRUACE's thumb at the neck turned 2.7 cm
+    off the skin (tests/test_contact.py, bar 1 cm); leaving those rows alone instead let
+    HLAVA's elbow 2 mm above the shoulder between keys drawn back and keys not."""
     if arm.girdle < 0:
         return None
     rise = _elbow_rise(base, psi)
-    redo = (rise > 0.0) & ~base.above_head & base.reach_ok
+    redo = (rise > -ELBOW_CLEARANCE) & ~base.above_head & base.reach_ok
+    # already below the shoulder: drawn back no further than half the protraction
+    floor = np.where(rise > 0.0, 0.0, _HALF_BACK)
     if not np.any(redo):
         return None
     rows = np.nonzero(redo)[0]
@@ -639,7 +645,8 @@ def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
                         np.inf)
         # only where drawn back this far the elbow clears the shoulder, and the arm is the
         # better for it: the largest such share
-        clear = (_elbow_rise(sub, p) <= -ELBOW_CLEARANCE) & (best >= 1.0)
+        clear = (_elbow_rise(sub, p) <= -ELBOW_CLEARANCE) & (best >= 1.0) & (
+            share >= floor[rows] - 1e-9)
         take = clear & (cost < best_cost - 1e-9)
         best[take], best_cost[take] = share, cost[take]
     if np.all(best >= 1.0):
