@@ -286,19 +286,15 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
 # Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
 # (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met, at keys only: the "
-                   "soft end ranges keep every angle within its limit between keys (50 PUD "
-                   "sentences 173 -> 14 violations); at keys the elbow stays above the shoulder "
-                   "at the forehead (SYN 2.3 cm; PREZIDENT, MANŽEL, CÍSAŘ, ZNÁT, VĚDĚT, MYSLET and "
-                   "VLÁDA now within, the fingers tilted up at its side, lexicon/NOTES.md), the "
-                   "upper arm's "
-                   "twist at the other "
-                   "shoulder (BRNO 73° against 70°; JÁ 73° between keys at 69.5°; KRÁL, "
-                   "NEMOCNICE, ÚŘAD, MY, ŽENA, REGISTR and HLAVA now within), "
-                   "the elbow past 145° (MANŽELKA 146.0 between its keys held at 145; ŠTERNBERK, "
-                   "beside the temple, now within every limit) (docs/motion.md, Arm posture; "
-                   "measured on "
-                   "those entries, not all 717 again)")
+@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: on the full "
+                   "count (each of the 717 entries alone, the two-handed letters, the first 50 "
+                   "PUD sentences; 837 items) 18 items still break a limit, from 75 at the "
+                   "start of wave 2's ninth session: the elbow above the shoulder (SYN 1.8 cm, "
+                   "two-handed T 2.5, KRÁLÍK 1.8, DĚLITELNOST 1.6, AGREGACE 1.4, two-handed K "
+                   "1.4, CHLAPEC 0.6, DĚDEČEK 0.4, INFORMACE 0.3, two-handed A 0.3, Ň 0.2 cm: "
+                   "the last millimetres come from the nonmanual shoulder rise) and the upper "
+                   "arm's internal rotation past 70° (LOUPAT 98.6, VEJCE 75.5, JÁ 73.3, BRNO "
+                   "73.0, SUŠIT 73.0, NÁŠ 71.4, PUD 16 70.9) (docs/motion.md, Arm posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
