@@ -269,13 +269,15 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: on the full "
                    "count (each of the 717 entries alone, the two-handed letters, the first 50 "
-                   "PUD sentences; 837 items) 18 items still break a limit, from 75 at the "
-                   "start of wave 2's ninth session: the elbow above the shoulder (SYN 1.8 cm, "
-                   "two-handed T 2.5, KRÁLÍK 1.8, DĚLITELNOST 1.6, AGREGACE 1.4, two-handed K "
-                   "1.4, CHLAPEC 0.6, DĚDEČEK 0.4, INFORMACE 0.3, two-handed A 0.3, Ň 0.2 cm: "
-                   "the last millimetres come from the nonmanual shoulder rise) and the upper "
-                   "arm's internal rotation past 70° (LOUPAT 98.6, VEJCE 75.5, JÁ 73.3, BRNO "
-                   "73.0, SUŠIT 73.0, NÁŠ 71.4, PUD 16 70.9) (docs/motion.md, Arm posture)")
+                   "PUD sentences; 837 items) 25 items still break a limit, from 75 at the "
+                   "start of wave 2's ninth session: the elbow above the shoulder (two-handed "
+                   "T 2.5 cm, SYN 2.3, KRÁLÍK 1.8, DĚLITELNOST 1.6, AHOJ 1.4, AGREGACE 1.4, "
+                   "two-handed K 1.4, UČIT 1.3, PUD 10 1.3, HLEDAT 1.2, INFORMACE 0.7, CHLAPEC "
+                   "0.6, DĚDEČEK, SLON, UČITEL 0.4, two-handed A 0.3, Ň, VYPADAT 0.2 cm: "
+                   "the protracted girdle before the face, and the nonmanual shoulder rise) and "
+                   "the upper arm's internal rotation past 70° (LOUPAT 98.6, VEJCE 75.5, JÁ "
+                   "73.3, BRNO 73.0, SUŠIT 73.0, NÁŠ 71.4, PUD 16 70.9) (docs/motion.md, Arm "
+                   "posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
