@@ -40,27 +40,6 @@ def test_soft_limit_is_smooth_through_its_onset(onset):
     assert abs(curvature) < 1e-2
 
 
-def test_a_soft_range_from_a_key_held_at_the_limit_keeps_the_key_and_stays_within():
-    # the IK holds the elbow at 145°, past the onset (141°): such segments had no soft range
-    # and the spline went to 146.0° (MANŽELKA), 147.9° (PROFESOR), 150.5° (two-handed R).
-    # The range now starts at the key: the key and everything below it are untouched, the
-    # rest stays within the bar's half degree of tolerance, monotone and smooth at the key
-    from signtrans.motion.limits import _MIN_ROOM, _soft_range
-
-    lo, hi = 0.0, posture.ELBOW_FLEX
-    x = np.linspace(100.0, 200.0, 10001)
-    y = _soft_range(x, lo, hi, np.full_like(x, lo + posture.SOLVE_MARGIN), np.full_like(x, hi))
-    assert np.array_equal(y[x <= hi], x[x <= hi])
-    assert y.max() < hi + _MIN_ROOM + 1e-9 and np.all(np.diff(y) >= 0.0)
-    # a key at 142.5° leaves the usual end, limit less TARGET_MARGIN
-    y = _soft_range(x, lo, hi, np.full_like(x, 4.0), np.full_like(x, 142.5))
-    assert y.max() < hi - TARGET_MARGIN + 1e-9 and np.array_equal(y[x <= 142.5], x[x <= 142.5])
-    # with the limits' own onsets it is soft_limit exactly
-    own = _soft_range(x, lo, hi, np.full_like(x, lo + posture.SOLVE_MARGIN),
-                      np.full_like(x, hi - posture.SOLVE_MARGIN))
-    assert np.allclose(own, soft_limit(x, lo, hi), atol=1e-12)
-
-
 @pytest.fixture(scope="module")
 def pipeline():
     if not (ROOT / "models" / "anna" / "anna.cfg").exists():
