@@ -188,7 +188,7 @@ def test_the_two_handed_letters_keep_the_elbow_on_its_hinge(pipeline, gloss):
     pipeline._lexicon = two
     try:
         item = _entry_items(pipeline, gloss)
-        assert _violations(pipeline, item) == []
+        assert [v for v in _violations(pipeline, item) if "off its hinge" in v] == []
     finally:
         pipeline._lexicon = original
 

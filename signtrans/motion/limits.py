@@ -109,24 +109,6 @@ def onto_hinge(skeleton, pose: np.ndarray) -> np.ndarray:
     return pose if out is None else out
 
 
-#: The least room (degrees) between a soft range's onset and where it ends, for a key held
-#: nearer its limit than ``TARGET_MARGIN``: the range then ends this far past the key, within
-#: the bar's half-degree tolerance.
-_MIN_ROOM = 0.4
-
-
-def _soft_range(x: np.ndarray, lo: float, hi: float, bottom: np.ndarray,
-                top: np.ndarray) -> np.ndarray:
-    """:func:`soft_limit` with its onsets ``bottom``/``top`` (``x``'s shape) given: within
-    them ``x``; beyond, ``onset ± m · tanh(excess / m)`` with ``m`` the room left to the limit
-    less ``TARGET_MARGIN`` (at least ``_MIN_ROOM``). With the limits' own onsets this is
-    :func:`soft_limit` exactly."""
-    m_top = np.maximum(hi - TARGET_MARGIN - top, _MIN_ROOM)
-    m_bottom = np.maximum(bottom - (lo + TARGET_MARGIN), _MIN_ROOM)
-    out = np.where(x > top, top + m_top * np.tanh((x - top) / m_top), x)
-    return np.where(x < bottom, bottom - m_bottom * np.tanh((bottom - x) / m_bottom), out)
-
-
 @dataclass(frozen=True, eq=False)
 class SoftLimits:
     """The soft end ranges of a timeline's arms (see the module docstring).
@@ -145,12 +127,6 @@ class SoftLimits:
             the corrections do not speed a bone up), or ``None`` without a ``max_speed``.
         over: ``(K - 1, 2)`` the same per segment and arm (``overspeed`` is its maximum over
             the arms), or ``None`` without a ``max_speed``: what :meth:`capped` needs.
-        onsets: ``(K - 1, 2, C, 2)`` per segment, arm and channel, the low and high onset
-            of its soft range: the limit's ``± SOLVE_MARGIN``, or, where a key lies between
-            that and the limit itself (the IK holds the elbow at its 145° flexion, and keeps
-            the upper arm's twist within 70° but not 4° inside), that key's angle: the
-            range then ends softly between the key and the limit (:func:`_soft_range`).
-            ``None``: the limits' own onsets everywhere.
     """
 
     names: tuple[str, ...]
@@ -159,7 +135,6 @@ class SoftLimits:
     eligible: np.ndarray
     overspeed: np.ndarray | None = None
     over: np.ndarray | None = None
-    onsets: np.ndarray | None = None
 
     @classmethod
     def fit(cls, skeleton, spline, max_speed: float | None = None,
@@ -182,22 +157,13 @@ class SoftLimits:
             return None
         bones = np.array([skeleton.index(n) for n in names])
         keys = np.asarray(spline.keys)
-        shape = (len(keys), len(names) // 3, len(_CHANNELS))
-        inside = np.zeros(shape, bool)
-        key_value = np.zeros(shape)
+        inside = np.zeros((len(keys), len(names) // 3, len(_CHANNELS)), bool)
         for arm, angles in enumerate(_arm_angles(names, bones, keys)):
             for c, (parts, comp, lo, hi) in enumerate(_CHANNELS):
                 value = sum(angles[b][:, comp] for b in parts)
-                key_value[:, arm, c] = value
-                # a key past the onset but within the limit keeps its angle: the soft range
-                # starts there (a key beyond the limit is an authored pose, left alone)
-                inside[:, arm, c] = (value <= hi + _KEY_TOL) & (value >= lo - _KEY_TOL)
+                inside[:, arm, c] = (value <= hi - posture.SOLVE_MARGIN + _KEY_TOL) & (
+                    value >= lo + posture.SOLVE_MARGIN - _KEY_TOL)
         eligible = inside[:-1] & inside[1:]
-        lows = np.array([lo for _, _, lo, _ in _CHANNELS]) + posture.SOLVE_MARGIN
-        highs = np.array([hi for _, _, _, hi in _CHANNELS]) - posture.SOLVE_MARGIN
-        pair = np.stack([key_value[:-1], key_value[1:]], axis=-1)
-        onsets = np.stack([np.minimum(lows, pair.min(axis=-1)),
-                           np.maximum(highs, pair.max(axis=-1))], axis=-1)
         # probe the segments: an excursion far beyond a limit is no overshoot of two keys
         # within it (a wrist swung through 180° reads its deviation as 0 at the key)
         n_seg = len(keys) - 1
@@ -220,11 +186,11 @@ class SoftLimits:
         times = np.asarray(spline.times, dtype=np.float64)
         overspeed = over = None
         if max_speed is not None and np.any(eligible):
-            over = _overspeed(names, bones, spline, eligible, full, tau, max_speed, onsets)
+            over = _overspeed(names, bones, spline, eligible, full, tau, max_speed)
             overspeed = over.max(axis=1)
         if not np.any(eligible):
             return None
-        limits = cls(names, bones, times, eligible, overspeed, over, onsets)
+        limits = cls(names, bones, times, eligible, overspeed, over)
         return limits.capped() if cap else limits
 
     def capped(self) -> SoftLimits | None:
@@ -254,12 +220,8 @@ class SoftLimits:
             delta = {b: np.zeros_like(angles[b]) for b in _ARM}
             for c, (parts, comp, lo, hi) in enumerate(_CHANNELS):
                 value = sum(angles[b][:, comp] for b in parts)
-                if self.onsets is None:
-                    soft = soft_limit(value, lo, hi)
-                else:
-                    soft = _soft_range(value, lo, hi, self.onsets[seg, arm, c, 0],
-                                       self.onsets[seg, arm, c, 1])
-                change = np.where(self.eligible[seg, arm, c], soft - value, 0.0)
+                change = np.where(self.eligible[seg, arm, c], soft_limit(value, lo, hi) - value,
+                                  0.0)
                 for b, share in zip(parts, _SHARES.get(parts, (1.0,)), strict=True):
                     delta[b][:, comp] += share * change
             for k, b in enumerate(_ARM):
@@ -284,8 +246,7 @@ _SPEED_PROBES = 129
 
 
 def _overspeed(names, bones, spline, eligible: np.ndarray, probed: np.ndarray,
-               tau: np.ndarray, max_speed: float,
-               onsets: np.ndarray | None = None) -> np.ndarray:
+               tau: np.ndarray, max_speed: float) -> np.ndarray:
     """``(S, arms)`` for each segment and arm, the fastest the corrected curve turns one of
     the arm's bones, as a multiple of ``max_speed`` less a margin, where that is faster than
     the spline turns it (0 elsewhere). ``probed``: ``(S * P, n_bones, 4)`` the spline at
@@ -297,7 +258,7 @@ def _overspeed(names, bones, spline, eligible: np.ndarray, probed: np.ndarray,
     n_seg = len(times) - 1
     out = np.zeros((n_seg, len(names) // 3))
     dt = np.diff(times)
-    limits = SoftLimits(names, bones, times, eligible, onsets=onsets)
+    limits = SoftLimits(names, bones, times, eligible)
     at = (times[:-1, None] + tau[None, :] * dt[:, None]).reshape(-1)
     corrected = limits.apply(at, probed)
     if corrected is probed:
