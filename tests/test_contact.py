@@ -3,6 +3,8 @@ CPU-skinned avatar."""
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 import pytest
 from motion_support import bundled_pipeline, skin_probe
@@ -234,20 +236,45 @@ def test_the_shoulder_signs_touch_within_a_centimetre_or_stay_clear(gloss):
             assert probe().hand_distance(pose, pl.hand).min() >= 0.01, (gloss, pl)
 
 
+@cache
+def _lexicon_keys():
+    """``[(gloss, [(placement, pose)])]`` of every sign entry of the lexicon: the builds are
+    most of the lexicon-wide tests' cost (10+ minutes on 2 cores), so they share them."""
+    p = pipeline()
+    return [(gloss, _contact_keys(gloss)) for gloss, entry in p.lexicon.entries.items()
+            if entry.kind == "sign"]
+
+
 # The issue's bar over the whole lexicon: 12 keys failed at first, the last MODŘINA's thumb at
 # the neck 1.13 cm off (docs/motion.md). 10+ minutes on 2 cores.
 @pytest.mark.slow
 def test_every_contact_key_of_the_lexicon_touches():
-    p = pipeline()
     bad = []
-    for gloss, entry in p.lexicon.entries.items():
-        if entry.kind != "sign":
-            continue
-        for pl, pose in _contact_keys(gloss):
+    for gloss, keys in _lexicon_keys():
+        for pl, pose in keys:
             if pl.contact:
                 gap = probe().part_gap(pl.hand, pl.contact, pose)
                 if abs(gap) > 0.01:
                     bad.append((gloss, pl.contact, round(gap, 4)))
+    assert not bad
+
+
+# The bar's other half: a hand placed at a body site without a contact stays at least 1 cm
+# clear of the body at that key, every vertex of its skin. Six signs failed: the hands moved
+# apart after their placement came back toward the chest (OBYVATEL's right thumb 0.05 cm
+# inside it, ŽIVOT 0.29, BYDLET 0.58, ARMÁDA 0.67, ZIMA 0.76, MILOVAT 0.77 cm); the move
+# apart now keeps each hand as clear as it was (clearance.separate_hands). Shares the
+# builds of the test above (alone it costs as much).
+@pytest.mark.slow
+def test_every_key_placed_at_the_body_without_contact_stays_a_centimetre_clear():
+    bad = []
+    for gloss, keys in _lexicon_keys():
+        for pl, pose in keys:
+            if pl.contact or pl.location is None:
+                continue
+            gap = float(probe().hand_distance(pose, pl.hand).min())
+            if gap < 0.01:
+                bad.append((gloss, pl.hand, pl.location, round(gap, 4)))
     assert not bad
 
 

@@ -698,8 +698,18 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
     ``solve_hand(hand, target) -> rotations`` places a hand's palm centre at ``target``."""
     if not getattr(sites, "parts", None):
         return
+    # how clear of the body each hand is before it is moved: a move apart along a curved
+    # chest (and the wrist's own rotation kept by the solve, which turns the hand as the
+    # forearm moves) brought the thumbs of hands placed 1.5 cm clear back to 0.3-0.8 cm from
+    # it, OBYVATEL's inside it (issue 15: non-contact keys stay 1 cm clear); each hand is
+    # then taken back out to where it was, or to CLEARANCE, whichever is nearer the body,
+    # so that a touching hand the move took along is not lifted off its touch
+    keep = None
     for _ in range(4):
         abs_t, abs_q = _forward(skeleton, pose)
+        if keep is None:
+            keep = {h: min(CLEARANCE, body_gap(sites, skeleton, abs_t, abs_q, h)[0])
+                    for h in ("P", "L")}
         if _hands_apart(sites, skeleton, abs_t, abs_q):
             return
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
@@ -718,6 +728,23 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
             for bone, q in solve_hand(hand, here + 0.5 * (HANDS_GAP - gap + 0.002) * away
                                       ).items():
                 pose[skeleton.index(bone)] = q
+        for hand in ("P", "L"):
+            _keep_clear(sites, skeleton, pose, hand, keep[hand], solve_hand)
+
+
+def _keep_clear(sites, skeleton, pose: np.ndarray, hand: str, want: float, solve_hand,
+                steps: int = 6) -> None:
+    """Move ``hand``'s palm centre out along the body's normal (``pose`` in place) until its
+    points (:func:`body_gap`) are ``want`` (metres) clear of the body, as
+    :func:`clear_placement` does for a placement without a contact."""
+    for _ in range(steps):
+        abs_t, abs_q = _forward(skeleton, pose)
+        gap, normal, _ = body_gap(sites, skeleton, abs_t, abs_q, hand)
+        if normal is None or gap >= want - 1e-4:
+            return
+        target = _palm_point(skeleton, abs_t, abs_q, hand) + (want - gap + 0.001) * normal
+        for bone, q in solve_hand(hand, target).items():
+            pose[skeleton.index(bone)] = q
 
 
 def _palm_point(skeleton, abs_t, abs_q, hand: str) -> np.ndarray:
