@@ -279,9 +279,9 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
                    "two-handed K 1.4, UČIT 1.3, PUD 10 1.3, HLEDAT 1.2, INFORMACE 0.7, CHLAPEC "
                    "0.6, DĚDEČEK, SLON, UČITEL 0.4, two-handed A 0.3, Ň, VYPADAT 0.2 cm: "
                    "the protracted girdle before the face, and the nonmanual shoulder rise) and "
-                   "the upper arm's internal rotation past 70° (LOUPAT 98.6, VEJCE 75.5, JÁ "
-                   "73.3, BRNO 73.0, SUŠIT 73.0, NÁŠ 71.4, PUD 16 70.9) (docs/motion.md, Arm "
-                   "posture)")
+                   "the upper arm's internal rotation past 70° (JÁ 73.3, BRNO 73.0, NÁŠ 71.4, "
+                   "PUD 16 70.9; LOUPAT, VEJCE and SUŠIT now within by their forms, "
+                   "lexicon/NOTES.md) (docs/motion.md, Arm posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
