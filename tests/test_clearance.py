@@ -183,6 +183,19 @@ def test_batched_body_gaps_agree_with_one_pose_at_a_time():
     assert np.allclose(batched, one, atol=1e-9)
 
 
+# Two hands placed near each other without a contact are moved apart after their placement:
+# along a curved chest, the wrist's rotation kept, that brought hands placed 1.5 cm clear back
+# into it (OBYVATEL's thumbs 0.05 cm inside the chest, MILOVAT's 0.77 cm from it, against the
+# issue's 1 cm for keys without contact); the move apart keeps each hand as clear as it was
+@pytest.mark.parametrize("gloss", ["OBYVATEL", "MILOVAT"])
+def test_hands_moved_apart_stay_clear_of_the_chest(gloss):
+    tl = _sign_timeline(gloss)
+    keys = [tl.key_poses[r.key] for r in tl.keys if r.role == "keyframe"]
+    for pose in keys:
+        for hand in "PL":
+            assert probe().hand_distance(pose, hand).min() >= 0.01, (gloss, hand)
+
+
 @pytest.mark.slow
 def test_fists_shaking_in_front_of_the_chest_stay_out_of_it():
     # ZIMA after PRAHA: the keys are clear of the chest and so is the joint-space path, but
