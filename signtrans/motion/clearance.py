@@ -707,14 +707,14 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
     keep = None
     for _ in range(4):
         abs_t, abs_q = _forward(skeleton, pose)
-        if keep is None:
-            keep = {h: min(CLEARANCE, body_gap(sites, skeleton, abs_t, abs_q, h)[0])
-                    for h in ("P", "L")}
         if _hands_apart(sites, skeleton, abs_t, abs_q):
             return
         gap, direction = hands_gap(sites, skeleton, abs_t, abs_q)
         if direction is None or gap >= HANDS_GAP - 1e-4:
             return
+        if keep is None:  # measured only for hands that are moved (most are apart)
+            keep = {h: min(CLEARANCE, body_gap(sites, skeleton, abs_t, abs_q, h)[0])
+                    for h in ("P", "L")}
         # apart along the line between the palms (the nearest points of two interlocked
         # fists point any way), side to side and up and down, not toward the body or away
         # from it (the placement has just cleared the body)
