@@ -218,6 +218,17 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
+@pytest.mark.parametrize("gloss", ["AHOJ", "UČIT", "POLITIKA", "MUŽ", "CÍSAŘ"])
+def test_a_hand_before_the_face_keeps_the_elbow_below_the_shoulder(pipeline, gloss):
+    # the girdle's protraction brought the shoulder under the hand, and the elbow rose above
+    # the shoulder: AHOJ 1.4 cm, UČIT 1.3. The IK draws the shoulder back where
+    # the elbow at its chosen swivel is less than 1 cm below it (ik.ELBOW_CLEARANCE), as far
+    # as brings it there, and keeps that girdle while the passes settle the hand point.
+    # POLITIKA, MUŽ, CÍSAŘ: drawn back by the elbow's lowest point instead (posture5), their
+    # elbows rose 4.8, 2.3 and 0.5 cm above the shoulder after the forehead touch
+    assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+
+
 def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):
     # the import read ŽENA as the palm flat on the ear with the fingers forward: the wrist
     # then lay behind the ear, the elbow crossed in front of the chest (the upper arm twisted

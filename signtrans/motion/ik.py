@@ -59,6 +59,7 @@ __all__ = [
     "solve_arms",
     "palm_centre",
     "DEFAULT_SWIVEL",
+    "ELBOW_CLEARANCE",
     "ELBOW_MAX_FLEX",
     "FOREARM_MAX_TWIST",
     "SiteResolver",
@@ -83,6 +84,14 @@ _SWIVEL_STEP = math.radians(10.0)
 #: clamped wrist is the lesser fault). Where the preferred swivel breaks nothing its cost is
 #: 0, the least there is: most targets need no search.
 _W_SWIVEL, _W_LIMIT, _W_ELBOW = 1.0, 1.0, 1.0e5
+#: How far below the shoulder (m) the elbow must come, at the swivel chosen anew, for the
+#: girdle's protraction to be drawn back where it stood above it (:func:`_drawn_back`): the
+#: spline between keys rises a little above them.
+ELBOW_CLEARANCE = 0.01
+#: The shares of the girdle's protraction tried there (1: the rhythm's own).
+_PROTRACTIONS = np.linspace(1.0, 0.0, 11)
+#: ... and the least kept where the elbow is already below the shoulder at the rhythm's own
+_HALF_BACK = 0.5
 
 _X = np.array([1.0, 0.0, 0.0])
 _Y = np.array([0.0, 1.0, 0.0])
@@ -350,6 +359,7 @@ class _Base:
     above_head: np.ndarray
     pref: np.ndarray  # the preferred swivel
     outward: np.ndarray  # +1 where a positive turn about ``axis`` takes the elbow outward
+    back: np.ndarray  # the share of the girdle's protraction kept (ELBOW_CLEARANCE)
     upper0: np.ndarray | None = None  # the upper arm's absolute rotation at swivel 0
     hand0: np.ndarray | None = None  # the hand's rest frame then
 
@@ -366,7 +376,10 @@ def _trunk(arm: _Arm, poses: np.ndarray, skeleton: Skeleton):
     return t, q
 
 
-def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _Base:
+def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref,
+          back: np.ndarray) -> _Base:
+    """The rows' arms before the swivel is chosen; ``back`` ``(N,)`` the shares of the
+    girdle's protraction kept (1: the rhythm's own; :func:`_drawn_back`)."""
     n = len(wt)
     delta = rotation.multiply(q_top, _conj(arm.trunk_rest))
     down_t = rotation.rotate(delta, np.broadcast_to([0.0, 0.0, -1.0], (n, 3)))
@@ -391,6 +404,8 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
         posed_r = rotation.multiply(w_r, q_r)
         shoulder = p_r + rotation.rotate(posed_r, t_s)
         near = np.linalg.norm(wt - shoulder, axis=-1) < arm.min_reach - 1e-12
+        scale = np.ones(n)
+        rows = np.arange(n)
         if np.any(near):
             fractions = np.array([1.0, 0.75, 0.5, 0.25, 0.0])
             q_f = posture.girdle_rotation(arm.hand, elevation[:, None], forward[:, None],
@@ -400,12 +415,25 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
             far = np.linalg.norm(wt[:, None] - shoulder_f, axis=-1) >= arm.min_reach - 1e-12
             far[:, -1] = True
             pick = np.argmax(far, axis=1)
-            rows = np.arange(n)
             q_r = np.where(near[:, None], q_f[rows, pick], q_r)
             shoulder = np.where(near[:, None], shoulder_f[rows, pick], shoulder)
             posed_r = np.where(near[:, None], posed_f[rows, pick], posed_r)
+            scale = np.where(near, fractions[pick], 1.0)
+        # the girdle's protraction drawn back where _drawn_back chose it (a hand close in
+        # front of the face); the passes that settle the hand point keep the first pass's
+        # share: choosing it again for each nudged target moves the shoulder under the held
+        # swivel
+        chosen = np.asarray(back, dtype=np.float64)
+        lift = chosen < 1.0
+        if np.any(lift):
+            sub = np.nonzero(lift)[0]
+            q_r[sub] = posture.girdle_rotation(arm.hand, elevation[sub], forward[sub],
+                                               scale[sub], chosen[sub])
+            posed_r[sub] = rotation.multiply(w_r[sub], q_r[sub])
+            shoulder[sub] = p_r[sub] + rotation.rotate(posed_r[sub], t_s[sub])
         w_s = rotation.multiply(posed_r, skeleton.rotation[arm.s])
     else:
+        chosen = np.ones(n)
         shoulder = t_top + rotation.rotate(q_top, np.broadcast_to(skeleton.translation[arm.s],
                                                                  (n, 3)))
         w_s = rotation.multiply(q_top, skeleton.rotation[arm.s])
@@ -446,7 +474,7 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref) -> _B
     radius = np.sqrt(np.maximum(arm.l1 * arm.l1 - along * along, 0.0))
     above = wt[:, 2] > head_top if head_top is not None else np.zeros(n, bool)
     return _Base(shoulder, w_s, q_r, q_e, wia, axis, down, side, -down_t, along, radius,
-                 reach_ok, above, pref, np.where(flip, -1.0, 1.0))
+                 reach_ok, above, pref, np.where(flip, -1.0, 1.0), chosen)
 
 
 def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode: np.ndarray,
@@ -568,6 +596,66 @@ def _choose(arm, skeleton, base, mode, want, pose_w):
     return psi, q_s, q_e, q_w
 
 
+def _elbow_rise(base: _Base, psi: np.ndarray) -> np.ndarray:
+    """``(N,)`` the elbow's height above the shoulder at the swivels ``psi`` ``(N,)``."""
+    return base.along * _dot(base.axis, base.up) + base.radius * (
+        np.cos(psi) * _dot(base.down, base.up) + np.sin(psi) * _dot(base.side, base.up))
+
+
+def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
+                head_top) -> np.ndarray | None:
+    """``(N,)`` the girdle's protraction shares, where the swivel chosen for ``base`` (the
+    rhythm's protraction) leaves the elbow less than :data:`ELBOW_CLEARANCE` below the
+    shoulder: the largest share of :data:`_PROTRACTIONS` at which the swivel chosen anew
+    leaves that clearance and the posture cost (:func:`_evaluate`) is lower; the rhythm's
+    own (1) where none does. ``None``: no row drawn back.
+
+    A hand close in front of the face (AHOJ, ZNÁT, UČIT) with the shoulder protracted has
+    its wrist's target nearly straight above the shoulder, and the elbow rises above it.
+    Drawn back by the elbow's lowest point on its circle alone (posture5), the shoulder went
+    back also where the swivel that turns the hand as asked sits well above that point: the
+    arm came out worse, and the contact's tilt search then picked a tilt only that girdle
+    reached (POLITIKA's fist on the forehead 4.8 cm above the shoulder, MUŽ 2.3, CÍSAŘ; main
+    within). Drawn back only where it clears the elbow, the other keys keep main's girdle.
+    Where the elbow is already below the shoulder (the spline between keys rises a little
+    above them: UČIT 1.3 cm, CHLAPEC 0.6) the girdle keeps at least :data:`_HALF_BACK` of
+    its protraction: drawn back to 0.2–0.3 there, MENSTRUACE's thumb at the neck turned 2.7 cm
+    off the skin (tests/test_contact.py, bar 1 cm); leaving those rows alone instead let
+    HLAVA's elbow 2 mm above the shoulder between keys drawn back and keys not."""
+    if arm.girdle < 0:
+        return None
+    rise = _elbow_rise(base, psi)
+    redo = (rise > -ELBOW_CLEARANCE) & ~base.above_head & base.reach_ok
+    # already below the shoulder: drawn back no further than half the protraction
+    floor = np.where(rise > 0.0, 0.0, _HALF_BACK)
+    if not np.any(redo):
+        return None
+    rows = np.nonzero(redo)[0]
+    m_r, w_r, p_r = mode[rows], want[rows], pose_w[rows]
+    sub0 = _subset(base, rows)
+    best = np.ones(len(rows))
+    best_cost = _evaluate(arm, skeleton, sub0, psi[rows, None], m_r, w_r, p_r)[0][:, 0]
+    for share in _PROTRACTIONS[1:]:
+        trial = np.ones(len(wt))
+        trial[rows] = share
+        sub = _subset(_base(arm, skeleton, wt, t_top, q_top, head_top, base.pref, trial), rows)
+        p = _choose(arm, skeleton, sub, m_r, w_r, p_r)[0]
+        cost = np.where(sub.reach_ok,
+                        _evaluate(arm, skeleton, sub, p[:, None], m_r, w_r, p_r)[0][:, 0],
+                        np.inf)
+        # only where drawn back this far the elbow clears the shoulder, and the arm is the
+        # better for it: the largest such share
+        clear = (_elbow_rise(sub, p) <= -ELBOW_CLEARANCE) & (best >= 1.0) & (
+            share >= floor[rows] - 1e-9)
+        take = clear & (cost < best_cost - 1e-9)
+        best[take], best_cost[take] = share, cost[take]
+    if np.all(best >= 1.0):
+        return None
+    out = np.ones(len(wt))
+    out[rows] = best
+    return out
+
+
 def _subset(base: _Base, rows: np.ndarray) -> _Base:
     """The rows ``rows`` of ``base`` (its swivel-0 arm computed first)."""
     from dataclasses import fields
@@ -606,13 +694,22 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
     psi = None
     passes = 0
     last_miss = np.full(n, np.inf)
+    back = None
     while True:
-        base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref)
+        base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref,
+                     np.ones(n) if psi is None else back)
+        back = base.back
         # the swivel is chosen at the first pass, and once more where the first wrist target
         # ignored the hand point (the hand's orientation was not known yet); the later passes
         # hold it, so that they settle smoothly
         if psi is None:
             psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
+            redrawn = _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top,
+                                  q_top, head_top)
+            if redrawn is not None:
+                base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref, redrawn)
+                back = base.back
+                psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
         else:
             if passes == 1 and offset is not None and np.any(mode != 3):
                 psi = np.where(mode == 3, psi, _choose(arm, skeleton, base, mode, want, pose_w)[0])

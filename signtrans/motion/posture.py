@@ -155,14 +155,17 @@ def _from_angles(bone: str, flex, spread, twist) -> np.ndarray:
 
 
 def girdle_rotation(hand: str, elevation: np.ndarray, forward: np.ndarray,
-                    scale: np.ndarray | float = 1.0) -> np.ndarray:
+                    scale: np.ndarray | float = 1.0,
+                    protraction: np.ndarray | float = 1.0) -> np.ndarray:
     """``(..., 4)`` keyframe rotation of ``{hand}Rameno`` for an arm raised ``elevation``
     degrees from hanging (``(...)``), ``forward`` ``(...)`` in ``[0, 1]`` the share of that
     elevation that is forward (flexion) rather than sideways; ``scale`` ``(...)`` scales the
-    girdle's angles (the IK lowers it where it would bring the shoulder too near the hand)."""
+    girdle's angles (the IK lowers it where it would bring the shoulder too near the hand),
+    ``protraction`` ``(...)`` its protraction alone (the IK draws the shoulder back where a
+    hand close in front of the face would otherwise lift the elbow above it)."""
     elevation = np.asarray(elevation, dtype=np.float64)
     g = np.clip(GIRDLE_RATIO * (elevation - GIRDLE_ONSET), 0.0, GIRDLE_MAX) * scale
-    f = np.clip(np.asarray(forward, dtype=np.float64), 0.0, 1.0)
+    f = np.clip(np.asarray(forward, dtype=np.float64), 0.0, 1.0) * protraction
     # Rameno: flexion = protraction, spread = elevation (anatomy.AXIS_SIGNS)
     return _from_angles(f"{hand}Rameno", g * f, g, np.zeros_like(g))
 
