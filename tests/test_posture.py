@@ -218,15 +218,26 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
-@pytest.mark.parametrize("gloss", ["AHOJ", "UČIT", "POLITIKA", "MUŽ", "CÍSAŘ"])
+@pytest.mark.parametrize("gloss", ["AHOJ", "UČIT", "HLEDAT", "POLITIKA", "MUŽ", "CÍSAŘ"])
 def test_a_hand_before_the_face_keeps_the_elbow_below_the_shoulder(pipeline, gloss):
     # the girdle's protraction brought the shoulder under the hand, and the elbow rose above
-    # the shoulder: AHOJ 1.4 cm, UČIT 1.3. The IK draws the shoulder back where
+    # the shoulder: AHOJ 1.4 cm, UČIT 1.3, HLEDAT 1.2. The IK draws the shoulder back where
     # the elbow at its chosen swivel is less than 1 cm below it (ik.ELBOW_CLEARANCE), as far
     # as brings it there, and keeps that girdle while the passes settle the hand point.
     # POLITIKA, MUŽ, CÍSAŘ: drawn back by the elbow's lowest point instead (posture5), their
     # elbows rose 4.8, 2.3 and 0.5 cm above the shoulder after the forehead touch
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+
+
+def test_hledat_keeps_its_fist_on_the_eye_with_the_girdle_drawn_back(pipeline):
+    # with the girdle drawn back at HLEDAT's last key, the clearance's turn search took a turn
+    # whose solve the arm could not follow (it missed by 5 cm) and the fist ended 3.65 cm off
+    # the skin (contact bar: 1 cm); the search now keeps the touching part where it was
+    from test_contact import _contact_keys, probe
+
+    gaps = [probe().part_gap(pl.hand, pl.contact, pose)
+            for pl, pose in _contact_keys("HLEDAT") if pl.contact]
+    assert len(gaps) == 4 and max(abs(g) for g in gaps) <= 0.01, gaps
 
 
 def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):

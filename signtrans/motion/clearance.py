@@ -513,7 +513,8 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
         for bone, q in solve(target, turn).items():
             pose[skeleton.index(bone)] = q
     if contact is not None:
-        turn = _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
+        turn = _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn,
+                            contact)
         if lower:
             target = _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip,
                             want, turn)
@@ -651,7 +652,8 @@ def _turns_about(turn):
 _SEARCH_ANGLES = tuple(math.radians(a) for a in (-70.0, -35.0, 35.0, 70.0))
 
 
-def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
+def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn,
+                 contact=None):
     """The turn a touching hand ends with (``turn`` where it is out of the body or nothing
     is better). A touching hand still in the body after the lift and the tilt: ``pose`` (in place)
     re-solved with the hand turned about its touching point by the one of a few turns (about
@@ -663,6 +665,7 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
     heel of the hand 2.2 cm under it after a 40° tilt), while another turn, toward a side
     the arm can follow, takes it out."""
     gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
+    was = None if contact is None else _part_point(sites, skeleton, pose, hand, contact)
     for _ in range(2):
         if gap >= want - 1e-4:
             return turn
@@ -674,6 +677,13 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
                 trial = pose.copy()
                 for bone, r in solve(target, q).items():
                     trial[skeleton.index(bone)] = r
+                # a turn the arm cannot follow moves the part off its target rather than
+                # the hand about it (as in _lower): HLEDAT's fist at the eye, with the
+                # girdle drawn back, took a turn whose solve missed by 5 cm and ended
+                # 3.65 cm off the skin (the contact bar is 1 cm)
+                if was is not None and np.linalg.norm(
+                        _part_point(sites, skeleton, trial, hand, contact) - was) > _PART_SLIDE:
+                    continue
                 g = body_gap(sites, skeleton, *_forward(skeleton, trial), hand, skip)[0]
                 if best is None or g > best[0]:
                     best = (g, q, trial)
