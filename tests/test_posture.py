@@ -240,6 +240,23 @@ def test_hledat_keeps_its_fist_on_the_eye_with_the_girdle_drawn_back(pipeline):
     assert len(gaps) == 4 and max(abs(g) for g in gaps) <= 0.01, gaps
 
 
+@pytest.mark.parametrize("gloss, alphabet", [("Ň", None), ("A", "two-handed")])
+def test_the_shoulders_rise_leaves_the_elbow_below_the_shoulder(pipeline, gloss, alphabet):
+    # the non-manual rise of the shoulders (hands working high) turns the clavicle, and an
+    # elbow out to the side rises faster than the shoulder joint: Ň's elbow came 0.2 cm above
+    # the shoulder, the two-handed A's 0.3, though without the rise both stay below; the
+    # rise is now capped by the room the elbow has (nonmanual._HandSampler._rise_room)
+    from signtrans.lexicon import Lexicon
+
+    original = pipeline._lexicon
+    if alphabet is not None:
+        pipeline._lexicon = Lexicon.load(pipeline.lexicon_dir).with_alphabet(alphabet)
+    try:
+        assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+    finally:
+        pipeline._lexicon = original
+
+
 def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):
     # the import read ŽENA as the palm flat on the ear with the fingers forward: the wrist
     # then lay behind the ear, the elbow crossed in front of the chest (the upper arm twisted

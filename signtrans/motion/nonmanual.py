@@ -594,6 +594,7 @@ class _HandSampler:
         poses = manual(self.times)
         abs_t, _, _ = absolute_transforms(skeleton, skeleton.translation,
                                           local_rotations(skeleton, poses))
+        abs_t_posed = abs_t
         rest, _, _ = absolute_transforms(skeleton, skeleton.translation,
                                          local_rotations(skeleton, rotation.identity(
                                              len(skeleton))))
@@ -607,6 +608,38 @@ class _HandSampler:
         self.shoulders = {s: rest[skeleton.index(f"{s}Paze")] if f"{s}Paze" in skeleton.names
                           else rest[skeleton.index("Hlava")] for s in ("L", "P")}
         self.eye = rest[skeleton.index("Hlava")] + np.array([0.0, -0.07, 0.032])
+        self.rise_room = {s: self._rise_room(skeleton, poses, abs_t_posed, s)
+                          for s in ("L", "P")}
+
+    def _rise_room(self, skeleton: Skeleton, poses: np.ndarray, abs_t: np.ndarray,
+                   side: str) -> np.ndarray:
+        """``(k,)`` degrees of the shoulder's rise (``{side}Rameno``'s spread) that leave
+        the elbow :data:`RISE_ELBOW_MARGIN` below the shoulder joint at each sample (``inf``
+        where the rise lowers the elbow or the skeleton lacks the bones).
+
+        The rise turns the clavicle about its inner end: an elbow out to the side of the
+        shoulder rises with it faster than the shoulder joint (about 4 mm per degree for
+        a hand before the face), and one the arm left just below the shoulder came up
+        above it (Ň 0.2 cm, the two-handed A 0.3 cm)."""
+        from ..character.anatomy import axis_signs, mirror_rotation
+        from ..character.kinematics import absolute_transforms, local_rotations
+
+        names = (f"{side}Rameno", f"{side}Paze", f"{side}Predlokti")
+        if not all(n in skeleton.names for n in names):
+            return np.full(len(self.times), np.inf)
+        g, s, e = (skeleton.index(n) for n in names)
+        gap = abs_t[:, s, 2] - abs_t[:, e, 2]
+        # one degree more rise, composed as the track composes it (NonManualTrack.apply)
+        q = rotation.from_euler("ZXY", np.array([axis_signs(names[0])[0] * 1.0, 0.0, 0.0]))
+        if side == "L":
+            q = mirror_rotation(q)
+        lifted = np.array(poses, dtype=np.float64, copy=True)
+        lifted[:, g] = rotation.multiply(lifted[:, g], q)
+        t1, _, _ = absolute_transforms(skeleton, skeleton.translation,
+                                       local_rotations(skeleton, lifted))
+        per_degree = gap - (t1[:, s, 2] - t1[:, e, 2])
+        room = np.maximum(gap - RISE_ELBOW_MARGIN, 0.0) / np.maximum(per_degree, 1e-12)
+        return np.where(per_degree > 1e-9, room, np.inf)
 
     def active(self, side: str) -> np.ndarray:
         """``(k,)`` 0..1: how far the hand is out of its rest place (a hand in use)."""
@@ -685,6 +718,11 @@ def _blinks(ch: _Channels, timings, pauses, duration: float,
     return local, (last, tuple(c for c in candidates if c >= last + _BLINK_MIN_GAP))
 
 
+#: How far below the shoulder joint (m) the shoulder's rise leaves the elbow, at most
+#: (:meth:`_HandSampler._rise_room`): the rise's curve is a spline through 10 Hz samples.
+RISE_ELBOW_MARGIN = 0.001
+#: The breath's swing of the shoulders (degrees of ``Rameno``'s spread, each way).
+_BREATH_RISE = 0.8
 #: The shoulder's rise is held off this long (s) before and after a touch of its hand: the
 #: 0.5 s smoothing of the channel then leaves none of it at the touch.
 _TOUCH_MARGIN = 0.3
@@ -708,7 +746,7 @@ def _body(ch: _Channels, sample: _HandSampler, duration: float, offset: float = 
 
     ch.add("Zada", 0, wave(breath, 0.7))
     for b in _both("Rameno"):
-        ch.add(b, 1, wave(breath, 0.8, -0.5))
+        ch.add(b, 1, wave(breath, _BREATH_RISE, -0.5))
     ch.add("Panev", 1, wave(shift, 0.8))
     ch.add("Krk", 1, wave(shift, -0.6))  # the head stays level over the shifting hips
     if not sample.ok:
@@ -727,9 +765,17 @@ def _body(ch: _Channels, sample: _HandSampler, duration: float, offset: float = 
         high = smoothstep((sample.wrists[s][:, 2] - (sample.shoulders[s][2] - 0.28)) / 0.25)
         for a, z in (touches or {}).get(s, ()):
             high[(t >= a - _TOUCH_MARGIN) & (t <= z + _TOUCH_MARGIN)] = 0.0
-        high = np.convolve(np.pad(high * sample.active(s), 2, mode="edge"), kernel,
+        rise = np.convolve(np.pad(2.0 * high * sample.active(s), 2, mode="edge"), kernel,
                            mode="valid")
-        ch.add(f"{s}Rameno", 1, _Curve(t, 2.0 * high))
+        # never so high that the elbow comes above the shoulder (with the breath's share on
+        # top): capped by the least room of the five samples about each, then smoothed as
+        # the rise is, the capped curve stays within every sample's room
+        room = np.maximum(sample.rise_room[s] - _BREATH_RISE, 0.0)
+        room = np.min(np.lib.stride_tricks.sliding_window_view(
+            np.pad(room, 2, mode="edge"), 5), axis=-1)
+        rise = np.convolve(np.pad(np.minimum(rise, room), 2, mode="edge"), kernel,
+                           mode="valid")
+        ch.add(f"{s}Rameno", 1, _Curve(t, rise))
 
 
 def viseme_pose(skeleton: Skeleton, viseme: str | None) -> np.ndarray:
