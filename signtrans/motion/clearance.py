@@ -663,12 +663,23 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn,
     The tilt turns the hand toward the normal at its deepest point; where the wrist's limits
     do not let the arm follow that turn the hand stays in (BRITSKÝ's thumb on the chin, the
     heel of the hand 2.2 cm under it after a 40° tilt), while another turn, toward a side
-    the arm can follow, takes it out."""
+    the arm can follow, takes it out.
+
+    With ``contact``, a search that ends with that part more than :data:`_PART_SLIDE` from
+    where it was is undone: a turn the arm cannot follow moves the part off its target
+    rather than the hand about it (as in :func:`_lower`). With the girdle drawn back,
+    HLEDAT's fist at the eye took a turn whose solve missed by 5 cm and ended 3.65 cm off
+    the skin (the contact bar is 1 cm). The whole search is judged, not each turn: BRITSKÝ's
+    thumb leaves the chin by 1.1 cm at its first turn and the second brings it back
+    (0.05 cm from where it was, the heel out of the chin)."""
     gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
+    if gap >= want - 1e-4:
+        return turn
+    entry = (pose.copy(), turn)
     was = None if contact is None else _part_point(sites, skeleton, pose, hand, contact)
     for _ in range(2):
         if gap >= want - 1e-4:
-            return turn
+            break
         best = None
         for axis in np.eye(3):
             for angle in _SEARCH_ANGLES:
@@ -677,20 +688,17 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn,
                 trial = pose.copy()
                 for bone, r in solve(target, q).items():
                     trial[skeleton.index(bone)] = r
-                # a turn the arm cannot follow moves the part off its target rather than
-                # the hand about it (as in _lower): HLEDAT's fist at the eye, with the
-                # girdle drawn back, took a turn whose solve missed by 5 cm and ended
-                # 3.65 cm off the skin (the contact bar is 1 cm)
-                if was is not None and np.linalg.norm(
-                        _part_point(sites, skeleton, trial, hand, contact) - was) > _PART_SLIDE:
-                    continue
                 g = body_gap(sites, skeleton, *_forward(skeleton, trial), hand, skip)[0]
                 if best is None or g > best[0]:
                     best = (g, q, trial)
         if best is None or best[0] <= gap + 1e-4:
-            return turn
+            break
         gap, turn, trial = best
         pose[...] = trial
+    if was is not None and np.linalg.norm(
+            _part_point(sites, skeleton, pose, hand, contact) - was) > _PART_SLIDE:
+        pose[...] = entry[0]
+        return entry[1]
     return turn
 
 
