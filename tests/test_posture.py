@@ -218,6 +218,45 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
+@pytest.mark.parametrize("gloss", ["AHOJ", "UČIT", "HLEDAT", "POLITIKA", "MUŽ", "CÍSAŘ"])
+def test_a_hand_before_the_face_keeps_the_elbow_below_the_shoulder(pipeline, gloss):
+    # the girdle's protraction brought the shoulder under the hand, and the elbow rose above
+    # the shoulder: AHOJ 1.4 cm, UČIT 1.3, HLEDAT 1.2. The IK draws the shoulder back where
+    # the elbow at its chosen swivel is less than 1 cm below it (ik.ELBOW_CLEARANCE), as far
+    # as brings it there, and keeps that girdle while the passes settle the hand point.
+    # POLITIKA, MUŽ, CÍSAŘ: drawn back by the elbow's lowest point instead (posture5), their
+    # elbows rose 4.8, 2.3 and 0.5 cm above the shoulder after the forehead touch
+    assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+
+
+def test_hledat_keeps_its_fist_on_the_eye_with_the_girdle_drawn_back(pipeline):
+    # with the girdle drawn back at HLEDAT's last key, the clearance's turn search took a turn
+    # whose solve the arm could not follow (it missed by 5 cm) and the fist ended 3.65 cm off
+    # the skin (contact bar: 1 cm); the search now keeps the touching part where it was
+    from test_contact import _contact_keys, probe
+
+    gaps = [probe().part_gap(pl.hand, pl.contact, pose)
+            for pl, pose in _contact_keys("HLEDAT") if pl.contact]
+    assert len(gaps) == 4 and max(abs(g) for g in gaps) <= 0.01, gaps
+
+
+@pytest.mark.parametrize("gloss, alphabet", [("Ň", None), ("A", "two-handed")])
+def test_the_shoulders_rise_leaves_the_elbow_below_the_shoulder(pipeline, gloss, alphabet):
+    # the non-manual rise of the shoulders (hands working high) turns the clavicle, and an
+    # elbow out to the side rises faster than the shoulder joint: Ň's elbow came 0.2 cm above
+    # the shoulder, the two-handed A's 0.3, though without the rise both stay below; the
+    # rise is now capped by the room the elbow has (nonmanual._HandSampler._rise_room)
+    from signtrans.lexicon import Lexicon
+
+    original = pipeline._lexicon
+    if alphabet is not None:
+        pipeline._lexicon = Lexicon.load(pipeline.lexicon_dir).with_alphabet(alphabet)
+    try:
+        assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+    finally:
+        pipeline._lexicon = original
+
+
 def test_zena_grasps_the_earlobe_with_the_arm_within_its_limits(pipeline):
     # the import read ŽENA as the palm flat on the ear with the fingers forward: the wrist
     # then lay behind the ear, the elbow crossed in front of the chest (the upper arm twisted
@@ -274,11 +313,10 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
                    "between keys held at the limit (25 items before: MANŽELKA 146.0, PROFESOR "
                    "147.9, SCHVALOVAT 147.4, most two-handed letters, R 150.5; a soft range "
                    "from such keys met it but jumped the acceleration, docs/motion.md), the "
-                   "elbow above the shoulder (two-handed "
-                   "T 2.5 cm, SYN 2.3, KRÁLÍK 1.8, DĚLITELNOST 1.6, AHOJ 1.4, AGREGACE 1.4, "
-                   "two-handed K 1.4, UČIT 1.3, PUD 10 1.3, HLEDAT 1.2, INFORMACE 0.7, CHLAPEC "
-                   "0.6, DĚDEČEK, SLON, UČITEL 0.4, two-handed A 0.3, Ň, VYPADAT 0.2 cm: "
-                   "the protracted girdle before the face, and the nonmanual shoulder rise) and "
+                   "elbow above the shoulder (KRÁLÍK 2.5 cm, 0.3 before the girdle's "
+                   "round 3, two-handed T 1.9, SYN 1.6, DĚLITELNOST 1.2, AGREGACE 1.0, "
+                   "two-handed K 0.6, CHLAPEC 0.5, DĚDEČEK 0.4, INFORMACE, MENSTRUACE 0.3 "
+                   "cm: hands before the face the drawn-back girdle does not clear) and "
                    "the upper arm's internal rotation past 70° (JÁ 73.3, BRNO 73.0, NÁŠ 71.4, "
                    "PUD 16 70.9; LOUPAT, VEJCE and SUŠIT now within by their forms, "
                    "lexicon/NOTES.md) (docs/motion.md, Arm posture)")
