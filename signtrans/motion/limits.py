@@ -39,7 +39,7 @@ import numpy as np
 
 from . import posture
 
-__all__ = ["TARGET_MARGIN", "SoftLimits", "onto_hinge", "soft_limit"]
+__all__ = ["TARGET_MARGIN", "SoftLimits", "into_flexion_onset", "onto_hinge", "soft_limit"]
 
 #: The soft range never brings an angle nearer its limit than this (degrees).
 TARGET_MARGIN = 1.0
@@ -105,6 +105,43 @@ def onto_hinge(skeleton, pose: np.ndarray) -> np.ndarray:
         if out is None:
             out = np.array(pose, dtype=np.float64, copy=True)
         q = posture._from_angles(bone, flex, np.clip(spread, -_HINGE_ONSET, _HINGE_ONSET), twist)
+        out[i] = q if float(np.dot(q, pose[i])) >= 0.0 else -q
+    return pose if out is None else out
+
+
+#: Where an authored key's elbow flexion goes back to (degrees): the soft range's onset, the
+#: end of the IK's solve range (``ik.ELBOW_MAX_FLEX``).
+_FLEX_ONSET = posture.ELBOW_FLEX - posture.SOLVE_MARGIN
+#: How far past the limit an authored elbow still counts as held at it (degrees): the
+#: joint-limit bar's tolerance. One bent farther is an authored pose beyond the limit, left
+#: alone like every other angle of such a key.
+_FLEX_HELD = 0.5
+
+
+def into_flexion_onset(skeleton, pose: np.ndarray) -> np.ndarray:
+    """``pose`` ``(n_bones, 4)`` with each elbow bent past the soft range's onset
+    (``ELBOW_FLEX − SOLVE_MARGIN``, 141°) but not past the limit (145°, within
+    :data:`_FLEX_HELD`) bent back to the onset, its spread and twist kept; the same array
+    where no elbow is so bent.
+
+    The two-handed letters are recorded poses whose elbows the importer clamped at the
+    anatomical 145°, and many of their keys follow one another there: a key at the limit
+    leaves a soft range no room, and the spline between two such keys overshot (R 150.5°,
+    E 147.9°, CH 146.5°). At the onset the key is one the soft ranges start from, like
+    every key the IK solves; the hand moves by the 4° of the forearm's arc at most."""
+    out = None
+    for side in "PL":
+        bone = f"{side}Predlokti"
+        if bone not in skeleton.names:
+            continue
+        i = skeleton.index(bone)
+        flex, spread, twist = posture.anatomical_angles(bone, pose[i])
+        flex = float(flex)
+        if not (_FLEX_ONSET + _KEY_TOL < flex <= posture.ELBOW_FLEX + _FLEX_HELD):
+            continue
+        if out is None:
+            out = np.array(pose, dtype=np.float64, copy=True)
+        q = posture._from_angles(bone, _FLEX_ONSET, spread, twist)
         out[i] = q if float(np.dot(q, pose[i])) >= 0.0 else -q
     return pose if out is None else out
 

@@ -58,7 +58,7 @@ from .interpolate import (
     run_tangents,
     stroke_pace,
 )
-from .limits import SoftLimits, onto_hinge
+from .limits import SoftLimits, into_flexion_onset, onto_hinge
 from .policy import DEFAULT_POLICY, TransitionPolicy
 
 if TYPE_CHECKING:
@@ -515,6 +515,10 @@ class Timeline:
                                                 f"quaternion: {q.tolist()!r}", clip.source,
                                                 line, bone)
                         pose[index[bone]] = q / size
+                    if kf.rotations:
+                        # a recorded elbow held at its 145° limit: back to the soft range's
+                        # onset, where the IK solves (limits.into_flexion_onset)
+                        pose = into_flexion_onset(skeleton, pose)
                     for placement in kf.placements:
                         _place_once(placed, skeleton, pose, placement, sites, clip, kf)
                     ease = kf.ease
