@@ -8,7 +8,13 @@ import numpy as np
 import pytest
 
 from signtrans.motion import posture
-from signtrans.motion.limits import TARGET_MARGIN, SoftLimits, onto_hinge, soft_limit
+from signtrans.motion.limits import (
+    TARGET_MARGIN,
+    SoftLimits,
+    into_flexion_onset,
+    onto_hinge,
+    soft_limit,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 FPS = 25
@@ -96,6 +102,64 @@ def test_onto_hinge_brings_an_elbow_back_to_the_onset_and_keeps_its_flexion_and_
     others[p] = False
     assert np.array_equal(out[others], pose[others])
     assert onto_hinge(sk, out) is out  # nothing beyond the onset left: the same array
+
+
+def test_into_flexion_onset_bends_an_elbow_held_at_the_limit_back_and_keeps_its_spread_and_twist(
+        pipeline):
+    # the two-handed letters are recordings whose elbows the importer clamped at 145°: a key
+    # there left the soft range no room, and R's left elbow reached 150.5° between two of them
+    sk = pipeline.model.skeleton
+    pose = np.tile(np.array([1.0, 0.0, 0.0, 0.0]), (len(sk), 1))
+    p, left = sk.index("PPredlokti"), sk.index("LPredlokti")
+    onset = posture.ELBOW_FLEX - posture.SOLVE_MARGIN
+    pose[p] = posture._from_angles("PPredlokti", posture.ELBOW_FLEX, 3.0, 25.0)
+    pose[left] = posture._from_angles("LPredlokti", onset - 10.0, -2.0, 40.0)  # within it
+    out = into_flexion_onset(sk, pose)
+    flex, spread, twist = (float(a) for a in posture.anatomical_angles("PPredlokti", out[p]))
+    assert (flex, spread, twist) == pytest.approx((onset, 3.0, 25.0), abs=1e-9)
+    others = np.ones(len(sk), bool)
+    others[p] = False
+    assert np.array_equal(out[others], pose[others])
+    assert into_flexion_onset(sk, out) is out  # nothing past the onset left: the same array
+    # an elbow authored beyond the limit (and its tolerance) is an authored pose: left alone
+    pose[p] = posture._from_angles("PPredlokti", posture.ELBOW_FLEX + 2.0, 0.0, 0.0)
+    assert into_flexion_onset(sk, pose) is pose
+
+
+def _two_handed_timeline(pipeline, gloss):
+    from signtrans.lexicon import Lexicon
+    from signtrans.lexicon.plan import PlanItem
+
+    two = Lexicon.load(pipeline.lexicon_dir).with_alphabet("two-handed")
+    original = pipeline._lexicon
+    pipeline._lexicon = two
+    try:
+        item = PlanItem(gloss=gloss, kind="fingerspelled", span=(0, 1), surface=gloss.lower(),
+                        lemma=gloss.lower(), clips=(gloss,))
+        return pipeline.timeline([item])
+    finally:
+        pipeline._lexicon = original
+
+
+# Keys held at the elbow's 145° limit, and the spline between them overshooting it: before,
+# the IK clamped a target nearer than the bent arm reaches at 145° (MANŽELKA 146.0° between
+# two such keys, PROFESOR 147.9°), and the two-handed letters' recorded keys sat there (R
+# 150.5°, E 147.9°; R 152.8° with the clearance's vias solved at 141° between them). Now
+# every key is at most at the onset (141°) and the soft range keeps the curve within 144°.
+@pytest.mark.parametrize("gloss", ["MANŽELKA", "PROFESOR", "two-handed R", "two-handed E"])
+def test_the_elbow_stays_within_its_limit_between_keys_once_held_at_it(pipeline, gloss):
+    if gloss.startswith("two-handed "):
+        tl = _two_handed_timeline(pipeline, gloss.split()[-1])
+    else:
+        tl = _timeline(pipeline, gloss)
+    sk = pipeline.model.skeleton
+    poses = tl.sample(FPS)
+    onset = posture.ELBOW_FLEX - posture.SOLVE_MARGIN
+    for hand in "PL":
+        keys = posture.arm_angles(sk, np.asarray(tl.key_poses), hand)
+        assert keys.elbow_flex.max() <= onset + 1e-6
+        a = posture.arm_angles(sk, poses, hand)
+        assert a.elbow_flex.max() <= posture.ELBOW_FLEX - TARGET_MARGIN + 1e-6
 
 
 def test_a_skeleton_without_arms_has_no_limits():
