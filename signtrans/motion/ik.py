@@ -67,11 +67,8 @@ __all__ = [
 
 #: Preferred outward turn of the elbow from straight below the shoulder–wrist line (radians).
 DEFAULT_SWIVEL = math.radians(20.0)
-#: The elbow flexion the IK solves within: the anatomical 145° (reference/anatomy.md) less
-#: ``SOLVE_MARGIN``, like every other angle of a solved key. A key held at 145° itself left the
-#: soft end range (limits.py, onset 141°) no room: two neighbouring keys there and the spline
-#: between them overshot to 146–150.5° (MANŽELKA, PROFESOR, the two-handed R).
-ELBOW_MAX_FLEX = math.radians(posture.ELBOW_FLEX - posture.SOLVE_MARGIN)
+#: Elbow flexion range (reference/anatomy.md: 0–145°).
+ELBOW_MAX_FLEX = math.radians(posture.ELBOW_FLEX)
 #: The forearm bone's pronation/supination, each way (its share of the ±80° of the forearm
 #: and wrist together).
 FOREARM_MAX_TWIST = math.radians(posture.FOREARM_TWIST_SHARE
