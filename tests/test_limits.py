@@ -121,6 +121,8 @@ def test_into_flexion_onset_bends_an_elbow_held_at_the_limit_back_and_keeps_its_
     others[p] = False
     assert np.array_equal(out[others], pose[others])
     assert into_flexion_onset(sk, out) is out  # nothing past the onset left: the same array
+    # only the sides asked for: the timeline's keyframe writes the left forearm, not the right
+    assert into_flexion_onset(sk, pose, "L") is pose
     # an elbow authored beyond the limit (and its tolerance) is an authored pose: left alone
     pose[p] = posture._from_angles("PPredlokti", posture.ELBOW_FLEX + 2.0, 0.0, 0.0)
     assert into_flexion_onset(sk, pose) is pose

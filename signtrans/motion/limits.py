@@ -118,8 +118,8 @@ _FLEX_ONSET = posture.ELBOW_FLEX - posture.SOLVE_MARGIN
 _FLEX_HELD = 0.5
 
 
-def into_flexion_onset(skeleton, pose: np.ndarray) -> np.ndarray:
-    """``pose`` ``(n_bones, 4)`` with each elbow bent past the soft range's onset
+def into_flexion_onset(skeleton, pose: np.ndarray, sides: str = "PL") -> np.ndarray:
+    """``pose`` ``(n_bones, 4)`` with each elbow of ``sides`` bent past the soft range's onset
     (``ELBOW_FLEX − SOLVE_MARGIN``, 141°) but not past the limit (145°, within
     :data:`_FLEX_HELD`) bent back to the onset, its spread and twist kept; the same array
     where no elbow is so bent.
@@ -130,7 +130,7 @@ def into_flexion_onset(skeleton, pose: np.ndarray) -> np.ndarray:
     E 147.9°, CH 146.5°). At the onset the key is one the soft ranges start from, like
     every key the IK solves; the hand moves by the 4° of the forearm's arc at most."""
     out = None
-    for side in "PL":
+    for side in sides:
         bone = f"{side}Predlokti"
         if bone not in skeleton.names:
             continue

@@ -515,10 +515,12 @@ class Timeline:
                                                 f"quaternion: {q.tolist()!r}", clip.source,
                                                 line, bone)
                         pose[index[bone]] = q / size
-                    if kf.rotations:
-                        # a recorded elbow held at its 145° limit: back to the soft range's
-                        # onset, where the IK solves (limits.into_flexion_onset)
-                        pose = into_flexion_onset(skeleton, pose)
+                    # a recorded elbow held at its 145° limit: back to the soft range's onset
+                    # (limits.into_flexion_onset); only the forearms this keyframe writes, not
+                    # one it holds as the IK solved it for the key before
+                    written = "".join(h for h in "PL" if f"{h}Predlokti" in kf.rotations)
+                    if written:
+                        pose = into_flexion_onset(skeleton, pose, written)
                     for placement in kf.placements:
                         _place_once(placed, skeleton, pose, placement, sites, clip, kf)
                     ease = kf.ease
