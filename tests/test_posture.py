@@ -309,17 +309,18 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: on the full "
                    "count (each of the 717 entries alone, the two-handed letters, the first 50 "
                    "PUD sentences; 837 items) 75 items broke a limit at the start of wave 2's "
-                   "ninth session, 49 at the start of the tenth. Left (recounted after the "
-                   "tenth session's merges: see docs/motion.md): the elbow 0.5-2.9° past its "
-                   "145° between keys the IK holds at or near the limit (PROFESOR 147.9, "
-                   "SCHVALOVAT 147.4, HODINY 146.4, MANŽELKA, DÍVKA 146.0, ZKUSIT 145.7, JÍST "
-                   "145.5, two-handed Y 146.2; the two-handed letters' recorded keys now go "
-                   "back to 141°), the elbow above the shoulder (KRÁLÍK 2.5 cm, two-handed T, "
-                   "SYN, DĚLITELNOST, AGREGACE, two-handed K, CHLAPEC, DĚDEČEK, INFORMACE, "
-                   "MENSTRUACE: hands before the face the drawn-back girdle does not clear) "
-                   "and the upper arm's internal rotation past 70° (JÁ 73.3, BRNO 73.0, NÁŠ "
-                   "71.4, PUD 16 70.9; LOUPAT, VEJCE and SUŠIT now within by their forms, "
-                   "lexicon/NOTES.md) (docs/motion.md, Arm posture)")
+                   "ninth session, 49 at the start of the tenth, 25 at its end (counted): the "
+                   "elbow 0.5-2.9° past its 145° between keys the IK holds at or near the "
+                   "limit (PROFESOR 147.9, SCHVALOVAT 147.4, HODINY 146.4, two-handed Y 146.2, "
+                   "MANŽELKA 146.1, DÍVKA 146.0, ZKUSIT 145.7, JÍST, EVROPSKÝ 145.5; the "
+                   "two-handed letters' recorded keys now go back to 141°), the elbow above "
+                   "the shoulder (KRÁLÍK 2.5 cm, two-handed T 2.0, SYN 1.6, DĚLITELNOST 1.2, "
+                   "two-handed K 1.1, AGREGACE 1.0, CHLAPEC 0.5, DĚDEČEK 0.4, INFORMACE, "
+                   "MENSTRUACE 0.3: hands before the face the drawn-back girdle does not "
+                   "clear) and the upper arm's internal rotation past 70° (PODVODNÍK 80.1, JÁ "
+                   "73.3, BRNO 73.0, NÁŠ 71.4, PUD 16 70.9, KULHAT 70.7; LOUPAT, VEJCE and "
+                   "SUŠIT now within by their forms, lexicon/NOTES.md) (docs/motion.md, Arm "
+                   "posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
