@@ -513,11 +513,34 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
         for bone, q in solve(target, turn).items():
             pose[skeleton.index(bone)] = q
     if contact is not None:
-        turn = _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn,
-                            contact)
+        # a turn the arm cannot follow moves the touching part off its target rather than
+        # the hand about it: with the girdle drawn back, HLEDAT's fist at the eye took a
+        # turn whose solve missed by 5 cm and ended 3.65 cm off. Where the search (and the
+        # lowering after it) leaves the part more than _PART_SLIDE from where it was, the
+        # hand without the search is tried too, and the search is kept only where it ends
+        # nearer both bars (_bar_excess): undone outright, MENSTRUACE's K (the thumb 1.26 cm
+        # off the neck after the search, the rest of the hand 0.28 cm in) kept its thumb
+        # 0.78 cm off with the rest 1.40 cm in the neck (test_contact's bar 0.5 cm). The
+        # whole search is judged, not each turn (BRITSKÝ's first turn moves the thumb
+        # 1.1 cm, the second brings it back with the heel out of the chin).
+        kept = (pose.copy(), turn, target)
+        was = _part_point(sites, skeleton, pose, hand, contact)
+        turn = _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
+        searched = not np.array_equal(pose, kept[0])
         if lower:
             target = _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip,
                             want, turn)
+        if searched and np.linalg.norm(
+                _part_point(sites, skeleton, pose, hand, contact) - was) > _PART_SLIDE:
+            other = kept[0].copy()
+            other_target = kept[2]
+            if lower:
+                other_target = _lower(sites, skeleton, other, hand, start, other_target,
+                                      solve, contact, skip, want, kept[1])
+            if _bar_excess(sites, skeleton, other, hand, contact) <= \
+                    _bar_excess(sites, skeleton, pose, hand, contact) + 1e-4:
+                pose[...] = other
+                turn, target = kept[1], other_target
     return target
 
 
@@ -579,6 +602,19 @@ def _rest_gap(sites, skeleton, pose, hand, contact) -> float:
     if not len(pts):
         return np.inf
     return float(sites.surface.signed_distance(pts, skeleton, abs_t, abs_q).min())
+
+
+def _bar_excess(sites, skeleton, pose, hand, contact) -> float:
+    """How far (metres) a touching ``hand`` in ``pose`` is beyond the two bars a touch is held
+    to, summed: its ``contact`` part more than :data:`LOWER_ABOVE` off the skin, and the rest
+    of the hand (:func:`_rest_gap`) more than the penetration bar's 5 mm in the body."""
+    off = _skin_side(sites, skeleton, pose, hand, contact)
+    rest = _rest_gap(sites, skeleton, pose, hand, contact)
+    return max(off - LOWER_ABOVE, 0.0) + max(-rest - _REST_BAR, 0.0)
+
+
+#: How deep (metres) the rest of a touching hand may be in the body: the penetration bar.
+_REST_BAR = 0.005
 
 
 def _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip, want, turn):
@@ -652,8 +688,7 @@ def _turns_about(turn):
 _SEARCH_ANGLES = tuple(math.radians(a) for a in (-70.0, -35.0, 35.0, 70.0))
 
 
-def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn,
-                 contact=None):
+def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
     """The turn a touching hand ends with (``turn`` where it is out of the body or nothing
     is better). A touching hand still in the body after the lift and the tilt: ``pose`` (in place)
     re-solved with the hand turned about its touching point by the one of a few turns (about
@@ -665,18 +700,11 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn,
     heel of the hand 2.2 cm under it after a 40° tilt), while another turn, toward a side
     the arm can follow, takes it out.
 
-    With ``contact``, a search that ends with that part more than :data:`_PART_SLIDE` from
-    where it was is undone: a turn the arm cannot follow moves the part off its target
-    rather than the hand about it (as in :func:`_lower`). With the girdle drawn back,
-    HLEDAT's fist at the eye took a turn whose solve missed by 5 cm and ended 3.65 cm off
-    the skin (the contact bar is 1 cm). The whole search is judged, not each turn: BRITSKÝ's
-    thumb leaves the chin by 1.1 cm at its first turn and the second brings it back
-    (0.05 cm from where it was, the heel out of the chin)."""
+    A search that leaves the touching part off the skin is undone by the caller
+    (:func:`clear_placement`), after the lowering."""
     gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
     if gap >= want - 1e-4:
         return turn
-    entry = (pose.copy(), turn)
-    was = None if contact is None else _part_point(sites, skeleton, pose, hand, contact)
     for _ in range(2):
         if gap >= want - 1e-4:
             break
@@ -695,10 +723,6 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn,
             break
         gap, turn, trial = best
         pose[...] = trial
-    if was is not None and np.linalg.norm(
-            _part_point(sites, skeleton, pose, hand, contact) - was) > _PART_SLIDE:
-        pose[...] = entry[0]
-        return entry[1]
     return turn
 
 
