@@ -178,8 +178,9 @@ def test_contacts_with_a_head_touch_the_site_on_the_skinned_avatar(bundled):
     assert len(checked) >= 15
     # a few documented edits (lexicon/NOTES.md), named, not a way round the check: VEJCE's
     # curled index taps the chin, not its palm the neck; SUŠIT's fists meet each other, not
-    # the stomach (the import's touch is between the hands); their touches, where they have
-    # one, are in test_contact.py's lexicon-wide bar
+    # the stomach (the import's touch is between the hands); ŠTERNBERK's hand is beside the
+    # temple, not on the ear no arm within its limits reaches; their touches, where they
+    # have one, are in test_contact.py's lexicon-wide bar
     assert sorted(g for g, _, _ in moved) == ["SUŠIT", "VEJCE", "ŠTERNBERK"], moved
     far = [(g, h, s, round(d * 1000, 1)) for g, h, s, d in checked if d > 0.015]
     assert not far, f"hands farther than 1.5 cm from the site (mm): {far}"

@@ -232,7 +232,8 @@ def test_a_hand_before_the_face_keeps_the_elbow_below_the_shoulder(pipeline, glo
 def test_hledat_keeps_its_fist_on_the_eye_with_the_girdle_drawn_back(pipeline):
     # with the girdle drawn back at HLEDAT's last key, the clearance's turn search took a turn
     # whose solve the arm could not follow (it missed by 5 cm) and the fist ended 3.65 cm off
-    # the skin (contact bar: 1 cm); the search now keeps the touching part where it was
+    # the skin (contact bar: 1 cm); a search that moves the touching part is now undone
+    # where the hand without it is no farther beyond the bars (clearance.clear_placement)
     from test_contact import _contact_keys, probe
 
     gaps = [probe().part_gap(pl.hand, pl.contact, pose)

@@ -518,29 +518,28 @@ def clear_placement(sites, skeleton, pose: np.ndarray, hand: str, target: np.nda
         # turn whose solve missed by 5 cm and ended 3.65 cm off. Where the search (and the
         # lowering after it) leaves the part more than _PART_SLIDE from where it was, the
         # hand without the search is tried too, and the search is kept only where it ends
-        # nearer both bars (_bar_excess): undone outright, MENSTRUACE's K (the thumb 1.26 cm
+        # nearer the two bars, their excesses summed (_bar_excess): undone outright, MENSTRUACE's K (the thumb 1.26 cm
         # off the neck after the search, the rest of the hand 0.28 cm in) kept its thumb
         # 0.78 cm off with the rest 1.40 cm in the neck (test_contact's bar 0.5 cm). The
         # whole search is judged, not each turn (BRITSKÝ's first turn moves the thumb
         # 1.1 cm, the second brings it back with the heel out of the chin).
-        kept = (pose.copy(), turn, target)
+        unsearched, unturned = pose.copy(), turn
         was = _part_point(sites, skeleton, pose, hand, contact)
         turn = _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn)
-        searched = not np.array_equal(pose, kept[0])
+        searched = not np.array_equal(pose, unsearched)
+        other_target = target
         if lower:
             target = _lower(sites, skeleton, pose, hand, start, target, solve, contact, skip,
                             want, turn)
         if searched and np.linalg.norm(
                 _part_point(sites, skeleton, pose, hand, contact) - was) > _PART_SLIDE:
-            other = kept[0].copy()
-            other_target = kept[2]
             if lower:
-                other_target = _lower(sites, skeleton, other, hand, start, other_target,
-                                      solve, contact, skip, want, kept[1])
-            if _bar_excess(sites, skeleton, other, hand, contact) <= \
+                other_target = _lower(sites, skeleton, unsearched, hand, start, other_target,
+                                      solve, contact, skip, want, unturned)
+            if _bar_excess(sites, skeleton, unsearched, hand, contact) <= \
                     _bar_excess(sites, skeleton, pose, hand, contact) + 1e-4:
-                pose[...] = other
-                turn, target = kept[1], other_target
+                pose[...] = unsearched
+                target = other_target
     return target
 
 
@@ -700,14 +699,12 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
     heel of the hand 2.2 cm under it after a 40° tilt), while another turn, toward a side
     the arm can follow, takes it out.
 
-    A search that leaves the touching part off the skin is undone by the caller
-    (:func:`clear_placement`), after the lowering."""
+    A search that moves the touching part is undone by the caller (:func:`clear_placement`)
+    where the hand without it, after the lowering, is no farther beyond the bars."""
     gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
-    if gap >= want - 1e-4:
-        return turn
     for _ in range(2):
         if gap >= want - 1e-4:
-            break
+            return turn
         best = None
         for axis in np.eye(3):
             for angle in _SEARCH_ANGLES:
@@ -720,7 +717,7 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
                 if best is None or g > best[0]:
                     best = (g, q, trial)
         if best is None or best[0] <= gap + 1e-4:
-            break
+            return turn
         gap, turn, trial = best
         pose[...] = trial
     return turn

@@ -109,8 +109,9 @@ def onto_hinge(skeleton, pose: np.ndarray) -> np.ndarray:
     return pose if out is None else out
 
 
-#: Where an authored key's elbow flexion goes back to (degrees): the soft range's onset, the
-#: end of the IK's solve range (``ik.ELBOW_MAX_FLEX``).
+#: Where an authored key's elbow flexion goes back to (degrees): the soft range's onset (the
+#: IK itself still solves up to the limit, ``ik.ELBOW_MAX_FLEX``: solving within the onset
+#: cost close touches their reach, docs/motion.md).
 _FLEX_ONSET = posture.ELBOW_FLEX - posture.SOLVE_MARGIN
 #: How far past the limit an authored elbow still counts as held at it (degrees): the
 #: joint-limit bar's tolerance. One bent farther is an authored pose beyond the limit, left
@@ -127,8 +128,7 @@ def into_flexion_onset(skeleton, pose: np.ndarray, sides: str = "PL") -> np.ndar
     The two-handed letters are recorded poses whose elbows the importer clamped at the
     anatomical 145°, and many of their keys follow one another there: a key at the limit
     leaves a soft range no room, and the spline between two such keys overshot (R 150.5°,
-    E 147.9°, CH 146.5°). At the onset the key is one the soft ranges start from, like
-    every key the IK solves; the hand moves by the 4° of the forearm's arc at most."""
+    E 147.9°, CH 146.5°). At the onset the key is one the soft ranges start from; the hand moves by the 4° of the forearm's arc at most."""
     out = None
     for side in sides:
         bone = f"{side}Predlokti"

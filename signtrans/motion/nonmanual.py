@@ -718,13 +718,15 @@ def _blinks(ch: _Channels, timings, pauses, duration: float,
     return local, (last, tuple(c for c in candidates if c >= last + _BLINK_MIN_GAP))
 
 
-#: How far below the shoulder joint (m) the shoulder's rise leaves the elbow, at most
+#: How far below the shoulder joint (m) the shoulder's rise leaves the elbow, at least
 #: (:meth:`_HandSampler._rise_room`): the rise's curve is a spline through 10 Hz samples.
 RISE_ELBOW_MARGIN = 0.001
 #: The breath's swing of the shoulders (degrees of ``Rameno``'s spread, each way).
 _BREATH_RISE = 0.8
 #: The shoulder's rise is held off this long (s) before and after a touch of its hand: the
-#: 0.5 s smoothing of the channel then leaves none of it at the touch.
+#: first 0.5 s smoothing of the channel then leaves none of it at the touch; the second,
+#: after the elbow's cap (:func:`_body`), reaches one sample farther and can bring back a
+#: little of the rise at a touch's ends (a fraction of a degree, under 1 mm of the hand).
 _TOUCH_MARGIN = 0.3
 
 
