@@ -1030,9 +1030,10 @@ def _place_routed(sites, skeleton, via: np.ndarray, hand: str, target: np.ndarra
     from ..errors import ModelError
     from .ik import solve_arm
 
-    def solve(t, turn=None):
+    def solve(t, turn=None):  # a via touches nothing: the elbow within 141° (ik.ELBOW_FREE_FLEX)
         return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
-                         fingers=turned(fingers, turn), hand_point=point).rotations
+                         fingers=turned(fingers, turn), hand_point=point,
+                         contact=False).rotations
     try:
         for bone, q in solve(target).items():
             via[skeleton.index(bone)] = q

@@ -60,6 +60,7 @@ __all__ = [
     "palm_centre",
     "DEFAULT_SWIVEL",
     "ELBOW_CLEARANCE",
+    "ELBOW_FREE_FLEX",
     "ELBOW_MAX_FLEX",
     "FOREARM_MAX_TWIST",
     "SiteResolver",
@@ -70,6 +71,12 @@ __all__ = [
 DEFAULT_SWIVEL = math.radians(20.0)
 #: Elbow flexion range (reference/anatomy.md: 0–145°).
 ELBOW_MAX_FLEX = math.radians(posture.ELBOW_FLEX)
+#: The elbow's solve range for a key without contact (``contact=False``): the soft end
+#: range's onset, ``ELBOW_FLEX − SOLVE_MARGIN`` (141°). Only a touch needs the last degrees
+#: of the reach (solving every key within the onset left HLEDAT's fist 2.31 cm off its touch);
+#: a key held between the onset and the limit leaves the timeline's soft range no room, and
+#: the spline between two such keys overshot the limit (PROFESOR 147.9°, docs/motion.md).
+ELBOW_FREE_FLEX = math.radians(posture.ELBOW_FLEX - posture.SOLVE_MARGIN)
 #: The forearm bone's pronation/supination, each way (its share of the ±80° of the forearm
 #: and wrist together).
 FOREARM_MAX_TWIST = math.radians(posture.FOREARM_TWIST_SHARE
@@ -289,14 +296,16 @@ class _Arm:
     a_w: np.ndarray  # the same axis in the hand's rest frame
     outward: float  # −1 for P (the avatar's right is −x), +1 for L
     min_reach: float  # the shoulder–wrist distance with the elbow fully bent
+    max_flex: float = ELBOW_MAX_FLEX  # the elbow's solve range (radians)
 
 
 _ARMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
-def _arm(skeleton: Skeleton, hand: str, girdle: bool = True) -> _Arm:
+def _arm(skeleton: Skeleton, hand: str, girdle: bool = True,
+         max_flex: float = ELBOW_MAX_FLEX) -> _Arm:
     cache = _ARMS.setdefault(skeleton, {})
-    key = (hand, girdle)
+    key = (hand, girdle, max_flex)
     if key in cache:
         return cache[key]
     s, e, w = _chain(skeleton, hand)
@@ -329,11 +338,11 @@ def _arm(skeleton: Skeleton, hand: str, girdle: bool = True) -> _Arm:
     coef = (l1 * l1 + l2 * l2 + 2.0 * p[0] * r[0], 2.0 * (p[1] * r[1] + p[2] * r[2]),
             2.0 * (p[2] * r[1] - p[1] * r[2]))
     fore_axis = t_w / l2
-    min_reach = math.sqrt(max(coef[0] + coef[1] * math.cos(ELBOW_MAX_FLEX)
-                              + coef[2] * math.sin(ELBOW_MAX_FLEX), 0.0))
+    min_reach = math.sqrt(max(coef[0] + coef[1] * math.cos(max_flex)
+                              + coef[2] * math.sin(max_flex), 0.0))
     arm = _Arm(hand, g, s, e, w, tuple(path), trunk_rest, t_e, t_w, m_e, m_w, l1, l2, coef,
                fore_axis, rotation.rotate(_conj(m_w), fore_axis),
-               -1.0 if hand == "P" else 1.0, min_reach)
+               -1.0 if hand == "P" else 1.0, min_reach, max_flex)
     cache[key] = arm
     return arm
 
@@ -443,14 +452,14 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref,
     to_target = wt - shoulder
     dist = np.linalg.norm(to_target, axis=-1)
     amp = math.hypot(a0, b0)
-    cands = [np.zeros(n), np.full(n, ELBOW_MAX_FLEX)]
+    cands = [np.zeros(n), np.full(n, arm.max_flex)]
     if amp > 1e-15:
         acos = np.arccos(np.clip((dist * dist - c0) / amp, -1.0, 1.0))
         phase = math.atan2(b0, a0)
         for sign in (1.0, -1.0):
             cands.append(np.remainder(phase + sign * acos + math.pi, 2.0 * math.pi) - math.pi)
     phis = np.stack(cands, axis=-1)  # (N, 4)
-    valid = (phis >= 0.0) & (phis <= ELBOW_MAX_FLEX)
+    valid = (phis >= 0.0) & (phis <= arm.max_flex)
     reach = np.sqrt(np.maximum(c0 + a0 * np.cos(phis) + b0 * np.sin(phis), 0.0))
     err = np.where(valid, np.round(np.abs(reach - dist[:, None]), 12), np.inf)
     best = err.min(axis=-1, keepdims=True)
@@ -785,6 +794,7 @@ def solve_arms(
     swivel: float | np.ndarray = DEFAULT_SWIVEL,
     hand_point: np.ndarray | None = None,
     girdle: bool = True,
+    contact: bool | np.ndarray = True,
 ) -> ArmSolutions:
     """Place the wrist joints (or a point of each hand) at ``N`` targets at once.
 
@@ -802,6 +812,10 @@ def solve_arms(
             place at each target instead of the wrist joint (both hands' frames agree by
             mirror symmetry for the bundled avatar; pass the side's own point).
         girdle: move the shoulder girdle with the arm (``Rameno``, when the skeleton has it).
+        contact: scalar or ``(N,)``: whether the key touches (a contact), so that the elbow
+            may bend to its limit (:data:`ELBOW_MAX_FLEX`, 145°) for the reach; ``False``:
+            within the soft end range's onset (:data:`ELBOW_FREE_FLEX`, 141°), the hand as
+            near the target as that allows.
 
     Raises:
         ModelError: the skeleton lacks an arm chain, or an array has the wrong shape.
@@ -826,9 +840,10 @@ def solve_arms(
     wrist, point = np.zeros((n, 3)), np.zeros((n, 3))
     reachable, limited, psi = np.zeros(n, bool), np.zeros(n, bool), np.zeros(n)
     hand_arr = np.array(hand_list, dtype=object)
-    for hand in dict.fromkeys(hand_list):
-        arm = _arm(skeleton, hand, girdle)
-        rows = np.nonzero(hand_arr == hand)[0]
+    touching = np.broadcast_to(np.asarray(contact, dtype=bool), (n,))
+    for hand, touch in dict.fromkeys(zip(hand_list, touching.tolist())):
+        arm = _arm(skeleton, hand, girdle, ELBOW_MAX_FLEX if touch else ELBOW_FREE_FLEX)
+        rows = np.nonzero((hand_arr == hand) & (touching == touch))[0]
         r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
                                               palm_a[rows], fingers_a[rows], pref[rows],
                                               hand_point)
@@ -856,6 +871,7 @@ def solve_arm(
     swivel: float = DEFAULT_SWIVEL,
     hand_point: np.ndarray | None = None,
     girdle: bool = True,
+    contact: bool = True,
 ) -> ArmSolution:
     """Place the wrist joint of ``hand`` (or a point of the hand) at ``target``.
 
@@ -876,11 +892,14 @@ def solve_arm(
         hand_point: ``(3,)`` a point in the hand's bone frame (``Zapesti``, e.g.
             :func:`palm_centre`) to place at ``target`` instead of the wrist joint.
         girdle: move the shoulder girdle with the arm.
+        contact: whether the key touches: the elbow's solve range is then its limit, else
+            the soft range's onset (see :func:`solve_arms`).
 
     Raises:
         ModelError: the skeleton lacks the arm chain.
     """
-    arm = _arm(skeleton, hand, girdle)
+    contact = bool(contact)
+    arm = _arm(skeleton, hand, girdle, ELBOW_MAX_FLEX if contact else ELBOW_FREE_FLEX)
     pose = np.asarray(pose, dtype=np.float64)
     target = np.asarray(target, dtype=np.float64).reshape(3)
     parts = [pose[list(arm.path)], target, np.float64(swivel)]
@@ -890,12 +909,12 @@ def solve_arm(
         parts.append(pose[arm.w])
     if "Hlava" in skeleton.names:
         parts.append(pose[skeleton.index("Hlava")])
-    key = (hand, girdle, b"".join(np.ascontiguousarray(p, np.float64).tobytes() for p in parts))
+    key = (hand, girdle, contact, b"".join(np.ascontiguousarray(p, np.float64).tobytes() for p in parts))
     cache = _CACHE.setdefault(skeleton, OrderedDict())
     hit = cache.get(key)
     if hit is None:
         sols = solve_arms(skeleton, pose[None], hand, target[None], palm=palm, fingers=fingers,
-                          swivel=swivel, hand_point=hand_point, girdle=girdle)
+                          swivel=swivel, hand_point=hand_point, girdle=girdle, contact=contact)
         hit = sols.solution(0, skeleton, with_point=hand_point is not None)
         cache[key] = hit
         if len(cache) > _CACHE_SIZE:

@@ -199,7 +199,7 @@ def ready_pose(skeleton: Skeleton) -> np.ndarray:
         fingers = np.array([-side * 0.35, -1.0, 0.0])
         try:
             solution = solve_arm(skeleton, pose, hand, target, palm=palm, fingers=fingers,
-                                 hand_point=palm_centre(skeleton, hand))
+                                 hand_point=palm_centre(skeleton, hand), contact=False)
         except ModelError:
             continue
         for bone, q in solution.rotations.items():
@@ -687,7 +687,8 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
             via = rotation.slerp(start, pose, 0.5)
         target = 0.5 * (a + z) + np.array([0.0, -0.25 * travel, 0.0])
         try:
-            solution = solve_arm(skeleton, via, hand, target)
+            # a via touches nothing: its elbow within the soft range's onset (ik.ELBOW_FREE_FLEX)
+            solution = solve_arm(skeleton, via, hand, target, contact=False)
         except ModelError:  # a skeleton without a usable arm chain: no via key for it
             continue
         for bone, q in solution.rotations.items():
@@ -695,8 +696,8 @@ def _add_via(b: _Builder, skeleton: Skeleton, pose: np.ndarray, dur: float,
         if sites is not None:
             # round the body and the other hand, not through them (motion/clearance.py)
             route_point(sites, skeleton, via, hand, target,
-                        lambda t, turn=None, via=via, hand=hand: solve_arm(skeleton, via, hand,
-                                                                           t).rotations)
+                        lambda t, turn=None, via=via, hand=hand: solve_arm(
+                            skeleton, via, hand, t, contact=False).rotations)
     if via is None and sites is not None:
         # a short transition gets a via key too when its halfway pose has a hand in the
         # body or in the other hand: there the hand is routed out
@@ -1213,8 +1214,11 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                                   offset, skeleton, abs_t, abs_q)
             if touch is not None:
                 target, hand_point, _ = touch
+        # only a touch needs the elbow's last degrees (ik.ELBOW_FREE_FLEX): a key held past
+        # the soft range's onset leaves the spline between it and its neighbours no room
+        touching = contact is not None and placement.location is not None
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
-                             fingers=fingers, hand_point=hand_point)
+                             fingers=fingers, hand_point=hand_point, contact=touching)
         if touch is not None:
             from .contact import needs_tilt, tilt_to_touch
 
@@ -1225,7 +1229,7 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                                               hand_point, touch[2], palm, fingers, solution,
                                               sites, contact)
                 solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
-                                     fingers=fingers, hand_point=hand_point)
+                                     fingers=fingers, hand_point=hand_point, contact=touching)
         for bone, q in solution.rotations.items():
             pose[skeleton.index(bone)] = q
         from .clearance import clear_placement, separate_hands, turned
@@ -1235,11 +1239,14 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
         clear_placement(sites, skeleton, pose, placement.hand, target,
                         lambda t, turn=None: solve_arm(
                             skeleton, pose, placement.hand, t, palm=turned(palm, turn),
-                            fingers=turned(fingers, turn), hand_point=hand_point).rotations,
+                            fingers=turned(fingers, turn), hand_point=hand_point,
+                            contact=touching).rotations,
                         contact=contact if placement.location is not None else None)
         if contact is None:
+            # the other hand may be a touch this keyframe placed before: its full range
             separate_hands(sites, skeleton, pose, lambda h, t: solve_arm(
-                skeleton, pose, h, t, hand_point=palm_centre(skeleton, h)).rotations)
+                skeleton, pose, h, t, hand_point=palm_centre(skeleton, h),
+                contact=h != placement.hand).rotations)
     except ModelError as exc:
         raise KeyframeError(f"cannot place the hand: {exc}", clip.source, line,
                             clip.name) from None
