@@ -338,8 +338,11 @@ def _arm(skeleton: Skeleton, hand: str, girdle: bool = True,
     coef = (l1 * l1 + l2 * l2 + 2.0 * p[0] * r[0], 2.0 * (p[1] * r[1] + p[2] * r[2]),
             2.0 * (p[2] * r[1] - p[1] * r[2]))
     fore_axis = t_w / l2
-    min_reach = math.sqrt(max(coef[0] + coef[1] * math.cos(max_flex)
-                              + coef[2] * math.sin(max_flex), 0.0))
+    # the girdle's reach test keeps the elbow's full range whatever the solve range: a key
+    # without contact that the bent elbow cannot quite reach falls short, its shoulder
+    # moved as for a touch
+    min_reach = math.sqrt(max(coef[0] + coef[1] * math.cos(ELBOW_MAX_FLEX)
+                              + coef[2] * math.sin(ELBOW_MAX_FLEX), 0.0))
     arm = _Arm(hand, g, s, e, w, tuple(path), trunk_rest, t_e, t_w, m_e, m_w, l1, l2, coef,
                fore_axis, rotation.rotate(_conj(m_w), fore_axis),
                -1.0 if hand == "P" else 1.0, min_reach, max_flex)
@@ -841,7 +844,7 @@ def solve_arms(
     reachable, limited, psi = np.zeros(n, bool), np.zeros(n, bool), np.zeros(n)
     hand_arr = np.array(hand_list, dtype=object)
     touching = np.broadcast_to(np.asarray(contact, dtype=bool), (n,))
-    for hand, touch in dict.fromkeys(zip(hand_list, touching.tolist())):
+    for hand, touch in dict.fromkeys(zip(hand_list, touching.tolist(), strict=True)):
         arm = _arm(skeleton, hand, girdle, ELBOW_MAX_FLEX if touch else ELBOW_FREE_FLEX)
         rows = np.nonzero((hand_arr == hand) & (touching == touch))[0]
         r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
