@@ -156,6 +156,57 @@ def test_a_two_handed_letter_keeps_the_elbow_within_its_limit_between_keys(pipel
         assert a.elbow_flex.max() <= posture.ELBOW_FLEX
 
 
+def test_the_ik_bends_the_elbow_to_its_limit_only_for_a_touch(pipeline):
+    # a key without contact solves the elbow within the soft range's onset (141°), so that
+    # the spline between it and its neighbours has a soft range to stay in; a touch keeps
+    # the reach of the full 145° (within 141°, HLEDAT's fist stayed 2.31 cm off its touch)
+    from signtrans.motion.ik import ELBOW_FREE_FLEX, ELBOW_MAX_FLEX, solve_arm, solve_arms
+
+    sk = pipeline.model.skeleton
+    pose = np.tile(np.array([1.0, 0.0, 0.0, 0.0]), (len(sk), 1))
+    from signtrans.character.kinematics import joint_positions
+
+    shoulder = joint_positions(sk, pose)[sk.index("PPaze")]
+    target = shoulder + np.array([0.02, -0.06, -0.02])  # nearer than the bent elbow allows
+    flex = {}
+    for contact in (True, False):
+        sol = solve_arm(sk, pose, "P", target, contact=contact, girdle=False)
+        flex[contact] = float(posture.anatomical_angles("PPredlokti", sol.rotations["PPredlokti"])[0])
+        assert not sol.reachable
+    assert flex[True] == pytest.approx(np.degrees(ELBOW_MAX_FLEX), abs=1e-6)
+    assert flex[False] == pytest.approx(np.degrees(ELBOW_FREE_FLEX), abs=1e-6)
+    # per row in one call, as the rows alone
+    sols = solve_arms(sk, pose, ("P", "P"), np.stack([target, target]),
+                      contact=np.array([True, False]), girdle=False)
+    for row, contact in enumerate((True, False)):
+        q = sols.solution(row, sk).rotations["PPredlokti"]
+        assert float(posture.anatomical_angles("PPredlokti", q)[0]) == pytest.approx(
+            flex[contact], abs=1e-6)
+
+
+# Signs whose keys without contact the IK held between the onset (141°) and the limit (145°),
+# the neutral keyframes or the lift keys off a touch: no soft range there, and the spline
+# between them went past the limit. Before: PROFESOR 147.9°, SCHVALOVAT 147.4 (its left
+# elbow 146.9), HODINY 146.4, MANŽELKA 146.1, DÍVKA 146.0, ZKUSIT 145.7, JÍST 145.5 and
+# EVROPSKÝ 145.5 (the bar's tolerance is 0.5°, these are the bar's items).
+@pytest.mark.parametrize("gloss", ["PROFESOR", "SCHVALOVAT", "HODINY", "MANŽELKA", "DÍVKA",
+                                   "ZKUSIT", "JÍST", "EVROPSKÝ"])
+def test_a_sign_without_a_touch_at_the_limit_keeps_the_elbow_within_it(pipeline, gloss):
+    tl = _timeline(pipeline, gloss)
+    sk = pipeline.model.skeleton
+    poses = tl.sample(FPS)
+    for hand in "PL":
+        assert posture.arm_angles(sk, poses, hand).elbow_flex.max() <= posture.ELBOW_FLEX + 0.01
+
+
+def test_the_two_handed_y_keeps_the_elbow_within_its_limit_past_its_lift_key(pipeline):
+    # the lift key after Y's last keyframe held the right elbow at 144.4°: 146.2° between
+    tl = _two_handed_timeline(pipeline, "Y")
+    poses = tl.sample(FPS)
+    assert posture.arm_angles(pipeline.model.skeleton, poses, "P").elbow_flex.max() <= (
+        posture.ELBOW_FLEX + 0.01)
+
+
 def test_a_skeleton_without_arms_has_no_limits():
     from types import SimpleNamespace
 
