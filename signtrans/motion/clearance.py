@@ -1030,7 +1030,9 @@ def _place_routed(sites, skeleton, via: np.ndarray, hand: str, target: np.ndarra
     from ..errors import ModelError
     from .ik import solve_arm
 
-    def solve(t, turn=None):  # a via touches nothing: the elbow within 141° (ik.ELBOW_FREE_FLEX)
+    def solve(t, turn=None):
+        # a via touches nothing: the elbow within the soft range's onset (ik.ELBOW_FREE_FLEX),
+        # so that the curve from a touch has one (MANŽELKA's lift key at 145°: 146.1° after)
         return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
                          fingers=turned(fingers, turn), hand_point=point,
                          contact=False).rotations

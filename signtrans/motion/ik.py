@@ -71,11 +71,11 @@ __all__ = [
 DEFAULT_SWIVEL = math.radians(20.0)
 #: Elbow flexion range (reference/anatomy.md: 0–145°).
 ELBOW_MAX_FLEX = math.radians(posture.ELBOW_FLEX)
-#: The elbow's solve range for a key without contact (``contact=False``): the soft end
-#: range's onset, ``ELBOW_FLEX − SOLVE_MARGIN`` (141°). Only a touch needs the last degrees
-#: of the reach (solving every key within the onset left HLEDAT's fist 2.31 cm off its touch);
-#: a key held between the onset and the limit leaves the timeline's soft range no room, and
-#: the spline between two such keys overshot the limit (PROFESOR 147.9°, docs/motion.md).
+#: The most a key without contact (``contact=False``) bends the elbow: the soft end range's
+#: onset, ``ELBOW_FLEX − SOLVE_MARGIN`` (141°). A key held between the onset and the limit
+#: leaves the timeline's soft range no room, and the spline between two such keys went past
+#: the limit (PROFESOR 147.9°); only a touch needs the last degrees of the reach (solved
+#: within the onset, HLEDAT's fist stayed 2.31 cm off its touch). docs/motion.md.
 ELBOW_FREE_FLEX = math.radians(posture.ELBOW_FLEX - posture.SOLVE_MARGIN)
 #: The forearm bone's pronation/supination, each way (its share of the ±80° of the forearm
 #: and wrist together).
@@ -296,16 +296,14 @@ class _Arm:
     a_w: np.ndarray  # the same axis in the hand's rest frame
     outward: float  # −1 for P (the avatar's right is −x), +1 for L
     min_reach: float  # the shoulder–wrist distance with the elbow fully bent
-    max_flex: float = ELBOW_MAX_FLEX  # the elbow's solve range (radians)
 
 
 _ARMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
-def _arm(skeleton: Skeleton, hand: str, girdle: bool = True,
-         max_flex: float = ELBOW_MAX_FLEX) -> _Arm:
+def _arm(skeleton: Skeleton, hand: str, girdle: bool = True) -> _Arm:
     cache = _ARMS.setdefault(skeleton, {})
-    key = (hand, girdle, max_flex)
+    key = (hand, girdle)
     if key in cache:
         return cache[key]
     s, e, w = _chain(skeleton, hand)
@@ -338,14 +336,11 @@ def _arm(skeleton: Skeleton, hand: str, girdle: bool = True,
     coef = (l1 * l1 + l2 * l2 + 2.0 * p[0] * r[0], 2.0 * (p[1] * r[1] + p[2] * r[2]),
             2.0 * (p[2] * r[1] - p[1] * r[2]))
     fore_axis = t_w / l2
-    # the girdle's reach test keeps the elbow's full range whatever the solve range: a key
-    # without contact that the bent elbow cannot quite reach falls short, its shoulder
-    # moved as for a touch
     min_reach = math.sqrt(max(coef[0] + coef[1] * math.cos(ELBOW_MAX_FLEX)
                               + coef[2] * math.sin(ELBOW_MAX_FLEX), 0.0))
     arm = _Arm(hand, g, s, e, w, tuple(path), trunk_rest, t_e, t_w, m_e, m_w, l1, l2, coef,
                fore_axis, rotation.rotate(_conj(m_w), fore_axis),
-               -1.0 if hand == "P" else 1.0, min_reach, max_flex)
+               -1.0 if hand == "P" else 1.0, min_reach)
     cache[key] = arm
     return arm
 
@@ -455,14 +450,14 @@ def _base(arm: _Arm, skeleton: Skeleton, wt, t_top, q_top, head_top, pref,
     to_target = wt - shoulder
     dist = np.linalg.norm(to_target, axis=-1)
     amp = math.hypot(a0, b0)
-    cands = [np.zeros(n), np.full(n, arm.max_flex)]
+    cands = [np.zeros(n), np.full(n, ELBOW_MAX_FLEX)]
     if amp > 1e-15:
         acos = np.arccos(np.clip((dist * dist - c0) / amp, -1.0, 1.0))
         phase = math.atan2(b0, a0)
         for sign in (1.0, -1.0):
             cands.append(np.remainder(phase + sign * acos + math.pi, 2.0 * math.pi) - math.pi)
     phis = np.stack(cands, axis=-1)  # (N, 4)
-    valid = (phis >= 0.0) & (phis <= arm.max_flex)
+    valid = (phis >= 0.0) & (phis <= ELBOW_MAX_FLEX)
     reach = np.sqrt(np.maximum(c0 + a0 * np.cos(phis) + b0 * np.sin(phis), 0.0))
     err = np.where(valid, np.round(np.abs(reach - dist[:, None]), 12), np.inf)
     best = err.min(axis=-1, keepdims=True)
@@ -678,7 +673,7 @@ def _subset(base: _Base, rows: np.ndarray) -> _Base:
 
 def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
                  palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
-                 hand_point: np.ndarray | None):
+                 hand_point: np.ndarray | None, free: np.ndarray):
     n = len(targets)
     t_top, q_top = _trunk(arm, poses, skeleton)
     head_top = None
@@ -751,6 +746,30 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
         gain = np.where(miss < last_miss, 1.0, 0.5)[:, None]
         last_miss = miss
         wt = np.where(done[:, None], wt, wt + gain * (step - wt))
+    # a key without contact (``free``) bent past ELBOW_FREE_FLEX: the forearm straightened to
+    # it, the upper arm (so the girdle, the swivel and the elbow's height) and the wrist's own
+    # turn as solved; the hand moves by those degrees of the forearm's arc (2.3 cm at most at
+    # the palm). Solved within 141° instead, the wrist went on along the shoulder's line past
+    # a target that close and the elbow rose with it, above the shoulder before the face
+    # (AHOJ 1.4 cm, main within); given the 141° reach, the girdle drew back by its coarse
+    # shares (JÍST's elbow 0.3 cm above the shoulder between keys)
+    phi = 2.0 * np.arctan2(q_e[:, 1], q_e[:, 0])
+    bent = np.nonzero(free & (phi > ELBOW_FREE_FLEX + 1e-12))[0]
+    if len(bent):
+        q_e = q_e.copy()
+        q_e[bent] = _axis_angle(_X, np.full(len(bent), ELBOW_FREE_FLEX))
+        upper = rotation.multiply(base.w_s[bent], q_s[bent])
+        elbow = rotation.multiply(arm.m_e, q_e[bent])
+        wrist = wrist.copy()
+        wrist[bent] = base.shoulder[bent] + rotation.rotate(
+            upper, arm.t_e + rotation.rotate(elbow, arm.t_w))
+        if offset is None:
+            point = wrist
+        else:
+            hand = rotation.multiply(rotation.multiply(upper, elbow),
+                                     rotation.multiply(arm.m_w, q_w[bent]))
+            point = point.copy()
+            point[bent] = wrist[bent] + rotation.rotate(hand, offset)
     reachable = base.reach_ok & (np.linalg.norm(point - targets, axis=-1) < 1e-6)
     rots = np.stack([base.q_r if base.q_r is not None else rotation.identity(n),
                      q_s, q_e, q_w], axis=1)
@@ -815,10 +834,11 @@ def solve_arms(
             place at each target instead of the wrist joint (both hands' frames agree by
             mirror symmetry for the bundled avatar; pass the side's own point).
         girdle: move the shoulder girdle with the arm (``Rameno``, when the skeleton has it).
-        contact: scalar or ``(N,)``: whether the key touches (a contact), so that the elbow
-            may bend to its limit (:data:`ELBOW_MAX_FLEX`, 145°) for the reach; ``False``:
-            within the soft end range's onset (:data:`ELBOW_FREE_FLEX`, 141°), the hand as
-            near the target as that allows.
+        contact: scalar or ``(N,)``: whether the key touches, so that the elbow may bend to
+            its limit (:data:`ELBOW_MAX_FLEX`, 145°) for the reach. ``False``: no further
+            than the soft end range's onset (:data:`ELBOW_FREE_FLEX`, 141°): an arm solved
+            past it keeps its upper arm and straightens the forearm to it, the hand short of
+            the target by those degrees of the forearm's arc (``reachable`` is then false).
 
     Raises:
         ModelError: the skeleton lacks an arm chain, or an array has the wrong shape.
@@ -843,13 +863,13 @@ def solve_arms(
     wrist, point = np.zeros((n, 3)), np.zeros((n, 3))
     reachable, limited, psi = np.zeros(n, bool), np.zeros(n, bool), np.zeros(n)
     hand_arr = np.array(hand_list, dtype=object)
-    touching = np.broadcast_to(np.asarray(contact, dtype=bool), (n,))
-    for hand, touch in dict.fromkeys(zip(hand_list, touching.tolist(), strict=True)):
-        arm = _arm(skeleton, hand, girdle, ELBOW_MAX_FLEX if touch else ELBOW_FREE_FLEX)
-        rows = np.nonzero((hand_arr == hand) & (touching == touch))[0]
+    free = ~np.broadcast_to(np.asarray(contact, dtype=bool), (n,))
+    for hand in dict.fromkeys(hand_list):
+        arm = _arm(skeleton, hand, girdle)
+        rows = np.nonzero(hand_arr == hand)[0]
         r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
                                               palm_a[rows], fingers_a[rows], pref[rows],
-                                              hand_point)
+                                              hand_point, free[rows])
         bones[rows] = (arm.girdle, arm.s, arm.e, arm.w)
         rots[rows], wrist[rows], point[rows] = r, wr, pt
         reachable[rows], limited[rows], psi[rows] = ok, lim, sw
@@ -895,14 +915,14 @@ def solve_arm(
         hand_point: ``(3,)`` a point in the hand's bone frame (``Zapesti``, e.g.
             :func:`palm_centre`) to place at ``target`` instead of the wrist joint.
         girdle: move the shoulder girdle with the arm.
-        contact: whether the key touches: the elbow's solve range is then its limit, else
+        contact: whether the key touches: the elbow then bends up to its limit, else up to
             the soft range's onset (see :func:`solve_arms`).
 
     Raises:
         ModelError: the skeleton lacks the arm chain.
     """
     contact = bool(contact)
-    arm = _arm(skeleton, hand, girdle, ELBOW_MAX_FLEX if contact else ELBOW_FREE_FLEX)
+    arm = _arm(skeleton, hand, girdle)
     pose = np.asarray(pose, dtype=np.float64)
     target = np.asarray(target, dtype=np.float64).reshape(3)
     parts = [pose[list(arm.path)], target, np.float64(swivel)]
