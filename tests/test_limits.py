@@ -157,9 +157,11 @@ def test_a_two_handed_letter_keeps_the_elbow_within_its_limit_between_keys(pipel
 
 
 def test_the_ik_bends_the_elbow_to_its_limit_only_for_a_touch(pipeline):
-    # a key without contact solves the elbow within the soft range's onset (141°), so that
-    # the spline between it and its neighbours has a soft range to stay in; a touch keeps
-    # the reach of the full 145° (within 141°, HLEDAT's fist stayed 2.31 cm off its touch)
+    # a key without contact bends the elbow no further than the soft range's onset (141°),
+    # so that the spline between it and its neighbours has a soft range to stay in; a touch
+    # keeps the reach of the full 145° (within 141°, HLEDAT's fist stayed 2.31 cm off its
+    # touch). The free key keeps the upper arm of the full solve: solved within 141° instead,
+    # the elbow rose with the wrist past a close target (AHOJ 1.4 cm above the shoulder)
     from signtrans.motion.ik import ELBOW_FREE_FLEX, ELBOW_MAX_FLEX, solve_arm, solve_arms
 
     sk = pipeline.model.skeleton
@@ -168,18 +170,23 @@ def test_the_ik_bends_the_elbow_to_its_limit_only_for_a_touch(pipeline):
 
     shoulder = joint_positions(sk, pose)[sk.index("PPaze")]
     target = shoulder + np.array([0.02, -0.06, -0.02])  # nearer than the bent elbow allows
-    flex = {}
+    flex, sols = {}, {}
     for contact in (True, False):
-        sol = solve_arm(sk, pose, "P", target, contact=contact, girdle=False)
+        sol = sols[contact] = solve_arm(sk, pose, "P", target, contact=contact)
         flex[contact] = float(posture.anatomical_angles("PPredlokti", sol.rotations["PPredlokti"])[0])
         assert not sol.reachable
     assert flex[True] == pytest.approx(np.degrees(ELBOW_MAX_FLEX), abs=1e-6)
     assert flex[False] == pytest.approx(np.degrees(ELBOW_FREE_FLEX), abs=1e-6)
+    for bone in ("PRameno", "PPaze", "PZapesti"):
+        np.testing.assert_allclose(sols[False].rotations[bone], sols[True].rotations[bone])
+    # the wrist moves by the forearm's 4° of arc, no more
+    moved = np.linalg.norm(sols[False].wrist - sols[True].wrist)
+    assert 0.005 < moved < np.radians(4.0) * 0.3
     # per row in one call, as the rows alone
-    sols = solve_arms(sk, pose, ("P", "P"), np.stack([target, target]),
-                      contact=np.array([True, False]), girdle=False)
+    both = solve_arms(sk, pose, ("P", "P"), np.stack([target, target]),
+                      contact=np.array([True, False]))
     for row, contact in enumerate((True, False)):
-        q = sols.solution(row, sk).rotations["PPredlokti"]
+        q = both.solution(row, sk).rotations["PPredlokti"]
         assert float(posture.anatomical_angles("PPredlokti", q)[0]) == pytest.approx(
             flex[contact], abs=1e-6)
 

@@ -15,7 +15,10 @@ shoulder–wrist line), with the posture rules of :mod:`signtrans.motion.posture
   shoulder joint before the arm is solved;
 * **elbow** (``Predlokti``): a pure flexion about the joint's X axis within 0…145°, in closed
   form, so that the shoulder–wrist distance is the target's; out of reach, the nearest
-  distance the elbow allows (straight arm, or fully bent), on the shoulder–target line;
+  distance the elbow allows (straight arm, or fully bent), on the shoulder–target line. A
+  key without contact (``contact=False``) bends it no further than 141°
+  (:data:`ELBOW_FREE_FLEX`, the soft end range's onset): solved further, the forearm is
+  straightened to it with the upper arm kept;
 * **swivel**: 0 is the elbow straight below the shoulder–wrist line (in the plane through that
   line and the trunk's vertical), positive turns it outward. People hold the elbow low and a
   little out (Soechting & Flanders 1989; Kondo 1991), and turn it further only where the hand's
