@@ -1031,11 +1031,8 @@ def _place_routed(sites, skeleton, via: np.ndarray, hand: str, target: np.ndarra
     from .ik import solve_arm
 
     def solve(t, turn=None):
-        # a via touches nothing: the elbow within the soft range's onset (ik.ELBOW_FREE_FLEX),
-        # so that the curve from a touch has one (MANŽELKA's lift key at 145°: 146.1° after)
         return solve_arm(skeleton, via, hand, t, palm=turned(palm, turn),
-                         fingers=turned(fingers, turn), hand_point=point,
-                         contact=False).rotations
+                         fingers=turned(fingers, turn), hand_point=point).rotations
     try:
         for bone, q in solve(target).items():
             via[skeleton.index(bone)] = q

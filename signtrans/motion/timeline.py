@@ -822,6 +822,12 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
         # it before the way between the keys is checked
         kept = [(fraction, onto_hinge(clear[0], via)) for fraction, via in kept]
         kept = _cleared_between(b.poses[-1], kept, *clear, dur=dur, span=span)
+        # and a via's elbow bent past the soft range's onset back to it (the lift keys are
+        # solved within it, ik.ELBOW_FREE_FLEX): the two-handed Y's via after its last
+        # keyframe held the right elbow at 144.4°, 146.2° between. Not in the router's own
+        # search: solved there within 141°, CHLAPEC's vias changed and its elbow rose
+        # 1.0 -> 1.5 cm above the shoulder between keys
+        kept = [(fraction, into_flexion_onset(clear[0], via)) for fraction, via in kept]
     done = 0.0
     for fraction, via in sorted(kept, key=lambda k: k[0]):
         k = b.add((fraction - done) * dur, via, linear=linear, stop=fraction in landings)
