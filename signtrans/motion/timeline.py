@@ -1220,9 +1220,13 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                                   offset, skeleton, abs_t, abs_q)
             if touch is not None:
                 target, hand_point, _ = touch
-        # only a touch needs the elbow's last degrees (ik.ELBOW_FREE_FLEX): a key held past
-        # the soft range's onset leaves the spline between it and its neighbours no room
-        touching = contact is not None and placement.location is not None
+        # a hand in neutral space needs no more than the elbow's soft range's onset
+        # (ik.ELBOW_FREE_FLEX): a key held past it leaves the spline between it and its
+        # neighbours no room (PROFESOR 147.9° between two such keys). One at a body site
+        # keeps the full range, touch or not: there the forearm straightened by the free
+        # range took REGISTR's hand below the ear into the clearance, whose turn left the
+        # upper arm rotated 118° (limit 70)
+        touching = placement.location not in (None, "neutral")
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
                              fingers=fingers, hand_point=hand_point, contact=touching)
         if touch is not None:
