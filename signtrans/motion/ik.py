@@ -603,7 +603,7 @@ def _elbow_rise(base: _Base, psi: np.ndarray) -> np.ndarray:
 
 
 def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
-                head_top) -> np.ndarray | None:
+                head_top, full: bool = False) -> np.ndarray | None:
     """``(N,)`` the girdle's protraction shares, where the swivel chosen for ``base`` (the
     rhythm's protraction) leaves the elbow less than :data:`ELBOW_CLEARANCE` below the
     shoulder: the largest share of :data:`_PROTRACTIONS` at which the swivel chosen anew
@@ -635,6 +635,10 @@ def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
     sub0 = _subset(base, rows)
     best = np.ones(len(rows))
     best_cost = _evaluate(arm, skeleton, sub0, psi[rows, None], m_r, w_r, p_r)[0][:, 0]
+    # ``full``: where no share clears the elbow by ELBOW_CLEARANCE but the elbow stands above
+    # the shoulder at the rhythm's own, the largest share that brings it to the shoulder or
+    # below (and lowers the posture cost)
+    low, low_cost = np.ones(len(rows)), best_cost.copy()
     for share in _PROTRACTIONS[1:]:
         trial = np.ones(len(wt))
         trial[rows] = share
@@ -649,6 +653,11 @@ def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
             share >= floor[rows] - 1e-9)
         take = clear & (cost < best_cost - 1e-9)
         best[take], best_cost[take] = share, cost[take]
+        lower = (_elbow_rise(sub, p) <= 0.0) & (low >= 1.0) & (cost < low_cost - 1e-9)
+        low[lower], low_cost[lower] = share, cost[lower]
+    if full:
+        above = (best >= 1.0) & (rise[rows] > 0.0)
+        best[above] = low[above]
     if np.all(best >= 1.0):
         return None
     out = np.ones(len(wt))
@@ -666,7 +675,7 @@ def _subset(base: _Base, rows: np.ndarray) -> _Base:
 
 def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
                  palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
-                 hand_point: np.ndarray | None):
+                 hand_point: np.ndarray | None, full_draw_back: bool = False):
     n = len(targets)
     t_top, q_top = _trunk(arm, poses, skeleton)
     head_top = None
@@ -705,7 +714,7 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
         if psi is None:
             psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
             redrawn = _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top,
-                                  q_top, head_top)
+                                  q_top, head_top, full_draw_back)
             if redrawn is not None:
                 base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref, redrawn)
                 back = base.back
@@ -785,6 +794,7 @@ def solve_arms(
     swivel: float | np.ndarray = DEFAULT_SWIVEL,
     hand_point: np.ndarray | None = None,
     girdle: bool = True,
+    full_draw_back: bool = False,
 ) -> ArmSolutions:
     """Place the wrist joints (or a point of each hand) at ``N`` targets at once.
 
@@ -802,6 +812,12 @@ def solve_arms(
             place at each target instead of the wrist joint (both hands' frames agree by
             mirror symmetry for the bundled avatar; pass the side's own point).
         girdle: move the shoulder girdle with the arm (``Rameno``, when the skeleton has it).
+        full_draw_back: where no share of the girdle's protraction leaves the elbow
+            :data:`ELBOW_CLEARANCE` below the shoulder and the elbow stands above it, draw
+            the girdle back as far as brings the elbow to the shoulder or below (the largest
+            such share). For hands placed without a contact: a touch's tilt and turn
+            searches start from the arm as written, and that girdle there changed the tilt
+            they took (HLEDAT's fist then held the elbow 1.0 cm above the shoulder).
 
     Raises:
         ModelError: the skeleton lacks an arm chain, or an array has the wrong shape.
@@ -831,7 +847,7 @@ def solve_arms(
         rows = np.nonzero(hand_arr == hand)[0]
         r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
                                               palm_a[rows], fingers_a[rows], pref[rows],
-                                              hand_point)
+                                              hand_point, full_draw_back)
         bones[rows] = (arm.girdle, arm.s, arm.e, arm.w)
         rots[rows], wrist[rows], point[rows] = r, wr, pt
         reachable[rows], limited[rows], psi[rows] = ok, lim, sw
@@ -856,6 +872,7 @@ def solve_arm(
     swivel: float = DEFAULT_SWIVEL,
     hand_point: np.ndarray | None = None,
     girdle: bool = True,
+    full_draw_back: bool = False,
 ) -> ArmSolution:
     """Place the wrist joint of ``hand`` (or a point of the hand) at ``target``.
 
@@ -876,6 +893,7 @@ def solve_arm(
         hand_point: ``(3,)`` a point in the hand's bone frame (``Zapesti``, e.g.
             :func:`palm_centre`) to place at ``target`` instead of the wrist joint.
         girdle: move the shoulder girdle with the arm.
+        full_draw_back: see :func:`solve_arms`.
 
     Raises:
         ModelError: the skeleton lacks the arm chain.
@@ -890,12 +908,13 @@ def solve_arm(
         parts.append(pose[arm.w])
     if "Hlava" in skeleton.names:
         parts.append(pose[skeleton.index("Hlava")])
-    key = (hand, girdle, b"".join(np.ascontiguousarray(p, np.float64).tobytes() for p in parts))
+    key = (hand, girdle, full_draw_back, b"".join(np.ascontiguousarray(p, np.float64).tobytes() for p in parts))
     cache = _CACHE.setdefault(skeleton, OrderedDict())
     hit = cache.get(key)
     if hit is None:
         sols = solve_arms(skeleton, pose[None], hand, target[None], palm=palm, fingers=fingers,
-                          swivel=swivel, hand_point=hand_point, girdle=girdle)
+                          swivel=swivel, hand_point=hand_point, girdle=girdle,
+                          full_draw_back=full_draw_back)
         hit = sols.solution(0, skeleton, with_point=hand_point is not None)
         cache[key] = hit
         if len(cache) > _CACHE_SIZE:

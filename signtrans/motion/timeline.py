@@ -1213,8 +1213,10 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                                   offset, skeleton, abs_t, abs_q)
             if touch is not None:
                 target, hand_point, _ = touch
+        # a hand placed without a contact may draw the girdle back fully (ik.solve_arms)
+        free = contact is None
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
-                             fingers=fingers, hand_point=hand_point)
+                             fingers=fingers, hand_point=hand_point, full_draw_back=free)
         if touch is not None:
             from .contact import needs_tilt, tilt_to_touch
 
@@ -1235,7 +1237,8 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
         clear_placement(sites, skeleton, pose, placement.hand, target,
                         lambda t, turn=None: solve_arm(
                             skeleton, pose, placement.hand, t, palm=turned(palm, turn),
-                            fingers=turned(fingers, turn), hand_point=hand_point).rotations,
+                            fingers=turned(fingers, turn), hand_point=hand_point,
+                            full_draw_back=free).rotations,
                         contact=contact if placement.location is not None else None)
         if contact is None:
             separate_hands(sites, skeleton, pose, lambda h, t: solve_arm(
