@@ -81,6 +81,32 @@ def test_the_girdle_rises_about_one_degree_for_two_of_the_arm(anna):
     assert raised[2] > shoulder[2] + 0.03 and raised[1] < shoulder[1] - 0.03  # up, forward
 
 
+def test_a_hand_above_the_forehead_draws_the_girdle_back_fully_without_a_contact(anna):
+    # KRÁLÍK's hands before the top of the head (palm forward, fingers up): at the rhythm's
+    # protraction the elbow stood 2.8 cm above the shoulder, and no share of it cleared the
+    # elbow by ik.ELBOW_CLEARANCE, so the girdle kept it all (the full count: KRÁLÍK 2.5 cm
+    # between keys). full_draw_back (hands placed without a contact) draws it back as far as
+    # brings the elbow to the shoulder or below
+    sk = anna
+    rest = rotation.identity(len(sk))
+    shoulder = joint_positions(sk, rest)[sk.index("PPaze")]
+    target = shoulder + [0.043, -0.228, 0.361]
+    heights = {}
+    for full in (False, True):
+        sol = solve_arm(sk, rest, "P", target, palm=np.array([0.0, -1.0, 0.0]),
+                        fingers=np.array([0.0, 0.0, 1.0]), hand_point=palm_centre(sk, "P"),
+                        full_draw_back=full)
+        assert sol.reachable
+        pose = rest.copy()
+        for bone, q in sol.rotations.items():
+            pose[sk.index(bone)] = q
+        heights[full] = posture.arm_angles(sk, pose[None], "P").elbow_height[0]
+        heights[full, "protraction"] = posture.anatomical_angles(
+            "PRameno", sol.rotations["PRameno"])[0]
+    assert heights[False] > 0.02  # main's girdle: the rhythm's own protraction
+    assert heights[True] <= 0.0 and heights[True, "protraction"] < heights[False, "protraction"]
+
+
 def test_solve_arms_is_solve_arm_for_each_row_and_both_arms():
     rng = np.random.default_rng(3)
     n = 24
@@ -227,6 +253,21 @@ def test_a_hand_before_the_face_keeps_the_elbow_below_the_shoulder(pipeline, glo
     # POLITIKA, MUŽ, CÍSAŘ: drawn back by the elbow's lowest point instead (posture5), their
     # elbows rose 4.8, 2.3 and 0.5 cm above the shoulder after the forehead touch
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+
+
+@pytest.mark.parametrize("gloss", ["KRÁLÍK", "DĚDEČEK"])
+def test_hands_by_the_head_without_a_contact_keep_the_elbow_below_the_shoulder(pipeline,
+                                                                              gloss):
+    # no share of the girdle's protraction cleared the elbow by 1 cm, so the girdle kept the
+    # rhythm's own and the elbow stood above the shoulder: KRÁLÍK 2.5 cm (both hands before the
+    # top of the head), DĚDEČEK 0.4 (the hand moving off the forehead); such hands, placed
+    # without a contact, now draw the girdle back as far as brings the elbow down
+    # (ik.solve_arms' full_draw_back). DĚDEČEK's elbow then bends to 145.9° between keys (the
+    # spline's overshoot, the soft ranges' part), so its elbow alone is asserted here
+    found = _violations(pipeline, _entry_items(pipeline, gloss))
+    assert [v for v in found if "above the shoulder" in v] == []
+    if gloss == "KRÁLÍK":
+        assert found == []
 
 
 def test_hledat_keeps_its_fist_on_the_eye_with_the_girdle_drawn_back(pipeline):
