@@ -613,7 +613,7 @@ def _elbow_rise(base: _Base, psi: np.ndarray) -> np.ndarray:
 
 
 def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
-                head_top) -> np.ndarray | None:
+                head_top, full: bool = False) -> np.ndarray | None:
     """``(N,)`` the girdle's protraction shares, where the swivel chosen for ``base`` (the
     rhythm's protraction) leaves the elbow less than :data:`ELBOW_CLEARANCE` below the
     shoulder: the largest share of :data:`_PROTRACTIONS` at which the swivel chosen anew
@@ -645,6 +645,10 @@ def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
     sub0 = _subset(base, rows)
     best = np.ones(len(rows))
     best_cost = _evaluate(arm, skeleton, sub0, psi[rows, None], m_r, w_r, p_r)[0][:, 0]
+    # ``full``: where no share clears the elbow by ELBOW_CLEARANCE but the elbow stands above
+    # the shoulder at the rhythm's own, the largest share that brings it to the shoulder or
+    # below (and lowers the posture cost)
+    low, low_cost = np.ones(len(rows)), best_cost.copy()
     for share in _PROTRACTIONS[1:]:
         trial = np.ones(len(wt))
         trial[rows] = share
@@ -659,6 +663,11 @@ def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
             share >= floor[rows] - 1e-9)
         take = clear & (cost < best_cost - 1e-9)
         best[take], best_cost[take] = share, cost[take]
+        lower = (_elbow_rise(sub, p) <= 0.0) & (low >= 1.0) & (cost < low_cost - 1e-9)
+        low[lower], low_cost[lower] = share, cost[lower]
+    if full:
+        above = (best >= 1.0) & (rise[rows] > 0.0)
+        best[above] = low[above]
     if np.all(best >= 1.0):
         return None
     out = np.ones(len(wt))
@@ -676,7 +685,8 @@ def _subset(base: _Base, rows: np.ndarray) -> _Base:
 
 def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
                  palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
-                 hand_point: np.ndarray | None, free: np.ndarray):
+                 hand_point: np.ndarray | None, free: np.ndarray,
+                 full_draw_back: bool = False):
     n = len(targets)
     t_top, q_top = _trunk(arm, poses, skeleton)
     head_top = None
@@ -715,7 +725,7 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
         if psi is None:
             psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
             redrawn = _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top,
-                                  q_top, head_top)
+                                  q_top, head_top, full_draw_back)
             if redrawn is not None:
                 base = _base(arm, skeleton, wt, t_top, q_top, head_top, pref, redrawn)
                 back = base.back
@@ -820,6 +830,7 @@ def solve_arms(
     hand_point: np.ndarray | None = None,
     girdle: bool = True,
     contact: bool | np.ndarray = True,
+    full_draw_back: bool = False,
 ) -> ArmSolutions:
     """Place the wrist joints (or a point of each hand) at ``N`` targets at once.
 
@@ -842,6 +853,12 @@ def solve_arms(
             than the soft end range's onset (:data:`ELBOW_FREE_FLEX`, 141°): an arm solved
             past it keeps its upper arm and straightens the forearm to it, the hand short of
             the target by those degrees of the forearm's arc (``reachable`` is then false).
+        full_draw_back: where no share of the girdle's protraction leaves the elbow
+            :data:`ELBOW_CLEARANCE` below the shoulder and the elbow stands above it, draw
+            the girdle back as far as brings the elbow to the shoulder or below (the largest
+            such share). For hands placed without a contact: a touch's tilt and turn
+            searches start from the arm as written, and that girdle there changed the tilt
+            they took (HLEDAT's fist then held the elbow 1.0 cm above the shoulder).
 
     Raises:
         ModelError: the skeleton lacks an arm chain, or an array has the wrong shape.
@@ -872,7 +889,7 @@ def solve_arms(
         rows = np.nonzero(hand_arr == hand)[0]
         r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
                                               palm_a[rows], fingers_a[rows], pref[rows],
-                                              hand_point, free[rows])
+                                              hand_point, free[rows], full_draw_back)
         bones[rows] = (arm.girdle, arm.s, arm.e, arm.w)
         rots[rows], wrist[rows], point[rows] = r, wr, pt
         reachable[rows], limited[rows], psi[rows] = ok, lim, sw
@@ -898,6 +915,7 @@ def solve_arm(
     hand_point: np.ndarray | None = None,
     girdle: bool = True,
     contact: bool = True,
+    full_draw_back: bool = False,
 ) -> ArmSolution:
     """Place the wrist joint of ``hand`` (or a point of the hand) at ``target``.
 
@@ -920,6 +938,7 @@ def solve_arm(
         girdle: move the shoulder girdle with the arm.
         contact: whether the key touches: the elbow then bends up to its limit, else up to
             the soft range's onset (see :func:`solve_arms`).
+        full_draw_back: see :func:`solve_arms`.
 
     Raises:
         ModelError: the skeleton lacks the arm chain.
@@ -935,12 +954,14 @@ def solve_arm(
         parts.append(pose[arm.w])
     if "Hlava" in skeleton.names:
         parts.append(pose[skeleton.index("Hlava")])
-    key = (hand, girdle, contact, b"".join(np.ascontiguousarray(p, np.float64).tobytes() for p in parts))
+    key = (hand, girdle, contact, full_draw_back,
+           b"".join(np.ascontiguousarray(p, np.float64).tobytes() for p in parts))
     cache = _CACHE.setdefault(skeleton, OrderedDict())
     hit = cache.get(key)
     if hit is None:
         sols = solve_arms(skeleton, pose[None], hand, target[None], palm=palm, fingers=fingers,
-                          swivel=swivel, hand_point=hand_point, girdle=girdle, contact=contact)
+                          swivel=swivel, hand_point=hand_point, girdle=girdle, contact=contact,
+                          full_draw_back=full_draw_back)
         hit = sols.solution(0, skeleton, with_point=hand_point is not None)
         cache[key] = hit
         if len(cache) > _CACHE_SIZE:
