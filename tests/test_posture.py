@@ -318,9 +318,9 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
                    "the shoulder (KRÁLÍK 2.5 cm, two-handed T 2.0, SYN 1.6, DĚLITELNOST 1.2, "
                    "two-handed K 1.1, AGREGACE 1.0, CHLAPEC 0.5, DĚDEČEK 0.4, INFORMACE, "
                    "MENSTRUACE 0.3: hands before the face the drawn-back girdle does not "
-                   "clear) and the upper arm's internal rotation past 70° (PODVODNÍK 80.1, JÁ "
-                   "73.3, BRNO 73.0, NÁŠ 71.4, PUD 16 70.9, KULHAT 70.7; LOUPAT, VEJCE and "
-                   "SUŠIT now within by their forms, lexicon/NOTES.md) (docs/motion.md, Arm "
+                   "clear) and the upper arm's internal rotation past 70° (JÁ 73.3, BRNO "
+                   "73.0, NÁŠ 71.4, PUD 16 70.9; LOUPAT, VEJCE, SUŠIT, PODVODNÍK and KULHAT "
+                   "now within by their forms, lexicon/NOTES.md) (docs/motion.md, Arm "
                    "posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
