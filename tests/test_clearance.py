@@ -3,6 +3,7 @@ measured on the CPU-skinned avatar."""
 
 from __future__ import annotations
 
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -338,3 +339,67 @@ def test_coming_down_onto_dceras_cheek_touch_stays_out_of_the_cheek(text):
     tl = p.timeline(p.plan(text))
     d = probe().depths(tl.poses_at(np.arange(0.0, tl.duration, 0.01)))
     assert np.maximum(d.body.max(axis=1), d.hands).max() <= 0.005
+
+
+@cache
+def _two_handed_pipeline():
+    from signtrans.pipeline import Pipeline, TranslateOptions
+
+    return Pipeline(options=TranslateOptions(alphabet="two-handed"))
+
+
+def _two_handed_letter(gloss):
+    """The timeline of the two-handed letter ``gloss`` spelled alone, its keyframe keys'
+    poses and the same keys as recorded (the clip's rotations written onto the key, the
+    elbow at the soft range's onset as the timeline puts it, before the hands are moved)."""
+    from signtrans.lexicon.plan import PlanItem
+    from signtrans.motion.limits import into_flexion_onset
+
+    p = _two_handed_pipeline()
+    assert p.lexicon.letters[gloss].path.parent.name == "letters-two-handed"
+    item = PlanItem(gloss=gloss, kind="fingerspelled", span=(0, 1), surface=gloss.lower(),
+                    lemma=gloss.lower(), clips=(gloss,))
+    clips = p.lexicon.clips_for(item)
+    tl = p.timeline([item])
+    sk = p.model.skeleton
+    refs = [r for r in tl.keys if r.role == "keyframe"]
+    keys = np.stack([tl.key_poses[r.key] for r in refs])
+    recorded = keys.copy()
+    for j, r in enumerate(refs):
+        for bone, q in clips[r.clip].keyframes[r.keyframe].rotations.items():
+            recorded[j, sk.index(bone)] = np.asarray(q) / np.linalg.norm(q)
+        recorded[j] = into_flexion_onset(sk, recorded[j], "PL")
+    return tl, keys, recorded
+
+
+# The two-handed letters are recorded poses, and since the elbow's onset change
+# (limits.into_flexion_onset) their hands were in each other on the skinned mesh at the keys
+# and between them: H 0.82 cm, N 1.36, Y 1.37, W 1.29, Q 1.24, X 0.79 (letters alone,
+# 25 fps). clearance.unpress_hands turns each arm about its shoulder until they only touch.
+# Not yet met, measured: Q, R and X still pass 1.31, 0.70 and 0.60 cm into each other
+# between keys at which they are apart (the spline between the letter's
+# close keys, not a key; Q was 1.24 cm before). Y's last key and N's third read 1.36 and
+# 1.37 cm in where fingers lie in the other hand's cupped palm: Y's nearest skin of the two
+# hands is 2.72 cm apart, and N's hands moved 1 cm apart still read 1.36 cm in, 2 cm apart
+# 1.88 cm clear (the inside test, under the other hand's tangent planes within 1.5 cm,
+# reads a cup as deep inside).
+_HANDS_STILL_IN = {"N": 0.0137, "Q": 0.0131, "R": 0.0070, "X": 0.0060, "Y": 0.0137}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("gloss", [
+    pytest.param(g, marks=pytest.mark.xfail(strict=True, reason=(
+        f"{g}'s hands read {_HANDS_STILL_IN[g] * 100:.2f} cm in each other (above; "
+        "docs/motion.md)"))) if g in _HANDS_STILL_IN else g
+    for g in ("A B C Č CH D Ď E F G H I J K L M N Ň O P Q R Ř S Š T Ť U V W X Y Z Ž").split()])
+def test_two_handed_letters_hands_touch_and_do_not_pass_into_each_other(gloss):
+    tl, keys, recorded = _two_handed_letter(gloss)
+    d = probe().depths(tl.sample(FPS))
+    assert d.hands.max() <= 0.005  # at every frame at most 0.5 cm in each other
+    # where the recording puts the hands together (within 1 cm, or in each other), they
+    # still touch, within 1 cm, and are at most 0.5 cm in each other at the key
+    before = probe().depths(recorded).hands
+    after = probe().depths(keys).hands
+    together = before >= -0.01
+    assert (after[together] >= -0.01).all(), (before, after)
+    assert (after <= 0.005).all(), after

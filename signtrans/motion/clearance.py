@@ -24,7 +24,7 @@ import numpy as np
 
 from .. import rotation
 
-__all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
+__all__ = ["CLEARANCE", "CONTACT_LIFT", "CONTACT_PRESS", "CONTACT_TILT", "separate_hands", "unpress_hands", "HANDS_TOUCH", "turned", "HANDS_GAP", "FINGER_RADIUS", "hand_points",
            "body_gap", "body_gaps", "clear_placement", "surface_via", "near_via", "route_point", "hands_gap",
            "TOUCHING", "lift_via", "lift_fraction", "hands_via", "settled",
            "segment_via"]
@@ -771,6 +771,104 @@ def separate_hands(sites, skeleton, pose: np.ndarray, solve_hand) -> None:
             _keep_clear(sites, skeleton, pose, hand, keep[hand], solve_hand)
 
 
+#: Two hands a recorded pose puts into each other are moved out until their skin samples
+#: are this far apart (metres): the samples lie a few millimetres apart on the skin, so
+#: hands whose samples just touch can still be 0.3-0.6 cm in each other on the skinned
+#: mesh (the two-handed H and D, measured by ``contact.SkinProbe``). At 6 mm the letters' keys
+#: are 0.1-0.8 cm apart on the mesh (they still touch, within 1 cm) and the way between them
+#: stays within 0.5 cm of each other (at 2 mm E went 0.71 cm in, at 4 mm Ř 0.55).
+HANDS_TOUCH = 0.006
+
+
+def unpress_hands(sites, skeleton, pose: np.ndarray, steps: int = 12) -> None:
+    """Move the two hands of ``pose`` (in place) out of each other until they are
+    :data:`HANDS_TOUCH` apart (to within a millimetre), so that they touch where the pose
+    puts them together: for a recorded pose (the two-handed letters), whose hands may meet
+    but not pass into each other (issue 15). Hands not in each other are left as they are.
+
+    Each arm is turned as a whole about its shoulder joint, by half the way each, apart
+    along the line between the palms: the recording's elbow, forearm, wrist and fingers are
+    kept (an IK solve would choose its own elbow), and a centimetre at the hand is about a
+    degree at the shoulder. The way is searched for (``steps`` looks at most), not taken
+    from the depth: the depth is measured along the entered hand's normal, and moved by it
+    along the palms' line the two-handed N's hands ended 2.1 cm apart, M's 1.1 cm, no
+    longer touching."""
+    if not getattr(sites, "parts", None):
+        return
+    abs_t, abs_q = _forward(skeleton, pose)
+    if _hands_apart(sites, skeleton, abs_t, abs_q):
+        return
+    gap, direction = _hands_gap_dense(sites, skeleton, abs_t, abs_q)
+    if direction is None or gap >= 0.0:
+        return
+    # the normals of fingers in the other hand point any way (W's turned at every look and
+    # the hands stayed 0.7 cm in each other), and a way out that differs from key to key
+    # made the spline between the letter's keys swing back in (E 0.63 cm)
+    direction = _between_palms(skeleton, abs_t, abs_q, direction)
+    start = np.array(pose, copy=True)
+
+    def apart_by(way: float) -> float:
+        pose[:] = start
+        for hand, away in (("P", direction), ("L", -direction)):
+            _turn_arm_by(skeleton, pose, abs_t, abs_q, hand, 0.5 * way * away)
+        return _hands_gap_dense(sites, skeleton, *_forward(skeleton, pose))[0]
+
+    # the least way that gets the hands HANDS_TOUCH apart: widened until it does, then halved
+    low, high = 0.0, HANDS_TOUCH - gap + 0.0005
+    found = apart_by(high)
+    looks = 1
+    while found < HANDS_TOUCH - 1e-4 and looks < steps:
+        low, high = high, 1.5 * high
+        found = apart_by(high)
+        looks += 1
+    while found > HANDS_TOUCH + 0.001 and looks < steps:
+        middle = 0.5 * (low + high)
+        found_middle = apart_by(middle)
+        looks += 1
+        if found_middle >= HANDS_TOUCH - 1e-4:
+            high, found = middle, found_middle
+        else:
+            low = middle
+    apart_by(high)
+
+
+def _hands_gap_dense(sites, skeleton, abs_t, abs_q) -> tuple[float, np.ndarray | None]:
+    """:func:`hands_gap`, with the depth of hands in each other measured on every skin
+    vertex of the hands (``sites.hands_dense``) where the sites have them: the sample's
+    points lie 5 mm apart, and between them the two-handed N's fingers were 1.37 cm in the
+    other hand while the sample read the hands 1.09 cm apart."""
+    dense = getattr(sites, "hands_dense", None) or {}
+    if "P" in dense and "L" in dense:
+        depth, direction = _hands_depth(dense["P"].posed(skeleton, abs_t, abs_q),
+                                        dense["L"].posed(skeleton, abs_t, abs_q))
+        if depth > 0.0:
+            return -depth, direction
+    return hands_gap(sites, skeleton, abs_t, abs_q)
+
+
+def _turn_arm_by(skeleton, pose: np.ndarray, abs_t, abs_q, hand: str,
+                 move: np.ndarray) -> None:
+    """Turn ``hand``'s upper arm (``pose`` in place) about its shoulder joint so that the
+    palm centre moves by ``move`` ``(3,)`` (metres; its part across the arm: a turn cannot
+    lengthen the arm), every joint below it as it was."""
+    bone = f"{hand}Paze"
+    if bone not in skeleton.names:
+        return
+    i = skeleton.index(bone)
+    arm = _palm_point(skeleton, abs_t, abs_q, hand) - abs_t[i]
+    reach = float(np.linalg.norm(arm))
+    axis = np.cross(arm, move)
+    size = float(np.linalg.norm(axis))
+    if reach < 1e-6 or size < 1e-12:
+        return
+    world = rotation.from_axis_angle(axis / size, size / (reach * reach))
+    # the turn is in model space; the key's rotation is in the bone's rest frame, whose
+    # model-space orientation is the bone's absolute rotation without the key's own
+    frame = rotation.multiply(abs_q[i], rotation.conjugate(pose[i]))
+    local = rotation.multiply(rotation.multiply(rotation.conjugate(frame), world), frame)
+    pose[i] = rotation.normalize(rotation.multiply(local, pose[i]))
+
+
 def _keep_clear(sites, skeleton, pose: np.ndarray, hand: str, want: float, solve_hand,
                 steps: int = 6) -> None:
     """Move ``hand``'s palm centre out along the body's normal (``pose`` in place) until its
@@ -949,7 +1047,8 @@ def hands_via(sites, skeleton, start: np.ndarray, end: np.ndarray
     :data:`_HANDS_PROBES`), with both hands routed out of each other (:func:`route_point`);
     ``None`` where the hands stay apart.
 
-    Keys at which the hands touch or hold each other are left alone: the sign means that,
+    Keys at which the hands touch or hold each other (in each other, or less than
+    :data:`HANDS_TOUCH` and a millimetre apart) are left alone: the sign means that,
     and the way between such keys is the sign's own. Between keys that have the hands apart
     they pass through each other only by accident of the joint-space path (REPUBLIKA's
     hands, 3.5 and 8.3 cm apart at its keys, passed 0.7 cm into each other between them)."""
@@ -959,7 +1058,10 @@ def hands_via(sites, skeleton, start: np.ndarray, end: np.ndarray
     posed = _forward_all(skeleton, [start, end] + [rotation.slerp(start, end, f)
                                                    for f in _HANDS_PROBES])
     for abs_t, abs_q in posed[:2]:
-        if _hands_gap_or_apart(sites, skeleton, abs_t, abs_q) < 0.0:
+        # touching: in each other, or as near as :func:`unpress_hands` leaves recorded
+        # hands that were (a via 2 cm apart between two touching keys of the two-handed R
+        # swung its hands back into each other, 0.7 cm, on the way to the next)
+        if _hands_gap_or_apart(sites, skeleton, abs_t, abs_q) < HANDS_TOUCH + 0.001:
             return None
     gaps = [(_hands_gap_or_apart(sites, skeleton, abs_t, abs_q), f)
             for (abs_t, abs_q), f in zip(posed[2:], _HANDS_PROBES, strict=True)]

@@ -521,6 +521,12 @@ class Timeline:
                     written = "".join(h for h in "PL" if f"{h}Predlokti" in kf.rotations)
                     if written:
                         pose = into_flexion_onset(skeleton, pose, written)
+                    if written == "PL" and not kf.placements and sites is not None:
+                        # a recorded pose of both arms (the two-handed letters): hands it
+                        # puts together touch, not pass into each other (clearance)
+                        from .clearance import unpress_hands
+
+                        unpress_hands(sites, skeleton, pose)
                     for placement in kf.placements:
                         _place_once(placed, skeleton, pose, placement, sites, clip, kf)
                     ease = kf.ease
