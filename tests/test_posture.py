@@ -351,20 +351,17 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
 @pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: on the full "
                    "count (each of the 717 entries alone, the two-handed letters, the first 50 "
                    "PUD sentences; 837 items) 75 items broke a limit at the start of wave 2's "
-                   "ninth session, 49 at the start of the tenth, 25 at its end (counted): the "
-                   "elbow's flexion within 145° since the keys without contact bend it to "
-                   "141° at most (ik.ELBOW_FREE_FLEX; PROFESOR 147.9, SCHVALOVAT 147.4, HODINY "
-                   "146.4, two-handed Y 146.2, MANŽELKA 146.1, DÍVKA 146.0, ZKUSIT 145.7, "
-                   "JÍST, EVROPSKÝ 145.5 before; with it VYPADAT's elbow reads 0.2 cm above "
-                   "the shoulder at 25 fps, its peak between keys 0.65 cm at 500 fps as "
-                   "before), the elbow above "
-                   "the shoulder (KRÁLÍK 2.5 cm, two-handed T 2.0, SYN 1.6, DĚLITELNOST 1.2, "
-                   "two-handed K 1.1, AGREGACE 1.0, CHLAPEC 0.5, DĚDEČEK 0.4, INFORMACE, "
-                   "MENSTRUACE 0.3: hands before the face the drawn-back girdle does not "
-                   "clear) and the upper arm's internal rotation past 70° (JÁ 73.3, BRNO "
-                   "73.0, NÁŠ 71.4, PUD 16 70.9; LOUPAT, VEJCE, SUŠIT, PODVODNÍK and KULHAT "
-                   "now within by their forms, lexicon/NOTES.md) (docs/motion.md, Arm "
-                   "posture)")
+                   "ninth session, 49 at the start of the tenth, 24 at the start of the "
+                   "eleventh, 12 at its end (counted). The elbow's flexion is within 145° "
+                   "everywhere (keys without contact bend it to 141° at most, "
+                   "ik.ELBOW_FREE_FLEX). Left: the elbow above the shoulder (two-handed T 2.0 "
+                   "cm, SYN 1.6, DĚLITELNOST 1.2, AGREGACE, CHLAPEC 0.5, INFORMACE, two-handed "
+                   "K 0.3, VYPADAT 0.2: contact keys' searches, recorded keys, the spline "
+                   "between keys; KRÁLÍK, DĚDEČEK within since the girdle draws back fully for "
+                   "hands placed without a contact) and the upper arm's internal rotation past "
+                   "70° (JÁ 73.3, BRNO 73.0, NÁŠ 71.4, PUD 16 70.9: the swivel; LOUPAT, VEJCE, "
+                   "SUŠIT, PODVODNÍK and KULHAT within by their forms, lexicon/NOTES.md) "
+                   "(docs/motion.md, Arm posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
