@@ -659,12 +659,13 @@ def _drawn_back(arm, skeleton, base, psi, mode, want, pose_w, wt, t_top, q_top,
                         np.inf)
         # only where drawn back this far the elbow clears the shoulder, and the arm is the
         # better for it: the largest such share
-        clear = (_elbow_rise(sub, p) <= -ELBOW_CLEARANCE) & (best >= 1.0) & (
-            share >= floor[rows] - 1e-9)
+        rise_p = _elbow_rise(sub, p)
+        clear = (rise_p <= -ELBOW_CLEARANCE) & (best >= 1.0) & (share >= floor[rows] - 1e-9)
         take = clear & (cost < best_cost - 1e-9)
         best[take], best_cost[take] = share, cost[take]
-        lower = (_elbow_rise(sub, p) <= 0.0) & (low >= 1.0) & (cost < low_cost - 1e-9)
-        low[lower], low_cost[lower] = share, cost[lower]
+        if full:
+            lower = (rise_p <= 0.0) & (low >= 1.0) & (cost < low_cost - 1e-9)
+            low[lower], low_cost[lower] = share, cost[lower]
     if full:
         above = (best >= 1.0) & (rise[rows] > 0.0)
         best[above] = low[above]

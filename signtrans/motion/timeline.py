@@ -1234,10 +1234,10 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
         # upper arm rotated 118° (limit 70)
         touching = placement.location not in (None, "neutral")
         # a hand placed without a contact may draw the girdle back fully (ik.solve_arms)
-        free = contact is None
+        no_contact = contact is None
         solution = solve_arm(skeleton, pose, placement.hand, target, palm=palm,
                              fingers=fingers, hand_point=hand_point, contact=touching,
-                             full_draw_back=free)
+                             full_draw_back=no_contact)
         if touch is not None:
             from .contact import needs_tilt, tilt_to_touch
 
@@ -1259,7 +1259,7 @@ def _place(skeleton: Skeleton, pose: np.ndarray, placement, sites, clip: Clip, k
                         lambda t, turn=None: solve_arm(
                             skeleton, pose, placement.hand, t, palm=turned(palm, turn),
                             fingers=turned(fingers, turn), hand_point=hand_point,
-                            contact=touching, full_draw_back=free).rotations,
+                            contact=touching, full_draw_back=no_contact).rotations,
                         contact=contact if placement.location is not None else None)
         if contact is None:
             # the other hand may be a touch this keyframe placed before: its full range
