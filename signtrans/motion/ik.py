@@ -550,10 +550,7 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
               + np.maximum(dev - (posture.WRIST_RADIAL - m), 0.0)
               + np.maximum(-dev - (posture.WRIST_ULNAR - m), 0.0)
               + np.maximum(np.abs(twist) - twist_max, 0.0))
-    # the upper arm's twist about its own axis (internal + / external −)
-    q_sm = q_s if arm.hand == "P" else q_s * np.array([1.0, 1.0, -1.0, -1.0])
-    q_sm = rotation.canonical(q_sm)
-    rot = -np.degrees(2.0 * np.arctan2(q_sm[..., 2], q_sm[..., 0]))
+    rot = _upper_twist(arm, q_s)
     excess = excess + np.maximum(rot - posture.SHOULDER_INTERNAL, 0.0) + np.maximum(
         -rot - posture.SHOULDER_EXTERNAL, 0.0)
     # the elbow's height above the shoulder, on its circle about the shoulder–wrist line
@@ -563,6 +560,62 @@ def _evaluate(arm: _Arm, skeleton: Skeleton, base: _Base, psi: np.ndarray, mode:
     cost = (_W_SWIVEL * ((psi - b.pref[:, None]) / math.radians(30.0)) ** 2
             + _W_LIMIT * excess ** 2 + _W_ELBOW * (height / 0.01) ** 2)
     return cost, q_s, q_e, q_w
+
+
+def _upper_twist(arm: _Arm, q_s: np.ndarray) -> np.ndarray:
+    """The upper arm's twist about its own axis (degrees, internal + / external −) of the
+    shoulder's rotations ``q_s`` ``(…, 4)``."""
+    q_sm = q_s if arm.hand == "P" else q_s * np.array([1.0, 1.0, -1.0, -1.0])
+    q_sm = rotation.canonical(q_sm)
+    return -np.degrees(2.0 * np.arctan2(q_sm[..., 2], q_sm[..., 0]))
+
+
+#: The upper arm's twist every solved arm is kept within (degrees, internal, external): 2°
+#: inside the limit. The spline between two keys held there rises up to 2° above them (BRNO
+#: 69.96° between keys at 68°); held 1° inside, NÁŠ went to 70.18° between keys. Held at the
+#: soft range's onset (4° inside, where limits.SoftLimits would take over), POLICIE's key
+#: (67.8° on main, within) turned as well and the move into ŘÍCI went 2.26 cm into the face
+#: ("Policie řekla.", 0.69 on main; held 1.5° inside, 2.34).
+_TWIST_IN = posture.SHOULDER_INTERNAL - 2.0
+_TWIST_OUT = posture.SHOULDER_EXTERNAL - 2.0
+#: The swivel's step (radians) for the twist's slope, and the Newton steps per pass.
+_TWIST_PROBE, _TWIST_STEPS = math.radians(1.0), 3
+
+
+def _within_twist(arm, skeleton, base, psi, mode, want, pose_w, q_s, q_e, q_w, settled):
+    """``(psi, q_s, q_e, q_w)`` with every ``settled`` row whose upper arm twists past
+    :data:`_TWIST_IN` (or :data:`_TWIST_OUT`) turned to the swivel that holds it there.
+
+    The posture cost weighs the twist's excess like the wrist's, past the limit itself, so a
+    hand turned far across the body (JÁ's index at the chest, palm left, fingers back) chose
+    the swivel at which the two balance, 70.2° at the choice, and the passes that settle the
+    hand point moved the wrist's target under the held swivel to 73.3° (limit 70). A bound,
+    not a weight: only the rows past it move, by as much swivel as it takes (Newton steps on
+    the twist's slope over the swivel, within the grid's range; the wrist clamps what the
+    hand then misses of its orientation), so every other arm keeps its swivel (a weight on
+    the twist moved the choice of arms within the limit too, and "Policie řekla." went 2.31
+    cm into the face)."""
+    for _ in range(_TWIST_STEPS):
+        rot = _upper_twist(arm, q_s)
+        over = np.maximum(rot - _TWIST_IN, 0.0) - np.maximum(-rot - _TWIST_OUT, 0.0)
+        rows = np.nonzero((np.abs(over) > 1e-6) & settled)[0]
+        if len(rows) == 0:
+            break
+        sub = _subset(base, rows)
+        m_r, w_r, p_r = mode[rows], want[rows], pose_w[rows]
+        probe = _evaluate(arm, skeleton, sub, (psi[rows] - _TWIST_PROBE)[:, None], m_r, w_r,
+                          p_r)[1][:, 0]
+        slope = (rot[rows] - _upper_twist(arm, probe)) / _TWIST_PROBE
+        # a twist the swivel barely turns is left as it is (no swivel holds it)
+        ok = np.abs(slope) > 1e-3
+        step = np.where(ok, over[rows] / np.where(ok, slope, 1.0), 0.0)
+        psi = psi.copy()
+        psi[rows] = np.clip(psi[rows] - step, _SWIVELS[0], _SWIVELS[-1] + _SWIVEL_STEP)
+        _, s, e, w = (a[:, 0] for a in _evaluate(arm, skeleton, sub, psi[rows, None], m_r, w_r,
+                                                 p_r))
+        q_s, q_e, q_w = q_s.copy(), q_e.copy(), q_w.copy()
+        q_s[rows], q_e[rows], q_w[rows] = s, e, w
+    return psi, q_s, q_e, q_w
 
 
 def _choose(arm, skeleton, base, mode, want, pose_w):
@@ -686,7 +739,7 @@ def _subset(base: _Base, rows: np.ndarray) -> _Base:
 def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
                  palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
                  hand_point: np.ndarray | None, free: np.ndarray,
-                 full_draw_back: bool = False):
+                 full_draw_back: bool = False, twist_bound: bool = True):
     n = len(targets)
     t_top, q_top = _trunk(arm, poses, skeleton)
     head_top = None
@@ -735,6 +788,14 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
                 psi = np.where(mode == 3, psi, _choose(arm, skeleton, base, mode, want, pose_w)[0])
             _, q_s, q_e, q_w = _evaluate(arm, skeleton, base, psi[:, None], mode, want, pose_w)
             q_s, q_e, q_w = q_s[:, 0], q_e[:, 0], q_w[:, 0]
+        # the settle moves the twist under a held swivel: bound once a row's hand point has
+        # settled (within 1 mm), not at the first passes, whose twist the settle takes back
+        # (bound from the first pass, JÁ's key went to 61.3°, its hand further from the
+        # written turn than it needs; POLICIE's first passes reach 68.5° before settling)
+        settled = np.ones(n, bool) if offset is None else last_miss < 1e-3
+        if twist_bound:
+            psi, q_s, q_e, q_w = _within_twist(arm, skeleton, base, psi, mode, want, pose_w,
+                                               q_s, q_e, q_w, settled)
         q_w, limited = posture.limit_wrist(arm.hand, q_w, posture.SOLVE_MARGIN)
         upper = rotation.multiply(base.w_s, q_s)
         fore = rotation.multiply(upper, rotation.multiply(arm.m_e, q_e))
@@ -831,6 +892,7 @@ def solve_arms(
     girdle: bool = True,
     contact: bool | np.ndarray = True,
     full_draw_back: bool = False,
+    twist_bound: bool = True,
 ) -> ArmSolutions:
     """Place the wrist joints (or a point of each hand) at ``N`` targets at once.
 
@@ -859,6 +921,12 @@ def solve_arms(
             such share). For hands placed without a contact: a touch's tilt and turn
             searches start from the arm as written, and that girdle there changed the tilt
             they took (HLEDAT's fist then held the elbow 1.0 cm above the shoulder).
+        twist_bound: hold the upper arm's twist within :data:`_TWIST_IN` /
+            :data:`_TWIST_OUT` by the swivel (:func:`_within_twist`). ``False`` for a
+            touch's tilt search (motion/contact.py): its candidates are judged by their
+            reach and the hand's depth, and the tilt it picks is solved again, bound
+            (bound in the search too, POLICIE's took another tilt and "Policie řekla."
+            went 2.23 cm into the face; 0.69 on main and so).
 
     Raises:
         ModelError: the skeleton lacks an arm chain, or an array has the wrong shape.
@@ -889,7 +957,8 @@ def solve_arms(
         rows = np.nonzero(hand_arr == hand)[0]
         r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
                                               palm_a[rows], fingers_a[rows], pref[rows],
-                                              hand_point, free[rows], full_draw_back)
+                                              hand_point, free[rows], full_draw_back,
+                                              twist_bound)
         bones[rows] = (arm.girdle, arm.s, arm.e, arm.w)
         rots[rows], wrist[rows], point[rows] = r, wr, pt
         reachable[rows], limited[rows], psi[rows] = ok, lim, sw
