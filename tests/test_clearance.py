@@ -206,6 +206,15 @@ def test_fists_shaking_in_front_of_the_chest_stay_out_of_it():
     assert worst.max() <= 0.01
 
 
+def test_policie_then_rici_stays_out_of_the_face():
+    # the swivel's sensitivity: POLICIE's C hand at the other shoulder (palm back) is a
+    # touch whose tilt and turn searches start from an arm twisted 90°; a weight on the
+    # upper arm's twist, or a bound on it inside those searches, changed POLICIE's key and
+    # the move into ŘÍCI's thumb at the mouth went 2.23-2.34 cm into the face (0.69 before;
+    # ik._within_twist, motion/contact.py's tilt search)
+    assert _depths("Policie řekla.").max() <= 0.01
+
+
 def test_the_approach_to_a_touch_does_not_overshoot_into_the_head():
     # HLAVA's index comes to the forehead from in front of it: the spline arriving at the
     # contact key went 0.8 cm into the forehead (1.6 cm in "Jedu do Jihlavy.") before a via

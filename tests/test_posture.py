@@ -244,6 +244,30 @@ def test_pointing_at_the_own_chest_keeps_the_upper_arm_within_its_rotation(pipel
     assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
 
 
+@pytest.mark.parametrize("gloss", ["JÁ", "BRNO", "NÁŠ"])
+def test_a_hand_turned_across_the_chest_keeps_the_upper_arm_within_its_rotation(pipeline,
+                                                                                 gloss):
+    # the swivel's cost weighs the upper arm's twist like the wrist's, so the hand turned
+    # across the body chose it at the balance (JÁ 70.2° at the choice), and the passes that
+    # settle the hand point took it past the limit: JÁ 73.3°, BRNO 73.0, NÁŠ 71.4 (limit 70).
+    # The IK now holds the twist 2° inside by the swivel once the hand point has settled
+    # (ik._within_twist): 68.0, 69.96, 68.2; the touches stay within 1 cm (test_contact)
+    found = _violations(pipeline, _entry_items(pipeline, gloss))
+    assert found == []
+    poses = pipeline.timeline(_entry_items(pipeline, gloss)).sample(FPS)
+    rot = posture.arm_angles(pipeline.model.skeleton, poses, "P").shoulder_rotation
+    assert rot.max() <= posture.SHOULDER_INTERNAL  # within, not only within the bar's 0.5°
+
+
+def test_pud_sentence_16_keeps_the_upper_arm_within_its_rotation(pipeline):
+    # the 17th sentence of the PUD corpus (index 16) turned the right upper arm 70.9° inward
+    # at pose 112 (limit 70); 68.8° with the twist's bound (ik._within_twist)
+    corpus = ROOT / "tests" / "data" / "corpus" / "cs_pud-ud-test.conllu"
+    texts = [line[len("# text = "):] for line in corpus.read_text(encoding="utf-8").splitlines()
+             if line.startswith("# text = ")]
+    assert _violations(pipeline, pipeline.plan(texts[16])) == []
+
+
 @pytest.mark.parametrize("gloss", ["AHOJ", "UČIT", "HLEDAT", "POLITIKA", "MUŽ", "CÍSAŘ"])
 def test_a_hand_before_the_face_keeps_the_elbow_below_the_shoulder(pipeline, gloss):
     # the girdle's protraction brought the shoulder under the hand, and the elbow rose above
