@@ -383,7 +383,8 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
                    "K 0.3, VYPADAT 0.2: contact keys' searches, recorded keys, the spline "
                    "between keys; KRÁLÍK, DĚDEČEK within since the girdle draws back fully for "
                    "hands placed without a contact) and the upper arm's internal rotation past "
-                   "70° (JÁ 73.3, BRNO 73.0, NÁŠ 71.4, PUD 16 70.9: the swivel; LOUPAT, VEJCE, "
+                   "70° (JÁ, BRNO, NÁŠ, PUD 16 within by the twist's bound, ik._within_twist, not "
+                   "yet counted in full; LOUPAT, VEJCE, "
                    "SUŠIT, PODVODNÍK and KULHAT within by their forms, lexicon/NOTES.md) "
                    "(docs/motion.md, Arm posture)")
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
