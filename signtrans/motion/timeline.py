@@ -527,6 +527,12 @@ class Timeline:
                         from .clearance import unpress_hands
 
                         unpress_hands(sites, skeleton, pose)
+                    if written == "PL" and not kf.placements:
+                        # the importer's IK chose the recorded arms' elbows: one at the
+                        # shoulder's height is swivelled down, the hands kept (recorded.py)
+                        from .recorded import lower_elbows
+
+                        pose = lower_elbows(skeleton, pose)
                     for placement in kf.placements:
                         _place_once(placed, skeleton, pose, placement, sites, clip, kf)
                     ease = kf.ease
