@@ -219,6 +219,65 @@ def test_the_two_handed_letters_keep_the_elbow_on_its_hinge(pipeline, gloss):
         pipeline._lexicon = original
 
 
+def test_a_recorded_elbow_swivels_below_the_shoulder_with_the_hand_kept(anna):
+    # recorded.lower_elbows: the arm turned about its shoulder-wrist line, so the wrist stays
+    # put, and the wrist turned back, so the hand keeps its orientation; only the elbow's
+    # place on its circle moves (the two-handed T's elbow stood 2.0 cm above the shoulder)
+    from signtrans.character.kinematics import absolute_transforms, local_rotations
+    from signtrans.motion import recorded
+
+    sk = anna
+    rest = rotation.identity(len(sk))
+    shoulder = joint_positions(sk, rest)[sk.index("PPaze")]
+    sol = solve_arm(sk, rest, "P", shoulder + [0.03, -0.17, 0.05], girdle=False)
+    low = _apply_to(sk, sol, rest)
+    assert recorded.lower_elbows(sk, low) is low  # 18.5 cm below: left as it is
+
+    def forward(pose):
+        t, q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, pose[None]))
+        return t[0], q[0]
+
+    s, w = sk.index("PPaze"), sk.index("PZapesti")
+    t0, q0 = forward(low)
+    axis = (t0[w] - t0[s]) / np.linalg.norm(t0[w] - t0[s])
+    # the same hand with the elbow swung up and out: 4.5 cm above the shoulder
+    high = recorded._swivelled(low, q0, s, w, rotation.from_axis_angle(axis, np.radians(-70)))
+    assert posture.arm_angles(sk, high[None], "P").elbow_height[0] > 0.04
+    out = recorded.lower_elbows(sk, high)
+    after = posture.arm_angles(sk, out[None], "P")
+    assert after.elbow_height[0] == pytest.approx(-recorded.ELBOW_CLEARANCE, abs=1e-9)
+    th, qh = forward(high)
+    t1, q1 = forward(out)
+    assert np.allclose(t1[w], th[w], atol=1e-9)  # the wrist where it was
+    assert abs(float(np.dot(q1[w], qh[w]))) == pytest.approx(1.0, abs=1e-8)  # the hand too
+    assert np.allclose(out[sk.index("PPredlokti")], high[sk.index("PPredlokti")])
+
+
+def _apply_to(sk, solution, pose):
+    out = pose.copy()
+    for bone, q in solution.rotations.items():
+        out[sk.index(bone)] = q
+    return out
+
+
+@pytest.mark.parametrize("gloss", ["T", "K", "A"])
+def test_the_two_handed_letters_keep_the_elbow_below_the_shoulder(pipeline, gloss):
+    # the recordings hold the right elbow 20-22 cm below the shoulder (T, K at the hold); the
+    # importer's IK, with the hands 17-19 cm before the shoulder and the elbow at 145°, turned
+    # it out at the shoulder's height, and the girdle the transition leaves raised took it
+    # above: T 2.00 cm, K 0.27 cm (A's key 0.2 cm below). recorded.lower_elbows swivels such
+    # keys 1 cm below, the hands kept: T 0.13 cm below at most, K 0.33, A 0.80
+    from signtrans.lexicon import Lexicon
+
+    two = Lexicon.load(pipeline.lexicon_dir).with_alphabet("two-handed")
+    original = pipeline._lexicon
+    pipeline._lexicon = two
+    try:
+        assert _violations(pipeline, _entry_items(pipeline, gloss)) == []
+    finally:
+        pipeline._lexicon = original
+
+
 @pytest.mark.parametrize("gloss", ["HLAVA", "JIHLAVA"])
 def test_hlava_keeps_its_elbow_below_the_shoulder(pipeline, gloss):
     # HLAVA's index pointed straight across the forehead (fingers in), which only a forearm
@@ -378,11 +437,12 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
                    "ninth session, 49 at the start of the tenth, 24 at the start of the "
                    "eleventh, 12 at its end (counted). The elbow's flexion is within 145° "
                    "everywhere (keys without contact bend it to 141° at most, "
-                   "ik.ELBOW_FREE_FLEX). Left: the elbow above the shoulder (two-handed T 2.0 "
-                   "cm, SYN 1.6, DĚLITELNOST 1.2, AGREGACE, CHLAPEC 0.5, INFORMACE, two-handed "
-                   "K 0.3, VYPADAT 0.2: contact keys' searches, recorded keys, the spline "
-                   "between keys; KRÁLÍK, DĚDEČEK within since the girdle draws back fully for "
-                   "hands placed without a contact) and the upper arm's internal rotation past "
+                   "ik.ELBOW_FREE_FLEX). Left: the elbow above the shoulder (SYN 1.6 cm, "
+                   "DĚLITELNOST 1.2, AGREGACE, CHLAPEC 0.5, INFORMACE, VYPADAT 0.2: contact "
+                   "keys' searches, the spline between keys; the two-handed T 2.0 and K 0.3 "
+                   "within since recorded keys swivel the elbow down, motion/recorded.py; "
+                   "KRÁLÍK, DĚDEČEK within since the girdle draws back fully for hands placed "
+                   "without a contact) and the upper arm's internal rotation past "
                    "70° (JÁ, BRNO, NÁŠ, PUD 16 within by the twist's bound, ik._within_twist, not "
                    "yet counted in full; LOUPAT, VEJCE, "
                    "SUŠIT, PODVODNÍK and KULHAT within by their forms, lexicon/NOTES.md) "
