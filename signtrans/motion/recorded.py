@@ -6,16 +6,18 @@ elbow is not used. At the two-handed T and K the recorded hands are close before
 shoulder (the wrist 17–19 cm from the shoulder joint, the elbow at its 145° limit), where the
 IK's swivel turned the elbow out to the side at the shoulder's height; played with the girdle
 the transition into the letter leaves raised (5.8° elevated, 5.5° protracted), it stood above
-the shoulder, T 2.0 cm, K 0.27 cm. The recording holds that elbow 0.80–0.95 upper-arm lengths
-below the shoulder in the picture (``/tmp`` figures in docs/motion.md): the height is the
-retarget's, not the signer's.
+the shoulder, T 2.0 cm, K 0.27 cm. The recording holds that elbow 20–22 cm below the shoulder
+through the hold (its body landmarks at the avatar's scale; docs/motion.md): the height is the
+retarget's, not the signer's. The swivel cannot take it that low with the hand kept (the
+wrist's ulnar deviation would pass its limit); the hands' depth, which the importer cannot read
+from the recording, is what puts the arm so folded.
 
 :func:`lower_elbows` turns such an arm about its own shoulder–wrist line (the swivel) until
 the elbow is :data:`ELBOW_CLEARANCE` below the shoulder joint, and turns the wrist back so that
 the hand keeps its place and its orientation in space: the hands' contact, the fingers and the
 elbow's flexion are the recording's as before, only the elbow's place on its circle moves. It
-turns no further than keeps every other joint of the arm within the limits it was within
-(the wrist's turn back, the upper arm's twist).
+turns no further than keeps the wrist, the pronation and the upper arm's twist within the soft
+range's onset where they were within it.
 """
 
 from __future__ import annotations
