@@ -701,11 +701,17 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
 
     A search that moves the touching part is undone by the caller (:func:`clear_placement`)
     where the hand without it, after the lowering, is no farther beyond the bars."""
+    from .contact import elbow_raised
+
     gap = body_gap(sites, skeleton, *_forward(skeleton, pose), hand, skip)[0]
     for _ in range(2):
         if gap >= want - 1e-4:
             return turn
         best = None
+        # a turn that raises the elbow above the shoulder (the hand below the head) is not
+        # taken where the hand had it down: SYN's edge on the forehead took a turn that
+        # pointed the fingers back at the face, the elbow 1.95 cm above the shoulder
+        low = not elbow_raised(skeleton, pose[None], hand)[0]
         for axis in np.eye(3):
             for angle in _SEARCH_ANGLES:
                 q = rotation.from_axis_angle(axis, np.float64(angle))
@@ -713,6 +719,8 @@ def _search_turn(sites, skeleton, pose, hand, target, solve, skip, want, turn):
                 trial = pose.copy()
                 for bone, r in solve(target, q).items():
                     trial[skeleton.index(bone)] = r
+                if low and elbow_raised(skeleton, trial[None], hand)[0]:
+                    continue
                 g = body_gap(sites, skeleton, *_forward(skeleton, trial), hand, skip)[0]
                 if best is None or g > best[0]:
                     best = (g, q, trial)

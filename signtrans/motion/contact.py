@@ -28,7 +28,7 @@ import numpy as np
 from .. import rotation
 
 __all__ = ["CONTACT_PARTS", "FINGER_TIPS", "part_in_hand", "contact_target", "contact_touch",
-           "needs_tilt", "tilt_to_touch", "SkinProbe", "HandDepths"]
+           "needs_tilt", "tilt_to_touch", "elbow_raised", "SkinProbe", "HandDepths"]
 
 #: The parts of a hand that can touch (the ``contact`` attribute of ``<place>``):
 #: ``fingertip`` the tip of the leading finger (the one reaching farthest from the palm in
@@ -348,6 +348,17 @@ def needs_tilt(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
         placed[skeleton.index(bone)] = q
     gap = body_gaps(sites, skeleton, placed[None], hand, skip=_touching(contact))[0]
     return bool(gap < -CONTACT_PRESS - REACH_TOLERANCE)
+
+
+def elbow_raised(skeleton, poses: np.ndarray, hand: str) -> np.ndarray:
+    """``(N,) bool``: ``hand``'s elbow above its shoulder joint in each of ``poses``
+    ``(N, n_bones, 4)`` while the hand is below the top of the head: the posture rule the
+    joint-limit bar holds (:func:`signtrans.motion.posture.violations`), for the searches
+    that turn a touching hand (:func:`signtrans.motion.clearance._search_turn`)."""
+    from .posture import arm_angles
+
+    a = arm_angles(skeleton, poses, hand)
+    return (a.elbow_height > 0.0) & ~a.hand_above_head
 
 
 def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,

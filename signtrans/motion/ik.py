@@ -618,6 +618,58 @@ def _within_twist(arm, skeleton, base, psi, mode, want, pose_w, q_s, q_e, q_w, s
     return psi, q_s, q_e, q_w
 
 
+#: How far below the shoulder (m) :func:`_within_shoulder` holds an elbow that the settle
+#: raised: the bar's own tolerance is 1 mm, and the spline between keys follows them.
+_ELBOW_HOLD = 0.001
+
+
+def _within_shoulder(arm, skeleton, base, psi, mode, want, pose_w, q_s, q_e, q_w, rows_ok):
+    """``(psi, q_s, q_e, q_w)`` with every row of ``rows_ok`` whose elbow stands above the
+    shoulder at the held swivel (the hand below the head) turned to the swivel nearest it at
+    which the elbow is :data:`_ELBOW_HOLD` below the shoulder.
+
+    The swivel is chosen at the first pass, with the elbow below the shoulder; the passes
+    that settle the hand point (a wrist the limits clamp moves the wrist's target) then
+    raise it under the held swivel: INFORMACE's fist on the forehead chose 40° with the elbow
+    0.09 cm below the shoulder and settled 0.59 cm above. A bound, as :func:`_within_twist`:
+    only those rows move, by the least swivel that brings the elbow down (in closed form, on
+    its circle about the shoulder–wrist line), and the wrist clamps what the hand then misses
+    of its orientation."""
+    rise = _elbow_rise(base, psi)
+    rows = np.nonzero(rows_ok & (rise > 0.0) & ~base.above_head & base.reach_ok)[0]
+    if len(rows) == 0:
+        return psi, q_s, q_e, q_w
+    b = _subset(base, rows)
+    # rise(ψ) = a + c cos ψ + s sin ψ = a + m cos(ψ − φ)
+    a = b.along * _dot(b.axis, b.up)
+    c = b.radius * _dot(b.down, b.up)
+    sn = b.radius * _dot(b.side, b.up)
+    m = np.hypot(c, sn)
+    phase = np.arctan2(sn, c)
+    ratio = (-_ELBOW_HOLD - a) / np.maximum(m, 1e-12)
+    ok = np.abs(ratio) <= 1.0
+    if not np.any(ok):
+        return psi, q_s, q_e, q_w
+    spread = np.arccos(np.clip(ratio, -1.0, 1.0))
+    cands = np.stack([phase + spread, phase - spread], axis=-1)
+    # the root nearest the held swivel (angles wrapped about it), within the grid's range
+    here = psi[rows, None]
+    cands = here + np.remainder(cands - here + math.pi, 2.0 * math.pi) - math.pi
+    cands = np.clip(cands, _SWIVELS[0], _SWIVELS[-1] + _SWIVEL_STEP)
+    near = cands[np.arange(len(rows)), np.argmin(np.abs(cands - here), axis=1)]
+    lowered = _elbow_rise(b, near) < rise[rows] - 1e-6
+    take = ok & lowered
+    if not np.any(take):
+        return psi, q_s, q_e, q_w
+    rows, near = rows[take], near[take]
+    sub = _subset(base, rows)
+    _, s, e, w = (x[:, 0] for x in _evaluate(arm, skeleton, sub, near[:, None], mode[rows],
+                                             want[rows], pose_w[rows]))
+    psi, q_s, q_e, q_w = psi.copy(), q_s.copy(), q_e.copy(), q_w.copy()
+    psi[rows], q_s[rows], q_e[rows], q_w[rows] = near, s, e, w
+    return psi, q_s, q_e, q_w
+
+
 def _choose(arm, skeleton, base, mode, want, pose_w):
     """``(psi (N,), q_s, q_e, q_w (N, 4))``: the swivel of least posture cost and the arm's
     rotations there. The preferred swivel where it breaks no limit (its cost is 0); elsewhere
@@ -785,7 +837,8 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
                 back = base.back
                 psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
         else:
-            if passes == 1 and offset is not None and np.any(mode != 3):
+            rechosen = passes == 1 and offset is not None and np.any(mode != 3)
+            if rechosen:
                 psi = np.where(mode == 3, psi, _choose(arm, skeleton, base, mode, want, pose_w)[0])
             _, q_s, q_e, q_w = _evaluate(arm, skeleton, base, psi[:, None], mode, want, pose_w)
             q_s, q_e, q_w = q_s[:, 0], q_e[:, 0], q_w[:, 0]
@@ -797,6 +850,14 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
         if twist_bound:
             psi, q_s, q_e, q_w = _within_twist(arm, skeleton, base, psi, mode, want, pose_w,
                                                q_s, q_e, q_w, settled)
+        if passes == 0:
+            # the rows whose choice kept the elbow at or below the shoulder: the settle must
+            # not raise it (_within_shoulder)
+            chose_low = _elbow_rise(base, psi) <= 0.0
+        elif rechosen:
+            chose_low = np.where(mode == 3, chose_low, _elbow_rise(base, psi) <= 0.0)
+        psi, q_s, q_e, q_w = _within_shoulder(arm, skeleton, base, psi, mode, want, pose_w,
+                                              q_s, q_e, q_w, settled & chose_low)
         q_w, limited = posture.limit_wrist(arm.hand, q_w, posture.SOLVE_MARGIN)
         upper = rotation.multiply(base.w_s, q_s)
         fore = rotation.multiply(upper, rotation.multiply(arm.m_e, q_e))
