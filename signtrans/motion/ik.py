@@ -621,6 +621,9 @@ def _within_twist(arm, skeleton, base, psi, mode, want, pose_w, q_s, q_e, q_w, s
 #: How far below the shoulder (m) :func:`_within_shoulder` holds an elbow that the settle
 #: raised: the bar's own tolerance is 1 mm, and the spline between keys follows them.
 _ELBOW_HOLD = 0.001
+#: How often :func:`_within_shoulder` may turn one row's swivel: each turn moves the hand
+#: point, and the passes settle it again under the new swivel.
+_ELBOW_TURNS = 3
 
 
 def _within_shoulder(arm, skeleton, base, psi, mode, want, pose_w, q_s, q_e, q_w, rows_ok):
@@ -793,6 +796,39 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
                  palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
                  hand_point: np.ndarray | None, free: np.ndarray,
                  full_draw_back: bool = False, twist_bound: bool = True):
+    out = _solve_rows(arm, skeleton, poses, targets, palm, fingers, pref, hand_point, free,
+                      full_draw_back, twist_bound, True)
+    # a row whose swivel the elbow's bound turned and whose hand point then no longer
+    # settles on its target (the passes with a clamped wrist swing about the new swivel: 1.1
+    # and 9.5 mm off in a sample of random hands before the face) is solved again without
+    # the bound, and keeps whichever lands nearer: a touch must reach its target
+    rots, wrist, point, reachable, limited, psi, lowered = out
+    miss = np.linalg.norm(point - targets, axis=-1)
+    again = np.nonzero(lowered & (miss > _BOUND_MISS))[0]
+    if len(again):
+        alt = _solve_rows(arm, skeleton, poses[again], targets[again], palm[again],
+                          fingers[again], pref[again], hand_point, free[again], full_draw_back,
+                          twist_bound, False)
+        better = np.linalg.norm(alt[2] - targets[again], axis=-1) < miss[again]
+        rows = again[better]
+        for whole, part in zip((rots, wrist, point, reachable, limited, psi), alt[:6],
+                               strict=True):
+            whole[rows] = part[better]
+    return rots, wrist, point, reachable, limited, psi
+
+
+#: How far (m) a hand point may settle from its target under the elbow's bound before the row
+#: is solved again without it (:func:`_solve_group`): the reach the touches' searches ask for
+#: (contact.REACH_TOLERANCE is 1 mm) with room to spare.
+_BOUND_MISS = 1e-6
+
+
+def _solve_rows(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
+                palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
+                hand_point: np.ndarray | None, free: np.ndarray, full_draw_back: bool,
+                twist_bound: bool, elbow_bound: bool):
+    """:func:`_solve_group`'s solve, with ``elbow_bound`` (:func:`_within_shoulder`) or
+    without; also returns ``(N,) bool`` the rows the bound turned."""
     n = len(targets)
     t_top, q_top = _trunk(arm, poses, skeleton)
     head_top = None
@@ -819,6 +855,7 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
         wt = np.where((mode == 3)[:, None], targets - rotation.rotate(want, offset), wt)
     psi = None
     passes = 0
+    lowered = np.zeros(n, int)  # how often _within_shoulder turned each row's swivel
     last_miss = np.full(n, np.inf)
     back = None
     while True:
@@ -856,8 +893,11 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
             chose_low = _elbow_rise(base, psi) <= 0.0
         elif rechosen:
             chose_low = np.where(mode == 3, chose_low, _elbow_rise(base, psi) <= 0.0)
+        psi_held = psi
         psi, q_s, q_e, q_w = _within_shoulder(arm, skeleton, base, psi, mode, want, pose_w,
-                                              q_s, q_e, q_w, settled & chose_low)
+                                              q_s, q_e, q_w, settled & chose_low
+                                              & (lowered < _ELBOW_TURNS) & elbow_bound)
+        lowered = lowered + (psi != psi_held)
         q_w, limited = posture.limit_wrist(arm.hand, q_w, posture.SOLVE_MARGIN)
         upper = rotation.multiply(base.w_s, q_s)
         fore = rotation.multiply(upper, rotation.multiply(arm.m_e, q_e))
@@ -909,7 +949,8 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
     reachable = base.reach_ok & (np.linalg.norm(point - targets, axis=-1) < 1e-6)
     rots = np.stack([base.q_r if base.q_r is not None else rotation.identity(n),
                      q_s, q_e, q_w], axis=1)
-    return rotation.canonical(rots), wrist, point, reachable, limited & (mode > 0), psi
+    return (rotation.canonical(rots), wrist, point, reachable, limited & (mode > 0), psi,
+            lowered > 0)
 
 
 def _head_top(skeleton: Skeleton, poses: np.ndarray, h: int) -> np.ndarray:
