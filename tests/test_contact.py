@@ -314,3 +314,23 @@ def test_the_rest_of_a_touching_hand_stays_out_of_the_body(gloss):
     assert abs(probe().part_gap(first.hand, first.contact, tl.key_poses[keys[0].key])) <= 0.01
     d = probe().depths(np.stack([tl.key_poses[r.key] for r in keys]))
     assert d.body[:, 0].max() <= 0.005
+
+
+# The elbow above the shoulder with the hand below the head (the joint-limit bar, 25 fps), at
+# or beside a key the touches' solves placed: SYN 1.64 cm (the turn search took a turn that
+# pointed the flat hand's fingers back at the face, the elbow 1.95 cm above at the key),
+# INFORMACE 0.30 (the settle raised the fist's elbow under the held swivel, 0.59 at the key),
+# AGREGACE's left hand 0.55 (moved apart from the right one, 0.79 at the key). Held at the
+# shoulder (ik._within_shoulder, clearance._search_turn's bound), and every touch within 1 cm
+@pytest.mark.parametrize("gloss", ["SYN", "INFORMACE", "AGREGACE"])
+def test_the_touches_keep_the_elbow_at_the_shoulder(gloss):
+    from signtrans.motion import posture
+
+    p = pipeline()
+    item = PlanItem(gloss=gloss, kind="sign", span=(0, 1), surface=gloss.lower(),
+                    lemma=gloss.lower(), clips=(gloss,))
+    poses = p.timeline([item]).sample(25)
+    sk = p.model.skeleton
+    assert [str(v) for hand in "PL" for v in posture.violations(posture.arm_angles(
+        sk, poses, hand))] == [], gloss
+    _assert_touch(_touching_keys(gloss), gloss)

@@ -224,3 +224,60 @@ def test_every_body_site_of_the_bundled_avatar_is_reached():
             s, e, w = (j[sk.index(f"{hand}{b}")] for b in ("Paze", "Predlokti", "Zapesti"))
             assert _elbow_below_line(s, e, w) < 0.0, (hand, name)
     assert reached >= 2 * len(SITE_NAMES) - 4
+
+
+# The swivel is chosen at the first pass and held while the passes settle the hand point;
+# where the wrist's limits clamp the hand, the settle moves the wrist's target and raised the
+# elbow under the held swivel above the shoulder, the hand below the head (these hands, drawn
+# at random before the face: 7.15, 0.94, 1.21, 0.43 and 5.21 cm above; INFORMACE's fist on
+# the forehead 0.59). ik._within_shoulder holds such an elbow at the shoulder, and the hand
+# still reaches its target.
+@pytest.mark.parametrize("target,palm,fingers", [
+    ((0.008, -0.098, 1.504), (-0.757, 0.419, 0.501), (-0.031, -0.993, 0.117)),
+    ((-0.076, -0.16, 1.578), (-0.199, -0.951, -0.237), (-0.491, 0.819, -0.297)),
+    ((-0.065, -0.211, 1.462), (-0.317, 0.713, 0.626), (-0.046, -0.909, -0.415)),
+    ((0.053, -0.15, 1.519), (0.026, -0.997, 0.066), (0.885, -0.292, 0.362)),
+    ((0.026, -0.055, 1.559), (-0.409, -0.749, 0.521), (-0.686, -0.536, 0.493)),
+])
+def test_the_settled_hand_keeps_the_elbow_at_the_shoulder(target, palm, fingers):
+    from motion_support import bundled_pipeline
+
+    from signtrans.motion import posture
+    from signtrans.motion.ik import palm_centre, solve_arms
+
+    sk = bundled_pipeline().model.skeleton
+    rest = rotation.identity(len(sk))
+    sols = solve_arms(sk, rest, "P", np.array([target]), palm=np.array(palm),
+                      fingers=np.array(fingers), hand_point=palm_centre(sk, "P"))
+    a = posture.arm_angles(sk, sols.apply(rest), "P")
+    assert not a.hand_above_head[0]
+    assert a.elbow_height[0] <= 0.0, a.elbow_height[0]
+    assert np.linalg.norm(sols.point[0] - sols.target[0]) < 1e-6
+
+
+# The bound turns the swivel under a settle that may then swing about it: in 3,000 random
+# hands before the face two settled 1.1 and 9.5 mm off their targets; those rows are solved
+# again without the bound, so every hand the solve without it reaches, it reaches too
+def test_the_elbow_bound_never_costs_the_reach():
+    from motion_support import bundled_pipeline
+
+    from signtrans.motion import ik
+
+    sk = bundled_pipeline().model.skeleton
+    rest = rotation.identity(len(sk))
+    rng = np.random.default_rng(3)
+    n = 3000
+    targets = np.c_[rng.uniform(-0.15, 0.1, n), rng.uniform(-0.25, -0.05, n),
+                    rng.uniform(1.338, 1.588, n)]
+    palm, fingers = rng.normal(size=(n, 3)), rng.normal(size=(n, 3))
+    palm /= np.linalg.norm(palm, axis=1, keepdims=True)
+    fingers /= np.linalg.norm(fingers, axis=1, keepdims=True)
+    centre = ik.palm_centre(sk, "P")
+    sols = ik.solve_arms(sk, rest, "P", targets, palm=palm, fingers=fingers, hand_point=centre)
+    miss = np.linalg.norm(sols.point - targets, axis=1)
+    arm = ik._arm(sk, "P")
+    unbound = ik._solve_rows(arm, sk, np.broadcast_to(rest, (n,) + rest.shape), targets, palm,
+                             fingers, np.full(n, ik.DEFAULT_SWIVEL), centre, np.zeros(n, bool),
+                             False, True, False)
+    miss_unbound = np.linalg.norm(unbound[2] - targets, axis=1)
+    assert np.all(miss <= np.maximum(miss_unbound, 1e-6) + 1e-9), miss.max()
