@@ -424,11 +424,11 @@ def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     turns = rotation.from_axis_angle(rows_axis, rows_angle_all)
     palms_all = rotation.rotate(turns, np.broadcast_to(base_palm, (len(turns), 3)))
     fingers_all = rotation.rotate(turns, np.broadcast_to(base_fingers, (len(turns), 3)))
-    # the candidates unbound in the upper arm's twist: the tilt chosen is solved again by
-    # the caller, bound (ik.solve_arms' twist_bound)
+    # the candidates unbound in the upper arm's twist and the elbow's height: the tilt
+    # chosen is solved again by the caller, bound (ik.solve_arms' twist_bound, elbow_bound)
     sols_all = solve_arms(skeleton, pose, hand, np.broadcast_to(target, (len(turns), 3)),
                           palm=palms_all, fingers=fingers_all, hand_point=hand_point,
-                          twist_bound=False)
+                          twist_bound=False, elbow_bound=False)
     placed_all = sols_all.apply(pose)
     for angles in np.split(TILT_ANGLES, np.arange(2, len(TILT_ANGLES), 2)):
         at = np.isin(rows_angle_all, angles)

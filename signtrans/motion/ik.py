@@ -795,9 +795,10 @@ def _subset(base: _Base, rows: np.ndarray) -> _Base:
 def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
                  palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
                  hand_point: np.ndarray | None, free: np.ndarray,
-                 full_draw_back: bool = False, twist_bound: bool = True):
+                 full_draw_back: bool = False, twist_bound: bool = True,
+                 elbow_bound: bool = True):
     out = _solve_rows(arm, skeleton, poses, targets, palm, fingers, pref, hand_point, free,
-                      full_draw_back, twist_bound, True)
+                      full_draw_back, twist_bound, elbow_bound)
     # a row whose swivel the elbow's bound turned and whose hand point then no longer
     # settles on its target (the passes with a clamped wrist swing about the new swivel: 1.1
     # and 9.5 mm off in a sample of random hands before the face) is solved again without
@@ -996,6 +997,7 @@ def solve_arms(
     contact: bool | np.ndarray = True,
     full_draw_back: bool = False,
     twist_bound: bool = True,
+    elbow_bound: bool = True,
 ) -> ArmSolutions:
     """Place the wrist joints (or a point of each hand) at ``N`` targets at once.
 
@@ -1030,6 +1032,11 @@ def solve_arms(
             reach and the hand's depth, and the tilt it picks is solved again, bound
             (bound in the search too, POLICIE's took another tilt and "Policie řekla."
             went 2.23 cm into the face; 0.69 on main and so).
+        elbow_bound: hold an elbow that the settle of the hand point raised above the
+            shoulder at it (:func:`_within_shoulder`). ``False`` for the touch's tilt search,
+            as ``twist_bound``: bound there, the candidates the settle had raised came down,
+            HLEDAT's first fist took another tilt, and the router's vias after it held the
+            elbow 1.3 cm above the shoulder between keys (main: within).
 
     Raises:
         ModelError: the skeleton lacks an arm chain, or an array has the wrong shape.
@@ -1061,7 +1068,7 @@ def solve_arms(
         r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
                                               palm_a[rows], fingers_a[rows], pref[rows],
                                               hand_point, free[rows], full_draw_back,
-                                              twist_bound)
+                                              twist_bound, elbow_bound)
         bones[rows] = (arm.girdle, arm.s, arm.e, arm.w)
         rots[rows], wrist[rows], point[rows] = r, wr, pt
         reachable[rows], limited[rows], psi[rows] = ok, lim, sw
