@@ -376,7 +376,7 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
                    "count (each of the 717 entries alone, the two-handed letters, the first 50 "
                    "PUD sentences; 837 items) 75 items broke a limit at the start of wave 2's "
                    "ninth session, 49 at the start of the tenth, 24 at the start of the "
-                   "eleventh, 12 at its end (counted). The elbow's flexion is within 145° "
+                   "eleventh, 12 at its end, 4 on branch reach (counted). The elbow's flexion is within 145° "
                    "everywhere (keys without contact bend it to 141° at most, "
                    "ik.ELBOW_FREE_FLEX). Left: the elbow above the shoulder (two-handed T 2.0 "
                    "cm, DĚLITELNOST 1.2, CHLAPEC 0.5, two-handed "
