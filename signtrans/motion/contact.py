@@ -28,7 +28,7 @@ import numpy as np
 from .. import rotation
 
 __all__ = ["CONTACT_PARTS", "FINGER_TIPS", "part_in_hand", "contact_target", "contact_touch",
-           "needs_tilt", "tilt_to_touch", "SkinProbe", "HandDepths"]
+           "needs_tilt", "tilt_to_touch", "elbow_raised", "SkinProbe", "HandDepths"]
 
 #: The parts of a hand that can touch (the ``contact`` attribute of ``<place>``):
 #: ``fingertip`` the tip of the leading finger (the one reaching farthest from the palm in
@@ -350,6 +350,17 @@ def needs_tilt(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     return bool(gap < -CONTACT_PRESS - REACH_TOLERANCE)
 
 
+def elbow_raised(skeleton, poses: np.ndarray, hand: str) -> np.ndarray:
+    """``(N,) bool``: ``hand``'s elbow above its shoulder joint in each of ``poses``
+    ``(N, n_bones, 4)`` while the hand is below the top of the head: the posture rule the
+    joint-limit bar holds (:func:`signtrans.motion.posture.violations`), for the searches
+    that turn a touching hand (:func:`signtrans.motion.clearance._search_turn`)."""
+    from .posture import arm_angles
+
+    a = arm_angles(skeleton, poses, hand)
+    return (a.elbow_height > 0.0) & ~a.hand_above_head
+
+
 def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
                   hand_point: np.ndarray, normal: np.ndarray, palm, fingers, solution,
                   sites=None, contact: str | None = None
@@ -413,11 +424,11 @@ def tilt_to_touch(skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
     turns = rotation.from_axis_angle(rows_axis, rows_angle_all)
     palms_all = rotation.rotate(turns, np.broadcast_to(base_palm, (len(turns), 3)))
     fingers_all = rotation.rotate(turns, np.broadcast_to(base_fingers, (len(turns), 3)))
-    # the candidates unbound in the upper arm's twist: the tilt chosen is solved again by
-    # the caller, bound (ik.solve_arms' twist_bound)
+    # the candidates unbound in the upper arm's twist and the elbow's height: the tilt
+    # chosen is solved again by the caller, bound (ik.solve_arms' twist_bound, elbow_bound)
     sols_all = solve_arms(skeleton, pose, hand, np.broadcast_to(target, (len(turns), 3)),
                           palm=palms_all, fingers=fingers_all, hand_point=hand_point,
-                          twist_bound=False)
+                          twist_bound=False, elbow_bound=False)
     placed_all = sols_all.apply(pose)
     for angles in np.split(TILT_ANGLES, np.arange(2, len(TILT_ANGLES), 2)):
         at = np.isin(rows_angle_all, angles)

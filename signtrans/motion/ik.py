@@ -618,6 +618,61 @@ def _within_twist(arm, skeleton, base, psi, mode, want, pose_w, q_s, q_e, q_w, s
     return psi, q_s, q_e, q_w
 
 
+#: How far below the shoulder (m) :func:`_within_shoulder` holds an elbow that the settle
+#: raised: the bar's own tolerance is 1 mm, and the spline between keys follows them.
+_ELBOW_HOLD = 0.001
+#: How often :func:`_within_shoulder` may turn one row's swivel: each turn moves the hand
+#: point, and the passes settle it again under the new swivel.
+_ELBOW_TURNS = 3
+
+
+def _within_shoulder(arm, skeleton, base, psi, mode, want, pose_w, q_s, q_e, q_w, rows_ok):
+    """``(psi, q_s, q_e, q_w)`` with every row of ``rows_ok`` whose elbow stands above the
+    shoulder at the held swivel (the hand below the head) turned to the swivel nearest it at
+    which the elbow is :data:`_ELBOW_HOLD` below the shoulder.
+
+    The swivel is chosen at the first pass, with the elbow below the shoulder; the passes
+    that settle the hand point (a wrist the limits clamp moves the wrist's target) then
+    raise it under the held swivel: INFORMACE's fist on the forehead chose 40° with the elbow
+    0.09 cm below the shoulder and settled 0.59 cm above. A bound, as :func:`_within_twist`:
+    only those rows move, by the least swivel that brings the elbow down (in closed form, on
+    its circle about the shoulder–wrist line), and the wrist clamps what the hand then misses
+    of its orientation."""
+    rise = _elbow_rise(base, psi)
+    rows = np.nonzero(rows_ok & (rise > 0.0) & ~base.above_head & base.reach_ok)[0]
+    if len(rows) == 0:
+        return psi, q_s, q_e, q_w
+    b = _subset(base, rows)
+    # rise(ψ) = a + c cos ψ + s sin ψ = a + m cos(ψ − φ)
+    a = b.along * _dot(b.axis, b.up)
+    c = b.radius * _dot(b.down, b.up)
+    sn = b.radius * _dot(b.side, b.up)
+    m = np.hypot(c, sn)
+    phase = np.arctan2(sn, c)
+    ratio = (-_ELBOW_HOLD - a) / np.maximum(m, 1e-12)
+    ok = np.abs(ratio) <= 1.0
+    if not np.any(ok):
+        return psi, q_s, q_e, q_w
+    spread = np.arccos(np.clip(ratio, -1.0, 1.0))
+    cands = np.stack([phase + spread, phase - spread], axis=-1)
+    # the root nearest the held swivel (angles wrapped about it), within the grid's range
+    here = psi[rows, None]
+    cands = here + np.remainder(cands - here + math.pi, 2.0 * math.pi) - math.pi
+    cands = np.clip(cands, _SWIVELS[0], _SWIVELS[-1] + _SWIVEL_STEP)
+    near = cands[np.arange(len(rows)), np.argmin(np.abs(cands - here), axis=1)]
+    lowered = _elbow_rise(b, near) < rise[rows] - 1e-6
+    take = ok & lowered
+    if not np.any(take):
+        return psi, q_s, q_e, q_w
+    rows, near = rows[take], near[take]
+    sub = _subset(base, rows)
+    _, s, e, w = (x[:, 0] for x in _evaluate(arm, skeleton, sub, near[:, None], mode[rows],
+                                             want[rows], pose_w[rows]))
+    psi, q_s, q_e, q_w = psi.copy(), q_s.copy(), q_e.copy(), q_w.copy()
+    psi[rows], q_s[rows], q_e[rows], q_w[rows] = near, s, e, w
+    return psi, q_s, q_e, q_w
+
+
 def _choose(arm, skeleton, base, mode, want, pose_w):
     """``(psi (N,), q_s, q_e, q_w (N, 4))``: the swivel of least posture cost and the arm's
     rotations there. The preferred swivel where it breaks no limit (its cost is 0); elsewhere
@@ -740,7 +795,41 @@ def _subset(base: _Base, rows: np.ndarray) -> _Base:
 def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
                  palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
                  hand_point: np.ndarray | None, free: np.ndarray,
-                 full_draw_back: bool = False, twist_bound: bool = True):
+                 full_draw_back: bool = False, twist_bound: bool = True,
+                 elbow_bound: bool = True):
+    out = _solve_rows(arm, skeleton, poses, targets, palm, fingers, pref, hand_point, free,
+                      full_draw_back, twist_bound, elbow_bound)
+    # a row whose swivel the elbow's bound turned and whose hand point then no longer
+    # settles on its target (the passes with a clamped wrist swing about the new swivel: 1.1
+    # and 9.5 mm off in a sample of random hands before the face) is solved again without
+    # the bound, and keeps whichever lands nearer: a touch must reach its target
+    rots, wrist, point, reachable, limited, psi, lowered = out
+    miss = np.linalg.norm(point - targets, axis=-1)
+    again = np.nonzero(lowered & (miss > _BOUND_MISS))[0]
+    if len(again):
+        alt = _solve_rows(arm, skeleton, poses[again], targets[again], palm[again],
+                          fingers[again], pref[again], hand_point, free[again], full_draw_back,
+                          twist_bound, False)
+        better = np.linalg.norm(alt[2] - targets[again], axis=-1) < miss[again]
+        rows = again[better]
+        for whole, part in zip((rots, wrist, point, reachable, limited, psi), alt[:6],
+                               strict=True):
+            whole[rows] = part[better]
+    return rots, wrist, point, reachable, limited, psi
+
+
+#: How far (m) a hand point may settle from its target under the elbow's bound before the row
+#: is solved again without it (:func:`_solve_group`): the reach the touches' searches ask for
+#: (contact.REACH_TOLERANCE is 1 mm) with room to spare.
+_BOUND_MISS = 1e-6
+
+
+def _solve_rows(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.ndarray,
+                palm: np.ndarray, fingers: np.ndarray, pref: np.ndarray,
+                hand_point: np.ndarray | None, free: np.ndarray, full_draw_back: bool,
+                twist_bound: bool, elbow_bound: bool):
+    """:func:`_solve_group`'s solve, with ``elbow_bound`` (:func:`_within_shoulder`) or
+    without; also returns ``(N,) bool`` the rows the bound turned."""
     n = len(targets)
     t_top, q_top = _trunk(arm, poses, skeleton)
     head_top = None
@@ -767,6 +856,7 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
         wt = np.where((mode == 3)[:, None], targets - rotation.rotate(want, offset), wt)
     psi = None
     passes = 0
+    lowered = np.zeros(n, int)  # how often _within_shoulder turned each row's swivel
     last_miss = np.full(n, np.inf)
     back = None
     while True:
@@ -785,7 +875,8 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
                 back = base.back
                 psi, q_s, q_e, q_w = _choose(arm, skeleton, base, mode, want, pose_w)
         else:
-            if passes == 1 and offset is not None and np.any(mode != 3):
+            rechosen = passes == 1 and offset is not None and np.any(mode != 3)
+            if rechosen:
                 psi = np.where(mode == 3, psi, _choose(arm, skeleton, base, mode, want, pose_w)[0])
             _, q_s, q_e, q_w = _evaluate(arm, skeleton, base, psi[:, None], mode, want, pose_w)
             q_s, q_e, q_w = q_s[:, 0], q_e[:, 0], q_w[:, 0]
@@ -797,6 +888,17 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
         if twist_bound:
             psi, q_s, q_e, q_w = _within_twist(arm, skeleton, base, psi, mode, want, pose_w,
                                                q_s, q_e, q_w, settled)
+        if passes == 0:
+            # the rows whose choice kept the elbow at or below the shoulder: the settle must
+            # not raise it (_within_shoulder)
+            chose_low = _elbow_rise(base, psi) <= 0.0
+        elif rechosen:
+            chose_low = np.where(mode == 3, chose_low, _elbow_rise(base, psi) <= 0.0)
+        psi_held = psi
+        psi, q_s, q_e, q_w = _within_shoulder(arm, skeleton, base, psi, mode, want, pose_w,
+                                              q_s, q_e, q_w, settled & chose_low
+                                              & (lowered < _ELBOW_TURNS) & elbow_bound)
+        lowered = lowered + (psi != psi_held)
         q_w, limited = posture.limit_wrist(arm.hand, q_w, posture.SOLVE_MARGIN)
         upper = rotation.multiply(base.w_s, q_s)
         fore = rotation.multiply(upper, rotation.multiply(arm.m_e, q_e))
@@ -848,7 +950,8 @@ def _solve_group(arm: _Arm, skeleton: Skeleton, poses: np.ndarray, targets: np.n
     reachable = base.reach_ok & (np.linalg.norm(point - targets, axis=-1) < 1e-6)
     rots = np.stack([base.q_r if base.q_r is not None else rotation.identity(n),
                      q_s, q_e, q_w], axis=1)
-    return rotation.canonical(rots), wrist, point, reachable, limited & (mode > 0), psi
+    return (rotation.canonical(rots), wrist, point, reachable, limited & (mode > 0), psi,
+            lowered > 0)
 
 
 def _head_top(skeleton: Skeleton, poses: np.ndarray, h: int) -> np.ndarray:
@@ -894,6 +997,7 @@ def solve_arms(
     contact: bool | np.ndarray = True,
     full_draw_back: bool = False,
     twist_bound: bool = True,
+    elbow_bound: bool = True,
 ) -> ArmSolutions:
     """Place the wrist joints (or a point of each hand) at ``N`` targets at once.
 
@@ -928,6 +1032,11 @@ def solve_arms(
             reach and the hand's depth, and the tilt it picks is solved again, bound
             (bound in the search too, POLICIE's took another tilt and "Policie řekla."
             went 2.23 cm into the face; 0.69 on main and so).
+        elbow_bound: hold an elbow that the settle of the hand point raised above the
+            shoulder at it (:func:`_within_shoulder`). ``False`` for the touch's tilt search,
+            as ``twist_bound``: bound there, the candidates the settle had raised came down,
+            HLEDAT's first fist took another tilt, and the router's vias after it held the
+            elbow 1.3 cm above the shoulder between keys (main: within).
 
     Raises:
         ModelError: the skeleton lacks an arm chain, or an array has the wrong shape.
@@ -959,7 +1068,7 @@ def solve_arms(
         r, wr, pt, ok, lim, sw = _solve_group(arm, skeleton, poses[rows], targets[rows],
                                               palm_a[rows], fingers_a[rows], pref[rows],
                                               hand_point, free[rows], full_draw_back,
-                                              twist_bound)
+                                              twist_bound, elbow_bound)
         bones[rows] = (arm.girdle, arm.s, arm.e, arm.w)
         rots[rows], wrist[rows], point[rows] = r, wr, pt
         reachable[rows], limited[rows], psi[rows] = ok, lim, sw
