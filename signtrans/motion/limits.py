@@ -37,9 +37,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from .. import rotation
 from . import posture
 
-__all__ = ["TARGET_MARGIN", "SoftLimits", "into_flexion_onset", "onto_hinge", "soft_limit"]
+__all__ = ["ELBOW_BELOW", "TARGET_MARGIN", "SoftLimits", "below_shoulder", "into_flexion_onset",
+           "onto_hinge", "soft_limit"]
 
 #: The soft range never brings an angle nearer its limit than this (degrees).
 TARGET_MARGIN = 1.0
@@ -329,3 +331,132 @@ def _arm_angles(names, bones, flat: np.ndarray):
     for i in range(0, len(names), 3):
         yield {b: np.stack(posture.anatomical_angles(names[i + k], flat[:, bones[i + k]]), -1)
                for k, b in enumerate(_ARM)}
+
+
+#: How far below the shoulder joint (m) a via key's elbow is brought where its hand is below
+#: the top of the head (:func:`below_shoulder`): the spline rises above a key that stands
+#: higher than its neighbours. CHLAPEC's key 1.4 cm below the shoulder, between two 6 cm
+#: below, was overshot to 1.0 cm above; brought to 1 cm below (``ik.ELBOW_CLEARANCE``, the
+#: IK's girdle's margin) it was not moved, at 3 cm the spline stays 0.6 cm below.
+ELBOW_BELOW = 0.03
+# (ArmAngles field, limit) of the angles a swivel can move: a key's turn may take none of
+# them past its soft range's onset (or further past it, where the key already was)
+_SWIVEL_GUARDS = (
+    ("wrist_flex", posture.WRIST_FLEX), ("-wrist_flex", posture.WRIST_EXTEND),
+    ("wrist_deviation", posture.WRIST_RADIAL), ("-wrist_deviation", posture.WRIST_ULNAR),
+    ("pronation", posture.PRONATION), ("-pronation", posture.PRONATION),
+    ("shoulder_rotation", posture.SHOULDER_INTERNAL),
+    ("-shoulder_rotation", posture.SHOULDER_EXTERNAL),
+    ("shoulder_extension", posture.SHOULDER_EXTEND),
+)
+#: The shares of the full turn tried, the largest first, where the full one would take an
+#: angle past its onset.
+_SWIVEL_SHARES = (1.0, 0.75, 0.5, 0.25)
+
+
+#: The farthest (m) the palm centre of a turned key may move: the wrist held at its onset
+#: turns the hand a little from where it was (a touching via key stays on the skin).
+_SWIVEL_HAND_MOVE = 0.002
+
+
+def _hand_point(abs_t, abs_q, w: int, palm) -> np.ndarray:
+    """``(3,)`` the palm centre (``palm``, in the hand's frame; ``None``: the wrist)."""
+    return abs_t[w] + (rotation.rotate(abs_q[w], palm) if palm is not None else 0.0)
+
+
+def _guarded(a) -> np.ndarray:
+    """``(len(_SWIVEL_GUARDS),)`` the guarded angles of one pose's :class:`ArmAngles`."""
+    return np.array([(-1.0 if name[0] == "-" else 1.0) * float(getattr(a, name.lstrip("-"))[0])
+                     for name, _ in _SWIVEL_GUARDS])
+
+
+def below_shoulder(skeleton, pose: np.ndarray, ceiling: float | dict = ELBOW_BELOW,
+                   sides: str = "PL") -> np.ndarray:
+    """``pose`` ``(n_bones, 4)`` with each arm of ``sides`` whose hand is below the top of
+    the head and whose elbow is less than ``ceiling`` (m; or ``{side: m}``) below the
+    shoulder joint turned about its shoulder–wrist line (its swivel) until the elbow is that
+    far below, or as low as the turn takes it; the wrist stays where it was and the hand
+    turned as it was (the wrist's own rotation takes the turn back), so the hand does not
+    move. A turn that would take the wrist, the forearm's twist or the upper arm's twist past
+    its soft range's onset is taken in part (:data:`_SWIVEL_SHARES`), or not at all. The
+    same array where no arm is turned.
+
+    The clearance's via keys are the joint-space slerp of the move's ends with a hand
+    placed where it is routed: the girdle and upper arm of the slerp, the hand at a place
+    the ends' IK did not solve, and nothing holds the elbow down there as the IK does at its
+    keys. VYPADAT's V moving round the eyes had its surface keys 0.1 and 0.4 cm above the
+    shoulder (0.6 cm between them), CHLAPEC's way onto the forehead a key 1.4 cm below it
+    between two 6 cm below, which the spline overshot to 1.0 cm above."""
+    from ..character.kinematics import absolute_transforms, local_rotations
+    from .ik import palm_centre
+
+    out = None
+    for side in sides:
+        names = [f"{side}{b}" for b in ("Paze", "Predlokti", "Zapesti")]
+        if any(n not in skeleton.names for n in names):
+            continue
+        want = -float(ceiling[side] if isinstance(ceiling, dict) else ceiling)
+        cur = pose if out is None else out
+        a0 = posture.arm_angles(skeleton, cur, side)
+        if a0.hand_above_head[0] or float(a0.elbow_height[0]) <= want:
+            continue
+        s, e, w = (skeleton.index(n) for n in names)
+        abs_t, abs_q, _ = absolute_transforms(skeleton, skeleton.translation,
+                                              local_rotations(skeleton, cur))
+        axis = abs_t[w] - abs_t[s]
+        length = float(np.linalg.norm(axis))
+        if length < 1e-6:
+            continue
+        axis /= length
+        elbow = abs_t[e] - abs_t[s]
+        along = float(np.dot(elbow, axis)) * axis
+        across, side_v = elbow - along, np.cross(axis, elbow)
+
+        def height(phi, z=(along[2], across[2], side_v[2])):
+            # the elbow's height above the shoulder joint, the arm turned by phi
+            return z[0] + np.cos(phi) * z[1] + np.sin(phi) * z[2]
+
+        # the lowest point of the elbow's circle; from 0 toward it the height falls
+        lowest = float(np.arctan2(-side_v[2], -across[2]))
+        if height(lowest) >= height(0.0) - 1e-9:
+            continue
+        lo, hi = 0.0, 1.0
+        if height(lowest) < want:
+            for _ in range(40):
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if height(mid * lowest) > want else (lo, mid)
+        full = hi * lowest
+        g0 = _guarded(a0)
+        onsets = np.array([limit for _, limit in _SWIVEL_GUARDS]) - posture.SOLVE_MARGIN
+        room = np.maximum(onsets, g0) + _KEY_TOL
+        palm = palm_centre(skeleton, side)
+        hand_at = _hand_point(abs_t, abs_q, w, palm)
+        wrist_within = not bool(posture.limit_wrist(side, cur[w], posture.SOLVE_MARGIN)[1])
+        frame_s = rotation.multiply(abs_q[s], rotation.conjugate(cur[s]))
+        frame_w = rotation.multiply(abs_q[w], rotation.conjugate(cur[w]))
+        for share in _SWIVEL_SHARES:
+            world = rotation.from_axis_angle(axis, share * full)
+            trial = np.array(cur, dtype=np.float64, copy=True)
+            # the turn is in model space; a key's rotation is in its bone's rest frame
+            # (the bone's absolute rotation without the key's own)
+            turn_s = rotation.multiply(rotation.multiply(rotation.conjugate(frame_s), world),
+                                       frame_s)
+            trial[s] = rotation.normalize(rotation.multiply(turn_s, cur[s]))
+            # the hand's frame turns with the forearm: the wrist turns it back
+            back_w = rotation.multiply(rotation.multiply(rotation.conjugate(frame_w),
+                                                         rotation.conjugate(world)), frame_w)
+            trial[w] = rotation.normalize(rotation.multiply(back_w, cur[w]))
+            if wrist_within:
+                # a wrist the IK held at its onset (CHLAPEC's radial deviation, 16°) turns
+                # past it by a fraction of a degree: held there, the hand as near as it goes
+                q_w = posture.limit_wrist(side, trial[w], posture.SOLVE_MARGIN)[0]
+                trial[w] = q_w if float(np.dot(q_w, trial[w])) >= 0.0 else -q_w
+            a1 = posture.arm_angles(skeleton, trial, side)
+            t1, q1, _ = absolute_transforms(skeleton, skeleton.translation,
+                                            local_rotations(skeleton, trial))
+            moved = float(np.linalg.norm(_hand_point(t1, q1, w, palm) - hand_at))
+            if (np.all(_guarded(a1) <= room) and not a1.hand_above_head[0]
+                    and moved <= _SWIVEL_HAND_MOVE):
+                out = trial
+                break
+    return pose if out is None else out

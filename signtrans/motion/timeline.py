@@ -58,7 +58,7 @@ from .interpolate import (
     run_tangents,
     stroke_pace,
 )
-from .limits import SoftLimits, into_flexion_onset, onto_hinge
+from .limits import ELBOW_BELOW, SoftLimits, below_shoulder, into_flexion_onset, onto_hinge
 from .policy import DEFAULT_POLICY, TransitionPolicy
 
 if TYPE_CHECKING:
@@ -827,6 +827,8 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
         # where flexion and twist change together (D's lift key 18.4°, limit 10°); back on
         # it before the way between the keys is checked
         kept = [(fraction, onto_hinge(clear[0], via)) for fraction, via in kept]
+        # and a hand coming down from above the head: the elbow lags behind it
+        kept = _elbow_lowered_between(b.poses[-1], kept, clear[0], clear[1], dur)
         kept = _cleared_between(b.poses[-1], kept, *clear, dur=dur, span=span)
         # and a via's elbow bent past the soft range's onset back to it (the lift keys are
         # solved within it, ik.ELBOW_FREE_FLEX): the two-handed Y's via after its last
@@ -834,6 +836,10 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
         # search: solved there within 141°, CHLAPEC's vias changed and its elbow rose
         # 1.0 -> 1.5 cm above the shoulder between keys
         kept = [(fraction, into_flexion_onset(clear[0], via)) for fraction, via in kept]
+        # and a via's elbow turned down on its swivel where its hand is below the head
+        # (limits.below_shoulder): CHLAPEC's way onto the forehead had a key 1.4 cm below the
+        # shoulder between two 6 cm below, and the spline overshot it to 1.0 cm above
+        kept = [(fraction, below_shoulder(clear[0], via)) for fraction, via in kept]
     done = 0.0
     for fraction, via in sorted(kept, key=lambda k: k[0]):
         k = b.add((fraction - done) * dur, via, linear=linear, stop=fraction in landings)
@@ -843,6 +849,57 @@ def _keys_at(b: _Builder, keys: list[tuple[float, np.ndarray]], dur: float,
         # from rest to rest: the way down onto the touch gets time of its own
         return max((1.0 - done) * dur, _LANDING_TIME)
     return (1.0 - done) * dur
+
+
+#: Probes of each stretch between two keys of a move for an elbow near the shoulder.
+_ELBOW_PROBES = 9
+
+
+def _elbow_lowered_between(start: np.ndarray, keys: list[tuple[float, np.ndarray]],
+                           skeleton: Skeleton, end: np.ndarray, dur: float
+                           ) -> list[tuple[float, np.ndarray]]:
+    """``keys`` ``(fraction, pose)`` of a move from ``start`` to ``end`` with a key added
+    in each stretch between two of them that brings a hand down from above the top of the
+    head (or up to it) and whose joint-space way has that arm's elbow less than
+    :data:`~signtrans.motion.limits.ELBOW_BELOW` below the shoulder while the hand is below
+    the head: at the highest such probe, that pose with the elbow turned down on its swivel,
+    the hand kept (:func:`signtrans.motion.limits.below_shoulder`), spaced as
+    :func:`_cleared_between` spaces its keys.
+
+    Above the head the elbow is above the shoulder; on the way down the spline, easing out
+    of the key, lowers the hand past the top of the head before the elbow has come down:
+    DĚLITELNOST's index, leaving its place above the head, had the elbow 1.2 cm above the
+    shoulder at a 25 fps frame (3.0 cm at 100 fps), its halfway key 22 cm below. The
+    joint-space way itself read the elbow 1.3 cm below the shoulder there, hence the margin."""
+    from .posture import arm_angles
+
+    sides = [h for h in "PL" if f"{h}Zapesti" in skeleton.names]
+    room = max(_SEGMENT_SPACING, _SEGMENT_GAP / dur) if dur > 0 else 1.0
+    ends = [(0.0, start), *sorted(keys, key=lambda k: k[0]), (1.0, end)]
+    added = []
+    for (fa, a), (fz, z) in zip(ends, ends[1:], strict=False):
+        if fz - fa <= 2.0 * room:
+            continue
+        at = np.linspace(0.0, 1.0, _ELBOW_PROBES + 2)[1:-1]
+        poses = rotation.slerp(a[None], z[None], at[:, None])
+        worst, where = -np.inf, None
+        for side in sides:
+            if not any(arm_angles(skeleton, key, side).hand_above_head[0] for key in (a, z)):
+                continue
+            arm = arm_angles(skeleton, poses, side)
+            high = np.where(arm.hand_above_head, -np.inf, arm.elbow_height)
+            f = fa + at * (fz - fa)
+            high[(f - fa < room) | (fz - f < room)] = -np.inf
+            i = int(np.argmax(high))
+            if high[i] > max(worst, -ELBOW_BELOW):
+                worst, where = float(high[i]), i
+        if where is None:
+            continue
+        pose = below_shoulder(skeleton, poses[where], ELBOW_BELOW)
+        if pose is poses[where]:
+            continue
+        added.append((fa + at[where] * (fz - fa), pose))
+    return sorted([*keys, *added], key=lambda k: k[0])
 
 
 def _landings(lifts: list[tuple[float, np.ndarray]]) -> tuple[float, ...]:
