@@ -3,15 +3,15 @@
 <keyframes gloss="VYPADAT" hands="one" source="provisional: iconic placeholder by the signtrans authors, no ČZJ source" confidence="L" note="provisional">
   <keyframe time="300">
     <handshape hand="P" name="V"/>
-    <place hand="P" location="eyes" offset="0 -0.03 0.035" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="eyes" offset="-0.018 -0.065 -0.085" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="eyes" offset="-0.035 -0.03 0" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="eyes" offset="-0.053 -0.065 -0.12" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="150">
-    <place hand="P" location="eyes" offset="0 -0.03 -0.035" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="eyes" offset="-0.018 -0.065 -0.155" palm="forward" fingers="up"/>
   </keyframe>
   <keyframe time="150" hold="200">
-    <place hand="P" location="eyes" offset="0.035 -0.03 0" palm="forward" fingers="up" contact="back"/>
+    <place hand="P" location="eyes" offset="0.017 -0.065 -0.12" palm="forward" fingers="up"/>
   </keyframe>
 </keyframes>
