@@ -9,8 +9,10 @@ import pytest
 
 from signtrans.motion import posture
 from signtrans.motion.limits import (
+    ELBOW_BELOW,
     TARGET_MARGIN,
     SoftLimits,
+    below_shoulder,
     into_flexion_onset,
     onto_hinge,
     soft_limit,
@@ -311,3 +313,64 @@ def test_the_build_caps_its_last_check_instead_of_probing_the_spline_again(monke
     # nothing too fast: capping changes nothing
     fine = SoftLimits.fit(sk, tl.spline, 1e6, cap=False)
     np.testing.assert_array_equal(fine.capped().eligible, fine.eligible)
+
+
+def _hand_frame(sk, pose, hand="P"):
+    """The palm centre and the hand's absolute rotation of ``pose``."""
+    from signtrans import rotation
+    from signtrans.character.kinematics import absolute_transforms, local_rotations
+    from signtrans.motion.ik import palm_centre
+
+    abs_t, abs_q, _ = absolute_transforms(sk, sk.translation, local_rotations(sk, pose))
+    w = sk.index(f"{hand}Zapesti")
+    return abs_t[w] + rotation.rotate(abs_q[w], palm_centre(sk, hand)), abs_q[w]
+
+
+def test_below_shoulder_turns_the_elbow_down_on_its_swivel_and_keeps_the_hand(pipeline):
+    # CHLAPEC's edge on the forehead: the IK holds the elbow 0.6 cm below the shoulder there.
+    # Turned on its swivel, the elbow comes ELBOW_BELOW under it (or as far as the wrist's
+    # onsets let it), the hand where it was and turned as it was
+    sk = pipeline.model.skeleton
+    tl = _timeline(pipeline, "CHLAPEC")
+    pose = tl.key_poses[[r.key for r in tl.keys if r.role == "keyframe"][1]]
+    before = posture.arm_angles(sk, pose, "P")
+    assert not before.hand_above_head[0] and before.elbow_height[0] > -ELBOW_BELOW
+    out = below_shoulder(sk, pose)
+    after = posture.arm_angles(sk, out, "P")
+    assert after.elbow_height[0] < before.elbow_height[0] - 0.01
+    at, turn = _hand_frame(sk, pose)
+    at2, turn2 = _hand_frame(sk, out)
+    assert np.linalg.norm(at2 - at) <= 0.002
+    assert abs(float(np.dot(turn, turn2))) > np.cos(np.radians(1.0) / 2)
+    assert posture.violations(after) == []
+    moved = np.any(out != pose, axis=1)
+    assert set(np.nonzero(moved)[0]) <= {sk.index("PPaze"), sk.index("PZapesti")}
+    # the left arm hangs: left alone, and an elbow already that far below is not turned
+    assert below_shoulder(sk, pose, sides="L") is pose
+    assert below_shoulder(sk, pose, ceiling=-0.05) is pose
+
+
+def test_below_shoulder_leaves_an_arm_with_the_hand_above_the_head_alone(pipeline):
+    # DĚLITELNOST's index above the head: there the elbow is above the shoulder, rightly
+    sk = pipeline.model.skeleton
+    tl = _timeline(pipeline, "DĚLITELNOST")
+    pose = tl.key_poses[[r.key for r in tl.keys if r.role == "keyframe"][0]]
+    a = posture.arm_angles(sk, pose, "P")
+    assert a.hand_above_head[0] and a.elbow_height[0] > 0.05
+    assert below_shoulder(sk, pose) is pose
+
+
+# The elbow above the shoulder with the hand below the head, at via keys or beside them
+# (issue 15's joint-limit bar). Before, at 25 fps (100 fps): DĚLITELNOST's right elbow 1.23
+# cm above (3.02; the left 2.56 at 100 fps), coming down from above the head before its
+# halfway key; CHLAPEC 0.54 (1.03), the spline overshooting a key 1.4 cm below between two 6
+# cm below; VYPADAT 0.18 (0.62) at the keys of its V's back circling on the eyes (its form
+# now: in the air before them, lexicon/NOTES.md).
+@pytest.mark.parametrize("gloss", ["DĚLITELNOST", "CHLAPEC", "VYPADAT"])
+def test_the_elbow_stays_below_the_shoulder_at_and_beside_via_keys(pipeline, gloss):
+    tl = _timeline(pipeline, gloss)
+    sk = pipeline.model.skeleton
+    for fps in (FPS, 100):
+        poses = tl.sample(fps)
+        for hand in "PL":
+            assert posture.violations(posture.arm_angles(sk, poses, hand)) == [], (fps, hand)
