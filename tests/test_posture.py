@@ -428,26 +428,14 @@ def test_hands_by_the_head_keep_the_arm_within_its_limits_and_touch(pipeline, gl
         assert abs(skin_probe().part_gap(pl.hand, pl.contact, pose)) <= 0.01, (gloss, pl)
 
 
-# Known to fail until the bar is met, and 10+ minutes of CI on 2 cores: not run meanwhile
-# (benchmarks/bench_arms.py prints the figures); drop run=False with the fix.
+# Issue 15's joint-limit bar, on the full count: each of the 717 entries alone, the 34
+# two-handed letters, the first 50 PUD sentences (837 items, 25 fps). It broke on 75 items at
+# the start of wave 2's ninth session, 49 at the tenth, 24 at the eleventh, 8 at the twelfth
+# (the elbow above the shoulder: SYN 1.6 cm, DĚLITELNOST 1.2, AGREGACE, CHLAPEC 0.5,
+# INFORMACE 0.3, VYPADAT 0.2, the two-handed T 2.0 and K 0.3), none since (docs/motion.md,
+# Arm posture). About 20 minutes of one core: a bars test, beside the rest in `make check`.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, run=False, reason="issue 15 bar not yet met: on the full "
-                   "count (each of the 717 entries alone, the two-handed letters, the first 50 "
-                   "PUD sentences; 837 items) 75 items broke a limit at the start of wave 2's "
-                   "ninth session, 49 at the start of the tenth, 24 at the start of the "
-                   "eleventh, 12 at its end, 8 at the start of the twelfth (counted). The elbow's flexion is within 145° "
-                   "everywhere (keys without contact bend it to 141° at most, "
-                   "ik.ELBOW_FREE_FLEX). The elbow above the shoulder: SYN, INFORMACE, "
-                   "AGREGACE within by the elbow's bounds at the touches (ik._within_shoulder, "
-                   "clearance._search_turn); DĚLITELNOST, CHLAPEC, VYPADAT by the vias' swivel "
-                   "(limits.below_shoulder) and VYPADAT's form; the two-handed T and K since "
-                   "recorded keys swivel the elbow down (motion/recorded.py); KRÁLÍK, DĚDEČEK "
-                   "since the girdle draws back fully for hands placed without a contact. "
-                   "The upper arm's internal rotation past "
-                   "70° (JÁ, BRNO, NÁŠ, PUD 16 within by the twist's bound, ik._within_twist, not "
-                   "yet counted in full; LOUPAT, VEJCE, "
-                   "SUŠIT, PODVODNÍK and KULHAT within by their forms, lexicon/NOTES.md) "
-                   "(docs/motion.md, Arm posture)")
+@pytest.mark.bars
 def test_every_entry_letter_and_50_sentences_stay_within_the_joint_limits(pipeline):
     from signtrans.lexicon import Lexicon
     from signtrans.lexicon.lexicon import ALPHABETS
