@@ -162,8 +162,14 @@ def test_tilts_are_solved_in_one_ik_call_with_the_same_choice(monkeypatch, which
     for case in cases if which == "all" else [cases[which]]:
         hand, part = str(case["hand"]), str(case["contact"])
         palm, fingers = _given(case["palm"]), _given(case["fingers"])
-        solution = ik.solve_arm(sk, case["pose"], hand, case["target"], palm=palm,
-                                fingers=fingers, hand_point=case["hand_point"])
+        # the untilted solve as the calls were recorded, before the IK's bounds on the
+        # upper arm's twist and the settled elbow (ik._within_twist, _within_shoulder):
+        # bound, case 2's arm starts elsewhere and its tilt differs by 0.014 (the candidates
+        # themselves are judged unbound, as recorded)
+        solution = ik.solve_arms(sk, case["pose"][None], hand, case["target"][None], palm=palm,
+                                 fingers=fingers, hand_point=case["hand_point"],
+                                 twist_bound=False, elbow_bound=False
+                                 ).solution(0, sk, with_point=True)
         calls.clear()
         got = contact.tilt_to_touch(sk, case["pose"], hand, case["target"],
                                     case["hand_point"], case["normal"], palm, fingers,
