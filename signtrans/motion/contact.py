@@ -353,8 +353,9 @@ def needs_tilt(sites, skeleton, pose: np.ndarray, hand: str, target: np.ndarray,
 def elbow_raised(skeleton, poses: np.ndarray, hand: str) -> np.ndarray:
     """``(N,) bool``: ``hand``'s elbow above its shoulder joint in each of ``poses``
     ``(N, n_bones, 4)`` while the hand is below the top of the head: the posture rule the
-    joint-limit bar holds (:func:`signtrans.motion.posture.violations`), for the searches
-    that turn a touching hand (:func:`signtrans.motion.clearance._search_turn`)."""
+    joint-limit bar holds (:func:`signtrans.motion.posture.violations`), without the bar's
+    1 mm tolerance, for the searches that turn a touching hand
+    (:func:`signtrans.motion.clearance._search_turn`)."""
     from .posture import arm_angles
 
     a = arm_angles(skeleton, poses, hand)

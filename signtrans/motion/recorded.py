@@ -26,12 +26,10 @@ import numpy as np
 
 from .. import rotation
 from . import posture
+from .ik import ELBOW_CLEARANCE  # how far below the shoulder a lowered elbow is put (m)
 
 __all__ = ["ELBOW_CLEARANCE", "lower_elbows"]
 
-#: How far below the shoulder joint (m) a lowered elbow is put: the IK's own clearance
-#: (``ik.ELBOW_CLEARANCE``), which leaves the spline between keys room to overshoot.
-ELBOW_CLEARANCE = 0.01
 #: Bisection steps for the share of the swivel that keeps the arm's other limits.
 _STEPS = 20
 
