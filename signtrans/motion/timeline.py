@@ -901,8 +901,10 @@ def _elbow_lowered_between(start: np.ndarray, keys: list[tuple[float, np.ndarray
                 worst, where = float(high[i]), i
         if where is None:
             continue
-        pose = below_shoulder(skeleton, poses[where], ELBOW_BELOW)
-        if pose is poses[where]:
+        # one name for the probe: each poses[where] is a new view, never `is` the last
+        probe = poses[where]
+        pose = below_shoulder(skeleton, probe)
+        if pose is probe:  # not turned: the joint-space way is no key of its own
             continue
         added.append((fa + at[where] * (fz - fa), pose))
     return sorted([*keys, *added], key=lambda k: k[0])
